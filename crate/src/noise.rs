@@ -9,8 +9,8 @@
 //! - bias random walk: b ← b + q·√Δt·w, q = `bias_random_walk` (m/s²/√s).
 //!
 //! The generator is Xoshiro256++ seeded by SplitMix64 (the same stream on
-//! every platform, unlike `SmallRng`). Normals come from a 128-layer
-//! ziggurat (Marsaglia & Tsang's RNOR) fed by one 64-bit draw each: 7 bits
+//! every platform, unlike `SmallRng`). Normals come from a 256-layer
+//! ziggurat (Marsaglia & Tsang's RNOR) fed by one 64-bit draw each: 8 bits
 //! pick the layer, 32 give the abscissa (2⁻³¹ of a layer's width, ample for
 //! noise), and the fast path is an integer compare. rand_distr's ziggurat
 //! costs ~6 ns a normal here and the simulation draws up to nine a sample;
@@ -77,20 +77,23 @@ pub fn rng(seed: u64) -> Rng {
     Xoshiro256PlusPlus::seed_from_u64(seed)
 }
 
-/// Layers of the ziggurat, its tail start R and each layer's area V.
-const LAYERS: usize = 128;
-const ZIG_R: f64 = 3.442619855899;
-const ZIG_V: f64 = 9.91256303526217e-3;
+/// Layers of the ziggurat, its tail start R and each layer's area V
+/// (Marsaglia & Tsang's 256-layer constants).
+const LAYERS: usize = 256;
+const ZIG_R: f64 = 3.654_152_885_361_009;
+const ZIG_V: f64 = 4.928_673_233_99e-3;
 
 #[derive(Debug)]
 struct Tables {
-    /// Layer edges x_i (x_0 is the base layer's pseudo-width, x_128 = 0).
+    /// Layer edges x_i (x_0 is the base layer's pseudo-width, x_256 = 0).
     x: [f64; LAYERS + 1],
     /// ⌊2³¹·x_{i+1}/x_i⌋: |j| below it (j a signed 32-bit draw) is inside
     /// the curve for sure, the fast path's integer test.
     k: [u32; LAYERS],
     /// x_i/2³¹: turns j into an abscissa.
     w: [f64; LAYERS],
+    /// f(x_i) = e^{−x_i²/2}, for the wedge test.
+    f: [f64; LAYERS + 1],
 }
 
 const TWO31: f64 = 2147483648.0;
@@ -111,7 +114,8 @@ fn tables() -> &'static Tables {
             k[i] = (x[i + 1] / x[i] * TWO31) as u32;
             w[i] = x[i] / TWO31;
         }
-        Tables { x, k, w }
+        let f = x.map(|x| (-0.5 * x * x).exp());
+        Tables { x, k, w, f }
     })
 }
 
@@ -126,35 +130,45 @@ pub fn normal(rng: &mut Rng) -> f64 {
     normal_from(tables(), rng)
 }
 
-/// A standard normal draw with the tables in hand (the hot loop's form):
-/// one 64-bit draw gives a signed 32-bit j (the abscissa) and the layer.
+/// A standard normal draw with the tables in hand.
 #[inline(always)]
 fn normal_from(t: &Tables, rng: &mut Rng) -> f64 {
     loop {
-        let bits = rng.next_u64();
-        let j = (bits >> 32) as u32 as i32;
-        let i = (bits & 0x7F) as usize;
-        if j.unsigned_abs() < t.k[i] {
-            return j as f64 * t.w[i];
-        }
-        let u = j as f64 / TWO31;
-        if i == 0 {
-            // The tail beyond R (Marsaglia's method).
-            loop {
-                let x = open01(rng).ln() / ZIG_R;
-                let y = open01(rng).ln();
-                if -2.0 * y >= x * x {
-                    return if u < 0.0 { x - ZIG_R } else { ZIG_R - x };
-                }
-            }
-        }
-        let x = u * t.x[i];
-        let f0 = (-0.5 * (t.x[i] * t.x[i] - x * x)).exp();
-        let f1 = (-0.5 * (t.x[i + 1] * t.x[i + 1] - x * x)).exp();
-        if f1 + open01(rng) * (f0 - f1) < 1.0 {
+        if let Some(x) = from_bits(t, rng.next_u64(), rng) {
             return x;
         }
     }
+}
+
+/// The ziggurat on one 64-bit draw: a signed 32-bit j (the abscissa) and
+/// the layer; `rng` only for the rare wedge and tail tests. `None`: rejected,
+/// draw again.
+#[inline(always)]
+fn from_bits(t: &Tables, bits: u64, rng: &mut Rng) -> Option<f64> {
+    let j = (bits >> 32) as u32 as i32;
+    let i = (bits & 0xFF) as usize;
+    if j.unsigned_abs() < t.k[i] {
+        return Some(j as f64 * t.w[i]);
+    }
+    slow(t, j, i, rng)
+}
+
+#[cold]
+fn slow(t: &Tables, j: i32, i: usize, rng: &mut Rng) -> Option<f64> {
+    let u = j as f64 / TWO31;
+    if i == 0 {
+        // The tail beyond R (Marsaglia's method).
+        loop {
+            let x = open01(rng).ln() / ZIG_R;
+            let y = open01(rng).ln();
+            if -2.0 * y >= x * x {
+                return Some(if u < 0.0 { x - ZIG_R } else { ZIG_R - x });
+            }
+        }
+    }
+    // The wedge: under the curve between f(x_i) and f(x_{i+1})?
+    let x = u * t.x[i];
+    (t.f[i + 1] + open01(rng) * (t.f[i] - t.f[i + 1]) < (-0.5 * x * x).exp()).then_some(x)
 }
 
 /// The per-step coefficients, per platform axis: Gauss–Markov decay
@@ -254,10 +268,12 @@ impl Processes {
     }
 
     /// Advances one step with `z` (`draws_per_step` standard normals: white
-    /// terms first, then each axis's Gauss–Markov and random-walk drive) and
-    /// returns the step's white velocity increment, platform frame (m/s).
-    #[inline]
-    pub fn step(&mut self, z: &[f64]) -> [f64; 3] {
+    /// terms first, then each axis's Gauss–Markov and random-walk drive);
+    /// returns the step's white velocity increment (m/s) and the new bias
+    /// (m/s²), platform frame. (Returned, not re-read from `self`: the hot
+    /// loop then keeps them in registers.)
+    #[inline(always)]
+    pub fn step(&mut self, z: &[f64]) -> ([f64; 3], [f64; 3]) {
         let c = &self.coefficients;
         let mut k = 0;
         let mut w = [0.0; 3];
@@ -267,7 +283,8 @@ impl Processes {
                 k += 1;
             }
         }
-        for i in 0..3 {
+        let mut b = [0.0; 3];
+        for (i, b) in b.iter_mut().enumerate() {
             if c.drive[i] > 0.0 {
                 self.gm[i] = c.decay[i] * self.gm[i] + c.drive[i] * z[k];
                 k += 1;
@@ -276,40 +293,60 @@ impl Processes {
                 self.rw[i] += c.walk[i] * z[k];
                 k += 1;
             }
+            *b = self.gm[i] + self.rw[i];
         }
-        w
+        (w, b)
     }
 }
 
-/// Standard normals drawn ahead in blocks, so the ziggurat runs as a tight
-/// loop rather than interleaved with the integrator.
+/// Independent generator streams a block interleaves.
+const LANES: usize = 4;
+
+/// Standard normals drawn ahead in blocks from four interleaved streams:
+/// each Xoshiro step depends on the one before, so one stream is bound by
+/// that chain's latency; four independent ones keep the core busy (about
+/// twice the rate, natively and in WASM). Entry 4m + l of a block comes
+/// from stream l; the streams are seeded from the caller's generator.
 pub struct Normals {
     buf: Vec<f64>,
     pos: usize,
+    lanes: [Rng; LANES],
 }
 
 impl Normals {
-    /// Blocks of `per_step` × 256 draws.
-    pub fn new(per_step: usize) -> Normals {
+    /// Blocks of `per_step` × 256 draws; four seeds taken from `rng`.
+    pub fn new(per_step: usize, rng: &mut Rng) -> Normals {
         let buf = vec![0.0; per_step * 256];
         Normals {
             pos: buf.len(),
             buf,
+            lanes: std::array::from_fn(|_| Rng::seed_from_u64(rng.next_u64())),
         }
     }
 
     /// The next `n` normals.
     #[inline]
-    pub fn take(&mut self, n: usize, rng: &mut Rng) -> &[f64] {
+    pub fn take(&mut self, n: usize) -> &[f64] {
         if self.pos + n > self.buf.len() {
-            let t = tables();
-            for x in self.buf.iter_mut() {
-                *x = normal_from(t, rng);
-            }
-            self.pos = 0;
+            self.fill();
         }
         let out = &self.buf[self.pos..self.pos + n];
         self.pos += n;
         out
+    }
+
+    fn fill(&mut self) {
+        let t = tables();
+        let lanes = &mut self.lanes;
+        for chunk in self.buf.chunks_exact_mut(LANES) {
+            let bits: [u64; LANES] = std::array::from_fn(|l| lanes[l].next_u64());
+            for l in 0..LANES {
+                chunk[l] = match from_bits(t, bits[l], &mut lanes[l]) {
+                    Some(x) => x,
+                    None => normal_from(t, &mut lanes[l]),
+                };
+            }
+        }
+        self.pos = 0;
     }
 }

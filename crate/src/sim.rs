@@ -23,7 +23,7 @@
 //! every 256 samples and at every segment boundary. Memory is O(output
 //! points), never O(samples). Units: SI.
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::closed_form::Nav;
@@ -390,15 +390,10 @@ pub fn run<S: Sink>(
     let mut proc = Processes::new(&sim.noise, dt, &mut rng);
     let (has_bias, has_white) = (proc.has_bias(), proc.has_white());
     let per_step = proc.draws_per_step();
-    let mut normals = noise::Normals::new(per_step);
-    let bias = |p: &Processes| Vector3::from(p.bias());
+    let mut normals = noise::Normals::new(per_step, &mut rng);
     let (mut v, mut s) = (Vector3::zeros(), Vector3::zeros());
     let (c0, s0) = angles.next();
-    let mut b = if has_bias {
-        bias(&proc)
-    } else {
-        Vector3::zeros()
-    };
+    let mut b = Vector3::from(proc.bias());
     let mut d = m.delta_a(c0, s0, b);
     let mut cs = (c0, s0);
     sink.sample(0, 0.0, &v, &s);
@@ -408,9 +403,9 @@ pub fn run<S: Sink>(
             return None;
         }
         let white = if per_step > 0 {
-            let w = proc.step(normals.take(per_step, &mut rng));
+            let (w, bias) = proc.step(normals.take(per_step));
             if has_bias {
-                b = bias(&proc);
+                b = Vector3::from(bias);
             }
             if has_white {
                 m.to_instrument(cs.0, cs.1, Vector3::from(w))
@@ -600,6 +595,94 @@ pub fn run_seed(seed: u64, run: usize) -> u64 {
     seed.wrapping_add((run as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
 
+/// The covariance of one channel's noise state between steps: V and S (N
+/// axes each), and per axis the Gauss–Markov bias g and the random-walk
+/// bias r. The biases are driven by their own independent noises and never
+/// by V or S, so their own covariances stay diagonal (`gg`, `rr`); only the
+/// blocks that involve V or S are carried as matrices. Propagating these
+/// blocks costs a tenth of the dense 4N × 4N product `F·P·Fᵀ + G·Gᵀ`, and
+/// gives the same numbers (a test holds it to the dense form).
+struct Channel<const N: usize> {
+    vv: SMatrix<f64, N, N>,
+    vs: SMatrix<f64, N, N>,
+    ss: SMatrix<f64, N, N>,
+    vg: SMatrix<f64, N, N>,
+    vr: SMatrix<f64, N, N>,
+    sg: SMatrix<f64, N, N>,
+    sr: SMatrix<f64, N, N>,
+    gg: SVector<f64, N>,
+    rr: SVector<f64, N>,
+}
+
+/// One channel's per-step noise coefficients (see `noise::Coefficients`).
+struct Drive<const N: usize> {
+    decay: SVector<f64, N>,
+    drive: SVector<f64, N>,
+    walk: SVector<f64, N>,
+    white: SVector<f64, N>,
+}
+
+impl<const N: usize> Channel<N> {
+    fn new(gm_sigma: SVector<f64, N>) -> Channel<N> {
+        let z = SMatrix::<f64, N, N>::zeros();
+        Channel {
+            vv: z,
+            vs: z,
+            ss: z,
+            vg: z,
+            vr: z,
+            sg: z,
+            sr: z,
+            gg: gm_sigma.component_mul(&gm_sigma),
+            rr: SVector::zeros(),
+        }
+    }
+
+    /// One step of the simulator's recurrence, with R0, R1 the platform →
+    /// instrument rotations at samples k and k + 1:
+    /// u = Δt/2·(R0·b_k + R1·b_{k+1}) + R0·w (b_{k+1} = D·b_k + drive),
+    /// V' = V + u, S' = S + Δt·V + Δt/2·u.
+    #[inline(always)]
+    fn step(&mut self, r0: &SMatrix<f64, N, N>, r1: &SMatrix<f64, N, N>, d: &Drive<N>, dt: f64) {
+        let h = 0.5 * dt;
+        let fg = (r0 + r1 * SMatrix::from_diagonal(&d.decay)) * h;
+        let fr = (r0 + r1) * h;
+        let drive2 = d.drive.component_mul(&d.drive);
+        let walk2 = d.walk.component_mul(&d.walk);
+        let white2 = d.white.component_mul(&d.white);
+        // Cov(u, u): the biases through F, and the three drives.
+        let noise = r1 * SMatrix::from_diagonal(&(drive2 + walk2)) * r1.transpose() * (h * h)
+            + r0 * SMatrix::from_diagonal(&white2) * r0.transpose();
+        let uu = fg * SMatrix::from_diagonal(&self.gg) * fg.transpose()
+            + fr * SMatrix::from_diagonal(&self.rr) * fr.transpose()
+            + noise;
+        let vu = self.vg * fg.transpose() + self.vr * fr.transpose();
+        let su = self.sg * fg.transpose() + self.sr * fr.transpose();
+        // Cov(u, g'), Cov(u, r').
+        let ug = fg * SMatrix::from_diagonal(&self.gg.component_mul(&d.decay))
+            + r1 * SMatrix::from_diagonal(&drive2) * h;
+        let ur = fr * SMatrix::from_diagonal(&self.rr) + r1 * SMatrix::from_diagonal(&walk2) * h;
+        let decay = SMatrix::from_diagonal(&d.decay);
+        let vv = self.vv + vu + vu.transpose() + uu;
+        let vs = self.vs + self.vv * dt + vu * h + su.transpose() + vu.transpose() * dt + uu * h;
+        let ss = self.ss
+            + self.vv * (dt * dt)
+            + uu * (h * h)
+            + (self.vs + self.vs.transpose()) * dt
+            + (su + su.transpose()) * h
+            + (vu + vu.transpose()) * (dt * h);
+        self.sg = (self.sg + self.vg * dt) * decay + ug * h;
+        self.sr = self.sr + self.vr * dt + ur * h;
+        self.vg = self.vg * decay + ug;
+        self.vr += ur;
+        self.vv = vv;
+        self.vs = vs;
+        self.ss = ss;
+        self.gg = self.gg.component_mul(&d.decay).component_mul(&d.decay) + drive2;
+        self.rr += walk2;
+    }
+}
+
 /// 1σ of V and S from the noise alone, by propagating the covariance of the
 /// discrete system the simulator integrates (state: V, S, Gauss–Markov and
 /// random-walk biases; the y channel apart, as rotation about y never mixes
@@ -608,100 +691,62 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
     let dt = plan.dt;
     let n = &sim.noise;
     let c = noise::Coefficients::new(n, dt);
-    let (decay, drive, rw, white) = (c.decay, c.drive, c.walk, c.white);
-    let m = Model3::new(scn, sim.tilt);
-    // Horizontal state: [Vx, Vz, Sx, Sz, gm_x, gm_z, rw_x, rw_z].
-    type M8 = SMatrix<f64, 8, 8>;
-    let mut p = M8::zeros();
-    p[(4, 4)] = n.bias_instability[0].powi(2);
-    p[(5, 5)] = n.bias_instability[2].powi(2);
-    // Vertical: [Vy, Sy, gm_y, rw_y].
-    type M4 = SMatrix<f64, 4, 4>;
-    let mut py = M4::zeros();
-    py[(2, 2)] = n.bias_instability[1].powi(2);
-    let mut fy = M4::identity();
-    fy[(0, 2)] = 0.5 * dt * (1.0 + decay[1]);
-    fy[(0, 3)] = dt;
-    fy[(1, 0)] = dt;
-    fy[(1, 2)] = 0.5 * dt * fy[(0, 2)];
-    fy[(1, 3)] = 0.5 * dt * dt;
-    fy[(2, 2)] = decay[1];
-    let mut gy = SMatrix::<f64, 4, 3>::zeros();
-    gy[(0, 0)] = 0.5 * dt * drive[1];
-    gy[(0, 1)] = 0.5 * dt * rw[1];
-    gy[(0, 2)] = white[1];
-    gy[(1, 0)] = 0.5 * dt * gy[(0, 0)];
-    gy[(1, 1)] = 0.5 * dt * gy[(0, 1)];
-    gy[(1, 2)] = 0.5 * dt * white[1];
-    gy[(2, 0)] = drive[1];
-    gy[(3, 1)] = rw[1];
-    let qy = gy * gy.transpose();
+    let pick2 = |v: [f64; 3]| SVector::<f64, 2>::new(v[0], v[2]);
+    let pick1 = |v: [f64; 3]| SVector::<f64, 1>::new(v[1]);
+    let (horizontal, vertical) = (
+        Drive {
+            decay: pick2(c.decay),
+            drive: pick2(c.drive),
+            walk: pick2(c.walk),
+            white: pick2(c.white),
+        },
+        Drive {
+            decay: pick1(c.decay),
+            drive: pick1(c.drive),
+            walk: pick1(c.walk),
+            white: pick1(c.white),
+        },
+    );
+    let mut xz = Channel::new(pick2(n.bias_instability));
+    let mut y = Channel::new(pick1(n.bias_instability));
+    let one = SMatrix::<f64, 1, 1>::identity();
+    let (sp, cp) = scn.angle_error.sin_cos();
+    // Platform → instrument on (x, z) at θ: C(θ)ᵀ·C(Δφ)ᵀ.
+    let rot = |(c, s): (f64, f64)| {
+        SMatrix::<f64, 2, 2>::new(
+            c * cp - s * sp,
+            -(c * sp + s * cp),
+            s * cp + c * sp,
+            c * cp - s * sp,
+        )
+    };
 
     let mut angles = Angles::new(&plan.profile, dt);
     let mut grid = Grid::new(plan.steps, points);
     let mut out = Vec::with_capacity(points);
-    let record = |grid: &mut Grid, out: &mut Vec<[f64; 6]>, k: u64, p: &M8, py: &M4| {
-        let before = grid.values.len();
-        grid.sample(k, 0.0, &Vector3::zeros(), &Vector3::zeros());
-        for _ in before..grid.values.len() {
-            out.push([
-                p[(0, 0)].sqrt(),
-                py[(0, 0)].sqrt(),
-                p[(1, 1)].sqrt(),
-                p[(2, 2)].sqrt(),
-                py[(1, 1)].sqrt(),
-                p[(3, 3)].sqrt(),
-            ]);
-        }
-    };
-    record(&mut grid, &mut out, 0, &p, &py);
-    // The horizontal rotation platform → instrument at θ: rows of C(θ)ᵀC(Δφ)ᵀ on (x, z).
-    let rot = |c: f64, s: f64| {
-        let (cp, sp) = (m.cos_phi, m.sin_phi);
-        [
-            [c * cp - s * sp, -(c * sp + s * cp)],
-            [s * cp + c * sp, c * cp - s * sp],
-        ]
-    };
-    let mut cs = angles.next();
+    let record =
+        |grid: &mut Grid, out: &mut Vec<[f64; 6]>, k: u64, xz: &Channel<2>, y: &Channel<1>| {
+            let before = grid.values.len();
+            grid.sample(k, 0.0, &Vector3::zeros(), &Vector3::zeros());
+            for _ in before..grid.values.len() {
+                out.push([
+                    xz.vv[(0, 0)].sqrt(),
+                    y.vv[(0, 0)].sqrt(),
+                    xz.vv[(1, 1)].sqrt(),
+                    xz.ss[(0, 0)].sqrt(),
+                    y.ss[(0, 0)].sqrt(),
+                    xz.ss[(1, 1)].sqrt(),
+                ]);
+            }
+        };
+    record(&mut grid, &mut out, 0, &xz, &y);
+    let mut r0 = rot(angles.next());
     for k in 1..=plan.steps {
-        let r0 = rot(cs.0, cs.1);
-        cs = angles.next();
-        let r1 = rot(cs.0, cs.1);
-        let mut f = M8::identity();
-        let mut g = SMatrix::<f64, 8, 6>::zeros();
-        for i in 0..2 {
-            for j in 0..2 {
-                let ax = [0usize, 2][j];
-                // V_{k+1} += Δt/2·(R0·b_k + R1·b_{k+1}), b_{k+1} = D·b_k + G·w.
-                f[(i, 4 + j)] = 0.5 * dt * (r0[i][j] + r1[i][j] * decay[ax]);
-                f[(i, 6 + j)] = 0.5 * dt * (r0[i][j] + r1[i][j]);
-                g[(i, j)] = 0.5 * dt * r1[i][j] * drive[ax];
-                g[(i, 2 + j)] = 0.5 * dt * r1[i][j] * rw[ax];
-                g[(i, 4 + j)] = r0[i][j] * white[ax];
-            }
-        }
-        for i in 0..2 {
-            // S_{k+1} = S_k + Δt/2·(V_k + V_{k+1}).
-            f[(2 + i, i)] = dt;
-            for j in 0..8 {
-                if j != i {
-                    f[(2 + i, j)] += 0.5 * dt * f[(i, j)];
-                }
-            }
-            for j in 0..6 {
-                g[(2 + i, j)] = 0.5 * dt * g[(i, j)];
-            }
-        }
-        f[(4, 4)] = decay[0];
-        f[(5, 5)] = decay[2];
-        g[(4, 0)] = drive[0];
-        g[(5, 1)] = drive[2];
-        g[(6, 2)] = rw[0];
-        g[(7, 3)] = rw[2];
-        p = f * p * f.transpose() + g * g.transpose();
-        py = fy * py * fy.transpose() + qy;
-        record(&mut grid, &mut out, k, &p, &py);
+        let r1 = rot(angles.next());
+        xz.step(&r0, &r1, &horizontal, dt);
+        y.step(&one, &one, &vertical, dt);
+        record(&mut grid, &mut out, k, &xz, &y);
+        r0 = r1;
     }
     out
 }

@@ -12,7 +12,7 @@ fn moments(xs: &[f64]) -> [f64; 4] {
     [m, v, c(3) / v.powf(1.5), c(4) / (v * v)]
 }
 
-/// 4e6 draws: mean 0, variance 1, skew 0, kurtosis 3, tails P(|x| > 2, 3, 4),
+/// 4e6 draws, one at a time and in the simulation's blocks: mean 0, variance 1, skew 0, kurtosis 3, tails P(|x| > 2, 3, 4),
 /// each within 5 standard errors, and rand_distr's generator beside it
 /// within the same bounds.
 #[test]
@@ -20,10 +20,13 @@ fn ziggurat_draws_are_standard_normal() {
     let n = 4_000_000;
     let mut r = noise::rng(99);
     let ours: Vec<f64> = (0..n).map(|_| normal(&mut r)).collect();
+    // The simulation's form: four interleaved streams, drawn in blocks.
+    let mut block = noise::Normals::new(4, &mut r);
+    let blocks: Vec<f64> = (0..n / 4).flat_map(|_| block.take(4).to_vec()).collect();
     let mut s = rand::rngs::StdRng::seed_from_u64(99);
     let theirs: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut s)).collect();
     let se = |var: f64| (var / n as f64).sqrt();
-    for xs in [&ours, &theirs] {
+    for xs in [&ours, &blocks, &theirs] {
         let [m, v, skew, kurt] = moments(xs);
         assert!(m.abs() < 5.0 * se(1.0), "mean {m}");
         assert!((v - 1.0).abs() < 5.0 * se(2.0), "variance {v}");
@@ -41,8 +44,9 @@ fn ziggurat_draws_are_standard_normal() {
             );
         }
     }
-    // The far tail is reached (beyond the ziggurat's R = 3.44).
+    // The far tail is reached (beyond the ziggurat's R = 3.65).
     assert!(ours.iter().any(|x| x.abs() > 4.5));
+    assert!(blocks.iter().any(|x| x.abs() > 4.5));
 }
 
 #[test]
@@ -58,9 +62,9 @@ fn gauss_markov_starts_and_stays_stationary() {
         let mut r = noise::rng(seed);
         let mut p = Processes::new(&n, 0.1, &mut r);
         sum2_start += p.bias()[0].powi(2);
-        let mut z = noise::Normals::new(p.draws_per_step());
+        let mut z = noise::Normals::new(p.draws_per_step(), &mut r);
         for _ in 0..500 {
-            p.step(z.take(1, &mut r));
+            let _ = p.step(z.take(1));
         }
         sum2_end += p.bias()[0].powi(2);
     }

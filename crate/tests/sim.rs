@@ -389,6 +389,94 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
     assert!(sigma[3] < 0.2 * sigma[2], "Gauss–Markov: {sigma:?}");
 }
 
+/// The envelope's blockwise propagation against the plain dense one: the
+/// 12-state system (V, S, Gauss–Markov and random-walk bias, three axes
+/// each) as `P ← F·P·Fᵀ + G·Gᵀ`, F and G built from the 3 × 3 rotations.
+#[test]
+fn envelope_equals_the_dense_covariance_propagation() {
+    use nalgebra::{Matrix3, SMatrix};
+    type M12 = SMatrix<f64, 12, 12>;
+    let noise = Noise {
+        vrw: [1e-3, 2e-3, 5e-4],
+        bias_instability: [5e-4, 2e-4, 8e-4],
+        correlation_time: [30.0, 300.0, 3.0],
+        bias_random_walk: [1e-5, 3e-5, 2e-5],
+    };
+    let schemes = [
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: Some(0.2),
+        },
+        Scheme::Indexed {
+            angles: vec![0.0, PI, 0.5 * PI, 1.5 * PI],
+            dwell: 7.0,
+            transition: Some(3.0),
+            acceleration: None,
+        },
+    ];
+    for rotation in schemes {
+        let (mut s, sim) = noisy(rotation.clone(), noise);
+        s.duration = 120.0;
+        s.angle_error = 0.3;
+        let sim = Simulation { points: 13, ..sim };
+        let plan = sim.plan(&s).unwrap();
+        let got = sim::envelope(&s, &sim, &plan, sim.points);
+        let c = rotmod::noise::Coefficients::new(&noise, plan.dt);
+        let (dt, h) = (plan.dt, 0.5 * plan.dt);
+        let angles = sim::platform_angles(&plan.profile, dt, plan.steps as usize + 1);
+        let rot = |(c, si): (f64, f64)| {
+            rotmod::rotation::c(si.atan2(c)).transpose()
+                * rotmod::rotation::c(s.angle_error).transpose()
+        };
+        let diag = |v: [f64; 3]| Matrix3::from_diagonal(&Vector3::from(v));
+        let mut p = M12::zeros();
+        for i in 0..3 {
+            p[(6 + i, 6 + i)] = noise.bias_instability[i].powi(2);
+        }
+        let mut want = vec![p];
+        for k in 0..plan.steps as usize {
+            let (r0, r1) = (rot(angles[k]), rot(angles[k + 1]));
+            let mut f = M12::identity();
+            let mut g = SMatrix::<f64, 12, 9>::zeros();
+            let fg = (r0 + r1 * diag(c.decay)) * h;
+            let fr = (r0 + r1) * h;
+            let gv = [
+                r1 * diag(c.drive) * h,
+                r1 * diag(c.walk) * h,
+                r0 * diag(c.white),
+            ];
+            f.fixed_view_mut::<3, 3>(0, 6).copy_from(&fg);
+            f.fixed_view_mut::<3, 3>(0, 9).copy_from(&fr);
+            f.fixed_view_mut::<3, 3>(3, 0)
+                .copy_from(&(Matrix3::identity() * dt));
+            f.fixed_view_mut::<3, 3>(3, 6).copy_from(&(fg * h));
+            f.fixed_view_mut::<3, 3>(3, 9).copy_from(&(fr * h));
+            f.fixed_view_mut::<3, 3>(6, 6).copy_from(&diag(c.decay));
+            for (j, b) in gv.iter().enumerate() {
+                g.fixed_view_mut::<3, 3>(0, 3 * j).copy_from(b);
+                g.fixed_view_mut::<3, 3>(3, 3 * j).copy_from(&(b * h));
+            }
+            g.fixed_view_mut::<3, 3>(6, 0).copy_from(&diag(c.drive));
+            g.fixed_view_mut::<3, 3>(9, 3).copy_from(&diag(c.walk));
+            p = f * p * f.transpose() + g * g.transpose();
+            want.push(p);
+        }
+        let times = montecarlo::grid_times(&plan, sim.points, s.duration);
+        assert_eq!(got.len(), times.len());
+        for (row, t) in got.iter().zip(&times) {
+            let k = (t / dt).round() as usize;
+            let p = &want[k];
+            for (j, &sigma) in row.iter().enumerate() {
+                let exact = p[(j, j)].sqrt();
+                assert!(
+                    (sigma - exact).abs() <= 1e-10 * exact.max(1e-300),
+                    "{rotation:?} t={t} state {j}: {sigma} vs {exact}"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn same_seed_same_numbers_other_seed_other_numbers() {
     let noise = Noise {
