@@ -21,6 +21,7 @@ pub mod presets;
 pub mod rotation;
 pub mod scenario;
 pub mod sim;
+pub mod size;
 pub mod table2;
 
 #[cfg(target_arch = "wasm32")]

@@ -344,24 +344,11 @@ fn simulate_main(scn: &Scenario, sim: &Simulation, progress: Progress) -> Result
 /// A scenario file with its `simulation` object (the scenario as for
 /// `predict`; its `omega` is not used, the rotation scheme sets the motion).
 pub fn parse(text: &str) -> Result<(Scenario, Simulation), Error> {
-    let value: serde_json::Value = crate::error::parse_json(text)?;
-    let serde_json::Value::Object(mut fields) = value else {
-        return Err(Error::field(
-            "(root)",
-            "expected an object with the scenario's fields and `simulation`".into(),
-        ));
-    };
-    let sim = fields.remove("simulation").ok_or_else(|| {
-        Error::field(
-            "simulation",
-            "is required: {\"sample_rate\": Hz, \"rotation\": {\"kind\": …}, …}".into(),
-        )
-    })?;
-    let scenario = crate::error::from_value::<crate::scenario::RawScenario>(
-        serde_json::Value::Object(fields),
-        "",
-    )?
-    .validate()?;
+    let (scenario, sim) = Scenario::with_member(
+        text,
+        "simulation",
+        "{\"sample_rate\": Hz, \"rotation\": {\"kind\": …}, …}",
+    )?;
     let sim = crate::error::from_value::<Simulation>(sim, "simulation")?;
     Ok((scenario, sim))
 }

@@ -102,15 +102,15 @@ pub fn predict(s: &Scenario) -> Prediction {
 }
 
 /// The secular parts of V and S (module doc).
-struct Modulation {
-    period: Option<f64>,
-    residual: Vector3<f64>,
-    mean_velocity: Vector3<f64>,
-    drift: Vector3<f64>,
+pub(crate) struct Modulation {
+    pub period: Option<f64>,
+    pub residual: Vector3<f64>,
+    pub mean_velocity: Vector3<f64>,
+    pub drift: Vector3<f64>,
 }
 
 impl Modulation {
-    fn of(s: &Scenario) -> Modulation {
+    pub fn of(s: &Scenario) -> Modulation {
         if s.omega == 0.0 {
             let v = closed_form::at(s, s.duration).velocity / s.duration;
             return Modulation {

@@ -182,6 +182,30 @@ impl Scenario {
         crate::error::parse_json::<RawScenario>(text)?.validate()
     }
 
+    /// Parses a scenario document that carries one more object, `member`
+    /// (`simulation`, `requirement`): the scenario validated, and the member's
+    /// JSON for its own parser; `hint` says what the member should look like.
+    pub(crate) fn with_member(
+        text: &str,
+        member: &str,
+        hint: &str,
+    ) -> Result<(Scenario, serde_json::Value), Error> {
+        let value: serde_json::Value = crate::error::parse_json(text)?;
+        let serde_json::Value::Object(mut fields) = value else {
+            return Err(Error::field(
+                "(root)",
+                format!("expected an object with the scenario's fields and `{member}`"),
+            ));
+        };
+        let extra = fields
+            .remove(member)
+            .ok_or_else(|| Error::field(member, format!("is required: {hint}")))?;
+        let scenario =
+            crate::error::from_value::<RawScenario>(serde_json::Value::Object(fields), "")?
+                .validate()?;
+        Ok((scenario, extra))
+    }
+
     /// The same scenario on a platform that does not turn (SPEC §2).
     pub fn fixed(&self) -> Scenario {
         Scenario {

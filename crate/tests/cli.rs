@@ -259,3 +259,98 @@ fn native_simulation_golden_for_the_wasm_test_is_current() {
     assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
     assert_eq!(now["distribution"].as_array().unwrap().len(), 3);
 }
+
+const SIZE: &str = r#"{"bias": [0.0073549875, 0.0073549875, 0.0073549875],
+    "scale_factor": [3e-4, 3e-4, 3e-4], "omega": 0.63, "duration": 7200,
+    "misalignment": {"xy": 1e-3, "xz": 1e-3, "yx": 1e-3, "yz": 1e-3, "zx": 1e-3, "zy": 1e-3},
+    "requirement": {"position": 500}}"#;
+
+/// `size` answers fed back into `predict` hit the budget.
+#[test]
+fn size_answers_fed_back_into_predict_hit_the_budget() {
+    let v: Value = serde_json::from_slice(&stdout_of(&["size"], SIZE)).unwrap();
+    let mut doc: Value = serde_json::from_str(SIZE).unwrap();
+    doc.as_object_mut().unwrap().remove("requirement");
+    let position_at = |doc: &Value| {
+        let p: Value = serde_json::from_slice(&stdout_of(&["predict"], &doc.to_string())).unwrap();
+        let s = &p["rotating"]["position"];
+        s[0].as_f64().unwrap().hypot(s[2].as_f64().unwrap())
+    };
+    let omega = v["rate"]["omega"].as_f64().unwrap();
+    let mut at_rate = doc.clone();
+    at_rate["omega"] = omega.into();
+    assert!((position_at(&at_rate) / 500.0 - 1.0).abs() < 1e-6);
+    let mut with_bias = doc.clone();
+    with_bias["bias"] = v["bias"]["rotating"]["bias"].clone();
+    assert!((position_at(&with_bias) / 500.0 - 1.0).abs() < 1e-6);
+    let mut longest = doc.clone();
+    longest["duration"] = v["duration"]["rotating"]["duration"].clone();
+    assert!((position_at(&longest) / 500.0 - 1.0).abs() < 1e-6);
+    assert_eq!(v["rate"]["limited_by"], "position");
+}
+
+#[test]
+fn sweep_prints_csv_and_json_grids() {
+    let args = ["sweep", "--omega", "0.01:10:5", "--duration", "600:7200:3"];
+    let csv = String::from_utf8(stdout_of(&args, TABLE2)).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "omega_rad_s,duration_s,velocity_m_s,position_m,fixed_velocity_m_s,fixed_position_m"
+    );
+    assert_eq!(lines.len(), 1 + 15);
+    let json_args = [&args[..], &["--format", "json"]].concat();
+    let v: Value = serde_json::from_slice(&stdout_of(&json_args, TABLE2)).unwrap();
+    assert_eq!(v["omega"].as_array().unwrap().len(), 5);
+    assert_eq!(v["position"].as_array().unwrap().len(), 3);
+    // The last row's last cell is the Table 2 scenario at (10 rad/s, 7200 s).
+    let mut s = rotmod::Scenario::from_json(TABLE2).unwrap();
+    s.omega = 10.0;
+    s.duration = 7200.0;
+    let p = rotmod::predict(&s).rotating.position;
+    assert_eq!(v["position"][2][4].as_f64().unwrap(), p.x.hypot(p.z));
+    let last: Vec<f64> = lines[15].split(',').map(|x| x.parse().unwrap()).collect();
+    assert_eq!(last[3], p.x.hypot(p.z));
+}
+
+#[test]
+fn size_and_sweep_refuse_bad_input_naming_the_field() {
+    for (args, input, want) in [
+        (vec!["size"], TABLE2, "rotmod: requirement: is required"),
+        (
+            vec!["size"],
+            r#"{"duration": 1, "requirement": {"velocity": 0}}"#,
+            "rotmod: requirement.velocity: 0 is out of range",
+        ),
+        (
+            vec!["sweep", "--omega", "0:1:5:log", "--duration", "1:2:2"],
+            TABLE2,
+            "rotmod: --omega: 0:1 is out of range",
+        ),
+        (
+            vec![
+                "sweep",
+                "--omega",
+                "0.1:1:5",
+                "--duration",
+                "1:2:2",
+                "--format",
+                "text",
+            ],
+            TABLE2,
+            "rotmod: --format: sweep prints csv or json",
+        ),
+        (
+            vec!["sweep", "--omega", "0.1:1:2000", "--duration", "1:2:1000"],
+            TABLE2,
+            "rotmod: sweep: 2000000 cells is out of range",
+        ),
+    ] {
+        rotmod()
+            .args(&args)
+            .write_stdin(input)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::starts_with(want));
+    }
+}

@@ -36,6 +36,27 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Json)]
         format: Format,
     },
+    /// Size it: the largest bias, the smallest rotation rate and the longest
+    /// mission time meeting a budget (a scenario plus its "requirement").
+    Size {
+        /// Scenario file, or - for standard input.
+        #[arg(default_value = "-", value_name = "FILE|-")]
+        file: String,
+    },
+    /// Horizontal errors at T over a grid of rotation rates and mission times.
+    Sweep {
+        /// Scenario file, or - for standard input.
+        #[arg(default_value = "-", value_name = "FILE|-")]
+        file: String,
+        /// Rates (rad/s): start:end:count, log-spaced (append :lin for linear).
+        #[arg(long, value_name = "A:B:N")]
+        omega: String,
+        /// Mission times (s): start:end:count, linear (append :log for log).
+        #[arg(long, value_name = "A:B:N")]
+        duration: String,
+        #[arg(long, value_enum, default_value_t = Format::Csv)]
+        format: Format,
+    },
     /// The paper's Table 2 beside the exact values.
     Table2 {
         #[arg(long, value_enum, default_value_t = Format::Text)]
@@ -94,6 +115,33 @@ fn run(cli: Cli) -> Result<String, Failure> {
             Ok(match format {
                 Format::Csv => rotmod::montecarlo::csv(&out),
                 _ => json(&out) + "\n",
+            })
+        }
+        Command::Size { file } => {
+            let text = read_input(&file)?;
+            let (scenario, req) =
+                rotmod::size::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
+            Ok(json(&rotmod::size::size(&scenario, &req)) + "\n")
+        }
+        Command::Sweep {
+            file,
+            omega,
+            duration,
+            format,
+        } => {
+            if format == Format::Text {
+                return Err(Failure::Input("--format: sweep prints csv or json".into()));
+            }
+            let input = |e: rotmod::Error| Failure::Input(e.to_string());
+            let omega = rotmod::size::Axis::parse("--omega", &omega, true, 1e4).map_err(input)?;
+            let duration =
+                rotmod::size::Axis::parse("--duration", &duration, false, 1e8).map_err(input)?;
+            let text = read_input(&file)?;
+            let scenario = rotmod::Scenario::from_json(&text).map_err(input)?;
+            let sw = rotmod::size::sweep(&scenario, &omega, &duration).map_err(input)?;
+            Ok(match format {
+                Format::Json => json(&sw) + "\n",
+                _ => rotmod::size::sweep_csv(&sw),
             })
         }
         Command::Table2 { format } => {

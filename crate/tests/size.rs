@@ -1,0 +1,324 @@
+//! Sizing answers are tight: fed back into the closed form they sit on the
+//! budget (to 1e-6), a slightly worse value breaks it, and a brute-force
+//! scan finds no violation where the answer says the budget holds.
+#![cfg(not(target_arch = "wasm32"))]
+mod common;
+
+use nalgebra::Vector3;
+use rotmod::closed_form::by_source_with;
+use rotmod::scenario::Misalignment;
+use rotmod::size::{self, Axis, Quantity, Requirement, Source};
+use rotmod::{Model, Scenario, STANDARD_GRAVITY};
+use std::f64::consts::PI;
+
+const MG: f64 = 1e-3 * STANDARD_GRAVITY;
+
+/// The STIM300 preset's figures (0.75 mg, 300 ppm, 1 mrad) for 2 h at 0.63 rad/s.
+fn stim300() -> Scenario {
+    Scenario {
+        bias: Vector3::repeat(0.75 * MG),
+        scale_factor: Vector3::repeat(300e-6),
+        misalignment: Misalignment {
+            xy: 1e-3,
+            xz: 1e-3,
+            yx: 1e-3,
+            yz: 1e-3,
+            zx: 1e-3,
+            zy: 1e-3,
+        },
+        angle_error: 0.0,
+        omega: 0.63,
+        duration: 7200.0,
+        specific_force: Vector3::new(0.0, STANDARD_GRAVITY, 0.0),
+        model: Model::Complete,
+    }
+}
+
+fn budget(position: Option<f64>, velocity: Option<f64>) -> Requirement {
+    Requirement {
+        position,
+        velocity,
+        max_rate: 2.0,
+        max_duration: 1e6,
+    }
+}
+
+/// error ÷ budget, the worst of the given budgets.
+fn ratio(s: &Scenario, req: &Requirement, omega: f64, t: f64) -> f64 {
+    let n = by_source_with(s, omega, t).total();
+    let h = |v: &Vector3<f64>| v.x.hypot(v.z);
+    let v = req.velocity.map_or(0.0, |b| h(&n.velocity) / b);
+    let p = req.position.map_or(0.0, |b| h(&n.position) / b);
+    v.max(p)
+}
+
+fn check_rate(s: &Scenario, req: &Requirement) -> f64 {
+    let ans = size::size(s, req).rate;
+    let w = ans.omega.expect("reachable");
+    let t = s.duration;
+    assert!(
+        (ratio(s, req, w, t) - 1.0).abs() < 1e-6,
+        "at ω* = {w}: {}",
+        ratio(s, req, w, t)
+    );
+    assert!(
+        ratio(s, req, w * (1.0 - 1e-6), t) > 1.0,
+        "a slightly lower rate breaks it"
+    );
+    // Every rate from ω* to the cap meets it (64 samples per ripple period).
+    let step = PI / (64.0 * t);
+    let mut x = w.abs();
+    while x <= req.max_rate {
+        assert!(
+            ratio(s, req, w.signum() * x, t) <= 1.0 + 1e-9,
+            "ω = {x} breaks it"
+        );
+        x += step;
+    }
+    w
+}
+
+#[test]
+fn stim300_500_m_in_2_h_needs_a_rate_that_is_tight() {
+    let s = stim300();
+    let req = budget(Some(500.0), None);
+    let w = check_rate(&s, &req);
+    // Bias and the y-column misalignment are modulated at ω: S ≈ ‖(b + m·g)‖·T/ω.
+    assert!(w > 0.1 && w < 1.0, "ω* = {w}");
+    let sz = size::size(&s, &req);
+    assert!(!sz.meets.fixed && sz.meets.rotating);
+    assert_eq!(sz.rate.limited_by, Some(Quantity::Position));
+    assert!(sz.rate.floor.position < 1e-6, "nothing survives ω → ∞ here");
+}
+
+#[test]
+fn rate_is_tight_for_velocity_and_both_budgets_and_negative_rates() {
+    let mut s = stim300();
+    check_rate(&s, &budget(None, Some(0.05)));
+    check_rate(&s, &budget(Some(300.0), Some(0.05)));
+    s.omega = -0.63;
+    s.angle_error = 2e-3;
+    let w = check_rate(&s, &budget(Some(500.0), None));
+    assert!(w < 0.0, "keeps the scenario's sense of rotation");
+}
+
+#[test]
+fn floor_above_the_budget_is_not_reachable_and_names_the_source() {
+    // A steady horizontal specific force: the mean scale factor is not modulated.
+    let mut s = stim300();
+    s.misalignment = Misalignment::default();
+    s.specific_force = Vector3::new(0.5, STANDARD_GRAVITY, 0.0);
+    let req = budget(Some(500.0), None);
+    let ans = size::size(&s, &req).rate;
+    assert_eq!(ans.omega, None);
+    let floor = ans.unreachable.expect("not reachable");
+    assert_eq!(floor.source, Source::ScaleFactor);
+    // (s_x + s_z)/2 · A_x · T²/2.
+    let want = 300e-6 * 0.5 * 7200.0f64.powi(2) / 2.0;
+    assert!(
+        (floor.errors.position / want - 1.0).abs() < 1e-6,
+        "{} vs {want}",
+        floor.errors.position
+    );
+    assert!((floor.source_error / want - 1.0).abs() < 1e-6);
+    // Below the floor it is reachable again, and tight.
+    check_rate(&s, &budget(Some(1.2 * want), None));
+}
+
+#[test]
+fn rate_is_zero_when_even_a_fixed_platform_meets_the_budget() {
+    let s = stim300();
+    let req = budget(Some(1e7), None);
+    assert_eq!(size::size(&s, &req).rate.omega, Some(0.0));
+}
+
+#[test]
+fn largest_bias_is_tight_in_its_worst_direction_and_safe_in_every_other() {
+    for (omega, req) in [
+        (0.63, budget(Some(500.0), None)),
+        (0.0, budget(Some(5e5), None)),
+        (0.63, budget(Some(800.0), Some(0.08))),
+    ] {
+        let mut s = stim300();
+        s.omega = omega;
+        s.angle_error = 1e-3;
+        let sz = size::size(&s, &req);
+        let ans = if omega == 0.0 {
+            sz.bias.fixed
+        } else {
+            sz.bias.rotating
+        };
+        let (beta, b) = (ans.magnitude.unwrap(), ans.bias.unwrap());
+        assert!(((b.x.hypot(b.z)) / beta - 1.0).abs() < 1e-12);
+        assert_eq!(b.y, s.bias.y, "b_y as given");
+        let with = |b: Vector3<f64>| Scenario {
+            bias: b,
+            ..s.clone()
+        };
+        let r = ratio(&with(b), &req, omega, s.duration);
+        assert!((r - 1.0).abs() < 1e-6, "ω = {omega}: {r}");
+        let worse = Vector3::new(b.x * (1.0 + 1e-6), b.y, b.z * (1.0 + 1e-6));
+        assert!(ratio(&with(worse), &req, omega, s.duration) > 1.0);
+        for k in 0..36 {
+            let a = k as f64 * PI / 18.0;
+            let other = Vector3::new(beta * a.cos(), b.y, beta * a.sin());
+            assert!(
+                ratio(&with(other), &req, omega, s.duration) <= 1.0 + 1e-9,
+                "direction {a}"
+            );
+        }
+    }
+}
+
+#[test]
+fn no_bias_meets_a_budget_the_other_errors_already_break() {
+    let s = stim300();
+    let sz = size::size(&s, &budget(Some(500.0), None));
+    let f = sz
+        .bias
+        .fixed
+        .unreachable
+        .expect("fixed: misalignment alone is ~360 km");
+    assert_eq!(f.source, Source::Misalignment);
+    assert!(f.errors.position > 3e5);
+}
+
+fn check_time(s: &Scenario, req: &Requirement, omega: f64, t: f64) {
+    let at = |t: f64| ratio(s, req, omega, t);
+    assert!((at(t) - 1.0).abs() < 1e-6, "at T* = {t}: {}", at(t));
+    assert!(
+        at(t * (1.0 + 1e-6)) > 1.0,
+        "a slightly longer mission breaks it"
+    );
+    let step = if omega == 0.0 {
+        t / 1e4
+    } else {
+        PI / (32.0 * omega.abs())
+    };
+    let mut x = step;
+    while x < t {
+        assert!(at(x) <= 1.0 + 1e-9, "t = {x} breaks it before T* = {t}");
+        x += step;
+    }
+}
+
+#[test]
+fn longest_mission_time_is_the_first_crossing_fixed_and_rotating() {
+    let s = stim300();
+    let req = budget(Some(500.0), None);
+    let sz = size::size(&s, &req);
+    let fixed = sz.duration.fixed.duration.unwrap();
+    // Fixed: S = c·t²/2 exactly, so T* = √(2B/‖c_h‖).
+    let c = by_source_with(&s, 0.0, 1.0).total().velocity;
+    let want = (2.0 * 500.0 / c.x.hypot(c.z)).sqrt();
+    assert!((fixed / want - 1.0).abs() < 1e-9, "{fixed} vs {want}");
+    check_time(&s, &req, 0.0, fixed);
+    check_time(&s, &req, s.omega, sz.duration.rotating.duration.unwrap());
+    // A velocity budget on the turning platform: the bias velocity is
+    // bounded, so the answer is the first ripple that reaches it.
+    let mut b = stim300();
+    b.misalignment = Misalignment::default();
+    b.scale_factor = Vector3::zeros();
+    let amp = 0.75 * MG * 2f64.sqrt() * 2.0 / 0.63;
+    let req = budget(None, Some(0.9 * amp));
+    let t = size::size(&b, &req).duration.rotating.duration.unwrap();
+    assert!(t < 2.0 * PI / 0.63, "within the first turn: {t}");
+    check_time(&b, &req, 0.63, t);
+    // And none when the budget is above the ripple's reach.
+    let req = budget(None, Some(1.01 * amp));
+    assert_eq!(size::size(&b, &req).duration.rotating.duration, None);
+}
+
+#[test]
+fn tight_on_random_scenarios() {
+    let mut rng = common::rng(5);
+    let mut checked = 0;
+    for _ in 0..40 {
+        let mut s = common::random_scenario(&mut rng);
+        s.duration = s.duration.min(2e4);
+        let e = by_source_with(&s, s.omega, s.duration).total();
+        let p = e.position.x.hypot(e.position.z);
+        let req = budget(Some(2.0 * p.max(1e-3)), None);
+        let sz = size::size(&s, &req);
+        if let Some(w) = sz.rate.omega {
+            if w != 0.0 {
+                check_rate(&s, &req);
+                checked += 1;
+            }
+        }
+        if let Some(t) = sz.duration.rotating.duration {
+            check_time(&s, &req, s.omega, t);
+        }
+    }
+    assert!(checked >= 5, "only {checked} scenarios had a rate to check");
+}
+
+#[test]
+fn sweep_cells_are_the_closed_form() {
+    let s = stim300();
+    let w = Axis::parse("--omega", "0.01:10:7", true, 1e4).unwrap();
+    assert!(w.log);
+    assert!((w.values[3] - 0.01 * 1000f64.sqrt()).abs() < 1e-12);
+    let t = Axis::parse("--duration", "600:7200:4", false, 1e8).unwrap();
+    assert_eq!(t.values, vec![600.0, 2800.0, 5000.0, 7200.0]);
+    let sw = size::sweep(&s, &w, &t).unwrap();
+    for (i, &d) in sw.duration.iter().enumerate() {
+        for (j, &o) in sw.omega.iter().enumerate() {
+            let n = by_source_with(&s, o, d).total();
+            assert_eq!(sw.position[i][j], n.position.x.hypot(n.position.z));
+            assert_eq!(sw.velocity[i][j], n.velocity.x.hypot(n.velocity.z));
+        }
+        let f = by_source_with(&s, 0.0, d).total();
+        assert_eq!(sw.fixed[i].position, f.position.x.hypot(f.position.z));
+    }
+}
+
+#[test]
+fn bad_requirements_and_axes_name_the_field() {
+    let cases = [
+        (r#"{"duration": 60}"#, "requirement: is required"),
+        (
+            r#"{"duration": 60, "requirement": {}}"#,
+            "requirement: needs a position",
+        ),
+        (
+            r#"{"duration": 60, "requirement": {"position": -1}}"#,
+            "requirement.position: -1 is out of range; allowed: 0 < value ≤ 1e12 m",
+        ),
+        (
+            r#"{"duration": 60, "requirement": {"velocity": 1, "max_rate": 0}}"#,
+            "requirement.max_rate: 0 is out of range",
+        ),
+        (
+            r#"{"duration": 60, "requirement": {"position": 1, "speed": 2}}"#,
+            "requirement.speed: unknown field `speed`",
+        ),
+        (
+            r#"{"duration": -5, "requirement": {"position": 1}}"#,
+            "duration: -5 is out of range",
+        ),
+    ];
+    for (text, want) in cases {
+        let err = size::parse(text).unwrap_err().to_string();
+        assert!(err.starts_with(want), "{text}: {err}");
+    }
+    for (text, want) in [
+        ("1:2", "--omega: \"1:2\": expected a:b:n"),
+        (
+            "0:2:10:log",
+            "--omega: 0:2 is out of range; allowed: 0 < start < end",
+        ),
+        ("1:x:10", "--omega: \"1:x:10\": end \"x\" is not a number"),
+        (
+            "1:2:1",
+            "--omega: 1 points is out of range; allowed: 2 ≤ n ≤ 2000",
+        ),
+        ("2:1:10", "--omega: 2:1 is out of range"),
+        ("1:2e5:10", "--omega: 1:200000 is out of range"),
+    ] {
+        let err = Axis::parse("--omega", text, true, 1e4)
+            .unwrap_err()
+            .to_string();
+        assert!(err.starts_with(want), "{text}: {err}");
+    }
+}
