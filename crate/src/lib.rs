@@ -22,6 +22,7 @@ pub mod rotation;
 pub mod scenario;
 pub mod sim;
 pub mod size;
+pub mod sweep_plot;
 pub mod table2;
 
 #[cfg(target_arch = "wasm32")]

@@ -168,7 +168,7 @@ fn envelope(
     out
 }
 
-fn chart_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> Error {
+pub(crate) fn chart_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> Error {
     Error::field("chart", format!("cannot draw: {e}"))
 }
 
@@ -312,7 +312,7 @@ struct Styled<'a> {
     points: Vec<(f64, f64)>,
 }
 
-fn check_scale(scale: f64) -> Result<(), Error> {
+pub(crate) fn check_scale(scale: f64) -> Result<(), Error> {
     if scale.is_finite() && (0.25..=8.0).contains(&scale) {
         Ok(())
     } else {
@@ -405,7 +405,7 @@ pub fn svg(s: &Scenario, opts: &ChartOptions, width: u32, height: u32) -> Result
 }
 
 /// Runs `paint` on an SVG canvas of `width` × `height` pixels and returns the document.
-fn to_svg(
+pub(crate) fn to_svg(
     width: u32,
     height: u32,
     paint: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), Error>,
@@ -456,7 +456,7 @@ fn unit_scale() -> f64 {
 /// The most points all lines of one chart may hold together.
 pub const MAX_LINE_POINTS: usize = 2_000_000;
 
-fn parse_color(c: &str) -> Option<RGBColor> {
+pub(crate) fn parse_color(c: &str) -> Option<RGBColor> {
     let hex = c.strip_prefix('#')?;
     if hex.len() != 6 {
         return None;
@@ -571,6 +571,9 @@ pub struct BarsChart {
     pub values: Vec<f64>,
     #[serde(default = "unit_scale")]
     pub scale: f64,
+    /// A budget drawn across the bars (SI), if any.
+    #[serde(default)]
+    pub budget: Option<f64>,
 }
 
 /// The most bars one chart holds.
@@ -594,7 +597,11 @@ where
         ));
     }
     check_scale(chart.scale)?;
-    let positive = chart.values.iter().filter(|v| v.is_finite() && **v > 0.0);
+    let positive = chart
+        .values
+        .iter()
+        .chain(chart.budget.iter())
+        .filter(|v| v.is_finite() && **v > 0.0);
     let (lo, hi) = positive.fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
     let (lo, hi) = if hi > 0.0 {
         (lo / 3.0, hi * 3.0)
@@ -646,5 +653,12 @@ where
             }),
     )
     .map_err(chart_error)?;
+    if let Some(b) = chart.budget.filter(|b| b.is_finite() && *b > 0.0) {
+        c.draw_series(LineSeries::new(
+            [(SegmentValue::Exact(0), b), (SegmentValue::Exact(n), b)],
+            RGBColor(0xd6, 0x27, 0x28).stroke_width((2.0 * sc).max(1.0) as u32),
+        ))
+        .map_err(chart_error)?;
+    }
     root.present().map_err(chart_error)
 }

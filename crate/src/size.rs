@@ -611,21 +611,31 @@ impl Axis {
         Axis::new(name, a, b, n, log, max)
     }
 
-    /// n values from a to b inclusive; checks 0 ≤ a < b ≤ max, 2 ≤ n ≤ MAX_AXIS.
+    /// n values from a to b inclusive; checks 0 ≤ a < b ≤ max (0 < a for
+    /// log), 2 ≤ n ≤ MAX_AXIS; or a single value `a:a:1`.
     pub fn new(name: &str, a: f64, b: f64, n: usize, log: bool, max: f64) -> Result<Axis, Error> {
         let lo = if log { f64::MIN_POSITIVE } else { 0.0 };
-        if !(a >= lo && a < b && b <= max) {
+        let single = n == 1 && a == b;
+        if !(a >= lo && (a < b || single) && b <= max) {
             let low = if log { "0 <" } else { "0 ≤" };
             return Err(Error::field(
                 name,
-                format!("{a}:{b} is out of range; allowed: {low} start < end ≤ {max:e}"),
+                format!("{a}:{b} is out of range; allowed: {low} start < end ≤ {max:e} (or start:start:1)"),
             ));
         }
-        if !(2..=MAX_AXIS).contains(&n) {
+        if !(single || (2..=MAX_AXIS).contains(&n)) {
             return Err(Error::field(
                 name,
-                format!("{n} points is out of range; allowed: 2 ≤ n ≤ {MAX_AXIS}"),
+                format!(
+                    "{n} points is out of range; allowed: 2 ≤ n ≤ {MAX_AXIS} (1 when start = end)"
+                ),
             ));
+        }
+        if single {
+            return Ok(Axis {
+                values: vec![a],
+                log,
+            });
         }
         let values = (0..n)
             .map(|i| {

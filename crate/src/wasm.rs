@@ -352,3 +352,105 @@ pub fn draw_bars(canvas: HtmlCanvasElement, spec: JsValue) -> Result<(), JsError
     let chart: plot::BarsChart = from_js(spec, "chart")?;
     plot::draw_bars(&canvas_area(canvas)?, &chart).map_err(js_error)
 }
+
+/// A scenario with one more member (`requirement`), through the CLI's parser.
+fn sizing_input(value: JsValue) -> Result<(Scenario, crate::size::Requirement), JsError> {
+    let text = json_text(&value, "the input must be a plain object of numbers")?;
+    crate::size::parse(&text).map_err(input_error)
+}
+
+/// `size({…scenario, requirement: {position, velocity, max_rate, max_duration}})`:
+/// the answers of `rotmod size`.
+#[wasm_bindgen]
+pub fn size(input: JsValue) -> Result<JsValue, JsError> {
+    let (s, req) = sizing_input(input)?;
+    to_js(&crate::size::size(&s, &req))
+}
+
+fn sweep_of(
+    scenario_js: JsValue,
+    omega: &str,
+    duration: &str,
+) -> Result<(crate::size::Sweep, bool), JsError> {
+    let s = scenario(scenario_js)?;
+    let omega = crate::size::Axis::parse("omega", omega, true, 1e4).map_err(js_error)?;
+    let duration = crate::size::Axis::parse("duration", duration, false, 1e8).map_err(js_error)?;
+    let sw = crate::size::sweep(&s, &omega, &duration).map_err(js_error)?;
+    Ok((sw, omega.log))
+}
+
+/// The sweep for JS: `{omega, duration: Float64Array, velocity, position:
+/// Float64Array row-major by duration, fixed: {velocity, position}}`.
+fn sweep_js(sw: &crate::size::Sweep) -> Result<JsValue, JsError> {
+    let obj = Object::new();
+    set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;
+    set(
+        &obj,
+        "duration",
+        &Float64Array::from(sw.duration.as_slice()),
+    )?;
+    for (key, grid) in [("velocity", &sw.velocity), ("position", &sw.position)] {
+        let flat: Vec<f64> = grid.iter().flatten().copied().collect();
+        set(&obj, key, &Float64Array::from(flat.as_slice()))?;
+    }
+    let fixed = Object::new();
+    let fv: Vec<f64> = sw.fixed.iter().map(|h| h.velocity).collect();
+    let fp: Vec<f64> = sw.fixed.iter().map(|h| h.position).collect();
+    set(&fixed, "velocity", &Float64Array::from(fv.as_slice()))?;
+    set(&fixed, "position", &Float64Array::from(fp.as_slice()))?;
+    set(&obj, "fixed", &fixed)?;
+    Ok(obj.into())
+}
+
+/// `sweep(scenario, "a:b:n", "a:b:n")`: horizontal errors over rates × times
+/// (the `rotmod sweep` grid).
+#[wasm_bindgen]
+pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValue, JsError> {
+    sweep_js(&sweep_of(scenario_js, omega, duration)?.0)
+}
+
+/// `drawHeatmap(canvas, scenario, omega, duration, {position, budget, scale})`:
+/// computes the sweep and draws it as a heat map with the budget contour, in
+/// one call (no round trip of the grid through JS); returns the sweep.
+#[wasm_bindgen(js_name = drawHeatmap)]
+pub fn draw_heatmap(
+    canvas: HtmlCanvasElement,
+    scenario_js: JsValue,
+    omega: &str,
+    duration: &str,
+    opts: JsValue,
+) -> Result<JsValue, JsError> {
+    let opts: crate::sweep_plot::HeatOptions = from_js(opts, "options")?;
+    let (sw, log) = sweep_of(scenario_js, omega, duration)?;
+    crate::sweep_plot::draw_heatmap(&canvas_area(canvas)?, &sw, log, &opts).map_err(js_error)?;
+    sweep_js(&sw)
+}
+
+/// `heatmapSvg(scenario, omega, duration, options, width, height)`: the heat map as SVG.
+#[wasm_bindgen(js_name = heatmapSvg)]
+pub fn heatmap_svg(
+    scenario_js: JsValue,
+    omega: &str,
+    duration: &str,
+    opts: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    let opts: crate::sweep_plot::HeatOptions = from_js(opts, "options")?;
+    let (sw, log) = sweep_of(scenario_js, omega, duration)?;
+    crate::sweep_plot::heatmap_svg(&sw, log, &opts, width, height).map_err(js_error)
+}
+
+/// `drawXy(canvas, {title, x_desc, y_desc, x_log, lines: [{label, color, x, y}], budget, marker, scale})`.
+#[wasm_bindgen(js_name = drawXy)]
+pub fn draw_xy(canvas: HtmlCanvasElement, spec: JsValue) -> Result<(), JsError> {
+    let chart: crate::sweep_plot::XyChart = from_js(spec, "chart")?;
+    crate::sweep_plot::draw_xy(&canvas_area(canvas)?, &chart).map_err(js_error)
+}
+
+/// `xySvg(spec, width, height)`: the same chart as SVG text.
+#[wasm_bindgen(js_name = xySvg)]
+pub fn xy_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    let chart: crate::sweep_plot::XyChart = from_js(spec, "chart")?;
+    crate::sweep_plot::xy_svg(&chart, width, height).map_err(js_error)
+}

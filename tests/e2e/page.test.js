@@ -353,3 +353,62 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   assert.deepEqual(log.errors, []);
   await page.close();
 });
+
+function cliSize(input) {
+  const out = execFileSync(join(ROOT, 'target/release/rotmod'), ['size', '-'], { input: JSON.stringify(input) });
+  return JSON.parse(out.toString());
+}
+
+test('Size it: STIM300, 500 m in 2 h gives the CLI\'s rate, and the charts show its boundary', async () => {
+  const { page, log } = await open(BASE);
+  let n = await computed(page);
+  await page.selectOption('#preset', 'stim300');
+  await computedAfter(page, n);
+  n = await computed(page);
+  await page.selectOption('#unit-T', 'h');
+  await computedAfter(page, n);
+  n = await computed(page);
+  await page.fill('#in-T', '2');
+  await computedAfter(page, n);
+  const mg = 9.80665e-3;
+  const m = 1e-3;
+  const want = cliSize({
+    bias: [0.75 * mg, 0.75 * mg, 0.75 * mg], scale_factor: [300e-6, 300e-6, 300e-6],
+    misalignment: { xy: m, xz: m, yx: m, yz: m, zx: m, zy: m },
+    omega: 0.63, duration: 7200, specific_force: [0, 9.80665, 0],
+    requirement: { position: 500, max_rate: 2 * Math.PI },
+  });
+  const rate = await page.locator('#size-answers [data-key="rate"]');
+  const got = Number(await rate.getAttribute('data-value'));
+  near(got, want.rate.omega, 'ω*', 1e-9);
+  assert.match(await rate.textContent(), /rotate at ≥ 0\.\d+ rad\/s \(\d/);
+  near(Number(await page.getAttribute('#size-answers [data-key="time-rotating"]', 'data-value')), want.duration.rotating.duration, 'T*', 1e-9);
+  near(Number(await page.getAttribute('#size-answers [data-key="bias-rotating"]', 'data-value')), want.bias.rotating.magnitude, 'β', 1e-9);
+  for (const id of ['size-rate', 'size-time', 'size-heat', 'size-compare-chart']) {
+    assert.ok(Number(await page.getAttribute(`#${id}`, 'data-drawn')) >= 1, `${id} drawn`);
+  }
+  // Comparison: two presets by default, the STIM300 row equals the CLI's.
+  const cells = await page.locator('#size-compare-table tr[data-key="stim300"] td[data-value]').evaluateAll((tds) => tds.map((t) => Number(t.dataset.value)));
+  near(cells[1], want.errors.rotating.position, 'comparison, STIM300 rotating', 1e-9);
+  // Not reachable in words when a floor breaks the budget: a steady 0.5 m/s² along x.
+  n = await computed(page);
+  await page.fill('#in-A-x', '0.05');
+  await computedAfter(page, n);
+  assert.match(await rate.textContent(), /not reachable by rotation: scale factor leaves [\d.,]+ km at 2 h/);
+  // The budget is in the permalink.
+  n = await computed(page);
+  await page.fill('#size-p', '0.8');
+  await page.selectOption('#size-p-unit', 'km');
+  await computedAfter(page, n);
+  const hash = await page.evaluate(() => window.location.hash);
+  assert.match(hash, /sz_p=0\.8/);
+  assert.match(hash, /sz_pu=km/);
+  const again = await open(`${BASE}${hash}`);
+  assert.equal(await again.page.inputValue('#size-p'), '0.8');
+  assert.equal(await again.page.inputValue('#size-p-unit'), 'km');
+  console.log(`heat map 200×200, sweep computed in WASM and drawn with plotters: ${await page.getAttribute('#size-heat', 'data-ms')} ms`);
+  await page.screenshot({ path: join(ARTIFACTS, 'sizing.png'), fullPage: true });
+  assert.deepEqual(log.errors, []);
+  await again.page.close();
+  await page.close();
+});

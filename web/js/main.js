@@ -8,6 +8,7 @@ import { Charts, CHARTS } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from './export.js';
 import { loadEngine } from './engine.js';
 import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable } from './simulate.js';
+import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink } from './size.js';
 
 const DEBOUNCE_MS = 120;
 
@@ -24,6 +25,20 @@ function notice(text, kind = 'info') {
 
 function errorText(e) {
   return e instanceof Error ? e.message : String(e);
+}
+
+// Sizes a canvas's backing store to its CSS box × the device pixel ratio;
+// returns the ratio (the charts' scale).
+function fit(canvas) {
+  const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
+  const r = canvas.getBoundingClientRect();
+  canvas.width = Math.round(r.width * dpr);
+  canvas.height = Math.round(r.height * dpr);
+  return dpr;
+}
+
+function drawn(canvas) {
+  canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
 }
 
 async function start() {
@@ -45,6 +60,9 @@ async function start() {
     notice(`This link could not be read (${link.error}); showing the defaults.`, 'error');
   } else if (link.state) {
     state = link.state;
+    const sz = sizingFromLink(link.params, presets.map((p) => p.id));
+    if (sz.error) notice(`This link could not be read (${sz.error}); showing the default budget.`, 'error');
+    else state.sizing = sz.sizing;
   }
 
   buildForm($('form'), onChange);
@@ -103,9 +121,94 @@ async function start() {
     renderSummary($('summary'), prediction);
     renderBreakdown($('table-breakdown'), prediction);
     charts.update(scenario, state.log);
+    sizeIt(scenario);
     history.replaceState(null, '', `${window.location.pathname}${window.location.search}#${toLink(state)}`);
     document.body.dataset.computed = String(Number(document.body.dataset.computed || 0) + 1);
   }
+
+  // --- sizing ---
+  buildSizePanel($('size-panel'), presets, state.sizing);
+  let sized = null;
+  function sizeIt(scenario) {
+    state.sizing = readSizing();
+    const req = requirementOf(state.sizing);
+    const status = $('size-status');
+    status.textContent = '';
+    let sz;
+    try {
+      sz = engine.size({ ...scenario, requirement: req });
+    } catch (e) {
+      status.textContent = errorText(e);
+      $('size-answers').replaceChildren();
+      sized = null;
+      return;
+    }
+    const T = scenario.duration;
+    const tUnit = $('unit-T');
+    renderAnswers($('size-answers'), answerLines(sz, `${state.values.T} ${tUnit.options[tUnit.selectedIndex].text}`));
+    const budget = req.position;
+    const cap = sz.rate.max_rate;
+    const w0 = Math.max(cap * 1e-4, 1e-6);
+    try {
+      // Error at T against the rate (log axis), and against mission time.
+      const rate = engine.sweep(scenario, `${w0}:${cap}:600`, `${T}:${T}:1`);
+      const c1 = $('size-rate');
+      const marker = sz.rate.omega ? Math.abs(sz.rate.omega) : undefined;
+      engine.drawXy(c1, {
+        title: 'Position error at T against rotation rate', x_desc: 'ω (rad/s)', y_desc: '|S|ₕ at T (m)', x_log: true, scale: fit(c1),
+        lines: [{ label: 'rotating', color: '#1b9e77', x: Array.from(rate.omega, Math.abs), y: Array.from(rate.position) },
+          { label: 'fixed', color: '#7570b3', x: [w0, cap], y: [rate.fixed.position[0], rate.fixed.position[0]] }],
+        budget, marker,
+      });
+      drawn(c1);
+      const w = Math.abs(scenario.omega);
+      const tMax = Math.max(2 * T, (sz.duration.rotating.duration || 0) * 1.2);
+      const time = engine.sweep(scenario, `${w}:${w}:1:lin`, `0:${tMax}:600`);
+      const c2 = $('size-time');
+      engine.drawXy(c2, {
+        title: 'Position error against mission time', x_desc: 'T (s)', y_desc: '|S|ₕ (m)', x_log: false, scale: fit(c2),
+        lines: [{ label: `rotating at ${w.toPrecision(3)} rad/s`, color: '#1b9e77', x: Array.from(time.duration), y: Array.from(time.position) },
+          { label: 'fixed', color: '#7570b3', x: Array.from(time.duration), y: Array.from(time.fixed.position) }],
+        budget, marker: sz.duration.rotating.duration || undefined,
+      });
+      drawn(c2);
+      const c3 = $('size-heat');
+      const t0 = performance.now();
+      const heat = engine.drawHeatmap(c3, scenario, `${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget, scale: fit(c3) });
+      drawn(c3);
+      c3.dataset.ms = String(performance.now() - t0);
+      sized = { scenario, requirement: req, sizing: sz, heat };
+      // The comparison.
+      const rows = state.sizing.cmp.slice(0, 4).map((id) => presets.find((p) => p.id === id)).filter(Boolean)
+        .map((p) => ({ id: p.id, name: p.name, sz: engine.size({ ...withSensor(scenario, p), requirement: req }) }));
+      renderCompare($('size-compare-table'), rows);
+      const c4 = $('size-compare-chart');
+      if (rows.length > 0) {
+        engine.drawBars(c4, {
+          title: 'Position error at T: fixed | rotating', quantity: 'position', scale: fit(c4), budget,
+          labels: rows.flatMap((r) => [`${r.id} fixed`, `${r.id} rot.`]),
+          values: rows.flatMap((r) => [r.sz.errors.fixed.position, r.sz.errors.rotating.position]),
+        });
+        drawn(c4);
+      }
+      status.textContent = state.sizing.cmp.length > 4 ? 'The comparison shows the first four presets.' : '';
+    } catch (e) {
+      status.textContent = errorText(e);
+    }
+  }
+  $('size-panel').addEventListener('input', () => schedule());
+  $('size-panel').addEventListener('change', () => schedule());
+  $('size-compare').addEventListener('change', () => schedule());
+  $('size-export').addEventListener('click', () => sized && download('rotmod-sizing.json', 'application/json', JSON.stringify({ scenario: sized.scenario, requirement: sized.requirement, sizing: sized.sizing }, null, 2)));
+  $('sweep-export').addEventListener('click', () => {
+    if (!sized) return;
+    const h = sized.heat;
+    const lines = ['omega_rad_s,duration_s,velocity_m_s,position_m'];
+    for (let i = 0; i < h.duration.length; i++) {
+      for (let j = 0; j < h.omega.length; j++) lines.push(`${h.omega[j]},${h.duration[i]},${h.velocity[i * h.omega.length + j]},${h.position[i * h.omega.length + j]}`);
+    }
+    download('rotmod-sweep.csv', 'text/csv', `${lines.join('\n')}\n`);
+  });
 
   let timer = 0;
   function schedule() {
@@ -180,14 +283,11 @@ async function start() {
       ? engine.curves({ ...scenarioOf(state), omega: sim.rotation.rate }, 2001) : null;
     for (const q of ['position', 'velocity']) {
       const canvas = $(`sim-chart-${q}`);
-      const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
-      const r = canvas.getBoundingClientRect();
-      canvas.width = Math.round(r.width * dpr);
-      canvas.height = Math.round(r.height * dpr);
+      const dpr = fit(canvas);
       const title = `${q === 'position' ? 'Position' : 'Velocity'} error, ${simResult.single ? 'one sample path' : `${sim.runs} runs`}`;
       try {
         engine.drawLines(canvas, { title, quantity: q, duration: simScenario.duration, scale: dpr, lines: linesFor(simResult, exact, q, axis) });
-        canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
+        drawn(canvas);
       } catch (e) {
         $('sim-status').textContent = errorText(e);
       }
@@ -239,13 +339,10 @@ async function start() {
       renderCompareTable($('sim-compare-table'), rows, names);
       $('sim-compare-out').hidden = false;
       const canvas = $('sim-compare-chart');
-      const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
-      const r = canvas.getBoundingClientRect();
-      canvas.width = Math.round(r.width * dpr);
-      canvas.height = Math.round(r.height * dpr);
+      const dpr = fit(canvas);
       const short = ['yours', ...keys];
       engine.drawBars(canvas, { title: 'Position error at T by scheme', quantity: 'position', labels: short, values: rows.map((x) => x.horizontal.position), scale: dpr });
-      canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
+      drawn(canvas);
       $('sim-status').textContent = 'Comparison done.';
       $('sim-progress').value = 1;
     } catch (e) {

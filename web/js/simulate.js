@@ -25,14 +25,14 @@ function $(id) {
   return document.getElementById(id);
 }
 
-function el(tag, attrs = {}, text = '') {
+export function el(tag, attrs = {}, text = '') {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
   if (text) e.textContent = text;
   return e;
 }
 
-function numberField(id, label, value, unitKind, unit) {
+export function numberField(id, label, value, unitKind, unit) {
   const cell = el('div', { class: 'cell' });
   cell.append(el('label', { for: id }, label));
   const row = el('div', { class: 'with-unit' });

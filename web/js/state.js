@@ -2,6 +2,7 @@
 // scenario in SI for the library, and the permalink (the URL hash).
 
 import { UNITS, parseNumber, toSI } from './units.js';
+import { SIZING_KEYS, defaultSizing, sizingToLink } from './size.js';
 
 // Every input: its key in the state and the link, kind of unit, and where it
 // goes in the library's scenario JSON (path), so an error path finds its field.
@@ -33,6 +34,7 @@ export function defaultState() {
     model: 'complete',
     log: false,
     preset: 'paper-table2',
+    sizing: defaultSizing(),
   };
 }
 
@@ -73,12 +75,14 @@ export function toLink(state) {
   for (const [g, u] of Object.entries(state.units)) p.set(`${g}_u`, u);
   p.set('model', state.model);
   if (state.log) p.set('log', '1');
+  sizingToLink(state.sizing, p);
   return p.toString();
 }
 
 // Reads a link strictly: every value a plain number, every unit and model
-// from the lists above, nothing unknown. Returns {state} or {error}; the
-// caller shows the error and the defaults. Nothing from the link is ever
+// from the lists above, nothing unknown. Returns {state, params} or {error};
+// the caller reads the sizing entries from params (they need the presets),
+// shows any error and the defaults. Nothing from the link is ever
 // treated as markup.
 export function fromLink(hash) {
   const text = hash.startsWith('#') ? hash.slice(1) : hash;
@@ -86,7 +90,7 @@ export function fromLink(hash) {
   const p = new URLSearchParams(text);
   const state = defaultState();
   state.preset = '';
-  const known = new Set(['v', 'model', 'log', 'embed', ...FIELDS.map((f) => f.key), ...Object.keys(GROUPS).map((g) => `${g}_u`)]);
+  const known = new Set(['v', 'model', 'log', 'embed', ...FIELDS.map((f) => f.key), ...Object.keys(GROUPS).map((g) => `${g}_u`), ...Object.values(SIZING_KEYS)]);
   for (const key of p.keys()) {
     if (!known.has(key)) return { error: `unknown entry “${key.slice(0, 40)}”` };
   }
@@ -106,5 +110,5 @@ export function fromLink(hash) {
   if (!MODELS.includes(model)) return { error: 'unknown model' };
   state.model = model;
   state.log = p.get('log') === '1';
-  return { state };
+  return { state, params: p };
 }

@@ -32,6 +32,17 @@ export const UNITS = {
     { id: 'min', label: 'min', si: 60 },
     { id: 'h', label: 'h', si: 3600 },
   ],
+  // Error budgets.
+  distance: [
+    { id: 'm', label: 'm', si: 1 },
+    { id: 'km', label: 'km', si: 1e3 },
+    { id: 'nmi', label: 'nmi', si: 1852 },
+  ],
+  speed: [
+    { id: 'm/s', label: 'm/s', si: 1 },
+    { id: 'km/h', label: 'km/h', si: 1 / 3.6 },
+    { id: 'kn', label: 'kn', si: 1852 / 3600 },
+  ],
   // White-noise density (velocity random walk): m/s/√s = m/s²/√Hz.
   density: [
     { id: 'm/s/rts', label: 'm/s/√s', si: 1 },

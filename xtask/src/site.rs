@@ -29,8 +29,8 @@ pub fn copy_dir(from: &Path, to: &Path) -> Result {
 
 /// The page's modules in dependency order; engine.js is replaced by one
 /// that instantiates the inlined WASM.
-const MODULES: [&str; 8] = [
-    "units", "state", "form", "results", "charts", "export", "simulate", "main",
+const MODULES: [&str; 9] = [
+    "units", "simulate", "size", "state", "form", "results", "charts", "export", "main",
 ];
 
 const STANDALONE_ENGINE: &str = "export async function loadEngine() {

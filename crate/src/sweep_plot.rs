@@ -1,0 +1,430 @@
+//! Charts of the sizing tools, drawn with plotters on any backend: the
+//! horizontal error at T against the rotation rate or the mission time
+//! (log axes) with the budget as a line, and the (ω, T) heat map of a
+//! `size::Sweep` with the budget drawn as its contour (marching squares on
+//! the grid, interpolated in log error). Values arrive in SI; axis labels
+//! say the units they are drawn in (rad/s, s, m, m/s).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::plot::{chart_error, check_scale, parse_color};
+use crate::size::Sweep;
+
+/// One line of an x–y chart (SI values); non-positive values are skipped
+/// on log axes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct XyLine {
+    pub label: String,
+    pub color: String,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+}
+
+/// An x–y chart on log–log (or lin–log) axes, with an optional budget
+/// (horizontal line) and marker (vertical line, e.g. ω*).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct XyChart {
+    pub title: String,
+    pub x_desc: String,
+    pub y_desc: String,
+    #[serde(default)]
+    pub x_log: bool,
+    pub lines: Vec<XyLine>,
+    #[serde(default)]
+    pub budget: Option<f64>,
+    #[serde(default)]
+    pub marker: Option<f64>,
+    #[serde(default = "one")]
+    pub scale: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The most points all lines of one x–y chart may hold together.
+pub const MAX_XY_POINTS: usize = 200_000;
+
+const BUDGET: RGBColor = RGBColor(0xd6, 0x27, 0x28);
+
+fn range_of<'a>(values: impl Iterator<Item = &'a f64>, log: bool) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite() && (!log || **v > 0.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return if log { (1e-3, 1.0) } else { (0.0, 1.0) };
+    }
+    if hi <= lo {
+        return if log {
+            (lo / 2.0, hi * 2.0)
+        } else {
+            (lo - 1.0, hi + 1.0)
+        };
+    }
+    (lo, hi)
+}
+
+/// Draws an `XyChart`, filling `root` (y always on a log axis: errors span decades).
+pub fn draw_xy<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &XyChart,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+{
+    check_scale(chart.scale)?;
+    let total: usize = chart.lines.iter().map(|l| l.x.len()).sum();
+    if total > MAX_XY_POINTS {
+        return Err(Error::field(
+            "chart.lines",
+            format!("{total} points; allowed: at most {MAX_XY_POINTS}"),
+        ));
+    }
+    let mut colors = Vec::new();
+    for (i, l) in chart.lines.iter().enumerate() {
+        if l.x.len() != l.y.len() {
+            return Err(Error::field(
+                &format!("chart.lines[{i}]"),
+                format!("{} x values but {} y values", l.x.len(), l.y.len()),
+            ));
+        }
+        colors.push(parse_color(&l.color).ok_or_else(|| {
+            Error::field(
+                &format!("chart.lines[{i}].color"),
+                format!("{:?} is not #RRGGBB", l.color),
+            )
+        })?);
+    }
+    let (x0, x1) = range_of(chart.lines.iter().flat_map(|l| l.x.iter()), chart.x_log);
+    let (y0, y1) = range_of(
+        chart
+            .lines
+            .iter()
+            .flat_map(|l| l.y.iter())
+            .chain(chart.budget.iter()),
+        true,
+    );
+    let (y0, y1) = (y0 / 2.0, y1 * 2.0);
+    let sc = chart.scale;
+    let font = |size: f64| ("sans-serif", size * sc).into_font();
+    root.fill(&WHITE).map_err(chart_error)?;
+    let mut b = ChartBuilder::on(root);
+    b.margin((10.0 * sc) as u32)
+        .caption(&chart.title, font(16.0))
+        .x_label_area_size((40.0 * sc) as u32)
+        .y_label_area_size((64.0 * sc) as u32);
+    let stroke = (1.5 * sc).max(1.0) as u32;
+    macro_rules! body {
+        ($c:expr) => {{
+            let mut c = $c;
+            c.configure_mesh()
+                .x_desc(chart.x_desc.as_str())
+                .y_desc(chart.y_desc.as_str())
+                .label_style(font(11.0))
+                .axis_desc_style(font(13.0))
+                .draw()
+                .map_err(chart_error)?;
+            for (l, color) in chart.lines.iter().zip(&colors) {
+                let pts = l
+                    .x
+                    .iter()
+                    .zip(&l.y)
+                    .filter(|(x, y)| {
+                        x.is_finite() && y.is_finite() && **y > 0.0 && (!chart.x_log || **x > 0.0)
+                    })
+                    .map(|(&x, &y)| (x, y));
+                let color = *color;
+                c.draw_series(LineSeries::new(pts, color.stroke_width(stroke)))
+                    .map_err(chart_error)?
+                    .label(l.label.as_str())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
+                    });
+            }
+            if let Some(bud) = chart.budget {
+                c.draw_series(LineSeries::new(
+                    [(x0, bud), (x1, bud)],
+                    BUDGET.stroke_width(stroke),
+                ))
+                .map_err(chart_error)?
+                .label("budget")
+                .legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 16, y)], BUDGET.stroke_width(2))
+                });
+            }
+            if let Some(m) = chart.marker.filter(|m| *m > x0 && *m < x1) {
+                c.draw_series(LineSeries::new(
+                    [(m, y0), (m, y1)],
+                    BLACK.mix(0.6).stroke_width(stroke),
+                ))
+                .map_err(chart_error)?;
+            }
+            c.configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK.mix(0.3))
+                .label_font(font(11.0))
+                .draw()
+                .map_err(chart_error)?;
+        }};
+    }
+    if chart.x_log {
+        body!(b
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .map_err(chart_error)?);
+    } else {
+        body!(b
+            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .map_err(chart_error)?);
+    }
+    root.present().map_err(chart_error)
+}
+
+/// An `XyChart` as SVG text.
+pub fn xy_svg(chart: &XyChart, width: u32, height: u32) -> Result<String, Error> {
+    crate::plot::to_svg(width, height, |root| draw_xy(root, chart))
+}
+
+/// What the heat map shows.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HeatOptions {
+    /// Position (true) or velocity.
+    pub position: bool,
+    /// The budget to contour (m or m/s), if any.
+    #[serde(default)]
+    pub budget: Option<f64>,
+    #[serde(default = "one")]
+    pub scale: f64,
+}
+
+/// A colour for t ∈ [0, 1] (a viridis-like ramp: dark blue → green → yellow).
+fn ramp(t: f64) -> RGBColor {
+    const STOPS: [(f64, f64, f64); 5] = [
+        (68.0, 1.0, 84.0),
+        (59.0, 82.0, 139.0),
+        (33.0, 145.0, 140.0),
+        (94.0, 201.0, 98.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = t.clamp(0.0, 1.0) * 4.0;
+    let i = (t.floor() as usize).min(3);
+    let f = t - i as f64;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let mix = |x: f64, y: f64| (x + (y - x) * f).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Segments of the contour `value = level` on a grid (rows by y), in grid
+/// coordinates (column, row), interpolated in log10 value.
+pub fn contour(values: &[Vec<f64>], level: f64) -> Vec<[(f64, f64); 2]> {
+    let lv = level.log10();
+    let g = |r: usize, c: usize| values[r][c].max(1e-300).log10() - lv;
+    let mut out = Vec::new();
+    for (r, row) in values
+        .iter()
+        .enumerate()
+        .take(values.len().saturating_sub(1))
+    {
+        for c in 0..row.len().saturating_sub(1) {
+            let corners = [(c, r), (c + 1, r), (c + 1, r + 1), (c, r + 1)];
+            let v: Vec<f64> = corners.iter().map(|&(x, y)| g(y, x)).collect();
+            let mut pts = Vec::new();
+            for k in 0..4 {
+                let (a, b) = (k, (k + 1) % 4);
+                if (v[a] > 0.0) != (v[b] > 0.0) {
+                    let f = v[a] / (v[a] - v[b]);
+                    let (pa, pb) = (corners[a], corners[b]);
+                    pts.push((
+                        pa.0 as f64 + f * (pb.0 as f64 - pa.0 as f64),
+                        pa.1 as f64 + f * (pb.1 as f64 - pa.1 as f64),
+                    ));
+                }
+            }
+            if pts.len() >= 2 {
+                out.push([pts[0], pts[1]]);
+            }
+            if pts.len() == 4 {
+                out.push([pts[2], pts[3]]);
+            }
+        }
+    }
+    out
+}
+
+/// Draws a sweep as a heat map of log10 error over (ω on a log axis if the
+/// sweep is log-spaced, T), with the budget contour.
+pub fn draw_heatmap<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sw: &Sweep,
+    omega_log: bool,
+    opts: &HeatOptions,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+{
+    check_scale(opts.scale)?;
+    let grid = if opts.position {
+        &sw.position
+    } else {
+        &sw.velocity
+    };
+    let (nr, nc) = (sw.duration.len(), sw.omega.len());
+    if nr < 2 || nc < 2 {
+        return Err(Error::field(
+            "sweep",
+            "needs at least 2 × 2 cells".to_string(),
+        ));
+    }
+    let (lo, hi) = range_of(grid.iter().flatten(), true);
+    let (llo, lhi) = (lo.log10(), hi.log10().max(lo.log10() + 1e-9));
+    let sc = opts.scale;
+    let font = |size: f64| ("sans-serif", size * sc).into_font();
+    root.fill(&WHITE).map_err(chart_error)?;
+    let (plot, bar) = root.split_horizontally(root.dim_in_pixel().0 as i32 - (70.0 * sc) as i32);
+    let w: Vec<f64> = sw.omega.iter().map(|w| w.abs()).collect();
+    // Cell edges: midpoints between grid values (in log for log axes).
+    let edges = |v: &[f64], log: bool| -> Vec<f64> {
+        let n = v.len();
+        let mid = |a: f64, b: f64| if log { (a * b).sqrt() } else { 0.5 * (a + b) };
+        let mut e = Vec::with_capacity(n + 1);
+        e.push(if log {
+            v[0] * v[0] / mid(v[0], v[1])
+        } else {
+            2.0 * v[0] - mid(v[0], v[1])
+        });
+        for i in 0..n - 1 {
+            e.push(mid(v[i], v[i + 1]));
+        }
+        e.push(if log {
+            v[n - 1] * v[n - 1] / mid(v[n - 2], v[n - 1])
+        } else {
+            2.0 * v[n - 1] - mid(v[n - 2], v[n - 1])
+        });
+        e
+    };
+    let log_x = omega_log && w[0] > 0.0;
+    let (xe, ye) = (edges(&w, log_x), edges(&sw.duration, false));
+    let hours = sw.duration[nr - 1] >= 3.0 * 3600.0;
+    let t_unit = if hours { 3600.0 } else { 60.0 };
+    let y_desc = if hours { "T (h)" } else { "T (min)" };
+    let what = if opts.position {
+        "|S|ₕ at T (m)"
+    } else {
+        "|V|ₕ at T (m/s)"
+    };
+    let title = format!("{what}, log colour scale");
+    let mut b = ChartBuilder::on(&plot);
+    b.margin((10.0 * sc) as u32)
+        .caption(title.as_str(), font(15.0))
+        .x_label_area_size((40.0 * sc) as u32)
+        .y_label_area_size((56.0 * sc) as u32);
+    let contour_segments = opts
+        .budget
+        .map(|bud| contour(grid, bud))
+        .unwrap_or_default();
+    // Grid coordinates → data coordinates (interpolating between grid values).
+    let at = |v: &[f64], x: f64, log: bool| {
+        let i = (x.floor() as usize).min(v.len() - 2);
+        let f = x - i as f64;
+        if log {
+            v[i] * (v[i + 1] / v[i]).powf(f)
+        } else {
+            v[i] + (v[i + 1] - v[i]) * f
+        }
+    };
+    let stroke = (2.0 * sc).max(1.0) as u32;
+    macro_rules! body {
+        ($c:expr) => {{
+            let mut c = $c;
+            c.configure_mesh()
+                .disable_mesh()
+                .x_desc("ω (rad/s)")
+                .y_desc(y_desc)
+                .y_label_formatter(&|v| format!("{:.3}", v / t_unit))
+                .label_style(font(11.0))
+                .axis_desc_style(font(13.0))
+                .draw()
+                .map_err(chart_error)?;
+            c.draw_series((0..nr).flat_map(|r| {
+                let (xe, ye) = (&xe, &ye);
+                (0..nc).map(move |col| {
+                    let v = grid[r][col];
+                    let t = if v > 0.0 {
+                        (v.log10() - llo) / (lhi - llo)
+                    } else {
+                        0.0
+                    };
+                    Rectangle::new(
+                        [(xe[col], ye[r]), (xe[col + 1], ye[r + 1])],
+                        ramp(t).filled(),
+                    )
+                })
+            }))
+            .map_err(chart_error)?;
+            c.draw_series(contour_segments.iter().map(|s| {
+                PathElement::new(
+                    s.iter()
+                        .map(|&(x, y)| (at(&w, x, log_x), at(&sw.duration, y, false)))
+                        .collect::<Vec<_>>(),
+                    WHITE.stroke_width(stroke),
+                )
+            }))
+            .map_err(chart_error)?;
+        }};
+    }
+    if log_x {
+        body!(b
+            .build_cartesian_2d((xe[0]..xe[nc]).log_scale(), ye[0]..ye[nr])
+            .map_err(chart_error)?);
+    } else {
+        body!(b
+            .build_cartesian_2d(xe[0]..xe[nc], ye[0]..ye[nr])
+            .map_err(chart_error)?);
+    }
+    // The colour bar.
+    let mut cb = ChartBuilder::on(&bar);
+    cb.margin_top((40.0 * sc) as u32)
+        .margin_bottom((50.0 * sc) as u32)
+        .margin_right((8.0 * sc) as u32)
+        .y_label_area_size((44.0 * sc) as u32);
+    let mut c = cb
+        .build_cartesian_2d(0.0..1.0, (lo..hi).log_scale())
+        .map_err(chart_error)?;
+    c.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .label_style(font(10.0))
+        .draw()
+        .map_err(chart_error)?;
+    c.draw_series((0..64).map(|i| {
+        let (a, b) = (i as f64 / 64.0, (i + 1) as f64 / 64.0);
+        let (ya, yb) = (
+            10f64.powf(llo + a * (lhi - llo)),
+            10f64.powf(llo + b * (lhi - llo)),
+        );
+        Rectangle::new([(0.0, ya), (1.0, yb)], ramp(a).filled())
+    }))
+    .map_err(chart_error)?;
+    root.present().map_err(chart_error)
+}
+
+/// A heat map as SVG text.
+pub fn heatmap_svg(
+    sw: &Sweep,
+    omega_log: bool,
+    opts: &HeatOptions,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
+    crate::plot::to_svg(width, height, |root| {
+        draw_heatmap(root, sw, omega_log, opts)
+    })
+}

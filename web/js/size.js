@@ -1,0 +1,177 @@
+// The "Size it" panel: budgets in the user's units, the library's sizing
+// answers in words, the sweep charts and the sensor comparison. Every
+// number comes from the WASM build; this module converts units and words.
+
+import { UNITS, parseNumber, toSI, fromSI, formatNumber, formatQuantity } from './units.js';
+import { el, numberField } from './simulate.js';
+
+function $(id) {
+  return document.getElementById(id);
+}
+
+const SOURCE_WORDS = {
+  bias: 'bias',
+  scale_factor: 'scale factor',
+  misalignment: 'non-orthogonality',
+  angle_error: 'the angle-sensor error',
+};
+
+// The panel's settings, as kept in the permalink (typed text and unit ids).
+export function defaultSizing() {
+  return { p: '500', pu: 'm', v: '', vu: 'm/s', cap: '60', capu: 'rpm', cmp: ['stim300', 'adis16488'] };
+}
+
+export const SIZING_KEYS = { p: 'sz_p', pu: 'sz_pu', v: 'sz_v', vu: 'sz_vu', cap: 'sz_cap', capu: 'sz_capu', cmp: 'sz_cmp' };
+
+const UNIT_KIND = { pu: 'distance', vu: 'speed', capu: 'rate' };
+
+// Reads the sizing entries of a link strictly; absent entries keep the defaults.
+export function sizingFromLink(p, presetIds) {
+  const s = defaultSizing();
+  for (const [k, key] of Object.entries(SIZING_KEYS)) {
+    const raw = p.get(key);
+    if (raw === null) continue;
+    if (k === 'cmp') {
+      const ids = raw === '' ? [] : raw.split(',');
+      if (ids.length > 4 || ids.some((id) => !presetIds.includes(id))) return { error: 'unknown preset in the comparison' };
+      s.cmp = ids;
+    } else if (UNIT_KIND[k]) {
+      if (!UNITS[UNIT_KIND[k]].some((u) => u.id === raw)) return { error: `unknown unit for ${key}` };
+      s[k] = raw;
+    } else {
+      if (raw.trim() !== '' && !Number.isFinite(parseNumber(raw))) return { error: `${key} is not a number` };
+      s[k] = raw.trim();
+    }
+  }
+  return { sizing: s };
+}
+
+export function sizingToLink(s, params) {
+  for (const [k, key] of Object.entries(SIZING_KEYS)) params.set(key, k === 'cmp' ? s.cmp.join(',') : s[k]);
+}
+
+export function buildSizePanel(root, presets, sizing) {
+  root.append(numberField('size-p', 'Position budget at T', sizing.p, 'distance', sizing.pu));
+  root.append(numberField('size-v', 'Velocity budget at T', sizing.v, 'speed', sizing.vu));
+  root.append(numberField('size-cap', 'Highest rate considered', sizing.cap, 'rate', sizing.capu));
+  const box = $('size-compare');
+  for (const p of presets) {
+    const id = `size-cmp-${p.id}`;
+    const label = el('label', { for: id });
+    const cb = el('input', { type: 'checkbox', id, value: p.id });
+    cb.checked = sizing.cmp.includes(p.id);
+    label.append(cb, document.createTextNode(` ${p.name}`));
+    box.append(label);
+  }
+}
+
+export function readSizing() {
+  return {
+    p: $('size-p').value.trim(), pu: $('size-p-unit').value,
+    v: $('size-v').value.trim(), vu: $('size-v-unit').value,
+    cap: $('size-cap').value.trim(), capu: $('size-cap-unit').value,
+    cmp: [...document.querySelectorAll('#size-compare input:checked')].map((c) => c.value),
+  };
+}
+
+// The requirement (SI) for the library; a typed non-number goes in as text
+// so the library's message names the field.
+export function requirementOf(s) {
+  const req = {};
+  const put = (key, raw, kind, unit) => {
+    if (raw === '') return;
+    const n = parseNumber(raw);
+    req[key] = Number.isFinite(n) ? toSI(kind, unit, n) : raw;
+  };
+  put('position', s.p, 'distance', s.pu);
+  put('velocity', s.v, 'speed', s.vu);
+  put('max_rate', s.cap, 'rate', s.capu);
+  return req;
+}
+
+function q(quantity, si) {
+  const f = formatQuantity(quantity, si);
+  return `${f.text} ${f.unit}`;
+}
+
+function rateWords(w) {
+  const rpm = fromSI('rate', 'rpm', Math.abs(w));
+  const deg = fromSI('rate', 'deg/s', Math.abs(w));
+  return `${formatNumber(Math.abs(w), 3)} rad/s (${formatNumber(rpm, 3)} rpm, ${formatNumber(deg, 3)} °/s)`;
+}
+
+function timeWords(t) {
+  if (t === null) return null;
+  return q('time', t);
+}
+
+function floorWords(f, tText) {
+  const v = f.quantity === 'position' ? q('position', f.errors.position) : q('velocity', f.errors.velocity);
+  return `${SOURCE_WORDS[f.source]} leaves ${v} at ${tText}`;
+}
+
+// The answers as sentences: [{key, text, value}] (value in SI, for tests);
+// tText is T as the user typed it ("2 h").
+export function answerLines(sz, tText) {
+  const out = [];
+  const meets = (m) => (m ? 'meets' : 'does not meet');
+  out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${q('position', sz.errors.fixed.position)}, ${q('velocity', sz.errors.fixed.velocity)}); rotating ${meets(sz.meets.rotating)} it (${q('position', sz.errors.rotating.position)}, ${q('velocity', sz.errors.rotating.velocity)}).` });
+  const r = sz.rate;
+  if (r.unreachable) {
+    out.push({ key: 'rate', value: null, text: `Rotation rate: not reachable by rotation: ${floorWords(r.unreachable, tText)}, whatever the rate.` });
+  } else if (r.omega === null) {
+    out.push({ key: 'rate', value: null, text: `Rotation rate: not reachable up to ${rateWords(r.max_rate)}: the error there is ${q('position', r.at_max_rate.position)}; what rotation cannot remove is only ${q('position', r.floor.position)}, so a faster platform would do.` });
+  } else if (r.omega === 0) {
+    out.push({ key: 'rate', value: 0, text: 'Rotation rate: a fixed platform already meets it, and so does every rate up to the cap.' });
+  } else {
+    out.push({ key: 'rate', value: r.omega, text: `Rotation rate: rotate at ≥ ${rateWords(r.omega)} (every rate from there up to ${rateWords(r.max_rate)} meets it; bound by the ${r.limited_by} budget).` });
+  }
+  for (const which of ['fixed', 'rotating']) {
+    const b = sz.bias[which];
+    let text;
+    if (b.unreachable) text = `no bias will do: ${floorWords(b.unreachable, tText)} already`;
+    else if (b.magnitude === null) text = 'any bias (it leaves nothing at T)';
+    else text = `up to ${q('acceleration', b.magnitude)} horizontal, in the worst direction (bound by the ${b.limited_by} budget)`;
+    out.push({ key: `bias-${which}`, value: b.magnitude, text: `Largest bias, ${which}: ${text}.` });
+  }
+  for (const which of ['fixed', 'rotating']) {
+    const d = sz.duration[which];
+    const text = d.duration === null
+      ? `the budget holds for any mission up to ${q('time', sz.requirement.max_duration)}`
+      : `${timeWords(d.duration)} (then the ${d.limited_by} error reaches the budget)`;
+    out.push({ key: `time-${which}`, value: d.duration, text: `Longest mission, ${which}: ${text}.` });
+  }
+  return out;
+}
+
+export function renderAnswers(list, lines) {
+  list.replaceChildren();
+  for (const l of lines) {
+    const li = el('li', { 'data-key': l.key }, l.text);
+    if (l.value !== undefined) li.dataset.value = l.value === null ? '' : String(l.value);
+    list.append(li);
+  }
+}
+
+// A scenario with a preset's sensor errors and the rest (T, ω, A, Δφ) as given.
+export function withSensor(scenario, preset) {
+  const f = preset.fields;
+  const m = f.misalignment;
+  return { ...scenario, bias: f.bias, scale_factor: f.scale_factor, misalignment: { xy: m, xz: m, yx: m, yz: m, zx: m, zy: m } };
+}
+
+export function renderCompare(table, rows) {
+  table.querySelectorAll('tr').forEach((r) => r.remove());
+  const head = el('tr');
+  for (const h of ['Sensor', 'Fixed |S|ₕ', 'Rotating |S|ₕ', 'Fixed |V|ₕ', 'Rotating |V|ₕ', 'Meets (rotating)']) head.append(el('th', { scope: 'col' }, h));
+  table.append(head);
+  for (const r of rows) {
+    const tr = el('tr', { 'data-key': r.id });
+    tr.append(el('th', { scope: 'row' }, r.name));
+    for (const [quantity, v] of [['position', r.sz.errors.fixed.position], ['position', r.sz.errors.rotating.position], ['velocity', r.sz.errors.fixed.velocity], ['velocity', r.sz.errors.rotating.velocity]]) {
+      tr.append(el('td', { 'data-value': String(v) }, q(quantity, v)));
+    }
+    tr.append(el('td', {}, r.sz.meets.rotating ? 'yes' : 'no'));
+    table.append(tr);
+  }
+}
