@@ -258,13 +258,21 @@ pub fn contour(values: &[Vec<f64>], level: f64) -> Vec<[(f64, f64); 2]> {
     out
 }
 
+/// Paints an RGBA image (width × height, row-major) with its top-left
+/// corner at (x, y) backend pixels; the canvas does it in one call where
+/// plotters would fill a rectangle per cell.
+pub type Blit<'a> = &'a mut dyn FnMut(i32, i32, u32, u32, &[u8]) -> Result<(), Error>;
+
 /// Draws a sweep as a heat map of log10 error over (ω on a log axis if the
-/// sweep is log-spaced, T), with the budget contour.
+/// sweep is log-spaced, T), with the budget contour. With `blit` the cells
+/// go in as one image of the plot area (every pixel coloured by the cell it
+/// falls in); without, as one rectangle per cell (SVG).
 pub fn draw_heatmap<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sw: &Sweep,
     omega_log: bool,
     opts: &HeatOptions,
+    blit: Option<Blit>,
 ) -> Result<(), Error>
 where
     DB::ErrorType: 'static,
@@ -340,6 +348,7 @@ where
         }
     };
     let stroke = (2.0 * sc).max(1.0) as u32;
+    let mut blit = blit;
     macro_rules! body {
         ($c:expr) => {{
             let mut c = $c;
@@ -352,22 +361,58 @@ where
                 .axis_desc_style(font(13.0))
                 .draw()
                 .map_err(chart_error)?;
-            c.draw_series((0..nr).flat_map(|r| {
-                let (xe, ye) = (&xe, &ye);
-                (0..nc).map(move |col| {
-                    let v = grid[r][col];
-                    let t = if v > 0.0 {
-                        (v.log10() - llo) / (lhi - llo)
-                    } else {
-                        0.0
-                    };
-                    Rectangle::new(
-                        [(xe[col], ye[r]), (xe[col + 1], ye[r + 1])],
-                        ramp(t).filled(),
-                    )
+            let colour = |r: usize, col: usize| {
+                let v = grid[r][col];
+                ramp(if v > 0.0 {
+                    (v.log10() - llo) / (lhi - llo)
+                } else {
+                    0.0
                 })
-            }))
-            .map_err(chart_error)?;
+            };
+            match blit.take() {
+                Some(paint) => {
+                    let (px, py) = c.plotting_area().get_pixel_range();
+                    let (w, h) = (
+                        (px.end - px.start).max(1) as u32,
+                        (py.end - py.start).max(1) as u32,
+                    );
+                    // Cell edges in pixels (x ascends, y descends as T grows);
+                    // each pixel takes the cell it falls in.
+                    let xp: Vec<i32> = xe.iter().map(|&x| c.backend_coord(&(x, ye[0])).0).collect();
+                    let yp: Vec<i32> = ye.iter().map(|&y| c.backend_coord(&(xe[0], y)).1).collect();
+                    let cols: Vec<usize> = (0..w as i32)
+                        .map(|i| xp.partition_point(|&e| e <= px.start + i).clamp(1, nc) - 1)
+                        .collect();
+                    let rows: Vec<usize> = (0..h as i32)
+                        .map(|j| yp.partition_point(|&e| e > py.start + j).clamp(1, nr) - 1)
+                        .collect();
+                    let table: Vec<RGBColor> =
+                        (0..nr * nc).map(|k| colour(k / nc, k % nc)).collect();
+                    let mut rgba = vec![255u8; (w * h * 4) as usize];
+                    for (j, &r) in rows.iter().enumerate() {
+                        let line = &mut rgba[j * w as usize * 4..(j + 1) * w as usize * 4];
+                        for (px4, &col) in line.chunks_exact_mut(4).zip(&cols) {
+                            let RGBColor(a, b, cc) = table[r * nc + col];
+                            px4[0] = a;
+                            px4[1] = b;
+                            px4[2] = cc;
+                        }
+                    }
+                    paint(px.start, py.start, w, h, &rgba)?;
+                }
+                None => {
+                    c.draw_series((0..nr).flat_map(|r| {
+                        let (xe, ye) = (&xe, &ye);
+                        (0..nc).map(move |col| {
+                            Rectangle::new(
+                                [(xe[col], ye[r]), (xe[col + 1], ye[r + 1])],
+                                colour(r, col).filled(),
+                            )
+                        })
+                    }))
+                    .map_err(chart_error)?;
+                }
+            }
             c.draw_series(contour_segments.iter().map(|s| {
                 PathElement::new(
                     s.iter()
@@ -425,6 +470,6 @@ pub fn heatmap_svg(
     height: u32,
 ) -> Result<String, Error> {
     crate::plot::to_svg(width, height, |root| {
-        draw_heatmap(root, sw, omega_log, opts)
+        draw_heatmap(root, sw, omega_log, opts, None)
     })
 }

@@ -420,9 +420,23 @@ pub fn draw_heatmap(
     duration: &str,
     opts: JsValue,
 ) -> Result<JsValue, JsError> {
+    use wasm_bindgen::Clamped;
     let opts: crate::sweep_plot::HeatOptions = from_js(opts, "options")?;
     let (sw, log) = sweep_of(scenario_js, omega, duration)?;
-    crate::sweep_plot::draw_heatmap(&canvas_area(canvas)?, &sw, log, &opts).map_err(js_error)?;
+    let ctx: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into().ok())
+        .ok_or_else(|| JsError::new("chart: no 2D context"))?;
+    let mut paint = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| -> Result<(), Error> {
+        let cannot = |_| Error::field("chart", "cannot draw the heat map's cells".to_string());
+        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), w, h)
+            .map_err(cannot)?;
+        ctx.put_image_data(&img, x as f64, y as f64).map_err(cannot)
+    };
+    crate::sweep_plot::draw_heatmap(&canvas_area(canvas)?, &sw, log, &opts, Some(&mut paint))
+        .map_err(js_error)?;
     sweep_js(&sw)
 }
 

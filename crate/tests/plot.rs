@@ -51,3 +51,124 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
         assert_eq!(out.contains("fixed x"), !zoom);
     }
 }
+
+mod sizing_charts {
+    use plotters::prelude::*;
+    use rotmod::size::{sweep, Axis};
+    use rotmod::sweep_plot::{
+        contour, draw_heatmap, heatmap_svg, xy_svg, HeatOptions, XyChart, XyLine,
+    };
+    use rotmod::Scenario;
+
+    fn grid() -> rotmod::size::Sweep {
+        let s = Scenario::table2();
+        let w = Axis::parse("omega", "0.01:10:40", true, 1e4).unwrap();
+        let t = Axis::parse("duration", "600:10800:30", false, 1e8).unwrap();
+        sweep(&s, &w, &t).unwrap()
+    }
+
+    /// The contour crosses every grid edge whose ends straddle the level, at
+    /// the log-interpolated point, and nowhere else.
+    #[test]
+    fn contour_segments_lie_on_the_level() {
+        let v = vec![vec![1.0, 100.0], vec![1.0, 100.0]];
+        let segs = contour(&v, 10.0);
+        assert_eq!(segs.len(), 1);
+        for p in segs[0] {
+            assert!((p.0 - 0.5).abs() < 1e-12, "halfway in log: {p:?}");
+        }
+        assert!(contour(&v, 1000.0).is_empty());
+        let sw = grid();
+        let segs = contour(&sw.position, 1e4);
+        assert!(!segs.is_empty());
+        for [a, b] in segs {
+            for (x, y) in [a, b] {
+                assert!((0.0..=39.0).contains(&x) && (0.0..=29.0).contains(&y));
+            }
+        }
+    }
+
+    /// The one-image path paints every pixel of the plot area with the
+    /// colour of the cell it falls in: the same colours the per-cell
+    /// rectangles of the SVG have.
+    #[test]
+    fn heat_map_image_matches_the_cells() {
+        let sw = grid();
+        let opts = HeatOptions {
+            position: true,
+            budget: Some(1e4),
+            scale: 1.0,
+        };
+        let svg = heatmap_svg(&sw, true, &opts, 800, 400).unwrap();
+        assert!(svg.contains("ω (rad/s)") && svg.contains("T (h)"));
+        let colours: std::collections::HashSet<String> = svg
+            .match_indices("fill=\"#")
+            .map(|(i, _)| svg[i + 6..i + 13].to_string())
+            .collect();
+        let mut image = None;
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, (800, 400)).into_drawing_area();
+            let mut grab = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| {
+                image = Some((x, y, w, h, rgba.to_vec()));
+                Ok(())
+            };
+            draw_heatmap(&root, &sw, true, &opts, Some(&mut grab)).unwrap();
+        }
+        let (_, _, w, h, rgba) = image.expect("painted");
+        assert!(w > 400 && h > 200, "{w} × {h}");
+        assert_eq!(rgba.len(), (w * h * 4) as usize);
+        let mut seen = 0;
+        for j in (0..h).step_by(17) {
+            for i in (0..w).step_by(23) {
+                let k = ((j * w + i) * 4) as usize;
+                let hex = format!("#{:02X}{:02X}{:02X}", rgba[k], rgba[k + 1], rgba[k + 2]);
+                assert!(
+                    colours.contains(&hex),
+                    "pixel ({i}, {j}) {hex} is no cell's colour"
+                );
+                seen += 1;
+            }
+        }
+        assert!(seen > 100);
+        // The image path draws no cell rectangles.
+        assert!(count(&out, "<rect") < count(&svg, "<rect") / 10);
+    }
+
+    fn count(hay: &str, needle: &str) -> usize {
+        hay.matches(needle).count()
+    }
+
+    #[test]
+    fn xy_chart_has_its_lines_budget_and_refuses_bad_input() {
+        let chart = XyChart {
+            title: "S at T".into(),
+            x_desc: "ω (rad/s)".into(),
+            y_desc: "|S| (m)".into(),
+            x_log: true,
+            lines: vec![XyLine {
+                label: "rotating".into(),
+                color: "#1b9e77".into(),
+                x: vec![0.1, 1.0, 10.0],
+                y: vec![1e4, 1e3, 1e2],
+            }],
+            budget: Some(500.0),
+            marker: Some(2.0),
+            scale: 1.0,
+        };
+        let svg = xy_svg(&chart, 600, 300).unwrap();
+        assert!(svg.contains("budget") && svg.contains("rotating") && svg.contains("ω (rad/s)"));
+        let mut bad = chart.clone();
+        bad.lines[0].y.pop();
+        assert_eq!(
+            xy_svg(&bad, 600, 300).unwrap_err().to_string(),
+            "chart.lines[0]: 3 x values but 2 y values"
+        );
+        let mut bad = chart;
+        bad.lines[0].color = "green".into();
+        assert!(xy_svg(&bad, 600, 300)
+            .unwrap_err()
+            .to_string()
+            .starts_with("chart.lines[0].color"));
+    }
+}

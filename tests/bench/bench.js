@@ -34,6 +34,23 @@ async function main() {
   const tableCase = { bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0] };
   const n = 200;
   out.predict_full = best(5, () => { for (let i = 0; i < n; i++) rotmod.predict(tableCase); }) / n;
+  // Sizing (crate/benches/size.rs): the STIM300 / 2 h / 500 m answers, the
+  // 200 × 200 (ω, T) sweep, and the same sweep drawn as the page's heat map.
+  const mg = 9.80665e-3;
+  const stim = {
+    bias: [0.75 * mg, 0.75 * mg, 0.75 * mg], scale_factor: [3e-4, 3e-4, 3e-4],
+    misalignment: { xy: 1e-3, xz: 1e-3, yx: 1e-3, yz: 1e-3, zx: 1e-3, zy: 1e-3 },
+    omega: 0.63, duration: 7200, specific_force: [0, 9.80665, 0],
+  };
+  out.size = best(5, () => rotmod.size({ ...stim, requirement: { position: 500 } }));
+  const W = '0.000628:6.283:200';
+  const T = '720:14400:200';
+  out.sweep_200 = best(5, () => rotmod.sweep(stim, W, T));
+  const canvas = document.createElement('canvas');
+  canvas.width = 900;
+  canvas.height = 360;
+  document.body.append(canvas);
+  out.heatmap_200 = best(5, () => rotmod.drawHeatmap(canvas, stim, W, T, { position: true, budget: 500, scale: 1 }));
   window.__bench = out;
   document.getElementById('status').textContent = JSON.stringify(out);
 }

@@ -354,6 +354,12 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   await page.close();
 });
 
+const sized = (page) => page.evaluate(() => Number(document.body.dataset.sized || 0));
+
+async function sizedAfter(page, before) {
+  await page.waitForFunction((n) => Number(document.body.dataset.sized || 0) > n, before);
+}
+
 function cliSize(input) {
   const out = execFileSync(join(ROOT, 'target/release/rotmod'), ['size', '-'], { input: JSON.stringify(input) });
   return JSON.parse(out.toString());
@@ -361,15 +367,21 @@ function cliSize(input) {
 
 test('Size it: STIM300, 500 m in 2 h gives the CLI\'s rate, and the charts show its boundary', async () => {
   const { page, log } = await open(BASE);
-  let n = await computed(page);
+  await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  // From here on, watch for main-thread tasks over 50 ms while sizing.
+  await page.evaluate(() => {
+    window.__long = [];
+    new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__long.push(e.duration); }).observe({ type: 'longtask' });
+  });
+  let n = await sized(page);
   await page.selectOption('#preset', 'stim300');
-  await computedAfter(page, n);
-  n = await computed(page);
+  await sizedAfter(page, n);
+  n = await sized(page);
   await page.selectOption('#unit-T', 'h');
-  await computedAfter(page, n);
-  n = await computed(page);
+  await sizedAfter(page, n);
+  n = await sized(page);
   await page.fill('#in-T', '2');
-  await computedAfter(page, n);
+  await sizedAfter(page, n);
   const mg = 9.80665e-3;
   const m = 1e-3;
   const want = cliSize({
@@ -391,19 +403,23 @@ test('Size it: STIM300, 500 m in 2 h gives the CLI\'s rate, and the charts show 
   const cells = await page.locator('#size-compare-table tr[data-key="stim300"] td[data-value]').evaluateAll((tds) => tds.map((t) => Number(t.dataset.value)));
   near(cells[1], want.errors.rotating.position, 'comparison, STIM300 rotating', 1e-9);
   // Not reachable in words when a floor breaks the budget: a steady 0.5 m/s² along x.
-  n = await computed(page);
+  n = await sized(page);
   await page.fill('#in-A-x', '0.05');
-  await computedAfter(page, n);
+  await sizedAfter(page, n);
   assert.match(await rate.textContent(), /not reachable by rotation: scale factor leaves [\d.,]+ km at 2 h/);
   // The budget is in the permalink.
-  n = await computed(page);
+  const longest = Math.max(0, ...await page.evaluate(() => window.__long));
+  assert.ok(longest < 50, `a main-thread task took ${longest} ms while sizing`);
+  n = await sized(page);
   await page.fill('#size-p', '0.8');
   await page.selectOption('#size-p-unit', 'km');
-  await computedAfter(page, n);
+  await sizedAfter(page, n);
+  await page.waitForFunction(() => window.location.hash.includes('sz_pu=km'));
   const hash = await page.evaluate(() => window.location.hash);
   assert.match(hash, /sz_p=0\.8/);
   assert.match(hash, /sz_pu=km/);
   const again = await open(`${BASE}${hash}`);
+  await again.page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
   assert.equal(await again.page.inputValue('#size-p'), '0.8');
   assert.equal(await again.page.inputValue('#size-p-unit'), 'km');
   console.log(`heat map 200×200, sweep computed in WASM and drawn with plotters: ${await page.getAttribute('#size-heat', 'data-ms')} ms`);

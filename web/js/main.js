@@ -129,20 +129,42 @@ async function start() {
   // --- sizing ---
   buildSizePanel($('size-panel'), presets, state.sizing);
   let sized = null;
-  function sizeIt(scenario) {
+  // The answers come from a worker (a sizing walk can take a while for long
+  // missions); an edit while one is running cancels it. From file://, where
+  // workers cannot start, they are computed here.
+  const sizer = window.location.protocol === 'file:' ? null : new Runner('js/sim-worker.js');
+  let sizeToken = 0;
+  let sizing = false;
+  async function sizeIt(scenario) {
     state.sizing = readSizing();
     const req = requirementOf(state.sizing);
     const status = $('size-status');
-    status.textContent = '';
-    let sz;
+    const chosen = state.sizing.cmp.slice(0, 4).map((id) => presets.find((p) => p.id === id)).filter(Boolean);
+    const inputs = [{ ...scenario, requirement: req }, ...chosen.map((p) => ({ ...withSensor(scenario, p), requirement: req }))];
+    const token = ++sizeToken;
+    let results;
     try {
-      sz = engine.size({ ...scenario, requirement: req });
+      if (sizer) {
+        if (sizing) sizer.cancel();
+        sizing = true;
+        status.textContent = 'Sizing…';
+        results = await sizer.size(inputs);
+      } else {
+        results = inputs.map((x) => engine.size(x));
+      }
     } catch (e) {
-      status.textContent = errorText(e);
-      $('size-answers').replaceChildren();
-      sized = null;
+      if (token === sizeToken) {
+        sizing = false;
+        status.textContent = errorText(e);
+        $('size-answers').replaceChildren();
+        sized = null;
+      }
       return;
     }
+    if (token !== sizeToken) return;
+    sizing = false;
+    status.textContent = '';
+    const [sz, ...others] = results;
     const T = scenario.duration;
     const tUnit = $('unit-T');
     renderAnswers($('size-answers'), answerLines(sz, `${state.values.T} ${tUnit.options[tUnit.selectedIndex].text}`));
@@ -175,12 +197,10 @@ async function start() {
       const c3 = $('size-heat');
       const t0 = performance.now();
       const heat = engine.drawHeatmap(c3, scenario, `${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget, scale: fit(c3) });
-      drawn(c3);
       c3.dataset.ms = String(performance.now() - t0);
+      drawn(c3);
       sized = { scenario, requirement: req, sizing: sz, heat };
-      // The comparison.
-      const rows = state.sizing.cmp.slice(0, 4).map((id) => presets.find((p) => p.id === id)).filter(Boolean)
-        .map((p) => ({ id: p.id, name: p.name, sz: engine.size({ ...withSensor(scenario, p), requirement: req }) }));
+      const rows = chosen.map((p, i) => ({ id: p.id, name: p.name, sz: others[i] }));
       renderCompare($('size-compare-table'), rows);
       const c4 = $('size-compare-chart');
       if (rows.length > 0) {
@@ -195,6 +215,7 @@ async function start() {
     } catch (e) {
       status.textContent = errorText(e);
     }
+    document.body.dataset.sized = String(Number(document.body.dataset.sized || 0) + 1);
   }
   $('size-panel').addEventListener('input', () => schedule());
   $('size-panel').addEventListener('change', () => schedule());

@@ -1,5 +1,6 @@
-// A Web Worker running the WASM simulation off the main thread. Messages:
-// {id, kind: 'one' | 'runs' | 'stats' | 'compare', input, first, count, values, finals};
+// A Web Worker running the WASM simulation and sizing off the main thread.
+// Messages: {id, kind: 'one' | 'runs' | 'stats' | 'compare' | 'size', input,
+// first, count, values, finals, inputs};
 // replies {id, type: 'progress', done, total} and {id, type: 'done' | 'error'}.
 // Cancelling is terminating the worker.
 import init, * as rotmod from '../pkg/rotmod.js';
@@ -19,6 +20,8 @@ self.onmessage = async (event) => {
       self.postMessage({ id, type: 'done', out: reply }, [reply.values.buffer, reply.finals.buffer]);
     } else if (kind === 'compare') {
       self.postMessage({ id, type: 'done', out: rotmod.compareSchemes(input, progress) });
+    } else if (kind === 'size') {
+      self.postMessage({ id, type: 'done', out: event.data.inputs.map((x) => rotmod.size(x)) });
     } else if (kind === 'stats') {
       self.postMessage({ id, type: 'done', out: rotmod.simulationStats(input, event.data.values, event.data.finals) });
     } else {

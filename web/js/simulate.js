@@ -182,6 +182,12 @@ export class Runner {
     return { stats };
   }
 
+  // The sizing answers for each input (a scenario with its requirement).
+  async size(inputs) {
+    this.spawn(1);
+    return this.call(this.workers[0], { kind: 'size', inputs }, () => {});
+  }
+
   // Every preset scheme, the editor's first, one run each on the same noise.
   async compare(input, onProgress) {
     this.spawn(1);

@@ -402,13 +402,26 @@ fn bench() -> Result {
             );
         }
     }
-    if let (Some(n), Some(w)) = (native_ns("predict_full"), number("predict_full")) {
+    for (label, key, path) in [
+        ("predict (full)", "predict_full", "predict_full"),
+        ("size (STIM300, 500 m, 2 h)", "size", "size_stim300"),
+        ("sweep 200 × 200", "sweep_200", "sweep_200x200"),
+    ] {
+        if let (Some(n), Some(w)) = (native_ns(path), number(key)) {
+            println!(
+                "{label:<32} {:>11.1} µs {:>13.1} µs {:>8.2}",
+                n / 1e3,
+                w * 1e6,
+                (n * 1e-9) / w
+            );
+        }
+    }
+    if let Some(w) = number("heatmap_200") {
         println!(
-            "{:<32} {:>11.1} µs {:>13.1} µs {:>8.2}",
-            "predict (full)",
-            n / 1e3,
-            w * 1e6,
-            (n * 1e-9) / w
+            "{:<32} {:>14} {:>13.1} ms",
+            "heat map 200 × 200, drawn",
+            "",
+            w * 1e3
         );
     }
     println!("(ratio: WASM speed ÷ native speed)");
