@@ -221,6 +221,22 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   assert.ok(svg.startsWith('<svg') && svg.includes('S (km)') && svg.includes('t (min)'));
   const png = await grab('#chart-velocity-png');
   assert.deepEqual([...png.subarray(1, 4)], [0x50, 0x4e, 0x47]);
+  // Sizing: the answers as JSON (the library's object), the sweep as CSV,
+  // its charts as SVG and PNG.
+  await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  const sizing = JSON.parse((await grab('#size-export')).toString());
+  const want = cliSize({ ...TABLE2, requirement: { position: 500, max_rate: 2 * Math.PI } });
+  near(sizing.sizing.rate.omega, want.rate.omega, 'sizing export', 1e-9);
+  assert.equal(sizing.requirement.position, 500);
+  const sweepCsv = (await grab('#sweep-export')).toString().trim().split('\n');
+  assert.equal(sweepCsv[0], 'omega_rad_s,duration_s,velocity_m_s,position_m');
+  assert.equal(sweepCsv.length, 1 + 200 * 200);
+  const heatSvg = (await grab('#size-heat-svg')).toString();
+  assert.ok(heatSvg.startsWith('<svg') && heatSvg.includes('ω (rad/s)'));
+  const rateSvg = (await grab('#size-rate-svg')).toString();
+  assert.ok(rateSvg.includes('budget') && rateSvg.includes('rotating'));
+  const ratePng = await grab('#size-rate-png');
+  assert.deepEqual([...ratePng.subarray(1, 4)], [0x50, 0x4e, 0x47]);
   await page.close();
 });
 

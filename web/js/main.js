@@ -176,30 +176,37 @@ async function start() {
       const rate = engine.sweep(scenario, `${w0}:${cap}:600`, `${T}:${T}:1`);
       const c1 = $('size-rate');
       const marker = sz.rate.omega ? Math.abs(sz.rate.omega) : undefined;
-      engine.drawXy(c1, {
-        title: 'Position error at T against rotation rate', x_desc: 'ω (rad/s)', y_desc: '|S|ₕ at T (m)', x_log: true, scale: fit(c1),
+      const rateSpec = {
+        title: 'Position error at T against rotation rate', x_desc: 'ω (rad/s)', y_desc: '|S|ₕ at T (m)', x_log: true,
         lines: [{ label: 'rotating', color: '#1b9e77', x: Array.from(rate.omega, Math.abs), y: Array.from(rate.position) },
           { label: 'fixed', color: '#7570b3', x: [w0, cap], y: [rate.fixed.position[0], rate.fixed.position[0]] }],
         budget, marker,
-      });
+      };
+      engine.drawXy(c1, { ...rateSpec, scale: fit(c1) });
       drawn(c1);
       const w = Math.abs(scenario.omega);
       const tMax = Math.max(2 * T, (sz.duration.rotating.duration || 0) * 1.2);
       const time = engine.sweep(scenario, `${w}:${w}:1:lin`, `0:${tMax}:600`);
       const c2 = $('size-time');
-      engine.drawXy(c2, {
-        title: 'Position error against mission time', x_desc: 'T (s)', y_desc: '|S|ₕ (m)', x_log: false, scale: fit(c2),
+      const timeSpec = {
+        title: 'Position error against mission time', x_desc: 'T (s)', y_desc: '|S|ₕ (m)', x_log: false,
         lines: [{ label: `rotating at ${w.toPrecision(3)} rad/s`, color: '#1b9e77', x: Array.from(time.duration), y: Array.from(time.position) },
           { label: 'fixed', color: '#7570b3', x: Array.from(time.duration), y: Array.from(time.fixed.position) }],
         budget, marker: sz.duration.rotating.duration || undefined,
-      });
+      };
+      engine.drawXy(c2, { ...timeSpec, scale: fit(c2) });
       drawn(c2);
       const c3 = $('size-heat');
+      const heatArgs = [`${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget }];
       const t0 = performance.now();
-      const heat = engine.drawHeatmap(c3, scenario, `${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget, scale: fit(c3) });
+      const heat = engine.drawHeatmap(c3, scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: fit(c3) });
       c3.dataset.ms = String(performance.now() - t0);
       drawn(c3);
-      sized = { scenario, requirement: req, sizing: sz, heat };
+      sized = { scenario, requirement: req, sizing: sz, heat, svg: {
+        'size-rate': () => engine.xySvg({ ...rateSpec, scale: 1 }, 1000, 500),
+        'size-time': () => engine.xySvg({ ...timeSpec, scale: 1 }, 1000, 500),
+        'size-heat': () => engine.heatmapSvg(scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: 1 }, 1000, 500),
+      } };
       const rows = chosen.map((p, i) => ({ id: p.id, name: p.name, sz: others[i] }));
       renderCompare($('size-compare-table'), rows);
       const c4 = $('size-compare-chart');
@@ -221,6 +228,10 @@ async function start() {
   $('size-panel').addEventListener('change', () => schedule());
   $('size-compare').addEventListener('change', () => schedule());
   $('size-export').addEventListener('click', () => sized && download('rotmod-sizing.json', 'application/json', JSON.stringify({ scenario: sized.scenario, requirement: sized.requirement, sizing: sized.sizing }, null, 2)));
+  for (const id of ['size-rate', 'size-time', 'size-heat']) {
+    $(`${id}-svg`).addEventListener('click', () => sized && download(`${id}.svg`, 'image/svg+xml', sized.svg[id]()));
+    $(`${id}-png`).addEventListener('click', async () => download(`${id}.png`, 'image/png', await chartPng(id)));
+  }
   $('sweep-export').addEventListener('click', () => {
     if (!sized) return;
     const h = sized.heat;
