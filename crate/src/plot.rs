@@ -312,6 +312,29 @@ struct Styled<'a> {
     points: Vec<(f64, f64)>,
 }
 
+/// A tick label for a log axis: 1e5 style beyond [1e-3, 1e4), else the
+/// number with at most four significant digits and no trailing zeros.
+pub fn log_tick(v: &f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e4).contains(&a) {
+        let exp = a.log10().floor();
+        let m = v / 10f64.powf(exp);
+        let m = format!("{m:.2}");
+        let m = m.trim_end_matches('0').trim_end_matches('.');
+        format!("{m}e{exp}")
+    } else {
+        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+        let t = format!("{v:.digits$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    }
+}
+
 pub(crate) fn check_scale(scale: f64) -> Result<(), Error> {
     if scale.is_finite() && (0.25..=8.0).contains(&scale) {
         Ok(())
@@ -626,6 +649,7 @@ where
     c.configure_mesh()
         .disable_x_mesh()
         .y_desc(y_label)
+        .y_label_formatter(&log_tick)
         .x_labels(n)
         .x_label_formatter(&move |v| match v {
             SegmentValue::CenterOf(i) => labels.get(*i).cloned().unwrap_or_default(),

@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::plot::{chart_error, check_scale, parse_color};
+use crate::plot::{chart_error, check_scale, log_tick, parse_color};
 use crate::size::Sweep;
 
 /// One line of an x–y chart (SI values); non-positive values are skipped
@@ -127,6 +127,8 @@ where
             c.configure_mesh()
                 .x_desc(chart.x_desc.as_str())
                 .y_desc(chart.y_desc.as_str())
+                .y_label_formatter(&log_tick)
+                .x_label_formatter(&log_tick)
                 .label_style(font(11.0))
                 .axis_desc_style(font(13.0))
                 .draw()
@@ -356,6 +358,7 @@ where
                 .disable_mesh()
                 .x_desc("ω (rad/s)")
                 .y_desc(y_desc)
+                .x_label_formatter(&log_tick)
                 .y_label_formatter(&|v| format!("{:.3}", v / t_unit))
                 .label_style(font(11.0))
                 .axis_desc_style(font(13.0))
@@ -445,7 +448,7 @@ where
     c.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .y_label_formatter(&log_tick)
         .label_style(font(10.0))
         .draw()
         .map_err(chart_error)?;

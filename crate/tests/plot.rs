@@ -52,6 +52,22 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
     }
 }
 
+#[test]
+fn log_axis_ticks_read_as_numbers() {
+    for (v, want) in [
+        (1e6, "1e6"),
+        (14000.0, "1.4e4"),
+        (2.5e-5, "2.5e-5"),
+        (1000.0, "1000"),
+        (0.5, "0.5"),
+        (0.001, "0.001"),
+        (123.456, "123.5"),
+        (0.0, "0"),
+    ] {
+        assert_eq!(rotmod::plot::log_tick(&v), want);
+    }
+}
+
 mod sizing_charts {
     use plotters::prelude::*;
     use rotmod::size::{sweep, Axis};

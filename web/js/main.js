@@ -7,6 +7,7 @@ import { renderMain, renderSummary, renderBreakdown, renderTable2 } from './resu
 import { Charts, CHARTS } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from './export.js';
 import { loadEngine } from './engine.js';
+import { displayUnit } from './units.js';
 import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable } from './simulate.js';
 import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink } from './size.js';
 
@@ -188,11 +189,13 @@ async function start() {
       const tMax = Math.max(2 * T, (sz.duration.rotating.duration || 0) * 1.2);
       const time = engine.sweep(scenario, `${w}:${w}:1:lin`, `0:${tMax}:600`);
       const c2 = $('size-time');
+      const tu = displayUnit('time', tMax);
+      const ts = Array.from(time.duration, (t) => t / tu.si);
       const timeSpec = {
-        title: 'Position error against mission time', x_desc: 'T (s)', y_desc: '|S|ₕ (m)', x_log: false,
-        lines: [{ label: `rotating at ${w.toPrecision(3)} rad/s`, color: '#1b9e77', x: Array.from(time.duration), y: Array.from(time.position) },
-          { label: 'fixed', color: '#7570b3', x: Array.from(time.duration), y: Array.from(time.fixed.position) }],
-        budget, marker: sz.duration.rotating.duration || undefined,
+        title: 'Position error against mission time', x_desc: `T (${tu.unit})`, y_desc: '|S|ₕ (m)', x_log: false,
+        lines: [{ label: `rotating at ${w.toPrecision(3)} rad/s`, color: '#1b9e77', x: ts, y: Array.from(time.position) },
+          { label: 'fixed', color: '#7570b3', x: ts, y: Array.from(time.fixed.position) }],
+        budget, marker: sz.duration.rotating.duration ? sz.duration.rotating.duration / tu.si : undefined,
       };
       engine.drawXy(c2, { ...timeSpec, scale: fit(c2) });
       drawn(c2);
