@@ -299,14 +299,16 @@ impl Processes {
     }
 }
 
-/// Independent generator streams a block interleaves.
-const LANES: usize = 4;
+/// Independent generator streams a block interleaves: two overlap the
+/// chains; four ran no faster natively and 15 % slower in WASM (V8 spills
+/// the sixteen state words).
+const LANES: usize = 2;
 
-/// Standard normals drawn ahead in blocks from four interleaved streams:
+/// Standard normals drawn ahead in blocks from two interleaved streams:
 /// each Xoshiro step depends on the one before, so one stream is bound by
-/// that chain's latency; four independent ones keep the core busy (about
-/// twice the rate, natively and in WASM). Entry 4m + l of a block comes
-/// from stream l; the streams are seeded from the caller's generator.
+/// that chain's latency; independent ones keep the core busy. Entry
+/// 2m + l of a block comes from stream l; the streams are seeded from the
+/// caller's generator.
 pub struct Normals {
     buf: Vec<f64>,
     pos: usize,
@@ -314,7 +316,7 @@ pub struct Normals {
 }
 
 impl Normals {
-    /// Blocks of `per_step` × 256 draws; four seeds taken from `rng`.
+    /// Blocks of `per_step` × 256 draws; the streams' seeds taken from `rng`.
     pub fn new(per_step: usize, rng: &mut Rng) -> Normals {
         let buf = vec![0.0; per_step * 256];
         Normals {

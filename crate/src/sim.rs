@@ -297,6 +297,9 @@ struct Model3 {
     complete: bool,
     /// No constant errors and no specific force: δA is the rotated noise bias alone.
     noise_only: bool,
+    /// δA without the noise bias as the degree-2 trigonometric polynomial
+    /// it is in θ: [mean, cos θ, sin θ, cos 2θ, sin 2θ] coefficients.
+    harmonics: [Vector3<f64>; 5],
 }
 
 /// R = R_z(ε_z)·R_x(ε_x): instrument frame → tilted axis frame.
@@ -320,7 +323,7 @@ impl Model3 {
         for i in 0..3 {
             r_minus_i[(i, i)] -= 1.0;
         }
-        Model3 {
+        let mut m = Model3 {
             k: s.error_matrix(),
             k0: s.bias,
             a_tilted: r * a,
@@ -336,26 +339,67 @@ impl Model3 {
             noise_only: s.error_matrix() == Matrix3::zeros()
                 && s.bias == Vector3::zeros()
                 && a == Vector3::zeros(),
+            harmonics: [Vector3::zeros(); 5],
+        };
+        // Eight angles θ_j = jπ/4 determine a degree-2 trigonometric
+        // polynomial exactly. Their cosines and sines are exact constants (no
+        // libm: the same coefficients on every platform), and θ_{j+4} = θ_j + π
+        // negates (cos θ, sin θ) exactly, so the sum and difference of each
+        // opposite pair split the even part (mean, 2θ) from the odd part (θ)
+        // with no rounding across them: a bias alone leaves a mean of exactly 0.
+        let r = std::f64::consts::FRAC_1_SQRT_2;
+        let cs = [(1.0, 0.0), (r, r), (0.0, 1.0), (-r, r)];
+        let cs2 = [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)];
+        let mut h = [Vector3::zeros(); 5];
+        for (&(c, sn), &(c2, s2)) in cs.iter().zip(&cs2) {
+            let (d, opposite) = (m.exact(c, sn), m.exact(-c, -sn));
+            let (even, odd) = (d + opposite, d - opposite);
+            h[0] += even * 0.125;
+            h[1] += odd * (0.25 * c);
+            h[2] += odd * (0.25 * sn);
+            h[3] += even * (0.25 * c2);
+            h[4] += even * (0.25 * s2);
         }
+        m.harmonics = h;
+        m
     }
 
-    /// C(θ)ᵀ·C(Δφ)ᵀ·v for a platform-frame vector v.
+    /// (cos, sin) of θ + Δφ from (cos θ, sin θ): C(θ)ᵀ·C(Δφ)ᵀ is the one
+    /// rotation by θ + Δφ, formed once a sample and used by `to_instrument`.
     #[inline(always)]
-    fn to_instrument(&self, c: f64, s: f64, v: Vector3<f64>) -> Vector3<f64> {
-        let gx = self.cos_phi * v.x - self.sin_phi * v.z;
-        let gz = self.sin_phi * v.x + self.cos_phi * v.z;
-        Vector3::new(c * gx - s * gz, v.y, s * gx + c * gz)
+    fn measured(&self, c: f64, s: f64) -> (f64, f64) {
+        (
+            c * self.cos_phi - s * self.sin_phi,
+            s * self.cos_phi + c * self.sin_phi,
+        )
     }
 
-    /// δA at the platform angle (c, s) = (cos θ, sin θ) with noise bias b.
+    /// C(θ)ᵀ·C(Δφ)ᵀ·v for a platform-frame vector v, with `rot` =
+    /// `measured(cos θ, sin θ)`.
     #[inline(always)]
-    fn delta_a(&self, c: f64, s: f64, b: Vector3<f64>) -> Vector3<f64> {
+    fn to_instrument(&self, rot: (f64, f64), v: Vector3<f64>) -> Vector3<f64> {
+        let (c, s) = rot;
+        Vector3::new(c * v.x - s * v.z, v.y, s * v.x + c * v.z)
+    }
+
+    /// δA at the platform angle (c, s) = (cos θ, sin θ), without the noise
+    /// bias (which adds `to_instrument(rot, b)`), from the harmonics.
+    #[inline(always)]
+    fn delta_a(&self, c: f64, s: f64) -> Vector3<f64> {
         if self.noise_only {
-            return self.to_instrument(c, s, b);
+            return Vector3::zeros();
         }
+        let h = &self.harmonics;
+        let (c2, s2) = (c * c - s * s, 2.0 * c * s);
+        h[0] + h[1] * c + h[2] * s + h[3] * c2 + h[4] * s2
+    }
+
+    /// δA without the noise bias, term by term from the model (SPEC §2 with
+    /// the tilt): what the harmonics are computed from.
+    fn exact(&self, c: f64, s: f64) -> Vector3<f64> {
         let a = self.a_tilted;
         let u = Vector3::new(c * a.x + s * a.z, a.y, -s * a.x + c * a.z);
-        let f = self.k * u + self.k0 + b;
+        let f = self.k * u + self.k0;
         let gx = self.cos_phi * f.x - self.sin_phi * f.z;
         let mut gz = self.sin_phi * f.x + self.cos_phi * f.z;
         let mut gx = gx;
@@ -394,8 +438,15 @@ pub fn run<S: Sink>(
     let (mut v, mut s) = (Vector3::zeros(), Vector3::zeros());
     let (c0, s0) = angles.next();
     let mut b = Vector3::from(proc.bias());
-    let mut d = m.delta_a(c0, s0, b);
-    let mut cs = (c0, s0);
+    let mut rot = m.measured(c0, s0);
+    let noise_bias = |rot: (f64, f64), b: Vector3<f64>| {
+        if has_bias {
+            m.to_instrument(rot, b)
+        } else {
+            Vector3::zeros()
+        }
+    };
+    let mut d = m.delta_a(c0, s0) + noise_bias(rot, b);
     sink.sample(0, 0.0, &v, &s);
     let half = 0.5 * dt;
     for k in 1..=plan.steps {
@@ -408,15 +459,16 @@ pub fn run<S: Sink>(
                 b = Vector3::from(bias);
             }
             if has_white {
-                m.to_instrument(cs.0, cs.1, Vector3::from(w))
+                m.to_instrument(rot, Vector3::from(w))
             } else {
                 Vector3::zeros()
             }
         } else {
             Vector3::zeros()
         };
-        cs = angles.next();
-        let d_next = m.delta_a(cs.0, cs.1, b);
+        let (c, sn) = angles.next();
+        rot = m.measured(c, sn);
+        let d_next = m.delta_a(c, sn) + noise_bias(rot, b);
         let v_next = v + (d + d_next) * half + white;
         s += (v + v_next) * half;
         v = v_next;
@@ -515,6 +567,7 @@ impl Decimator {
 }
 
 impl Sink for Decimator {
+    #[inline(always)]
     fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
         if k == 0 {
             return; // V(0) = S(0) = 0 is the curves' first point already
@@ -756,4 +809,42 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
 pub fn platform_angles(profile: &Profile, dt: f64, count: usize) -> Vec<(f64, f64)> {
     let mut a = Angles::new(profile, dt);
     (0..count).map(|_| a.next()).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The harmonics reproduce the term-by-term δA at any angle, tilted,
+    /// with Δφ, both models, to rounding.
+    #[test]
+    fn harmonics_equal_the_model_at_every_angle() {
+        let mut s = Scenario::table2();
+        s.scale_factor = Vector3::new(3e-4, -2e-4, 1e-4);
+        s.misalignment.xz = 1e-4;
+        s.misalignment.zy = -3e-4;
+        s.misalignment.yx = 2e-4;
+        s.angle_error = 0.2;
+        s.specific_force = Vector3::new(0.3, 9.8, -0.4);
+        for model in [Model::Complete, Model::Paper17] {
+            s.model = model;
+            let m = Model3::new(&s, [1e-3, -2e-3]);
+            let scale = (0..64)
+                .map(|j| m.exact((j as f64).cos(), (j as f64).sin()).amax())
+                .fold(0.0, f64::max);
+            for j in 0..1000 {
+                let th = j as f64 * 0.0137 - 3.0;
+                let (sn, c) = th.sin_cos();
+                let err = (m.delta_a(c, sn) - m.exact(c, sn)).amax();
+                assert!(err <= 1e-14 * scale, "θ = {th}: {err} against {scale}");
+            }
+        }
+        // A bias alone is all first harmonic: its mean is exactly zero.
+        let b = Scenario {
+            angle_error: 0.3,
+            ..Scenario::table2()
+        };
+        let m = Model3::new(&b, [0.0; 2]);
+        assert_eq!((m.harmonics[0].x, m.harmonics[0].z), (0.0, 0.0));
+    }
 }

@@ -20,7 +20,7 @@ fn ziggurat_draws_are_standard_normal() {
     let n = 4_000_000;
     let mut r = noise::rng(99);
     let ours: Vec<f64> = (0..n).map(|_| normal(&mut r)).collect();
-    // The simulation's form: four interleaved streams, drawn in blocks.
+    // The simulation's form: interleaved streams, drawn in blocks.
     let mut block = noise::Normals::new(4, &mut r);
     let blocks: Vec<f64> = (0..n / 4).flat_map(|_| block.take(4).to_vec()).collect();
     let mut s = rand::rngs::StdRng::seed_from_u64(99);
