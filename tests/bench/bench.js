@@ -9,7 +9,11 @@ const SCENARIO = {
 const SIM = { sample_rate: 10000, rotation: { kind: 'continuous', rate: 0.63 }, tilt: [1e-5, 0], seed: 1, runs: 1, points: 4 };
 const NOISE = { vrw: [1e-3, 1e-3, 1e-3], bias_instability: [5e-4, 5e-4, 5e-4], correlation_time: [300, 300, 300], bias_random_walk: [1e-6, 1e-6, 1e-6] };
 
+// The fastest of `reps` timed calls, after three untimed ones: V8 starts
+// WASM in its baseline compiler and tiers hot functions up while running,
+// so the first calls are not the optimised code.
 function best(reps, fn) {
+  for (let i = 0; i < 3; i++) fn();
   let min = Infinity;
   for (let i = 0; i < reps; i++) {
     const t0 = performance.now();
@@ -26,8 +30,7 @@ async function main() {
   const out = {};
   for (const [name, sim] of [['noiseless', SIM], ['all_noise', { ...SIM, noise: NOISE }]]) {
     const input = { ...SCENARIO, simulation: sim };
-    rotmod.simulateOne(input, quiet);
-    out[name] = samples / best(5, () => rotmod.simulateOne(input, quiet));
+    out[name] = samples / best(8, () => rotmod.simulateOne(input, quiet));
   }
   const mc = { ...SCENARIO, simulation: { ...SIM, noise: NOISE, runs: 10 } };
   out.monte_carlo = (10 * samples) / best(3, () => rotmod.simulateRuns(mc, 0, 10, quiet));

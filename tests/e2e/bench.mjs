@@ -13,5 +13,22 @@ const context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir()
 const page = await context.newPage();
 await page.goto(process.env.ROTMOD_URL);
 await page.waitForFunction(() => window.__bench, null, { timeout: 300000 });
-console.log(JSON.stringify(await page.evaluate(() => window.__bench)));
+const out = await page.evaluate(() => window.__bench);
+// The page itself: 1000 Monte Carlo runs of 90 min at 100 Hz with the
+// STIM300 preset's noise, in the simulation workers (both cores).
+if (process.env.ROTMOD_PAGE) {
+  const site = await context.newPage();
+  await site.goto(process.env.ROTMOD_PAGE);
+  await site.waitForSelector('body[data-ready="true"]');
+  await site.selectOption('#preset', 'stim300');
+  await site.fill('#sim-runs', '1000');
+  await site.fill('#sim-rate', '100');
+  const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
+  const t0 = Date.now();
+  await site.click('#sim-run');
+  await site.waitForFunction((n) => Number(document.body.dataset.simulated || 0) > n, before, { timeout: 600000 });
+  out.page_mc_1000 = (Date.now() - t0) / 1000;
+  out.page_mc_status = await site.textContent('#sim-status');
+}
+console.log(JSON.stringify(out));
 await context.close();

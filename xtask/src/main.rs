@@ -340,6 +340,7 @@ fn bench() -> Result {
     std::thread::spawn(move || server.run_forever());
     let mut node = cmd("node", &["tests/e2e/bench.mjs"]);
     node.env("ROTMOD_URL", format!("http://{addr}/bench/"))
+        .env("ROTMOD_PAGE", format!("http://{addr}/"))
         .env("CHROMIUM", CHROMIUM);
     let out = node
         .output()
@@ -422,6 +423,12 @@ fn bench() -> Result {
             "heat map 200 × 200, drawn",
             "",
             w * 1e3
+        );
+    }
+    if let Some(s) = number("page_mc_1000") {
+        println!(
+            "{:<32} {:>14} {:>14.1} s",
+            "page: 1000 MC runs, 90 min, 100 Hz", "", s
         );
     }
     println!("(ratio: WASM speed ÷ native speed)");
