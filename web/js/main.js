@@ -38,6 +38,11 @@ function fit(canvas) {
   return dpr;
 }
 
+// Resolves in a later task (after pending input and paint).
+function nextTask() {
+  return new Promise((resolve) => setTimeout(resolve, 0));
+}
+
 function drawn(canvas) {
   canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
 }
@@ -185,6 +190,9 @@ async function start() {
       };
       engine.drawXy(c1, { ...rateSpec, scale: fit(c1) });
       drawn(c1);
+      // One chart a task: the page stays responsive while they are drawn.
+      await nextTask();
+      if (token !== sizeToken) return;
       const w = Math.abs(scenario.omega);
       const tMax = Math.max(2 * T, (sz.duration.rotating.duration || 0) * 1.2);
       const time = engine.sweep(scenario, `${w}:${w}:1:lin`, `0:${tMax}:600`);
@@ -199,12 +207,16 @@ async function start() {
       };
       engine.drawXy(c2, { ...timeSpec, scale: fit(c2) });
       drawn(c2);
+      await nextTask();
+      if (token !== sizeToken) return;
       const c3 = $('size-heat');
       const heatArgs = [`${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget }];
       const t0 = performance.now();
       const heat = engine.drawHeatmap(c3, scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: fit(c3) });
       c3.dataset.ms = String(performance.now() - t0);
       drawn(c3);
+      await nextTask();
+      if (token !== sizeToken) return;
       sized = { scenario, requirement: req, sizing: sz, heat, svg: {
         'size-rate': () => engine.xySvg({ ...rateSpec, scale: 1 }, 1000, 500),
         'size-time': () => engine.xySvg({ ...timeSpec, scale: 1 }, 1000, 500),
