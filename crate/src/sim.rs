@@ -254,27 +254,12 @@ impl<'a> Angles<'a> {
         self.next += 1;
     }
 
-    /// (cos θ_k, sin θ_k), then k += 1.
+    /// (cos θ_k, sin θ_k), then k += 1. Inlined into the sample loop; the
+    /// exact recomputation, once every 256 samples, is not.
+    #[inline(always)]
     fn next(&mut self) -> (f64, f64) {
         if self.exact_in == 0 {
-            let t = self.k as f64 * self.dt;
-            while t >= self.seg_start + self.seg.duration {
-                self.advance_segment();
-            }
-            let (tau, seg) = (t - self.seg_start, self.seg);
-            let theta = self.seg_theta + seg.rate * tau + 0.5 * seg.acceleration * tau * tau;
-            self.z = cis(theta);
-            let dt = self.dt;
-            self.w =
-                cis((seg.rate + seg.acceleration * tau) * dt + 0.5 * seg.acceleration * dt * dt);
-            self.chirp = cis(seg.acceleration * dt * dt);
-            // Samples left before the segment ends (the next one past it is exact).
-            let left = ((self.seg_start + seg.duration - t) / dt).floor();
-            self.exact_in = if left.is_finite() {
-                (left as u64).clamp(1, RESYNC)
-            } else {
-                RESYNC
-            };
+            self.resync();
         }
         let out = self.z;
         self.z = mul(self.z, self.w);
@@ -282,6 +267,28 @@ impl<'a> Angles<'a> {
         self.exact_in -= 1;
         self.k += 1;
         out
+    }
+
+    /// θ_k, its step and chirp factors recomputed from the profile.
+    #[inline(never)]
+    fn resync(&mut self) {
+        let t = self.k as f64 * self.dt;
+        while t >= self.seg_start + self.seg.duration {
+            self.advance_segment();
+        }
+        let (tau, seg) = (t - self.seg_start, self.seg);
+        let theta = self.seg_theta + seg.rate * tau + 0.5 * seg.acceleration * tau * tau;
+        self.z = cis(theta);
+        let dt = self.dt;
+        self.w = cis((seg.rate + seg.acceleration * tau) * dt + 0.5 * seg.acceleration * dt * dt);
+        self.chirp = cis(seg.acceleration * dt * dt);
+        // Samples left before the segment ends (the next one past it is exact).
+        let left = ((self.seg_start + seg.duration - t) / dt).floor();
+        self.exact_in = if left.is_finite() {
+            (left as u64).clamp(1, RESYNC)
+        } else {
+            RESYNC
+        };
     }
 }
 
