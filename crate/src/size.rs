@@ -708,6 +708,51 @@ pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error
     })
 }
 
+/// One quantity's horizontal error at T per rate: the total and each source.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct SourceLines {
+    pub total: Vec<f64>,
+    pub bias: Vec<f64>,
+    pub scale_factor: Vec<f64>,
+    pub misalignment: Vec<f64>,
+    pub angle_error: Vec<f64>,
+}
+
+impl SourceLines {
+    fn push(&mut self, b: &BySource, pick: impl Fn(&Nav) -> f64) {
+        self.total.push(pick(&b.total()));
+        self.bias.push(pick(&b.bias));
+        self.scale_factor.push(pick(&b.scale_factor));
+        self.misalignment.push(pick(&b.misalignment));
+        self.angle_error.push(pick(&b.angle_error));
+    }
+}
+
+/// The horizontal errors at the scenario's T against the rate, split by
+/// source: where the modulated bias (falling as 1/ω) gives way to what
+/// rotation leaves of scale factor, non-orthogonality and the angle error.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SourceSweep {
+    pub omega: Vec<f64>,
+    pub velocity: SourceLines,
+    pub position: SourceLines,
+}
+
+pub fn sources_over_rate(s: &Scenario, omega: &Axis) -> SourceSweep {
+    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
+    let mut out = SourceSweep {
+        omega: omega.values.iter().map(|w| sense * w).collect(),
+        velocity: SourceLines::default(),
+        position: SourceLines::default(),
+    };
+    for &w in &out.omega {
+        let b = closed_form::by_source_with(s, w, s.duration);
+        out.velocity.push(&b, |n| horizontal(&n.velocity));
+        out.position.push(&b, |n| horizontal(&n.position));
+    }
+    out
+}
+
 /// `sweep` as CSV: one row per cell, SI units.
 pub fn sweep_csv(sw: &Sweep) -> String {
     let mut out = String::from(

@@ -468,3 +468,29 @@ pub fn xy_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError>
     let chart: crate::sweep_plot::XyChart = from_js(spec, "chart")?;
     crate::sweep_plot::xy_svg(&chart, width, height).map_err(js_error)
 }
+
+/// `rateSources(scenario, "a:b:n")`: the horizontal errors at T against the
+/// rate, total and by source: `{omega, velocity: {total, bias, scale_factor,
+/// misalignment, angle_error}, position: {…}}`, every leaf a Float64Array.
+#[wasm_bindgen(js_name = rateSources)]
+pub fn rate_sources(scenario_js: JsValue, omega: &str) -> Result<JsValue, JsError> {
+    let s = scenario(scenario_js)?;
+    let omega = crate::size::Axis::parse("omega", omega, true, 1e4).map_err(js_error)?;
+    let sw = crate::size::sources_over_rate(&s, &omega);
+    let obj = Object::new();
+    set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;
+    for (key, lines) in [("velocity", &sw.velocity), ("position", &sw.position)] {
+        let q = Object::new();
+        for (name, v) in [
+            ("total", &lines.total),
+            ("bias", &lines.bias),
+            ("scale_factor", &lines.scale_factor),
+            ("misalignment", &lines.misalignment),
+            ("angle_error", &lines.angle_error),
+        ] {
+            set(&q, name, &Float64Array::from(v.as_slice()))?;
+        }
+        set(&obj, key, &q)?;
+    }
+    Ok(obj.into())
+}

@@ -273,6 +273,44 @@ fn sweep_cells_are_the_closed_form() {
     }
 }
 
+/// The split by source adds up to the total, and shows the hand-over: the
+/// bias falls as 1/ω while the scale factor on a horizontal force stays.
+#[test]
+fn rate_sweep_by_source_adds_up_and_shows_the_floor() {
+    let mut s = stim300();
+    s.specific_force = Vector3::new(0.05, STANDARD_GRAVITY, 0.0);
+    let w = Axis::parse("omega", "0.001:10:50", true, 1e4).unwrap();
+    let sw = size::sources_over_rate(&s, &w);
+    for (j, &o) in sw.omega.iter().enumerate() {
+        let n = by_source_with(&s, o, s.duration);
+        assert_eq!(
+            sw.position.total[j],
+            n.total().position.x.hypot(n.total().position.z)
+        );
+        assert_eq!(
+            sw.position.bias[j],
+            n.bias.position.x.hypot(n.bias.position.z)
+        );
+        assert_eq!(
+            sw.velocity.scale_factor[j],
+            n.scale_factor.velocity.x.hypot(n.scale_factor.velocity.z)
+        );
+    }
+    let (first, last) = (0, sw.omega.len() - 1);
+    assert!(sw.position.bias[last] < 1e-3 * sw.position.bias[first]);
+    let sf = &sw.position.scale_factor;
+    assert!(
+        (sf[last] / sf[last - 5] - 1.0).abs() < 1e-3,
+        "a floor: {} vs {}",
+        sf[last],
+        sf[last - 5]
+    );
+    assert!(
+        sf[last] > sw.position.bias[last],
+        "the scale factor takes over at high rates"
+    );
+}
+
 #[test]
 fn bad_requirements_and_axes_name_the_field() {
     let cases = [

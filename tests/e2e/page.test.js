@@ -234,7 +234,7 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   const heatSvg = (await grab('#size-heat-svg')).toString();
   assert.ok(heatSvg.startsWith('<svg') && heatSvg.includes('ω (rad/s)'));
   const rateSvg = (await grab('#size-rate-svg')).toString();
-  assert.ok(rateSvg.includes('budget') && rateSvg.includes('rotating'));
+  assert.ok(rateSvg.includes('budget') && rateSvg.includes('rotating, all sources') && />\s*bias\s*</.test(rateSvg), 'the rate chart splits by source');
   const ratePng = await grab('#size-rate-png');
   assert.deepEqual([...ratePng.subarray(1, 4)], [0x50, 0x4e, 0x47]);
   await page.close();

@@ -9,7 +9,7 @@ import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from
 import { loadEngine } from './engine.js';
 import { displayUnit } from './units.js';
 import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable } from './simulate.js';
-import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink } from './size.js';
+import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink, ENTERED } from './size.js';
 
 const DEBOUNCE_MS = 120;
 
@@ -145,8 +145,9 @@ async function start() {
     state.sizing = readSizing();
     const req = requirementOf(state.sizing);
     const status = $('size-status');
-    const chosen = state.sizing.cmp.slice(0, 4).map((id) => presets.find((p) => p.id === id)).filter(Boolean);
-    const inputs = [{ ...scenario, requirement: req }, ...chosen.map((p) => ({ ...withSensor(scenario, p), requirement: req }))];
+    const chosen = state.sizing.cmp.slice(0, 4)
+      .map((id) => (id === ENTERED ? { id, name: 'As entered' } : presets.find((p) => p.id === id))).filter(Boolean);
+    const inputs = [{ ...scenario, requirement: req }, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...withSensor(scenario, p), requirement: req }))];
     const token = ++sizeToken;
     let results;
     try {
@@ -179,13 +180,19 @@ async function start() {
     const w0 = Math.max(cap * 1e-4, 1e-6);
     try {
       // Error at T against the rate (log axis), and against mission time.
-      const rate = engine.sweep(scenario, `${w0}:${cap}:600`, `${T}:${T}:1`);
+      // By source: where the modulated bias gives way to what rotation leaves.
+      const rate = engine.rateSources(scenario, `${w0}:${cap}:600`);
+      const fixedS = sz.errors.fixed.position;
       const c1 = $('size-rate');
       const marker = sz.rate.omega ? Math.abs(sz.rate.omega) : undefined;
+      const ws = Array.from(rate.omega, Math.abs);
+      const parts = [['total', 'rotating, all sources', '#1b9e77'], ['bias', 'bias', '#d95f02'], ['scale_factor', 'scale factor', '#e7298a'],
+        ['misalignment', 'non-orthogonality', '#66a61e'], ['angle_error', 'angle error', '#a6761d']];
       const rateSpec = {
         title: 'Position error at T against rotation rate', x_desc: 'ω (rad/s)', y_desc: '|S|ₕ at T (m)', x_log: true,
-        lines: [{ label: 'rotating', color: '#1b9e77', x: Array.from(rate.omega, Math.abs), y: Array.from(rate.position) },
-          { label: 'fixed', color: '#7570b3', x: [w0, cap], y: [rate.fixed.position[0], rate.fixed.position[0]] }],
+        lines: [...parts.filter(([key]) => rate.position[key].some((v) => v > 0))
+          .map(([key, label, color]) => ({ label, color, x: ws, y: Array.from(rate.position[key]) })),
+        { label: 'fixed', color: '#7570b3', x: [w0, cap], y: [fixedS, fixedS] }],
         budget, marker,
       };
       engine.drawXy(c1, { ...rateSpec, scale: fit(c1) });
@@ -222,7 +229,8 @@ async function start() {
         'size-time': () => engine.xySvg({ ...timeSpec, scale: 1 }, 1000, 500),
         'size-heat': () => engine.heatmapSvg(scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: 1 }, 1000, 500),
       } };
-      const rows = chosen.map((p, i) => ({ id: p.id, name: p.name, sz: others[i] }));
+      let k = 0;
+      const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
       renderCompare($('size-compare-table'), rows);
       const c4 = $('size-compare-chart');
       if (rows.length > 0) {

@@ -18,8 +18,11 @@ const SOURCE_WORDS = {
 
 // The panel's settings, as kept in the permalink (typed text and unit ids).
 export function defaultSizing() {
-  return { p: '500', pu: 'm', v: '', vu: 'm/s', cap: '60', capu: 'rpm', cmp: ['stim300', 'adis16488'] };
+  return { p: '500', pu: 'm', v: '', vu: 'm/s', cap: '60', capu: 'rpm', cmp: [ENTERED, 'stim300', 'adis16488'] };
 }
+
+// The comparison's id for the sensor in the form.
+export const ENTERED = 'entered';
 
 export const SIZING_KEYS = { p: 'sz_p', pu: 'sz_pu', v: 'sz_v', vu: 'sz_vu', cap: 'sz_cap', capu: 'sz_capu', cmp: 'sz_cmp' };
 
@@ -33,7 +36,7 @@ export function sizingFromLink(p, presetIds) {
     if (raw === null) continue;
     if (k === 'cmp') {
       const ids = raw === '' ? [] : raw.split(',');
-      if (ids.length > 4 || ids.some((id) => !presetIds.includes(id))) return { error: 'unknown preset in the comparison' };
+      if (ids.length > 4 || ids.some((id) => id !== ENTERED && !presetIds.includes(id))) return { error: 'unknown preset in the comparison' };
       s.cmp = ids;
     } else if (UNIT_KIND[k]) {
       if (!UNITS[UNIT_KIND[k]].some((u) => u.id === raw)) return { error: `unknown unit for ${key}` };
@@ -55,7 +58,7 @@ export function buildSizePanel(root, presets, sizing) {
   root.append(numberField('size-v', 'Velocity budget at T', sizing.v, 'speed', sizing.vu));
   root.append(numberField('size-cap', 'Highest rate considered', sizing.cap, 'rate', sizing.capu));
   const box = $('size-compare');
-  for (const p of presets) {
+  for (const p of [{ id: ENTERED, name: 'Your sensor, as entered above' }, ...presets]) {
     const id = `size-cmp-${p.id}`;
     const label = el('label', { for: id });
     const cb = el('input', { type: 'checkbox', id, value: p.id });
