@@ -44,6 +44,15 @@ fn benches(c: &mut Criterion) {
             b.iter(|| rotmod::montecarlo::single(black_box(&s), sim, &plan, &mut |_, _| false))
         });
     }
+    // The sampled simulation alone, all noise terms (the run above without
+    // its analytic envelope).
+    let plan = noisy.plan(&s).unwrap();
+    g.bench_function("all_noise_without_envelope", |b| {
+        b.iter(|| {
+            let mut dec = rotmod::sim::Decimator::new(plan.steps, noisy.points);
+            rotmod::sim::run(black_box(&s), &noisy, &plan, 1, &mut dec, &mut |_| false)
+        })
+    });
     g.finish();
     // …and ten Monte Carlo runs (simulateRuns): the noiseless path once,
     // then the noise alone per run.

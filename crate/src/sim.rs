@@ -674,6 +674,16 @@ struct Channel<const N: usize> {
     rr: SVector<f64, N>,
 }
 
+/// m·diag(v), by scaling columns (a full product would multiply the zeros).
+#[inline(always)]
+fn cols<const N: usize>(m: &SMatrix<f64, N, N>, v: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+    let mut out = *m;
+    for (j, x) in v.iter().enumerate() {
+        out.column_mut(j).scale_mut(*x);
+    }
+    out
+}
+
 /// One channel's per-step noise coefficients (see `noise::Coefficients`).
 struct Drive<const N: usize> {
     decay: SVector<f64, N>,
@@ -705,24 +715,21 @@ impl<const N: usize> Channel<N> {
     #[inline(always)]
     fn step(&mut self, r0: &SMatrix<f64, N, N>, r1: &SMatrix<f64, N, N>, d: &Drive<N>, dt: f64) {
         let h = 0.5 * dt;
-        let fg = (r0 + r1 * SMatrix::from_diagonal(&d.decay)) * h;
+        let fg = (r0 + cols(r1, &d.decay)) * h;
         let fr = (r0 + r1) * h;
         let drive2 = d.drive.component_mul(&d.drive);
         let walk2 = d.walk.component_mul(&d.walk);
         let white2 = d.white.component_mul(&d.white);
         // Cov(u, u): the biases through F, and the three drives.
-        let noise = r1 * SMatrix::from_diagonal(&(drive2 + walk2)) * r1.transpose() * (h * h)
-            + r0 * SMatrix::from_diagonal(&white2) * r0.transpose();
-        let uu = fg * SMatrix::from_diagonal(&self.gg) * fg.transpose()
-            + fr * SMatrix::from_diagonal(&self.rr) * fr.transpose()
-            + noise;
+        let noise = cols(r1, &((drive2 + walk2) * (h * h))) * r1.transpose()
+            + cols(r0, &white2) * r0.transpose();
+        let uu =
+            cols(&fg, &self.gg) * fg.transpose() + cols(&fr, &self.rr) * fr.transpose() + noise;
         let vu = self.vg * fg.transpose() + self.vr * fr.transpose();
         let su = self.sg * fg.transpose() + self.sr * fr.transpose();
         // Cov(u, g'), Cov(u, r').
-        let ug = fg * SMatrix::from_diagonal(&self.gg.component_mul(&d.decay))
-            + r1 * SMatrix::from_diagonal(&drive2) * h;
-        let ur = fr * SMatrix::from_diagonal(&self.rr) + r1 * SMatrix::from_diagonal(&walk2) * h;
-        let decay = SMatrix::from_diagonal(&d.decay);
+        let ug = cols(&fg, &self.gg.component_mul(&d.decay)) + cols(r1, &(drive2 * h));
+        let ur = cols(&fr, &self.rr) + cols(r1, &(walk2 * h));
         let vv = self.vv + vu + vu.transpose() + uu;
         let vs = self.vs + self.vv * dt + vu * h + su.transpose() + vu.transpose() * dt + uu * h;
         let ss = self.ss
@@ -731,9 +738,9 @@ impl<const N: usize> Channel<N> {
             + (self.vs + self.vs.transpose()) * dt
             + (su + su.transpose()) * h
             + (vu + vu.transpose()) * (dt * h);
-        self.sg = (self.sg + self.vg * dt) * decay + ug * h;
+        self.sg = cols(&(self.sg + self.vg * dt), &d.decay) + ug * h;
         self.sr = self.sr + self.vr * dt + ur * h;
-        self.vg = self.vg * decay + ug;
+        self.vg = cols(&self.vg, &d.decay) + ug;
         self.vr += ur;
         self.vv = vv;
         self.vs = vs;

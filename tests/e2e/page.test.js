@@ -228,6 +228,8 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   const want = cliSize({ ...TABLE2, requirement: { position: 500, max_rate: 2 * Math.PI } });
   near(sizing.sizing.rate.omega, want.rate.omega, 'sizing export', 1e-9);
   assert.equal(sizing.requirement.position, 500);
+  assert.deepEqual(sizing.comparison.map((r) => r.id), ['entered', 'stim300', 'adis16488']);
+  near(sizing.comparison[0].sizing.rate.omega, want.rate.omega, 'comparison, as entered', 1e-9);
   const sweepCsv = (await grab('#sweep-export')).toString().trim().split('\n');
   assert.equal(sweepCsv[0], 'omega_rad_s,duration_s,velocity_m_s,position_m');
   assert.equal(sweepCsv.length, 1 + 200 * 200);

@@ -231,6 +231,7 @@ async function start() {
       } };
       let k = 0;
       const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
+      sized.compare = rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz }));
       renderCompare($('size-compare-table'), rows);
       const c4 = $('size-compare-chart');
       if (rows.length > 0) {
@@ -250,7 +251,7 @@ async function start() {
   $('size-panel').addEventListener('input', () => schedule());
   $('size-panel').addEventListener('change', () => schedule());
   $('size-compare').addEventListener('change', () => schedule());
-  $('size-export').addEventListener('click', () => sized && download('rotmod-sizing.json', 'application/json', JSON.stringify({ scenario: sized.scenario, requirement: sized.requirement, sizing: sized.sizing }, null, 2)));
+  $('size-export').addEventListener('click', () => sized && download('rotmod-sizing.json', 'application/json', JSON.stringify({ scenario: sized.scenario, requirement: sized.requirement, sizing: sized.sizing, comparison: sized.compare || [] }, null, 2)));
   for (const id of ['size-rate', 'size-time', 'size-heat']) {
     $(`${id}-svg`).addEventListener('click', () => sized && download(`${id}.svg`, 'image/svg+xml', sized.svg[id]()));
     $(`${id}-png`).addEventListener('click', async () => download(`${id}.png`, 'image/png', await chartPng(id)));
