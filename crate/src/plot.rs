@@ -479,6 +479,41 @@ fn unit_scale() -> f64 {
 /// The most points all lines of one chart may hold together.
 pub const MAX_LINE_POINTS: usize = 2_000_000;
 
+/// Checks a chart's lines, given as (colour, abscissae, values): as many of
+/// each (`names` says what they are called), a #RRGGBB colour, and at most
+/// `max` points in all; returns the colours.
+pub(crate) fn line_colors(
+    lines: &[(&str, usize, usize)],
+    names: (&str, &str),
+    max: usize,
+) -> Result<Vec<RGBColor>, Error> {
+    let total: usize = lines.iter().map(|l| l.1).sum();
+    if total > max {
+        return Err(Error::field(
+            "chart.lines",
+            format!("{total} points; allowed: at most {max}"),
+        ));
+    }
+    lines
+        .iter()
+        .enumerate()
+        .map(|(i, &(color, a, b))| {
+            if a != b {
+                return Err(Error::field(
+                    &format!("chart.lines[{i}]"),
+                    format!("{a} {} but {b} {}", names.0, names.1),
+                ));
+            }
+            parse_color(color).ok_or_else(|| {
+                Error::field(
+                    &format!("chart.lines[{i}].color"),
+                    format!("{color:?} is not #RRGGBB"),
+                )
+            })
+        })
+        .collect()
+}
+
 pub(crate) fn parse_color(c: &str) -> Option<RGBColor> {
     let hex = c.strip_prefix('#')?;
     if hex.len() != 6 {
@@ -503,28 +538,12 @@ where
             format!("{} is out of range; allowed: > 0 s", chart.duration),
         ));
     }
-    let total: usize = chart.lines.iter().map(|l| l.t.len()).sum();
-    if total > MAX_LINE_POINTS {
-        return Err(Error::field(
-            "chart.lines",
-            format!("{total} points; allowed: at most {MAX_LINE_POINTS}"),
-        ));
-    }
-    let mut colors = Vec::with_capacity(chart.lines.len());
-    for (i, l) in chart.lines.iter().enumerate() {
-        if l.t.len() != l.v.len() {
-            return Err(Error::field(
-                &format!("chart.lines[{i}]"),
-                format!("{} times but {} values", l.t.len(), l.v.len()),
-            ));
-        }
-        colors.push(parse_color(&l.color).ok_or_else(|| {
-            Error::field(
-                &format!("chart.lines[{i}].color"),
-                format!("{:?} is not #RRGGBB", l.color),
-            )
-        })?);
-    }
+    let shape: Vec<(&str, usize, usize)> = chart
+        .lines
+        .iter()
+        .map(|l| (l.color.as_str(), l.t.len(), l.v.len()))
+        .collect();
+    let colors = line_colors(&shape, ("times", "values"), MAX_LINE_POINTS)?;
     let finite = chart
         .lines
         .iter()

@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::plot::{chart_error, check_scale, log_tick, parse_color};
+use crate::plot::{chart_error, check_scale, line_colors, log_tick};
 use crate::size::Sweep;
 
 /// One line of an x–y chart (SI values); non-positive values are skipped
@@ -80,28 +80,12 @@ where
     DB::ErrorType: 'static,
 {
     check_scale(chart.scale)?;
-    let total: usize = chart.lines.iter().map(|l| l.x.len()).sum();
-    if total > MAX_XY_POINTS {
-        return Err(Error::field(
-            "chart.lines",
-            format!("{total} points; allowed: at most {MAX_XY_POINTS}"),
-        ));
-    }
-    let mut colors = Vec::new();
-    for (i, l) in chart.lines.iter().enumerate() {
-        if l.x.len() != l.y.len() {
-            return Err(Error::field(
-                &format!("chart.lines[{i}]"),
-                format!("{} x values but {} y values", l.x.len(), l.y.len()),
-            ));
-        }
-        colors.push(parse_color(&l.color).ok_or_else(|| {
-            Error::field(
-                &format!("chart.lines[{i}].color"),
-                format!("{:?} is not #RRGGBB", l.color),
-            )
-        })?);
-    }
+    let shape: Vec<(&str, usize, usize)> = chart
+        .lines
+        .iter()
+        .map(|l| (l.color.as_str(), l.x.len(), l.y.len()))
+        .collect();
+    let colors = line_colors(&shape, ("x values", "y values"), MAX_XY_POINTS)?;
     let (x0, x1) = range_of(chart.lines.iter().flat_map(|l| l.x.iter()), chart.x_log);
     let (y0, y1) = range_of(
         chart
