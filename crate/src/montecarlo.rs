@@ -9,7 +9,7 @@ use serde::Serialize;
 use crate::closed_form::Nav;
 use crate::error::Error;
 use crate::scenario::Scenario;
-use crate::sim::{self, Decimator, Grid, Plan, Simulation};
+use crate::sim::{self, Curve, Curves, Decimator, Grid, Plan, Simulation};
 
 /// Six series over the grid: V x, y, z then S x, y, z.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -56,14 +56,42 @@ pub struct Stats {
     pub at_end: Spread,
     /// V(T), S(T) of every run.
     pub distribution: Vec<Nav>,
+    /// The same statistics as plot-faithful curves (see `Faithful`).
+    pub curves: Faithful,
+}
+
+/// A band about a path: two curves at the path's times.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Band {
+    pub low: Curves,
+    pub high: Curves,
+}
+
+/// Monte Carlo curves that keep the oscillation: at grid times alone the
+/// mean of a turning platform's V aliases (hundreds of turns, a few hundred
+/// points). Every run is the shared noiseless path plus its noise, and the
+/// noise statistics vary slowly; so each curve is the noiseless path,
+/// decimated by min/max per bucket, plus the statistic's noise part (the
+/// statistic minus the noiseless path at the grid times), interpolated
+/// linearly to the path's times. The envelope curves are mean ± analytic 1σ.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Faithful {
+    pub mean: Curves,
+    pub p05: Curves,
+    pub p95: Curves,
+    pub envelope_low: Curves,
+    pub envelope_high: Curves,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Single {
-    pub curves: sim::Curves,
+    pub curves: Curves,
     /// The noise's analytic 1σ at `envelope_t` (empty without noise).
     pub envelope_t: Vec<f64>,
     pub envelope: Series6,
+    /// The noiseless path ∓ 1σ as plot-faithful curves (with noise only):
+    /// where the sample path should stay about two thirds of the time.
+    pub band: Option<Band>,
     #[serde(rename = "final")]
     pub at_end: Nav,
 }
@@ -119,19 +147,29 @@ pub fn single(
         progress(k as f64, total)
     })
     .ok_or_else(cancelled)?;
-    let (envelope_t, envelope) = if sim.noise.is_zero() {
-        (vec![], Series6::from_rows(&[]))
+    let (envelope_t, envelope, band) = if sim.noise.is_zero() {
+        (vec![], Series6::from_rows(&[]), None)
     } else {
         let n = sim.points.min(1000);
-        (
-            grid_times(plan, n, scn.duration),
-            Series6::from_rows(&sim::envelope(scn, sim, plan, n)),
-        )
+        let t = grid_times(plan, n, scn.duration);
+        let rows = sim::envelope(scn, sim, plan, n);
+        // ±1σ about the noiseless path, decimated like the sample path.
+        let quiet = Simulation {
+            noise: Default::default(),
+            ..sim.clone()
+        };
+        let mut path = Decimator::new(plan.steps, sim.points);
+        let _ = sim::run(scn, &quiet, plan, 0, &mut path, &mut |_| false);
+        let path = path.finish();
+        let low = along(&path, &t, &|j, c| -rows[j][c]);
+        let high = along(&path, &t, &|j, c| rows[j][c]);
+        (t, Series6::from_rows(&rows), Some(Band { low, high }))
     };
     Ok(Single {
         curves: dec.finish(),
         envelope_t,
         envelope,
+        band,
         at_end: end,
     })
 }
@@ -205,6 +243,85 @@ pub fn grid_times(plan: &Plan, points: usize, duration: f64) -> Vec<f64> {
 
 /// Mean, sample standard deviation and the 5 / 95 % quantiles (linear
 /// interpolation between order statistics) per grid point and component.
+/// The statistics of `runs`' output: runs the noiseless path once more (at
+/// the grid and decimated), propagates the analytic envelope, and builds the
+/// grid statistics and their plot-faithful curves.
+pub fn summarise(
+    scn: &Scenario,
+    sim: &Simulation,
+    plan: &Plan,
+    values: &[f64],
+    finals: Vec<Nav>,
+) -> Stats {
+    let envelope = sim::envelope(scn, sim, plan, sim.points);
+    let t = grid_times(plan, sim.points, scn.duration);
+    let quiet = Simulation {
+        noise: Default::default(),
+        ..sim.clone()
+    };
+    let (mut grid, mut dec) = (
+        Grid::new(plan.steps, sim.points),
+        Decimator::new(plan.steps, sim.points),
+    );
+    // Cannot be cancelled (the closure never asks), so it always ends.
+    let _ = sim::run(
+        scn,
+        &quiet,
+        plan,
+        0,
+        &mut sim::Both(&mut grid, &mut dec),
+        &mut |_| false,
+    );
+    let mut st = statistics(t, values, finals, sim.points, &envelope);
+    st.curves = faithful(&st, &grid.values, &dec.finish());
+    st
+}
+
+/// The decimated path moved at each of its times by `offset(j, c)`, a
+/// slowly varying quantity known at the grid times `t` (≥ 2 of them;
+/// component c: V x, y, z, S x, y, z), interpolated linearly in between.
+fn along(path: &Curves, t: &[f64], offset: &dyn Fn(usize, usize) -> f64) -> Curves {
+    let curve = |c: usize, p: &Curve| {
+        let v =
+            p.t.iter()
+                .zip(&p.v)
+                .map(|(&x, &v)| {
+                    // The grid bucket holding x (grid times ascend from 0 to T).
+                    let j = t.partition_point(|&g| g <= x).clamp(1, t.len() - 1) - 1;
+                    let span = t[j + 1] - t[j];
+                    let f = if span > 0.0 {
+                        ((x - t[j]) / span).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    v + offset(j, c) + f * (offset(j + 1, c) - offset(j, c))
+                })
+                .collect();
+        Curve { t: p.t.clone(), v }
+    };
+    Curves {
+        velocity: std::array::from_fn(|a| curve(a, &path.velocity[a])),
+        position: std::array::from_fn(|a| curve(3 + a, &path.position[a])),
+    }
+}
+
+/// `Faithful` from the grid statistics, the noiseless path at the grid and
+/// the decimated noiseless path.
+fn faithful(st: &Stats, det: &[[f64; 6]], path: &Curves) -> Faithful {
+    let shifted = |stat: &Series6, sigma: f64| {
+        along(path, &st.t, &|j, c| {
+            stat.column(c)[j] + sigma * st.envelope.column(c)[j] - det[j][c]
+        })
+    };
+    Faithful {
+        mean: shifted(&st.mean, 0.0),
+        p05: shifted(&st.p05, 0.0),
+        p95: shifted(&st.p95, 0.0),
+        envelope_low: shifted(&st.mean, -1.0),
+        envelope_high: shifted(&st.mean, 1.0),
+    }
+}
+
 pub fn statistics(
     t: Vec<f64>,
     values: &[f64],
@@ -275,6 +392,13 @@ pub fn statistics(
             },
         },
         distribution: finals,
+        curves: Faithful {
+            mean: Curves::empty(),
+            p05: Curves::empty(),
+            p95: Curves::empty(),
+            envelope_low: Curves::empty(),
+            envelope_high: Curves::empty(),
+        },
     }
 }
 
@@ -334,10 +458,8 @@ fn simulate_main(scn: &Scenario, sim: &Simulation, progress: Progress) -> Result
         return single(scn, sim, &plan, progress).map(|one| Output::Single(Box::new(one)));
     }
     let (values, finals) = runs(scn, sim, &plan, 0, sim.runs, progress)?;
-    let envelope = sim::envelope(scn, sim, &plan, sim.points);
-    let t = grid_times(&plan, sim.points, scn.duration);
-    Ok(Output::MonteCarlo(Box::new(statistics(
-        t, &values, finals, sim.points, &envelope,
+    Ok(Output::MonteCarlo(Box::new(summarise(
+        scn, sim, &plan, &values, finals,
     ))))
 }
 

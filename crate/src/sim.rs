@@ -507,6 +507,19 @@ pub struct Curves {
     pub position: [Curve; 3],
 }
 
+impl Curves {
+    pub fn empty() -> Curves {
+        let none = || Curve {
+            t: vec![],
+            v: vec![],
+        };
+        Curves {
+            velocity: std::array::from_fn(|_| none()),
+            position: std::array::from_fn(|_| none()),
+        }
+    }
+}
+
 pub struct Decimator {
     steps: u64,
     buckets: u64,
@@ -639,6 +652,17 @@ impl Sink for Grid {
                 u64::MAX
             };
         }
+    }
+}
+
+/// Two sinks fed the same samples.
+pub struct Both<'a, A: Sink, B: Sink>(pub &'a mut A, pub &'a mut B);
+
+impl<A: Sink, B: Sink> Sink for Both<'_, A, B> {
+    #[inline(always)]
+    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
+        self.0.sample(k, t, v, s);
+        self.1.sample(k, t, v, s);
     }
 }
 

@@ -313,10 +313,8 @@ pub fn simulation_stats(
             position: nalgebra::Vector3::new(c[3], c[4], c[5]),
         })
         .collect();
-    let envelope = crate::sim::envelope(&s, &sim, &plan, sim.points);
-    let t = crate::montecarlo::grid_times(&plan, sim.points, s.duration);
-    to_js(&crate::montecarlo::statistics(
-        t, &values, finals, sim.points, &envelope,
+    to_js(&crate::montecarlo::summarise(
+        &s, &sim, &plan, &values, finals,
     ))
 }
 

@@ -605,3 +605,123 @@ fn scheme_comparison_reports_each_scheme_at_t() {
         "simulation.compare[0].rate: 1000000000 is out of range; allowed: |value| ≤ 1e4 rad/s"
     );
 }
+
+/// Monte Carlo curves keep the oscillation a grid would alias (60 turns on
+/// 50 points): the faithful mean reaches the closed form's peak and follows
+/// the noiseless path's decimation; bands and envelopes sit either side.
+#[test]
+fn monte_carlo_curves_keep_the_oscillation() {
+    let s = Scenario {
+        duration: 600.0,
+        ..Scenario::table2()
+    };
+    let sim = Simulation {
+        noise: Noise {
+            vrw: [1e-4; 3],
+            ..Default::default()
+        },
+        runs: 40,
+        points: 50,
+        ..settings(20.0, continuous(&s))
+    };
+    let Output::MonteCarlo(st) = montecarlo::simulate(&s, &sim, &mut |_, _| false)
+        .unwrap()
+        .result
+    else {
+        panic!("runs")
+    };
+    let peak = predict(&s).max_abs.velocity.x;
+    let c = &st.curves;
+    let faithful = c.mean.velocity[0]
+        .v
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(
+        (faithful / peak - 1.0).abs() < 0.05,
+        "faithful {faithful} vs peak {peak}"
+    );
+    assert!(c.mean.velocity[0].v.len() <= 50 && c.mean.velocity[0].v.len() > 40);
+    // It is the noiseless path's min/max decimation, moved by the noise's
+    // mean (40 runs of 1e-4 m/s/√s over 600 s: ~4e-4 m/s at 1σ).
+    let quiet = Simulation {
+        noise: Noise::default(),
+        runs: 1,
+        ..sim.clone()
+    };
+    let plan = quiet.plan(&s).unwrap();
+    let one = montecarlo::single(&s, &quiet, &plan, &mut |_, _| false).unwrap();
+    let path = &one.curves.velocity[0];
+    assert_eq!(path.t, c.mean.velocity[0].t);
+    for (a, b) in path.v.iter().zip(&c.mean.velocity[0].v) {
+        assert!((a - b).abs() < 2e-3, "{a} vs {b}");
+    }
+    for a in 0..3 {
+        for (curves, lo, hi) in [
+            (&c.mean.position[a], &c.p05.position[a], &c.p95.position[a]),
+            (
+                &c.mean.velocity[a],
+                &c.envelope_low.velocity[a],
+                &c.envelope_high.velocity[a],
+            ),
+        ] {
+            for i in 0..curves.v.len() {
+                assert!(
+                    lo.v[i] <= curves.v[i] + 1e-12 && curves.v[i] <= hi.v[i] + 1e-12,
+                    "axis {a} point {i}"
+                );
+                assert_eq!(lo.t[i], curves.t[i]);
+            }
+        }
+    }
+}
+
+/// One noisy run's band is the noiseless path's decimation ∓ the analytic
+/// 1σ: centred on that path, as wide as 2σ, and widening with time.
+#[test]
+fn single_run_band_is_the_noiseless_path_plus_minus_sigma() {
+    let s = Scenario {
+        duration: 600.0,
+        ..Scenario::table2()
+    };
+    let noisy = Simulation {
+        noise: Noise {
+            vrw: [1e-3; 3],
+            ..Default::default()
+        },
+        points: 60,
+        ..settings(20.0, continuous(&s))
+    };
+    let plan = noisy.plan(&s).unwrap();
+    let one = montecarlo::single(&s, &noisy, &plan, &mut |_, _| false).unwrap();
+    let band = one.band.expect("noisy");
+    let quiet = Simulation {
+        noise: Noise::default(),
+        ..noisy.clone()
+    };
+    let path = montecarlo::single(&s, &quiet, &plan, &mut |_, _| false)
+        .unwrap()
+        .curves;
+    assert!(montecarlo::single(&s, &quiet, &plan, &mut |_, _| false)
+        .unwrap()
+        .band
+        .is_none());
+    let (lo, hi, p) = (
+        &band.low.position[0],
+        &band.high.position[0],
+        &path.position[0],
+    );
+    assert_eq!(lo.t, p.t);
+    for i in 0..p.v.len() {
+        assert!((0.5 * (lo.v[i] + hi.v[i]) - p.v[i]).abs() <= 1e-12 * p.v[i].abs().max(1.0));
+    }
+    let width = |i: usize| hi.v[i] - lo.v[i];
+    let last = p.v.len() - 1;
+    // White noise: σ_S(T) = vrw·T^{3/2}/√3 for the trapezoid's fine steps.
+    let want = 2.0 * 1e-3 * 600f64.powf(1.5) / 3f64.sqrt();
+    assert!(
+        (width(last) / want - 1.0).abs() < 0.02,
+        "{} vs {want}",
+        width(last)
+    );
+    assert!(width(last / 2) < 0.5 * width(last));
+}

@@ -228,21 +228,25 @@ export function linesFor(result, exact, quantity, axis) {
   if (result.single) {
     const c = result.single.curves[quantity][axis];
     lines.push({ label: `sample path ${a}`, color: COLORS.path, dashed: false, t: c.t, v: c.v });
-    const env = result.single.envelope[quantity][axis];
-    if (env.length) {
-      const t = result.single.envelope_t;
-      lines.push({ label: '±1σ (analytic, about the closed form)', color: COLORS.envelope, dashed: true, t, v: env });
-      lines.push({ label: '', color: COLORS.envelope, dashed: true, t, v: env.map((x) => -x) });
+    const band = result.single.band;
+    if (band) {
+      // The library's ±1σ about the noiseless path, decimated like the path.
+      for (const [label, curves] of [['±1σ (analytic, about the noiseless path)', band.low], ['', band.high]]) {
+        const b = curves[quantity][axis];
+        lines.push({ label, color: COLORS.envelope, dashed: true, t: b.t, v: b.v });
+      }
     }
   } else {
-    const s = result.stats;
-    const mean = s.mean[quantity][axis];
-    const env = s.envelope[quantity][axis];
-    lines.push({ label: `Monte Carlo mean ${a}`, color: COLORS.mean, dashed: false, t: s.t, v: mean });
-    lines.push({ label: '5 % / 95 %', color: COLORS.band, dashed: true, t: s.t, v: s.p05[quantity][axis] });
-    lines.push({ label: '', color: COLORS.band, dashed: true, t: s.t, v: s.p95[quantity][axis] });
-    lines.push({ label: 'mean ± 1σ (analytic)', color: COLORS.envelope, dashed: true, t: s.t, v: mean.map((m, i) => m + env[i]) });
-    lines.push({ label: '', color: COLORS.envelope, dashed: true, t: s.t, v: mean.map((m, i) => m - env[i]) });
+    // The library's plot-faithful curves: the noiseless path's min/max
+    // decimation plus each statistic's noise part (grid times alone alias).
+    const c = result.stats.curves;
+    const pick = (curves) => curves[quantity][axis];
+    const line = (label, color, dashed, curve) => lines.push({ label, color, dashed, t: curve.t, v: curve.v });
+    line(`Monte Carlo mean ${a}`, COLORS.mean, false, pick(c.mean));
+    line('5 % / 95 %', COLORS.band, true, pick(c.p05));
+    line('', COLORS.band, true, pick(c.p95));
+    line('mean ± 1σ (analytic)', COLORS.envelope, true, pick(c.envelope_low));
+    line('', COLORS.envelope, true, pick(c.envelope_high));
   }
   return lines;
 }
