@@ -160,11 +160,19 @@ test('editing a field updates results, charts and the permalink, which round-tri
   assert.equal(await page.inputValue('#preset'), '', 'an edit leaves the preset');
   await page.waitForFunction((d) => Number(document.getElementById('chart-position-zoom').dataset.drawn) > d, drawn);
   assert.notEqual(await canvas(), pixelsBefore, 'the chart changed');
+  // The simulation panel's settings go in the link too.
+  await page.selectOption('#sim-scheme-preset', 'four');
+  await page.fill('#sim-runs', '123');
+  await page.waitForFunction(() => window.location.hash.includes('sim_runs=123'));
+  const scheme = await page.inputValue('#sim-scheme');
   // Round trip.
   const url = page.url();
   assert.ok(url.includes('omega=1.26'), url);
   const again = await open(url);
   assert.equal(await again.page.inputValue('#in-omega'), '1.26');
+  assert.equal(await again.page.inputValue('#sim-runs'), '123');
+  assert.equal(await again.page.inputValue('#sim-scheme-preset'), 'four');
+  assert.equal(await again.page.inputValue('#sim-scheme'), scheme);
   near(await value(again.page, 'rotating.position.z'), want.rotating.position[2], 'from the permalink');
   assert.deepEqual([...log.errors, ...again.log.errors], []);
   await again.page.close();

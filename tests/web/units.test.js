@@ -3,6 +3,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity } from '../../web/js/units.js';
 import { defaultState, fromLink, toLink, scenarioOf } from '../../web/js/state.js';
+import { simFromLink } from '../../web/js/simulate.js';
 
 test('every unit converts both ways', () => {
   for (const [kind, list] of Object.entries(UNITS)) {
@@ -77,4 +78,27 @@ test('a permalink round-trips and a bad one is refused with a reason', () => {
     good.replace(/&T=[^&]*/, ''),
   ];
   for (const b of bad) assert.ok(fromLink(`#${b}`).error, b);
+});
+
+test('the simulation settings in a link are read strictly', () => {
+  const entries = {
+    sim_preset: 'four', sim_scheme: '{"kind":"indexed","angles":[0,3.14],"dwell":30}', sim_rate: '50', sim_runs: '123', sim_seed: '7', sim_points: '300',
+    sim_vrw: '0.06', sim_vrw_u: 'm/s/rth', sim_bi: '50', sim_bi_u: 'ug', sim_bi_tau: '100', sim_bi_tau_u: 's',
+    sim_brw: '0', sim_brw_u: 'ug/rts', sim_tilt_x: '10', sim_tilt_x_u: 'arcsec', sim_tilt_z: '0', sim_tilt_z_u: 'arcsec',
+  };
+  const link = (over) => new URLSearchParams({ ...entries, ...over });
+  assert.deepEqual(simFromLink(link({})).sim, entries);
+  assert.equal(simFromLink(new URLSearchParams('v=1')).sim, null, 'older links have none');
+  for (const over of [{ sim_runs: 'many' }, { sim_vrw_u: 'furlong' }, { sim_preset: 'spiral' }, { sim_scheme: '<script>' }, { sim_scheme: '[1,2]' }, { sim_scheme: 'x'.repeat(5000) }]) {
+    assert.ok(simFromLink(link(over)).error, JSON.stringify(over).slice(0, 60));
+  }
+  const partial = link({});
+  partial.delete('sim_seed');
+  assert.match(simFromLink(partial).error, /missing sim_seed/);
+  // And the whole link accepts them next to the calculator's entries.
+  const st = defaultState();
+  st.sim = entries;
+  const back = fromLink(`#${toLink(st)}`);
+  assert.equal(back.error, undefined);
+  assert.deepEqual(simFromLink(back.params).sim, entries);
 });

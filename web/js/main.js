@@ -8,7 +8,7 @@ import { Charts, CHARTS } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from './export.js';
 import { loadEngine } from './engine.js';
 import { displayUnit } from './units.js';
-import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable } from './simulate.js';
+import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable, simSettings, simFromLink, applySimSettings } from './simulate.js';
 import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink, ENTERED } from './size.js';
 
 const DEBOUNCE_MS = 120;
@@ -128,7 +128,7 @@ async function start() {
     renderBreakdown($('table-breakdown'), prediction);
     charts.update(scenario, state.log);
     sizeIt(scenario);
-    history.replaceState(null, '', `${window.location.pathname}${window.location.search}#${toLink(state)}`);
+    writeLink();
     document.body.dataset.computed = String(Number(document.body.dataset.computed || 0) + 1);
   }
 
@@ -266,6 +266,11 @@ async function start() {
     download('rotmod-sweep.csv', 'text/csv', `${lines.join('\n')}\n`);
   });
 
+  function writeLink() {
+    state.sim = simSettings();
+    history.replaceState(null, '', `${window.location.pathname}${window.location.search}#${toLink(state)}`);
+  }
+
   let timer = 0;
   function schedule() {
     clearTimeout(timer);
@@ -328,6 +333,14 @@ async function start() {
   };
   $('sim-scheme-preset').addEventListener('change', fillScheme);
   fillScheme();
+  if (link.params) {
+    const sim = simFromLink(link.params);
+    if (sim.error) notice(`This link could not be read (${sim.error}); showing the default simulation settings.`, 'error');
+    else if (sim.sim) applySimSettings(sim.sim);
+  }
+  // The panel's settings go in the permalink as they are edited.
+  $('sim-panel').addEventListener('input', writeLink);
+  $('sim-panel').addEventListener('change', writeLink);
   const runner = new Runner('js/sim-worker.js');
   let simResult = null;
   let simScenario = null;

@@ -104,6 +104,78 @@ export function buildPanel(root) {
   root.append(grid);
 }
 
+// --- the panel in the permalink ---------------------------------------------
+
+// Each field as the link keeps it: the typed text, and its unit where it has one.
+const SIM_LINK = [
+  { id: 'sim-scheme-preset', key: 'sim_preset', choice: Object.keys(SCHEMES) },
+  { id: 'sim-scheme', key: 'sim_scheme', json: true },
+  { id: 'sim-rate', key: 'sim_rate' },
+  { id: 'sim-runs', key: 'sim_runs' },
+  { id: 'sim-seed', key: 'sim_seed' },
+  { id: 'sim-points', key: 'sim_points' },
+  ...NOISE_FIELDS.map((f) => ({ id: f.id, key: f.id.replace(/-/g, '_'), kind: f.kind })),
+  { id: 'sim-tilt-x', key: 'sim_tilt_x', kind: 'angle' },
+  { id: 'sim-tilt-z', key: 'sim_tilt_z', kind: 'angle' },
+];
+
+export const SIM_KEYS = SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key]));
+
+// The longest scheme text a link may carry.
+const MAX_SCHEME_TEXT = 4000;
+
+// The panel's settings as link entries {key: text}.
+export function simSettings() {
+  const out = {};
+  for (const f of SIM_LINK) {
+    out[f.key] = $(f.id).value;
+    if (f.kind) out[`${f.key}_u`] = $(`${f.id}-unit`).value;
+  }
+  return out;
+}
+
+export function simToLink(settings, params) {
+  for (const [k, v] of Object.entries(settings)) params.set(k, v);
+}
+
+// Reads the panel's entries strictly: numbers, listed units and schemes, a
+// scheme that is JSON. {sim: null} when the link has none of them (older links).
+export function simFromLink(params) {
+  if (!SIM_KEYS.some((k) => params.has(k))) return { sim: null };
+  const sim = {};
+  for (const f of SIM_LINK) {
+    const raw = params.get(f.key);
+    if (raw === null) return { error: `missing ${f.key}` };
+    if (f.choice) {
+      if (!f.choice.includes(raw)) return { error: `unknown ${f.key}` };
+    } else if (f.json) {
+      let parsed = null;
+      try {
+        parsed = raw.length <= MAX_SCHEME_TEXT ? JSON.parse(raw) : null;
+      } catch {
+        parsed = null;
+      }
+      if (parsed === null || typeof parsed !== 'object' || Array.isArray(parsed)) return { error: `${f.key} is not a scheme object` };
+    } else if (!Number.isFinite(parseNumber(raw))) {
+      return { error: `${f.key} is not a number` };
+    }
+    sim[f.key] = raw.trim();
+    if (f.kind) {
+      const u = params.get(`${f.key}_u`);
+      if (!UNITS[f.kind].some((x) => x.id === u)) return { error: `unknown unit for ${f.key}` };
+      sim[`${f.key}_u`] = u;
+    }
+  }
+  return { sim };
+}
+
+export function applySimSettings(sim) {
+  for (const f of SIM_LINK) {
+    $(f.id).value = sim[f.key];
+    if (f.kind) $(`${f.id}-unit`).value = sim[`${f.key}_u`];
+  }
+}
+
 // Sets the noise fields from a preset's datasheet figures (SI → field units).
 export function applyNoisePreset(fields) {
   const set = (id, kind, si) => {

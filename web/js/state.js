@@ -3,6 +3,7 @@
 
 import { UNITS, parseNumber, toSI } from './units.js';
 import { SIZING_KEYS, defaultSizing, sizingToLink } from './size.js';
+import { SIM_KEYS, simToLink } from './simulate.js';
 
 // Every input: its key in the state and the link, kind of unit, and where it
 // goes in the library's scenario JSON (path), so an error path finds its field.
@@ -35,6 +36,8 @@ export function defaultState() {
     log: false,
     preset: 'paper-table2',
     sizing: defaultSizing(),
+    // The simulation panel's entries (simulate.js), once the panel exists.
+    sim: null,
   };
 }
 
@@ -76,6 +79,7 @@ export function toLink(state) {
   p.set('model', state.model);
   if (state.log) p.set('log', '1');
   sizingToLink(state.sizing, p);
+  if (state.sim) simToLink(state.sim, p);
   return p.toString();
 }
 
@@ -90,7 +94,7 @@ export function fromLink(hash) {
   const p = new URLSearchParams(text);
   const state = defaultState();
   state.preset = '';
-  const known = new Set(['v', 'model', 'log', 'embed', ...FIELDS.map((f) => f.key), ...Object.keys(GROUPS).map((g) => `${g}_u`), ...Object.values(SIZING_KEYS)]);
+  const known = new Set(['v', 'model', 'log', 'embed', ...FIELDS.map((f) => f.key), ...Object.keys(GROUPS).map((g) => `${g}_u`), ...Object.values(SIZING_KEYS), ...SIM_KEYS]);
   for (const key of p.keys()) {
     if (!known.has(key)) return { error: `unknown entry “${key.slice(0, 40)}”` };
   }
