@@ -21,7 +21,9 @@ fn benches(c: &mut Criterion) {
         tilt: [1e-5, 0.0],
         seed: 1,
         runs: 1,
-        points: 4,
+        // As many points as the page draws: the envelope and decimation
+        // are paid per point.
+        points: 1000,
         compare: vec![],
     };
     let noisy = Simulation {

@@ -389,9 +389,13 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
     assert!(sigma[3] < 0.2 * sigma[2], "Gauss–Markov: {sigma:?}");
 }
 
-/// The envelope's blockwise propagation against the plain dense one: the
+/// The envelope's propagation (platform frame, whole grid intervals at a
+/// time through constant-rate segments) against the plain dense one: the
 /// 12-state system (V, S, Gauss–Markov and random-walk bias, three axes
-/// each) as `P ← F·P·Fᵀ + G·Gᵀ`, F and G built from the 3 × 3 rotations.
+/// each) in the navigation frame as `P ← F·P·Fᵀ + G·Gᵀ` at every sample, F
+/// and G built from the 3 × 3 rotations. The schemes cover each path: a
+/// fixed platform, constant rates of both signs with boundaries between
+/// samples, ramps, dwells and bang-bang transitions.
 #[test]
 fn envelope_equals_the_dense_covariance_propagation() {
     use nalgebra::{Matrix3, SMatrix};
@@ -403,9 +407,24 @@ fn envelope_equals_the_dense_covariance_propagation() {
         bias_random_walk: [1e-5, 3e-5, 2e-5],
     };
     let schemes = [
+        Scheme::Fixed,
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
         Scheme::Continuous {
             rate: 0.63,
             acceleration: Some(0.2),
+        },
+        Scheme::Reversing {
+            rate: 0.63,
+            turns: 1.5,
+            acceleration: None,
+        },
+        Scheme::Reversing {
+            rate: 1.1,
+            turns: 2.0,
+            acceleration: Some(0.5),
         },
         Scheme::Indexed {
             angles: vec![0.0, PI, 0.5 * PI, 1.5 * PI],

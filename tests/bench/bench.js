@@ -6,7 +6,7 @@ const SCENARIO = {
   bias: [0.023, 0, 0.013], scale_factor: [3e-4, 2e-4, -1e-4], misalignment: { xz: 1e-4 },
   angle_error: 1e-4, omega: 0.63, duration: 100, specific_force: [0, 9.80665, 0],
 };
-const SIM = { sample_rate: 10000, rotation: { kind: 'continuous', rate: 0.63 }, tilt: [1e-5, 0], seed: 1, runs: 1, points: 4 };
+const SIM = { sample_rate: 10000, rotation: { kind: 'continuous', rate: 0.63 }, tilt: [1e-5, 0], seed: 1, runs: 1, points: 1000 };
 const NOISE = { vrw: [1e-3, 1e-3, 1e-3], bias_instability: [5e-4, 5e-4, 5e-4], correlation_time: [300, 300, 300], bias_random_walk: [1e-6, 1e-6, 1e-6] };
 
 // The fastest of `reps` timed calls, after three untimed ones: V8 starts
