@@ -143,27 +143,29 @@ pub fn single(
 ) -> Result<Single, Error> {
     let total = plan.steps as f64;
     let mut dec = Decimator::new(plan.steps, sim.points);
-    let end = sim::run(scn, sim, plan, sim.seed, &mut dec, &mut |k| {
-        progress(k as f64, total)
-    })
-    .ok_or_else(cancelled)?;
-    let (envelope_t, envelope, band) = if sim.noise.is_zero() {
-        (vec![], Series6::from_rows(&[]), None)
+    let mut cancel = |k: u64| progress(k as f64, total);
+    // A noisy run also integrates its noiseless path, in the same loop, for
+    // the band.
+    let (end, path) = if sim.noise.is_zero() {
+        let end = sim::run(scn, sim, plan, sim.seed, &mut dec, &mut cancel);
+        (end, None)
     } else {
-        let n = sim.points.min(1000);
-        let t = grid_times(plan, n, scn.duration);
-        let rows = sim::envelope(scn, sim, plan, n);
-        // ±1σ about the noiseless path, decimated like the sample path.
-        let quiet = Simulation {
-            noise: Default::default(),
-            ..sim.clone()
-        };
         let mut path = Decimator::new(plan.steps, sim.points);
-        let _ = sim::run(scn, &quiet, plan, 0, &mut path, &mut |_| false);
-        let path = path.finish();
-        let low = along(&path, &t, &|j, c| -rows[j][c]);
-        let high = along(&path, &t, &|j, c| rows[j][c]);
-        (t, Series6::from_rows(&rows), Some(Band { low, high }))
+        let end = sim::run_split(scn, sim, plan, sim.seed, &mut dec, &mut path, &mut cancel);
+        (end, Some(path.finish()))
+    };
+    let end = end.ok_or_else(cancelled)?;
+    let (envelope_t, envelope, band) = match path {
+        None => (vec![], Series6::from_rows(&[]), None),
+        Some(path) => {
+            let n = sim.points.min(1000);
+            let t = grid_times(plan, n, scn.duration);
+            let rows = sim::envelope(scn, sim, plan, n);
+            // ±1σ about the noiseless path, decimated like the sample path.
+            let low = along(&path, &t, &|j, c| -rows[j][c]);
+            let high = along(&path, &t, &|j, c| rows[j][c]);
+            (t, Series6::from_rows(&rows), Some(Band { low, high }))
+        }
     };
     Ok(Single {
         curves: dec.finish(),

@@ -257,47 +257,50 @@ impl Processes {
     /// Normals one step consumes: one per active white, Gauss–Markov and
     /// random-walk term.
     pub fn draws_per_step(&self) -> usize {
-        let c = &self.coefficients;
-        (0..3)
-            .map(|i| {
-                (c.white[i] > 0.0) as usize
-                    + (c.drive[i] > 0.0) as usize
-                    + (c.walk[i] > 0.0) as usize
-            })
-            .sum()
+        self.slots().iter().filter(|&&x| x).count()
     }
 
-    /// Advances one step with `z` (`draws_per_step` standard normals: white
-    /// terms first, then each axis's Gauss–Markov and random-walk drive);
-    /// returns the step's white velocity increment (m/s) and the new bias
-    /// (m/s²), platform frame. (Returned, not re-read from `self`: the hot
-    /// loop then keeps them in registers.)
-    #[inline(always)]
-    pub fn step(&mut self, z: &[f64]) -> ([f64; 3], [f64; 3]) {
+    /// Which of a step's `SLOTS` normals are drawn, in stream order: the
+    /// three white terms, then each axis's Gauss–Markov and random-walk
+    /// drive (slot 3 + 2i and 4 + 2i for axis i).
+    pub fn slots(&self) -> [bool; SLOTS] {
         let c = &self.coefficients;
-        let mut k = 0;
-        let mut w = [0.0; 3];
-        for (i, x) in w.iter_mut().enumerate() {
-            if c.white[i] > 0.0 {
-                *x = c.white[i] * z[k];
-                k += 1;
-            }
+        let mut out = [false; SLOTS];
+        for i in 0..3 {
+            out[i] = c.white[i] > 0.0;
+            out[3 + 2 * i] = c.drive[i] > 0.0;
+            out[4 + 2 * i] = c.walk[i] > 0.0;
         }
+        out
+    }
+
+    /// Advances one step with `z` (laid out as `slots`, zero where a term
+    /// is off); returns the step's white velocity increment (m/s) and the
+    /// new bias (m/s²), platform frame. Branch-free: an inactive term's
+    /// coefficient and normal are both zero, so it adds an exact zero and
+    /// the numbers are those of skipping it. (Returned, not re-read from
+    /// `self`: the hot loop then keeps them in registers.)
+    #[inline(always)]
+    pub fn step(&mut self, z: &[f64; SLOTS]) -> ([f64; 3], [f64; 3]) {
+        let c = &self.coefficients;
+        let mut w = [0.0; 3];
         let mut b = [0.0; 3];
-        for (i, b) in b.iter_mut().enumerate() {
-            if c.drive[i] > 0.0 {
-                self.gm[i] = c.decay[i] * self.gm[i] + c.drive[i] * z[k];
-                k += 1;
-            }
-            if c.walk[i] > 0.0 {
-                self.rw[i] += c.walk[i] * z[k];
-                k += 1;
-            }
-            *b = self.gm[i] + self.rw[i];
+        for i in 0..3 {
+            w[i] = c.white[i] * z[i];
+            self.gm[i] = c.decay[i] * self.gm[i] + c.drive[i] * z[3 + 2 * i];
+            self.rw[i] += c.walk[i] * z[4 + 2 * i];
+            b[i] = self.gm[i] + self.rw[i];
         }
         (w, b)
     }
 }
+
+/// The normals one step can use: white, Gauss–Markov and random walk on
+/// each of three axes.
+pub const SLOTS: usize = 9;
+
+/// Steps a block of normals covers (even: every lane gets whole chunks).
+const BLOCK_STEPS: usize = 256;
 
 /// Independent generator streams a block interleaves: two overlap the
 /// chains; four ran no faster natively and 15 % slower in WASM (V8 spills
@@ -306,47 +309,58 @@ const LANES: usize = 2;
 
 /// Standard normals drawn ahead in blocks from two interleaved streams:
 /// each Xoshiro step depends on the one before, so one stream is bound by
-/// that chain's latency; independent ones keep the core busy. Entry
-/// 2m + l of a block comes from stream l; the streams are seeded from the
-/// caller's generator.
+/// that chain's latency; independent ones keep the core busy. The drawn
+/// normals, in order, are the active slots of step after step; entry
+/// 2m + l of a block's draws comes from stream l; the streams are seeded
+/// from the caller's generator.
 pub struct Normals {
-    buf: Vec<f64>,
+    drawn: Vec<f64>,
+    steps: Vec<[f64; SLOTS]>,
+    active: Vec<usize>,
     pos: usize,
     lanes: [Rng; LANES],
 }
 
 impl Normals {
-    /// Blocks of `per_step` × 256 draws; the streams' seeds taken from `rng`.
-    pub fn new(per_step: usize, rng: &mut Rng) -> Normals {
-        let buf = vec![0.0; per_step * 256];
+    /// Blocks of 256 steps, drawing the `slots` that are true; the
+    /// streams' seeds taken from `rng`.
+    pub fn new(slots: [bool; SLOTS], rng: &mut Rng) -> Normals {
+        let active: Vec<usize> = (0..SLOTS).filter(|&i| slots[i]).collect();
         Normals {
-            pos: buf.len(),
-            buf,
+            drawn: vec![0.0; active.len() * BLOCK_STEPS],
+            steps: vec![[0.0; SLOTS]; BLOCK_STEPS],
+            active,
+            pos: BLOCK_STEPS,
             lanes: std::array::from_fn(|_| Rng::seed_from_u64(rng.next_u64())),
         }
     }
 
-    /// The next `n` normals.
+    /// The next step's normals (zero in the inactive slots).
     #[inline]
-    pub fn take(&mut self, n: usize) -> &[f64] {
-        if self.pos + n > self.buf.len() {
+    pub fn take(&mut self) -> &[f64; SLOTS] {
+        if self.pos == BLOCK_STEPS {
             self.fill();
         }
-        let out = &self.buf[self.pos..self.pos + n];
-        self.pos += n;
-        out
+        self.pos += 1;
+        &self.steps[self.pos - 1]
     }
 
     fn fill(&mut self) {
         let t = tables();
         let lanes = &mut self.lanes;
-        for chunk in self.buf.chunks_exact_mut(LANES) {
+        for chunk in self.drawn.chunks_exact_mut(LANES) {
             let bits: [u64; LANES] = std::array::from_fn(|l| lanes[l].next_u64());
             for l in 0..LANES {
                 chunk[l] = match from_bits(t, bits[l], &mut lanes[l]) {
                     Some(x) => x,
                     None => normal_from(t, &mut lanes[l]),
                 };
+            }
+        }
+        let n = self.active.len();
+        for (step, drawn) in self.steps.iter_mut().zip(self.drawn.chunks_exact(n.max(1))) {
+            for (&slot, &x) in self.active.iter().zip(drawn) {
+                step[slot] = x;
             }
         }
         self.pos = 0;

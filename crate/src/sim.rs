@@ -421,6 +421,9 @@ impl Model3 {
 
 /// Per-sample output: t, V, S.
 pub trait Sink {
+    /// False for a sink that ignores its samples: a run skips what would
+    /// only feed it.
+    const USED: bool = true;
     fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>);
 }
 
@@ -434,6 +437,21 @@ pub fn run<S: Sink>(
     sink: &mut S,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
+    run_split(scn, sim, plan, seed, sink, &mut Discard, cancel)
+}
+
+/// As `run`, and feeds `quiet` the noiseless path, integrated in the same
+/// loop from the same δA without the noise (the numbers a noiseless run
+/// gives, to the bit: its noise terms are exact zeros).
+pub fn run_split<S: Sink, Q: Sink>(
+    scn: &Scenario,
+    sim: &Simulation,
+    plan: &Plan,
+    seed: u64,
+    sink: &mut S,
+    quiet: &mut Q,
+    cancel: &mut dyn FnMut(u64) -> bool,
+) -> Option<Nav> {
     let m = Model3::new(scn, sim.tilt);
     let dt = plan.dt;
     let mut angles = Angles::new(&plan.profile, dt);
@@ -441,7 +459,7 @@ pub fn run<S: Sink>(
     let mut proc = Processes::new(&sim.noise, dt, &mut rng);
     let (has_bias, has_white) = (proc.has_bias(), proc.has_white());
     let per_step = proc.draws_per_step();
-    let mut normals = noise::Normals::new(per_step, &mut rng);
+    let mut normals = noise::Normals::new(proc.slots(), &mut rng);
     let (mut v, mut s) = (Vector3::zeros(), Vector3::zeros());
     let (c0, s0) = angles.next();
     let mut b = Vector3::from(proc.bias());
@@ -453,15 +471,18 @@ pub fn run<S: Sink>(
             Vector3::zeros()
         }
     };
-    let mut d = m.delta_a(c0, s0) + noise_bias(rot, b);
+    let mut dq = m.delta_a(c0, s0);
+    let mut d = dq + noise_bias(rot, b);
+    let (mut vq, mut sq) = (v, s);
     sink.sample(0, 0.0, &v, &s);
+    quiet.sample(0, 0.0, &vq, &sq);
     let half = 0.5 * dt;
     for k in 1..=plan.steps {
         if k & 0xFFFF == 0 && cancel(k) {
             return None;
         }
         let white = if per_step > 0 {
-            let (w, bias) = proc.step(normals.take(per_step));
+            let (w, bias) = proc.step(normals.take());
             if has_bias {
                 b = Vector3::from(bias);
             }
@@ -475,7 +496,8 @@ pub fn run<S: Sink>(
         };
         let (c, sn) = angles.next();
         rot = m.measured(c, sn);
-        let d_next = m.delta_a(c, sn) + noise_bias(rot, b);
+        let dq_next = m.delta_a(c, sn);
+        let d_next = dq_next + noise_bias(rot, b);
         let v_next = v + (d + d_next) * half + white;
         s += (v + v_next) * half;
         v = v_next;
@@ -486,6 +508,13 @@ pub fn run<S: Sink>(
             k as f64 * dt
         };
         sink.sample(k, t, &v, &s);
+        if Q::USED {
+            let vq_next = vq + (dq + dq_next) * half;
+            sq += (vq + vq_next) * half;
+            vq = vq_next;
+            dq = dq_next;
+            quiet.sample(k, t, &vq, &sq);
+        }
     }
     Some(Nav {
         velocity: v,
@@ -670,6 +699,7 @@ impl<A: Sink, B: Sink> Sink for Both<'_, A, B> {
 pub struct Discard;
 
 impl Sink for Discard {
+    const USED: bool = false;
     fn sample(&mut self, _: u64, _: f64, _: &Vector3<f64>, _: &Vector3<f64>) {}
 }
 

@@ -17,12 +17,14 @@ fn moments(xs: &[f64]) -> [f64; 4] {
 /// within the same bounds.
 #[test]
 fn ziggurat_draws_are_standard_normal() {
-    let n = 4_000_000;
+    let n = 4_000_005; // whole steps of nine
     let mut r = noise::rng(99);
     let ours: Vec<f64> = (0..n).map(|_| normal(&mut r)).collect();
     // The simulation's form: interleaved streams, drawn in blocks.
-    let mut block = noise::Normals::new(4, &mut r);
-    let blocks: Vec<f64> = (0..n / 4).flat_map(|_| block.take(4).to_vec()).collect();
+    let mut block = noise::Normals::new([true; noise::SLOTS], &mut r);
+    let blocks: Vec<f64> = (0..n / noise::SLOTS)
+        .flat_map(|_| block.take().to_vec())
+        .collect();
     let mut s = rand::rngs::StdRng::seed_from_u64(99);
     let theirs: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut s)).collect();
     let se = |var: f64| (var / n as f64).sqrt();
@@ -62,9 +64,9 @@ fn gauss_markov_starts_and_stays_stationary() {
         let mut r = noise::rng(seed);
         let mut p = Processes::new(&n, 0.1, &mut r);
         sum2_start += p.bias()[0].powi(2);
-        let mut z = noise::Normals::new(p.draws_per_step(), &mut r);
+        let mut z = noise::Normals::new(p.slots(), &mut r);
         for _ in 0..500 {
-            let _ = p.step(z.take(1));
+            let _ = p.step(z.take());
         }
         sum2_end += p.bias()[0].powi(2);
     }
