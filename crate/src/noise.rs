@@ -327,7 +327,11 @@ impl Normals {
     pub fn new(slots: [bool; SLOTS], rng: &mut Rng) -> Normals {
         let active: Vec<usize> = (0..SLOTS).filter(|&i| slots[i]).collect();
         Normals {
-            drawn: vec![0.0; active.len() * BLOCK_STEPS],
+            drawn: if active.len() == SLOTS {
+                vec![]
+            } else {
+                vec![0.0; active.len() * BLOCK_STEPS]
+            },
             steps: vec![[0.0; SLOTS]; BLOCK_STEPS],
             active,
             pos: BLOCK_STEPS,
@@ -346,23 +350,32 @@ impl Normals {
     }
 
     fn fill(&mut self) {
-        let t = tables();
-        let lanes = &mut self.lanes;
-        for chunk in self.drawn.chunks_exact_mut(LANES) {
-            let bits: [u64; LANES] = std::array::from_fn(|l| lanes[l].next_u64());
-            for l in 0..LANES {
-                chunk[l] = match from_bits(t, bits[l], &mut lanes[l]) {
-                    Some(x) => x,
-                    None => normal_from(t, &mut lanes[l]),
-                };
-            }
-        }
         let n = self.active.len();
-        for (step, drawn) in self.steps.iter_mut().zip(self.drawn.chunks_exact(n.max(1))) {
-            for (&slot, &x) in self.active.iter().zip(drawn) {
-                step[slot] = x;
+        if n == SLOTS {
+            // Every slot drawn: the draws are the steps, in place.
+            draw(&mut self.lanes, self.steps.as_flattened_mut());
+        } else {
+            draw(&mut self.lanes, &mut self.drawn);
+            for (step, drawn) in self.steps.iter_mut().zip(self.drawn.chunks_exact(n.max(1))) {
+                for (&slot, &x) in self.active.iter().zip(drawn) {
+                    step[slot] = x;
+                }
             }
         }
         self.pos = 0;
+    }
+}
+
+/// Fills `out` with normals, entry 2m + l from stream l.
+fn draw(lanes: &mut [Rng; LANES], out: &mut [f64]) {
+    let t = tables();
+    for chunk in out.chunks_exact_mut(LANES) {
+        let bits: [u64; LANES] = std::array::from_fn(|l| lanes[l].next_u64());
+        for l in 0..LANES {
+            chunk[l] = match from_bits(t, bits[l], &mut lanes[l]) {
+                Some(x) => x,
+                None => normal_from(t, &mut lanes[l]),
+            };
+        }
     }
 }
