@@ -450,6 +450,7 @@ test('Size it: STIM300, 500 m in 2 h gives the CLI\'s rate, and the charts show 
   assert.equal(await again.page.inputValue('#size-p-unit'), 'km');
   console.log(`heat map 200×200, sweep computed in WASM and drawn with plotters: ${await page.getAttribute('#size-heat', 'data-ms')} ms`);
   await page.screenshot({ path: join(ARTIFACTS, 'sizing.png'), fullPage: true });
+  await page.locator('#sizing').screenshot({ path: join(ARTIFACTS, 'sizing-panel.png') });
   assert.deepEqual(log.errors, []);
   await again.page.close();
   await page.close();
