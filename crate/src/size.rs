@@ -582,7 +582,21 @@ pub struct Axis {
 pub const MAX_AXIS: usize = 2000;
 pub const MAX_CELLS: usize = 1_000_000;
 
+/// The largest rate (rad/s) and mission time (s) a sweep axis may reach.
+pub const MAX_SWEEP_RATE: f64 = 1e4;
+pub const MAX_SWEEP_DURATION: f64 = 1e8;
+
 impl Axis {
+    /// A rotation-rate axis (log by default, up to `MAX_SWEEP_RATE`).
+    pub fn omega(name: &str, text: &str) -> Result<Axis, Error> {
+        Axis::parse(name, text, true, MAX_SWEEP_RATE)
+    }
+
+    /// A mission-time axis (linear by default, up to `MAX_SWEEP_DURATION`).
+    pub fn duration(name: &str, text: &str) -> Result<Axis, Error> {
+        Axis::parse(name, text, false, MAX_SWEEP_DURATION)
+    }
+
     /// Parses `a:b:n[:log|:lin]`; `name` (the flag) goes in the error.
     pub fn parse(name: &str, text: &str, default_log: bool, max: f64) -> Result<Axis, Error> {
         let bad = |why: String| Error::field(name, format!("{text:?}: {why}"));

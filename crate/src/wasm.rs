@@ -371,8 +371,8 @@ fn sweep_of(
     duration: &str,
 ) -> Result<(crate::size::Sweep, bool), JsError> {
     let s = scenario(scenario_js)?;
-    let omega = crate::size::Axis::parse("omega", omega, true, 1e4).map_err(js_error)?;
-    let duration = crate::size::Axis::parse("duration", duration, false, 1e8).map_err(js_error)?;
+    let omega = crate::size::Axis::omega("omega", omega).map_err(js_error)?;
+    let duration = crate::size::Axis::duration("duration", duration).map_err(js_error)?;
     let sw = crate::size::sweep(&s, &omega, &duration).map_err(js_error)?;
     Ok((sw, omega.log))
 }
@@ -473,7 +473,7 @@ pub fn xy_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError>
 #[wasm_bindgen(js_name = rateSources)]
 pub fn rate_sources(scenario_js: JsValue, omega: &str) -> Result<JsValue, JsError> {
     let s = scenario(scenario_js)?;
-    let omega = crate::size::Axis::parse("omega", omega, true, 1e4).map_err(js_error)?;
+    let omega = crate::size::Axis::omega("omega", omega).map_err(js_error)?;
     let sw = crate::size::sources_over_rate(&s, &omega);
     let obj = Object::new();
     set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;

@@ -133,9 +133,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 return Err(Failure::Input("--format: sweep prints csv or json".into()));
             }
             let input = |e: rotmod::Error| Failure::Input(e.to_string());
-            let omega = rotmod::size::Axis::parse("--omega", &omega, true, 1e4).map_err(input)?;
-            let duration =
-                rotmod::size::Axis::parse("--duration", &duration, false, 1e8).map_err(input)?;
+            let omega = rotmod::size::Axis::omega("--omega", &omega).map_err(input)?;
+            let duration = rotmod::size::Axis::duration("--duration", &duration).map_err(input)?;
             let text = read_input(&file)?;
             let scenario = rotmod::Scenario::from_json(&text).map_err(input)?;
             let sw = rotmod::size::sweep(&scenario, &omega, &duration).map_err(input)?;
