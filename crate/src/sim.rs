@@ -269,21 +269,35 @@ impl<'a> Angles<'a> {
         out
     }
 
+    fn seg_end(&self) -> f64 {
+        self.seg_start + self.seg.duration
+    }
+
+    /// Moves to the segment holding t (t not before the current one).
+    fn seek(&mut self, t: f64) {
+        while t >= self.seg_end() {
+            self.advance_segment();
+        }
+    }
+
+    /// θ at t, for t in the current segment.
+    fn theta_at(&self, t: f64) -> f64 {
+        let (tau, s) = (t - self.seg_start, self.seg);
+        self.seg_theta + s.rate * tau + 0.5 * s.acceleration * tau * tau
+    }
+
     /// θ_k, its step and chirp factors recomputed from the profile.
     #[inline(never)]
     fn resync(&mut self) {
         let t = self.k as f64 * self.dt;
-        while t >= self.seg_start + self.seg.duration {
-            self.advance_segment();
-        }
+        self.seek(t);
         let (tau, seg) = (t - self.seg_start, self.seg);
-        let theta = self.seg_theta + seg.rate * tau + 0.5 * seg.acceleration * tau * tau;
-        self.z = cis(theta);
+        self.z = cis(self.theta_at(t));
         let dt = self.dt;
         self.w = cis((seg.rate + seg.acceleration * tau) * dt + 0.5 * seg.acceleration * dt * dt);
         self.chirp = cis(seg.acceleration * dt * dt);
         // Samples left before the segment ends (the next one past it is exact).
-        let left = ((self.seg_start + seg.duration - t) / dt).floor();
+        let left = ((self.seg_end() - t) / dt).floor();
         self.exact_in = if left.is_finite() {
             (left as u64).clamp(1, RESYNC)
         } else {
@@ -762,21 +776,22 @@ impl<const N: usize> Channel<N> {
         }
     }
 
-    /// One step of the simulator's recurrence, with R0, R1 the platform →
-    /// instrument rotations at samples k and k + 1:
-    /// u = Δt/2·(R0·b_k + R1·b_{k+1}) + R0·w (b_{k+1} = D·b_k + drive),
-    /// V' = V + u, S' = S + Δt·V + Δt/2·u.
+    /// One step of the simulator's recurrence in the platform frame of
+    /// sample k, `e` = R_kᵀ·R_{k+1} the turn over it:
+    /// u = Δt/2·(b_k + E·b_{k+1}) + w (b_{k+1} = D·b_k + drive),
+    /// V' = V + u, S' = S + Δt·V + Δt/2·u; then re-expressed in the frame
+    /// of sample k + 1 (V and S turned by Eᵀ).
     #[inline(always)]
-    fn step(&mut self, r0: &SMatrix<f64, N, N>, r1: &SMatrix<f64, N, N>, d: &Drive<N>, dt: f64) {
+    fn advance(&mut self, e: &SMatrix<f64, N, N>, d: &Drive<N>, dt: f64) {
         let h = 0.5 * dt;
-        let fg = (r0 + cols(r1, &d.decay)) * h;
-        let fr = (r0 + r1) * h;
+        let i = SMatrix::<f64, N, N>::identity();
+        let (r1, fg, fr) = (e, (i + cols(e, &d.decay)) * h, (i + e) * h);
         let drive2 = d.drive.component_mul(&d.drive);
         let walk2 = d.walk.component_mul(&d.walk);
         let white2 = d.white.component_mul(&d.white);
         // Cov(u, u): the biases through F, and the three drives.
         let noise = cols(r1, &((drive2 + walk2) * (h * h))) * r1.transpose()
-            + cols(r0, &white2) * r0.transpose();
+            + SMatrix::from_diagonal(&white2);
         let uu =
             cols(&fg, &self.gg) * fg.transpose() + cols(&fr, &self.rr) * fr.transpose() + noise;
         let vu = self.vg * fg.transpose() + self.vr * fr.transpose();
@@ -801,12 +816,10 @@ impl<const N: usize> Channel<N> {
         self.ss = ss;
         self.gg = self.gg.component_mul(&d.decay).component_mul(&d.decay) + drive2;
         self.rr += walk2;
+        self.rotate(&e.transpose());
     }
-}
 
-impl<const N: usize> Channel<N> {
-    /// Re-expresses V and S (and their cross-covariances) by `q`: after a
-    /// step computed in the frame of sample k, this moves it to k + 1.
+    /// Re-expresses V and S (and their cross-covariances) by `q`.
     #[inline(always)]
     fn rotate(&mut self, q: &SMatrix<f64, N, N>) {
         let qt = q.transpose();
@@ -975,35 +988,6 @@ impl<const M: usize> Blocks<M> {
     }
 }
 
-/// The segments of a profile in time order, with each one's start time and
-/// angle accumulated as `Angles` does.
-struct Walker<'a> {
-    angles: Angles<'a>,
-}
-
-impl Walker<'_> {
-    fn seg(&self) -> Segment {
-        self.angles.seg
-    }
-
-    fn end(&self) -> f64 {
-        self.angles.seg_start + self.angles.seg.duration
-    }
-
-    /// θ at t, for t in the current segment.
-    fn theta(&self, t: f64) -> f64 {
-        let (tau, s) = (t - self.angles.seg_start, self.angles.seg);
-        self.angles.seg_theta + s.rate * tau + 0.5 * s.acceleration * tau * tau
-    }
-
-    /// Moves to the segment holding t (t not before the current one).
-    fn seek(&mut self, t: f64) {
-        while t >= self.end() {
-            self.angles.advance_segment();
-        }
-    }
-}
-
 /// The last sample k ≤ `steps` with k·Δt < `end` (as the simulator
 /// assigns samples to segments), or `steps` when the segment outlasts T.
 fn last_sample(end: f64, dt: f64, steps: u64) -> u64 {
@@ -1119,18 +1103,16 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
         ),
         rot: &rot,
     };
-    let mut walk = Walker {
-        angles: Angles::new(&plan.profile, dt),
-    };
+    // Walked segment by segment, not sample by sample.
+    let mut walk = Angles::new(&plan.profile, dt);
     let mut tables: Vec<Blocks<8>> = Vec::new();
-    let i2 = SMatrix::<f64, 2, 2>::identity();
     let mut k = 0u64;
-    rec.record(0, walk.theta(0.0), &xz);
+    rec.record(0, walk.theta_at(0.0), &xz);
     while k < plan.steps {
-        let seg = walk.seg();
+        let seg = walk.seg;
         // The last sample in this segment (samples at t_k = k·Δt as the
         // simulator counts them), and at most the last one.
-        let end = walk.end();
+        let end = walk.seg_end();
         let last = last_sample(end, dt, plan.steps).max(k);
         if seg.acceleration == 0.0 {
             let d = seg.rate * dt;
@@ -1148,16 +1130,18 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
                 p = tables[table].block(stop - k).apply(&p);
                 xz = Channel::from_dense(&p);
                 k = stop;
-                rec.record(k, walk.theta(k as f64 * dt), &xz);
+                rec.record(k, walk.theta_at(k as f64 * dt), &xz);
             }
         } else {
             while k < last {
                 let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-                let e = turn(walk.theta(t1) - walk.theta(t0));
-                xz.step(&i2, &e, &horizontal, dt);
-                xz.rotate(&e.transpose());
+                xz.advance(
+                    &turn(walk.theta_at(t1) - walk.theta_at(t0)),
+                    &horizontal,
+                    dt,
+                );
                 k += 1;
-                rec.record(k, walk.theta(t1), &xz);
+                rec.record(k, walk.theta_at(t1), &xz);
             }
         }
         if k == plan.steps {
@@ -1165,13 +1149,11 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
         }
         // The step out of the segment, by the exact turn across the boundary.
         let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-        let theta0 = walk.theta(t0);
+        let theta0 = walk.theta_at(t0);
         walk.seek(t1);
-        let e = turn(walk.theta(t1) - theta0);
-        xz.step(&i2, &e, &horizontal, dt);
-        xz.rotate(&e.transpose());
+        xz.advance(&turn(walk.theta_at(t1) - theta0), &horizontal, dt);
         k += 1;
-        rec.record(k, walk.theta(t1), &xz);
+        rec.record(k, walk.theta_at(t1), &xz);
     }
     rec.out
 }
