@@ -74,7 +74,7 @@ pub struct Band {
 /// decimated by min/max per bucket, plus the statistic's noise part (the
 /// statistic minus the noiseless path at the grid times), interpolated
 /// linearly to the path's times. The envelope curves are mean ± analytic 1σ.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
 pub struct Faithful {
     pub mean: Curves,
     pub p05: Curves,
@@ -243,8 +243,6 @@ pub fn grid_times(plan: &Plan, points: usize, duration: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Mean, sample standard deviation and the 5 / 95 % quantiles (linear
-/// interpolation between order statistics) per grid point and component.
 /// The statistics of `runs`' output: runs the noiseless path once more (at
 /// the grid and decimated), propagates the analytic envelope, and builds the
 /// grid statistics and their plot-faithful curves.
@@ -324,6 +322,9 @@ fn faithful(st: &Stats, det: &[[f64; 6]], path: &Curves) -> Faithful {
     }
 }
 
+/// Mean, sample standard deviation and the 5 / 95 % quantiles (linear
+/// interpolation between order statistics) per grid point and component;
+/// the plot-faithful curves are left empty (`summarise` fills them).
 pub fn statistics(
     t: Vec<f64>,
     values: &[f64],
@@ -394,13 +395,7 @@ pub fn statistics(
             },
         },
         distribution: finals,
-        curves: Faithful {
-            mean: Curves::empty(),
-            p05: Curves::empty(),
-            p95: Curves::empty(),
-            envelope_low: Curves::empty(),
-            envelope_high: Curves::empty(),
-        },
+        curves: Faithful::default(),
     }
 }
 

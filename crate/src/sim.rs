@@ -538,29 +538,16 @@ pub fn run_split<S: Sink, Q: Sink>(
 
 /// Min and max per bucket, per component: a curve of ≤ `points` points that
 /// keeps every oscillation's extremes (plot-faithful decimation).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
 pub struct Curve {
     pub t: Vec<f64>,
     pub v: Vec<f64>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
 pub struct Curves {
     pub velocity: [Curve; 3],
     pub position: [Curve; 3],
-}
-
-impl Curves {
-    pub fn empty() -> Curves {
-        let none = || Curve {
-            t: vec![],
-            v: vec![],
-        };
-        Curves {
-            velocity: std::array::from_fn(|_| none()),
-            position: std::array::from_fn(|_| none()),
-        }
-    }
 }
 
 pub struct Decimator {
