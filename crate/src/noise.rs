@@ -254,12 +254,6 @@ impl Processes {
         self.any_white
     }
 
-    /// Normals one step consumes: one per active white, Gauss–Markov and
-    /// random-walk term.
-    pub fn draws_per_step(&self) -> usize {
-        self.slots().iter().filter(|&&x| x).count()
-    }
-
     /// Which of a step's `SLOTS` normals are drawn, in stream order: the
     /// three white terms, then each axis's Gauss–Markov and random-walk
     /// drive (slot 3 + 2i and 4 + 2i for axis i).

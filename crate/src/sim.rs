@@ -472,7 +472,6 @@ pub fn run_split<S: Sink, Q: Sink>(
     let mut rng = noise::rng(seed);
     let mut proc = Processes::new(&sim.noise, dt, &mut rng);
     let (has_bias, has_white) = (proc.has_bias(), proc.has_white());
-    let per_step = proc.draws_per_step();
     let mut normals = noise::Normals::new(proc.slots(), &mut rng);
     let (mut v, mut s) = (Vector3::zeros(), Vector3::zeros());
     let (c0, s0) = angles.next();
@@ -495,7 +494,7 @@ pub fn run_split<S: Sink, Q: Sink>(
         if k & 0xFFFF == 0 && cancel(k) {
             return None;
         }
-        let white = if per_step > 0 {
+        let white = if has_bias || has_white {
             let (w, bias) = proc.step(normals.take());
             if has_bias {
                 b = Vector3::from(bias);
