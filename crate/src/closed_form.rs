@@ -214,6 +214,27 @@ pub struct Nav {
     pub position: Vector3<f64>,
 }
 
+/// ‖(v_x, v_z)‖: the horizontal norm (the platform turns about y).
+pub fn horizontal(v: &Vector3<f64>) -> f64 {
+    v.x.hypot(v.z)
+}
+
+/// The horizontal norms of a `Nav` (m/s, m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Horizontal {
+    pub velocity: f64,
+    pub position: f64,
+}
+
+impl Horizontal {
+    pub fn of(n: &Nav) -> Horizontal {
+        Horizontal {
+            velocity: horizontal(&n.velocity),
+            position: horizontal(&n.position),
+        }
+    }
+}
+
 impl std::ops::Add for Nav {
     type Output = Nav;
     fn add(self, o: Nav) -> Nav {

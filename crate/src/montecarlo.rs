@@ -6,6 +6,7 @@
 
 use serde::Serialize;
 
+pub use crate::closed_form::Horizontal;
 use crate::closed_form::Nav;
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -110,12 +111,6 @@ pub struct Compared {
     #[serde(rename = "final")]
     pub at_end: Nav,
     pub horizontal: Horizontal,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Horizontal {
-    pub velocity: f64,
-    pub position: f64,
 }
 
 /// What `rotmod simulate` prints: the main result and, when asked, the comparison.
@@ -424,13 +419,9 @@ pub fn compare(
             progress(i as f64 * steps + k as f64, n * steps)
         })
         .ok_or_else(cancelled)?;
-        let h = |v: &nalgebra::Vector3<f64>| v.x.hypot(v.z);
         out.push(Compared {
             rotation,
-            horizontal: Horizontal {
-                velocity: h(&end.velocity),
-                position: h(&end.position),
-            },
+            horizontal: Horizontal::of(&end),
             at_end: end,
         });
     }

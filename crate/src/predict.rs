@@ -16,7 +16,7 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use crate::closed_form::{self, BySource, Nav};
+use crate::closed_form::{self, horizontal, BySource, Nav};
 use crate::error::Error;
 use crate::paper::{self, Corrections};
 use crate::scenario::Scenario;
@@ -61,10 +61,6 @@ pub struct Prediction {
     /// max |V(t)|, max |S(t)| per axis over [0, T], rotating.
     pub max_abs: Nav,
     pub improvement: Improvement,
-}
-
-fn horizontal(v: &Vector3<f64>) -> f64 {
-    v.x.hypot(v.z)
 }
 
 fn ratio(fixed: f64, rotating: f64) -> Option<f64> {

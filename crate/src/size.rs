@@ -29,7 +29,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::closed_form::{self, BySource, Nav};
+pub use crate::closed_form::Horizontal;
+use crate::closed_form::{self, horizontal, BySource, Nav};
 use crate::error::Error;
 use crate::scenario::Scenario;
 
@@ -113,22 +114,6 @@ pub enum Source {
     AngleError,
 }
 
-/// Horizontal norms (m/s, m).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Horizontal {
-    pub velocity: f64,
-    pub position: f64,
-}
-
-impl Horizontal {
-    pub fn of(n: &Nav) -> Horizontal {
-        Horizontal {
-            velocity: horizontal(&n.velocity),
-            position: horizontal(&n.position),
-        }
-    }
-}
-
 /// Errors that no answer can remove, with the source that dominates them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Floor {
@@ -194,10 +179,6 @@ pub struct Sizing {
     pub bias: Pair<BiasAnswer>,
     pub rate: RateAnswer,
     pub duration: Pair<TimeAnswer>,
-}
-
-fn horizontal(v: &Vector3<f64>) -> f64 {
-    v.x.hypot(v.z)
 }
 
 /// The largest source of the horizontal `q` error.
