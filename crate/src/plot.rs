@@ -123,46 +123,57 @@ fn time_unit(duration: f64) -> (f64, &'static str) {
     }
 }
 
-/// The min/max envelope of one component over `columns` columns of [0, T].
-fn envelope(
+/// The min/max envelopes of components `axes` of one quantity over
+/// `columns` columns of [0, T], `k` samples a column: one evaluation of the
+/// closed form per sample serves every axis.
+fn envelopes(
     s: &Scenario,
     omega: f64,
     quantity: Quantity,
-    axis: usize,
+    axes: &[usize],
     columns: usize,
     k: usize,
-) -> Vec<(f64, f64)> {
+) -> Vec<Vec<(f64, f64)>> {
     let t_end = s.duration;
-    let value = |t: f64| {
-        let n = closed_form::by_source_with(s, omega, t).total();
-        match quantity {
-            Quantity::Velocity => n.velocity[axis],
-            Quantity::Position => n.position[axis],
-        }
-    };
-    let mut out = Vec::with_capacity(2 * columns + 1);
-    out.push((0.0, 0.0));
+    let mut out: Vec<Vec<(f64, f64)>> = axes
+        .iter()
+        .map(|_| {
+            let mut v = Vec::with_capacity(2 * columns + 1);
+            v.push((0.0, 0.0));
+            v
+        })
+        .collect();
     let width = t_end / columns as f64;
+    let mut extremes = vec![((0.0, 0.0), (0.0, 0.0)); axes.len()];
     for c in 0..columns {
-        let (mut lo, mut hi) = ((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0));
+        extremes.fill(((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0)));
         for j in 1..=k {
             let t = if c + 1 == columns && j == k {
                 t_end
             } else {
                 width * (c as f64 + j as f64 / k as f64)
             };
-            let v = value(t);
-            if v < lo.0 {
-                lo = (v, t);
-            }
-            if v > hi.0 {
-                hi = (v, t);
+            let n = closed_form::by_source_with(s, omega, t).total();
+            let q = match quantity {
+                Quantity::Velocity => n.velocity,
+                Quantity::Position => n.position,
+            };
+            for ((lo, hi), &axis) in extremes.iter_mut().zip(axes) {
+                let v = q[axis];
+                if v < lo.0 {
+                    *lo = (v, t);
+                }
+                if v > hi.0 {
+                    *hi = (v, t);
+                }
             }
         }
-        let (first, second) = if lo.1 <= hi.1 { (lo, hi) } else { (hi, lo) };
-        out.push((first.1, first.0));
-        if k > 1 {
-            out.push((second.1, second.0));
+        for (pts, &(lo, hi)) in out.iter_mut().zip(&extremes) {
+            let (first, second) = if lo.1 <= hi.1 { (lo, hi) } else { (hi, lo) };
+            pts.push((first.1, first.0));
+            if k > 1 {
+                pts.push((second.1, second.0));
+            }
         }
     }
     out
@@ -207,19 +218,28 @@ where
             Quantity::Position => (1.0, "S (m)"),
         }
     };
-    let series: Vec<(&Curve, Vec<(f64, f64)>)> = CURVES
-        .iter()
-        .filter(|c| c.rotating || !opts.zoom)
-        .map(|c| {
-            let omega = if c.rotating { s.omega } else { 0.0 };
-            let kk = if c.rotating { k } else { 1 };
-            let pts = envelope(s, omega, opts.quantity, c.axis, columns, kk)
+    // Fixed curves, then rotating ones (CURVES' order), each group from
+    // one pass over its sample times.
+    let mut series: Vec<(&Curve, Vec<(f64, f64)>)> = Vec::new();
+    for rotating in [false, true] {
+        let group: Vec<&Curve> = CURVES
+            .iter()
+            .filter(|c| c.rotating == rotating && (c.rotating || !opts.zoom))
+            .collect();
+        if group.is_empty() {
+            continue;
+        }
+        let (omega, kk) = if rotating { (s.omega, k) } else { (0.0, 1) };
+        let axes: Vec<usize> = group.iter().map(|c| c.axis).collect();
+        let pts = envelopes(s, omega, opts.quantity, &axes, columns, kk);
+        for (c, pts) in group.into_iter().zip(pts) {
+            let pts = pts
                 .into_iter()
                 .map(|(t, v)| (t / t_scale, v * y_scale))
                 .collect();
-            (c, pts)
-        })
-        .collect();
+            series.push((c, pts));
+        }
+    }
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for (_, pts) in &series {
         for &(_, v) in pts {
