@@ -12,6 +12,47 @@ export const CHARTS = [
   { id: 'chart-position-zoom', quantity: 'position', zoom: true },
 ];
 
+// Canvas border boxes as a ResizeObserver last reported them. Reading one
+// does not force a layout: getBoundingClientRect inside a drawing task,
+// after the results' tables changed, made that task lay out the whole page
+// (20–40 ms on a cold page, before the chart's own drawing).
+const boxes = new WeakMap();
+const watcher = new ResizeObserver((entries) => {
+  for (const e of entries) {
+    const b = e.borderBoxSize && e.borderBoxSize[0];
+    boxes.set(e.target, b ? { width: b.inlineSize, height: b.blockSize } : e.target.getBoundingClientRect());
+  }
+});
+
+// A canvas's CSS size: the observer's once it has reported one; measured
+// (forcing a layout) before that, and while it reports the canvas hidden,
+// as a panel shown in this very task has not been observed yet.
+export function boxOf(canvas) {
+  const box = boxes.get(canvas);
+  if (box && box.width > 0) return box;
+  watcher.observe(canvas);
+  return canvas.getBoundingClientRect();
+}
+
+// Sizes a canvas's backing store to its CSS box × the device pixel ratio
+// (left alone when it already is); returns the ratio, the charts' scale.
+export function fit(canvas) {
+  const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
+  const r = boxOf(canvas);
+  const w = Math.round(r.width * dpr);
+  const h = Math.round(r.height * dpr);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  return dpr;
+}
+
+// Counts a finished drawing on the canvas (the tests wait on it).
+export function drawn(canvas) {
+  canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
+}
+
 export function chartOptions(chart, log, scale) {
   return { quantity: chart.quantity, zoom: chart.zoom, log, scale };
 }
@@ -58,19 +99,12 @@ export class Charts {
 
   drawOne(chart) {
     const canvas = document.getElementById(chart.id);
-    const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
-    const rect = canvas.getBoundingClientRect();
-    if (rect.width < 10) return;
-    const w = Math.round(rect.width * dpr);
-    const h = Math.round(rect.height * dpr);
-    if (canvas.width !== w || canvas.height !== h) {
-      canvas.width = w;
-      canvas.height = h;
-    }
+    if (boxOf(canvas).width < 10) return;
+    const dpr = fit(canvas);
     try {
       const frame = this.engine.drawChart(canvas, this.scenario, chartOptions(chart, this.log, dpr));
       this.frames.set(chart.id, { ...frame, dpr });
-      canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
+      drawn(canvas);
     } catch (e) {
       this.onError(e);
     }

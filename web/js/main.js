@@ -4,7 +4,7 @@
 import { defaultState, fromLink, scenarioOf, toLink } from './state.js';
 import { buildForm, writeForm, readForm, convertGroup, clearErrors, showError, applyPreset } from './form.js';
 import { renderMain, renderSummary, renderBreakdown, renderTable2 } from './results.js';
-import { Charts, CHARTS } from './charts.js';
+import { Charts, CHARTS, fit, drawn } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from './export.js';
 import { loadEngine } from './engine.js';
 import { displayUnit } from './units.js';
@@ -28,23 +28,9 @@ function errorText(e) {
   return e instanceof Error ? e.message : String(e);
 }
 
-// Sizes a canvas's backing store to its CSS box × the device pixel ratio;
-// returns the ratio (the charts' scale).
-function fit(canvas) {
-  const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
-  const r = canvas.getBoundingClientRect();
-  canvas.width = Math.round(r.width * dpr);
-  canvas.height = Math.round(r.height * dpr);
-  return dpr;
-}
-
 // Resolves in a later task (after pending input and paint).
 function nextTask() {
   return new Promise((resolve) => setTimeout(resolve, 0));
-}
-
-function drawn(canvas) {
-  canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
 }
 
 async function start() {
