@@ -26,6 +26,8 @@ pub mod sweep_plot;
 pub mod table2;
 
 #[cfg(target_arch = "wasm32")]
+pub mod canvas;
+#[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use closed_form::{BySource, Nav};

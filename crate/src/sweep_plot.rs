@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::plot::{chart_error, check_scale, line_colors, log_tick};
+use crate::plot::{chart_error, check_scale, draw_legend, line_colors, log_tick, Corner, Key};
 use crate::size::Sweep;
 
 /// One line of an x–y chart (SI values); non-positive values are skipped
@@ -117,6 +117,7 @@ where
                 .axis_desc_style(font(13.0))
                 .draw()
                 .map_err(chart_error)?;
+            let mut keys = Vec::new();
             for (l, color) in chart.lines.iter().zip(&colors) {
                 let pts = l
                     .x
@@ -126,23 +127,21 @@ where
                         x.is_finite() && y.is_finite() && **y > 0.0 && (!chart.x_log || **x > 0.0)
                     })
                     .map(|(&x, &y)| (x, y));
-                let color = *color;
-                c.draw_series(LineSeries::new(pts, color.stroke_width(stroke)))
-                    .map_err(chart_error)?
-                    .label(l.label.as_str())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
-                    });
+                let style = color.stroke_width(stroke);
+                c.draw_series(LineSeries::new(pts, style))
+                    .map_err(chart_error)?;
+                keys.push(Key {
+                    label: l.label.as_str(),
+                    style,
+                });
             }
             if let Some(bud) = chart.budget {
-                c.draw_series(LineSeries::new(
-                    [(x0, bud), (x1, bud)],
-                    BUDGET.stroke_width(stroke),
-                ))
-                .map_err(chart_error)?
-                .label("budget")
-                .legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 16, y)], BUDGET.stroke_width(2))
+                let style = BUDGET.stroke_width(stroke);
+                c.draw_series(LineSeries::new([(x0, bud), (x1, bud)], style))
+                    .map_err(chart_error)?;
+                keys.push(Key {
+                    label: "budget",
+                    style,
                 });
             }
             if let Some(m) = chart.marker.filter(|m| *m > x0 && *m < x1) {
@@ -152,12 +151,14 @@ where
                 ))
                 .map_err(chart_error)?;
             }
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.3))
-                .label_font(font(11.0))
-                .draw()
-                .map_err(chart_error)?;
+            draw_legend(
+                &c.plotting_area().strip_coord_spec(),
+                &keys,
+                Corner::MiddleRight,
+                &font(11.0).into(),
+                sc,
+                BLACK.mix(0.3),
+            )?;
         }};
     }
     if chart.x_log {

@@ -12,9 +12,9 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
+use crate::canvas::Canvas;
 use crate::error::Error;
 use crate::plot::{self, ChartOptions};
 use crate::predict::Series;
@@ -178,15 +178,14 @@ fn chart_options(value: JsValue) -> Result<ChartOptions, JsError> {
 /// The canvas as a plotters drawing area.
 fn canvas_area(
     canvas: HtmlCanvasElement,
-) -> Result<plotters::prelude::DrawingArea<CanvasBackend, plotters::coord::Shift>, JsError> {
-    Ok(CanvasBackend::with_canvas_object(canvas)
+) -> Result<plotters::prelude::DrawingArea<Canvas, plotters::coord::Shift>, JsError> {
+    Ok(Canvas::new(canvas)
         .ok_or_else(|| JsError::new("chart: no 2D context"))?
         .into_drawing_area())
 }
 
 /// `drawChart(canvas, scenario, options)`: draws on the canvas at its pixel
 /// size and returns the plot area `{left, top, width, height, duration}`.
-/// Must run on the main thread: plotters measures text through the DOM.
 #[wasm_bindgen(js_name = drawChart)]
 pub fn draw_chart(
     canvas: HtmlCanvasElement,
