@@ -1,7 +1,9 @@
 // Charts: drawn by the library (plotters) onto canvases at device-pixel
 // resolution, redrawn on resize, with a cursor read-out of t, V and S.
-// Drawing stays on the main thread (plotters measures text through the DOM);
-// charts are drawn one per animation frame so no task runs long.
+// Drawing stays on the main thread (plotters draws through the canvas's 2D
+// context); charts are drawn one a frame, each in a task of its own just
+// after the frame's rendering, so no task runs long and none pays for laying
+// out what the page changed before it.
 
 import { formatQuantity } from './units.js';
 
@@ -48,6 +50,12 @@ export function fit(canvas) {
   return dpr;
 }
 
+// Resolves in a task after the next frame has been rendered: the page's
+// style and layout are then up to date, and drawing forces neither.
+export function afterFrame() {
+  return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+}
+
 // Counts a finished drawing on the canvas (the tests wait on it).
 export function drawn(canvas) {
   canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
@@ -85,16 +93,14 @@ export class Charts {
   }
 
   // Coalesces redraws; then draws one chart per frame.
-  draw() {
+  async draw() {
     if (!this.scenario) return;
     const generation = ++this.pending;
-    const queue = [...CHARTS];
-    const step = () => {
-      if (generation !== this.pending || queue.length === 0) return;
-      this.drawOne(queue.shift());
-      requestAnimationFrame(step);
-    };
-    requestAnimationFrame(step);
+    for (const chart of CHARTS) {
+      await afterFrame();
+      if (generation !== this.pending) return;
+      this.drawOne(chart);
+    }
   }
 
   drawOne(chart) {

@@ -4,7 +4,7 @@
 import { defaultState, fromLink, scenarioOf, toLink } from './state.js';
 import { buildForm, writeForm, readForm, convertGroup, clearErrors, showError, applyPreset } from './form.js';
 import { renderMain, renderSummary, renderBreakdown, renderTable2 } from './results.js';
-import { Charts, CHARTS, fit, drawn } from './charts.js';
+import { Charts, CHARTS, fit, drawn, afterFrame } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from './export.js';
 import { loadEngine } from './engine.js';
 import { displayUnit } from './units.js';
@@ -26,11 +26,6 @@ function notice(text, kind = 'info') {
 
 function errorText(e) {
   return e instanceof Error ? e.message : String(e);
-}
-
-// Resolves in a later task (after pending input and paint).
-function nextTask() {
-  return new Promise((resolve) => setTimeout(resolve, 0));
 }
 
 async function start() {
@@ -161,10 +156,20 @@ async function start() {
     const T = scenario.duration;
     const tUnit = $('unit-T');
     renderAnswers($('size-answers'), answerLines(sz, `${state.values.T} ${tUnit.options[tUnit.selectedIndex].text}`));
+    let k = 0;
+    const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
+    renderCompare($('size-compare-table'), rows);
+    status.textContent = state.sizing.cmp.length > 4 ? 'The comparison shows the first four presets.' : '';
     const budget = req.position;
     const cap = sz.rate.max_rate;
     const w0 = Math.max(cap * 1e-4, 1e-6);
+    // The charts, one a task, each after a frame (see afterFrame).
+    const later = async () => {
+      await afterFrame();
+      return token === sizeToken;
+    };
     try {
+      if (!await later()) return;
       // Error at T against the rate (log axis), and against mission time.
       // By source: where the modulated bias gives way to what rotation leaves.
       const rate = engine.rateSources(scenario, `${w0}:${cap}:600`);
@@ -183,9 +188,7 @@ async function start() {
       };
       engine.drawXy(c1, { ...rateSpec, scale: fit(c1) });
       drawn(c1);
-      // One chart a task: the page stays responsive while they are drawn.
-      await nextTask();
-      if (token !== sizeToken) return;
+      if (!await later()) return;
       const w = Math.abs(scenario.omega);
       const tMax = Math.max(2 * T, (sz.duration.rotating.duration || 0) * 1.2);
       const time = engine.sweep(scenario, `${w}:${w}:1:lin`, `0:${tMax}:600`);
@@ -200,27 +203,22 @@ async function start() {
       };
       engine.drawXy(c2, { ...timeSpec, scale: fit(c2) });
       drawn(c2);
-      await nextTask();
-      if (token !== sizeToken) return;
+      if (!await later()) return;
       const c3 = $('size-heat');
       const heatArgs = [`${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget }];
       const t0 = performance.now();
       const heat = engine.drawHeatmap(c3, scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: fit(c3) });
       c3.dataset.ms = String(performance.now() - t0);
       drawn(c3);
-      await nextTask();
-      if (token !== sizeToken) return;
       sized = { scenario, requirement: req, sizing: sz, heat, svg: {
         'size-rate': () => engine.xySvg({ ...rateSpec, scale: 1 }, 1000, 500),
         'size-time': () => engine.xySvg({ ...timeSpec, scale: 1 }, 1000, 500),
         'size-heat': () => engine.heatmapSvg(scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: 1 }, 1000, 500),
       } };
-      let k = 0;
-      const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
       sized.compare = rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz }));
-      renderCompare($('size-compare-table'), rows);
       const c4 = $('size-compare-chart');
       if (rows.length > 0) {
+        if (!await later()) return;
         engine.drawBars(c4, {
           title: 'Position error at T: fixed | rotating', quantity: 'position', scale: fit(c4), budget,
           labels: rows.flatMap((r) => [`${r.id} fixed`, `${r.id} rot.`]),
@@ -228,7 +226,6 @@ async function start() {
         });
         drawn(c4);
       }
-      status.textContent = state.sizing.cmp.length > 4 ? 'The comparison shows the first four presets.' : '';
     } catch (e) {
       status.textContent = errorText(e);
     }
