@@ -35,6 +35,11 @@ impl Canvas {
         let inner = CanvasBackend::with_canvas_object(canvas)?;
         Some(Canvas { inner, context })
     }
+
+    /// The canvas's 2D context, for what plotters does not draw (images).
+    pub fn context(&self) -> &CanvasRenderingContext2d {
+        &self.context
+    }
 }
 
 /// The message of a text measurement the browser refused.

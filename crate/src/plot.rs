@@ -13,6 +13,7 @@
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::{Deserialize, Serialize};
 
 use crate::closed_form;
@@ -450,6 +451,7 @@ pub(crate) struct Key<'a> {
 /// Where a legend sits in the plot area.
 pub(crate) enum Corner {
     UpperLeft,
+    UpperRight,
     MiddleRight,
 }
 
@@ -488,6 +490,7 @@ where
     let (aw, ah) = area.dim_in_pixel();
     let (x0, y0) = match corner {
         Corner::UpperLeft => (edge, edge),
+        Corner::UpperRight => (aw as i32 - w - edge, edge),
         Corner::MiddleRight => (aw as i32 - w - edge, (ah as i32 - h) / 2),
     };
     let bounds = [(x0, y0), (x0 + w, y0 + h)];
@@ -690,14 +693,21 @@ pub fn lines_svg(chart: &LinesChart, width: u32, height: u32) -> Result<String, 
     to_svg(width, height, |root| draw_lines(root, chart).map(|_| ()))
 }
 
-/// Bars on a log scale: one value per labelled item (the scheme comparison).
+/// Bars on a log scale, in labelled groups of one bar per series: the
+/// scheme comparison (one series), the sensor comparison (fixed and
+/// rotating per sensor).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BarsChart {
     pub title: String,
     pub quantity: Quantity,
+    /// One label per group.
     pub labels: Vec<String>,
+    /// Group-major: `values[g · k + s]` is series s of group g (k series).
     pub values: Vec<f64>,
+    /// The series' names, in the legend; none for a single unnamed series.
+    #[serde(default)]
+    pub series: Vec<String>,
     #[serde(default = "unit_scale")]
     pub scale: f64,
     /// A budget drawn across the bars (SI), if any.
@@ -708,6 +718,21 @@ pub struct BarsChart {
 /// The most bars one chart holds.
 pub const MAX_BARS: usize = 32;
 
+/// The most series a bar chart holds (one colour each).
+pub const MAX_SERIES: usize = 4;
+
+/// Series colours: the fixed platform's and the rotating one's as in the
+/// other charts, then two more.
+const BAR_COLORS: [RGBColor; MAX_SERIES] = [
+    RGBColor(0x75, 0x70, 0xb3),
+    RGBColor(0x1b, 0x9e, 0x77),
+    RGBColor(0xd9, 0x5f, 0x02),
+    RGBColor(0xe7, 0x29, 0x8a),
+];
+
+/// The one colour of a chart with a single unnamed series.
+const BAR_COLOR: RGBColor = RGBColor(0x1b, 0x9e, 0x77);
+
 pub fn draw_bars<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     chart: &BarsChart,
@@ -715,13 +740,23 @@ pub fn draw_bars<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
+    let k = chart.series.len().max(1);
+    if chart.series.len() > MAX_SERIES {
+        return Err(Error::field(
+            "chart.series",
+            format!(
+                "{} series; allowed: at most {MAX_SERIES}",
+                chart.series.len()
+            ),
+        ));
+    }
     let n = chart.values.len();
-    if n == 0 || n > MAX_BARS || chart.labels.len() != n {
+    let groups = chart.labels.len();
+    if n == 0 || n > MAX_BARS || n != groups * k {
         return Err(Error::field(
             "chart.values",
             format!(
-                "{n} values and {} labels; allowed: 1 to {MAX_BARS}, one label each",
-                chart.labels.len()
+                "{n} values for {groups} labels × {k} series; allowed: 1 to {MAX_BARS}, one per label and series"
             ),
         ));
     }
@@ -744,28 +779,43 @@ where
     let sc = chart.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
     root.fill(&WHITE).map_err(chart_error)?;
+    // Groups are the unit-wide slots [g, g + 1) of a plain axis, labelled
+    // at their middles.
     let mut c = ChartBuilder::on(root)
         .margin((10.0 * sc) as u32)
         .caption(&chart.title, font(16.0))
         .x_label_area_size((48.0 * sc) as u32)
         .y_label_area_size((64.0 * sc) as u32)
-        .build_cartesian_2d((0..n).into_segmented(), (lo..hi).log_scale())
+        .build_cartesian_2d(0.0..groups as f64, (lo..hi).log_scale())
         .map_err(chart_error)?;
     let labels = chart.labels.clone();
     c.configure_mesh()
         .disable_x_mesh()
         .y_desc(y_label)
         .y_label_formatter(&log_tick)
-        .x_labels(n)
-        .x_label_formatter(&move |v| match v {
-            SegmentValue::CenterOf(i) => labels.get(*i).cloned().unwrap_or_default(),
-            _ => String::new(),
-        })
+        .x_labels(0)
         .label_style(font(11.0))
         .axis_desc_style(font(13.0))
         .draw()
         .map_err(chart_error)?;
-    let color = RGBColor(0x1b, 0x9e, 0x77);
+    for (g, label) in labels.iter().enumerate() {
+        let (x, y) = c.backend_coord(&(g as f64 + 0.5, lo));
+        root.draw(&Text::new(
+            label.as_str(),
+            (x, y + (8.0 * sc) as i32),
+            TextStyle::from(font(11.0)).pos(Pos::new(HPos::Center, VPos::Top)),
+        ))
+        .map_err(chart_error)?;
+    }
+    let color = |s: usize| {
+        if chart.series.is_empty() {
+            BAR_COLOR
+        } else {
+            BAR_COLORS[s]
+        }
+    };
+    // Bars fill the middle 80 % of their group's slot.
+    let width = 0.8 / k as f64;
     c.draw_series(
         chart
             .values
@@ -773,22 +823,45 @@ where
             .enumerate()
             .filter(|(_, v)| v.is_finite() && **v > 0.0)
             .map(|(i, &v)| {
-                Rectangle::new(
-                    [
-                        (SegmentValue::Exact(i), lo),
-                        (SegmentValue::Exact(i + 1), v),
-                    ],
-                    color.mix(0.8).filled(),
-                )
+                let x = (i / k) as f64 + 0.1 + (i % k) as f64 * width;
+                Rectangle::new([(x, lo), (x + width, v)], color(i % k).mix(0.85).filled())
             }),
     )
     .map_err(chart_error)?;
+    let mut keys: Vec<Key> = chart
+        .series
+        .iter()
+        .enumerate()
+        .map(|(s, name)| Key {
+            label: name.as_str(),
+            style: color(s)
+                .filled()
+                .stroke_width((8.0 * sc).round().max(1.0) as u32),
+        })
+        .collect();
     if let Some(b) = chart.budget.filter(|b| b.is_finite() && *b > 0.0) {
-        c.draw_series(LineSeries::new(
-            [(SegmentValue::Exact(0), b), (SegmentValue::Exact(n), b)],
-            RGBColor(0xd6, 0x27, 0x28).stroke_width((2.0 * sc).max(1.0) as u32),
-        ))
-        .map_err(chart_error)?;
+        let style = RGBColor(0xd6, 0x27, 0x28).stroke_width((2.0 * sc).max(1.0) as u32);
+        c.draw_series(LineSeries::new([(0.0, b), (groups as f64, b)], style))
+            .map_err(chart_error)?;
+        if !keys.is_empty() {
+            keys.push(Key {
+                label: "budget",
+                style,
+            });
+        }
     }
+    draw_legend(
+        &c.plotting_area().strip_coord_spec(),
+        &keys,
+        Corner::UpperRight,
+        &font(11.0).into(),
+        sc,
+        BLACK.mix(0.3),
+    )?;
     root.present().map_err(chart_error)
+}
+
+/// A `BarsChart` as SVG text.
+pub fn bars_svg(chart: &BarsChart, width: u32, height: u32) -> Result<String, Error> {
+    to_svg(width, height, |root| draw_bars(root, chart))
 }

@@ -175,12 +175,16 @@ fn chart_options(value: JsValue) -> Result<ChartOptions, JsError> {
     from_js(value, "chart options")
 }
 
+fn no_context() -> JsError {
+    JsError::new("chart: no 2D context")
+}
+
 /// The canvas as a plotters drawing area.
 fn canvas_area(
     canvas: HtmlCanvasElement,
 ) -> Result<plotters::prelude::DrawingArea<Canvas, plotters::coord::Shift>, JsError> {
     Ok(Canvas::new(canvas)
-        .ok_or_else(|| JsError::new("chart: no 2D context"))?
+        .ok_or_else(no_context)?
         .into_drawing_area())
 }
 
@@ -343,11 +347,19 @@ pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsV
     to_js(&crate::montecarlo::compare(&s, &sim, &mut reporter(&progress)).map_err(js_error)?)
 }
 
-/// `drawBars(canvas, {title, quantity, labels, values, scale})`: bars on a log scale.
+/// `drawBars(canvas, {title, quantity, labels, values, series, budget, scale})`:
+/// bars on a log scale, one group per label, one bar per series in each.
 #[wasm_bindgen(js_name = drawBars)]
 pub fn draw_bars(canvas: HtmlCanvasElement, spec: JsValue) -> Result<(), JsError> {
     let chart: plot::BarsChart = from_js(spec, "chart")?;
     plot::draw_bars(&canvas_area(canvas)?, &chart).map_err(js_error)
+}
+
+/// `barsSvg(spec, width, height)`: the same chart as SVG text.
+#[wasm_bindgen(js_name = barsSvg)]
+pub fn bars_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    let chart: plot::BarsChart = from_js(spec, "chart")?;
+    plot::bars_svg(&chart, width, height).map_err(js_error)
 }
 
 /// A scenario with one more member (`requirement`), through the CLI's parser.
@@ -406,9 +418,18 @@ pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValu
     sweep_js(&sweep_of(scenario_js, omega, duration)?.0)
 }
 
+/// `sweepCsv(scenario, "a:b:n", "a:b:n")`: the grid as `rotmod sweep
+/// --format csv` prints it.
+#[wasm_bindgen(js_name = sweepCsv)]
+pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<String, JsError> {
+    Ok(crate::size::sweep_csv(
+        &sweep_of(scenario_js, omega, duration)?.0,
+    ))
+}
+
 /// `drawHeatmap(canvas, scenario, omega, duration, {position, budget, scale})`:
 /// computes the sweep and draws it as a heat map with the budget contour, in
-/// one call (no round trip of the grid through JS); returns the sweep.
+/// one call (no round trip of the grid through JS).
 #[wasm_bindgen(js_name = drawHeatmap)]
 pub fn draw_heatmap(
     canvas: HtmlCanvasElement,
@@ -416,25 +437,26 @@ pub fn draw_heatmap(
     omega: &str,
     duration: &str,
     opts: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<(), JsError> {
     use wasm_bindgen::Clamped;
     let opts: crate::sweep_plot::HeatOptions = from_js(opts, "options")?;
     let (sw, log) = sweep_of(scenario_js, omega, duration)?;
-    let ctx: web_sys::CanvasRenderingContext2d = canvas
-        .get_context("2d")
-        .ok()
-        .flatten()
-        .and_then(|c| c.dyn_into().ok())
-        .ok_or_else(|| JsError::new("chart: no 2D context"))?;
+    let backend = Canvas::new(canvas).ok_or_else(no_context)?;
+    let ctx = backend.context().clone();
     let mut paint = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| -> Result<(), Error> {
         let cannot = |_| Error::field("chart", "cannot draw the heat map's cells".to_string());
         let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), w, h)
             .map_err(cannot)?;
         ctx.put_image_data(&img, x as f64, y as f64).map_err(cannot)
     };
-    crate::sweep_plot::draw_heatmap(&canvas_area(canvas)?, &sw, log, &opts, Some(&mut paint))
-        .map_err(js_error)?;
-    sweep_js(&sw)
+    crate::sweep_plot::draw_heatmap(
+        &backend.into_drawing_area(),
+        &sw,
+        log,
+        &opts,
+        Some(&mut paint),
+    )
+    .map_err(js_error)
 }
 
 /// `heatmapSvg(scenario, omega, duration, options, width, height)`: the heat map as SVG.

@@ -188,3 +188,99 @@ mod sizing_charts {
             .starts_with("chart.lines[0].color"));
     }
 }
+
+mod bar_charts {
+    use rotmod::plot::{bars_svg, BarsChart, Quantity};
+
+    /// Each `<rect … fill="COLOR"…>`'s height, in document order.
+    fn heights(svg: &str, color: &str) -> Vec<f64> {
+        svg.split("<rect")
+            .skip(1)
+            .filter(|r| r.contains(&format!("fill=\"{color}\"")))
+            .map(|r| {
+                let h = r.split("height=\"").nth(1).unwrap();
+                h[..h.find('"').unwrap()].parse().unwrap()
+            })
+            .collect()
+    }
+
+    fn sensors() -> BarsChart {
+        BarsChart {
+            title: "S at T".into(),
+            quantity: Quantity::Position,
+            labels: vec!["stim300".into(), "adis16488".into()],
+            values: vec![6.4e5, 3.6e3, 6.0e6, 6.2e4],
+            series: vec!["fixed".into(), "rotating".into()],
+            scale: 1.0,
+            budget: Some(500.0),
+        }
+    }
+
+    #[test]
+    fn groups_have_one_bar_per_series_in_its_colour_and_a_legend() {
+        let svg = bars_svg(&sensors(), 800, 400).unwrap();
+        // Fixed in the fixed platform's colour, rotating in the rotating one's.
+        let fixed = heights(&svg, "#7570B3");
+        let rotating = heights(&svg, "#1B9E77");
+        assert_eq!((fixed.len(), rotating.len()), (2, 2), "{svg}");
+        // Log scale: the taller bar is the larger value, in both groups.
+        assert!(fixed[0] > rotating[0] && fixed[1] > rotating[1]);
+        assert!(fixed[1] > fixed[0] && rotating[1] > rotating[0]);
+        for text in [
+            "stim300",
+            "adis16488",
+            "fixed",
+            "rotating",
+            "budget",
+            "|S|ₕ at T (m)",
+        ] {
+            assert!(svg.contains(&format!(">\n{text}\n</text>")), "{text}");
+        }
+        // One sample per series in the legend, and the budget line with its sample.
+        for color in ["#7570B3", "#1B9E77"] {
+            assert_eq!(
+                svg.matches(&format!(
+                    "<polyline fill=\"none\" opacity=\"1\" stroke=\"{color}\""
+                ))
+                .count(),
+                1,
+                "{color}"
+            );
+        }
+    }
+
+    #[test]
+    fn one_unnamed_series_has_no_legend() {
+        let chart = BarsChart {
+            labels: vec!["a".into(), "b".into(), "c".into()],
+            values: vec![1.0, 10.0, 100.0],
+            series: vec![],
+            budget: None,
+            ..sensors()
+        };
+        let svg = bars_svg(&chart, 600, 300).unwrap();
+        let h = heights(&svg, "#1B9E77");
+        assert_eq!(h.len(), 3);
+        assert!(h[0] < h[1] && h[1] < h[2]);
+        // Equal decades are equal steps on the log axis.
+        assert!(((h[2] - h[1]) - (h[1] - h[0])).abs() <= 1.0, "{h:?}");
+        // The background and the three bars: no legend box.
+        assert_eq!(svg.matches("<rect").count(), 4);
+    }
+
+    #[test]
+    fn bad_shapes_are_refused_naming_the_field() {
+        let mut bad = sensors();
+        bad.values.pop();
+        assert_eq!(
+            bars_svg(&bad, 600, 300).unwrap_err().to_string(),
+            "chart.values: 3 values for 2 labels × 2 series; allowed: 1 to 32, one per label and series"
+        );
+        let mut bad = sensors();
+        bad.series = vec!["a".into(); 5];
+        assert_eq!(
+            bars_svg(&bad, 600, 300).unwrap_err().to_string(),
+            "chart.series: 5 series; allowed: at most 4"
+        );
+    }
+}
