@@ -238,9 +238,25 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   assert.equal(sizing.requirement.position, 500);
   assert.deepEqual(sizing.comparison.map((r) => r.id), ['entered', 'stim300', 'adis16488']);
   near(sizing.comparison[0].sizing.rate.omega, want.rate.omega, 'comparison, as entered', 1e-9);
+  // The sweep CSV is `rotmod sweep --format csv`'s, for the heat map's axes.
   const sweepCsv = (await grab('#sweep-export')).toString().trim().split('\n');
-  assert.equal(sweepCsv[0], 'omega_rad_s,duration_s,velocity_m_s,position_m');
+  const axes = await page.evaluate(() => ({ ...document.getElementById('size-heat').dataset }));
+  const cliCsv = execFileSync(join(ROOT, 'target/release/rotmod'), ['sweep', '-', '--omega', axes.omega, '--duration', axes.duration, '--format', 'csv'],
+    { input: JSON.stringify(TABLE2), maxBuffer: 1 << 26 }).toString().trim().split('\n');
+  assert.equal(sweepCsv[0], 'omega_rad_s,duration_s,velocity_m_s,position_m,fixed_velocity_m_s,fixed_position_m');
+  assert.equal(sweepCsv[0], cliCsv[0]);
   assert.equal(sweepCsv.length, 1 + 200 * 200);
+  assert.equal(sweepCsv.length, cliCsv.length);
+  // 1e-9 relative, or 1e-12 (m, m/s) where a cell is a near-cancelling sum
+  // of terms up to b/ω ≈ 40: WASM's libm and glibc differ there in an ulp.
+  for (let r = 1; r < cliCsv.length; r++) {
+    const got = sweepCsv[r].split(',').map(Number);
+    cliCsv[r].split(',').map(Number).forEach((v, c) => {
+      assert.ok(Math.abs(got[c] - v) <= 1e-9 * Math.abs(v) + 1e-12, `sweep row ${r}, column ${c}: page ${got[c]}, CLI ${v}`);
+    });
+  }
+  const barsSvg = (await grab('#size-compare-chart-svg')).toString();
+  assert.ok(barsSvg.startsWith('<svg') && /fixed/.test(barsSvg) && /rotating/.test(barsSvg) && /budget/.test(barsSvg), 'the comparison chart has its legend');
   const heatSvg = (await grab('#size-heat-svg')).toString();
   assert.ok(heatSvg.startsWith('<svg') && heatSvg.includes('ω (rad/s)'));
   const rateSvg = (await grab('#size-rate-svg')).toString();

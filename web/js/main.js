@@ -5,7 +5,7 @@ import { defaultState, fromLink, scenarioOf, toLink } from './state.js';
 import { buildForm, writeForm, readForm, convertGroup, clearErrors, showError, applyPreset } from './form.js';
 import { renderMain, renderSummary, renderBreakdown, renderTable2 } from './results.js';
 import { Charts, CHARTS, fit, drawn, afterFrame } from './charts.js';
-import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartPng } from './export.js';
+import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartExports } from './export.js';
 import { loadEngine } from './engine.js';
 import { displayUnit } from './units.js';
 import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable, simSettings, simFromLink, applySimSettings } from './simulate.js';
@@ -51,6 +51,17 @@ async function start() {
     if (sz.error) notice(`This link could not be read (${sz.error}); showing the default budget.`, 'error');
     else state.sizing = sz.sizing;
   }
+
+  // Each drawn chart's SVG, for its export button.
+  const svgs = new Map();
+  chartExports((id) => {
+    try {
+      return svgs.has(id) ? svgs.get(id)() : null;
+    } catch (e) {
+      notice(errorText(e), 'error');
+      return null;
+    }
+  });
 
   buildForm($('form'), onChange);
   const presetSelect = $('preset');
@@ -207,24 +218,26 @@ async function start() {
       const c3 = $('size-heat');
       const heatArgs = [`${w0}:${cap}:200`, `${T / 10}:${2 * T}:200`, { position: true, budget }];
       const t0 = performance.now();
-      const heat = engine.drawHeatmap(c3, scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: fit(c3) });
+      engine.drawHeatmap(c3, scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: fit(c3) });
       c3.dataset.ms = String(performance.now() - t0);
+      [c3.dataset.omega, c3.dataset.duration] = heatArgs;
       drawn(c3);
-      sized = { scenario, requirement: req, sizing: sz, heat, svg: {
-        'size-rate': () => engine.xySvg({ ...rateSpec, scale: 1 }, 1000, 500),
-        'size-time': () => engine.xySvg({ ...timeSpec, scale: 1 }, 1000, 500),
-        'size-heat': () => engine.heatmapSvg(scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: 1 }, 1000, 500),
-      } };
+      sized = { scenario, requirement: req, sizing: sz, axes: heatArgs.slice(0, 2) };
+      svgs.set('size-rate', () => engine.xySvg({ ...rateSpec, scale: 1 }, 1000, 500));
+      svgs.set('size-time', () => engine.xySvg({ ...timeSpec, scale: 1 }, 1000, 500));
+      svgs.set('size-heat', () => engine.heatmapSvg(scenario, heatArgs[0], heatArgs[1], { ...heatArgs[2], scale: 1 }, 1000, 500));
       sized.compare = rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz }));
       const c4 = $('size-compare-chart');
       if (rows.length > 0) {
         if (!await later()) return;
-        engine.drawBars(c4, {
-          title: 'Position error at T: fixed | rotating', quantity: 'position', scale: fit(c4), budget,
-          labels: rows.flatMap((r) => [`${r.id} fixed`, `${r.id} rot.`]),
+        const bars = {
+          title: 'Position error at T by sensor', quantity: 'position', budget, series: ['fixed', 'rotating'],
+          labels: rows.map((r) => (r.id === ENTERED ? 'as entered' : r.id)),
           values: rows.flatMap((r) => [r.sz.errors.fixed.position, r.sz.errors.rotating.position]),
-        });
+        };
+        engine.drawBars(c4, { ...bars, scale: fit(c4) });
         drawn(c4);
+        svgs.set('size-compare-chart', () => engine.barsSvg({ ...bars, scale: 1 }, 1000, 500));
       }
     } catch (e) {
       status.textContent = errorText(e);
@@ -235,18 +248,13 @@ async function start() {
   $('size-panel').addEventListener('change', () => schedule());
   $('size-compare').addEventListener('change', () => schedule());
   $('size-export').addEventListener('click', () => sized && download('rotmod-sizing.json', 'application/json', JSON.stringify({ scenario: sized.scenario, requirement: sized.requirement, sizing: sized.sizing, comparison: sized.compare || [] }, null, 2)));
-  for (const id of ['size-rate', 'size-time', 'size-heat']) {
-    $(`${id}-svg`).addEventListener('click', () => sized && download(`${id}.svg`, 'image/svg+xml', sized.svg[id]()));
-    $(`${id}-png`).addEventListener('click', async () => download(`${id}.png`, 'image/png', await chartPng(id)));
-  }
   $('sweep-export').addEventListener('click', () => {
     if (!sized) return;
-    const h = sized.heat;
-    const lines = ['omega_rad_s,duration_s,velocity_m_s,position_m'];
-    for (let i = 0; i < h.duration.length; i++) {
-      for (let j = 0; j < h.omega.length; j++) lines.push(`${h.omega[j]},${h.duration[i]},${h.velocity[i * h.omega.length + j]},${h.position[i * h.omega.length + j]}`);
+    try {
+      download('rotmod-sweep.csv', 'text/csv', engine.sweepCsv(sized.scenario, ...sized.axes));
+    } catch (e) {
+      notice(errorText(e), 'error');
     }
-    download('rotmod-sweep.csv', 'text/csv', `${lines.join('\n')}\n`);
   });
 
   function writeLink() {
@@ -303,10 +311,7 @@ async function start() {
   $('export-json').addEventListener('click', () => last && download('rotmod-results.json', 'application/json', resultsJson(last.scenario, last.prediction)));
   $('export-csv').addEventListener('click', () => last && download('rotmod-results.csv', 'text/csv', resultsCsv(last.prediction)));
   $('export-curves').addEventListener('click', () => last && download('rotmod-curves.csv', 'text/csv', curvesCsv(engine, last.scenario)));
-  for (const c of CHARTS) {
-    $(`${c.id}-svg`).addEventListener('click', () => last && download(`${c.id}.svg`, 'image/svg+xml', chartSvg(engine, last.scenario, c.id, state.log)));
-    $(`${c.id}-png`).addEventListener('click', async () => download(`${c.id}.png`, 'image/png', await chartPng(c.id)));
-  }
+  for (const c of CHARTS) svgs.set(c.id, () => last && chartSvg(engine, last.scenario, c.id, state.log));
 
   // --- simulation panel ---
   buildPanel($('sim-panel'));
@@ -337,9 +342,11 @@ async function start() {
       const canvas = $(`sim-chart-${q}`);
       const dpr = fit(canvas);
       const title = `${q === 'position' ? 'Position' : 'Velocity'} error, ${simResult.single ? 'one sample path' : `${sim.runs} runs`}`;
+      const spec = { title, quantity: q, duration: simScenario.duration, lines: linesFor(simResult, exact, q, axis) };
       try {
-        engine.drawLines(canvas, { title, quantity: q, duration: simScenario.duration, scale: dpr, lines: linesFor(simResult, exact, q, axis) });
+        engine.drawLines(canvas, { ...spec, scale: dpr });
         drawn(canvas);
+        svgs.set(canvas.id, () => engine.linesSvg({ ...spec, scale: 1 }, 1000, 500));
       } catch (e) {
         $('sim-status').textContent = errorText(e);
       }
@@ -393,8 +400,10 @@ async function start() {
       const canvas = $('sim-compare-chart');
       const dpr = fit(canvas);
       const short = ['yours', ...keys];
-      engine.drawBars(canvas, { title: 'Position error at T by scheme', quantity: 'position', labels: short, values: rows.map((x) => x.horizontal.position), scale: dpr });
+      const bars = { title: 'Position error at T by scheme', quantity: 'position', labels: short, values: rows.map((x) => x.horizontal.position) };
+      engine.drawBars(canvas, { ...bars, scale: dpr });
       drawn(canvas);
+      svgs.set('sim-compare-chart', () => engine.barsSvg({ ...bars, scale: 1 }, 1000, 500));
       $('sim-status').textContent = 'Comparison done.';
       $('sim-progress').value = 1;
     } catch (e) {
