@@ -3,7 +3,7 @@
 // statistics drawn by the library. The main thread only converts, posts
 // messages and draws.
 
-import { UNITS, GM_PEAK, parseNumber, toSI, formatQuantity } from './units.js';
+import { UNITS, GM_PEAK, parseNumber, toSI, formatQuantity, numberError, unitError } from './units.js';
 
 export const SCHEMES = {
   continuous: { label: 'Continuous at the calculator’s ω', make: (omega) => ({ kind: 'continuous', rate: omega }) },
@@ -156,13 +156,15 @@ export function simFromLink(params) {
         parsed = null;
       }
       if (parsed === null || typeof parsed !== 'object' || Array.isArray(parsed)) return { error: `${f.key} is not a scheme object` };
-    } else if (!Number.isFinite(parseNumber(raw))) {
-      return { error: `${f.key} is not a number` };
+    } else {
+      const bad = numberError(f.key, raw);
+      if (bad) return { error: bad };
     }
     sim[f.key] = raw.trim();
     if (f.kind) {
       const u = params.get(`${f.key}_u`);
-      if (!UNITS[f.kind].some((x) => x.id === u)) return { error: `unknown unit for ${f.key}` };
+      const bad = unitError(f.key, f.kind, u);
+      if (bad) return { error: bad };
       sim[`${f.key}_u`] = u;
     }
   }

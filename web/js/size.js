@@ -2,7 +2,7 @@
 // answers in words, the sweep charts and the sensor comparison. Every
 // number comes from the WASM build; this module converts units and words.
 
-import { UNITS, parseNumber, toSI, fromSI, formatNumber, formatQuantity } from './units.js';
+import { parseNumber, toSI, fromSI, formatNumber, formatQuantity, numberError, unitError } from './units.js';
 import { el, numberField } from './simulate.js';
 
 function $(id) {
@@ -39,10 +39,12 @@ export function sizingFromLink(p, presetIds) {
       if (ids.length > 4 || ids.some((id) => id !== ENTERED && !presetIds.includes(id))) return { error: 'unknown preset in the comparison' };
       s.cmp = ids;
     } else if (UNIT_KIND[k]) {
-      if (!UNITS[UNIT_KIND[k]].some((u) => u.id === raw)) return { error: `unknown unit for ${key}` };
+      const bad = unitError(key, UNIT_KIND[k], raw);
+      if (bad) return { error: bad };
       s[k] = raw;
     } else {
-      if (raw.trim() !== '' && !Number.isFinite(parseNumber(raw))) return { error: `${key} is not a number` };
+      const bad = raw.trim() === '' ? null : numberError(key, raw);
+      if (bad) return { error: bad };
       s[k] = raw.trim();
     }
   }

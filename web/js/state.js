@@ -1,7 +1,7 @@
 // The page's state: what the user typed (in their units), the defaults, the
 // scenario in SI for the library, and the permalink (the URL hash).
 
-import { UNITS, parseNumber, toSI } from './units.js';
+import { parseNumber, toSI, numberError, unitError } from './units.js';
 import { SIZING_KEYS, defaultSizing, sizingToLink } from './size.js';
 import { SIM_KEYS, simToLink } from './simulate.js';
 
@@ -102,12 +102,14 @@ export function fromLink(hash) {
   for (const f of FIELDS) {
     const raw = p.get(f.key);
     if (raw === null) return { error: `missing ${f.label}` };
-    if (!Number.isFinite(parseNumber(raw))) return { error: `${f.label} is not a number` };
+    const bad = numberError(f.label, raw);
+    if (bad) return { error: bad };
     state.values[f.key] = raw.trim();
   }
   for (const [g, kind] of Object.entries(GROUPS)) {
     const u = p.get(`${g}_u`);
-    if (!UNITS[kind].some((x) => x.id === u)) return { error: `unknown unit for ${g}` };
+    const bad = unitError(g, kind, u);
+    if (bad) return { error: bad };
     state.units[g] = u;
   }
   const model = p.get('model');

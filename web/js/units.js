@@ -136,3 +136,13 @@ export function formatQuantity(quantity, si, scaleFor = si) {
   const u = displayUnit(quantity, scaleFor);
   return { text: formatNumber(si / u.si), unit: u.unit };
 }
+
+// A permalink's strict checks, shared by every panel's reader: why an entry
+// is refused, or null when it is fine.
+export function numberError(name, raw) {
+  return Number.isFinite(parseNumber(raw)) ? null : `${name} is not a number`;
+}
+
+export function unitError(name, kind, id) {
+  return UNITS[kind].some((u) => u.id === id) ? null : `unknown unit for ${name}`;
+}
