@@ -101,6 +101,9 @@ test('opens on the Table 2 preset and shows the library\'s numbers', async () =>
     await page.waitForFunction((c) => Number(document.getElementById(c).dataset.drawn) > 0, id);
   }
   await page.screenshot({ path: join(ARTIFACTS, 'page.png'), fullPage: true });
+  // The calculator alone, down to its charts and exports (README's picture).
+  const bottom = await page.evaluate(() => document.getElementById('results').getBoundingClientRect().bottom + window.scrollY);
+  await page.screenshot({ path: join(ARTIFACTS, 'calculator.png'), clip: { x: 0, y: 0, width: 1280, height: Math.ceil(bottom) + 8 }, fullPage: true });
   assert.ok(!(await page.textContent('body')).includes('NaN'));
   sameOrigin(log, new URL(BASE).origin);
   assert.deepEqual(log.errors, []);
