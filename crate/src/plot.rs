@@ -241,28 +241,6 @@ where
             series.push((c, pts));
         }
     }
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for (_, pts) in &series {
-        for &(_, v) in pts {
-            let v = if opts.log { v.abs() } else { v };
-            if opts.log && v == 0.0 {
-                continue;
-            }
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
-        // All-zero curves: a unit range keeps the axes meaningful.
-        let mid = if hi.is_finite() { hi } else { 0.0 };
-        (lo, hi) = if opts.log {
-            (1e-3, 1.0)
-        } else {
-            (mid - 1.0, mid + 1.0)
-        };
-    }
-    root.fill(&WHITE).map_err(chart_error)?;
-    let x_range = 0.0..s.duration / t_scale;
     let title = match (opts.quantity, opts.zoom) {
         (Quantity::Velocity, false) => "Velocity error, fixed vs rotating",
         (Quantity::Velocity, true) => "Velocity error, rotating (zoomed)",
@@ -270,51 +248,91 @@ where
         (Quantity::Position, true) => "Position error, rotating (zoomed)",
     };
     let x_desc = format!("t ({t_unit})");
-    // On the log scale the magnitude is drawn: "V (m/s)" becomes "|V| (m/s)".
-    let y_desc = if opts.log {
-        format!("|{}|{}", &y_label[..1], &y_label[1..])
-    } else {
-        y_label.to_string()
-    };
-    let text = Labels {
-        title,
-        x_desc: &x_desc,
-        y_desc: &y_desc,
-        scale: opts.scale,
-    };
-    let styled = |map: &dyn Fn(f64) -> f64| -> Vec<Styled> {
-        series
-            .iter()
-            .map(|(c, pts)| Styled {
-                label: c.label,
-                color: c.color,
-                light: false,
-                points: pts.iter().map(|&(t, v)| (t, map(v))).collect(),
-            })
-            .collect()
-    };
-    if opts.log {
-        let floor = (hi * 1e-6).max(lo);
-        let lines = styled(&|v| v.abs().max(floor));
-        render(
-            root,
-            x_range,
-            (floor..hi * 1.5).log_scale(),
-            &lines,
-            &text,
-            s.duration,
-        )
-    } else {
-        let pad = 0.05 * (hi - lo);
-        render(
-            root,
-            x_range,
-            (lo - pad)..(hi + pad),
-            &styled(&|v| v),
-            &text,
-            s.duration,
-        )
+    let lines: Vec<Styled> = series
+        .into_iter()
+        .map(|(c, points)| Styled {
+            label: c.label,
+            color: c.color,
+            light: false,
+            points,
+        })
+        .collect();
+    render_auto(
+        root,
+        0.0..s.duration / t_scale,
+        lines,
+        opts.log,
+        &Labels {
+            title,
+            x_desc: &x_desc,
+            y_desc: y_label,
+            scale: opts.scale,
+        },
+        s.duration,
+    )
+}
+
+/// `render` on a y range that fits the lines' points (display units): with
+/// `log`, their magnitudes on a log axis six decades deep at most (zeros
+/// sit on its floor), the label "V (m/s)" becoming "|V| (m/s)".
+fn render_auto<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    x: std::ops::Range<f64>,
+    lines: Vec<Styled>,
+    log: bool,
+    text: &Labels,
+    duration: f64,
+) -> Result<Frame, Error>
+where
+    DB::ErrorType: 'static,
+{
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &(_, v) in lines.iter().flat_map(|l| l.points.iter()) {
+        let v = if log { v.abs() } else { v };
+        if log && v == 0.0 {
+            continue;
+        }
+        lo = lo.min(v);
+        hi = hi.max(v);
     }
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        // All-zero curves: a unit range keeps the axes meaningful.
+        let mid = if hi.is_finite() { hi } else { 0.0 };
+        (lo, hi) = if log {
+            (1e-3, 1.0)
+        } else {
+            (mid - 1.0, mid + 1.0)
+        };
+    }
+    if !log {
+        let pad = 0.05 * (hi - lo);
+        return render(root, x, (lo - pad)..(hi + pad), &lines, text, duration);
+    }
+    let floor = (hi * 1e-6).max(lo);
+    let lines: Vec<Styled> = lines
+        .into_iter()
+        .map(|l| Styled {
+            points: l
+                .points
+                .iter()
+                .map(|&(t, v)| (t, v.abs().max(floor)))
+                .collect(),
+            ..l
+        })
+        .collect();
+    let y_desc = format!("|{}|{}", &text.y_desc[..1], &text.y_desc[1..]);
+    let text = Labels {
+        y_desc: &y_desc,
+        ..*text
+    };
+    render(
+        root,
+        x,
+        (floor..hi * 1.5).log_scale(),
+        &lines,
+        &text,
+        duration,
+    )
 }
 
 struct Labels<'a> {
@@ -558,6 +576,9 @@ pub struct LinesChart {
     pub quantity: Quantity,
     pub duration: f64,
     pub lines: Vec<Line>,
+    /// Magnitudes on a log axis, as the calculator's charts' log scale.
+    #[serde(default)]
+    pub log: bool,
     #[serde(default = "unit_scale")]
     pub scale: f64,
 }
@@ -613,7 +634,7 @@ pub(crate) fn parse_color(c: &str) -> Option<RGBColor> {
     Some(RGBColor(byte(0)?, byte(2)?, byte(4)?))
 }
 
-/// Draws a `LinesChart` (linear scale), filling `root`.
+/// Draws a `LinesChart`, filling `root`.
 pub fn draw_lines<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     chart: &LinesChart,
@@ -634,26 +655,18 @@ where
         .map(|l| (l.color.as_str(), l.t.len(), l.v.len()))
         .collect();
     let colors = line_colors(&shape, ("times", "values"), MAX_LINE_POINTS)?;
-    let finite = chart
+    let peak = chart
         .lines
         .iter()
         .flat_map(|l| l.v.iter())
-        .filter(|v| v.is_finite());
-    let (mut lo, mut hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-        (a.min(v), b.max(v))
-    });
-    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
-        let mid = if hi.is_finite() { hi } else { 0.0 };
-        (lo, hi) = (mid - 1.0, mid + 1.0);
-    }
-    let peak = lo.abs().max(hi.abs());
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, |m, v| m.max(v.abs()));
     let (y_scale, y_label) = match chart.quantity {
         Quantity::Velocity => (1.0, "V (m/s)"),
         Quantity::Position if peak >= 1e3 => (1e-3, "S (km)"),
         Quantity::Position => (1.0, "S (m)"),
     };
     let (t_scale, t_unit) = time_unit(chart.duration);
-    let pad = 0.05 * (hi - lo);
     let lines: Vec<Styled> = chart
         .lines
         .iter()
@@ -672,18 +685,17 @@ where
         })
         .collect();
     let x_desc = format!("t ({t_unit})");
-    let text = Labels {
-        title: &chart.title,
-        x_desc: &x_desc,
-        y_desc: y_label,
-        scale: chart.scale,
-    };
-    render(
+    render_auto(
         root,
         0.0..chart.duration / t_scale,
-        (lo - pad) * y_scale..(hi + pad) * y_scale,
-        &lines,
-        &text,
+        lines,
+        chart.log,
+        &Labels {
+            title: &chart.title,
+            x_desc: &x_desc,
+            y_desc: y_label,
+            scale: chart.scale,
+        },
         chart.duration,
     )
 }

@@ -284,3 +284,53 @@ mod bar_charts {
         );
     }
 }
+
+mod line_charts {
+    use rotmod::plot::{lines_svg, Line, LinesChart, Quantity};
+
+    fn chart(v: Vec<f64>, log: bool) -> LinesChart {
+        LinesChart {
+            title: "S".into(),
+            quantity: Quantity::Position,
+            duration: 100.0,
+            lines: vec![Line {
+                label: "path".into(),
+                color: "#1b9e77".into(),
+                dashed: false,
+                t: vec![0.0, 50.0, 100.0],
+                v,
+            }],
+            log,
+            scale: 1.0,
+        }
+    }
+
+    /// The y pixel of each point of the path's polyline.
+    fn ys(svg: &str) -> Vec<f64> {
+        let line = svg
+            .split("<polyline")
+            .find(|p| p.contains("stroke=\"#1B9E77\"") && p.matches(',').count() == 3)
+            .unwrap();
+        let pts = line.split("points=\"").nth(1).unwrap();
+        pts[..pts.find('"').unwrap()]
+            .split_whitespace()
+            .map(|p| p.split(',').nth(1).unwrap().parse().unwrap())
+            .collect()
+    }
+
+    #[test]
+    fn log_scale_draws_magnitudes_a_decade_a_step() {
+        let up = lines_svg(&chart(vec![1e2, 1e3, 1e4], true), 600, 300).unwrap();
+        assert!(up.contains("|S| (km)"), "the log axis names the magnitude");
+        let y = ys(&up);
+        assert_eq!(y.len(), 3);
+        assert!(y[0] > y[1] && y[1] > y[2], "{y:?}");
+        assert!(((y[0] - y[1]) - (y[1] - y[2])).abs() <= 1.0, "{y:?}");
+        // A negative path is drawn as its magnitude.
+        let down = lines_svg(&chart(vec![-1e2, -1e3, -1e4], true), 600, 300).unwrap();
+        assert_eq!(ys(&down), y);
+        // On the linear scale the same values are not evenly spaced.
+        let lin = ys(&lines_svg(&chart(vec![1e2, 1e3, 1e4], false), 600, 300).unwrap());
+        assert!((lin[0] - lin[1]) < 0.2 * (lin[1] - lin[2]), "{lin:?}");
+    }
+}
