@@ -420,6 +420,60 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   await page.close();
 });
 
+test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes beside continuous rotation and a fixed platform, as the CLI gives them', async () => {
+  const { page, log } = await open(BASE);
+  const grab = async (button) => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(button)]);
+    const path = join(ARTIFACTS, dl.suggestedFilename());
+    await dl.saveAs(path);
+    return (await import('node:fs')).readFileSync(path);
+  };
+  await page.selectOption('#preset', 'stim300');
+  await page.selectOption('#sim-scheme-preset', 'four');
+  await page.fill('#sim-runs', '100');
+  await page.click('#sim-run');
+  await page.waitForFunction(() => Number(document.body.dataset.simulated) > 0, null, { timeout: 120000 });
+  assert.match(await page.textContent('#sim-status'), /^Done in/);
+  const drawnNow = () => page.evaluate(() => Number(document.getElementById('sim-chart-position').dataset.drawn || 0));
+  let n = await drawnNow();
+  await page.check('#sim-refs');
+  await page.waitForFunction((k) => Number(document.getElementById('sim-chart-position').dataset.drawn) > k, n);
+  // The run's input, exported, is what `rotmod simulate` reads: the same seed gives the same numbers.
+  const input = JSON.parse((await grab('#sim-export')).toString());
+  assert.equal(input.simulation.runs, 100);
+  assert.equal(input.simulation.rotation.kind, 'indexed');
+  assert.equal(input.simulation.rotation.angles.length, 4);
+  assert.ok(input.simulation.noise.vrw[0] > 0 && input.simulation.noise.bias_instability[0] > 0, 'the preset\'s datasheet noise');
+  const want = cliSimulate(input);
+  const cell = async (key, attr = 'data-value') => Number(await page.getAttribute(`#sim-table [data-key="${key}"]`, attr));
+  for (const [q, i, a] of [['position', 0, 'x'], ['position', 2, 'z'], ['velocity', 0, 'x'], ['velocity', 2, 'z']]) {
+    near(await cell(`simulation.final.mean.${q}.${a}`), want.final.mean[q][i], `MC mean ${q}.${a}`);
+    near(await cell(`simulation.final.mean.${q}.${a}`, 'data-std'), want.final.std[q][i], `MC σ ${q}.${a}`);
+  }
+  // Beside it, the closed form: continuous at the calculator's ω and the fixed platform.
+  const { simulation, ...scenario } = input;
+  const exact = cli(scenario);
+  for (const [key, mode] of [['rotating', 'rotating'], ['fixed', 'fixed']]) {
+    for (const [q, i, a] of [['position', 0, 'x'], ['velocity', 2, 'z']]) near(await cell(`reference.${key}.${q}.${a}`), exact[mode][q][i], `${key} ${q}.${a}`);
+  }
+  // Four positions leave far less than a fixed platform, more than turning continuously.
+  const s4 = Math.abs(want.final.mean.position[0]);
+  assert.ok(s4 < Math.abs(exact.fixed.position[0]) / 10 && s4 > Math.abs(exact.rotating.position[0]), `four-position ${s4} m`);
+  // The charts carry the bands, the envelope and both references.
+  const chart = (await grab('#sim-chart-position-svg')).toString();
+  for (const label of ['Monte Carlo mean x', '5 % / 95 %', 'mean ± 1σ (analytic)', 'continuous at 0.63 rad/s, closed form x', 'fixed platform, closed form x']) {
+    assert.ok(chart.includes(label), `position chart lacks “${label}”`);
+  }
+  n = await drawnNow();
+  await page.check('#sim-log');
+  await page.waitForFunction((k) => Number(document.getElementById('sim-chart-position').dataset.drawn) > k, n);
+  assert.ok((await grab('#sim-chart-position-svg')).toString().includes('|S| ('), 'log scale');
+  assert.match(await page.evaluate(() => window.location.hash), /sim_refs=1&sim_log=1|sim_log=1.*sim_refs=1|sim_refs=1.*sim_log=1/);
+  await page.locator('#simulation').screenshot({ path: join(ARTIFACTS, 'four-position.png') });
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
 const sized = (page) => page.evaluate(() => Number(document.body.dataset.sized || 0));
 
 async function sizedAfter(page, before) {

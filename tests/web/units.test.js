@@ -87,7 +87,10 @@ test('the simulation settings in a link are read strictly', () => {
     sim_brw: '0', sim_brw_u: 'ug/rts', sim_tilt_x: '10', sim_tilt_x_u: 'arcsec', sim_tilt_z: '0', sim_tilt_z_u: 'arcsec',
   };
   const link = (over) => new URLSearchParams({ ...entries, ...over });
-  assert.deepEqual(simFromLink(link({})).sim, entries);
+  // The charts' switches are optional: absent is off.
+  assert.deepEqual(simFromLink(link({})).sim, { ...entries, sim_refs: '0', sim_log: '0' });
+  assert.deepEqual(simFromLink(link({ sim_refs: '1' })).sim, { ...entries, sim_refs: '1', sim_log: '0' });
+  assert.match(simFromLink(link({ sim_log: 'yes' })).error, /sim_log is neither 0 nor 1/);
   assert.equal(simFromLink(new URLSearchParams('v=1')).sim, null, 'older links have none');
   for (const over of [{ sim_runs: 'many' }, { sim_vrw_u: 'furlong' }, { sim_preset: 'spiral' }, { sim_scheme: '<script>' }, { sim_scheme: '[1,2]' }, { sim_scheme: 'x'.repeat(5000) }]) {
     assert.ok(simFromLink(link(over)).error, JSON.stringify(over).slice(0, 60));
@@ -97,8 +100,8 @@ test('the simulation settings in a link are read strictly', () => {
   assert.match(simFromLink(partial).error, /missing sim_seed/);
   // And the whole link accepts them next to the calculator's entries.
   const st = defaultState();
-  st.sim = entries;
+  st.sim = { ...entries, sim_refs: '1', sim_log: '0' };
   const back = fromLink(`#${toLink(st)}`);
   assert.equal(back.error, undefined);
-  assert.deepEqual(simFromLink(back.params).sim, entries);
+  assert.deepEqual(simFromLink(back.params).sim, st.sim);
 });

@@ -8,7 +8,7 @@ import { Charts, CHARTS, fit, drawn, afterFrame } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartExports } from './export.js';
 import { loadEngine } from './engine.js';
 import { displayUnit } from './units.js';
-import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable, simSettings, simFromLink, applySimSettings } from './simulate.js';
+import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable, simSettings, simFromLink, applySimSettings, schemeWords } from './simulate.js';
 import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink, ENTERED } from './size.js';
 
 const DEBOUNCE_MS = 120;
@@ -332,17 +332,17 @@ async function start() {
   const runner = new Runner('js/sim-worker.js');
   let simResult = null;
   let simScenario = null;
+  let simRef = null;
   const drawSim = () => {
     if (!simResult) return;
     const axis = Number($('sim-axis').value);
     const sim = simScenario.simulation;
-    const exact = sim.rotation && sim.rotation.kind === 'continuous'
-      ? engine.curves({ ...scenarioOf(state), omega: sim.rotation.rate }, 2001) : null;
+    const how = { continuous: sim.rotation.kind === 'continuous', beside: $('sim-refs').checked };
     for (const q of ['position', 'velocity']) {
       const canvas = $(`sim-chart-${q}`);
       const dpr = fit(canvas);
       const title = `${q === 'position' ? 'Position' : 'Velocity'} error, ${simResult.single ? 'one sample path' : `${sim.runs} runs`}`;
-      const spec = { title, quantity: q, duration: simScenario.duration, lines: linesFor(simResult, exact, q, axis) };
+      const spec = { title, quantity: q, duration: simScenario.duration, log: $('sim-log').checked, lines: linesFor(simResult, simRef, q, axis, how) };
       try {
         engine.drawLines(canvas, { ...spec, scale: dpr });
         drawn(canvas);
@@ -352,6 +352,13 @@ async function start() {
       }
     }
   };
+  $('sim-export').addEventListener('click', () => simScenario && download('rotmod-simulation.json', 'application/json', JSON.stringify(simScenario, null, 2)));
+  for (const id of ['sim-refs', 'sim-log']) {
+    $(id).addEventListener('change', () => {
+      drawSim();
+      writeLink();
+    });
+  }
   $('sim-axis').addEventListener('change', drawSim);
   if (window.location.protocol === 'file:') {
     $('sim-run').disabled = true;
@@ -369,9 +376,15 @@ async function start() {
     try {
       simResult = await runner.run(input, (f) => { $('sim-progress').value = f; });
       simScenario = input;
+      // The closed form beside the run: at the scheme's rate when it turns
+      // continuously, else at the calculator's ω; and the fixed platform.
+      const { simulation: sim, ...scenario } = input;
+      const omega = sim.rotation.kind === 'continuous' ? sim.rotation.rate : scenario.omega;
+      simRef = { omega, prediction: engine.predict({ ...scenario, omega }), curves: engine.curves({ ...scenario, omega }, 2001) };
       $('sim-progress').value = 1;
       $('sim-status').textContent = `Done in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
-      renderSimTable($('sim-table'), simResult);
+      const runs = simResult.single ? 'one run' : `${sim.runs} runs (mean ± σ)`;
+      renderSimTable($('sim-table'), simResult, simRef, `${schemeWords(sim.rotation)}, ${runs}`);
       $('sim-out').hidden = false;
       drawSim();
       document.body.dataset.simulated = String(Number(document.body.dataset.simulated || 0) + 1);

@@ -3,7 +3,7 @@
 // statistics drawn by the library. The main thread only converts, posts
 // messages and draws.
 
-import { UNITS, GM_PEAK, parseNumber, toSI, formatQuantity, numberError, unitError } from './units.js';
+import { UNITS, GM_PEAK, parseNumber, toSI, formatNumber, formatQuantity, numberError, unitError } from './units.js';
 
 export const SCHEMES = {
   continuous: { label: 'Continuous at the calculator’s ω', make: (omega) => ({ kind: 'continuous', rate: omega }) },
@@ -119,7 +119,13 @@ const SIM_LINK = [
   { id: 'sim-tilt-z', key: 'sim_tilt_z', kind: 'angle' },
 ];
 
-export const SIM_KEYS = SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key]));
+// The charts' two switches, '1' when on; optional (older links lack them).
+const SIM_SWITCHES = [
+  { id: 'sim-refs', key: 'sim_refs' },
+  { id: 'sim-log', key: 'sim_log' },
+];
+
+export const SIM_KEYS = [...SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key])), ...SIM_SWITCHES.map((f) => f.key)];
 
 // The longest scheme text a link may carry.
 const MAX_SCHEME_TEXT = 4000;
@@ -131,6 +137,7 @@ export function simSettings() {
     out[f.key] = $(f.id).value;
     if (f.kind) out[`${f.key}_u`] = $(`${f.id}-unit`).value;
   }
+  for (const f of SIM_SWITCHES) out[f.key] = $(f.id).checked ? '1' : '0';
   return out;
 }
 
@@ -168,6 +175,11 @@ export function simFromLink(params) {
       sim[`${f.key}_u`] = u;
     }
   }
+  for (const f of SIM_SWITCHES) {
+    const raw = params.get(f.key) ?? '0';
+    if (raw !== '0' && raw !== '1') return { error: `${f.key} is neither 0 nor 1` };
+    sim[f.key] = raw;
+  }
   return { sim };
 }
 
@@ -176,6 +188,7 @@ export function applySimSettings(sim) {
     $(f.id).value = sim[f.key];
     if (f.kind) $(`${f.id}-unit`).value = sim[`${f.key}_u`];
   }
+  for (const f of SIM_SWITCHES) $(f.id).checked = sim[f.key] === '1';
 }
 
 // Sets the noise fields from a preset's datasheet figures (SI → field units).
@@ -292,13 +305,20 @@ export function renderCompareTable(table, rows, names) {
   table.append(thead, body);
 }
 
-const COLORS = { path: '#1b9e77', mean: '#1b9e77', band: '#7570b3', envelope: '#d95f02', exact: '#333333' };
+const COLORS = { path: '#1b9e77', mean: '#1b9e77', band: '#7570b3', envelope: '#d95f02', exact: '#333333', fixed: '#a6761d' };
 
-// The lines for one quantity and axis: closed form, path or mean, bands, envelope.
-export function linesFor(result, exact, quantity, axis) {
+// The lines for one quantity and axis: closed form, path or mean, bands,
+// envelope. `ref` is the closed form beside the run ({omega, curves}, at the
+// scheme's rate when it turns continuously, else at the calculator's ω);
+// `beside` adds continuous rotation (when the scheme is another) and the
+// fixed platform to what is always drawn for a continuous scheme.
+export function linesFor(result, ref, quantity, axis, { continuous = false, beside = false } = {}) {
   const lines = [];
   const a = ['x', 'y', 'z'][axis];
-  if (exact) lines.push({ label: `closed form ${a}`, color: COLORS.exact, dashed: false, t: Array.from(exact.t), v: Array.from(exact.rotating[quantity][axis]) });
+  const t = Array.from(ref.curves.t);
+  if (continuous) lines.push({ label: `closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
+  else if (beside) lines.push({ label: `continuous at ${formatNumber(Math.abs(ref.omega), 3)} rad/s, closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
+  if (beside) lines.push({ label: `fixed platform, closed form ${a}`, color: COLORS.fixed, dashed: false, t, v: Array.from(ref.curves.fixed[quantity][axis]) });
   if (result.single) {
     const c = result.single.curves[quantity][axis];
     lines.push({ label: `sample path ${a}`, color: COLORS.path, dashed: false, t: c.t, v: c.v });
@@ -325,11 +345,23 @@ export function linesFor(result, exact, quantity, axis) {
   return lines;
 }
 
-// The result table: V(T), S(T) per horizontal axis (mean ± σ for Monte Carlo).
-export function renderSimTable(table, result) {
+// A scheme in a few words, for the result table.
+export function schemeWords(r) {
+  const rate = (w) => `${formatNumber(Math.abs(w), 3)} rad/s`;
+  if (r.kind === 'continuous') return `Continuous at ${rate(r.rate)}`;
+  if (r.kind === 'reversing') return `Reversing, ${r.turns} turn${r.turns === 1 ? '' : 's'} each way at ${rate(r.rate)}`;
+  if (r.kind === 'indexed') return `Indexed, ${r.angles.length} positions`;
+  return 'Fixed platform';
+}
+
+// The result table: V(T), S(T) per horizontal axis (mean ± σ for Monte
+// Carlo) on the row named `name`, then the closed form at T beside it:
+// continuous rotation at `ref.omega` and the fixed platform
+// (`ref.prediction`, predict's object).
+export function renderSimTable(table, result, ref, name) {
   table.replaceChildren();
   const head = el('tr');
-  for (const h of ['', 'x', 'z']) head.append(el('th', {}, h));
+  for (const h of ['', 'V(T) x', 'V(T) z', 'S(T) x', 'S(T) z']) head.append(el('th', { scope: 'col' }, h));
   const thead = el('thead');
   thead.append(head);
   const body = el('tbody');
@@ -337,27 +369,39 @@ export function renderSimTable(table, result) {
     const f = formatQuantity(q, v, scale);
     return `${f.text} ${f.unit}`;
   };
-  for (const [q, name] of [['velocity', 'V(T)'], ['position', 'S(T)']]) {
+  const cells = ['velocity', 'position'].flatMap((q) => [0, 2].map((i) => [q, i]));
+  const row = (title, fill) => {
     const tr = el('tr');
-    tr.append(el('th', {}, name));
-    for (const i of [0, 2]) {
+    tr.append(el('th', { scope: 'row' }, title));
+    for (const [q, i] of cells) {
       const td = el('td', { class: 'num' });
-      if (result.single) {
-        const v = result.single.final[q][i];
-        td.textContent = fmt(q, v);
-        td.dataset.key = `simulation.final.${q}.${'xyz'[i]}`;
-        td.dataset.value = String(v);
-      } else {
-        const m = result.stats.final.mean[q][i];
-        const s = result.stats.final.std[q][i];
-        td.textContent = `${fmt(q, m, Math.max(Math.abs(m), s))} ± ${fmt(q, s, Math.max(Math.abs(m), s))}`;
-        td.dataset.key = `simulation.final.mean.${q}.${'xyz'[i]}`;
-        td.dataset.value = String(m);
-        td.dataset.std = String(s);
-      }
+      fill(td, q, i, 'xyz'[i]);
       tr.append(td);
     }
     body.append(tr);
+  };
+  row(name, (td, q, i, a) => {
+    if (result.single) {
+      const v = result.single.final[q][i];
+      td.textContent = fmt(q, v);
+      td.dataset.key = `simulation.final.${q}.${a}`;
+      td.dataset.value = String(v);
+    } else {
+      const m = result.stats.final.mean[q][i];
+      const s = result.stats.final.std[q][i];
+      td.textContent = `${fmt(q, m, Math.max(Math.abs(m), s))} ± ${fmt(q, s, Math.max(Math.abs(m), s))}`;
+      td.dataset.key = `simulation.final.mean.${q}.${a}`;
+      td.dataset.value = String(m);
+      td.dataset.std = String(s);
+    }
+  });
+  for (const [key, title] of [['rotating', `Continuous rotation at ${formatNumber(Math.abs(ref.omega), 3)} rad/s, closed form`], ['fixed', 'Fixed platform, closed form']]) {
+    row(title, (td, q, i, a) => {
+      const v = ref.prediction[key][q][i];
+      td.textContent = fmt(q, v);
+      td.dataset.key = `reference.${key}.${q}.${a}`;
+      td.dataset.value = String(v);
+    });
   }
   table.append(thead, body);
 }
