@@ -300,6 +300,19 @@ test('the single-file build computes from file://', async () => {
   near(await value(page, 'fixed.velocity.x'), cli(TABLE2).fixed.velocity[0], 'standalone');
   near(await value(page, 'rotating.position.z'), cli(TABLE2).rotating.position[2], 'standalone');
   await page.waitForFunction(() => Number(document.getElementById('chart-velocity').dataset.drawn) > 0);
+  // Its workers start from the inlined script: sizing and a Monte Carlo run as served.
+  await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  const sizing = cliSize({ ...TABLE2, requirement: { position: 500, max_rate: 2 * Math.PI } });
+  near(Number(await page.getAttribute('#size-answers [data-key="rate"]', 'data-value')), sizing.rate.omega, 'standalone ω*', 1e-9);
+  await page.fill('#sim-rate', '20');
+  await page.fill('#sim-runs', '8');
+  await page.selectOption('#sim-vrw-unit', 'm/s/rts');
+  await page.fill('#sim-vrw', '0.001');
+  await page.click('#sim-run');
+  await page.waitForFunction(() => Number(document.body.dataset.simulated) > 0, null, { timeout: 120000 });
+  const want = cliSimulate(simInput(8));
+  near(Number(await page.getAttribute('#sim-table [data-key="simulation.final.mean.position.x"]', 'data-value')), want.final.mean.position[0], 'standalone MC mean');
+  near(Number(await page.getAttribute('#sim-table [data-key="simulation.final.mean.position.x"]', 'data-std')), want.final.std.position[0], 'standalone MC σ');
   const foreign = log.requests.filter((u) => !u.startsWith('file://') && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);
   assert.deepEqual(log.errors, []);

@@ -6,7 +6,7 @@ import { buildForm, writeForm, readForm, convertGroup, clearErrors, showError, a
 import { renderMain, renderSummary, renderBreakdown, renderTable2 } from './results.js';
 import { Charts, CHARTS, fit, drawn, afterFrame } from './charts.js';
 import { download, resultsJson, resultsCsv, curvesCsv, chartSvg, chartExports } from './export.js';
-import { loadEngine } from './engine.js';
+import { loadEngine, newWorker } from './engine.js';
 import { displayUnit } from './units.js';
 import { SCHEMES, buildPanel, simulationOf, applyNoisePreset, Runner, linesFor, renderSimTable, renderCompareTable, simSettings, simFromLink, applySimSettings, schemeWords } from './simulate.js';
 import { buildSizePanel, readSizing, requirementOf, answerLines, renderAnswers, withSensor, renderCompare, sizingFromLink, ENTERED } from './size.js';
@@ -128,9 +128,8 @@ async function start() {
   buildSizePanel($('size-panel'), presets, state.sizing);
   let sized = null;
   // The answers come from a worker (a sizing walk can take a while for long
-  // missions); an edit while one is running cancels it. From file://, where
-  // workers cannot start, they are computed here.
-  const sizer = window.location.protocol === 'file:' ? null : new Runner('js/sim-worker.js');
+  // missions); an edit while one is running cancels it.
+  const sizer = new Runner(newWorker);
   let sizeToken = 0;
   let sizing = false;
   async function sizeIt(scenario) {
@@ -143,14 +142,10 @@ async function start() {
     const token = ++sizeToken;
     let results;
     try {
-      if (sizer) {
-        if (sizing) sizer.cancel();
-        sizing = true;
-        status.textContent = 'Sizing…';
-        results = await sizer.size(inputs);
-      } else {
-        results = inputs.map((x) => engine.size(x));
-      }
+      if (sizing) sizer.cancel();
+      sizing = true;
+      status.textContent = 'Sizing…';
+      results = await sizer.size(inputs);
     } catch (e) {
       if (token === sizeToken) {
         sizing = false;
@@ -329,7 +324,7 @@ async function start() {
   // The panel's settings go in the permalink as they are edited.
   $('sim-panel').addEventListener('input', writeLink);
   $('sim-panel').addEventListener('change', writeLink);
-  const runner = new Runner('js/sim-worker.js');
+  const runner = new Runner(newWorker);
   let simResult = null;
   let simScenario = null;
   let simRef = null;
@@ -360,11 +355,6 @@ async function start() {
     });
   }
   $('sim-axis').addEventListener('change', drawSim);
-  if (window.location.protocol === 'file:') {
-    $('sim-run').disabled = true;
-    $('sim-compare').disabled = true;
-    $('sim-status').textContent = 'The simulation runs in background workers, which browsers do not start from a file:// page: serve the folder (cargo xtask serve) to use it.';
-  }
   $('sim-run').addEventListener('click', async () => {
     readForm(state);
     const input = { ...scenarioOf(state), simulation: simulationOf() };

@@ -203,14 +203,15 @@ export function applyNoisePreset(fields) {
 
 // One or two workers, chosen by the machine's cores.
 export class Runner {
-  constructor(url) {
-    this.url = url;
+  // `newWorker()` starts a worker running jobs.js.
+  constructor(newWorker) {
+    this.newWorker = newWorker;
     this.workers = [];
     this.job = 0;
   }
 
   spawn(n) {
-    while (this.workers.length < n) this.workers.push(new Worker(this.url, { type: 'module' }));
+    while (this.workers.length < n) this.workers.push(this.newWorker());
   }
 
   cancel() {

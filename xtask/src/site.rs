@@ -33,19 +33,49 @@ const MODULES: [&str; 9] = [
     "units", "simulate", "size", "state", "form", "results", "charts", "export", "main",
 ];
 
-const STANDALONE_ENGINE: &str = "export async function loadEngine() {
+/// The single file's engine: the inlined WASM compiled once, instantiated
+/// here and handed to each worker, which runs the inlined worker script
+/// (from a blob: URL, as a file:// page may start no other).
+const STANDALONE_ENGINE: &str = "let compiled = null;
+let workerUrl = null;
+
+export async function loadEngine() {
   const text = atob(ROTMOD_WASM_BASE64);
   const bytes = new Uint8Array(text.length);
   for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
-  await wasm_bindgen({ module_or_path: bytes });
+  compiled = await WebAssembly.compile(bytes);
+  await wasm_bindgen({ module_or_path: compiled });
   return wasm_bindgen;
 }
+
+export function newWorker() {
+  if (!workerUrl) {
+    const source = document.getElementById('rotmod-worker').textContent;
+    workerUrl = URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
+  }
+  const worker = new Worker(workerUrl);
+  worker.postMessage({ wasm: compiled });
+  return worker;
+}
+";
+
+/// The single file's worker, after the wasm-bindgen glue and jobs.js: the
+/// first message brings the compiled WASM, every later one is a job.
+const STANDALONE_WORKER: &str = "let ready = null;
+self.onmessage = async (event) => {
+  if (event.data && event.data.wasm) {
+    ready = wasm_bindgen({ module_or_path: event.data.wasm });
+    return;
+  }
+  await ready;
+  __jobs.handle(wasm_bindgen, event.data, (message, transfer) => self.postMessage(message, transfer));
+};
 ";
 
 const STANDALONE_CSP: &str =
     "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; \
-script-src 'unsafe-inline' 'wasm-unsafe-eval'; style-src 'unsafe-inline'; img-src blob: data:; \
-object-src 'none'; base-uri 'none'\">";
+script-src 'unsafe-inline' 'wasm-unsafe-eval'; worker-src blob:; style-src 'unsafe-inline'; \
+img-src blob: data:; object-src 'none'; base-uri 'none'\">";
 
 /// One module as a function scope: `import {a, b} from './x.js'` becomes
 /// `const {a, b} = __x;` and its `export`ed names are returned. The page's
@@ -111,9 +141,16 @@ pub fn standalone(web: &Path, nomod_js: &Path, wasm: &Path) -> Result<String> {
     for m in MODULES {
         bundle.push_str(&wrap_module(m, &read(&web.join(format!("js/{m}.js")))?)?);
     }
+    let glue = read(nomod_js)?;
+    // Not run by the page: the text its workers start from.
+    let worker = format!(
+        "{glue}\n{}{STANDALONE_WORKER}",
+        wrap_module("jobs", &read(&web.join("js/jobs.js"))?)?
+    );
     let scripts = format!(
-        "<script>{}</script>\n<script>const ROTMOD_WASM_BASE64 = \"{}\";\n{}</script>",
-        script_safe(&read(nomod_js)?),
+        "<script>{}</script>\n<script type=\"text/plain\" id=\"rotmod-worker\">{}</script>\n<script>const ROTMOD_WASM_BASE64 = \"{}\";\n{}</script>",
+        script_safe(&glue),
+        script_safe(&worker),
         base64::engine::general_purpose::STANDARD.encode(bytes),
         script_safe(&bundle)
     );

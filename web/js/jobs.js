@@ -1,0 +1,30 @@
+// The jobs a simulation worker runs, for the served site's module worker
+// (sim-worker.js) and the single file's inlined one alike. `rotmod` is the
+// initialised WASM build; `post(message, transfer)` answers.
+// Messages: {id, kind: 'one' | 'runs' | 'stats' | 'compare' | 'size', input,
+// first, count, values, finals, inputs};
+// replies {id, type: 'progress', done, total} and {id, type: 'done' | 'error'}.
+// Cancelling is terminating the worker.
+export function handle(rotmod, data, post) {
+  const { id, kind, input } = data;
+  const progress = (done, total) => post({ id, type: 'progress', done, total });
+  try {
+    if (kind === 'one') {
+      post({ id, type: 'done', out: rotmod.simulateOne(input, progress) });
+    } else if (kind === 'runs') {
+      const out = rotmod.simulateRuns(input, data.first, data.count, progress);
+      const reply = { values: out.values, finals: out.finals };
+      post({ id, type: 'done', out: reply }, [reply.values.buffer, reply.finals.buffer]);
+    } else if (kind === 'compare') {
+      post({ id, type: 'done', out: rotmod.compareSchemes(input, progress) });
+    } else if (kind === 'size') {
+      post({ id, type: 'done', out: data.inputs.map((x) => rotmod.size(x)) });
+    } else if (kind === 'stats') {
+      post({ id, type: 'done', out: rotmod.simulationStats(input, data.values, data.finals) });
+    } else {
+      throw new Error(`unknown job ${kind}`);
+    }
+  } catch (e) {
+    post({ id, type: 'error', message: e instanceof Error ? e.message : String(e) });
+  }
+}
