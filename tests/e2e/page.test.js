@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, mkdirSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -74,6 +74,14 @@ const computed = (page) => page.evaluate(() => Number(document.body.dataset.comp
 function sameOrigin(log, origin) {
   const foreign = log.requests.filter((u) => !u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, [], 'requests left the origin');
+}
+
+// Clicks `button` and returns the bytes it downloads (kept in ARTIFACTS).
+async function download(page, button) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(button)]);
+  const path = join(ARTIFACTS, dl.suggestedFilename());
+  await dl.saveAs(path);
+  return readFileSync(path);
 }
 
 test('opens on the Table 2 preset and shows the library\'s numbers', async () => {
@@ -215,12 +223,7 @@ test('bad input gets the library\'s message inline, and never NaN', async () => 
 
 test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () => {
   const { page } = await open(BASE);
-  const grab = async (button) => {
-    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(button)]);
-    const path = join(ARTIFACTS, dl.suggestedFilename());
-    await dl.saveAs(path);
-    return (await import('node:fs')).readFileSync(path);
-  };
+  const grab = (button) => download(page, button);
   const json = JSON.parse((await grab('#export-json')).toString());
   near(json.prediction.rotating.position[2], cli(TABLE2).rotating.position[2], 'JSON export');
   const csv = (await grab('#export-csv')).toString();
@@ -304,12 +307,7 @@ test('the single-file build computes from file://', async () => {
   await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
   const sizing = cliSize({ ...TABLE2, requirement: { position: 500, max_rate: 2 * Math.PI } });
   near(Number(await page.getAttribute('#size-answers [data-key="rate"]', 'data-value')), sizing.rate.omega, 'standalone ω*', 1e-9);
-  await page.fill('#sim-rate', '20');
-  await page.fill('#sim-runs', '8');
-  await page.selectOption('#sim-vrw-unit', 'm/s/rts');
-  await page.fill('#sim-vrw', '0.001');
-  await page.click('#sim-run');
-  await page.waitForFunction(() => Number(document.body.dataset.simulated) > 0, null, { timeout: 120000 });
+  await runSmall(page, 8);
   const want = cliSimulate(simInput(8));
   near(Number(await page.getAttribute('#sim-table [data-key="simulation.final.mean.position.x"]', 'data-value')), want.final.mean.position[0], 'standalone MC mean');
   near(Number(await page.getAttribute('#sim-table [data-key="simulation.final.mean.position.x"]', 'data-std')), want.final.std.position[0], 'standalone MC σ');
@@ -318,6 +316,16 @@ test('the single-file build computes from file://', async () => {
   assert.deepEqual(log.errors, []);
   await page.close();
 });
+
+// Runs simInput(runs) from the page's panel and waits for its results.
+async function runSmall(page, runs) {
+  await page.fill('#sim-rate', '20');
+  await page.fill('#sim-runs', String(runs));
+  await page.selectOption('#sim-vrw-unit', 'm/s/rts');
+  await page.fill('#sim-vrw', '0.001');
+  await page.click('#sim-run');
+  await page.waitForFunction(() => Number(document.body.dataset.simulated) > 0, null, { timeout: 120000 });
+}
 
 function simInput(runs) {
   return { ...TABLE2, simulation: {
@@ -358,12 +366,7 @@ function cliSimulate(input) {
 test('the simulation runs in workers, matches the CLI and never blocks the page', async () => {
   const want = cliSimulate(simInput(40));
   const { page, log, attempts, words } = await longestTask(BASE, () => document.body.dataset.ready === 'true', async (page) => {
-    await page.fill('#sim-rate', '20');
-    await page.fill('#sim-runs', '40');
-    await page.selectOption('#sim-vrw-unit', 'm/s/rts');
-    await page.fill('#sim-vrw', '0.001');
-    await page.click('#sim-run');
-    await page.waitForFunction(() => Number(document.body.dataset.simulated) > 0, null, { timeout: 120000 });
+    await runSmall(page, 40);
     assert.match(await page.textContent('#sim-status'), /^Done in/);
     assert.equal(await page.evaluate(() => document.getElementById('sim-progress').value), 1);
     for (const [q, i, a] of [['position', 0, 'x'], ['position', 2, 'z'], ['velocity', 0, 'x']]) {
@@ -435,12 +438,7 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
 
 test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes beside continuous rotation and a fixed platform, as the CLI gives them', async () => {
   const { page, log } = await open(BASE);
-  const grab = async (button) => {
-    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(button)]);
-    const path = join(ARTIFACTS, dl.suggestedFilename());
-    await dl.saveAs(path);
-    return (await import('node:fs')).readFileSync(path);
-  };
+  const grab = (button) => download(page, button);
   await page.selectOption('#preset', 'stim300');
   await page.selectOption('#sim-scheme-preset', 'four');
   await page.fill('#sim-runs', '100');
