@@ -9,11 +9,12 @@ const SCENARIO = {
 const SIM = { sample_rate: 10000, rotation: { kind: 'continuous', rate: 0.63 }, tilt: [1e-5, 0], seed: 1, runs: 1, points: 1000 };
 const NOISE = { vrw: [1e-3, 1e-3, 1e-3], bias_instability: [5e-4, 5e-4, 5e-4], correlation_time: [300, 300, 300], bias_random_walk: [1e-6, 1e-6, 1e-6] };
 
-// The fastest of `reps` timed calls, after three untimed ones: V8 starts
-// WASM in its baseline compiler and tiers hot functions up while running,
-// so the first calls are not the optimised code.
+// The fastest of `reps` timed calls, after untimed ones (three, and 0.3 s
+// at least): V8 starts WASM in its baseline compiler and tiers hot
+// functions up while running, so the first calls are not the optimised code.
 function best(reps, fn) {
-  for (let i = 0; i < 3; i++) fn();
+  const start = performance.now();
+  for (let i = 0; i < 3 || performance.now() - start < 300; i++) fn();
   let min = Infinity;
   for (let i = 0; i < reps; i++) {
     const t0 = performance.now();

@@ -10,25 +10,47 @@ const context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir()
   headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
-const page = await context.newPage();
-await page.goto(process.env.ROTMOD_URL);
-await page.waitForFunction(() => window.__bench, null, { timeout: 300000 });
-const out = await page.evaluate(() => window.__bench);
-// The page itself: 1000 Monte Carlo runs of 90 min at 100 Hz with the
-// STIM300 preset's noise, in the simulation workers (both cores).
-if (process.env.ROTMOD_PAGE) {
-  const site = await context.newPage();
-  await site.goto(process.env.ROTMOD_PAGE);
-  await site.waitForSelector('body[data-ready="true"]');
-  await site.selectOption('#preset', 'stim300');
-  await site.fill('#sim-runs', '1000');
-  await site.fill('#sim-rate', '100');
-  const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
-  const t0 = Date.now();
-  await site.click('#sim-run');
-  await site.waitForFunction((n) => Number(document.body.dataset.simulated || 0) > n, before, { timeout: 600000 });
-  out.page_mc_1000 = (Date.now() - t0) / 1000;
-  out.page_mc_status = await site.textContent('#sim-status');
+// Each figure is the best of ROUNDS fresh page loads (default 3), with the
+// worst beside it: on a shared 2-core VM a whole load can run slow (a
+// noisy neighbour, the tier-up compiler still busy), so the best of them is
+// what the code does and the spread says how noisy the machine was.
+const rounds = Number(process.env.ROUNDS || 3);
+const SPEEDS = ['noiseless', 'all_noise', 'monte_carlo'];
+const best = {};
+const worst = {};
+const keep = (key, v) => {
+  const better = SPEEDS.includes(key) ? Math.max : Math.min;
+  const poorer = SPEEDS.includes(key) ? Math.min : Math.max;
+  best[key] = key in best ? better(best[key], v) : v;
+  worst[key] = key in worst ? poorer(worst[key], v) : v;
+};
+for (let r = 0; r < rounds; r++) {
+  const page = await context.newPage();
+  await page.goto(process.env.ROTMOD_URL);
+  await page.waitForFunction(() => window.__bench, null, { timeout: 300000 });
+  const got = await page.evaluate(() => window.__bench);
+  if (got.error) throw new Error(got.error);
+  for (const [k, v] of Object.entries(got)) keep(k, v);
+  await page.close();
 }
+// The page itself: 1000 Monte Carlo runs of 90 min at 100 Hz with the
+// STIM300 preset's noise, in the simulation workers (both cores); twice.
+if (process.env.ROTMOD_PAGE) {
+  for (let r = 0; r < 2; r++) {
+    const site = await context.newPage();
+    await site.goto(process.env.ROTMOD_PAGE);
+    await site.waitForSelector('body[data-ready="true"]');
+    await site.selectOption('#preset', 'stim300');
+    await site.fill('#sim-runs', '1000');
+    await site.fill('#sim-rate', '100');
+    const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
+    const t0 = Date.now();
+    await site.click('#sim-run');
+    await site.waitForFunction((n) => Number(document.body.dataset.simulated || 0) > n, before, { timeout: 600000 });
+    keep('page_mc_1000', (Date.now() - t0) / 1000);
+    await site.close();
+  }
+}
+const out = { ...best, worst, rounds };
 console.log(JSON.stringify(out));
 await context.close();

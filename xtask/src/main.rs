@@ -351,26 +351,39 @@ fn bench() -> Result {
             String::from_utf8_lossy(&out.stderr)
         ));
     }
-    let wasm = String::from_utf8_lossy(&out.stdout);
-    let number = |key: &str| -> Option<f64> {
-        let rest = &wasm[wasm.find(&format!("\"{key}\":"))? + key.len() + 3..];
-        rest.split([',', '}']).next()?.trim().parse().ok()
+    let wasm: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .map_err(|e| format!("the WASM benchmark printed no JSON: {e}"))?;
+    // (best, worst) of a WASM figure over the page loads.
+    let web = |key: &str| -> Option<(f64, f64)> {
+        Some((wasm[key].as_f64()?, wasm["worst"][key].as_f64()?))
     };
-    // criterion's mean time per iteration, in ns.
-    let native_ns = |path: &str| -> Option<f64> {
+    // (best, worst) time per iteration of a criterion bench, in ns, from
+    // its samples: the same statistic as the WASM side's.
+    let native = |path: &str| -> Option<(f64, f64)> {
         let text = std::fs::read_to_string(
             root()
                 .join("target/criterion")
                 .join(path)
-                .join("new/estimates.json"),
+                .join("new/sample.json"),
         )
         .ok()?;
-        let rest = &text[text.find("\"mean\"")?..];
-        let rest = &rest[rest.find("\"point_estimate\":")? + 17..];
-        rest.split([',', '}']).next()?.trim().parse().ok()
+        let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+        let (iters, times) = (v["iters"].as_array()?, v["times"].as_array()?);
+        let per: Vec<f64> = iters
+            .iter()
+            .zip(times)
+            .filter_map(|(i, t)| Some(t.as_f64()? / i.as_f64()?))
+            .collect();
+        let best = per.iter().copied().fold(f64::INFINITY, f64::min);
+        let worst = per.iter().copied().fold(0.0, f64::max);
+        (!per.is_empty()).then_some((best, worst))
     };
     println!(
-        "\n{:<32} {:>14} {:>16} {:>8}",
+        "\nBest (worst) of criterion's samples and of {} page loads:",
+        wasm["rounds"].as_f64().unwrap_or(0.0)
+    );
+    println!(
+        "{:<32} {:>20} {:>20} {:>6}",
         "benchmark", "native", "WASM (Chromium)", "ratio"
     );
     for (label, key, path, samples) in [
@@ -393,13 +406,13 @@ fn bench() -> Result {
             1e7,
         ),
     ] {
-        let native = native_ns(path).map(|ns| samples / (ns * 1e-9));
-        if let (Some(n), Some(w)) = (native, number(key)) {
+        if let (Some((nb, nw)), Some((wb, ww))) = (native(path), web(key)) {
+            let (nb, nw) = (samples / (nb * 1e-9), samples / (nw * 1e-9));
             println!(
-                "{label:<32} {:>9.1} MS/s {:>11.1} MS/s {:>8.2}",
-                n / 1e6,
-                w / 1e6,
-                w / n
+                "{label:<32} {:>20} {:>20} {:>6.2}",
+                format!("{:.1} ({:.1}) MS/s", nb / 1e6, nw / 1e6),
+                format!("{:.1} ({:.1}) MS/s", wb / 1e6, ww / 1e6),
+                wb / nb
             );
         }
     }
@@ -408,30 +421,32 @@ fn bench() -> Result {
         ("size (STIM300, 500 m, 2 h)", "size", "size_stim300"),
         ("sweep 200 × 200", "sweep_200", "sweep_200x200"),
     ] {
-        if let (Some(n), Some(w)) = (native_ns(path), number(key)) {
+        if let (Some((nb, nw)), Some((wb, ww))) = (native(path), web(key)) {
             println!(
-                "{label:<32} {:>11.1} µs {:>13.1} µs {:>8.2}",
-                n / 1e3,
-                w * 1e6,
-                (n * 1e-9) / w
+                "{label:<32} {:>20} {:>20} {:>6.2}",
+                format!("{:.1} ({:.1}) µs", nb / 1e3, nw / 1e3),
+                format!("{:.1} ({:.1}) µs", wb * 1e6, ww * 1e6),
+                (nb * 1e-9) / wb
             );
         }
     }
-    if let Some(w) = number("heatmap_200") {
+    if let Some((b, w)) = web("heatmap_200") {
         println!(
-            "{:<32} {:>14} {:>13.1} ms",
+            "{:<32} {:>20} {:>20}",
             "heat map 200 × 200, drawn",
             "",
-            w * 1e3
+            format!("{:.1} ({:.1}) ms", b * 1e3, w * 1e3)
         );
     }
-    if let Some(s) = number("page_mc_1000") {
+    if let Some((b, w)) = web("page_mc_1000") {
         println!(
-            "{:<32} {:>14} {:>14.1} s",
-            "page: 1000 MC runs, 90 min, 100 Hz", "", s
+            "{:<32} {:>20} {:>20}",
+            "page: 1000 MC runs, 90 min, 100 Hz",
+            "",
+            format!("{b:.1} ({w:.1}) s")
         );
     }
-    println!("(ratio: WASM speed ÷ native speed)");
+    println!("(ratio: WASM speed ÷ native speed, best against best)");
     Ok(())
 }
 
