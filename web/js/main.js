@@ -328,12 +328,18 @@ async function start() {
   let simResult = null;
   let simScenario = null;
   let simRef = null;
-  const drawSim = () => {
+  // One chart a task, each after a frame (as the calculator's); a newer
+  // call supersedes an older one still drawing.
+  let simDrawing = 0;
+  const drawSim = async () => {
     if (!simResult) return;
+    const generation = ++simDrawing;
     const axis = Number($('sim-axis').value);
     const sim = simScenario.simulation;
     const how = { continuous: sim.rotation.kind === 'continuous', beside: $('sim-refs').checked };
     for (const q of ['position', 'velocity']) {
+      await afterFrame();
+      if (generation !== simDrawing) return;
       const canvas = $(`sim-chart-${q}`);
       const dpr = fit(canvas);
       const title = `${q === 'position' ? 'Position' : 'Velocity'} error, ${simResult.single ? 'one sample path' : `${sim.runs} runs`}`;
