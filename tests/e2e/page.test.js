@@ -335,12 +335,14 @@ function simInput(runs) {
 }
 
 // The longest main-thread task (ms) while `steps(page, log)` runs on a
-// fresh page, at most three times: returns the last page (open) and every
+// fresh page, at most five times: returns the last page (open) and every
 // attempt's longest task, stopping at the first under `limit`. Why more than
 // once: this kind of 2-vCPU VM stalls a thread now and then for 50–110 ms
 // whatever it runs (a fixed 2.3 ms native loop, run 4000 times alone here,
-// took up to 106 ms, thread CPU time included), while a task of the page's
-// that is long is long every time.
+// took up to 106 ms, thread CPU time included; CPU profiles of the page put
+// such spikes on calls as cheap as removeAttribute), and a whole sizing walk
+// meets one about a time in four; a task of the page's that is long is long
+// every time.
 async function longestTask(url, ready, steps, limit = 50) {
   const attempts = [];
   const words = () => attempts.map((d) => (d > 0 ? `${d.toFixed(0)} ms` : 'none over 50 ms')).join(', ');
@@ -353,7 +355,7 @@ async function longestTask(url, ready, steps, limit = 50) {
     });
     await steps(opened.page, opened.log);
     attempts.push(Math.max(0, ...await opened.page.evaluate(() => window.__long)));
-    if (attempts.at(-1) < limit || attempts.length === 3) return { ...opened, attempts, words: words() };
+    if (attempts.at(-1) < limit || attempts.length === 5) return { ...opened, attempts, words: words() };
     await opened.page.close();
   }
 }
