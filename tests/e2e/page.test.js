@@ -235,8 +235,13 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   assert.ok(svg.startsWith('<svg') && svg.includes('S (km)') && svg.includes('t (min)'));
   const png = await grab('#chart-velocity-png');
   assert.deepEqual([...png.subarray(1, 4)], [0x50, 0x4e, 0x47]);
-  // Sizing: the answers as JSON (the library's object), the sweep as CSV,
-  // its charts as SVG and PNG.
+  await page.close();
+});
+
+// A page of its own: headless Chromium drops a page's 11th download.
+test('sizing exports: answers JSON, the CLI\'s sweep CSV, charts as SVG and PNG', async () => {
+  const { page } = await open(BASE);
+  const grab = (button) => download(page, button);
   await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
   const sizing = JSON.parse((await grab('#size-export')).toString());
   const want = cliSize({ ...TABLE2, requirement: { position: 500, max_rate: 2 * Math.PI } });
