@@ -422,22 +422,23 @@ where
         .map_err(chart_error)?;
     let mut keys = Vec::new();
     for line in series {
-        let (w, style) = if line.light {
-            ((1.0 * sc).round().max(1.0) as u32, line.color.mix(0.6))
+        let style = if line.light {
+            line.color
+                .mix(0.6)
+                .stroke_width((1.0 * sc).round().max(1.0) as u32)
         } else {
-            ((1.5 * sc).round().max(1.0) as u32, line.color.mix(1.0))
+            line.color
+                .mix(1.0)
+                .stroke_width((1.5 * sc).round().max(1.0) as u32)
         };
         chart
-            .draw_series(LineSeries::new(
-                line.points.iter().copied(),
-                style.stroke_width(w),
-            ))
+            .draw_series(LineSeries::new(line.points.iter().copied(), style))
             .map_err(chart_error)?;
         // An unlabelled line (the second side of a band) gets no legend entry.
         if !line.label.is_empty() {
             keys.push(Key {
                 label: line.label,
-                style: style.stroke_width(w),
+                style,
             });
         }
     }
@@ -742,6 +743,9 @@ const BAR_COLORS: [RGBColor; MAX_SERIES] = [
     RGBColor(0xe7, 0x29, 0x8a),
 ];
 
+/// A budget's line, in every chart that draws one.
+pub(crate) const BUDGET: RGBColor = RGBColor(0xd6, 0x27, 0x28);
+
 /// The one colour of a chart with a single unnamed series.
 const BAR_COLOR: RGBColor = RGBColor(0x1b, 0x9e, 0x77);
 
@@ -852,7 +856,7 @@ where
         })
         .collect();
     if let Some(b) = chart.budget.filter(|b| b.is_finite() && *b > 0.0) {
-        let style = RGBColor(0xd6, 0x27, 0x28).stroke_width((2.0 * sc).max(1.0) as u32);
+        let style = BUDGET.stroke_width((2.0 * sc).max(1.0) as u32);
         c.draw_series(LineSeries::new([(0.0, b), (groups as f64, b)], style))
             .map_err(chart_error)?;
         if !keys.is_empty() {

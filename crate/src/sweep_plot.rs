@@ -10,7 +10,9 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::plot::{chart_error, check_scale, draw_legend, line_colors, log_tick, Corner, Key};
+use crate::plot::{
+    chart_error, check_scale, draw_legend, line_colors, log_tick, Corner, Key, BUDGET,
+};
 use crate::size::Sweep;
 
 /// One line of an x–y chart (SI values); non-positive values are skipped
@@ -49,8 +51,6 @@ fn one() -> f64 {
 
 /// The most points all lines of one x–y chart may hold together.
 pub const MAX_XY_POINTS: usize = 200_000;
-
-const BUDGET: RGBColor = RGBColor(0xd6, 0x27, 0x28);
 
 fn range_of<'a>(values: impl Iterator<Item = &'a f64>, log: bool) -> (f64, f64) {
     let (lo, hi) = values

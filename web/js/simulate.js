@@ -318,7 +318,7 @@ export function linesFor(result, ref, quantity, axis, { continuous = false, besi
   const a = ['x', 'y', 'z'][axis];
   const t = Array.from(ref.curves.t);
   if (continuous) lines.push({ label: `closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
-  else if (beside) lines.push({ label: `continuous at ${formatNumber(Math.abs(ref.omega), 3)} rad/s, closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
+  else if (beside) lines.push({ label: `continuous at ${rate(ref.omega)}, closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
   if (beside) lines.push({ label: `fixed platform, closed form ${a}`, color: COLORS.fixed, dashed: false, t, v: Array.from(ref.curves.fixed[quantity][axis]) });
   if (result.single) {
     const c = result.single.curves[quantity][axis];
@@ -346,9 +346,11 @@ export function linesFor(result, ref, quantity, axis, { continuous = false, besi
   return lines;
 }
 
+// A rate as the table and legends write it.
+const rate = (w) => `${formatNumber(Math.abs(w), 3)} rad/s`;
+
 // A scheme in a few words, for the result table.
 export function schemeWords(r) {
-  const rate = (w) => `${formatNumber(Math.abs(w), 3)} rad/s`;
   if (r.kind === 'continuous') return `Continuous at ${rate(r.rate)}`;
   if (r.kind === 'reversing') return `Reversing, ${r.turns} turn${r.turns === 1 ? '' : 's'} each way at ${rate(r.rate)}`;
   if (r.kind === 'indexed') return `Indexed, ${r.angles.length} positions`;
@@ -396,7 +398,7 @@ export function renderSimTable(table, result, ref, name) {
       td.dataset.std = String(s);
     }
   });
-  for (const [key, title] of [['rotating', `Continuous rotation at ${formatNumber(Math.abs(ref.omega), 3)} rad/s, closed form`], ['fixed', 'Fixed platform, closed form']]) {
+  for (const [key, title] of [['rotating', `Continuous rotation at ${rate(ref.omega)}, closed form`], ['fixed', 'Fixed platform, closed form']]) {
     row(title, (td, q, i, a) => {
       const v = ref.prediction[key][q][i];
       td.textContent = fmt(q, v);
