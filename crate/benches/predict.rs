@@ -15,14 +15,14 @@ fn scenario() -> rotmod::Scenario {
 fn benches(c: &mut Criterion) {
     let s = scenario();
     c.bench_function("closed_form_at_T", |b| {
-        b.iter(|| rotmod::closed_form::at(black_box(&s), black_box(s.duration)))
+        b.iter(|| rotmod::model::closed_form::at(black_box(&s), black_box(s.duration)))
     });
     c.bench_function("rotating_and_fixed_by_source", |b| {
         b.iter(|| {
             let s = black_box(&s);
             (
-                rotmod::closed_form::by_source(s, s.duration),
-                rotmod::closed_form::by_source_with(s, 0.0, s.duration),
+                rotmod::model::closed_form::by_source(s, s.duration),
+                rotmod::model::closed_form::by_source_with(s, 0.0, s.duration),
             )
         })
     });

@@ -1,7 +1,8 @@
 //! Simulation speed in samples per second: noiseless, and with every noise term.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use rotmod::noise::Noise;
-use rotmod::rotation::Scheme;
+use rotmod::sim::noise::Noise;
+use rotmod::sim::scheme::Scheme;
+use rotmod::sim::Control;
 use rotmod::sim::Simulation;
 use std::hint::black_box;
 
@@ -43,7 +44,11 @@ fn benches(c: &mut Criterion) {
     for (name, sim) in [("noiseless", &base), ("all_noise", &noisy)] {
         let plan = sim.plan(&s).unwrap();
         g.bench_function(name, |b| {
-            b.iter(|| rotmod::montecarlo::single(black_box(&s), sim, &plan, &mut |_, _| false))
+            b.iter(|| {
+                rotmod::sim::report::single(black_box(&s), sim, &plan, &mut |_, _| {
+                    Control::Continue
+                })
+            })
         });
     }
     // The sampled simulation alone, all noise terms (the run above without
@@ -51,7 +56,7 @@ fn benches(c: &mut Criterion) {
     let plan = noisy.plan(&s).unwrap();
     g.bench_function("all_noise_without_envelope", |b| {
         b.iter(|| {
-            let mut dec = rotmod::sim::Decimator::new(plan.steps, noisy.points);
+            let mut dec = rotmod::sim::sinks::Decimator::new(plan.steps, noisy.points);
             rotmod::sim::run(black_box(&s), &noisy, &plan, 1, &mut dec, &mut |_| false)
         })
     });
@@ -67,7 +72,11 @@ fn benches(c: &mut Criterion) {
     };
     let plan = mc.plan(&s).unwrap();
     g.bench_function("all_noise", |b| {
-        b.iter(|| rotmod::montecarlo::runs(black_box(&s), &mc, &plan, 0, 10, &mut |_, _| false))
+        b.iter(|| {
+            rotmod::sim::montecarlo::runs(black_box(&s), &mc, &plan, 0, 10, &mut |_, _| {
+                Control::Continue
+            })
+        })
     });
     g.finish();
 }

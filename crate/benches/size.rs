@@ -3,7 +3,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
 use rotmod::scenario::Misalignment;
-use rotmod::size::{self, Axis, Requirement};
+use rotmod::sizing::sweep::{self, Axis};
+use rotmod::sizing::{self as size, Requirement};
 use std::hint::black_box;
 
 fn benches(c: &mut Criterion) {
@@ -35,7 +36,7 @@ fn benches(c: &mut Criterion) {
     let w = Axis::parse("omega", "0.000628:6.283:200", true, 1e4).unwrap();
     let t = Axis::parse("duration", "720:14400:200", false, 1e8).unwrap();
     c.bench_function("sweep_200x200", |b| {
-        b.iter(|| size::sweep(black_box(&s), &w, &t))
+        b.iter(|| sweep::sweep(black_box(&s), &w, &t))
     });
 }
 

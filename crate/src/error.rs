@@ -1,5 +1,7 @@
-//! Errors meant for people: each names the input field by its JSON path
-//! (`bias[1]`, `misalignment.xz`) or the place in the text, and what is allowed.
+//! Errors meant for people: bad input names its field by its JSON path
+//! (`bias[1]`, `misalignment.xz`) or the place in the text, and what is
+//! allowed; a cancelled computation and a chart that cannot be drawn say so
+//! as what they are.
 
 use std::fmt;
 
@@ -13,6 +15,11 @@ pub enum Error {
     },
     /// A field has the wrong type, is unknown, missing or out of range.
     Field { path: String, message: String },
+    /// The caller asked a long computation to stop, and it did.
+    Cancelled,
+    /// A chart could not be drawn on its backend (a canvas or SVG failure,
+    /// not bad input): what the backend said.
+    Draw(String),
 }
 
 impl Error {
@@ -91,6 +98,8 @@ impl fmt::Display for Error {
                 write!(f, "line {line}, column {column}: {message}")
             }
             Error::Field { path, message } => write!(f, "{path}: {message}"),
+            Error::Cancelled => write!(f, "cancelled"),
+            Error::Draw(message) => write!(f, "cannot draw the chart: {message}"),
         }
     }
 }

@@ -1,7 +1,15 @@
 //! rotmod: how much a platform turning about the vertical axis reduces the
 //! navigation errors an INS gets from its accelerometer errors (rotation
-//! modulation, after Chernyak & Lesiuk). The maths is in `SPEC.md`; every
-//! quantity is SI.
+//! modulation, after Chernyak & Lesiuk). The maths is in `docs/open-loop.md`;
+//! every quantity is SI.
+//!
+//! - [`scenario`]: the inputs and what is allowed;
+//! - [`model`]: the navigation models, exact;
+//! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
+//! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
+//! - [`chart`]: every chart, by name, on any plotters backend;
+//! - [`search`]: the one-dimensional searches the answers share;
+//! - `wasm` (WebAssembly only): the JavaScript facade and canvas backend.
 //!
 //! ```
 //! let s = rotmod::Scenario::table2();
@@ -10,27 +18,19 @@
 //! assert!(p.rotating.velocity.x.abs() < 0.03);
 //! ```
 
-pub mod closed_form;
+pub mod chart;
 pub mod error;
-pub mod montecarlo;
-pub mod noise;
-pub mod paper;
-pub mod plot;
-pub mod predict;
-pub mod presets;
-pub mod rotation;
+pub mod model;
 pub mod scenario;
+pub mod search;
 pub mod sim;
-pub mod size;
-pub mod sweep_plot;
-pub mod table2;
+pub mod sizing;
 
-#[cfg(target_arch = "wasm32")]
-pub mod canvas;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use closed_form::{BySource, Nav};
 pub use error::Error;
-pub use predict::{curves, predict, Curves, Prediction};
+pub use model::closed_form::BySource;
+pub use model::nav::{Horizontal, Nav, Quantity, Series};
+pub use model::predict::{curves, predict, Curves, Prediction};
 pub use scenario::{Model, Scenario, STANDARD_GRAVITY};

@@ -181,7 +181,7 @@ fn simulate_prints_curves_and_final_values_close_to_the_closed_form() {
         )
         .unwrap()
     };
-    let exact = rotmod::closed_form::at(&scenario, 600.0);
+    let exact = rotmod::model::closed_form::at(&scenario, 600.0);
     let got = v["final"]["position"][2].as_f64().unwrap();
     assert!(
         (got - exact.position.z).abs() <= 1e-3 * exact.position.z.abs(),
@@ -338,7 +338,8 @@ fn size_and_sweep_refuse_bad_input_naming_the_field() {
                 "text",
             ],
             TABLE2,
-            "rotmod: --format: sweep prints csv or json",
+            // Each subcommand has its own formats: clap refuses the others.
+            "error: invalid value 'text' for '--format",
         ),
         (
             vec!["sweep", "--omega", "0.1:1:2000", "--duration", "1:2:1000"],

@@ -2,7 +2,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
-use rotmod::noise::{self, normal, Noise, Processes};
+use rotmod::sim::noise::{self, normal, Noise, Processes};
 
 fn moments(xs: &[f64]) -> [f64; 4] {
     let n = xs.len() as f64;

@@ -6,8 +6,9 @@ mod common;
 
 use common::{random_scenario, rng};
 use nalgebra::Vector3;
-use rotmod::paper::{self, Corrections};
-use rotmod::{closed_form, Model, Nav, Scenario};
+use rotmod::model::closed_form;
+use rotmod::model::paper::{self, Corrections};
+use rotmod::{Model, Nav, Scenario};
 
 /// A random scenario turned into the paper's setting: eq. (17)'s model and
 /// T a whole number of periods; Δφ as given.

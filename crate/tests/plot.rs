@@ -1,6 +1,6 @@
 //! Charts: the SVG export carries the axis labels and one polyline per curve.
 #![cfg(not(target_arch = "wasm32"))]
-use rotmod::plot::{svg, ChartOptions, Quantity};
+use rotmod::chart::{svg, ChartOptions, Quantity};
 use rotmod::Scenario;
 
 fn count(hay: &str, needle: &str) -> usize {
@@ -33,7 +33,7 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
         assert!(out.contains("t (min)"), "time axis label");
         assert!(out.contains(y), "value axis label {y}");
         // One polyline per curve, plus its legend sample; nothing else in its colour.
-        let drawn: Vec<_> = rotmod::plot::legend()
+        let drawn: Vec<_> = rotmod::chart::legend()
             .into_iter()
             .filter(|(_, color)| count(&out, &format!("stroke=\"{color}\"")) > 0)
             .collect();
@@ -64,19 +64,19 @@ fn log_axis_ticks_read_as_numbers() {
         (123.456, "123.5"),
         (0.0, "0"),
     ] {
-        assert_eq!(rotmod::plot::log_tick(&v), want);
+        assert_eq!(rotmod::chart::log_tick(&v), want);
     }
 }
 
 mod sizing_charts {
     use plotters::prelude::*;
-    use rotmod::size::{sweep, Axis};
-    use rotmod::sweep_plot::{
+    use rotmod::chart::sizing::{
         contour, draw_heatmap, heatmap_svg, xy_svg, HeatOptions, XyChart, XyLine,
     };
+    use rotmod::sizing::sweep::{sweep, Axis};
     use rotmod::Scenario;
 
-    fn grid() -> rotmod::size::Sweep {
+    fn grid() -> rotmod::sizing::sweep::Sweep {
         let s = Scenario::table2();
         let w = Axis::parse("omega", "0.01:10:40", true, 1e4).unwrap();
         let t = Axis::parse("duration", "600:10800:30", false, 1e8).unwrap();
@@ -190,7 +190,7 @@ mod sizing_charts {
 }
 
 mod bar_charts {
-    use rotmod::plot::{bars_svg, BarsChart, Quantity};
+    use rotmod::chart::{bars_svg, BarsChart, Quantity};
 
     /// Each `<rect … fill="COLOR"…>`'s height, in document order.
     fn heights(svg: &str, color: &str) -> Vec<f64> {
@@ -286,7 +286,7 @@ mod bar_charts {
 }
 
 mod line_charts {
-    use rotmod::plot::{lines_svg, Line, LinesChart, Quantity};
+    use rotmod::chart::{lines_svg, Line, LinesChart, Quantity};
 
     fn chart(v: Vec<f64>, log: bool) -> LinesChart {
         LinesChart {

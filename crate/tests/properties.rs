@@ -6,7 +6,7 @@ mod common;
 
 use common::{close, quadrature, random_scenario, rng};
 use nalgebra::Vector3;
-use rotmod::closed_form::{self, at};
+use rotmod::model::closed_form::{self, at};
 use rotmod::scenario::Misalignment;
 use rotmod::{curves, predict, Model, Nav, Scenario};
 

@@ -4,11 +4,14 @@
 mod common;
 
 use nalgebra::Vector3;
-use rotmod::montecarlo::{self, Output};
-use rotmod::noise::Noise;
-use rotmod::rotation::Scheme;
-use rotmod::sim::{self, Discard, Simulation};
-use rotmod::{closed_form, predict, Model, Nav, Scenario};
+use rotmod::model::closed_form;
+use rotmod::sim::montecarlo;
+use rotmod::sim::noise::Noise;
+use rotmod::sim::report::{self, Output};
+use rotmod::sim::scheme::Scheme;
+use rotmod::sim::sinks::Discard;
+use rotmod::sim::{self, Control, Simulation};
+use rotmod::{predict, Model, Nav, Scenario};
 use std::f64::consts::PI;
 
 fn settings(rate: f64, rotation: Scheme) -> Simulation {
@@ -118,7 +121,7 @@ fn bias_only() -> Scenario {
 
 fn peak_velocity(s: &Scenario, sim: &Simulation) -> f64 {
     let plan = sim.plan(s).unwrap();
-    let mut d = sim::Decimator::new(plan.steps, 2000);
+    let mut d = sim::sinks::Decimator::new(plan.steps, 2000);
     sim::run(s, sim, &plan, 0, &mut d, &mut |_| false).unwrap();
     let c = d.finish();
     [0, 2]
@@ -249,7 +252,7 @@ fn platform_angle_recurrence_follows_the_profile() {
     ] {
         let p = scheme.profile().unwrap();
         let dt = 0.01;
-        let got = sim::platform_angles(&p, dt, 200_000);
+        let got = sim::angles::platform_angles(&p, dt, 200_000);
         let worst = got
             .iter()
             .enumerate()
@@ -272,7 +275,8 @@ fn tilt_leaks_gravity_unmodulated() {
         ..Scenario::table2()
     };
     let tilt = [2e-5, -1e-5];
-    let leak = (sim::tilt_matrix(tilt) - nalgebra::Matrix3::identity()) * s.specific_force;
+    let leak = (rotmod::model::rotation::tilt_matrix(tilt) - nalgebra::Matrix3::identity())
+        * s.specific_force;
     assert!(
         (leak.x.abs() - 9.80665 * 1e-5).abs() < 1e-9
             && (leak.z.abs() - 9.80665 * 2e-5).abs() < 1e-9
@@ -299,7 +303,7 @@ fn decimation_keeps_the_extremes() {
         points: 200,
         ..settings(100.0, continuous(&s))
     };
-    let Output::Single(out) = montecarlo::simulate(&s, &sim, &mut |_, _| false)
+    let Output::Single(out) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {
@@ -360,7 +364,7 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
             },
         ] {
             let (s, sim) = noisy(rotation.clone(), noise);
-            let Output::MonteCarlo(st) = montecarlo::simulate(&s, &sim, &mut |_, _| false)
+            let Output::MonteCarlo(st) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
                 .unwrap()
                 .result
             else {
@@ -439,13 +443,13 @@ fn envelope_equals_the_dense_covariance_propagation() {
         s.angle_error = 0.3;
         let sim = Simulation { points: 13, ..sim };
         let plan = sim.plan(&s).unwrap();
-        let got = sim::envelope(&s, &sim, &plan, sim.points);
-        let c = rotmod::noise::Coefficients::new(&noise, plan.dt);
+        let got = sim::envelope::envelope(&s, &sim, &plan, sim.points);
+        let c = rotmod::sim::noise::Coefficients::new(&noise, plan.dt);
         let (dt, h) = (plan.dt, 0.5 * plan.dt);
-        let angles = sim::platform_angles(&plan.profile, dt, plan.steps as usize + 1);
+        let angles = sim::angles::platform_angles(&plan.profile, dt, plan.steps as usize + 1);
         let rot = |(c, si): (f64, f64)| {
-            rotmod::rotation::c(si.atan2(c)).transpose()
-                * rotmod::rotation::c(s.angle_error).transpose()
+            rotmod::model::rotation::c(si.atan2(c)).transpose()
+                * rotmod::model::rotation::c(s.angle_error).transpose()
         };
         let diag = |v: [f64; 3]| Matrix3::from_diagonal(&Vector3::from(v));
         let mut p = M12::zeros();
@@ -590,7 +594,7 @@ fn scheme_comparison_reports_each_scheme_at_t() {
         ],
         ..settings(20.0, continuous(&s))
     };
-    let report = montecarlo::simulate(&s, &sim, &mut |_, _| false).unwrap();
+    let report = sim::simulate(&s, &sim, &mut |_, _| Control::Continue).unwrap();
     let rows = report.comparison.expect("asked for");
     assert_eq!(rows.len(), 3);
     for row in &rows {
@@ -602,7 +606,7 @@ fn scheme_comparison_reports_each_scheme_at_t() {
                 ..sim.clone()
             },
         );
-        assert_eq!(row.at_end, alone);
+        assert_eq!(row.r#final, alone);
         assert_eq!(
             row.horizontal.position,
             alone.position.x.hypot(alone.position.z)
@@ -643,7 +647,7 @@ fn monte_carlo_curves_keep_the_oscillation() {
         points: 50,
         ..settings(20.0, continuous(&s))
     };
-    let Output::MonteCarlo(st) = montecarlo::simulate(&s, &sim, &mut |_, _| false)
+    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {
@@ -668,7 +672,7 @@ fn monte_carlo_curves_keep_the_oscillation() {
         ..sim.clone()
     };
     let plan = quiet.plan(&s).unwrap();
-    let one = montecarlo::single(&s, &quiet, &plan, &mut |_, _| false).unwrap();
+    let one = report::single(&s, &quiet, &plan, &mut |_, _| Control::Continue).unwrap();
     let path = &one.curves.velocity[0];
     assert_eq!(path.t, c.mean.velocity[0].t);
     for (a, b) in path.v.iter().zip(&c.mean.velocity[0].v) {
@@ -711,19 +715,21 @@ fn single_run_band_is_the_noiseless_path_plus_minus_sigma() {
         ..settings(20.0, continuous(&s))
     };
     let plan = noisy.plan(&s).unwrap();
-    let one = montecarlo::single(&s, &noisy, &plan, &mut |_, _| false).unwrap();
+    let one = report::single(&s, &noisy, &plan, &mut |_, _| Control::Continue).unwrap();
     let band = one.band.expect("noisy");
     let quiet = Simulation {
         noise: Noise::default(),
         ..noisy.clone()
     };
-    let path = montecarlo::single(&s, &quiet, &plan, &mut |_, _| false)
+    let path = report::single(&s, &quiet, &plan, &mut |_, _| Control::Continue)
         .unwrap()
         .curves;
-    assert!(montecarlo::single(&s, &quiet, &plan, &mut |_, _| false)
-        .unwrap()
-        .band
-        .is_none());
+    assert!(
+        report::single(&s, &quiet, &plan, &mut |_, _| Control::Continue)
+            .unwrap()
+            .band
+            .is_none()
+    );
     let (lo, hi, p) = (
         &band.low.position[0],
         &band.high.position[0],

@@ -5,9 +5,12 @@
 mod common;
 
 use nalgebra::Vector3;
-use rotmod::closed_form::by_source_with;
+use rotmod::model::closed_form::by_source_with;
+use rotmod::model::closed_form::Source;
 use rotmod::scenario::Misalignment;
-use rotmod::size::{self, Axis, Quantity, Requirement, Source};
+use rotmod::sizing::sweep::{self, Axis};
+use rotmod::sizing::{self as size, Requirement};
+use rotmod::Quantity;
 use rotmod::{Model, Scenario, STANDARD_GRAVITY};
 use std::f64::consts::PI;
 
@@ -261,7 +264,7 @@ fn sweep_cells_are_the_closed_form() {
     assert!((w.values[3] - 0.01 * 1000f64.sqrt()).abs() < 1e-12);
     let t = Axis::parse("--duration", "600:7200:4", false, 1e8).unwrap();
     assert_eq!(t.values, vec![600.0, 2800.0, 5000.0, 7200.0]);
-    let sw = size::sweep(&s, &w, &t).unwrap();
+    let sw = sweep::sweep(&s, &w, &t).unwrap();
     for (i, &d) in sw.duration.iter().enumerate() {
         for (j, &o) in sw.omega.iter().enumerate() {
             let n = by_source_with(&s, o, d).total();
@@ -280,7 +283,7 @@ fn rate_sweep_by_source_adds_up_and_shows_the_floor() {
     let mut s = stim300();
     s.specific_force = Vector3::new(0.05, STANDARD_GRAVITY, 0.0);
     let w = Axis::parse("omega", "0.001:10:50", true, 1e4).unwrap();
-    let sw = size::sources_over_rate(&s, &w);
+    let sw = sweep::sources_over_rate(&s, &w);
     for (j, &o) in sw.omega.iter().enumerate() {
         let n = by_source_with(&s, o, s.duration);
         assert_eq!(

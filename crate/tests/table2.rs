@@ -1,6 +1,6 @@
 //! The paper's Table 2 (SPEC §5): every exact and every paper number.
 #![cfg(not(target_arch = "wasm32"))]
-use rotmod::paper::{self, Corrections};
+use rotmod::model::paper::{self, Corrections};
 use rotmod::{predict, Scenario};
 
 /// |got − want| ≤ half a unit in the last printed digit.
@@ -76,7 +76,7 @@ fn papers_rotating_velocities_are_the_period_mean_magnitudes() {
 
 #[test]
 fn table2_rows_hold_paper_exact_and_experiment() {
-    let rows = rotmod::table2::rows();
+    let rows = rotmod::model::table2::rows();
     let want = [
         ("V_x", 124.0, 0.02, 125.0, 0.16, 124.2, -0.0277),
         ("V_z", 70.0, 0.04, 70.0, 0.22, 70.2, 0.0778),
@@ -97,7 +97,7 @@ fn table2_rows_hold_paper_exact_and_experiment() {
         rounds_to(r.exact_fixed, w.5, 2);
         rounds_to(r.exact_rotating, w.6, 4);
     }
-    let text = rotmod::table2::render(&rows);
+    let text = rotmod::model::table2::render(&rows);
     for needle in ["124.2000", "-0.0277", "0.0784", "0.1972", "342", "0.6"] {
         assert!(text.contains(needle), "table text lacks {needle}:\n{text}");
     }

@@ -45,12 +45,12 @@ fn seeded_runs_match_the_native_build() {
     let native: Value = serde_json::from_str(NATIVE).unwrap();
     // Split like two workers would: runs 0..2 and 2..3.
     let (mut values, mut finals) = arrays(
-        &wasm::simulate_runs(js(INPUT), 0, 2, quiet())
+        &wasm::simulate_runs(js(INPUT), 0.0, 2.0, quiet())
             .unwrap()
             .into(),
     );
     let (v2, f2) = arrays(
-        &wasm::simulate_runs(js(INPUT), 2, 1, quiet())
+        &wasm::simulate_runs(js(INPUT), 2.0, 1.0, quiet())
             .unwrap()
             .into(),
     );

@@ -1,13 +1,17 @@
 //! `rotmod`: the command line over the library. SI units in and out.
 //!
-//! Exit status: 0 on success, 2 for input that cannot be used (one line on
-//! stderr naming the field, the value and what is allowed), 1 if the output
-//! cannot be written.
+//! Exit status: 0 on success (also when the reader of the output closes the
+//! pipe early), 2 for input that cannot be used (one line on stderr naming
+//! the field, the value and what is allowed), 1 if the output cannot be
+//! written.
 
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use rotmod::model::table2;
+use rotmod::sim::Control;
+use rotmod::sizing::sweep::{self, Axis};
 
 #[derive(Parser)]
 #[command(
@@ -33,8 +37,8 @@ enum Command {
         /// Scenario file, or - for standard input.
         #[arg(default_value = "-", value_name = "FILE|-")]
         file: String,
-        #[arg(long, value_enum, default_value_t = Format::Json)]
-        format: Format,
+        #[arg(long, value_enum, default_value_t = SimulateFormat::Json)]
+        format: SimulateFormat,
     },
     /// Size it: the largest bias, the smallest rotation rate and the longest
     /// mission time meeting a budget (a scenario plus its "requirement").
@@ -54,18 +58,30 @@ enum Command {
         /// Mission times (s): start:end:count, linear (append :log for log).
         #[arg(long, value_name = "A:B:N")]
         duration: String,
-        #[arg(long, value_enum, default_value_t = Format::Csv)]
-        format: Format,
+        #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
+        format: SweepFormat,
     },
     /// The paper's Table 2 beside the exact values.
     Table2 {
-        #[arg(long, value_enum, default_value_t = Format::Text)]
-        format: Format,
+        #[arg(long, value_enum, default_value_t = Table2Format::Text)]
+        format: Table2Format,
     },
 }
 
 #[derive(Clone, Copy, PartialEq, ValueEnum)]
-enum Format {
+enum SimulateFormat {
+    Json,
+    Csv,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum SweepFormat {
+    Csv,
+    Json,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum Table2Format {
     Text,
     Json,
     Csv,
@@ -104,24 +120,19 @@ fn run(cli: Cli) -> Result<String, Failure> {
         Command::Simulate { file, format } => {
             let text = read_input(&file)?;
             let (scenario, sim) =
-                rotmod::montecarlo::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
-            if format == Format::Text {
-                return Err(Failure::Input(
-                    "--format: simulate prints json or csv".into(),
-                ));
-            }
-            let out = rotmod::montecarlo::simulate(&scenario, &sim, &mut |_, _| false)
+                rotmod::sim::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
+            let out = rotmod::sim::simulate(&scenario, &sim, &mut |_, _| Control::Continue)
                 .map_err(|e| Failure::Input(e.to_string()))?;
             Ok(match format {
-                Format::Csv => rotmod::montecarlo::csv(&out),
-                _ => json(&out) + "\n",
+                SimulateFormat::Csv => rotmod::sim::report::csv(&out),
+                SimulateFormat::Json => json(&out) + "\n",
             })
         }
         Command::Size { file } => {
             let text = read_input(&file)?;
             let (scenario, req) =
-                rotmod::size::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
-            Ok(json(&rotmod::size::size(&scenario, &req)) + "\n")
+                rotmod::sizing::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
+            Ok(json(&rotmod::sizing::size(&scenario, &req)) + "\n")
         }
         Command::Sweep {
             file,
@@ -129,25 +140,23 @@ fn run(cli: Cli) -> Result<String, Failure> {
             duration,
             format,
         } => {
-            if format == Format::Text {
-                return Err(Failure::Input("--format: sweep prints csv or json".into()));
-            }
             let input = |e: rotmod::Error| Failure::Input(e.to_string());
-            let omega = rotmod::size::Axis::omega("--omega", &omega).map_err(input)?;
-            let duration = rotmod::size::Axis::duration("--duration", &duration).map_err(input)?;
+            let omega = Axis::omega("--omega", &omega).map_err(input)?;
+            let duration = Axis::duration("--duration", &duration).map_err(input)?;
             let text = read_input(&file)?;
             let scenario = rotmod::Scenario::from_json(&text).map_err(input)?;
-            let sw = rotmod::size::sweep(&scenario, &omega, &duration).map_err(input)?;
+            let sw = sweep::sweep(&scenario, &omega, &duration).map_err(input)?;
             Ok(match format {
-                Format::Json => json(&sw) + "\n",
-                _ => rotmod::size::sweep_csv(&sw),
+                SweepFormat::Json => json(&sw) + "\n",
+                SweepFormat::Csv => sweep::csv(&sw),
             })
         }
         Command::Table2 { format } => {
-            let rows = rotmod::table2::rows();
+            let rows = table2::rows();
             Ok(match format {
-                Format::Json => json(&rows) + "\n",
-                _ => rotmod::table2::render(&rows),
+                Table2Format::Json => json(&rows) + "\n",
+                Table2Format::Csv => table2::csv(&rows),
+                Table2Format::Text => table2::render(&rows),
             })
         }
     }
@@ -162,6 +171,9 @@ fn main() -> ExitCode {
     });
     match out {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that has what it wants (`rotmod sweep … | head`) is not
+        // a failure of ours.
+        Err(Failure::Output(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(Failure::Input(msg)) => {
             eprintln!("rotmod: {msg}");
             ExitCode::from(2)

@@ -2,7 +2,7 @@
 //! matrices) and seeded random scenarios.
 #![allow(dead_code)]
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use rotmod::scenario::Misalignment;
@@ -67,19 +67,15 @@ impl Sum {
 pub fn quadrature(s: &Scenario, t_end: f64) -> Nav {
     let gl = gauss_legendre(20);
     let (mut v, mut p) = (Sum::default(), Sum::default());
-    let mut add = |c: &Matrix3<f64>, t: f64, weight: f64| {
-        let d = rotmod::rotation::delta_a_at(s, c) * weight;
+    let mut add = |(cos, sin): (f64, f64), t: f64, weight: f64| {
+        let d = rotmod::model::rotation::delta_a_at(s, cos, sin) * weight;
         v.add(d);
         p.add(d * (t_end - t));
     };
     let w = s.omega.abs();
     if w == 0.0 {
         for &(x, wt) in &gl {
-            add(
-                &Matrix3::identity(),
-                0.5 * t_end * (x + 1.0),
-                0.5 * t_end * wt,
-            );
+            add((1.0, 0.0), 0.5 * t_end * (x + 1.0), 0.5 * t_end * wt);
         }
         return Nav {
             velocity: v.total(),
@@ -104,9 +100,8 @@ pub fn quadrature(s: &Scenario, t_end: f64) -> Nav {
             let off = 0.5 * width * (x + 1.0);
             let (sv, cv) = off.sin_cos();
             let (sn, cs) = (sign * flip * sv, flip * cv);
-            let c = Matrix3::new(cs, 0.0, sn, 0.0, 1.0, 0.0, -sn, 0.0, cs);
             let t = (k as f64 * pi + off) / w;
-            add(&c, t, 0.5 * width * wt / w);
+            add((cs, sn), t, 0.5 * width * wt / w);
         }
     }
     Nav {

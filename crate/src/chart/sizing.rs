@@ -9,11 +9,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::{chart_error, check_scale, draw_legend, line_colors, log_tick, Corner, Key, BUDGET};
 use crate::error::Error;
-use crate::plot::{
-    chart_error, check_scale, draw_legend, line_colors, log_tick, Corner, Key, BUDGET,
-};
-use crate::size::Sweep;
+use crate::sizing::sweep::Sweep;
 
 /// One line of an x–y chart (SI values); non-positive values are skipped
 /// on log axes.
@@ -175,7 +173,7 @@ where
 
 /// An `XyChart` as SVG text.
 pub fn xy_svg(chart: &XyChart, width: u32, height: u32) -> Result<String, Error> {
-    crate::plot::to_svg(width, height, |root| draw_xy(root, chart))
+    super::to_svg(width, height, |root| draw_xy(root, chart))
 }
 
 /// What the heat map shows.
@@ -457,7 +455,7 @@ pub fn heatmap_svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    crate::plot::to_svg(width, height, |root| {
+    super::to_svg(width, height, |root| {
         draw_heatmap(root, sw, omega_log, opts, None)
     })
 }

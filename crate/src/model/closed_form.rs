@@ -1,4 +1,4 @@
-//! Exact closed forms of the navigation errors (SPEC §3), any T, any ω, exact in Δφ.
+//! Exact closed forms of the navigation errors (docs/open-loop.md §3), any T, any ω, exact in Δφ.
 //!
 //! `V(T) = ∫₀ᵀ δA dt`, `S(T) = ∫₀ᵀ (T − t)·δA dt`: with the weight w₁ = 1
 //! (velocity, k = 1) or w₂ = T − t (position, k = 2), δA splits into constant
@@ -10,6 +10,7 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
+use super::nav::{horizontal, Nav, Quantity};
 use crate::scenario::{Model, Scenario};
 
 /// sin x / x, given sin x.
@@ -93,7 +94,7 @@ fn poly(u: f64, c: &[f64]) -> f64 {
     c.iter().rev().fold(0.0, |acc, c| acc * u + c)
 }
 
-/// The weighted integrals of one order k at time T (SPEC §3 kernels).
+/// The weighted integrals of one order k at time T (docs/open-loop.md §3 kernels).
 ///
 /// With x = ωT, y = 2ωT: `p = ∫w`, `(a, b) = ∫w·(cos ωt, sin ωt)`,
 /// `(icc, ics, iss) = ∫w·(cos², cos·sin, sin²)(ωt)`.
@@ -207,44 +208,6 @@ impl Products {
     }
 }
 
-/// Velocity and position errors (m/s, m), instrument frame.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-pub struct Nav {
-    pub velocity: Vector3<f64>,
-    pub position: Vector3<f64>,
-}
-
-/// ‖(v_x, v_z)‖: the horizontal norm (the platform turns about y).
-pub fn horizontal(v: &Vector3<f64>) -> f64 {
-    v.x.hypot(v.z)
-}
-
-/// The horizontal norms of a `Nav` (m/s, m).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Horizontal {
-    pub velocity: f64,
-    pub position: f64,
-}
-
-impl Horizontal {
-    pub fn of(n: &Nav) -> Horizontal {
-        Horizontal {
-            velocity: horizontal(&n.velocity),
-            position: horizontal(&n.position),
-        }
-    }
-}
-
-impl std::ops::Add for Nav {
-    type Output = Nav;
-    fn add(self, o: Nav) -> Nav {
-        Nav {
-            velocity: self.velocity + o.velocity,
-            position: self.position + o.position,
-        }
-    }
-}
-
 /// The total split by error source; `total()` is their sum.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct BySource {
@@ -255,9 +218,49 @@ pub struct BySource {
     pub angle_error: Nav,
 }
 
+/// An error source of the open-loop model, as [`BySource`] splits them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Source {
+    Bias,
+    ScaleFactor,
+    Misalignment,
+    AngleError,
+}
+
+impl Source {
+    pub const ALL: [Source; 4] = [
+        Source::Bias,
+        Source::ScaleFactor,
+        Source::Misalignment,
+        Source::AngleError,
+    ];
+}
+
 impl BySource {
     pub fn total(&self) -> Nav {
         self.bias + self.scale_factor + self.misalignment + self.angle_error
+    }
+
+    pub fn get(&self, source: Source) -> &Nav {
+        match source {
+            Source::Bias => &self.bias,
+            Source::ScaleFactor => &self.scale_factor,
+            Source::Misalignment => &self.misalignment,
+            Source::AngleError => &self.angle_error,
+        }
+    }
+
+    /// The source with the largest horizontal `q` error, and that error
+    /// (the first of equals, in `Source::ALL`'s order).
+    pub fn dominant(&self, q: Quantity) -> (Source, f64) {
+        Source::ALL
+            .into_iter()
+            .map(|src| (src, horizontal(q.of(self.get(src)))))
+            .fold(
+                (Source::Bias, -1.0),
+                |best, x| if x.1 > best.1 { x } else { best },
+            )
     }
 }
 

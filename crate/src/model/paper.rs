@@ -30,7 +30,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::closed_form::Nav;
+use super::nav::Nav;
 use crate::scenario::Scenario;
 
 /// Which misprints to correct; `Corrections::default()` evaluates the paper as printed.

@@ -1,55 +1,9 @@
-//! Frames and the error integrand, straight from the matrices (SPEC §1–2).
-//!
-//! `C(θ) = [[cos θ, 0, sin θ], [0, 1, 0], [−sin θ, 0, cos θ]]` takes the
-//! instrument frame П to the platform frame; the platform turns by the true
-//! angle θ = ωt while the INS uses θ̂ = ωt + Δφ, so it maps back with `Ĉᵀ = C(θ + Δφ)ᵀ`.
-//!
-//! `δA(t) = Ĉᵀ·(K·C·A + K0) + (ĈᵀC − I)·A` (complete) or without the last
-//! term (paper eq. 17), K = K1 + Kα. This is the definition the closed forms
-//! integrate; it is evaluated here by plain matrix products, which makes it
-//! the independent reference for tests and the integrand for sampled
-//! simulation. Units: rad, s, m/s².
+//! Rotation schemes as data, and the angle profile θ(t) each one makes
+//! (docs/open-loop.md §7): fixed, continuous, reversing and indexed, with
+//! instantaneous rate changes or constant-acceleration ramps. Rates in
+//! rad/s, angles in rad, times in s, accelerations in rad/s².
 
-use nalgebra::{Matrix3, Vector3};
-
-use crate::scenario::{Model, Scenario};
-
-/// C(θ): instrument frame → platform frame, a turn by θ about y.
-pub fn c(theta: f64) -> Matrix3<f64> {
-    let (s, c) = theta.sin_cos();
-    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
-}
-
-/// C(φ) − I, with the diagonal's cos φ − 1 written as −2 sin²(φ/2) (SPEC §6.4).
-pub fn c_minus_identity(phi: f64) -> Matrix3<f64> {
-    let (s, _) = phi.sin_cos();
-    let half = (0.5 * phi).sin();
-    let d = -2.0 * half * half;
-    Matrix3::new(d, 0.0, s, 0.0, 0.0, 0.0, -s, 0.0, d)
-}
-
-/// δA(t), the navigation-frame acceleration error at time t (m/s²).
-///
-/// The measured angle's matrix is formed as `Ĉᵀ = C(θ)ᵀ·C(Δφ)ᵀ` rather than
-/// from `θ + Δφ`: at large θ that sum would round Δφ away (an ulp of 6e4 rad
-/// is 7e-12 rad). Likewise `ĈᵀC − I = C(θ)ᵀ·(C(Δφ)ᵀ − I)·C(θ)` keeps the
-/// complete model's small term free of cancellation against A.
-pub fn delta_a(s: &Scenario, t: f64) -> Vector3<f64> {
-    delta_a_at(s, &c(s.omega * t))
-}
-
-/// δA for the true platform matrix `c_true = C(θ)`: callers that know θ
-/// better than `ω·t` in floating point (a reduced phase) pass C(θ) directly.
-pub fn delta_a_at(s: &Scenario, c_true: &Matrix3<f64>) -> Vector3<f64> {
-    let c_hat_t = c_true.transpose() * c(s.angle_error).transpose();
-    let a = s.specific_force;
-    let c_a = c_true * a;
-    let mut d = c_hat_t * (s.error_matrix() * c_a + s.bias);
-    if s.model == Model::Complete {
-        d += c_true.transpose() * (c_minus_identity(s.angle_error).transpose() * c_a);
-    }
-    d
-}
+use crate::error::Error;
 
 /// A rotation scheme, described by data (JSON `{"kind": "continuous", "rate": 0.63}`).
 /// Rates in rad/s, angles in rad, times in s, accelerations in rad/s².
@@ -117,11 +71,11 @@ pub struct Profile {
 /// The most angles an indexed scheme may list.
 pub const MAX_INDEXED_ANGLES: usize = 64;
 
-fn positive(path: &str, v: f64, what: &str) -> Result<f64, crate::Error> {
+fn positive(path: &str, v: f64, what: &str) -> Result<f64, Error> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(crate::Error::field(
+        Err(Error::field(
             path,
             format!("{v} is out of range; allowed: a finite {what} > 0"),
         ))
@@ -180,9 +134,9 @@ fn leg(angle: f64, rate: f64, accel: Option<f64>, out: &mut Vec<Segment>) {
 impl Scheme {
     /// The angle profile, after checking every number (errors name
     /// `simulation.rotation.*`).
-    pub fn profile(&self) -> Result<Profile, crate::Error> {
+    pub fn profile(&self) -> Result<Profile, Error> {
         const P: &str = "simulation.rotation";
-        let accel = |a: &Option<f64>| -> Result<Option<f64>, crate::Error> {
+        let accel = |a: &Option<f64>| -> Result<Option<f64>, Error> {
             a.map(|a| {
                 positive(
                     &format!("{P}.acceleration"),
@@ -205,7 +159,7 @@ impl Scheme {
             }),
             Scheme::Continuous { rate, acceleration } => {
                 if !(rate.is_finite() && rate.abs() <= 1e4) {
-                    return Err(crate::Error::field(
+                    return Err(Error::field(
                         &format!("{P}.rate"),
                         format!("{rate} is out of range; allowed: |value| ≤ 1e4 rad/s"),
                     ));
@@ -249,7 +203,7 @@ impl Scheme {
                 acceleration,
             } => {
                 if !(2..=MAX_INDEXED_ANGLES).contains(&angles.len()) {
-                    return Err(crate::Error::field(
+                    return Err(Error::field(
                         &format!("{P}.angles"),
                         format!(
                             "{} angles; allowed: 2 to {MAX_INDEXED_ANGLES}",
@@ -259,7 +213,7 @@ impl Scheme {
                 }
                 for (i, a) in angles.iter().enumerate() {
                     if !(a.is_finite() && a.abs() <= 1e3) {
-                        return Err(crate::Error::field(
+                        return Err(Error::field(
                             &format!("{P}.angles[{i}]"),
                             format!("{a} is out of range; allowed: |value| ≤ 1e3 rad"),
                         ));
@@ -270,7 +224,7 @@ impl Scheme {
                     (Some(t), None) => (Some(positive(&format!("{P}.transition"), *t, "transition time (s)")?), None),
                     (None, Some(a)) => (None, Some(a)),
                     _ => {
-                        return Err(crate::Error::field(P, "an indexed scheme needs exactly one of transition (s) or acceleration (rad/s²)".into()))
+                        return Err(Error::field(P, "an indexed scheme needs exactly one of transition (s) or acceleration (rad/s²)".into()))
                     }
                 };
                 let mut cycle = Vec::new();
@@ -300,8 +254,8 @@ impl Scheme {
 }
 
 impl Profile {
-    /// θ and dθ/dt at time t, by walking the segments (for tests and
-    /// resynchronising the simulator's recurrence; not per sample).
+    /// θ and dθ/dt at time t, by walking the segments from the start: the
+    /// reference the tests hold the simulator's angle recurrence to.
     pub fn at(&self, t: f64) -> (f64, f64) {
         let mut theta = self.start_angle;
         let mut start = 0.0;

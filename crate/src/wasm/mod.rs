@@ -7,6 +7,8 @@
 //! a panic, which would be a bug, reaches the console through
 //! `console_error_panic_hook` instead of an opaque trap.
 
+pub mod canvas;
+
 use js_sys::{Array, Float64Array, Object, Reflect, JSON};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -14,11 +16,11 @@ use wasm_bindgen::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 use web_sys::HtmlCanvasElement;
 
-use crate::canvas::Canvas;
+use crate::chart::{self as plot, ChartOptions};
 use crate::error::Error;
-use crate::plot::{self, ChartOptions};
-use crate::predict::Series;
+use crate::model::nav::Series;
 use crate::scenario::Scenario;
+use canvas::Canvas;
 
 #[wasm_bindgen(start)]
 pub fn start() {
@@ -106,13 +108,13 @@ fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
 #[wasm_bindgen]
 pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
     let s = scenario(scenario_js)?;
-    to_js(&crate::predict::predict(&s))
+    to_js(&crate::predict(&s))
 }
 
 /// `table2()`: the rows of `rotmod table2 --format json`.
 #[wasm_bindgen]
 pub fn table2() -> Result<JsValue, JsError> {
-    to_js(&crate::table2::rows())
+    to_js(&crate::model::table2::rows())
 }
 
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
@@ -138,8 +140,8 @@ fn series(s: &Series) -> Result<JsValue, JsError> {
 #[wasm_bindgen]
 pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
     let s = scenario(scenario_js)?;
-    let n = crate::predict::points(n).map_err(js_error)?;
-    let c = crate::predict::curves(&s, n).map_err(js_error)?;
+    let n = crate::model::predict::points(n).map_err(js_error)?;
+    let c = crate::curves(&s, n).map_err(js_error)?;
     let obj = Object::new();
     set(&obj, "t", &Float64Array::from(c.t.as_slice()))?;
     set(&obj, "rotating", &series(&c.rotating)?)?;
@@ -150,7 +152,7 @@ pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
 /// `presets()`: every preset with its source and notes (see `presets.rs`).
 #[wasm_bindgen]
 pub fn presets() -> Result<JsValue, JsError> {
-    to_js(&crate::presets::all())
+    to_js(&crate::model::presets::all())
 }
 
 /// `at(scenario, t)`: `{velocity, position}` at time t (s), rotating, exact.
@@ -163,7 +165,7 @@ pub fn at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
             s.duration
         )));
     }
-    to_js(&crate::closed_form::at(&s, t))
+    to_js(&crate::model::closed_form::at(&s, t))
 }
 
 /// A chart's options or data from JS; `what` starts the error message.
@@ -219,20 +221,20 @@ fn simulation_input(
     value: &JsValue,
 ) -> Result<(Scenario, crate::sim::Simulation, crate::sim::Plan), JsError> {
     let text = json_text(value, "the input must be a plain object")?;
-    let (s, sim) = crate::montecarlo::parse(&text).map_err(input_error)?;
+    let (s, sim) = crate::sim::parse(&text).map_err(input_error)?;
     let plan = sim.plan(&s).map_err(js_error)?;
     Ok((s, sim, plan))
 }
 
 /// Calls `progress(done, total)` from inside a run (JS exceptions ignored).
-fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> bool + '_ {
+fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> crate::sim::Control + '_ {
     move |done, total| {
         let _ = progress.call2(
             &JsValue::NULL,
             &JsValue::from_f64(done),
             &JsValue::from_f64(total),
         );
-        false
+        crate::sim::Control::Continue
     }
 }
 
@@ -242,29 +244,35 @@ fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> bool + '_ {
 pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
     let (s, sim, plan) = simulation_input(&input)?;
     let one =
-        crate::montecarlo::single(&s, &sim, &plan, &mut reporter(&progress)).map_err(js_error)?;
+        crate::sim::report::single(&s, &sim, &plan, &mut reporter(&progress)).map_err(js_error)?;
     to_js(&one)
 }
 
 /// `simulateRuns(input, first, count, progress)`: Monte Carlo runs
 /// first..first+count on the output grid: `{values, finals}` as
-/// Float64Arrays (run-major × points × 6, and count × 6: V then S).
+/// Float64Arrays (`montecarlo::Runs`' layout: run-major × points × 6, and
+/// count × 6: V then S).
 #[wasm_bindgen(js_name = simulateRuns)]
 pub fn simulate_runs(
     input: JsValue,
-    first: u32,
-    count: u32,
+    first: f64,
+    count: f64,
     progress: js_sys::Function,
 ) -> Result<Object, JsError> {
     let (s, sim, plan) = simulation_input(&input)?;
-    if count == 0 || first as usize + count as usize > sim.runs {
-        return Err(JsError::new(&format!(
-            "runs {first}..{} are outside 0..{}",
-            first + count,
-            sim.runs
-        )));
-    }
-    let (values, finals) = crate::montecarlo::runs(
+    let whole = |name: &str, v: f64| {
+        if v.is_finite() && v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
+            Ok(v as u64)
+        } else {
+            Err(js_error(Error::field(
+                name,
+                format!("{v} is not a whole number of runs"),
+            )))
+        }
+    };
+    let (first, count) = (whole("first", first)?, whole("count", count)?);
+    sim.check_share(first, count).map_err(js_error)?;
+    let runs = crate::sim::montecarlo::runs(
         &s,
         &sim,
         &plan,
@@ -273,19 +281,13 @@ pub fn simulate_runs(
         &mut reporter(&progress),
     )
     .map_err(js_error)?;
-    let flat: Vec<f64> = finals
-        .iter()
-        .flat_map(|n| {
-            n.velocity
-                .iter()
-                .chain(n.position.iter())
-                .copied()
-                .collect::<Vec<_>>()
-        })
-        .collect();
     let obj = Object::new();
-    set(&obj, "values", &Float64Array::from(values.as_slice()))?;
-    set(&obj, "finals", &Float64Array::from(flat.as_slice()))?;
+    set(&obj, "values", &Float64Array::from(runs.values.as_slice()))?;
+    set(
+        &obj,
+        "finals",
+        &Float64Array::from(runs.flat_finals().as_slice()),
+    )?;
     Ok(obj)
 }
 
@@ -299,26 +301,9 @@ pub fn simulation_stats(
     finals: Float64Array,
 ) -> Result<JsValue, JsError> {
     let (s, sim, plan) = simulation_input(&input)?;
-    let (values, finals) = (values.to_vec(), finals.to_vec());
-    if values.len() != sim.runs * sim.points * 6 || finals.len() != sim.runs * 6 {
-        return Err(JsError::new(&format!(
-            "simulationStats: {} values and {} finals for {} runs × {} points",
-            values.len(),
-            finals.len(),
-            sim.runs,
-            sim.points
-        )));
-    }
-    let finals = finals
-        .chunks(6)
-        .map(|c| crate::Nav {
-            velocity: nalgebra::Vector3::new(c[0], c[1], c[2]),
-            position: nalgebra::Vector3::new(c[3], c[4], c[5]),
-        })
-        .collect();
-    to_js(&crate::montecarlo::summarise(
-        &s, &sim, &plan, &values, finals,
-    ))
+    let runs = crate::sim::montecarlo::Runs::from_flat(&sim, values.to_vec(), &finals.to_vec())
+        .map_err(js_error)?;
+    to_js(&crate::sim::montecarlo::summarise(&s, &sim, &plan, runs))
 }
 
 fn lines_chart(spec: JsValue) -> Result<plot::LinesChart, JsError> {
@@ -344,7 +329,7 @@ pub fn lines_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsErr
 #[wasm_bindgen(js_name = compareSchemes)]
 pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
     let (s, sim, _) = simulation_input(&input)?;
-    to_js(&crate::montecarlo::compare(&s, &sim, &mut reporter(&progress)).map_err(js_error)?)
+    to_js(&crate::sim::report::compare(&s, &sim, &mut reporter(&progress)).map_err(js_error)?)
 }
 
 /// `drawBars(canvas, {title, quantity, labels, values, series, budget, scale})`:
@@ -363,9 +348,9 @@ pub fn bars_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsErro
 }
 
 /// A scenario with one more member (`requirement`), through the CLI's parser.
-fn sizing_input(value: JsValue) -> Result<(Scenario, crate::size::Requirement), JsError> {
+fn sizing_input(value: JsValue) -> Result<(Scenario, crate::sizing::Requirement), JsError> {
     let text = json_text(&value, "the input must be a plain object of numbers")?;
-    crate::size::parse(&text).map_err(input_error)
+    crate::sizing::parse(&text).map_err(input_error)
 }
 
 /// `size({…scenario, requirement: {position, velocity, max_rate, max_duration}})`:
@@ -373,24 +358,24 @@ fn sizing_input(value: JsValue) -> Result<(Scenario, crate::size::Requirement), 
 #[wasm_bindgen]
 pub fn size(input: JsValue) -> Result<JsValue, JsError> {
     let (s, req) = sizing_input(input)?;
-    to_js(&crate::size::size(&s, &req))
+    to_js(&crate::sizing::size(&s, &req))
 }
 
 fn sweep_of(
     scenario_js: JsValue,
     omega: &str,
     duration: &str,
-) -> Result<(crate::size::Sweep, bool), JsError> {
+) -> Result<(crate::sizing::sweep::Sweep, bool), JsError> {
     let s = scenario(scenario_js)?;
-    let omega = crate::size::Axis::omega("omega", omega).map_err(js_error)?;
-    let duration = crate::size::Axis::duration("duration", duration).map_err(js_error)?;
-    let sw = crate::size::sweep(&s, &omega, &duration).map_err(js_error)?;
+    let omega = crate::sizing::sweep::Axis::omega("omega", omega).map_err(js_error)?;
+    let duration = crate::sizing::sweep::Axis::duration("duration", duration).map_err(js_error)?;
+    let sw = crate::sizing::sweep::sweep(&s, &omega, &duration).map_err(js_error)?;
     Ok((sw, omega.log))
 }
 
 /// The sweep for JS: `{omega, duration: Float64Array, velocity, position:
 /// Float64Array row-major by duration, fixed: {velocity, position}}`.
-fn sweep_js(sw: &crate::size::Sweep) -> Result<JsValue, JsError> {
+fn sweep_js(sw: &crate::sizing::sweep::Sweep) -> Result<JsValue, JsError> {
     let obj = Object::new();
     set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;
     set(
@@ -422,7 +407,7 @@ pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValu
 /// --format csv` prints it.
 #[wasm_bindgen(js_name = sweepCsv)]
 pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<String, JsError> {
-    Ok(crate::size::sweep_csv(
+    Ok(crate::sizing::sweep::csv(
         &sweep_of(scenario_js, omega, duration)?.0,
     ))
 }
@@ -439,7 +424,7 @@ pub fn draw_heatmap(
     opts: JsValue,
 ) -> Result<(), JsError> {
     use wasm_bindgen::Clamped;
-    let opts: crate::sweep_plot::HeatOptions = from_js(opts, "options")?;
+    let opts: crate::chart::sizing::HeatOptions = from_js(opts, "options")?;
     let (sw, log) = sweep_of(scenario_js, omega, duration)?;
     let backend = Canvas::new(canvas).ok_or_else(no_context)?;
     let ctx = backend.context().clone();
@@ -449,7 +434,7 @@ pub fn draw_heatmap(
             .map_err(cannot)?;
         ctx.put_image_data(&img, x as f64, y as f64).map_err(cannot)
     };
-    crate::sweep_plot::draw_heatmap(
+    crate::chart::sizing::draw_heatmap(
         &backend.into_drawing_area(),
         &sw,
         log,
@@ -469,23 +454,23 @@ pub fn heatmap_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let opts: crate::sweep_plot::HeatOptions = from_js(opts, "options")?;
+    let opts: crate::chart::sizing::HeatOptions = from_js(opts, "options")?;
     let (sw, log) = sweep_of(scenario_js, omega, duration)?;
-    crate::sweep_plot::heatmap_svg(&sw, log, &opts, width, height).map_err(js_error)
+    crate::chart::sizing::heatmap_svg(&sw, log, &opts, width, height).map_err(js_error)
 }
 
 /// `drawXy(canvas, {title, x_desc, y_desc, x_log, lines: [{label, color, x, y}], budget, marker, scale})`.
 #[wasm_bindgen(js_name = drawXy)]
 pub fn draw_xy(canvas: HtmlCanvasElement, spec: JsValue) -> Result<(), JsError> {
-    let chart: crate::sweep_plot::XyChart = from_js(spec, "chart")?;
-    crate::sweep_plot::draw_xy(&canvas_area(canvas)?, &chart).map_err(js_error)
+    let chart: crate::chart::sizing::XyChart = from_js(spec, "chart")?;
+    crate::chart::sizing::draw_xy(&canvas_area(canvas)?, &chart).map_err(js_error)
 }
 
 /// `xySvg(spec, width, height)`: the same chart as SVG text.
 #[wasm_bindgen(js_name = xySvg)]
 pub fn xy_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let chart: crate::sweep_plot::XyChart = from_js(spec, "chart")?;
-    crate::sweep_plot::xy_svg(&chart, width, height).map_err(js_error)
+    let chart: crate::chart::sizing::XyChart = from_js(spec, "chart")?;
+    crate::chart::sizing::xy_svg(&chart, width, height).map_err(js_error)
 }
 
 /// `rateSources(scenario, "a:b:n")`: the horizontal errors at T against the
@@ -494,8 +479,8 @@ pub fn xy_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError>
 #[wasm_bindgen(js_name = rateSources)]
 pub fn rate_sources(scenario_js: JsValue, omega: &str) -> Result<JsValue, JsError> {
     let s = scenario(scenario_js)?;
-    let omega = crate::size::Axis::omega("omega", omega).map_err(js_error)?;
-    let sw = crate::size::sources_over_rate(&s, &omega);
+    let omega = crate::sizing::sweep::Axis::omega("omega", omega).map_err(js_error)?;
+    let sw = crate::sizing::sweep::sources_over_rate(&s, &omega);
     let obj = Object::new();
     set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;
     for (key, lines) in [("velocity", &sw.velocity), ("position", &sw.position)] {

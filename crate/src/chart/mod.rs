@@ -16,8 +16,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::{Deserialize, Serialize};
 
-use crate::closed_form;
 use crate::error::Error;
+use crate::model::closed_form;
 use crate::scenario::Scenario;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -881,3 +881,4 @@ where
 pub fn bars_svg(chart: &BarsChart, width: u32, height: u32) -> Result<String, Error> {
     to_svg(width, height, |root| draw_bars(root, chart))
 }
+pub mod sizing;

@@ -1,11 +1,11 @@
-//! The paper's Table 2 beside the exact values (SPEC §5): STIM300 biases
+//! The paper's Table 2 beside the exact values (docs/open-loop.md §5): STIM300 biases
 //! Δ0x = 0.023 m/s², Δ0z = 0.013 m/s², T = 90 min, fixed and at ω = 0.63 rad/s.
 //! Velocities in m/s, positions in km (the paper's units), per row.
 
 use serde::Serialize;
 
-use crate::paper::{self, Corrections, TABLE2};
-use crate::predict::predict;
+use super::paper::{self, Corrections, TABLE2};
+use super::predict::predict;
 use crate::scenario::Scenario;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -38,7 +38,7 @@ pub fn rows() -> Vec<Row> {
         .enumerate()
         .map(|(i, r)| {
             let axis = if i % 2 == 0 { 0 } else { 2 };
-            let (scale, pick): (f64, fn(&crate::Nav) -> nalgebra::Vector3<f64>) = if i < 2 {
+            let (scale, pick): (f64, fn(&super::nav::Nav) -> nalgebra::Vector3<f64>) = if i < 2 {
                 (1.0, |n| n.velocity)
             } else {
                 (1e-3, |n| n.position)
@@ -58,6 +58,31 @@ pub fn rows() -> Vec<Row> {
             }
         })
         .collect()
+}
+
+/// The rows as CSV: one line a row, the columns named as in the JSON
+/// (velocities in m/s, positions in km, as the paper prints them).
+pub fn csv(rows: &[Row]) -> String {
+    let mut out = String::from(
+        "quantity,unit,paper_fixed,paper_rotating,printed_fixed,printed_rotating,exact_fixed,exact_rotating,max_rotating,experiment_fixed,experiment_rotating\n",
+    );
+    for r in rows {
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            r.quantity,
+            r.unit,
+            r.paper_fixed,
+            r.paper_rotating,
+            r.printed_fixed,
+            r.printed_rotating,
+            r.exact_fixed,
+            r.exact_rotating,
+            r.max_rotating,
+            r.experiment_fixed,
+            r.experiment_rotating
+        ));
+    }
+    out
 }
 
 /// A plain-text rendering for the terminal.
@@ -90,7 +115,7 @@ pub fn render(rows: &[Row]) -> String {
     out.push_str(
         "\nThe paper's mode-2 velocities are the period mean with the sign flipped (eqs. 24–25), \
          not the value at T nor the peak;\n5400 s is 541.445 periods, so the whole-period formulas \
-         do not strictly apply. See SPEC §4–5.\n",
+         do not strictly apply. See docs/open-loop.md §4–5.\n",
     );
     out
 }

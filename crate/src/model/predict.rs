@@ -16,10 +16,12 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use crate::closed_form::{self, horizontal, BySource, Nav};
+use super::closed_form::{self, BySource, Source};
+use super::nav::{horizontal, Nav, Quantity, Series};
+use super::paper::{self, Corrections};
 use crate::error::Error;
-use crate::paper::{self, Corrections};
 use crate::scenario::Scenario;
+use crate::search::golden_max;
 
 /// Fixed ÷ rotating, for the horizontal (x–z) norm at T; `None` where the
 /// rotating error is zero (the ratio is unbounded).
@@ -61,6 +63,35 @@ pub struct Prediction {
     /// max |V(t)|, max |S(t)| per axis over [0, T], rotating.
     pub max_abs: Nav,
     pub improvement: Improvement,
+    /// Which source dominates the rotating horizontal position error at T;
+    /// `None` when every source leaves zero.
+    pub shares: Option<Shares>,
+}
+
+/// Each source's own horizontal position error at T (rotating) as a share
+/// of the four added up, and the largest: what the page's breakdown shows.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Shares {
+    pub bias: f64,
+    pub scale_factor: f64,
+    pub misalignment: f64,
+    pub angle_error: f64,
+    pub dominant: Source,
+}
+
+impl Shares {
+    pub fn of(b: &BySource) -> Option<Shares> {
+        let q = Quantity::Position;
+        let norm = |src| horizontal(q.of(b.get(src)));
+        let sum: f64 = Source::ALL.into_iter().map(norm).sum();
+        (sum > 0.0).then(|| Shares {
+            bias: norm(Source::Bias) / sum,
+            scale_factor: norm(Source::ScaleFactor) / sum,
+            misalignment: norm(Source::Misalignment) / sum,
+            angle_error: norm(Source::AngleError) / sum,
+            dominant: b.dominant(q).0,
+        })
+    }
 }
 
 fn ratio(fixed: f64, rotating: f64) -> Option<f64> {
@@ -94,6 +125,7 @@ pub fn predict(s: &Scenario) -> Prediction {
             velocity: ratio(horizontal(&fixed.velocity), horizontal(&rotating.velocity)),
             position: ratio(horizontal(&fixed.position), horizontal(&rotating.position)),
         },
+        shares: Shares::of(&rot),
     }
 }
 
@@ -153,29 +185,6 @@ impl Component {
             n.velocity[self.axis]
         }
     }
-}
-
-fn golden_max(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let mut x1 = b - g * (b - a);
-    let mut x2 = a + g * (b - a);
-    let (mut f1, mut f2) = (f(x1).abs(), f(x2).abs());
-    for _ in 0..GOLDEN_STEPS {
-        if f1 < f2 {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + g * (b - a);
-            f2 = f(x2).abs();
-        } else {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - g * (b - a);
-            f1 = f(x1).abs();
-        }
-    }
-    f1.max(f2)
 }
 
 /// Windows that must hold the extremes of g + periodic on [a, b] when g is
@@ -241,7 +250,7 @@ fn max_abs(s: &Scenario, m: &Modulation) -> Nav {
                 let right = i == SAMPLES || ys[i] >= ys[i + 1];
                 if left && right && ys[i] >= CANDIDATE * top {
                     let (a, b) = (ts[i.saturating_sub(1)], ts[(i + 1).min(SAMPLES)]);
-                    best = best.max(golden_max(|t| c.of(&at(t)), a, b));
+                    best = best.max(golden_max(&|t| c.of(&at(t)).abs(), a, b, GOLDEN_STEPS).1);
                 }
             }
             let slot = if c.position {
@@ -257,13 +266,6 @@ fn max_abs(s: &Scenario, m: &Modulation) -> Nav {
 
 /// The most points `curves` will compute (13 arrays of f64: ~100 MB at the cap).
 pub const MAX_CURVE_POINTS: usize = 1_000_000;
-
-/// V(t), S(t) per axis at the sampled times.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
-pub struct Series {
-    pub velocity: [Vec<f64>; 3],
-    pub position: [Vec<f64>; 3],
-}
 
 /// Curves at `n` evenly spaced times in [0, T], rotating and fixed.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
@@ -292,10 +294,7 @@ pub fn points(n: f64) -> Result<usize, Error> {
 /// [`points`] before anything is allocated.
 pub fn curves(s: &Scenario, n: usize) -> Result<Curves, Error> {
     let n = points(n as f64)?;
-    let new_series = || Series {
-        velocity: std::array::from_fn(|_| Vec::with_capacity(n)),
-        position: std::array::from_fn(|_| Vec::with_capacity(n)),
-    };
+    let new_series = || Series::with_capacity(n);
     let mut c = Curves {
         t: Vec::with_capacity(n),
         rotating: new_series(),
@@ -311,12 +310,8 @@ pub fn curves(s: &Scenario, n: usize) -> Result<Curves, Error> {
         c.t.push(t);
         let rot = closed_form::by_source_with(s, s.omega, t).total();
         let fix = closed_form::by_source_with(s, 0.0, t).total();
-        for (series, nav) in [(&mut c.rotating, rot), (&mut c.fixed, fix)] {
-            for k in 0..3 {
-                series.velocity[k].push(nav.velocity[k]);
-                series.position[k].push(nav.position[k]);
-            }
-        }
+        c.rotating.push(&rot);
+        c.fixed.push(&fix);
     }
     Ok(c)
 }

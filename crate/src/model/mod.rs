@@ -1,0 +1,20 @@
+//! The navigation models: what the errors are, exactly.
+//!
+//! - [`nav`]: the error vectors every model reports;
+//! - [`rotation`]: frames and the error integrand δA of the open-loop model;
+//! - [`closed_form`]: its exact V(T), S(T), by source;
+//! - [`paper`]: the paper's printed formulas, misprints and all;
+//! - [`predict`]: a whole prediction at T (fixed beside rotating, peaks,
+//!   breakdown, residual bias) and curves;
+//! - [`table2`]: the paper's Table 2 beside the exact values;
+//! - [`presets`]: ready-made sensors and missions with their sources.
+//!
+//! The maths is in docs/open-loop.md; every quantity is SI.
+
+pub mod closed_form;
+pub mod nav;
+pub mod paper;
+pub mod predict;
+pub mod presets;
+pub mod rotation;
+pub mod table2;

@@ -1,0 +1,119 @@
+//! One-dimensional searches shared by the prediction and the sizing answers:
+//! the maximum of a unimodal function (golden section), a crossing between
+//! two points (bisection to rounding), and the first crossing of a budget
+//! along a path that ripples (a stride-or-step walk; `sizing::answers`).
+
+/// Golden-section steps for a peak that decides a crossing: the bracket
+/// shrinks by 0.618^60 ≈ 3e-13.
+const PEAK_STEPS: usize = 60;
+
+/// The maximum of `f` on [a, b], assumed unimodal there, by `steps`
+/// golden-section narrowings: (x, f(x)) at the best point evaluated.
+pub fn golden_max(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, steps: usize) -> (f64, f64) {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let mut x1 = b - g * (b - a);
+    let mut x2 = a + g * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..steps {
+        if f1 < f2 {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = f(x2);
+        } else {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = f(x1);
+        }
+    }
+    if f1 < f2 {
+        (x2, f2)
+    } else {
+        (x1, f1)
+    }
+}
+
+/// The crossing between `good` (excess ≤ 0) and `bad` (> 0), bisected to
+/// rounding: the last good point, and the tag `excess` gives at the bad one.
+pub fn bisect<T>(excess: &dyn Fn(f64) -> (f64, T), mut good: f64, mut bad: f64) -> (f64, T) {
+    for _ in 0..200 {
+        let mid = 0.5 * (good + bad);
+        if mid == good || mid == bad {
+            break;
+        }
+        if excess(mid).0 > 0.0 {
+            bad = mid;
+        } else {
+            good = mid;
+        }
+    }
+    (good, excess(bad).1)
+}
+
+/// The most evaluations one walk may take finely (a few tenths of a
+/// second natively): beyond it the walk strides on regardless.
+const MAX_FINE_STEPS: usize = 4_000_000;
+
+/// Walks p from `start` (which meets the budget) toward `end` and returns
+/// the boundary before the first point that does not, with the budget it
+/// breaks; `None` if `end` is reached. `excess(p)` is error ÷ budget − 1
+/// (> 0 breaks); `bound(p)` the same for an upper bound that varies
+/// smoothly in p. Where the bound is below the budget at both ends and the
+/// middle of a stride (0.2 % of |p|), the stride is safe; elsewhere the walk
+/// steps by `fine` (a sixteenth of the fastest ripple) and evaluates the
+/// error itself. The crossing is then bisected to rounding.
+pub fn first_crossing<T: Copy>(
+    excess: &dyn Fn(f64) -> (f64, T),
+    bound: &dyn Fn(f64) -> f64,
+    start: f64,
+    end: f64,
+    fine: f64,
+) -> Option<(f64, T)> {
+    let dir = (end - start).signum();
+    let clamp = |p: f64| if (end - p) * dir > 0.0 { p } else { end };
+    let (mut p, mut fine_steps) = (start, 0usize);
+    // The last two fine samples (point, excess), to catch a ripple peak
+    // that crosses the budget between samples.
+    let mut behind: Option<(f64, f64)> = None;
+    let mut here = excess(start).0;
+    while (end - p) * dir > 0.0 {
+        let stride = 2e-3 * p.abs();
+        if stride > fine {
+            let next = clamp(p + dir * stride);
+            if [p, 0.5 * (p + next), next].iter().all(|&x| bound(x) < 0.0) {
+                p = next;
+                here = excess(p).0;
+                behind = None;
+                continue;
+            }
+        }
+        let step = if fine_steps < MAX_FINE_STEPS {
+            fine
+        } else {
+            stride.max(fine)
+        };
+        fine_steps += 1;
+        let next = clamp(p + dir * step);
+        let e = excess(next).0;
+        if e > 0.0 {
+            return Some(bisect(excess, p, next));
+        }
+        if let Some((b, eb)) = behind {
+            if here > eb && here >= e {
+                // A local maximum near p: refine it; over the budget, the
+                // crossing is on its rising side.
+                let (top, et) = golden_max(&|x| excess(x).0, b, next, PEAK_STEPS);
+                if et > 0.0 {
+                    return Some(bisect(excess, b, top));
+                }
+            }
+        }
+        behind = Some((p, here));
+        p = next;
+        here = e;
+    }
+    None
+}

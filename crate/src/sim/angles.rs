@@ -1,0 +1,135 @@
+//! The platform angle at the samples: e^{iθ_{k+1}} = e^{iθ_k}·e^{iΔθ_k}, a
+//! complex recurrence along the scheme's profile (with a chirp factor
+//! e^{iα·Δt²} under constant acceleration α), recomputed exactly from the
+//! profile every 256 samples and at every segment boundary, so rounding
+//! never accumulates over more than 256 products. Angles in rad, times in s.
+
+use super::scheme::{Profile, Segment};
+
+/// e^{iθ_k} for k = 0, 1, 2, … along a profile.
+pub(crate) struct Angles<'a> {
+    profile: &'a Profile,
+    dt: f64,
+    k: u64,
+    // The current segment, its start time and start angle; `next` indexes
+    // prefix then cycle.
+    pub(crate) seg: Segment,
+    seg_start: f64,
+    seg_theta: f64,
+    next: usize,
+    z: (f64, f64),
+    w: (f64, f64),
+    chirp: (f64, f64),
+    exact_in: u64,
+}
+
+const RESYNC: u64 = 256;
+
+pub(crate) fn mul(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
+}
+
+pub(crate) fn cis(x: f64) -> (f64, f64) {
+    let (s, c) = x.sin_cos();
+    (c, s)
+}
+
+impl<'a> Angles<'a> {
+    pub(crate) fn new(profile: &'a Profile, dt: f64) -> Angles<'a> {
+        let mut a = Angles {
+            profile,
+            dt,
+            k: 0,
+            seg: Segment {
+                duration: 0.0,
+                rate: 0.0,
+                acceleration: 0.0,
+            },
+            seg_start: 0.0,
+            seg_theta: profile.start_angle,
+            next: 0,
+            z: (1.0, 0.0),
+            w: (1.0, 0.0),
+            chirp: (1.0, 0.0),
+            exact_in: 0,
+        };
+        a.advance_segment();
+        a
+    }
+
+    fn segment(&self, i: usize) -> Segment {
+        let p = self.profile;
+        if i < p.prefix.len() {
+            p.prefix[i]
+        } else {
+            p.cycle[(i - p.prefix.len()) % p.cycle.len()]
+        }
+    }
+
+    fn advance_segment(&mut self) {
+        let old = self.seg;
+        self.seg_theta +=
+            old.rate * old.duration + 0.5 * old.acceleration * old.duration * old.duration;
+        self.seg_start += old.duration;
+        self.seg = self.segment(self.next);
+        self.next += 1;
+    }
+
+    /// (cos θ_k, sin θ_k), then k += 1. Inlined into the sample loop; the
+    /// exact recomputation, once every 256 samples, is not.
+    #[inline(always)]
+    pub(crate) fn next(&mut self) -> (f64, f64) {
+        if self.exact_in == 0 {
+            self.resync();
+        }
+        let out = self.z;
+        self.z = mul(self.z, self.w);
+        self.w = mul(self.w, self.chirp);
+        self.exact_in -= 1;
+        self.k += 1;
+        out
+    }
+
+    pub(crate) fn seg_end(&self) -> f64 {
+        self.seg_start + self.seg.duration
+    }
+
+    /// Moves to the segment holding t (t not before the current one).
+    pub(crate) fn seek(&mut self, t: f64) {
+        while t >= self.seg_end() {
+            self.advance_segment();
+        }
+    }
+
+    /// θ at t, for t in the current segment.
+    pub(crate) fn theta_at(&self, t: f64) -> f64 {
+        let (tau, s) = (t - self.seg_start, self.seg);
+        self.seg_theta + s.rate * tau + 0.5 * s.acceleration * tau * tau
+    }
+
+    /// θ_k, its step and chirp factors recomputed from the profile.
+    #[inline(never)]
+    fn resync(&mut self) {
+        let t = self.k as f64 * self.dt;
+        self.seek(t);
+        let (tau, seg) = (t - self.seg_start, self.seg);
+        self.z = cis(self.theta_at(t));
+        let dt = self.dt;
+        self.w = cis((seg.rate + seg.acceleration * tau) * dt + 0.5 * seg.acceleration * dt * dt);
+        self.chirp = cis(seg.acceleration * dt * dt);
+        // Samples left before the segment ends (the next one past it is exact).
+        let left = ((self.seg_end() - t) / dt).floor();
+        self.exact_in = if left.is_finite() {
+            (left as u64).clamp(1, RESYNC)
+        } else {
+            RESYNC
+        };
+    }
+}
+
+/// (cos θ_k, sin θ_k) for k < count, as the simulator generates them (the
+/// tests check the recurrence against `Profile::at`).
+pub fn platform_angles(profile: &Profile, dt: f64, count: usize) -> Vec<(f64, f64)> {
+    let mut a = Angles::new(profile, dt);
+    (0..count).map(|_| a.next()).collect()
+}

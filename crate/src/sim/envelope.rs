@@ -1,0 +1,453 @@
+//! The analytic 1σ envelope of a run's noise (docs/open-loop.md §8): the
+//! covariance of the very discrete system the simulator integrates,
+//! propagated exactly. State per axis: V, S, the Gauss–Markov bias g and
+//! the random-walk bias r; the y channel apart, as rotation about y never
+//! mixes it. Units: SI (σ of V in m/s, of S in m).
+
+use nalgebra::{SMatrix, SVector, Vector3};
+
+use super::angles::{cis, Angles};
+use super::noise;
+use super::sinks::{Grid, Sink};
+use super::{Plan, Simulation};
+use crate::scenario::Scenario;
+
+/// The covariance of one channel's noise state between steps: V and S (N
+/// axes each), and per axis the Gauss–Markov bias g and the random-walk
+/// bias r. The biases are driven by their own independent noises and never
+/// by V or S, so their own covariances stay diagonal (`gg`, `rr`); only the
+/// blocks that involve V or S are carried as matrices. Propagating these
+/// blocks costs a tenth of the dense 4N × 4N product `F·P·Fᵀ + G·Gᵀ`, and
+/// gives the same numbers (a test holds it to the dense form).
+struct Channel<const N: usize> {
+    vv: SMatrix<f64, N, N>,
+    vs: SMatrix<f64, N, N>,
+    ss: SMatrix<f64, N, N>,
+    vg: SMatrix<f64, N, N>,
+    vr: SMatrix<f64, N, N>,
+    sg: SMatrix<f64, N, N>,
+    sr: SMatrix<f64, N, N>,
+    gg: SVector<f64, N>,
+    rr: SVector<f64, N>,
+}
+
+/// m·diag(v), by scaling columns (a full product would multiply the zeros).
+#[inline(always)]
+fn scale_columns<const N: usize>(
+    m: &SMatrix<f64, N, N>,
+    v: &SVector<f64, N>,
+) -> SMatrix<f64, N, N> {
+    let mut out = *m;
+    for (j, x) in v.iter().enumerate() {
+        out.column_mut(j).scale_mut(*x);
+    }
+    out
+}
+
+/// One channel's per-step noise coefficients (see `noise::Coefficients`).
+struct Drive<const N: usize> {
+    decay: SVector<f64, N>,
+    drive: SVector<f64, N>,
+    walk: SVector<f64, N>,
+    white: SVector<f64, N>,
+}
+
+impl<const N: usize> Channel<N> {
+    fn new(gm_sigma: SVector<f64, N>) -> Channel<N> {
+        let z = SMatrix::<f64, N, N>::zeros();
+        Channel {
+            vv: z,
+            vs: z,
+            ss: z,
+            vg: z,
+            vr: z,
+            sg: z,
+            sr: z,
+            gg: gm_sigma.component_mul(&gm_sigma),
+            rr: SVector::zeros(),
+        }
+    }
+
+    /// One step of the simulator's recurrence in the platform frame of
+    /// sample k, `e` = R_kᵀ·R_{k+1} the turn over it:
+    /// u = Δt/2·(b_k + E·b_{k+1}) + w (b_{k+1} = D·b_k + drive),
+    /// V' = V + u, S' = S + Δt·V + Δt/2·u; then re-expressed in the frame
+    /// of sample k + 1 (V and S turned by Eᵀ).
+    #[inline(always)]
+    fn advance(&mut self, e: &SMatrix<f64, N, N>, d: &Drive<N>, dt: f64) {
+        let h = 0.5 * dt;
+        let i = SMatrix::<f64, N, N>::identity();
+        let (r1, fg, fr) = (e, (i + scale_columns(e, &d.decay)) * h, (i + e) * h);
+        let drive2 = d.drive.component_mul(&d.drive);
+        let walk2 = d.walk.component_mul(&d.walk);
+        let white2 = d.white.component_mul(&d.white);
+        // Cov(u, u): the biases through F, and the three drives.
+        let noise = scale_columns(r1, &((drive2 + walk2) * (h * h))) * r1.transpose()
+            + SMatrix::from_diagonal(&white2);
+        let uu = scale_columns(&fg, &self.gg) * fg.transpose()
+            + scale_columns(&fr, &self.rr) * fr.transpose()
+            + noise;
+        let vu = self.vg * fg.transpose() + self.vr * fr.transpose();
+        let su = self.sg * fg.transpose() + self.sr * fr.transpose();
+        // Cov(u, g'), Cov(u, r').
+        let ug =
+            scale_columns(&fg, &self.gg.component_mul(&d.decay)) + scale_columns(r1, &(drive2 * h));
+        let ur = scale_columns(&fr, &self.rr) + scale_columns(r1, &(walk2 * h));
+        let vv = self.vv + vu + vu.transpose() + uu;
+        let vs = self.vs + self.vv * dt + vu * h + su.transpose() + vu.transpose() * dt + uu * h;
+        let ss = self.ss
+            + self.vv * (dt * dt)
+            + uu * (h * h)
+            + (self.vs + self.vs.transpose()) * dt
+            + (su + su.transpose()) * h
+            + (vu + vu.transpose()) * (dt * h);
+        self.sg = scale_columns(&(self.sg + self.vg * dt), &d.decay) + ug * h;
+        self.sr = self.sr + self.vr * dt + ur * h;
+        self.vg = scale_columns(&self.vg, &d.decay) + ug;
+        self.vr += ur;
+        self.vv = vv;
+        self.vs = vs;
+        self.ss = ss;
+        self.gg = self.gg.component_mul(&d.decay).component_mul(&d.decay) + drive2;
+        self.rr += walk2;
+        self.rotate(&e.transpose());
+    }
+
+    /// Re-expresses V and S (and their cross-covariances) by `q`.
+    #[inline(always)]
+    fn rotate(&mut self, q: &SMatrix<f64, N, N>) {
+        let qt = q.transpose();
+        self.vv = q * self.vv * qt;
+        self.vs = q * self.vs * qt;
+        self.ss = q * self.ss * qt;
+        self.vg = q * self.vg;
+        self.vr = q * self.vr;
+        self.sg = q * self.sg;
+        self.sr = q * self.sr;
+    }
+
+    /// The full covariance of (V, S, g, r), M = 4N.
+    fn to_dense<const M: usize>(&self) -> SMatrix<f64, M, M> {
+        assert_eq!(M, 4 * N);
+        let mut p = SMatrix::<f64, M, M>::zeros();
+        let mut put = |r: usize, c: usize, b: &SMatrix<f64, N, N>| {
+            p.fixed_view_mut::<N, N>(r * N, c * N).copy_from(b);
+            p.fixed_view_mut::<N, N>(c * N, r * N)
+                .copy_from(&b.transpose());
+        };
+        put(0, 0, &self.vv);
+        put(0, 1, &self.vs);
+        put(1, 1, &self.ss);
+        put(0, 2, &self.vg);
+        put(0, 3, &self.vr);
+        put(1, 2, &self.sg);
+        put(1, 3, &self.sr);
+        put(2, 2, &SMatrix::from_diagonal(&self.gg));
+        put(3, 3, &SMatrix::from_diagonal(&self.rr));
+        p
+    }
+
+    /// The blocks back from `to_dense`'s layout. The biases' own blocks are
+    /// diagonal and their cross block zero in every product of the maps
+    /// below (they hold exact zeros), so nothing is dropped.
+    fn from_dense<const M: usize>(p: &SMatrix<f64, M, M>) -> Channel<N> {
+        assert_eq!(M, 4 * N);
+        let b = |r: usize, c: usize| p.fixed_view::<N, N>(r * N, c * N).into_owned();
+        Channel {
+            vv: b(0, 0),
+            vs: b(0, 1),
+            ss: b(1, 1),
+            vg: b(0, 2),
+            vr: b(0, 3),
+            sg: b(1, 2),
+            sr: b(1, 3),
+            gg: b(2, 2).diagonal(),
+            rr: b(3, 3).diagonal(),
+        }
+    }
+}
+
+/// The covariance map of m steps, `P ↦ Φ·P·Φᵀ + Q`.
+#[derive(Clone, Copy)]
+struct Block<const M: usize> {
+    phi: SMatrix<f64, M, M>,
+    q: SMatrix<f64, M, M>,
+}
+
+impl<const M: usize> Block<M> {
+    /// One step in the platform frame of its start, then re-expressed in
+    /// the frame of its end (`e` = R_kᵀ·R_{k+1}, the turn over the step);
+    /// the same recurrence as `Channel::advance`, as matrices. State order
+    /// (V, S, g, r), each N axes.
+    fn step<const N: usize>(e: &SMatrix<f64, N, N>, d: &Drive<N>, dt: f64) -> Block<M> {
+        assert_eq!(M, 4 * N);
+        let h = 0.5 * dt;
+        let (i, et) = (SMatrix::<f64, N, N>::identity(), e.transpose());
+        let diag = |v: &SVector<f64, N>| SMatrix::<f64, N, N>::from_diagonal(v);
+        let ug = (i + e * diag(&d.decay)) * h;
+        let ur = (i + e) * h;
+        let mut phi = SMatrix::<f64, M, M>::zeros();
+        let mut put = |r: usize, c: usize, b: SMatrix<f64, N, N>| {
+            phi.fixed_view_mut::<N, N>(r * N, c * N).copy_from(&b);
+        };
+        put(0, 0, et);
+        put(0, 2, et * ug);
+        put(0, 3, et * ur);
+        put(1, 0, et * dt);
+        put(1, 1, et);
+        put(1, 2, et * ug * h);
+        put(1, 3, et * ur * h);
+        put(2, 2, diag(&d.decay));
+        put(3, 3, i);
+        // Q = Σ_j G_j·G_jᵀ over the three drives (Gauss–Markov, random
+        // walk, white), G_j the state's response to that unit normal.
+        let mut q = SMatrix::<f64, M, M>::zeros();
+        let drives = [
+            (e * diag(&d.drive) * h, Some((2, diag(&d.drive)))),
+            (e * diag(&d.walk) * h, Some((3, diag(&d.walk)))),
+            (diag(&d.white), None),
+        ];
+        for (u, bias) in drives {
+            let mut g = SMatrix::<f64, M, N>::zeros();
+            g.fixed_view_mut::<N, N>(0, 0).copy_from(&(et * u));
+            g.fixed_view_mut::<N, N>(N, 0).copy_from(&(et * u * h));
+            if let Some((row, b)) = bias {
+                g.fixed_view_mut::<N, N>(row * N, 0).copy_from(&b);
+            }
+            q += g * g.transpose();
+        }
+        Block { phi, q }
+    }
+
+    /// `self`, then `next`.
+    fn then(&self, next: &Block<M>) -> Block<M> {
+        Block {
+            phi: next.phi * self.phi,
+            q: next.phi * self.q * next.phi.transpose() + next.q,
+        }
+    }
+
+    fn apply(&self, p: &SMatrix<f64, M, M>) -> SMatrix<f64, M, M> {
+        self.phi * p * self.phi.transpose() + self.q
+    }
+}
+
+/// Steps of one constant turn per step: a time-invariant system, so m
+/// steps compose from the powers Φ^(2^j) by binary expansion, exactly (to
+/// rounding). A few composed blocks are kept, as the grid's intervals
+/// repeat two lengths.
+struct Blocks<const M: usize> {
+    /// The turn per step's bits, identifying the table.
+    key: u64,
+    powers: Vec<Block<M>>,
+    kept: Vec<(u64, Block<M>)>,
+    slot: usize,
+}
+
+const KEPT_BLOCKS: usize = 4;
+
+impl<const M: usize> Blocks<M> {
+    fn new(key: u64, one: Block<M>) -> Blocks<M> {
+        Blocks {
+            key,
+            powers: vec![one],
+            kept: Vec::with_capacity(KEPT_BLOCKS),
+            slot: 0,
+        }
+    }
+
+    fn block(&mut self, m: u64) -> Block<M> {
+        if let Some((_, b)) = self.kept.iter().find(|(n, _)| *n == m) {
+            return *b;
+        }
+        let bits = 64 - m.leading_zeros() as usize;
+        while self.powers.len() < bits {
+            let last = self.powers[self.powers.len() - 1];
+            self.powers.push(last.then(&last));
+        }
+        let mut out: Option<Block<M>> = None;
+        for (j, p) in self.powers.iter().enumerate().take(bits) {
+            if m >> j & 1 == 1 {
+                out = Some(out.map_or(*p, |o| o.then(p)));
+            }
+        }
+        let out = out.expect("m ≥ 1");
+        if self.kept.len() < KEPT_BLOCKS {
+            self.kept.push((m, out));
+        } else {
+            self.kept[self.slot] = (m, out);
+            self.slot = (self.slot + 1) % KEPT_BLOCKS;
+        }
+        out
+    }
+}
+
+/// The last sample k ≤ `steps` with k·Δt < `end` (as the simulator
+/// assigns samples to segments), or `steps` when the segment outlasts T.
+fn last_sample(end: f64, dt: f64, steps: u64) -> u64 {
+    if end.is_nan() || end / dt > steps as f64 {
+        return steps;
+    }
+    let mut last = ((end / dt).ceil() as u64).saturating_sub(1);
+    while last > 0 && last as f64 * dt >= end {
+        last -= 1;
+    }
+    while last < steps && ((last + 1) as f64 * dt) < end {
+        last += 1;
+    }
+    last
+}
+
+/// The envelope's output: σ at the grid's samples, the y channel advanced
+/// there in one block (it never turns).
+struct Recorder<'a, F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> {
+    grid: Grid,
+    out: Vec<[f64; 6]>,
+    y: SMatrix<f64, 4, 4>,
+    y_at: u64,
+    y_blocks: Blocks<4>,
+    rot: &'a F,
+}
+
+impl<F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> Recorder<'_, F> {
+    /// Records sample k if it is a grid point (θ its platform angle).
+    fn record(&mut self, k: u64, theta: f64, xz: &Channel<2>) {
+        if self.grid.next_k != k {
+            return;
+        }
+        if k > self.y_at {
+            self.y = self.y_blocks.block(k - self.y_at).apply(&self.y);
+            self.y_at = k;
+        }
+        let r = (self.rot)(cis(theta));
+        let (vv, ss) = (r * xz.vv * r.transpose(), r * xz.ss * r.transpose());
+        let before = self.grid.values.len();
+        self.grid
+            .sample(k, 0.0, &Vector3::zeros(), &Vector3::zeros());
+        for _ in before..self.grid.values.len() {
+            self.out.push([
+                vv[(0, 0)].sqrt(),
+                self.y[(0, 0)].sqrt(),
+                vv[(1, 1)].sqrt(),
+                ss[(0, 0)].sqrt(),
+                self.y[(1, 1)].sqrt(),
+                ss[(1, 1)].sqrt(),
+            ]);
+        }
+    }
+}
+
+/// 1σ of V and S from the noise alone, by propagating the covariance of the
+/// discrete system the simulator integrates (state: V, S, Gauss–Markov and
+/// random-walk biases; the y channel apart, as rotation about y never mixes
+/// it), at the grid's times.
+///
+/// The horizontal state is carried in the platform frame of the current
+/// sample, where one step depends only on the turn Δθ over it, not on θ:
+/// through a constant-rate segment (fixed, continuous, a dwell, a cruise)
+/// the system is time-invariant and advances a whole grid interval at once
+/// (`Blocks`); only accelerating segments and the steps that straddle a
+/// segment boundary go sample by sample. At each grid point the blocks are
+/// turned back to the navigation frame by R(θ_k).
+pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) -> Vec<[f64; 6]> {
+    let dt = plan.dt;
+    let n = &sim.noise;
+    let c = noise::Coefficients::new(n, dt);
+    let pick2 = |v: [f64; 3]| SVector::<f64, 2>::new(v[0], v[2]);
+    let pick1 = |v: [f64; 3]| SVector::<f64, 1>::new(v[1]);
+    let (horizontal, vertical) = (
+        Drive {
+            decay: pick2(c.decay),
+            drive: pick2(c.drive),
+            walk: pick2(c.walk),
+            white: pick2(c.white),
+        },
+        Drive {
+            decay: pick1(c.decay),
+            drive: pick1(c.drive),
+            walk: pick1(c.walk),
+            white: pick1(c.white),
+        },
+    );
+    let mut xz = Channel::new(pick2(n.bias_instability));
+    let (sp, cp) = scn.angle_error.sin_cos();
+    // Platform → instrument on (x, z) at θ: C(θ)ᵀ·C(Δφ)ᵀ.
+    let rot = |(c, s): (f64, f64)| {
+        SMatrix::<f64, 2, 2>::new(
+            c * cp - s * sp,
+            -(c * sp + s * cp),
+            s * cp + c * sp,
+            c * cp - s * sp,
+        )
+    };
+    // The turn by Δθ (R(θ)ᵀ·R(θ + Δθ), whatever Δφ).
+    let turn = |d: f64| {
+        let (s, c) = d.sin_cos();
+        SMatrix::<f64, 2, 2>::new(c, -s, s, c)
+    };
+
+    let mut rec = Recorder {
+        grid: Grid::new(plan.steps, points),
+        out: Vec::with_capacity(points),
+        y: Channel::new(pick1(n.bias_instability)).to_dense::<4>(),
+        y_at: 0,
+        y_blocks: Blocks::new(
+            0,
+            Block::step(&SMatrix::<f64, 1, 1>::identity(), &vertical, dt),
+        ),
+        rot: &rot,
+    };
+    // Walked segment by segment, not sample by sample.
+    let mut walk = Angles::new(&plan.profile, dt);
+    let mut tables: Vec<Blocks<8>> = Vec::new();
+    let mut k = 0u64;
+    rec.record(0, walk.theta_at(0.0), &xz);
+    while k < plan.steps {
+        let seg = walk.seg;
+        // The last sample in this segment (samples at t_k = k·Δt as the
+        // simulator counts them), and at most the last one.
+        let end = walk.seg_end();
+        let last = last_sample(end, dt, plan.steps).max(k);
+        if seg.acceleration == 0.0 {
+            let d = seg.rate * dt;
+            let key = d.to_bits();
+            let table = match tables.iter().position(|t| t.key == key) {
+                Some(i) => i,
+                None => {
+                    tables.push(Blocks::new(key, Block::step(&turn(d), &horizontal, dt)));
+                    tables.len() - 1
+                }
+            };
+            while k < last {
+                let stop = last.min(rec.grid.next_k);
+                let mut p = xz.to_dense::<8>();
+                p = tables[table].block(stop - k).apply(&p);
+                xz = Channel::from_dense(&p);
+                k = stop;
+                rec.record(k, walk.theta_at(k as f64 * dt), &xz);
+            }
+        } else {
+            while k < last {
+                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+                xz.advance(
+                    &turn(walk.theta_at(t1) - walk.theta_at(t0)),
+                    &horizontal,
+                    dt,
+                );
+                k += 1;
+                rec.record(k, walk.theta_at(t1), &xz);
+            }
+        }
+        if k == plan.steps {
+            break;
+        }
+        // The step out of the segment, by the exact turn across the boundary.
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+        let theta0 = walk.theta_at(t0);
+        walk.seek(t1);
+        xz.advance(&turn(walk.theta_at(t1) - theta0), &horizontal, dt);
+        k += 1;
+        rec.record(k, walk.theta_at(t1), &xz);
+    }
+    rec.out
+}

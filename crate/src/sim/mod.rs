@@ -1,0 +1,220 @@
+//! Sampled simulation at sensor rate (docs/open-loop.md §7–8): the open-loop
+//! error model driven sample by sample under a rotation scheme, with sensor
+//! noise, one run or Monte Carlo, beside the analytic noise envelope.
+//!
+//! - [`scheme`]: rotation schemes as data and their angle profiles;
+//! - [`angles`]: the platform angle at the samples (a complex recurrence);
+//! - [`noise`]: seeded noise processes per platform axis;
+//! - [`integrator`]: one run, trapezoidal twice, into a [`sinks::Sink`];
+//! - [`sinks`]: min/max decimation, grid values;
+//! - [`envelope`]: the noise's 1σ by covariance propagation;
+//! - [`montecarlo`]: runs and their statistics; [`report`]: one whole
+//!   simulation as `rotmod simulate` prints it, and the scheme comparison.
+//!
+//! This module holds the settings, their limits and the [`Plan`] they make,
+//! checked before any work starts. Units: SI.
+
+pub mod angles;
+pub mod envelope;
+pub mod integrator;
+pub mod montecarlo;
+pub mod noise;
+pub mod report;
+pub mod scheme;
+pub mod sinks;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::scenario::Scenario;
+use noise::Noise;
+use scheme::{Profile, Scheme};
+
+pub use integrator::{run, run_split};
+pub use report::{parse, simulate, Report};
+
+/// What a long computation is told after each stretch of work: go on, or stop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    Continue,
+    Cancel,
+}
+
+/// Called with (samples done, samples in all); its answer can cancel the work.
+pub type OnProgress<'a> = &'a mut dyn FnMut(f64, f64) -> Control;
+
+/// The `simulation` object of a scenario file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    /// Samples per second, 1 Hz to 10 kHz.
+    pub sample_rate: f64,
+    pub rotation: Scheme,
+    #[serde(default)]
+    pub noise: Noise,
+    /// [ε_x, ε_z] (rad), |ε| ≤ 0.1.
+    #[serde(default)]
+    pub tilt: [f64; 2],
+    #[serde(default)]
+    pub seed: u64,
+    #[serde(default = "one")]
+    pub runs: usize,
+    /// Points per output curve, 4 to 100 000.
+    #[serde(default = "default_points")]
+    pub points: usize,
+    /// Schemes to compare with `rotation` on the same sensor: each runs once
+    /// with `seed` (the same noise), and their errors at T are reported side by side.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub compare: Vec<Scheme>,
+}
+
+fn one() -> usize {
+    1
+}
+
+fn default_points() -> usize {
+    1000
+}
+
+/// Samples in one run at most (10 kHz for 27 h).
+pub const MAX_SAMPLES: f64 = 1e9;
+/// Samples over all runs at most.
+pub const MAX_TOTAL_SAMPLES: f64 = 1e11;
+pub const MAX_RUNS: usize = 100_000;
+pub const MAX_POINTS: usize = 100_000;
+/// Values kept for Monte Carlo statistics at most (runs × points × 6):
+/// 8 bytes each, 256 MB.
+pub const MAX_STORED: usize = 32_000_000;
+/// Schemes one comparison may hold.
+pub const MAX_COMPARED: usize = 16;
+
+/// What a simulation needs, checked: the profile, Δt and the step count.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub profile: Profile,
+    pub steps: u64,
+    pub dt: f64,
+}
+
+impl Simulation {
+    /// Checks every setting and the work it implies, before anything is
+    /// allocated; errors name `simulation.*`.
+    pub fn plan(&self, s: &Scenario) -> Result<Plan, Error> {
+        let f = self.sample_rate;
+        if !(f.is_finite() && (1.0..=1e4).contains(&f)) {
+            return Err(Error::field(
+                "simulation.sample_rate",
+                format!("{f} is out of range; allowed: 1 ≤ value ≤ 1e4 Hz"),
+            ));
+        }
+        let profile = self.rotation.profile()?;
+        self.noise.validate()?;
+        for (i, e) in self.tilt.iter().enumerate() {
+            if !(e.is_finite() && e.abs() <= 0.1) {
+                return Err(Error::field(
+                    &format!("simulation.tilt[{i}]"),
+                    format!("{e} is out of range; allowed: |value| ≤ 0.1 rad"),
+                ));
+            }
+        }
+        if !(1..=MAX_RUNS).contains(&self.runs) {
+            return Err(Error::field(
+                "simulation.runs",
+                format!(
+                    "{} is out of range; allowed: 1 ≤ runs ≤ {MAX_RUNS}",
+                    self.runs
+                ),
+            ));
+        }
+        if !(4..=MAX_POINTS).contains(&self.points) {
+            return Err(Error::field(
+                "simulation.points",
+                format!(
+                    "{} is out of range; allowed: 4 ≤ points ≤ {MAX_POINTS}",
+                    self.points
+                ),
+            ));
+        }
+        let samples = (s.duration * f).round().max(1.0);
+        if samples > MAX_SAMPLES {
+            return Err(Error::field(
+                "simulation.sample_rate",
+                format!("duration × sample_rate = {samples:e} samples; allowed: at most {MAX_SAMPLES:e} per run"),
+            ));
+        }
+        if samples * self.runs as f64 > MAX_TOTAL_SAMPLES {
+            return Err(Error::field(
+                "simulation.runs",
+                format!("{} runs × {samples:e} samples; allowed: at most {MAX_TOTAL_SAMPLES:e} samples in all", self.runs),
+            ));
+        }
+        if self.compare.len() > MAX_COMPARED {
+            return Err(Error::field(
+                "simulation.compare",
+                format!(
+                    "{} schemes; allowed: at most {MAX_COMPARED}",
+                    self.compare.len()
+                ),
+            ));
+        }
+        for (i, scheme) in self.compare.iter().enumerate() {
+            scheme.profile().map_err(|e| match e {
+                Error::Field { path, message } => Error::Field {
+                    path: path.replacen(
+                        "simulation.rotation",
+                        &format!("simulation.compare[{i}]"),
+                        1,
+                    ),
+                    message,
+                },
+                other => other,
+            })?;
+        }
+        if samples * (self.runs + self.compare.len()) as f64 > MAX_TOTAL_SAMPLES {
+            return Err(Error::field(
+                "simulation.compare",
+                format!("{} runs and {} compared schemes × {samples:e} samples; allowed: at most {MAX_TOTAL_SAMPLES:e} in all", self.runs, self.compare.len()),
+            ));
+        }
+        if self.runs > 1 && self.runs * self.points * 6 > MAX_STORED {
+            return Err(Error::field(
+                "simulation.points",
+                format!(
+                    "{} runs × {} points keep {} values; allowed: at most {MAX_STORED}",
+                    self.runs,
+                    self.points,
+                    self.runs * self.points * 6
+                ),
+            ));
+        }
+        let steps = samples as u64;
+        Ok(Plan {
+            profile,
+            steps,
+            dt: s.duration / steps as f64,
+        })
+    }
+
+    /// Checks that runs `first..first + count` are some of this
+    /// simulation's runs (a worker's share of them).
+    pub fn check_share(&self, first: u64, count: u64) -> Result<(), Error> {
+        let end = first.checked_add(count);
+        if count == 0 || end.is_none_or(|e| e > self.runs as u64) {
+            return Err(Error::field(
+                "runs",
+                format!(
+                    "{first}..{} is out of range; allowed: a non-empty part of 0..{}",
+                    end.map_or("overflow".to_string(), |e| e.to_string()),
+                    self.runs
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The seed of run r: runs are independent of how they are split among workers.
+pub fn run_seed(seed: u64, run: usize) -> u64 {
+    // SplitMix64's increment keeps neighbouring runs' streams unrelated.
+    seed.wrapping_add((run as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
+}

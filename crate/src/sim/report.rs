@@ -1,0 +1,223 @@
+//! One whole simulation as `rotmod simulate` prints it: a single run
+//! decimated for plotting (with the noise's band about its noiseless path)
+//! or Monte Carlo statistics, and the scheme comparison; parsed from and
+//! written to the CLI's formats. Units: SI.
+
+use serde::{Deserialize, Serialize};
+
+use super::envelope::envelope;
+use super::integrator::{run, run_split};
+use super::montecarlo::{along, grid_times, runs, summarise, Band, Stats};
+use super::scheme::Scheme;
+use super::sinks::{Decimated, Decimator, Discard};
+use super::{Control, OnProgress, Plan, Simulation};
+use crate::error::Error;
+use crate::model::nav::{Horizontal, Nav, Series};
+use crate::scenario::Scenario;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Single {
+    pub curves: Decimated,
+    /// The noise's analytic 1σ at `envelope_t` (empty without noise).
+    pub envelope_t: Vec<f64>,
+    pub envelope: Series,
+    /// The noiseless path ∓ 1σ as plot-faithful curves (with noise only):
+    /// where the sample path should stay about two thirds of the time.
+    pub band: Option<Band>,
+    pub r#final: Nav,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Output {
+    Single(Box<Single>),
+    MonteCarlo(Box<Stats>),
+}
+
+/// One compared scheme's errors at T, and their horizontal (x–z) norms.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Compared {
+    pub rotation: Scheme,
+    pub r#final: Nav,
+    pub horizontal: Horizontal,
+}
+
+/// What `rotmod simulate` prints: the main result and, when asked, the comparison.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Report {
+    #[serde(flatten)]
+    pub result: Output,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<Vec<Compared>>,
+}
+
+/// One run, decimated for plotting.
+pub fn single(
+    scn: &Scenario,
+    sim: &Simulation,
+    plan: &Plan,
+    progress: OnProgress,
+) -> Result<Single, Error> {
+    let total = plan.steps as f64;
+    let mut dec = Decimator::new(plan.steps, sim.points);
+    let mut cancel = |k: u64| progress(k as f64, total) == Control::Cancel;
+    // A noisy run also integrates its noiseless path, in the same loop, for
+    // the band.
+    let (end, path) = if sim.noise.is_zero() {
+        let end = run(scn, sim, plan, sim.seed, &mut dec, &mut cancel);
+        (end, None)
+    } else {
+        let mut path = Decimator::new(plan.steps, sim.points);
+        let end = run_split(scn, sim, plan, sim.seed, &mut dec, &mut path, &mut cancel);
+        (end, Some(path.finish()))
+    };
+    let end = end.ok_or(Error::Cancelled)?;
+    let (envelope_t, envelope, band) = match path {
+        None => (vec![], Series::from_rows(&[]), None),
+        Some(path) => {
+            let n = sim.points.min(1000);
+            let t = grid_times(plan, n, scn.duration);
+            let rows = envelope(scn, sim, plan, n);
+            // ±1σ about the noiseless path, decimated like the sample path.
+            let low = along(&path, &t, &|j, c| -rows[j][c]);
+            let high = along(&path, &t, &|j, c| rows[j][c]);
+            (t, Series::from_rows(&rows), Some(Band { low, high }))
+        }
+    };
+    Ok(Single {
+        curves: dec.finish(),
+        envelope_t,
+        envelope,
+        band,
+        r#final: end,
+    })
+}
+
+/// `rotation` then each of `compare`, one run each with `seed`.
+pub fn compare(
+    scn: &Scenario,
+    sim: &Simulation,
+    progress: OnProgress,
+) -> Result<Vec<Compared>, Error> {
+    let mut out = Vec::with_capacity(sim.compare.len() + 1);
+    let schemes: Vec<_> = std::iter::once(&sim.rotation)
+        .chain(&sim.compare)
+        .cloned()
+        .collect();
+    let n = schemes.len() as f64;
+    for (i, rotation) in schemes.into_iter().enumerate() {
+        let one = Simulation {
+            rotation: rotation.clone(),
+            runs: 1,
+            compare: vec![],
+            ..sim.clone()
+        };
+        let plan = one.plan(scn)?;
+        let steps = plan.steps as f64;
+        let end = run(scn, &one, &plan, sim.seed, &mut Discard, &mut |k| {
+            progress(i as f64 * steps + k as f64, n * steps) == Control::Cancel
+        })
+        .ok_or(Error::Cancelled)?;
+        out.push(Compared {
+            rotation,
+            horizontal: Horizontal::of(&end),
+            r#final: end,
+        });
+    }
+    Ok(out)
+}
+
+/// The whole simulation, checked first: one decimated run or Monte Carlo
+/// statistics, and the scheme comparison when `compare` lists schemes.
+pub fn simulate(scn: &Scenario, sim: &Simulation, progress: OnProgress) -> Result<Report, Error> {
+    let result = simulate_main(scn, sim, progress)?;
+    let comparison = if sim.compare.is_empty() {
+        None
+    } else {
+        Some(compare(scn, sim, progress)?)
+    };
+    Ok(Report { result, comparison })
+}
+
+fn simulate_main(scn: &Scenario, sim: &Simulation, progress: OnProgress) -> Result<Output, Error> {
+    let plan = sim.plan(scn)?;
+    if sim.runs == 1 {
+        return single(scn, sim, &plan, progress).map(|one| Output::Single(Box::new(one)));
+    }
+    let all = runs(scn, sim, &plan, 0, sim.runs, progress)?;
+    Ok(Output::MonteCarlo(Box::new(summarise(
+        scn, sim, &plan, all,
+    ))))
+}
+
+/// A scenario file with its `simulation` object (the scenario as for
+/// `predict`; its `omega` is not used, the rotation scheme sets the motion).
+pub fn parse(text: &str) -> Result<(Scenario, Simulation), Error> {
+    let (scenario, sim) = Scenario::with_member(
+        text,
+        "simulation",
+        "{\"sample_rate\": Hz, \"rotation\": {\"kind\": …}, …}",
+    )?;
+    let sim = crate::error::from_value::<Simulation>(sim, "simulation")?;
+    Ok((scenario, sim))
+}
+
+/// CSV: one run as `quantity,axis,t,value` rows (each component has its own
+/// decimated times); Monte Carlo as one row per grid time with the mean,
+/// σ, 5 % and 95 % of each component and the analytic σ.
+pub fn csv(report: &Report) -> String {
+    let out = &report.result;
+    use std::fmt::Write;
+    let mut text = String::new();
+    let names = [
+        ("velocity", 'x'),
+        ("velocity", 'y'),
+        ("velocity", 'z'),
+        ("position", 'x'),
+        ("position", 'y'),
+        ("position", 'z'),
+    ];
+    match out {
+        Output::Single(one) => {
+            text.push_str("quantity,axis,t_s,value_si\n");
+            let curves = one.curves.velocity.iter().chain(one.curves.position.iter());
+            for ((q, a), c) in names.iter().zip(curves) {
+                for (t, v) in c.t.iter().zip(&c.v) {
+                    let _ = writeln!(text, "{q},{a},{t},{v}");
+                }
+            }
+        }
+        Output::MonteCarlo(st) => {
+            text.push_str("t_s");
+            for (q, a) in names {
+                for stat in ["mean", "std", "p05", "p95", "envelope"] {
+                    let _ = write!(text, ",{q}_{a}_{stat}");
+                }
+            }
+            text.push('\n');
+            for (j, t) in st.t.iter().enumerate() {
+                let _ = write!(text, "{t}");
+                for c in 0..6 {
+                    for s in [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope] {
+                        let _ = write!(text, ",{}", s.column(c)[j]);
+                    }
+                }
+                text.push('\n');
+            }
+        }
+    }
+    if let Some(rows) = &report.comparison {
+        text.push_str("\nscheme,velocity_horizontal,position_horizontal\n");
+        for r in rows {
+            let scheme = serde_json::to_string(&r.rotation)
+                .unwrap_or_default()
+                .replace('"', "\"\"");
+            let _ = writeln!(
+                text,
+                "\"{scheme}\",{},{}",
+                r.horizontal.velocity, r.horizontal.position
+            );
+        }
+    }
+    text
+}

@@ -1,0 +1,226 @@
+//! Where a run's samples go: min/max decimation for plotting, values on an
+//! evenly spaced grid of samples for Monte Carlo statistics, both, or
+//! nowhere. Times in s, V in m/s, S in m.
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// Per-sample output: t, V, S.
+pub trait Sink {
+    /// False for a sink that ignores its samples: a run skips what would
+    /// only feed it.
+    const USED: bool = true;
+    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>);
+}
+
+/// A curve as drawn: times (s) and values (SI).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Curve {
+    pub t: Vec<f64>,
+    pub v: Vec<f64>,
+}
+
+/// V and S per axis, each decimated to a [`Curve`] of its own times.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Decimated {
+    pub velocity: [Curve; 3],
+    pub position: [Curve; 3],
+}
+
+impl Decimated {
+    /// Component c: V x, y, z then S x, y, z.
+    pub fn component(&self, c: usize) -> &Curve {
+        if c < 3 {
+            &self.velocity[c]
+        } else {
+            &self.position[c - 3]
+        }
+    }
+}
+
+/// The lowest and the highest value in a bucket of samples, with their
+/// times: plot-faithful decimation keeps both, in the order they occurred,
+/// so an oscillation of hundreds of periods a bucket shows as the band it
+/// is instead of aliasing away.
+#[derive(Debug, Clone, Copy)]
+pub struct MinMax {
+    lo: f64,
+    t_lo: f64,
+    hi: f64,
+    t_hi: f64,
+}
+
+impl MinMax {
+    pub const EMPTY: MinMax = MinMax {
+        lo: f64::INFINITY,
+        t_lo: 0.0,
+        hi: f64::NEG_INFINITY,
+        t_hi: 0.0,
+    };
+
+    #[inline(always)]
+    pub fn add(&mut self, t: f64, x: f64) {
+        if x < self.lo {
+            self.lo = x;
+            self.t_lo = t;
+        }
+        if x > self.hi {
+            self.hi = x;
+            self.t_hi = t;
+        }
+    }
+
+    /// Appends the bucket's extremes to `curve` in time order (one point
+    /// where they are the same sample), and empties the bucket.
+    pub fn flush_into(&mut self, curve: &mut Curve) {
+        let MinMax { lo, t_lo, hi, t_hi } = *self;
+        *self = MinMax::EMPTY;
+        if lo > hi {
+            return;
+        }
+        if t_lo == t_hi {
+            curve.t.push(t_lo);
+            curve.v.push(lo);
+        } else if t_lo < t_hi {
+            curve.t.extend([t_lo, t_hi]);
+            curve.v.extend([lo, hi]);
+        } else {
+            curve.t.extend([t_hi, t_lo]);
+            curve.v.extend([hi, lo]);
+        }
+    }
+}
+
+/// Min/max decimation of a run's six components into buckets of samples.
+pub struct Decimator {
+    steps: u64,
+    buckets: u64,
+    current: u64,
+    /// The first sample of the next bucket.
+    next_start: u64,
+    /// Per component: V x, y, z, S x, y, z.
+    acc: [MinMax; 6],
+    out: [Curve; 6],
+}
+
+impl Decimator {
+    /// At most `points` points a curve: the start (0, 0) and two per bucket.
+    pub fn new(steps: u64, points: usize) -> Decimator {
+        let buckets = (((points.max(3) - 1) / 2) as u64).min(steps.max(1));
+        let start = || Curve {
+            t: vec![0.0],
+            v: vec![0.0],
+        };
+        let mut d = Decimator {
+            steps,
+            buckets,
+            current: 0,
+            next_start: 0,
+            acc: [MinMax::EMPTY; 6],
+            out: std::array::from_fn(|_| start()),
+        };
+        d.next_start = d.bucket_start(1);
+        d
+    }
+
+    /// Samples 1..=steps split evenly into the buckets.
+    fn bucket_start(&self, b: u64) -> u64 {
+        1 + (b as u128 * self.steps as u128 / self.buckets as u128) as u64
+    }
+
+    fn flush(&mut self) {
+        for (acc, curve) in self.acc.iter_mut().zip(self.out.iter_mut()) {
+            acc.flush_into(curve);
+        }
+    }
+
+    pub fn finish(mut self) -> Decimated {
+        self.flush();
+        let [vx, vy, vz, sx, sy, sz] = self.out;
+        Decimated {
+            velocity: [vx, vy, vz],
+            position: [sx, sy, sz],
+        }
+    }
+}
+
+impl Sink for Decimator {
+    #[inline(always)]
+    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
+        if k == 0 {
+            return; // V(0) = S(0) = 0 is the curves' first point already
+        }
+        if k >= self.next_start {
+            self.flush();
+            self.current += 1;
+            self.next_start = self.bucket_start(self.current + 1);
+        }
+        let vals = [v.x, v.y, v.z, s.x, s.y, s.z];
+        for (acc, x) in self.acc.iter_mut().zip(vals) {
+            acc.add(t, x);
+        }
+    }
+}
+
+/// Values at `points` evenly spaced sample indices (including 0 and n).
+pub struct Grid {
+    steps: u64,
+    points: usize,
+    next: usize,
+    /// The sample index of grid point `next`.
+    pub(crate) next_k: u64,
+    pub t: Vec<f64>,
+    pub values: Vec<[f64; 6]>,
+}
+
+impl Grid {
+    pub fn new(steps: u64, points: usize) -> Grid {
+        Grid {
+            steps,
+            points,
+            next: 0,
+            next_k: 0,
+            t: Vec::with_capacity(points),
+            values: Vec::with_capacity(points),
+        }
+    }
+
+    fn index(&self, j: usize) -> u64 {
+        (j as u128 * self.steps as u128 / (self.points as u128 - 1)) as u64
+    }
+}
+
+impl Sink for Grid {
+    #[inline(always)]
+    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
+        while self.next < self.points && self.next_k == k {
+            self.t.push(t);
+            self.values.push([v.x, v.y, v.z, s.x, s.y, s.z]);
+            self.next += 1;
+            self.next_k = if self.next < self.points {
+                self.index(self.next)
+            } else {
+                u64::MAX
+            };
+        }
+    }
+}
+
+/// Two sinks fed the same samples.
+pub struct Both<'a, A: Sink, B: Sink>(pub &'a mut A, pub &'a mut B);
+
+impl<A: Sink, B: Sink> Sink for Both<'_, A, B> {
+    #[inline(always)]
+    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
+        self.0.sample(k, t, v, s);
+        self.1.sample(k, t, v, s);
+    }
+}
+
+/// A sink that does nothing (for benchmarks and final values only).
+pub struct Discard;
+
+impl Sink for Discard {
+    const USED: bool = false;
+    fn sample(&mut self, _: u64, _: f64, _: &Vector3<f64>, _: &Vector3<f64>) {}
+}

@@ -1,0 +1,115 @@
+//! Sizing: from a horizontal error budget at T to the sensor bias, the
+//! rotation rate and the mission time that meet it, on the exact closed form.
+//!
+//! "Meets" means ‖(V_x, V_z)(T)‖ ≤ velocity budget and ‖(S_x, S_z)(T)‖ ≤
+//! position budget, for whichever budgets are given (SI: m/s, m).
+//!
+//! - **Bias.** V and S are affine in K0, and the horizontal bias enters
+//!   through M = [[C, −S], [S, C]] (docs/open-loop.md §3: a scaled rotation), so a bias of
+//!   magnitude β adds exactly β·‖M‖ whatever its direction, aligned with the
+//!   other errors' E in the worst direction b̂ = Mᵀ·E/(‖M‖·‖E‖). The largest β
+//!   with ‖E + β·M·b̂‖ ≤ B for every direction is (B − ‖E‖)/‖M‖; the answer
+//!   carries that worst-direction bias vector, so feeding it back to
+//!   `predict` gives exactly the budget. b_y and everything else as given.
+//! - **Rate.** The smallest ω* such that every rate in [ω*, cap] meets the
+//!   budget (the error at T ripples in ω with period ~π/T, so "meets at ω"
+//!   alone would not be a sizing answer). Walked down from the cap; if the
+//!   cap fails, the limit ω → ∞ (terms at ω and 2ω average out; what stays
+//!   is the unmodulated floor: scale factor and non-orthogonality on a
+//!   horizontal specific force, the angle-sensor error term) says whether
+//!   any rate could, and names the source that dominates it.
+//! - **Mission time.** The largest T* such that every t ∈ [0, T*] meets the
+//!   budget (the first crossing), fixed and rotating.
+//!
+//! Every boundary is found by a walk that strides where a smooth upper
+//! bound of the error is under the budget and steps by a sixteenth of the
+//! fastest ripple elsewhere (see `RippleBound`), then bisects to the crossing:
+//! the answers are on the boundary, not safe over-estimates.
+//!
+//! [`answers`] gives them; [`sweep`] the errors over grids of rates and
+//! times that the charts draw. This module holds the requirement.
+
+pub mod answers;
+pub mod sweep;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::model::nav::{horizontal, Nav, Quantity};
+use crate::scenario::Scenario;
+
+pub use answers::{size, Sizing};
+
+/// What must hold at T; either budget may be absent, not both.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Requirement {
+    /// Horizontal position error budget at T (m).
+    #[serde(default)]
+    pub position: Option<f64>,
+    /// Horizontal velocity error budget at T (m/s).
+    #[serde(default)]
+    pub velocity: Option<f64>,
+    /// The highest rotation rate considered (rad/s; default 2π, one turn a second).
+    #[serde(default = "default_max_rate")]
+    pub max_rate: f64,
+    /// The longest mission time considered (s; default 30 days).
+    #[serde(default = "default_max_duration")]
+    pub max_duration: f64,
+}
+
+fn default_max_rate() -> f64 {
+    std::f64::consts::TAU
+}
+
+fn default_max_duration() -> f64 {
+    30.0 * 86400.0
+}
+
+impl Requirement {
+    pub fn validate(&self) -> Result<(), Error> {
+        let check = |name: &str, v: Option<f64>, max: f64, unit: &str| match v {
+            Some(x) if !(x.is_finite() && x > 0.0 && x <= max) => Err(Error::field(
+                &format!("requirement.{name}"),
+                format!("{x} is out of range; allowed: 0 < value ≤ {max:e} {unit}"),
+            )),
+            _ => Ok(()),
+        };
+        check("position", self.position, 1e12, "m")?;
+        check("velocity", self.velocity, 1e9, "m/s")?;
+        check("max_rate", Some(self.max_rate), 1e4, "rad/s")?;
+        check("max_duration", Some(self.max_duration), 1e8, "s")?;
+        if self.position.is_none() && self.velocity.is_none() {
+            return Err(Error::field(
+                "requirement",
+                "needs a position (m) or a velocity (m/s) budget, or both".to_string(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The worst ratio error ÷ budget over the given budgets (≤ 1 meets),
+    /// and which budget it is.
+    pub(crate) fn ratio(&self, nav: &Nav) -> (f64, Quantity) {
+        let v = self.velocity.map(|b| horizontal(&nav.velocity) / b);
+        let p = self.position.map(|b| horizontal(&nav.position) / b);
+        match (v, p) {
+            (Some(v), Some(p)) if v > p => (v, Quantity::Velocity),
+            (_, Some(p)) => (p, Quantity::Position),
+            (Some(v), None) => (v, Quantity::Velocity),
+            (None, None) => (0.0, Quantity::Position),
+        }
+    }
+}
+
+/// Parses a `size` document: a scenario plus its `"requirement"`.
+pub fn parse(text: &str) -> Result<(Scenario, Requirement), Error> {
+    let (scenario, req) = Scenario::with_member(
+        text,
+        "requirement",
+        "{\"position\": m, \"velocity\": m/s} (either may be absent)",
+    )?;
+    let req = crate::error::from_value::<Requirement>(req, "requirement")?;
+    req.validate()?;
+    Ok((scenario, req))
+}

@@ -1,0 +1,223 @@
+//! Horizontal errors over grids of rotation rates and mission times, the
+//! grid axes (`a:b:n[:log|:lin]`) and the CSV of `rotmod sweep`. Rates in
+//! rad/s (the scenario's sense), times in s, errors in m/s and m.
+
+use serde::Serialize;
+
+use crate::error::Error;
+use crate::model::closed_form::{self, BySource};
+use crate::model::nav::{horizontal, Horizontal, Nav};
+use crate::scenario::Scenario;
+
+/// A grid axis `a:b:n`, spaced logarithmically (`a:b:n:log`, the default
+/// for rates when a > 0) or linearly (`:lin`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    pub values: Vec<f64>,
+    pub log: bool,
+}
+
+/// The most points one sweep axis may have, and the most grid cells.
+pub const MAX_AXIS: usize = 2000;
+pub const MAX_CELLS: usize = 1_000_000;
+
+/// The largest rate (rad/s) and mission time (s) a sweep axis may reach.
+pub const MAX_SWEEP_RATE: f64 = 1e4;
+pub const MAX_SWEEP_DURATION: f64 = 1e8;
+
+impl Axis {
+    /// A rotation-rate axis (log by default, up to `MAX_SWEEP_RATE`).
+    pub fn omega(name: &str, text: &str) -> Result<Axis, Error> {
+        Axis::parse(name, text, true, MAX_SWEEP_RATE)
+    }
+
+    /// A mission-time axis (linear by default, up to `MAX_SWEEP_DURATION`).
+    pub fn duration(name: &str, text: &str) -> Result<Axis, Error> {
+        Axis::parse(name, text, false, MAX_SWEEP_DURATION)
+    }
+
+    /// Parses `a:b:n[:log|:lin]`; `name` (the flag) goes in the error.
+    pub fn parse(name: &str, text: &str, default_log: bool, max: f64) -> Result<Axis, Error> {
+        let bad = |why: String| Error::field(name, format!("{text:?}: {why}"));
+        let parts: Vec<&str> = text.split(':').collect();
+        if !(3..=4).contains(&parts.len()) {
+            return Err(bad("expected a:b:n or a:b:n:log or a:b:n:lin".into()));
+        }
+        let num = |s: &str, what: &str| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad(format!("{what} {s:?} is not a number")))
+        };
+        let (a, b) = (num(parts[0], "start")?, num(parts[1], "end")?);
+        let n: usize = parts[2]
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("count {:?} is not a whole number", parts[2])))?;
+        let log = match parts.get(3).map(|s| s.trim()) {
+            None => default_log && a > 0.0,
+            Some("log") => true,
+            Some("lin") => false,
+            Some(other) => return Err(bad(format!("spacing {other:?}: allowed log or lin"))),
+        };
+        Axis::new(name, a, b, n, log, max)
+    }
+
+    /// n values from a to b inclusive; checks 0 ≤ a < b ≤ max (0 < a for
+    /// log), 2 ≤ n ≤ MAX_AXIS; or a single value `a:a:1`.
+    pub fn new(name: &str, a: f64, b: f64, n: usize, log: bool, max: f64) -> Result<Axis, Error> {
+        let lo = if log { f64::MIN_POSITIVE } else { 0.0 };
+        let single = n == 1 && a == b;
+        if !(a >= lo && (a < b || single) && b <= max) {
+            let low = if log { "0 <" } else { "0 ≤" };
+            return Err(Error::field(
+                name,
+                format!("{a}:{b} is out of range; allowed: {low} start < end ≤ {max:e} (or start:start:1)"),
+            ));
+        }
+        if !(single || (2..=MAX_AXIS).contains(&n)) {
+            return Err(Error::field(
+                name,
+                format!(
+                    "{n} points is out of range; allowed: 2 ≤ n ≤ {MAX_AXIS} (1 when start = end)"
+                ),
+            ));
+        }
+        if single {
+            return Ok(Axis {
+                values: vec![a],
+                log,
+            });
+        }
+        let values = (0..n)
+            .map(|i| {
+                let f = i as f64 / (n - 1) as f64;
+                if i == n - 1 {
+                    b
+                } else if log {
+                    a * (b / a).powf(f)
+                } else {
+                    a + (b - a) * f
+                }
+            })
+            .collect();
+        Ok(Axis { values, log })
+    }
+}
+
+/// Horizontal errors over a grid of rates and mission times.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sweep {
+    /// Rates (rad/s, the scenario's sense).
+    pub omega: Vec<f64>,
+    /// Mission times (s).
+    pub duration: Vec<f64>,
+    /// ‖V_h‖ at each (duration i, rate j), row-major by duration (m/s).
+    pub velocity: Vec<Vec<f64>>,
+    /// ‖S_h‖ likewise (m).
+    pub position: Vec<Vec<f64>>,
+    /// The fixed platform's errors per duration.
+    pub fixed: Vec<Horizontal>,
+}
+
+/// The sweep; the cell count is checked by the caller through `Axis`'s
+/// limits (≤ MAX_AXIS² cells would be 4e6: `sweep` refuses above MAX_CELLS).
+pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error> {
+    let cells = omega.values.len() * duration.values.len();
+    if cells > MAX_CELLS {
+        return Err(Error::field(
+            "sweep",
+            format!("{cells} cells is out of range; allowed: ≤ {MAX_CELLS} (rates × durations)"),
+        ));
+    }
+    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
+    let omegas: Vec<f64> = omega.values.iter().map(|w| sense * w).collect();
+    let mut velocity = Vec::with_capacity(duration.values.len());
+    let mut position = Vec::with_capacity(duration.values.len());
+    let mut fixed = Vec::with_capacity(duration.values.len());
+    for &t in &duration.values {
+        let (mut v, mut p) = (
+            Vec::with_capacity(omegas.len()),
+            Vec::with_capacity(omegas.len()),
+        );
+        for &w in &omegas {
+            let h = Horizontal::of(&closed_form::by_source_with(s, w, t).total());
+            v.push(h.velocity);
+            p.push(h.position);
+        }
+        velocity.push(v);
+        position.push(p);
+        fixed.push(Horizontal::of(
+            &closed_form::by_source_with(s, 0.0, t).total(),
+        ));
+    }
+    Ok(Sweep {
+        omega: omegas,
+        duration: duration.values.clone(),
+        velocity,
+        position,
+        fixed,
+    })
+}
+
+/// One quantity's horizontal error at T per rate: the total and each source.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct SourceLines {
+    pub total: Vec<f64>,
+    pub bias: Vec<f64>,
+    pub scale_factor: Vec<f64>,
+    pub misalignment: Vec<f64>,
+    pub angle_error: Vec<f64>,
+}
+
+impl SourceLines {
+    fn push(&mut self, b: &BySource, pick: impl Fn(&Nav) -> f64) {
+        self.total.push(pick(&b.total()));
+        self.bias.push(pick(&b.bias));
+        self.scale_factor.push(pick(&b.scale_factor));
+        self.misalignment.push(pick(&b.misalignment));
+        self.angle_error.push(pick(&b.angle_error));
+    }
+}
+
+/// The horizontal errors at the scenario's T against the rate, split by
+/// source: where the modulated bias (falling as 1/ω) gives way to what
+/// rotation leaves of scale factor, non-orthogonality and the angle error.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SourceSweep {
+    pub omega: Vec<f64>,
+    pub velocity: SourceLines,
+    pub position: SourceLines,
+}
+
+pub fn sources_over_rate(s: &Scenario, omega: &Axis) -> SourceSweep {
+    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
+    let mut out = SourceSweep {
+        omega: omega.values.iter().map(|w| sense * w).collect(),
+        velocity: SourceLines::default(),
+        position: SourceLines::default(),
+    };
+    for &w in &out.omega {
+        let b = closed_form::by_source_with(s, w, s.duration);
+        out.velocity.push(&b, |n| horizontal(&n.velocity));
+        out.position.push(&b, |n| horizontal(&n.position));
+    }
+    out
+}
+
+/// `sweep` as CSV: one row per cell, SI units.
+pub fn csv(sw: &Sweep) -> String {
+    let mut out = String::from(
+        "omega_rad_s,duration_s,velocity_m_s,position_m,fixed_velocity_m_s,fixed_position_m\n",
+    );
+    for (i, t) in sw.duration.iter().enumerate() {
+        for (j, w) in sw.omega.iter().enumerate() {
+            out.push_str(&format!(
+                "{w},{t},{},{},{},{}\n",
+                sw.velocity[i][j], sw.position[i][j], sw.fixed[i].velocity, sw.fixed[i].position
+            ));
+        }
+    }
+    out
+}
