@@ -2,7 +2,7 @@
 //!
 //! Everything is SI: m/s² for biases and specific force, dimensionless for
 //! scale factors (1 ppm = 1e-6), radians for angles, rad/s for the rotation
-//! rate, seconds for the duration (SPEC §1).
+//! rate, seconds for the duration (docs/open-loop.md §1).
 //!
 //! | JSON field            | meaning                                   | allowed                  |
 //! |-----------------------|-------------------------------------------|--------------------------|
@@ -26,7 +26,7 @@ use crate::error::Error;
 /// Standard gravity (m/s²), for unit conversion at the edges and presets.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
-/// Which δA(t) the closed forms integrate (SPEC §2).
+/// Which δA(t) the closed forms integrate (docs/open-loop.md §2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Model {
@@ -182,15 +182,19 @@ impl Scenario {
         crate::error::parse_json::<RawScenario>(text)?.validate()
     }
 
-    /// Parses a scenario document that carries one more object, `member`
+    /// Validates a scenario already read as JSON (the facade's input).
+    pub fn from_value(value: serde_json::Value) -> Result<Scenario, Error> {
+        crate::error::from_value::<RawScenario>(value, "")?.validate()
+    }
+
+    /// Splits a scenario document that carries one more object, `member`
     /// (`simulation`, `requirement`): the scenario validated, and the member's
     /// JSON for its own parser; `hint` says what the member should look like.
     pub(crate) fn with_member(
-        text: &str,
+        value: serde_json::Value,
         member: &str,
         hint: &str,
     ) -> Result<(Scenario, serde_json::Value), Error> {
-        let value: serde_json::Value = crate::error::parse_json(text)?;
         let serde_json::Value::Object(mut fields) = value else {
             return Err(Error::field(
                 "(root)",
@@ -206,7 +210,7 @@ impl Scenario {
         Ok((scenario, extra))
     }
 
-    /// The same scenario on a platform that does not turn (SPEC §2).
+    /// The same scenario on a platform that does not turn (docs/open-loop.md §2).
     pub fn fixed(&self) -> Scenario {
         Scenario {
             omega: 0.0,
@@ -234,7 +238,7 @@ impl Scenario {
         nalgebra::Matrix3::new(s.x, m.xy, m.xz, m.yx, s.y, m.yz, m.zx, m.zy, s.z)
     }
 
-    /// The paper's Table 2 case (SPEC §5): STIM300 biases Δ0x = 0.023 m/s²,
+    /// The paper's Table 2 case (docs/open-loop.md §5): STIM300 biases Δ0x = 0.023 m/s²,
     /// Δ0z = 0.013 m/s², ω = 0.63 rad/s, T = 90 min, level cruising (A = (0, g, 0)).
     pub fn table2() -> Scenario {
         Scenario {

@@ -1,7 +1,7 @@
 //! Charts: the SVG export carries the axis labels and one polyline per curve.
 #![cfg(not(target_arch = "wasm32"))]
-use rotmod::chart::{svg, ChartOptions, Quantity};
-use rotmod::Scenario;
+use rotmod::chart::calculator::{svg, ChartOptions};
+use rotmod::{Quantity, Scenario};
 
 fn count(hay: &str, needle: &str) -> usize {
     hay.matches(needle).count()
@@ -33,7 +33,7 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
         assert!(out.contains("t (min)"), "time axis label");
         assert!(out.contains(y), "value axis label {y}");
         // One polyline per curve, plus its legend sample; nothing else in its colour.
-        let drawn: Vec<_> = rotmod::chart::legend()
+        let drawn: Vec<_> = rotmod::chart::calculator::legend()
             .into_iter()
             .filter(|(_, color)| count(&out, &format!("stroke=\"{color}\"")) > 0)
             .collect();
@@ -64,15 +64,14 @@ fn log_axis_ticks_read_as_numbers() {
         (123.456, "123.5"),
         (0.0, "0"),
     ] {
-        assert_eq!(rotmod::chart::log_tick(&v), want);
+        assert_eq!(rotmod::chart::axes::log_tick(&v), want);
     }
 }
 
 mod sizing_charts {
     use plotters::prelude::*;
-    use rotmod::chart::sizing::{
-        contour, draw_heatmap, heatmap_svg, xy_svg, HeatOptions, XyChart, XyLine,
-    };
+    use rotmod::chart::heatmap::{contour, draw_heatmap, heatmap_svg, HeatOptions};
+    use rotmod::chart::xy::{xy_svg, XyChart, XyLine};
     use rotmod::sizing::sweep::{sweep, Axis};
     use rotmod::Scenario;
 
@@ -190,7 +189,9 @@ mod sizing_charts {
 }
 
 mod bar_charts {
-    use rotmod::chart::{bars_svg, BarsChart, Quantity};
+    use rotmod::chart::bars::{bars_svg, BarsChart};
+    use rotmod::chart::palette::{hex, FIXED, ROTATING};
+    use rotmod::Quantity;
 
     /// Each `<rect … fill="COLOR"…>`'s height, in document order.
     fn heights(svg: &str, color: &str) -> Vec<f64> {
@@ -220,8 +221,8 @@ mod bar_charts {
     fn groups_have_one_bar_per_series_in_its_colour_and_a_legend() {
         let svg = bars_svg(&sensors(), 800, 400).unwrap();
         // Fixed in the fixed platform's colour, rotating in the rotating one's.
-        let fixed = heights(&svg, "#7570B3");
-        let rotating = heights(&svg, "#1B9E77");
+        let fixed = heights(&svg, &hex(FIXED));
+        let rotating = heights(&svg, &hex(ROTATING));
         assert_eq!((fixed.len(), rotating.len()), (2, 2), "{svg}");
         // Log scale: the taller bar is the larger value, in both groups.
         assert!(fixed[0] > rotating[0] && fixed[1] > rotating[1]);
@@ -237,7 +238,7 @@ mod bar_charts {
             assert!(svg.contains(&format!(">\n{text}\n</text>")), "{text}");
         }
         // One sample per series in the legend, and the budget line with its sample.
-        for color in ["#7570B3", "#1B9E77"] {
+        for color in [hex(FIXED), hex(ROTATING)] {
             assert_eq!(
                 svg.matches(&format!(
                     "<polyline fill=\"none\" opacity=\"1\" stroke=\"{color}\""
@@ -259,7 +260,7 @@ mod bar_charts {
             ..sensors()
         };
         let svg = bars_svg(&chart, 600, 300).unwrap();
-        let h = heights(&svg, "#1B9E77");
+        let h = heights(&svg, &hex(ROTATING));
         assert_eq!(h.len(), 3);
         assert!(h[0] < h[1] && h[1] < h[2]);
         // Equal decades are equal steps on the log axis.
@@ -286,7 +287,8 @@ mod bar_charts {
 }
 
 mod line_charts {
-    use rotmod::chart::{lines_svg, Line, LinesChart, Quantity};
+    use rotmod::chart::lines::{lines_svg, Line, LinesChart};
+    use rotmod::Quantity;
 
     fn chart(v: Vec<f64>, log: bool) -> LinesChart {
         LinesChart {

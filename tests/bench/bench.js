@@ -54,7 +54,8 @@ async function main() {
   canvas.width = 900;
   canvas.height = 360;
   document.body.append(canvas);
-  out.heatmap_200 = best(5, () => rotmod.drawHeatmap(canvas, stim, W, T, { position: true, budget: 500, scale: 1 }));
+  // The page's heat map for this requirement: the same 200 × 200 axes as W and T.
+  out.heatmap_200 = best(5, () => rotmod.drawSizingHeatmap(canvas, { ...stim, requirement: { position: 500, max_rate: 6.283 } }, 1));
   window.__bench = out;
   document.getElementById('status').textContent = JSON.stringify(out);
 }

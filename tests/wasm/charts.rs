@@ -110,7 +110,7 @@ fn svg_export_names_its_axes_and_draws_one_path_per_curve() {
     let svg = wasm::chart_svg(js(TABLE2), opts, 1000, 500).unwrap();
     assert!(svg.starts_with("<svg"));
     assert!(svg.contains("t (min)") && svg.contains("V (m/s)"));
-    for (label, color) in rotmod::chart::legend() {
+    for (label, color) in rotmod::chart::calculator::legend() {
         assert!(svg.contains(label), "legend {label}");
         let paths = svg
             .split("<polyline")

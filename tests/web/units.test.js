@@ -3,15 +3,40 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity } from '../../web/js/units.js';
 import { defaultState, fromLink, toLink, scenarioOf } from '../../web/js/state.js';
-import { simFromLink } from '../../web/js/simulate.js';
+import { simFromLink as readSim } from '../../web/js/simulation/panel.js';
 
-test('every unit converts both ways', () => {
+// The library's scheme presets' ids (`rotmod::sim::scheme::presets`).
+const SCHEME_IDS = ['continuous', 'reversing', 'two', 'two_balanced', 'four', 'fixed'];
+const simFromLink = (params) => readSim(params, SCHEME_IDS);
+
+// One of each unit in SI, from its definition (not from the table): a unit
+// added to the table without a line here fails the test.
+const KNOWN = {
+  acceleration: { 'm/s2': 1, mg: 9.80665e-3, ug: 9.80665e-6, g: 9.80665 },
+  ratio: { 1: 1, ppm: 1e-6, '%': 1e-2 },
+  angle: { rad: 1, mrad: 1e-3, deg: 0.017453292519943295, arcsec: 4.84813681109536e-6 },
+  rate: { 'rad/s': 1, 'deg/s': 0.017453292519943295, rpm: 0.10471975511965977 },
+  time: { s: 1, min: 60, h: 3600 },
+  distance: { m: 1, km: 1000, nmi: 1852 },
+  speed: { 'm/s': 1, 'km/h': 0.2777777777777778, kn: 0.5144444444444445 },
+  // 1 m/s/√h = 1 m/s / 60 √s; 1 ft = 0.3048 m.
+  density: { 'm/s/rts': 1, 'm/s/rth': 0.016666666666666666, 'ug/rtHz': 9.80665e-6, 'ft/s/rth': 0.00508 },
+  // 1 m/s/h/√h = 1 m/s² / (3600 · 60) √s.
+  walk: { 'm/s2/rts': 1, 'ug/rts': 9.80665e-6, 'm/s/h/rth': 4.6296296296296296e-6 },
+};
+
+test('every unit is what its definition says, both ways', () => {
+  assert.deepEqual(Object.keys(UNITS).sort(), Object.keys(KNOWN).sort());
   for (const [kind, list] of Object.entries(UNITS)) {
     assert.equal(list[0].si, 1, `${kind}: the first unit is SI`);
+    assert.deepEqual(list.map((u) => u.id).sort(), Object.keys(KNOWN[kind]).sort(), kind);
     for (const u of list) {
+      const si = KNOWN[kind][u.id];
       for (const v of [1, -2.5, 1e-7, 12345.678]) {
-        const back = fromSI(kind, u.id, toSI(kind, u.id, v));
-        assert.ok(Math.abs(back - v) <= 1e-15 * Math.abs(v), `${kind} ${u.id}: ${v} → ${back}`);
+        const got = toSI(kind, u.id, v);
+        assert.ok(Math.abs(got - v * si) <= 4e-16 * Math.abs(v * si), `${kind}: ${v} ${u.id} → ${got}, not ${v * si}`);
+        const back = fromSI(kind, u.id, v * si);
+        assert.ok(Math.abs(back - v) <= 4e-16 * Math.abs(v), `${kind}: ${v * si} SI → ${back} ${u.id}, not ${v}`);
       }
     }
   }

@@ -1,7 +1,6 @@
-// Exports: results as JSON and CSV, curves as CSV, charts as SVG (the
-// library's plotters SVG backend) and PNG (the canvas). Values are SI.
-
-import { CHARTS, chartOptions } from './charts.js';
+// Downloads, and the SVG and PNG buttons under every chart. The files'
+// contents come from the library (its CSV writers, its plotters SVG
+// backend) or from the canvas (PNG). Values are SI.
 
 export function download(name, type, data) {
   const blob = data instanceof Blob ? data : new Blob([data], { type });
@@ -15,48 +14,9 @@ export function download(name, type, data) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-function flatten(value, prefix, out) {
-  if (value === null || typeof value !== 'object') {
-    out.push([prefix, value]);
-  } else if (Array.isArray(value) && value.length === 3 && value.every((x) => typeof x === 'number')) {
-    ['x', 'y', 'z'].forEach((a, i) => out.push([`${prefix}.${a}`, value[i]]));
-  } else {
-    for (const [k, v] of Object.entries(value)) flatten(v, prefix ? `${prefix}.${k}` : k, out);
-  }
-  return out;
-}
-
+// The results as JSON: the scenario (SI) and the library's prediction.
 export function resultsJson(scenario, prediction) {
   return JSON.stringify({ scenario, prediction }, null, 2);
-}
-
-export function resultsCsv(prediction) {
-  const rows = flatten(prediction, '', []);
-  return ['key,value_si', ...rows.map(([k, v]) => `${k},${v === null ? '' : v}`)].join('\n') + '\n';
-}
-
-// Enough points to resolve the oscillation: 40 a turn, 2001 at least.
-export function curvePoints(scenario) {
-  const turns = (Math.abs(scenario.omega) * scenario.duration) / (2 * Math.PI);
-  return Math.min(Math.max(2001, Math.ceil(40 * turns) + 1), 200001);
-}
-
-export function curvesCsv(engine, scenario) {
-  const c = engine.curves(scenario, curvePoints(scenario));
-  const cols = [['t_s', c.t]];
-  for (const mode of ['rotating', 'fixed']) {
-    for (const [q, name] of [['velocity', 'V'], ['position', 'S']]) {
-      ['x', 'y', 'z'].forEach((a, i) => cols.push([`${mode}_${name}${a}`, c[mode][q][i]]));
-    }
-  }
-  const lines = [cols.map(([h]) => h).join(',')];
-  for (let i = 0; i < c.t.length; i++) lines.push(cols.map(([, col]) => col[i]).join(','));
-  return lines.join('\n') + '\n';
-}
-
-export function chartSvg(engine, scenario, chartId, log) {
-  const chart = CHARTS.find((c) => c.id === chartId);
-  return engine.chartSvg(scenario, chartOptions(chart, log, 1), 1000, 500);
 }
 
 export function chartPng(chartId) {

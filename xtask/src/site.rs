@@ -27,11 +27,10 @@ pub fn copy_dir(from: &Path, to: &Path) -> Result {
     Ok(())
 }
 
-/// The page's modules in dependency order; engine.js is replaced by one
+/// The page's entry module, and the one the single file replaces by one
 /// that instantiates the inlined WASM.
-const MODULES: [&str; 9] = [
-    "units", "simulate", "size", "state", "form", "results", "charts", "export", "main",
-];
+const ENTRY: &str = "main";
+const ENGINE: &str = "engine";
 
 /// The single file's engine: the inlined WASM compiled once, instantiated
 /// here and handed to each worker, which runs the inlined worker script
@@ -77,26 +76,82 @@ const STANDALONE_CSP: &str =
 script-src 'unsafe-inline' 'wasm-unsafe-eval'; worker-src blob:; style-src 'unsafe-inline'; \
 img-src blob: data:; object-src 'none'; base-uri 'none'\">";
 
-/// One module as a function scope: `import {a, b} from './x.js'` becomes
-/// `const {a, b} = __x;` and its `export`ed names are returned. The page's
-/// modules keep to that form (named imports, `export function|const|class`).
-fn wrap_module(name: &str, source: &str) -> Result<String> {
+/// A module's id from its path under web/js without `.js` (`calculator/panel`),
+/// and the variable its exports are bound to in the bundle.
+fn var(id: &str) -> String {
+    format!("__{}", id.replace(['/', '-'], "_"))
+}
+
+/// The id an import's specifier names, resolved against the importing
+/// module's folder: only relative `./` or `../` paths to `.js` files.
+fn resolve_import(from: &str, spec: &str) -> Option<String> {
+    let path = spec.strip_suffix(".js")?;
+    if !(path.starts_with("./") || path.starts_with("../")) {
+        return None;
+    }
+    let mut parts: Vec<&str> = from.split('/').collect();
+    parts.pop();
+    for piece in path.split('/') {
+        match piece {
+            "." => {}
+            ".." => {
+                parts.pop()?;
+            }
+            p => parts.push(p),
+        }
+    }
+    Some(parts.join("/"))
+}
+
+/// The `import { … } from '…';` lines of a module: the names (as written)
+/// and the id of the module they come from. Any other form of import is
+/// refused, so the bundle cannot silently miss one.
+fn imports(id: &str, source: &str) -> Result<Vec<(String, String)>> {
+    let mut out = Vec::new();
+    for line in source.lines() {
+        let t = line.trim_start();
+        if !(t.starts_with("import ") || t.starts_with("import{") || t.starts_with("export {")) {
+            if t.contains("import(") {
+                return Err(format!(
+                    "{id}.js: dynamic import cannot be bundled: `{line}`"
+                ));
+            }
+            continue;
+        }
+        let bad = || {
+            format!("{id}.js: only `import {{ a, b }} from './x.js';` on one line can be bundled: `{line}`")
+        };
+        let rest = t.strip_prefix("import").ok_or_else(bad)?.trim_start();
+        let (names, from) = rest.split_once(" from ").ok_or_else(bad)?;
+        let names = names.trim();
+        if !(names.starts_with('{') && names.ends_with('}')) {
+            return Err(bad());
+        }
+        let spec = from.trim().trim_end_matches(';').trim_matches('\'');
+        let dep = resolve_import(id, spec).ok_or_else(bad)?;
+        out.push((names.to_string(), dep));
+    }
+    Ok(out)
+}
+
+/// One module as a function scope: `import { a, b as c } from './x.js'`
+/// becomes `const { a, b: c } = __x;` and its `export`ed names are
+/// returned. The page's modules keep to that form (named imports, `export
+/// function|const|class`).
+fn wrap_module(id: &str, source: &str) -> Result<String> {
     let mut body = String::new();
     let mut exports = Vec::new();
+    let deps = imports(id, source)?;
+    let mut deps = deps.iter();
     for line in source.lines() {
         let trimmed = line.trim_start();
-        if let Some(rest) = trimmed.strip_prefix("import ") {
-            let (names, from) = rest
-                .split_once(" from ")
-                .ok_or_else(|| format!("{name}.js: cannot bundle the import `{line}`"))?;
-            let module = from.trim().trim_end_matches(';').trim_matches('\'');
-            let module = module
-                .strip_prefix("./")
-                .and_then(|m| m.strip_suffix(".js"));
-            let module = module.ok_or_else(|| {
-                format!("{name}.js: only ./x.js imports can be bundled: `{line}`")
-            })?;
-            body.push_str(&format!("const {names} = __{module};\n"));
+        if trimmed.starts_with("import ") {
+            let (names, dep) = deps.next().expect("imports() read this line");
+            body.push_str(&format!(
+                "const {} = {};\n",
+                names.replace(" as ", ": "),
+                var(dep)
+            ));
         } else if let Some(rest) = trimmed.strip_prefix("export ") {
             let decl = rest.trim_start_matches("async ");
             let ident = decl
@@ -108,7 +163,7 @@ fn wrap_module(name: &str, source: &str) -> Result<String> {
                         .unwrap_or("")
                 })
                 .filter(|w| !w.is_empty())
-                .ok_or_else(|| format!("{name}.js: cannot bundle the export `{line}`"))?;
+                .ok_or_else(|| format!("{id}.js: cannot bundle the export `{line}`"))?;
             exports.push(ident.to_string());
             body.push_str(rest);
             body.push('\n');
@@ -118,9 +173,43 @@ fn wrap_module(name: &str, source: &str) -> Result<String> {
         }
     }
     Ok(format!(
-        "const __{name} = (() => {{\n{body}return {{ {} }};\n}})();\n",
+        "const {} = (() => {{\n{body}return {{ {} }};\n}})();\n",
+        var(id),
         exports.join(", ")
     ))
+}
+
+/// Every module `ENTRY` reaches through its imports, each after the ones it
+/// imports (depth first); `source(id)` reads one. A cycle is refused: the
+/// bundle's scopes need their imports defined before them.
+fn module_order(source: &dyn Fn(&str) -> Result<String>) -> Result<Vec<(String, String)>> {
+    fn visit(
+        id: &str,
+        source: &dyn Fn(&str) -> Result<String>,
+        path: &mut Vec<String>,
+        done: &mut Vec<(String, String)>,
+    ) -> Result {
+        if done.iter().any(|(d, _)| d == id) {
+            return Ok(());
+        }
+        if path.iter().any(|p| p == id) {
+            return Err(format!(
+                "the page's modules import each other in a cycle: {} → {id}",
+                path.join(" → ")
+            ));
+        }
+        let text = source(id)?;
+        path.push(id.to_string());
+        for (_, dep) in imports(id, &text)? {
+            visit(&dep, source, path, done)?;
+        }
+        path.pop();
+        done.push((id.to_string(), text));
+        Ok(())
+    }
+    let mut done = Vec::new();
+    visit(ENTRY, source, &mut Vec::new(), &mut done)?;
+    Ok(done)
 }
 
 fn read(path: &Path) -> Result<String> {
@@ -137,9 +226,15 @@ pub fn standalone(web: &Path, nomod_js: &Path, wasm: &Path) -> Result<String> {
     let css = read(&web.join("style.css"))?;
     let bytes = std::fs::read(wasm).map_err(|e| format!("cannot read {}: {e}", wasm.display()))?;
     let mut bundle = String::from("'use strict';\n");
-    bundle.push_str(&wrap_module("engine", STANDALONE_ENGINE)?);
-    for m in MODULES {
-        bundle.push_str(&wrap_module(m, &read(&web.join(format!("js/{m}.js")))?)?);
+    let source = |id: &str| {
+        if id == ENGINE {
+            Ok(STANDALONE_ENGINE.to_string())
+        } else {
+            read(&web.join(format!("js/{id}.js")))
+        }
+    };
+    for (id, text) in module_order(&source)? {
+        bundle.push_str(&wrap_module(&id, &text)?);
     }
     let glue = read(nomod_js)?;
     // Not run by the page: the text its workers start from.
@@ -280,4 +375,65 @@ fn respond(root: &Path, mut stream: TcpStream) -> std::io::Result<()> {
         stream.write_all(&body)?;
     }
     stream.flush()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn modules<'a>(files: &'a [(&'a str, &'a str)]) -> impl Fn(&str) -> Result<String> + 'a {
+        move |id| {
+            files
+                .iter()
+                .find(|(f, _)| *f == id)
+                .map(|(_, t)| t.to_string())
+                .ok_or_else(|| format!("no module {id}"))
+        }
+    }
+
+    #[test]
+    fn modules_come_after_what_they_import() {
+        let files = [
+            (
+                "main",
+                "import { a } from './panel/x.js';\nimport { b } from './y.js';\n",
+            ),
+            (
+                "panel/x",
+                "import { b as c } from '../y.js';\nexport const a = c;\n",
+            ),
+            ("y", "export function b() {}\n"),
+        ];
+        let order: Vec<String> = module_order(&modules(&files))
+            .unwrap()
+            .into_iter()
+            .map(|(id, _)| id)
+            .collect();
+        assert_eq!(order, ["y", "panel/x", "main"]);
+        let x = wrap_module("panel/x", files[1].1).unwrap();
+        assert!(x.contains("const { b: c } = __y;"), "{x}");
+        assert!(x.starts_with("const __panel_x = "), "{x}");
+        assert!(x.contains("return { a };"), "{x}");
+    }
+
+    #[test]
+    fn cycles_and_other_import_forms_are_refused() {
+        let cycle = [
+            ("main", "import { a } from './a.js';\n"),
+            ("a", "import { b } from './b.js';\nexport const a = 1;\n"),
+            ("b", "import { a } from './a.js';\nexport const b = 1;\n"),
+        ];
+        let e = module_order(&modules(&cycle)).unwrap_err();
+        assert!(e.contains("main → a → b → a"), "{e}");
+        for bad in [
+            "import * as m from './a.js';",
+            "import a from './a.js';",
+            "import { a } from 'a';",
+            "import {\n  a } from './a.js';",
+            "const m = await import('./a.js');",
+        ] {
+            let files = [("main", bad), ("a", "export const a = 1;\n")];
+            assert!(module_order(&modules(&files)).is_err(), "{bad}");
+        }
+    }
 }

@@ -315,3 +315,89 @@ pub fn curves(s: &Scenario, n: usize) -> Result<Curves, Error> {
     }
     Ok(c)
 }
+
+/// V(t), S(t) at time t (s) on the turning platform, for 0 ≤ t ≤ T.
+pub fn at(s: &Scenario, t: f64) -> Result<Nav, Error> {
+    if !(t.is_finite() && (0.0..=s.duration).contains(&t)) {
+        return Err(Error::field(
+            "t",
+            format!(
+                "{t} is out of range; allowed: 0 ≤ t ≤ duration ({} s)",
+                s.duration
+            ),
+        ));
+    }
+    Ok(closed_form::at(s, t))
+}
+
+/// A prediction as CSV: `key,value_si`, one line per number, keyed by its
+/// path in `rotmod predict`'s JSON with vectors' entries as `.x`, `.y`,
+/// `.z` (`rotating.position.z`); a `null` is an empty value.
+pub fn csv(p: &Prediction) -> String {
+    fn flatten(v: &serde_json::Value, key: &str, out: &mut String) {
+        use serde_json::Value;
+        let join = |k: &str| {
+            if key.is_empty() {
+                k.to_string()
+            } else {
+                format!("{key}.{k}")
+            }
+        };
+        match v {
+            Value::Array(xs) if xs.len() == 3 && xs.iter().all(Value::is_number) => {
+                for (axis, x) in ["x", "y", "z"].iter().zip(xs) {
+                    out.push_str(&format!("{},{x}\n", join(axis)));
+                }
+            }
+            Value::Array(xs) => {
+                for (i, x) in xs.iter().enumerate() {
+                    flatten(x, &join(&i.to_string()), out);
+                }
+            }
+            Value::Object(m) => {
+                for (k, x) in m {
+                    flatten(x, &join(k), out);
+                }
+            }
+            Value::Null => out.push_str(&format!("{key},\n")),
+            Value::String(s) => out.push_str(&format!("{key},{s}\n")),
+            other => out.push_str(&format!("{key},{other}\n")),
+        }
+    }
+    let value = serde_json::to_value(p).expect("a prediction is plain data");
+    let mut out = String::from("key,value_si\n");
+    flatten(&value, "", &mut out);
+    out
+}
+
+/// Points enough to resolve the oscillation in an export: 40 a turn,
+/// 2001 at least, 200 001 at most.
+pub fn export_points(s: &Scenario) -> usize {
+    let turns = s.omega.abs() * s.duration / std::f64::consts::TAU;
+    ((40.0 * turns).ceil() as usize + 1).clamp(2001, 200_001)
+}
+
+/// The curves of an export as CSV: `t_s`, then V and S per axis rotating,
+/// then fixed (`rotating_Vx` … `fixed_Sz`), at `export_points` times.
+pub fn curves_csv(s: &Scenario) -> Result<String, Error> {
+    let c = curves(s, export_points(s))?;
+    let mut out = String::from("t_s");
+    for mode in ["rotating", "fixed"] {
+        for q in ["V", "S"] {
+            for a in ["x", "y", "z"] {
+                out.push_str(&format!(",{mode}_{q}{a}"));
+            }
+        }
+    }
+    out.push('\n');
+    for (i, t) in c.t.iter().enumerate() {
+        out.push_str(&t.to_string());
+        for series in [&c.rotating, &c.fixed] {
+            for col in 0..6 {
+                out.push_str(&format!(",{}", series.column(col)[i]));
+            }
+        }
+        out.push('\n');
+    }
+    Ok(out)
+}

@@ -11,7 +11,9 @@
 
 use serde::Serialize;
 
-use crate::scenario::STANDARD_GRAVITY as G;
+use nalgebra::Vector3;
+
+use crate::scenario::{Misalignment, Scenario, STANDARD_GRAVITY as G};
 
 const MG: f64 = 1e-3 * G;
 const UG: f64 = 1e-6 * G;
@@ -23,8 +25,8 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 pub struct Fields {
     pub bias: [f64; 3],
     pub scale_factor: [f64; 3],
-    /// One angle for all six m_ij (rad).
-    pub misalignment: f64,
+    /// Kα's six angles (rad): a datasheet's one figure on each.
+    pub misalignment: Misalignment,
     /// The mission, when the preset is a whole scenario.
     pub omega: Option<f64>,
     pub duration: Option<f64>,
@@ -47,11 +49,23 @@ pub struct Preset {
     pub fields: Fields,
 }
 
+/// One angle on all six m_ij.
+fn every(m: f64) -> Misalignment {
+    Misalignment {
+        xy: m,
+        xz: m,
+        yx: m,
+        yz: m,
+        zx: m,
+        zy: m,
+    }
+}
+
 fn sensor(bias: f64, scale_factor: f64, misalignment: f64) -> Fields {
     Fields {
         bias: [bias; 3],
         scale_factor: [scale_factor; 3],
-        misalignment,
+        misalignment: every(misalignment),
         omega: None,
         duration: None,
         specific_force: None,
@@ -87,7 +101,7 @@ pub fn all() -> Vec<Preset> {
             fields: Fields {
                 bias: [0.023, 0.0, 0.013],
                 scale_factor: [0.0; 3],
-                misalignment: 0.0,
+                misalignment: every(0.0),
                 omega: Some(0.63),
                 duration: Some(5400.0),
                 specific_force: Some([0.0, G, 0.0]),
@@ -157,4 +171,24 @@ pub fn all() -> Vec<Preset> {
             fields: sensor(20.0 * MG, 0.0, 0.0),
         },
     ]
+}
+
+/// The preset with this id.
+pub fn find(id: &str) -> Option<Preset> {
+    all().into_iter().find(|p| p.id == id)
+}
+
+impl Preset {
+    /// `s` with this preset's sensor errors (bias, scale factor,
+    /// non-orthogonality) and everything else — the mission, Δφ, the
+    /// model — as `s` has it.
+    pub fn sensor_on(&self, s: &Scenario) -> Scenario {
+        let f = &self.fields;
+        Scenario {
+            bias: Vector3::from(f.bias),
+            scale_factor: Vector3::from(f.scale_factor),
+            misalignment: f.misalignment,
+            ..s.clone()
+        }
+    }
 }

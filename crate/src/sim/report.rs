@@ -153,8 +153,13 @@ fn simulate_main(scn: &Scenario, sim: &Simulation, progress: OnProgress) -> Resu
 /// A scenario file with its `simulation` object (the scenario as for
 /// `predict`; its `omega` is not used, the rotation scheme sets the motion).
 pub fn parse(text: &str) -> Result<(Scenario, Simulation), Error> {
+    from_value(crate::error::parse_json(text)?)
+}
+
+/// The same from a document already read as JSON.
+pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Simulation), Error> {
     let (scenario, sim) = Scenario::with_member(
-        text,
+        value,
         "simulation",
         "{\"sample_rate\": Hz, \"rotation\": {\"kind\": …}, …}",
     )?;

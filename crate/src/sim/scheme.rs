@@ -17,7 +17,7 @@ pub enum Scheme {
     /// At `rate` from t = 0 (spun up from rest when `acceleration` is given).
     Continuous {
         rate: f64,
-        #[serde(default)]
+        #[serde(default, skip_serializing_if = "Option::is_none")]
         acceleration: Option<f64>,
     },
     /// `turns` turns at +`rate`, then `turns` at −`rate`, repeating. With a
@@ -28,7 +28,7 @@ pub enum Scheme {
     Reversing {
         rate: f64,
         turns: f64,
-        #[serde(default)]
+        #[serde(default, skip_serializing_if = "Option::is_none")]
         acceleration: Option<f64>,
     },
     /// Dwell `dwell` s at each of `angles` in turn (then back to the first),
@@ -42,9 +42,9 @@ pub enum Scheme {
     Indexed {
         angles: Vec<f64>,
         dwell: f64,
-        #[serde(default)]
+        #[serde(default, skip_serializing_if = "Option::is_none")]
         transition: Option<f64>,
-        #[serde(default)]
+        #[serde(default, skip_serializing_if = "Option::is_none")]
         acceleration: Option<f64>,
     },
 }
@@ -292,4 +292,66 @@ impl Profile {
         }
         unreachable!("the cycle repeats without end")
     }
+}
+
+/// A ready-made scheme for the page's list: its id, its name, and the
+/// scheme itself at the calculator's rate.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SchemePreset {
+    pub id: &'static str,
+    pub label: &'static str,
+    pub scheme: Scheme,
+}
+
+/// The preset schemes at rate `omega` (rad/s; the reversing scheme turns
+/// at 0.63 rad/s when `omega` is 0). The indexed ones dwell 30 s and move
+/// in 4 s.
+pub fn presets(omega: f64) -> Vec<SchemePreset> {
+    use std::f64::consts::PI;
+    let indexed = |angles: Vec<f64>| Scheme::Indexed {
+        angles,
+        dwell: 30.0,
+        transition: Some(4.0),
+        acceleration: None,
+    };
+    let reversing_rate = if omega == 0.0 { 0.63 } else { omega.abs() };
+    vec![
+        SchemePreset {
+            id: "continuous",
+            label: "Continuous at the calculator’s ω",
+            scheme: Scheme::Continuous {
+                rate: omega,
+                acceleration: None,
+            },
+        },
+        SchemePreset {
+            id: "reversing",
+            label: "Reversing: 1 turn each way",
+            scheme: Scheme::Reversing {
+                rate: reversing_rate,
+                turns: 1.0,
+                acceleration: None,
+            },
+        },
+        SchemePreset {
+            id: "two",
+            label: "Two-position 0°/180° (back and forth)",
+            scheme: indexed(vec![0.0, PI]),
+        },
+        SchemePreset {
+            id: "two_balanced",
+            label: "Two-position 0°/180°/360°/180°",
+            scheme: indexed(vec![0.0, PI, 2.0 * PI, PI]),
+        },
+        SchemePreset {
+            id: "four",
+            label: "Four-position 0°/180°/90°/270°",
+            scheme: indexed(vec![0.0, PI, 0.5 * PI, 1.5 * PI]),
+        },
+        SchemePreset {
+            id: "fixed",
+            label: "Fixed",
+            scheme: Scheme::Fixed,
+        },
+    ]
 }

@@ -104,8 +104,13 @@ impl Requirement {
 
 /// Parses a `size` document: a scenario plus its `"requirement"`.
 pub fn parse(text: &str) -> Result<(Scenario, Requirement), Error> {
+    from_value(crate::error::parse_json(text)?)
+}
+
+/// The same from a document already read as JSON.
+pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Requirement), Error> {
     let (scenario, req) = Scenario::with_member(
-        text,
+        value,
         "requirement",
         "{\"position\": m, \"velocity\": m/s} (either may be absent)",
     )?;

@@ -11,7 +11,7 @@
 //! span had; both are rounded to whole pixels, as offset sizes are. No
 //! layout is forced.
 //!
-//! Chart legends are drawn by [`crate::plot::legend`], which measures through
+//! Chart legends are drawn by [`crate::chart::legend`], which measures through
 //! the backend too (plotters' own legend measures through the span).
 
 use plotters::prelude::DrawingBackend;

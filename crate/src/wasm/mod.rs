@@ -1,25 +1,36 @@
-//! The JavaScript facade: convert, validate, call the core, convert back.
+//! The JavaScript facade: convert, call the core, convert back.
 //!
-//! Inputs are plain JS objects with the CLI's JSON shape (SI units), parsed
-//! by the CLI's own parser; results
-//! have the same keys as `rotmod predict`. Every failure is thrown as a JS
-//! `Error` carrying the CLI's message (field path, value, allowed range);
-//! a panic, which would be a bug, reaches the console through
+//! Inputs are plain JS objects with the CLI's JSON shape (SI units), read by
+//! the CLI's own parsers, so an unknown field, a wrong type or a value out
+//! of range gets the CLI's message with the field's path. Results have the
+//! same keys as the CLI's JSON; curves come as `Float64Array`s. Every
+//! failure is thrown as a JS `Error` carrying the core's message; a panic,
+//! which would be a bug, reaches the console through
 //! `console_error_panic_hook` instead of an opaque trap.
+//!
+//! Both directions go through JSON text, on purpose: `JSON.stringify` and
+//! `JSON.parse` are the browser's own, and one string crosses the boundary
+//! where walking an object field by field would cross it hundreds of times.
+//! (serde-wasm-bindgen's struct access reads only the fields a type names,
+//! so it cannot report an unknown field as the CLI does.)
+//!
+//! Charts are asked for by name with domain inputs (`drawSizingRate(canvas,
+//! input, options)`); what they show is decided in `crate::chart`.
 
 pub mod canvas;
 
 use js_sys::{Array, Float64Array, Object, Reflect, JSON};
+use plotters::prelude::{DrawingArea, IntoDrawingArea};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
-
-use plotters::prelude::IntoDrawingArea;
 use web_sys::HtmlCanvasElement;
 
-use crate::chart::{self as plot, ChartOptions};
+use crate::chart;
 use crate::error::Error;
 use crate::model::nav::Series;
 use crate::scenario::Scenario;
+use crate::sim::{Control, Plan, Simulation};
+use crate::sizing::Requirement;
 use canvas::Canvas;
 
 #[wasm_bindgen(start)]
@@ -31,8 +42,8 @@ fn js_error(e: Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
-/// The first number that is not finite, with its path (JSON cannot carry one,
-/// so it is reported here, before the object is turned into JSON text).
+/// The first number that is not finite, with its path (JSON cannot carry
+/// one: `JSON.stringify` writes it as `null`).
 fn non_finite(v: &JsValue, path: &str, depth: usize) -> Option<(String, f64)> {
     if let Some(n) = v.as_f64() {
         return (!n.is_finite()).then(|| (path.to_string(), n));
@@ -61,60 +72,65 @@ fn non_finite(v: &JsValue, path: &str, depth: usize) -> Option<(String, f64)> {
     None
 }
 
-/// The JS value as JSON text for the CLI's parser, after refusing any
-/// number that is not finite (JSON cannot carry one).
-fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
-    if let Some((path, n)) = non_finite(value, "", 6) {
-        return Err(js_error(Error::field(
-            &path,
-            format!("{n} is not a finite number"),
-        )));
-    }
-    JSON::stringify(value)
+/// A JS value as JSON for the core's parsers. A `null` in the text may be
+/// a number JSON cannot carry: only then is the object walked, to name it.
+fn json_value(value: &JsValue, what: &str) -> Result<serde_json::Value, JsError> {
+    let text = JSON::stringify(value)
         .ok()
         .and_then(|t| t.as_string())
-        .ok_or_else(|| JsError::new(&format!("(root): {what}")))
-}
-
-/// The parser's error for a JS caller: positions in text the caller never
-/// wrote mean nothing to it.
-fn input_error(e: Error) -> JsError {
-    match e {
-        Error::Field { path, message } => {
-            let message = match message.rfind(" at line ") {
-                Some(i) => message[..i].to_string(),
-                None => message,
-            };
-            js_error(Error::Field { path, message })
+        .ok_or_else(|| js_error(Error::field("(root)", what.to_string())))?;
+    if text.contains("null") {
+        if let Some((path, n)) = non_finite(value, "", 8) {
+            return Err(js_error(Error::field(
+                &path,
+                format!("{n} is not a finite number"),
+            )));
         }
-        other => js_error(other),
     }
+    // JSON.stringify's output is JSON: only its data can be wrong.
+    serde_json::from_str(&text).map_err(|e| js_error(Error::field("(root)", e.to_string())))
 }
 
-/// The scenario through the very parser the CLI uses, so that unknown
-/// fields and wrong types get the CLI's messages.
-fn scenario(value: JsValue) -> Result<Scenario, JsError> {
-    let text = json_text(&value, "the scenario must be a plain object of numbers")?;
-    Scenario::from_json(&text).map_err(input_error)
+fn scenario(value: &JsValue) -> Result<Scenario, JsError> {
+    let v = json_value(value, "the scenario must be a plain object of numbers")?;
+    Scenario::from_value(v).map_err(js_error)
 }
 
+/// A scenario with its `simulation`, checked, and the plan it makes.
+fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan), JsError> {
+    let v = json_value(value, "the input must be a plain object")?;
+    let (s, sim) = crate::sim::report::from_value(v).map_err(js_error)?;
+    let plan = sim.plan(&s).map_err(js_error)?;
+    Ok((s, sim, plan))
+}
+
+/// A scenario with its `requirement`.
+fn sizing_input(value: &JsValue) -> Result<(Scenario, Requirement), JsError> {
+    let v = json_value(value, "the input must be a plain object of numbers")?;
+    crate::sizing::from_value(v).map_err(js_error)
+}
+
+/// A chart's options (or a result to draw) from JS; `what` names it in errors.
+fn from_js<T: serde::de::DeserializeOwned>(value: &JsValue, what: &str) -> Result<T, JsError> {
+    let v = json_value(value, &format!("{what} must be a plain object"))?;
+    crate::error::from_value(v, what).map_err(js_error)
+}
+
+/// One of our own results back from JS, to draw it: read field by field
+/// (a result is large, numbers mostly, and read only for what the chart
+/// needs), not through JSON text.
+fn result_from_js<T: serde::de::DeserializeOwned>(
+    value: JsValue,
+    what: &str,
+) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(Error::field(what, e.to_string())))
+}
+
+/// A result for JS: its JSON, parsed by the browser.
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&format!("internal: cannot convert the result: {e}")))
-}
-
-/// `predict(scenario)`: the prediction object, as `rotmod predict` prints it.
-#[wasm_bindgen]
-pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
-    let s = scenario(scenario_js)?;
-    to_js(&crate::predict(&s))
-}
-
-/// `table2()`: the rows of `rotmod table2 --format json`.
-#[wasm_bindgen]
-pub fn table2() -> Result<JsValue, JsError> {
-    to_js(&crate::model::table2::rows())
+    let text = serde_json::to_string(value)
+        .map_err(|e| JsError::new(&format!("internal: cannot convert the result: {e}")))?;
+    JSON::parse(&text).map_err(|_| JsError::new("internal: the result is not JSON"))
 }
 
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
@@ -123,6 +139,7 @@ fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
         .map_err(|_| JsError::new("internal: cannot build the result object"))
 }
 
+/// `{velocity: [x, y, z], position: [x, y, z]}` of Float64Arrays.
 fn series(s: &Series) -> Result<JsValue, JsError> {
     let obj = Object::new();
     for (key, arrays) in [("velocity", &s.velocity), ("position", &s.position)] {
@@ -135,11 +152,67 @@ fn series(s: &Series) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
+/// Calls `progress(done, total)` from inside a run (JS exceptions ignored).
+fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> Control + '_ {
+    move |done, total| {
+        let _ = progress.call2(
+            &JsValue::NULL,
+            &JsValue::from_f64(done),
+            &JsValue::from_f64(total),
+        );
+        Control::Continue
+    }
+}
+
+fn area(canvas: HtmlCanvasElement) -> Result<DrawingArea<Canvas, plotters::coord::Shift>, JsError> {
+    Ok(Canvas::new(canvas)
+        .ok_or_else(|| js_error(Error::Draw("the canvas has no 2D context".into())))?
+        .into_drawing_area())
+}
+
+// --- the calculator ---------------------------------------------------------
+
+/// `predict(scenario)`: the prediction object, as `rotmod predict` prints it.
+#[wasm_bindgen]
+pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
+    to_js(&crate::predict(&scenario(&scenario_js)?))
+}
+
+/// `predictionCsv(scenario)`: the prediction as `rotmod predict --format csv` prints it.
+#[wasm_bindgen(js_name = predictionCsv)]
+pub fn prediction_csv(scenario_js: JsValue) -> Result<String, JsError> {
+    Ok(crate::model::predict::csv(&crate::predict(&scenario(
+        &scenario_js,
+    )?)))
+}
+
+/// `table2()`: the rows of `rotmod table2 --format json`.
+#[wasm_bindgen]
+pub fn table2() -> Result<JsValue, JsError> {
+    to_js(&crate::model::table2::rows())
+}
+
+/// `presets()`: every preset with its source and notes.
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsError> {
+    to_js(&crate::model::presets::all())
+}
+
+/// `withPreset(scenario, id)`: the scenario with the preset's sensor errors
+/// and everything else as given.
+#[wasm_bindgen(js_name = withPreset)]
+pub fn with_preset(scenario_js: JsValue, id: &str) -> Result<JsValue, JsError> {
+    let s = scenario(&scenario_js)?;
+    let p = crate::model::presets::find(id)
+        .ok_or_else(|| js_error(Error::field("preset", format!("{id:?} is not a preset"))))?;
+    to_js(&p.sensor_on(&s))
+}
+
 /// `curves(scenario, n)`: `{t, rotating: {velocity: [x, y, z], position: [x, y, z]}, fixed: …}`,
 /// every leaf a `Float64Array` of n values at evenly spaced times in [0, T].
 #[wasm_bindgen]
 pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
-    let s = scenario(scenario_js)?;
+    let s = scenario(&scenario_js)?;
     let n = crate::model::predict::points(n).map_err(js_error)?;
     let c = crate::curves(&s, n).map_err(js_error)?;
     let obj = Object::new();
@@ -149,58 +222,31 @@ pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
     Ok(obj)
 }
 
-/// `presets()`: every preset with its source and notes (see `presets.rs`).
-#[wasm_bindgen]
-pub fn presets() -> Result<JsValue, JsError> {
-    to_js(&crate::model::presets::all())
+/// `curvesCsv(scenario)`: the curves' export, enough points to resolve the oscillation.
+#[wasm_bindgen(js_name = curvesCsv)]
+pub fn curves_csv(scenario_js: JsValue) -> Result<String, JsError> {
+    crate::model::predict::curves_csv(&scenario(&scenario_js)?).map_err(js_error)
 }
 
 /// `at(scenario, t)`: `{velocity, position}` at time t (s), rotating, exact.
 #[wasm_bindgen]
 pub fn at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
-    let s = scenario(scenario_js)?;
-    if !(t.is_finite() && (0.0..=s.duration).contains(&t)) {
-        return Err(JsError::new(&format!(
-            "t: {t} is out of range; allowed: 0 ≤ t ≤ duration ({} s)",
-            s.duration
-        )));
-    }
-    to_js(&crate::model::closed_form::at(&s, t))
+    let s = scenario(&scenario_js)?;
+    to_js(&crate::model::predict::at(&s, t).map_err(js_error)?)
 }
 
-/// A chart's options or data from JS; `what` starts the error message.
-fn from_js<T: serde::de::DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("{what}: {e}")))
-}
-
-fn chart_options(value: JsValue) -> Result<ChartOptions, JsError> {
-    from_js(value, "chart options")
-}
-
-fn no_context() -> JsError {
-    JsError::new("chart: no 2D context")
-}
-
-/// The canvas as a plotters drawing area.
-fn canvas_area(
-    canvas: HtmlCanvasElement,
-) -> Result<plotters::prelude::DrawingArea<Canvas, plotters::coord::Shift>, JsError> {
-    Ok(Canvas::new(canvas)
-        .ok_or_else(no_context)?
-        .into_drawing_area())
-}
-
-/// `drawChart(canvas, scenario, options)`: draws on the canvas at its pixel
-/// size and returns the plot area `{left, top, width, height, duration}`.
+/// `drawChart(canvas, scenario, {quantity, zoom, log, scale})`: one of the
+/// calculator's charts at the canvas's pixel size; returns the plot area
+/// `{left, top, width, height, duration}`.
 #[wasm_bindgen(js_name = drawChart)]
 pub fn draw_chart(
     canvas: HtmlCanvasElement,
     scenario_js: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let s = scenario(scenario_js)?;
-    let opts = chart_options(options)?;
-    to_js(&plot::draw(&canvas_area(canvas)?, &s, &opts).map_err(js_error)?)
+    let s = scenario(&scenario_js)?;
+    let opts: chart::calculator::ChartOptions = from_js(&options, "chart")?;
+    to_js(&chart::calculator::draw(&area(canvas)?, &s, &opts).map_err(js_error)?)
 }
 
 /// `chartSvg(scenario, options, width, height)`: the same chart as SVG text.
@@ -211,31 +257,18 @@ pub fn chart_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let s = scenario(scenario_js)?;
-    let opts = chart_options(options)?;
-    plot::svg(&s, &opts, width, height).map_err(js_error)
+    let s = scenario(&scenario_js)?;
+    let opts: chart::calculator::ChartOptions = from_js(&options, "chart")?;
+    chart::calculator::svg(&s, &opts, width, height).map_err(js_error)
 }
 
-/// A scenario object with its `simulation` object, through the CLI's parser.
-fn simulation_input(
-    value: &JsValue,
-) -> Result<(Scenario, crate::sim::Simulation, crate::sim::Plan), JsError> {
-    let text = json_text(value, "the input must be a plain object")?;
-    let (s, sim) = crate::sim::parse(&text).map_err(input_error)?;
-    let plan = sim.plan(&s).map_err(js_error)?;
-    Ok((s, sim, plan))
-}
+// --- the simulation -----------------------------------------------------------
 
-/// Calls `progress(done, total)` from inside a run (JS exceptions ignored).
-fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> crate::sim::Control + '_ {
-    move |done, total| {
-        let _ = progress.call2(
-            &JsValue::NULL,
-            &JsValue::from_f64(done),
-            &JsValue::from_f64(total),
-        );
-        crate::sim::Control::Continue
-    }
+/// `schemePresets(omega)`: the ready-made rotation schemes at rate ω,
+/// `[{id, label, scheme}]`.
+#[wasm_bindgen(js_name = schemePresets)]
+pub fn scheme_presets(omega: f64) -> Result<JsValue, JsError> {
+    to_js(&crate::sim::scheme::presets(omega))
 }
 
 /// `simulateOne(input, progress)`: one run, decimated (the CLI's JSON for runs = 1).
@@ -306,24 +339,6 @@ pub fn simulation_stats(
     to_js(&crate::sim::montecarlo::summarise(&s, &sim, &plan, runs))
 }
 
-fn lines_chart(spec: JsValue) -> Result<plot::LinesChart, JsError> {
-    from_js(spec, "chart")
-}
-
-/// `drawLines(canvas, chart)`: a chart of lines over time
-/// (`{title, quantity, duration, scale, lines: [{label, color, dashed, t, v}]}`).
-#[wasm_bindgen(js_name = drawLines)]
-pub fn draw_lines(canvas: HtmlCanvasElement, spec: JsValue) -> Result<JsValue, JsError> {
-    let chart = lines_chart(spec)?;
-    to_js(&plot::draw_lines(&canvas_area(canvas)?, &chart).map_err(js_error)?)
-}
-
-/// `linesSvg(chart, width, height)`: the same as SVG text.
-#[wasm_bindgen(js_name = linesSvg)]
-pub fn lines_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    plot::lines_svg(&lines_chart(spec)?, width, height).map_err(js_error)
-}
-
 /// `compareSchemes(input, progress)`: `rotation` and each of
 /// `simulation.compare`, one run each on the same sensor and noise.
 #[wasm_bindgen(js_name = compareSchemes)]
@@ -332,169 +347,233 @@ pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsV
     to_js(&crate::sim::report::compare(&s, &sim, &mut reporter(&progress)).map_err(js_error)?)
 }
 
-/// `drawBars(canvas, {title, quantity, labels, values, series, budget, scale})`:
-/// bars on a log scale, one group per label, one bar per series in each.
-#[wasm_bindgen(js_name = drawBars)]
-pub fn draw_bars(canvas: HtmlCanvasElement, spec: JsValue) -> Result<(), JsError> {
-    let chart: plot::BarsChart = from_js(spec, "chart")?;
-    plot::draw_bars(&canvas_area(canvas)?, &chart).map_err(js_error)
+/// `drawSimulation(canvas, input, result, {quantity, axis, log, beside, scale})`:
+/// the simulation chart of `result` (`{single: simulateOne's}` or
+/// `{stats: simulationStats'}`) for the input that made it.
+#[wasm_bindgen(js_name = drawSimulation)]
+pub fn draw_simulation(
+    canvas: HtmlCanvasElement,
+    input: JsValue,
+    result: JsValue,
+    options: JsValue,
+) -> Result<JsValue, JsError> {
+    let (s, sim, _) = simulation_input(&input)?;
+    let result: chart::simulation::Simulated = result_from_js(result, "result")?;
+    let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
+    to_js(&chart::simulation::draw(&area(canvas)?, &s, &sim, &result, &opts).map_err(js_error)?)
 }
 
-/// `barsSvg(spec, width, height)`: the same chart as SVG text.
-#[wasm_bindgen(js_name = barsSvg)]
-pub fn bars_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let chart: plot::BarsChart = from_js(spec, "chart")?;
-    plot::bars_svg(&chart, width, height).map_err(js_error)
+/// `simulationSvg(input, result, options, width, height)`: the same as SVG text.
+#[wasm_bindgen(js_name = simulationSvg)]
+pub fn simulation_svg(
+    input: JsValue,
+    result: JsValue,
+    options: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    let (s, sim, _) = simulation_input(&input)?;
+    let result: chart::simulation::Simulated = result_from_js(result, "result")?;
+    let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
+    chart::simulation::svg(&s, &sim, &result, &opts, width, height).map_err(js_error)
 }
 
-/// A scenario with one more member (`requirement`), through the CLI's parser.
-fn sizing_input(value: JsValue) -> Result<(Scenario, crate::sizing::Requirement), JsError> {
-    let text = json_text(&value, "the input must be a plain object of numbers")?;
-    crate::sizing::parse(&text).map_err(input_error)
+/// `drawSchemes(canvas, comparison, {labels, scale})`: the scheme
+/// comparison (`compareSchemes`' rows) as bars.
+#[wasm_bindgen(js_name = drawSchemes)]
+pub fn draw_schemes(
+    canvas: HtmlCanvasElement,
+    rows: JsValue,
+    options: JsValue,
+) -> Result<(), JsError> {
+    let rows: Vec<crate::sim::report::Compared> = from_js(&rows, "comparison")?;
+    let opts: chart::schemes::SchemesOptions = from_js(&options, "chart")?;
+    chart::schemes::draw(&area(canvas)?, &rows, &opts).map_err(js_error)
 }
+
+/// `schemesSvg(comparison, options, width, height)`: the same as SVG text.
+#[wasm_bindgen(js_name = schemesSvg)]
+pub fn schemes_svg(
+    rows: JsValue,
+    options: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    let rows: Vec<crate::sim::report::Compared> = from_js(&rows, "comparison")?;
+    let opts: chart::schemes::SchemesOptions = from_js(&options, "chart")?;
+    chart::schemes::svg(&rows, &opts, width, height).map_err(js_error)
+}
+
+// --- sizing -------------------------------------------------------------------
 
 /// `size({…scenario, requirement: {position, velocity, max_rate, max_duration}})`:
 /// the answers of `rotmod size`.
 #[wasm_bindgen]
 pub fn size(input: JsValue) -> Result<JsValue, JsError> {
-    let (s, req) = sizing_input(input)?;
+    let (s, req) = sizing_input(&input)?;
     to_js(&crate::sizing::size(&s, &req))
 }
 
 fn sweep_of(
-    scenario_js: JsValue,
+    scenario_js: &JsValue,
     omega: &str,
     duration: &str,
-) -> Result<(crate::sizing::sweep::Sweep, bool), JsError> {
+) -> Result<crate::sizing::sweep::Sweep, JsError> {
+    use crate::sizing::sweep::{sweep, Axis};
     let s = scenario(scenario_js)?;
-    let omega = crate::sizing::sweep::Axis::omega("omega", omega).map_err(js_error)?;
-    let duration = crate::sizing::sweep::Axis::duration("duration", duration).map_err(js_error)?;
-    let sw = crate::sizing::sweep::sweep(&s, &omega, &duration).map_err(js_error)?;
-    Ok((sw, omega.log))
+    let omega = Axis::omega("omega", omega).map_err(js_error)?;
+    let duration = Axis::duration("duration", duration).map_err(js_error)?;
+    sweep(&s, &omega, &duration).map_err(js_error)
 }
 
-/// The sweep for JS: `{omega, duration: Float64Array, velocity, position:
-/// Float64Array row-major by duration, fixed: {velocity, position}}`.
-fn sweep_js(sw: &crate::sizing::sweep::Sweep) -> Result<JsValue, JsError> {
+/// `sweep(scenario, "a:b:n", "a:b:n")`: horizontal errors over rates × times
+/// (the `rotmod sweep` grid): `{omega, duration, velocity, position,
+/// fixed: {velocity, position}}`, grids row-major by duration, every leaf a
+/// Float64Array.
+#[wasm_bindgen]
+pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValue, JsError> {
+    let sw = sweep_of(&scenario_js, omega, duration)?;
     let obj = Object::new();
-    set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;
-    set(
-        &obj,
-        "duration",
-        &Float64Array::from(sw.duration.as_slice()),
-    )?;
+    let arr = |v: &[f64]| Float64Array::from(v);
+    set(&obj, "omega", &arr(&sw.omega))?;
+    set(&obj, "duration", &arr(&sw.duration))?;
     for (key, grid) in [("velocity", &sw.velocity), ("position", &sw.position)] {
         let flat: Vec<f64> = grid.iter().flatten().copied().collect();
-        set(&obj, key, &Float64Array::from(flat.as_slice()))?;
+        set(&obj, key, &arr(&flat))?;
     }
     let fixed = Object::new();
     let fv: Vec<f64> = sw.fixed.iter().map(|h| h.velocity).collect();
     let fp: Vec<f64> = sw.fixed.iter().map(|h| h.position).collect();
-    set(&fixed, "velocity", &Float64Array::from(fv.as_slice()))?;
-    set(&fixed, "position", &Float64Array::from(fp.as_slice()))?;
+    set(&fixed, "velocity", &arr(&fv))?;
+    set(&fixed, "position", &arr(&fp))?;
     set(&obj, "fixed", &fixed)?;
     Ok(obj.into())
-}
-
-/// `sweep(scenario, "a:b:n", "a:b:n")`: horizontal errors over rates × times
-/// (the `rotmod sweep` grid).
-#[wasm_bindgen]
-pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValue, JsError> {
-    sweep_js(&sweep_of(scenario_js, omega, duration)?.0)
 }
 
 /// `sweepCsv(scenario, "a:b:n", "a:b:n")`: the grid as `rotmod sweep
 /// --format csv` prints it.
 #[wasm_bindgen(js_name = sweepCsv)]
 pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<String, JsError> {
-    Ok(crate::sizing::sweep::csv(
-        &sweep_of(scenario_js, omega, duration)?.0,
-    ))
+    Ok(crate::sizing::sweep::csv(&sweep_of(
+        &scenario_js,
+        omega,
+        duration,
+    )?))
 }
 
-/// `drawHeatmap(canvas, scenario, omega, duration, {position, budget, scale})`:
-/// computes the sweep and draws it as a heat map with the budget contour, in
-/// one call (no round trip of the grid through JS).
-#[wasm_bindgen(js_name = drawHeatmap)]
-pub fn draw_heatmap(
+/// `drawSizingRate(canvas, {…scenario, requirement}, {marker, scale})`: the
+/// error at T against the rate, by source, with the budget and ω* (`marker`).
+#[wasm_bindgen(js_name = drawSizingRate)]
+pub fn draw_sizing_rate(
     canvas: HtmlCanvasElement,
-    scenario_js: JsValue,
-    omega: &str,
-    duration: &str,
-    opts: JsValue,
+    input: JsValue,
+    options: JsValue,
 ) -> Result<(), JsError> {
+    let (s, req) = sizing_input(&input)?;
+    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
+    chart::sizing_rate::draw(&area(canvas)?, &s, &req, &opts).map_err(js_error)
+}
+
+/// `sizingRateSvg(input, options, width, height)`.
+#[wasm_bindgen(js_name = sizingRateSvg)]
+pub fn sizing_rate_svg(
+    input: JsValue,
+    options: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    let (s, req) = sizing_input(&input)?;
+    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
+    chart::sizing_rate::svg(&s, &req, &opts, width, height).map_err(js_error)
+}
+
+/// `drawSizingTime(canvas, {…scenario, requirement}, {marker, scale})`: the
+/// error against the mission time, with the budget and T* (`marker`).
+#[wasm_bindgen(js_name = drawSizingTime)]
+pub fn draw_sizing_time(
+    canvas: HtmlCanvasElement,
+    input: JsValue,
+    options: JsValue,
+) -> Result<(), JsError> {
+    let (s, req) = sizing_input(&input)?;
+    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
+    chart::sizing_time::draw(&area(canvas)?, &s, &req, &opts).map_err(js_error)
+}
+
+/// `sizingTimeSvg(input, options, width, height)`.
+#[wasm_bindgen(js_name = sizingTimeSvg)]
+pub fn sizing_time_svg(
+    input: JsValue,
+    options: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    let (s, req) = sizing_input(&input)?;
+    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
+    chart::sizing_time::svg(&s, &req, &opts, width, height).map_err(js_error)
+}
+
+/// `drawSizingHeatmap(canvas, {…scenario, requirement}, scale)`: the (ω, T)
+/// heat map with the budget contour, computed and drawn in one call (the
+/// cells go onto the canvas as one image); returns its axes `{omega,
+/// duration}` as `rotmod sweep` takes them.
+#[wasm_bindgen(js_name = drawSizingHeatmap)]
+pub fn draw_sizing_heatmap(
+    canvas: HtmlCanvasElement,
+    input: JsValue,
+    scale: f64,
+) -> Result<JsValue, JsError> {
     use wasm_bindgen::Clamped;
-    let opts: crate::chart::sizing::HeatOptions = from_js(opts, "options")?;
-    let (sw, log) = sweep_of(scenario_js, omega, duration)?;
-    let backend = Canvas::new(canvas).ok_or_else(no_context)?;
+    let (s, req) = sizing_input(&input)?;
+    let backend = Canvas::new(canvas)
+        .ok_or_else(|| js_error(Error::Draw("the canvas has no 2D context".into())))?;
     let ctx = backend.context().clone();
     let mut paint = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| -> Result<(), Error> {
-        let cannot = |_| Error::field("chart", "cannot draw the heat map's cells".to_string());
+        let cannot = |_| Error::Draw("cannot paint the heat map's cells".to_string());
         let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), w, h)
             .map_err(cannot)?;
         ctx.put_image_data(&img, x as f64, y as f64).map_err(cannot)
     };
-    crate::chart::sizing::draw_heatmap(
+    let axes = chart::heatmap::draw_sizing(
         &backend.into_drawing_area(),
-        &sw,
-        log,
-        &opts,
+        &s,
+        &req,
+        scale,
         Some(&mut paint),
     )
-    .map_err(js_error)
+    .map_err(js_error)?;
+    to_js(&axes)
 }
 
-/// `heatmapSvg(scenario, omega, duration, options, width, height)`: the heat map as SVG.
-#[wasm_bindgen(js_name = heatmapSvg)]
-pub fn heatmap_svg(
-    scenario_js: JsValue,
-    omega: &str,
-    duration: &str,
-    opts: JsValue,
+/// `sizingHeatmapSvg(input, width, height)`: the heat map as SVG.
+#[wasm_bindgen(js_name = sizingHeatmapSvg)]
+pub fn sizing_heatmap_svg(input: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    let (s, req) = sizing_input(&input)?;
+    chart::heatmap::sizing_svg(&s, &req, width, height).map_err(js_error)
+}
+
+/// `drawSensors(canvas, {…scenario, requirement}, {sensors, scale})`: the
+/// sensors (`"entered"` or preset ids) compared on the scenario's mission.
+#[wasm_bindgen(js_name = drawSensors)]
+pub fn draw_sensors(
+    canvas: HtmlCanvasElement,
+    input: JsValue,
+    options: JsValue,
+) -> Result<(), JsError> {
+    let (s, req) = sizing_input(&input)?;
+    let opts: chart::sensors::SensorsOptions = from_js(&options, "chart")?;
+    chart::sensors::draw(&area(canvas)?, &s, &req, &opts).map_err(js_error)
+}
+
+/// `sensorsSvg(input, options, width, height)`.
+#[wasm_bindgen(js_name = sensorsSvg)]
+pub fn sensors_svg(
+    input: JsValue,
+    options: JsValue,
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let opts: crate::chart::sizing::HeatOptions = from_js(opts, "options")?;
-    let (sw, log) = sweep_of(scenario_js, omega, duration)?;
-    crate::chart::sizing::heatmap_svg(&sw, log, &opts, width, height).map_err(js_error)
-}
-
-/// `drawXy(canvas, {title, x_desc, y_desc, x_log, lines: [{label, color, x, y}], budget, marker, scale})`.
-#[wasm_bindgen(js_name = drawXy)]
-pub fn draw_xy(canvas: HtmlCanvasElement, spec: JsValue) -> Result<(), JsError> {
-    let chart: crate::chart::sizing::XyChart = from_js(spec, "chart")?;
-    crate::chart::sizing::draw_xy(&canvas_area(canvas)?, &chart).map_err(js_error)
-}
-
-/// `xySvg(spec, width, height)`: the same chart as SVG text.
-#[wasm_bindgen(js_name = xySvg)]
-pub fn xy_svg(spec: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let chart: crate::chart::sizing::XyChart = from_js(spec, "chart")?;
-    crate::chart::sizing::xy_svg(&chart, width, height).map_err(js_error)
-}
-
-/// `rateSources(scenario, "a:b:n")`: the horizontal errors at T against the
-/// rate, total and by source: `{omega, velocity: {total, bias, scale_factor,
-/// misalignment, angle_error}, position: {…}}`, every leaf a Float64Array.
-#[wasm_bindgen(js_name = rateSources)]
-pub fn rate_sources(scenario_js: JsValue, omega: &str) -> Result<JsValue, JsError> {
-    let s = scenario(scenario_js)?;
-    let omega = crate::sizing::sweep::Axis::omega("omega", omega).map_err(js_error)?;
-    let sw = crate::sizing::sweep::sources_over_rate(&s, &omega);
-    let obj = Object::new();
-    set(&obj, "omega", &Float64Array::from(sw.omega.as_slice()))?;
-    for (key, lines) in [("velocity", &sw.velocity), ("position", &sw.position)] {
-        let q = Object::new();
-        for (name, v) in [
-            ("total", &lines.total),
-            ("bias", &lines.bias),
-            ("scale_factor", &lines.scale_factor),
-            ("misalignment", &lines.misalignment),
-            ("angle_error", &lines.angle_error),
-        ] {
-            set(&q, name, &Float64Array::from(v.as_slice()))?;
-        }
-        set(&obj, key, &q)?;
-    }
-    Ok(obj.into())
+    let (s, req) = sizing_input(&input)?;
+    let opts: chart::sensors::SensorsOptions = from_js(&options, "chart")?;
+    chart::sensors::svg(&s, &req, &opts, width, height).map_err(js_error)
 }

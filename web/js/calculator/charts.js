@@ -1,11 +1,13 @@
-// Charts: drawn by the library (plotters) onto canvases at device-pixel
-// resolution, redrawn on resize, with a cursor read-out of t, V and S.
+// The calculator's charts: drawn by the library (plotters) onto canvases at
+// device-pixel resolution, redrawn on resize, with a cursor read-out of t,
+// V and S.
 // Drawing stays on the main thread (plotters draws through the canvas's 2D
 // context); charts are drawn one a frame, each in a task of its own just
 // after the frame's rendering, so no task runs long and none pays for laying
 // out what the page changed before it.
 
-import { formatQuantity } from './units.js';
+import { formatQuantity } from '../units.js';
+import { boxOf, fit, afterFrame, drawn } from '../dom.js';
 
 export const CHARTS = [
   { id: 'chart-velocity', quantity: 'velocity', zoom: false },
@@ -13,53 +15,6 @@ export const CHARTS = [
   { id: 'chart-position', quantity: 'position', zoom: false },
   { id: 'chart-position-zoom', quantity: 'position', zoom: true },
 ];
-
-// Canvas border boxes as a ResizeObserver last reported them. Reading one
-// does not force a layout: getBoundingClientRect inside a drawing task,
-// after the results' tables changed, made that task lay out the whole page
-// (20–40 ms on a cold page, before the chart's own drawing).
-const boxes = new WeakMap();
-const watcher = new ResizeObserver((entries) => {
-  for (const e of entries) {
-    const b = e.borderBoxSize && e.borderBoxSize[0];
-    boxes.set(e.target, b ? { width: b.inlineSize, height: b.blockSize } : e.target.getBoundingClientRect());
-  }
-});
-
-// A canvas's CSS size: the observer's once it has reported one; measured
-// (forcing a layout) before that, and while it reports the canvas hidden,
-// as a panel shown in this very task has not been observed yet.
-export function boxOf(canvas) {
-  const box = boxes.get(canvas);
-  if (box && box.width > 0) return box;
-  watcher.observe(canvas);
-  return canvas.getBoundingClientRect();
-}
-
-// Sizes a canvas's backing store to its CSS box × the device pixel ratio
-// (left alone when it already is); returns the ratio, the charts' scale.
-export function fit(canvas) {
-  const dpr = Math.min(Math.max(window.devicePixelRatio || 1, 1), 4);
-  const r = boxOf(canvas);
-  const w = Math.round(r.width * dpr);
-  const h = Math.round(r.height * dpr);
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
-  }
-  return dpr;
-}
-
-// Resolves in a task after the next frame has been rendered: the page's
-// style and layout are then up to date, and drawing forces neither.
-export function afterFrame() {
-  return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
-}
-
-// Counts a finished drawing on the canvas (the tests wait on it).
-export function drawn(canvas) {
-  canvas.dataset.drawn = String(Number(canvas.dataset.drawn || 0) + 1);
-}
 
 export function chartOptions(chart, log, scale) {
   return { quantity: chart.quantity, zoom: chart.zoom, log, scale };
@@ -126,6 +81,13 @@ export class Charts {
     if (frac < 0 || frac > 1) return;
     this.slider.value = String(Math.round(frac * 1000));
     this.showAt(frac * f.duration);
+  }
+
+  // The chart `id` as SVG text (1000 × 500), as last drawn; null before.
+  svg(id) {
+    const chart = CHARTS.find((c) => c.id === id);
+    if (!chart || !this.scenario) return null;
+    return this.engine.chartSvg(this.scenario, chartOptions(chart, this.log, 1), 1000, 500);
   }
 
   showAt(t) {

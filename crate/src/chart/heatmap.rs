@@ -1,180 +1,18 @@
-//! Charts of the sizing tools, drawn with plotters on any backend: the
-//! horizontal error at T against the rotation rate or the mission time
-//! (log axes) with the budget as a line, and the (ω, T) heat map of a
-//! `size::Sweep` with the budget drawn as its contour (marching squares on
-//! the grid, interpolated in log error). Values arrive in SI; axis labels
-//! say the units they are drawn in (rad/s, s, m, m/s).
+//! The (ω, T) heat map: the horizontal error at T over a grid of rotation
+//! rates and mission times (log colour scale), with the budget drawn as its
+//! contour (marching squares on the grid, interpolated in log error).
+//! Rates in rad/s, times in s, errors in m or m/s.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::{chart_error, check_scale, draw_legend, line_colors, log_tick, Corner, Key, BUDGET};
+use super::axes::{log_tick, range_of, time_unit};
+use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
-use crate::sizing::sweep::Sweep;
-
-/// One line of an x–y chart (SI values); non-positive values are skipped
-/// on log axes.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct XyLine {
-    pub label: String,
-    pub color: String,
-    pub x: Vec<f64>,
-    pub y: Vec<f64>,
-}
-
-/// An x–y chart on log–log (or lin–log) axes, with an optional budget
-/// (horizontal line) and marker (vertical line, e.g. ω*).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct XyChart {
-    pub title: String,
-    pub x_desc: String,
-    pub y_desc: String,
-    #[serde(default)]
-    pub x_log: bool,
-    pub lines: Vec<XyLine>,
-    #[serde(default)]
-    pub budget: Option<f64>,
-    #[serde(default)]
-    pub marker: Option<f64>,
-    #[serde(default = "one")]
-    pub scale: f64,
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-/// The most points all lines of one x–y chart may hold together.
-pub const MAX_XY_POINTS: usize = 200_000;
-
-fn range_of<'a>(values: impl Iterator<Item = &'a f64>, log: bool) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite() && (!log || **v > 0.0))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-            (a.min(v), b.max(v))
-        });
-    if !(lo.is_finite() && hi.is_finite()) {
-        return if log { (1e-3, 1.0) } else { (0.0, 1.0) };
-    }
-    if hi <= lo {
-        return if log {
-            (lo / 2.0, hi * 2.0)
-        } else {
-            (lo - 1.0, hi + 1.0)
-        };
-    }
-    (lo, hi)
-}
-
-/// Draws an `XyChart`, filling `root` (y always on a log axis: errors span decades).
-pub fn draw_xy<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    chart: &XyChart,
-) -> Result<(), Error>
-where
-    DB::ErrorType: 'static,
-{
-    check_scale(chart.scale)?;
-    let shape: Vec<(&str, usize, usize)> = chart
-        .lines
-        .iter()
-        .map(|l| (l.color.as_str(), l.x.len(), l.y.len()))
-        .collect();
-    let colors = line_colors(&shape, ("x values", "y values"), MAX_XY_POINTS)?;
-    let (x0, x1) = range_of(chart.lines.iter().flat_map(|l| l.x.iter()), chart.x_log);
-    let (y0, y1) = range_of(
-        chart
-            .lines
-            .iter()
-            .flat_map(|l| l.y.iter())
-            .chain(chart.budget.iter()),
-        true,
-    );
-    let (y0, y1) = (y0 / 2.0, y1 * 2.0);
-    let sc = chart.scale;
-    let font = |size: f64| ("sans-serif", size * sc).into_font();
-    root.fill(&WHITE).map_err(chart_error)?;
-    let mut b = ChartBuilder::on(root);
-    b.margin((10.0 * sc) as u32)
-        .caption(&chart.title, font(16.0))
-        .x_label_area_size((40.0 * sc) as u32)
-        .y_label_area_size((64.0 * sc) as u32);
-    let stroke = (1.5 * sc).max(1.0) as u32;
-    macro_rules! body {
-        ($c:expr) => {{
-            let mut c = $c;
-            c.configure_mesh()
-                .x_desc(chart.x_desc.as_str())
-                .y_desc(chart.y_desc.as_str())
-                .y_label_formatter(&log_tick)
-                .x_label_formatter(&log_tick)
-                .label_style(font(11.0))
-                .axis_desc_style(font(13.0))
-                .draw()
-                .map_err(chart_error)?;
-            let mut keys = Vec::new();
-            for (l, color) in chart.lines.iter().zip(&colors) {
-                let pts = l
-                    .x
-                    .iter()
-                    .zip(&l.y)
-                    .filter(|(x, y)| {
-                        x.is_finite() && y.is_finite() && **y > 0.0 && (!chart.x_log || **x > 0.0)
-                    })
-                    .map(|(&x, &y)| (x, y));
-                let style = color.stroke_width(stroke);
-                c.draw_series(LineSeries::new(pts, style))
-                    .map_err(chart_error)?;
-                keys.push(Key {
-                    label: l.label.as_str(),
-                    style,
-                });
-            }
-            if let Some(bud) = chart.budget {
-                let style = BUDGET.stroke_width(stroke);
-                c.draw_series(LineSeries::new([(x0, bud), (x1, bud)], style))
-                    .map_err(chart_error)?;
-                keys.push(Key {
-                    label: "budget",
-                    style,
-                });
-            }
-            if let Some(m) = chart.marker.filter(|m| *m > x0 && *m < x1) {
-                c.draw_series(LineSeries::new(
-                    [(m, y0), (m, y1)],
-                    BLACK.mix(0.6).stroke_width(stroke),
-                ))
-                .map_err(chart_error)?;
-            }
-            draw_legend(
-                &c.plotting_area().strip_coord_spec(),
-                &keys,
-                Corner::MiddleRight,
-                &font(11.0).into(),
-                sc,
-                BLACK.mix(0.3),
-            )?;
-        }};
-    }
-    if chart.x_log {
-        body!(b
-            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
-            .map_err(chart_error)?);
-    } else {
-        body!(b
-            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
-            .map_err(chart_error)?);
-    }
-    root.present().map_err(chart_error)
-}
-
-/// An `XyChart` as SVG text.
-pub fn xy_svg(chart: &XyChart, width: u32, height: u32) -> Result<String, Error> {
-    super::to_svg(width, height, |root| draw_xy(root, chart))
-}
+use crate::scenario::Scenario;
+use crate::sizing::sweep::{sweep, Axis, Sweep};
+use crate::sizing::Requirement;
 
 /// What the heat map shows.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -185,25 +23,8 @@ pub struct HeatOptions {
     /// The budget to contour (m or m/s), if any.
     #[serde(default)]
     pub budget: Option<f64>,
-    #[serde(default = "one")]
+    #[serde(default = "super::unit_scale")]
     pub scale: f64,
-}
-
-/// A colour for t ∈ [0, 1] (a viridis-like ramp: dark blue → green → yellow).
-fn ramp(t: f64) -> RGBColor {
-    const STOPS: [(f64, f64, f64); 5] = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
-    let t = t.clamp(0.0, 1.0) * 4.0;
-    let i = (t.floor() as usize).min(3);
-    let f = t - i as f64;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    let mix = |x: f64, y: f64| (x + (y - x) * f).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
 /// Segments of the contour `value = level` on a grid (rows by y), in grid
@@ -279,7 +100,7 @@ where
     let (llo, lhi) = (lo.log10(), hi.log10().max(lo.log10() + 1e-9));
     let sc = opts.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
-    root.fill(&WHITE).map_err(chart_error)?;
+    root.fill(&WHITE).map_err(draw_error)?;
     let (plot, bar) = root.split_horizontally(root.dim_in_pixel().0 as i32 - (70.0 * sc) as i32);
     let w: Vec<f64> = sw.omega.iter().map(|w| w.abs()).collect();
     // Cell edges: midpoints between grid values (in log for log axes).
@@ -304,9 +125,8 @@ where
     };
     let log_x = omega_log && w[0] > 0.0;
     let (xe, ye) = (edges(&w, log_x), edges(&sw.duration, false));
-    let hours = sw.duration[nr - 1] >= 3.0 * 3600.0;
-    let t_unit = if hours { 3600.0 } else { 60.0 };
-    let y_desc = if hours { "T (h)" } else { "T (min)" };
+    let (t_unit, t_name) = time_unit(sw.duration[nr - 1]);
+    let y_desc = format!("T ({t_name})");
     let what = if opts.position {
         "|S|ₕ at T (m)"
     } else {
@@ -340,16 +160,16 @@ where
             c.configure_mesh()
                 .disable_mesh()
                 .x_desc("ω (rad/s)")
-                .y_desc(y_desc)
+                .y_desc(y_desc.as_str())
                 .x_label_formatter(&log_tick)
                 .y_label_formatter(&|v| format!("{:.3}", v / t_unit))
                 .label_style(font(11.0))
                 .axis_desc_style(font(13.0))
                 .draw()
-                .map_err(chart_error)?;
+                .map_err(draw_error)?;
             let colour = |r: usize, col: usize| {
                 let v = grid[r][col];
-                ramp(if v > 0.0 {
+                palette::ramp(if v > 0.0 {
                     (v.log10() - llo) / (lhi - llo)
                 } else {
                     0.0
@@ -396,7 +216,7 @@ where
                             )
                         })
                     }))
-                    .map_err(chart_error)?;
+                    .map_err(draw_error)?;
                 }
             }
             c.draw_series(contour_segments.iter().map(|s| {
@@ -407,17 +227,17 @@ where
                     WHITE.stroke_width(stroke),
                 )
             }))
-            .map_err(chart_error)?;
+            .map_err(draw_error)?;
         }};
     }
     if log_x {
         body!(b
             .build_cartesian_2d((xe[0]..xe[nc]).log_scale(), ye[0]..ye[nr])
-            .map_err(chart_error)?);
+            .map_err(draw_error)?);
     } else {
         body!(b
             .build_cartesian_2d(xe[0]..xe[nc], ye[0]..ye[nr])
-            .map_err(chart_error)?);
+            .map_err(draw_error)?);
     }
     // The colour bar.
     let mut cb = ChartBuilder::on(&bar);
@@ -427,24 +247,24 @@ where
         .y_label_area_size((44.0 * sc) as u32);
     let mut c = cb
         .build_cartesian_2d(0.0..1.0, (lo..hi).log_scale())
-        .map_err(chart_error)?;
+        .map_err(draw_error)?;
     c.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
         .y_label_formatter(&log_tick)
         .label_style(font(10.0))
         .draw()
-        .map_err(chart_error)?;
+        .map_err(draw_error)?;
     c.draw_series((0..64).map(|i| {
         let (a, b) = (i as f64 / 64.0, (i + 1) as f64 / 64.0);
         let (ya, yb) = (
             10f64.powf(llo + a * (lhi - llo)),
             10f64.powf(llo + b * (lhi - llo)),
         );
-        Rectangle::new([(0.0, ya), (1.0, yb)], ramp(a).filled())
+        Rectangle::new([(0.0, ya), (1.0, yb)], palette::ramp(a).filled())
     }))
-    .map_err(chart_error)?;
-    root.present().map_err(chart_error)
+    .map_err(draw_error)?;
+    root.present().map_err(draw_error)
 }
 
 /// A heat map as SVG text.
@@ -458,4 +278,68 @@ pub fn heatmap_svg(
     super::to_svg(width, height, |root| {
         draw_heatmap(root, sw, omega_log, opts, None)
     })
+}
+
+/// The sizing panel's heat map: the scenario's horizontal position error
+/// over rates from 10⁻⁴ of the requirement's cap up to it (log-spaced) and
+/// mission times from T/10 to 2T, 200 × 200, with the position budget's
+/// contour. Returns the axes it used, as `rotmod sweep` takes them.
+pub fn draw_sizing<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Scenario,
+    req: &Requirement,
+    scale: f64,
+    blit: Option<Blit>,
+) -> Result<SizingAxes, Error>
+where
+    DB::ErrorType: 'static,
+{
+    let axes = SizingAxes::of(s, req);
+    let (sw, log) = axes.sweep(s)?;
+    let opts = HeatOptions {
+        position: true,
+        budget: req.position,
+        scale,
+    };
+    draw_heatmap(root, &sw, log, &opts, blit)?;
+    Ok(axes)
+}
+
+/// The sizing heat map as SVG.
+pub fn sizing_svg(
+    s: &Scenario,
+    req: &Requirement,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
+    to_svg(width, height, |root| {
+        draw_sizing(root, s, req, 1.0, None).map(|_| ())
+    })
+}
+
+/// The sizing heat map's grid axes, `a:b:n` as `rotmod sweep --omega
+/// --duration` reads them.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SizingAxes {
+    pub omega: String,
+    pub duration: String,
+}
+
+impl SizingAxes {
+    pub fn of(s: &Scenario, req: &Requirement) -> SizingAxes {
+        let cap = req.max_rate;
+        let w0 = (cap * 1e-4).max(1e-6);
+        let t = s.duration;
+        SizingAxes {
+            omega: format!("{w0}:{cap}:200"),
+            duration: format!("{}:{}:200", t / 10.0, 2.0 * t),
+        }
+    }
+
+    /// The sweep over these axes, and whether its rates are log-spaced.
+    pub fn sweep(&self, s: &Scenario) -> Result<(Sweep, bool), Error> {
+        let omega = Axis::omega("omega", &self.omega)?;
+        let duration = Axis::duration("duration", &self.duration)?;
+        Ok((sweep(s, &omega, &duration)?, omega.log))
+    }
 }

@@ -2,8 +2,9 @@
 // marked with the library's own messages. Only DOM APIs and textContent:
 // nothing the user or a link supplies is ever parsed as markup.
 
-import { FIELDS, GROUPS, MODELS } from './state.js';
-import { UNITS, fromSI, numberText, toSI, parseNumber, formatNumber, unitOf } from './units.js';
+import { FIELDS, GROUPS, MODELS } from '../state.js';
+import { UNITS, fromSI, numberText, toSI, parseNumber, formatNumber, unitOf } from '../units.js';
+import { el } from '../dom.js';
 
 const SECTIONS = [
   { title: 'Accelerometer errors', groups: [
@@ -21,16 +22,6 @@ const SECTIONS = [
 
 const byKey = Object.fromEntries(FIELDS.map((f) => [f.key, f]));
 const byPath = Object.fromEntries(FIELDS.map((f) => [f.path, f]));
-
-function el(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'class') e.className = v;
-    else e.setAttribute(k, v);
-  }
-  for (const c of children) e.append(c);
-  return e;
-}
 
 export function inputId(key) {
   return `in-${key.replace('_', '-')}`;
@@ -139,7 +130,7 @@ export function applyPreset(state, preset) {
     put(`bias_${a}`, p.bias[i]);
     put(`sf_${a}`, p.scale_factor[i]);
   });
-  for (const m of ['xy', 'xz', 'yx', 'yz', 'zx', 'zy']) put(`mis_${m}`, p.misalignment);
+  for (const m of ['xy', 'xz', 'yx', 'yz', 'zx', 'zy']) put(`mis_${m}`, p.misalignment[m]);
   if (p.omega !== null && p.omega !== undefined) put('omega', p.omega);
   if (p.duration !== null && p.duration !== undefined) put('T', p.duration);
   if (p.angle_error !== null && p.angle_error !== undefined) put('dphi', p.angle_error);

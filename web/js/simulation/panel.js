@@ -1,18 +1,12 @@
 // The simulation panel: settings in datasheet units, runs in Web Workers
-// (one per core, up to two), a progress bar and Cancel, then the library's
-// statistics drawn by the library. The main thread only converts, posts
-// messages and draws.
+// (runner.js) with a progress bar and Cancel, then the library's results
+// in tables and the library's charts. The main thread only converts units,
+// posts messages and asks for charts by name.
 
-import { UNITS, GM_PEAK, parseNumber, toSI, formatNumber, formatQuantity, numberError, unitError } from './units.js';
-
-export const SCHEMES = {
-  continuous: { label: 'Continuous at the calculator’s ω', make: (omega) => ({ kind: 'continuous', rate: omega }) },
-  reversing: { label: 'Reversing: 1 turn each way', make: (omega) => ({ kind: 'reversing', rate: Math.abs(omega) || 0.63, turns: 1 }) },
-  two: { label: 'Two-position 0°/180° (back and forth)', make: () => ({ kind: 'indexed', angles: [0, Math.PI], dwell: 30, transition: 4 }) },
-  two_balanced: { label: 'Two-position 0°/180°/360°/180°', make: () => ({ kind: 'indexed', angles: [0, Math.PI, 2 * Math.PI, Math.PI], dwell: 30, transition: 4 }) },
-  four: { label: 'Four-position 0°/180°/90°/270°', make: () => ({ kind: 'indexed', angles: [0, Math.PI, Math.PI / 2, 1.5 * Math.PI], dwell: 30, transition: 4 }) },
-  fixed: { label: 'Fixed', make: () => ({ kind: 'fixed' }) },
-};
+import { UNITS, GM_PEAK, parseNumber, toSI, formatNumber, formatQuantity, numberError, unitError } from '../units.js';
+import { $, el, numberField, fit, drawn, afterFrame, errorText, count } from '../dom.js';
+import { download } from '../export.js';
+import { Runner } from '../runner.js';
 
 const NOISE_FIELDS = [
   { id: 'sim-vrw', kind: 'density', unit: 'm/s/rth', label: 'Velocity random walk' },
@@ -20,32 +14,6 @@ const NOISE_FIELDS = [
   { id: 'sim-bi-tau', kind: 'time', unit: 's', label: 'averaging time of the floor' },
   { id: 'sim-brw', kind: 'walk', unit: 'ug/rts', label: 'Bias random walk' },
 ];
-
-function $(id) {
-  return document.getElementById(id);
-}
-
-export function el(tag, attrs = {}, text = '') {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  if (text) e.textContent = text;
-  return e;
-}
-
-export function numberField(id, label, value, unitKind, unit) {
-  const cell = el('div', { class: 'cell' });
-  cell.append(el('label', { for: id }, label));
-  const row = el('div', { class: 'with-unit' });
-  row.append(el('input', { id, type: 'text', inputmode: 'decimal', value, autocomplete: 'off' }));
-  if (unitKind) {
-    const sel = el('select', { id: `${id}-unit`, 'aria-label': `${label}: unit` });
-    for (const u of UNITS[unitKind]) sel.append(el('option', { value: u.id }, u.label));
-    sel.value = unit;
-    row.append(sel);
-  }
-  cell.append(row);
-  return cell;
-}
 
 function read(id, kind) {
   const raw = $(id).value;
@@ -84,12 +52,13 @@ export function simulationOf() {
   };
 }
 
-export function buildPanel(root) {
+// `schemes`: the library's scheme presets ([{id, label}]).
+export function buildPanel(root, schemes) {
   const grid = el('div', { class: 'sim-grid' });
   const schemeCell = el('div', { class: 'cell wide' });
   schemeCell.append(el('label', { for: 'sim-scheme-preset' }, 'Rotation scheme'));
   const preset = el('select', { id: 'sim-scheme-preset' });
-  for (const [k, v] of Object.entries(SCHEMES)) preset.append(el('option', { value: k }, v.label));
+  for (const s of schemes) preset.append(el('option', { value: s.id }, s.label));
   schemeCell.append(preset);
   schemeCell.append(el('label', { for: 'sim-scheme' }, 'Scheme as data (rad, s, rad/s; edit freely)'));
   schemeCell.append(el('textarea', { id: 'sim-scheme', rows: '2', spellcheck: 'false' }));
@@ -108,7 +77,7 @@ export function buildPanel(root) {
 
 // Each field as the link keeps it: the typed text, and its unit where it has one.
 const SIM_LINK = [
-  { id: 'sim-scheme-preset', key: 'sim_preset', choice: Object.keys(SCHEMES) },
+  { id: 'sim-scheme-preset', key: 'sim_preset', choice: true },
   { id: 'sim-scheme', key: 'sim_scheme', json: true },
   { id: 'sim-rate', key: 'sim_rate' },
   { id: 'sim-runs', key: 'sim_runs' },
@@ -145,16 +114,17 @@ export function simToLink(settings, params) {
   for (const [k, v] of Object.entries(settings)) params.set(k, v);
 }
 
-// Reads the panel's entries strictly: numbers, listed units and schemes, a
-// scheme that is JSON. {sim: null} when the link has none of them (older links).
-export function simFromLink(params) {
+// Reads the panel's entries strictly: numbers, listed units, a scheme
+// preset among `schemeIds`, a scheme that is JSON. {sim: null} when the
+// link has none of them (older links).
+export function simFromLink(params, schemeIds) {
   if (!SIM_KEYS.some((k) => params.has(k))) return { sim: null };
   const sim = {};
   for (const f of SIM_LINK) {
     const raw = params.get(f.key);
     if (raw === null) return { error: `missing ${f.key}` };
     if (f.choice) {
-      if (!f.choice.includes(raw)) return { error: `unknown ${f.key}` };
+      if (!schemeIds.includes(raw)) return { error: `unknown ${f.key}` };
     } else if (f.json) {
       let parsed = null;
       try {
@@ -201,88 +171,6 @@ export function applyNoisePreset(fields) {
   set('sim-bi', 'acceleration', fields.bias_instability ?? 0);
 }
 
-// One or two workers, chosen by the machine's cores.
-export class Runner {
-  // `newWorker()` starts a worker running jobs.js.
-  constructor(newWorker) {
-    this.newWorker = newWorker;
-    this.workers = [];
-    this.job = 0;
-  }
-
-  spawn(n) {
-    while (this.workers.length < n) this.workers.push(this.newWorker());
-  }
-
-  cancel() {
-    for (const w of this.workers) w.terminate();
-    this.workers = [];
-    this.job++;
-  }
-
-  call(worker, message, onProgress) {
-    const id = ++this.job;
-    return new Promise((resolve, reject) => {
-      worker.onmessage = (e) => {
-        const m = e.data;
-        if (m.id !== id) return;
-        if (m.type === 'progress') onProgress(m.done, m.total);
-        else if (m.type === 'done') resolve(m.out);
-        else reject(new Error(m.message));
-      };
-      worker.onerror = (e) => reject(new Error(e.message || 'the simulation worker failed'));
-      worker.postMessage({ id, ...message });
-    });
-  }
-
-  // Runs the whole simulation; `onProgress(fraction)`.
-  async run(input, onProgress) {
-    const runs = input.simulation.runs;
-    const cores = Math.max(1, Math.min(2, navigator.hardwareConcurrency || 1));
-    if (runs === 1) {
-      this.spawn(1);
-      return { single: await this.call(this.workers[0], { kind: 'one', input }, (d, t) => onProgress(d / t)) };
-    }
-    const n = Math.min(cores, runs);
-    this.spawn(n);
-    const shares = [];
-    for (let i = 0; i < n; i++) {
-      const first = Math.floor((i * runs) / n);
-      shares.push({ first, count: Math.floor(((i + 1) * runs) / n) - first });
-    }
-    const done = new Array(n).fill(0);
-    const parts = await Promise.all(shares.map((s, i) => this.call(this.workers[i], { kind: 'runs', input, ...s }, (d) => {
-      done[i] = d;
-      onProgress(done.reduce((a, b) => a + b, 0) / (runs * Math.round(input.duration * input.simulation.sample_rate)));
-    })));
-    const total = (k) => parts.reduce((a, p) => a + p[k].length, 0);
-    const values = new Float64Array(total('values'));
-    const finals = new Float64Array(total('finals'));
-    let vo = 0;
-    let fo = 0;
-    for (const p of parts) {
-      values.set(p.values, vo);
-      finals.set(p.finals, fo);
-      vo += p.values.length;
-      fo += p.finals.length;
-    }
-    const stats = await this.call(this.workers[0], { kind: 'stats', input, values, finals }, () => {});
-    return { stats };
-  }
-
-  // The sizing answers for each input (a scenario with its requirement).
-  async size(inputs) {
-    this.spawn(1);
-    return this.call(this.workers[0], { kind: 'size', inputs }, () => {});
-  }
-
-  // Every preset scheme, the editor's first, one run each on the same noise.
-  async compare(input, onProgress) {
-    this.spawn(1);
-    return this.call(this.workers[0], { kind: 'compare', input }, (d, t) => onProgress(d / t));
-  }
-}
-
 // The comparison table: each scheme's horizontal |V|, |S| at T.
 export function renderCompareTable(table, rows, names) {
   table.replaceChildren();
@@ -304,46 +192,6 @@ export function renderCompareTable(table, rows, names) {
     body.append(tr);
   });
   table.append(thead, body);
-}
-
-const COLORS = { path: '#1b9e77', mean: '#1b9e77', band: '#7570b3', envelope: '#d95f02', exact: '#333333', fixed: '#a6761d' };
-
-// The lines for one quantity and axis: closed form, path or mean, bands,
-// envelope. `ref` is the closed form beside the run ({omega, curves}, at the
-// scheme's rate when it turns continuously, else at the calculator's ω);
-// `beside` adds continuous rotation (when the scheme is another) and the
-// fixed platform to what is always drawn for a continuous scheme.
-export function linesFor(result, ref, quantity, axis, { continuous = false, beside = false } = {}) {
-  const lines = [];
-  const a = ['x', 'y', 'z'][axis];
-  const t = Array.from(ref.curves.t);
-  if (continuous) lines.push({ label: `closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
-  else if (beside) lines.push({ label: `continuous at ${rate(ref.omega)}, closed form ${a}`, color: COLORS.exact, dashed: false, t, v: Array.from(ref.curves.rotating[quantity][axis]) });
-  if (beside) lines.push({ label: `fixed platform, closed form ${a}`, color: COLORS.fixed, dashed: false, t, v: Array.from(ref.curves.fixed[quantity][axis]) });
-  if (result.single) {
-    const c = result.single.curves[quantity][axis];
-    lines.push({ label: `sample path ${a}`, color: COLORS.path, dashed: false, t: c.t, v: c.v });
-    const band = result.single.band;
-    if (band) {
-      // The library's ±1σ about the noiseless path, decimated like the path.
-      for (const [label, curves] of [['±1σ (analytic, about the noiseless path)', band.low], ['', band.high]]) {
-        const b = curves[quantity][axis];
-        lines.push({ label, color: COLORS.envelope, dashed: true, t: b.t, v: b.v });
-      }
-    }
-  } else {
-    // The library's plot-faithful curves: the noiseless path's min/max
-    // decimation plus each statistic's noise part (grid times alone alias).
-    const c = result.stats.curves;
-    const pick = (curves) => curves[quantity][axis];
-    const line = (label, color, dashed, curve) => lines.push({ label, color, dashed, t: curve.t, v: curve.v });
-    line(`Monte Carlo mean ${a}`, COLORS.mean, false, pick(c.mean));
-    line('5 % / 95 %', COLORS.band, true, pick(c.p05));
-    line('', COLORS.band, true, pick(c.p95));
-    line('mean ± 1σ (analytic)', COLORS.envelope, true, pick(c.envelope_low));
-    line('', COLORS.envelope, true, pick(c.envelope_high));
-  }
-  return lines;
 }
 
 // A rate as the table and legends write it.
@@ -407,4 +255,133 @@ export function renderSimTable(table, result, ref, name) {
     });
   }
   table.append(thead, body);
+}
+
+// The panel's behaviour: Run, Compare schemes, Cancel, the charts and the
+// export. `scenarioOf()` gives the calculator's scenario (SI); `onSettings`
+// is called when a setting the permalink keeps has changed.
+export class SimulationPanel {
+  constructor(engine, newWorker, { scenarioOf, onSettings, svgs }) {
+    this.engine = engine;
+    this.scenarioOf = scenarioOf;
+    this.svgs = svgs;
+    this.runner = new Runner(newWorker);
+    this.result = null;
+    this.input = null;
+    this.drawing = 0;
+    buildPanel($('sim-panel'), engine.schemePresets(0.63));
+    $('sim-scheme-preset').addEventListener('change', () => this.fillScheme());
+    this.fillScheme();
+    $('sim-panel').addEventListener('input', onSettings);
+    $('sim-panel').addEventListener('change', onSettings);
+    $('sim-export').addEventListener('click', () => this.input && download('rotmod-simulation.json', 'application/json', JSON.stringify(this.input, null, 2)));
+    for (const id of ['sim-refs', 'sim-log']) {
+      $(id).addEventListener('change', () => {
+        this.draw();
+        onSettings();
+      });
+    }
+    $('sim-axis').addEventListener('change', () => this.draw());
+    $('sim-run').addEventListener('click', () => this.run());
+    $('sim-compare').addEventListener('click', () => this.compare());
+    $('sim-cancel').addEventListener('click', () => this.cancel());
+  }
+
+  // The library's schemes at the calculator's ω (0.63 rad/s when it has none).
+  schemes() {
+    return this.engine.schemePresets(Number(this.scenarioOf().omega) || 0.63);
+  }
+
+  fillScheme() {
+    const s = this.schemes().find((x) => x.id === $('sim-scheme-preset').value);
+    $('sim-scheme').value = JSON.stringify(s.scheme);
+  }
+
+  busy(running) {
+    $('sim-run').disabled = running;
+    $('sim-compare').disabled = running;
+    $('sim-cancel').disabled = !running;
+  }
+
+  // One chart a task, each after a frame (as the calculator's); a newer
+  // call supersedes an older one still drawing.
+  async draw() {
+    if (!this.result) return;
+    const generation = ++this.drawing;
+    const options = (quantity, scale) => ({ quantity, axis: Number($('sim-axis').value), log: $('sim-log').checked, beside: $('sim-refs').checked, scale });
+    for (const q of ['position', 'velocity']) {
+      await afterFrame();
+      if (generation !== this.drawing) return;
+      const canvas = $(`sim-chart-${q}`);
+      const { input, result } = this;
+      const svgOptions = options(q, 1);
+      try {
+        this.engine.drawSimulation(canvas, input, result, options(q, fit(canvas)));
+        drawn(canvas);
+        this.svgs.set(canvas.id, () => this.engine.simulationSvg(input, result, svgOptions, 1000, 500));
+      } catch (e) {
+        $('sim-status').textContent = errorText(e);
+      }
+    }
+  }
+
+  async run() {
+    const input = { ...this.scenarioOf(), simulation: simulationOf() };
+    this.busy(true);
+    $('sim-progress').value = 0;
+    $('sim-status').textContent = 'Running…';
+    const t0 = performance.now();
+    try {
+      const result = await this.runner.run(input, (f) => { $('sim-progress').value = f; });
+      [this.result, this.input] = [result, input];
+      // The closed form beside the run: at the scheme's rate when it turns
+      // continuously, else at the calculator's ω; and the fixed platform.
+      const { simulation: sim, ...scenario } = input;
+      const omega = sim.rotation.kind === 'continuous' ? sim.rotation.rate : scenario.omega;
+      const reference = { omega, prediction: this.engine.predict({ ...scenario, omega }) };
+      $('sim-progress').value = 1;
+      $('sim-status').textContent = `Done in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
+      const runs = result.single ? 'one run' : `${sim.runs} runs (mean ± σ)`;
+      renderSimTable($('sim-table'), result, reference, `${schemeWords(sim.rotation)}, ${runs}`);
+      $('sim-out').hidden = false;
+      this.draw();
+      count('simulated');
+    } catch (e) {
+      if ($('sim-status').textContent !== 'Cancelled.') $('sim-status').textContent = errorText(e);
+    } finally {
+      this.busy(false);
+    }
+  }
+
+  // Every preset scheme beside the editor's, one run each on the same sensor and noise.
+  async compare() {
+    const schemes = this.schemes();
+    const sim = { ...simulationOf(), runs: 1, compare: schemes.map((s) => s.scheme) };
+    const input = { ...this.scenarioOf(), simulation: sim };
+    this.busy(true);
+    $('sim-status').textContent = 'Comparing…';
+    try {
+      const rows = await this.runner.compare(input, (f) => { $('sim-progress').value = f; });
+      renderCompareTable($('sim-compare-table'), rows, ['Your scheme (editor)', ...schemes.map((s) => s.label)]);
+      $('sim-compare-out').hidden = false;
+      const canvas = $('sim-compare-chart');
+      const labels = ['yours', ...schemes.map((s) => s.id)];
+      this.engine.drawSchemes(canvas, rows, { labels, scale: fit(canvas) });
+      drawn(canvas);
+      this.svgs.set('sim-compare-chart', () => this.engine.schemesSvg(rows, { labels, scale: 1 }, 1000, 500));
+      $('sim-status').textContent = 'Comparison done.';
+      $('sim-progress').value = 1;
+    } catch (e) {
+      if ($('sim-status').textContent !== 'Cancelled.') $('sim-status').textContent = errorText(e);
+    } finally {
+      this.busy(false);
+    }
+  }
+
+  cancel() {
+    $('sim-status').textContent = 'Cancelled.';
+    $('sim-progress').value = 0;
+    this.runner.cancel();
+    this.busy(false);
+  }
 }

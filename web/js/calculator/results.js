@@ -1,7 +1,7 @@
 // Results: tables built from the library's prediction. Every value cell
 // carries its key (the CLI's JSON path) and its SI value as attributes.
 
-import { formatQuantity, formatNumber } from './units.js';
+import { formatQuantity, formatNumber } from '../units.js';
 
 const AXES = ['x', 'y', 'z'];
 
@@ -101,10 +101,9 @@ const SOURCES = [
   ['angle_error', 'Angle error (ĈᵀC − I)·A'],
 ];
 
-const hnorm = (v) => Math.hypot(v[0], v[2]);
-
 // Which source dominates: S(T) per source and horizontal axis, rotating and
-// fixed, with each source's share of the rotating horizontal norms.
+// fixed, with each source's share of the rotating horizontal norms (the
+// library's `shares`).
 export function renderBreakdown(table, p) {
   table.replaceChildren();
   const thead = document.createElement('thead');
@@ -112,19 +111,17 @@ export function renderBreakdown(table, p) {
   for (const t of ['Source', 'Rotating Sx', 'Rotating Sz', 'share', 'Fixed Sx', 'Fixed Sz']) h.append(textCell(t, 'th'));
   thead.append(h);
   const body = document.createElement('tbody');
-  const norms = SOURCES.map(([k]) => hnorm(p.by_source.rotating[k].position));
-  const sum = norms.reduce((a, b) => a + b, 0);
-  const top = norms.indexOf(Math.max(...norms));
-  SOURCES.forEach(([k, name], i) => {
+  const shares = p.shares;
+  SOURCES.forEach(([k, name]) => {
     const tr = document.createElement('tr');
-    const dominant = i === top && sum > 0;
+    const dominant = shares !== null && shares.dominant === k;
     if (dominant) tr.className = 'dominant';
     tr.append(textCell(dominant ? `${name} (dominant)` : name, 'th'));
     const rot = p.by_source.rotating[k].position;
     const fix = p.by_source.fixed[k].position;
     tr.append(cell(`by_source.rotating.${k}.position.x`, rot[0], 'position'));
     tr.append(cell(`by_source.rotating.${k}.position.z`, rot[2], 'position'));
-    const share = textCell(sum > 0 ? `${formatNumber((100 * norms[i]) / sum, 3)} %` : '—', 'td', 'num');
+    const share = textCell(shares !== null ? `${formatNumber(100 * shares[k], 3)} %` : '—', 'td', 'num');
     tr.append(share);
     tr.append(cell(`by_source.fixed.${k}.position.x`, fix[0], 'position'));
     tr.append(cell(`by_source.fixed.${k}.position.z`, fix[2], 'position'));

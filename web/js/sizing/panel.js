@@ -1,13 +1,11 @@
 // The "Size it" panel: budgets in the user's units, the library's sizing
-// answers in words, the sweep charts and the sensor comparison. Every
-// number comes from the WASM build; this module converts units and words.
+// answers in words, its charts and the sensor comparison. Every number
+// comes from the WASM build; this module converts units and words.
 
-import { parseNumber, toSI, fromSI, formatNumber, formatQuantity, numberError, unitError } from './units.js';
-import { el, numberField } from './simulate.js';
-
-function $(id) {
-  return document.getElementById(id);
-}
+import { parseNumber, toSI, fromSI, formatNumber, formatQuantity, numberError, unitError } from '../units.js';
+import { $, el, numberField, fit, drawn, afterFrame, errorText, count, notice } from '../dom.js';
+import { download } from '../export.js';
+import { Runner } from '../runner.js';
 
 const SOURCE_WORDS = {
   bias: 'bias',
@@ -158,13 +156,6 @@ export function renderAnswers(list, lines) {
   }
 }
 
-// A scenario with a preset's sensor errors and the rest (T, ω, A, Δφ) as given.
-export function withSensor(scenario, preset) {
-  const f = preset.fields;
-  const m = f.misalignment;
-  return { ...scenario, bias: f.bias, scale_factor: f.scale_factor, misalignment: { xy: m, xz: m, yx: m, yz: m, zx: m, zy: m } };
-}
-
 export function renderCompare(table, rows) {
   table.querySelectorAll('tr').forEach((r) => r.remove());
   const head = el('tr');
@@ -178,5 +169,111 @@ export function renderCompare(table, rows) {
     }
     tr.append(el('td', {}, r.sz.meets.rotating ? 'yes' : 'no'));
     table.append(tr);
+  }
+}
+
+// The panel's behaviour: answers from a worker (a sizing walk can take a
+// while for long missions; an edit while one runs cancels it), then the
+// charts, one a task, each after a frame.
+export class SizingPanel {
+  constructor(engine, presets, sizing, newWorker, { onChange, svgs, durationText }) {
+    this.engine = engine;
+    this.presets = presets;
+    this.svgs = svgs;
+    this.durationText = durationText;
+    this.sizer = new Runner(newWorker);
+    this.token = 0;
+    this.running = false;
+    this.sized = null;
+    // The permalink's sizing entries: kept up to date in place.
+    this.settings = sizing;
+    buildSizePanel($('size-panel'), presets, sizing);
+    $('size-panel').addEventListener('input', onChange);
+    $('size-panel').addEventListener('change', onChange);
+    $('size-compare').addEventListener('change', onChange);
+    $('size-export').addEventListener('click', () => this.sized && download('rotmod-sizing.json', 'application/json', JSON.stringify(this.sized.export, null, 2)));
+    $('sweep-export').addEventListener('click', () => {
+      if (!this.sized) return;
+      try {
+        const { scenario, axes } = this.sized;
+        download('rotmod-sweep.csv', 'text/csv', engine.sweepCsv(scenario, axes.omega, axes.duration));
+      } catch (e) {
+        notice(errorText(e), 'error');
+      }
+    });
+  }
+
+  // Sizes `scenario` (SI) against the panel's budgets.
+  async update(scenario) {
+    Object.assign(this.settings, readSizing());
+    const req = requirementOf(this.settings);
+    const input = { ...scenario, requirement: req };
+    const status = $('size-status');
+    const chosen = this.settings.cmp.slice(0, 4)
+      .map((id) => (id === ENTERED ? { id, name: 'As entered' } : this.presets.find((p) => p.id === id))).filter(Boolean);
+    const token = ++this.token;
+    let results;
+    try {
+      const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: req }))];
+      if (this.running) this.sizer.cancel();
+      this.running = true;
+      status.textContent = 'Sizing…';
+      results = await this.sizer.size(inputs);
+    } catch (e) {
+      if (token === this.token) {
+        this.running = false;
+        status.textContent = errorText(e);
+        $('size-answers').replaceChildren();
+        this.sized = null;
+      }
+      return;
+    }
+    if (token !== this.token) return;
+    this.running = false;
+    const [sz, ...others] = results;
+    renderAnswers($('size-answers'), answerLines(sz, this.durationText()));
+    let k = 0;
+    const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
+    renderCompare($('size-compare-table'), rows);
+    status.textContent = this.settings.cmp.length > 4 ? 'The comparison shows the first four presets.' : '';
+    const later = async () => {
+      await afterFrame();
+      return token === this.token;
+    };
+    const e = this.engine;
+    const rate = { marker: sz.rate.omega || undefined };
+    const time = { marker: sz.duration.rotating.duration || undefined };
+    const sensors = { sensors: rows.map((r) => r.id) };
+    try {
+      if (!await later()) return;
+      const c1 = $('size-rate');
+      e.drawSizingRate(c1, input, { ...rate, scale: fit(c1) });
+      drawn(c1);
+      if (!await later()) return;
+      const c2 = $('size-time');
+      e.drawSizingTime(c2, input, { ...time, scale: fit(c2) });
+      drawn(c2);
+      if (!await later()) return;
+      const c3 = $('size-heat');
+      const t0 = performance.now();
+      const axes = e.drawSizingHeatmap(c3, input, fit(c3));
+      c3.dataset.ms = String(performance.now() - t0);
+      [c3.dataset.omega, c3.dataset.duration] = [axes.omega, axes.duration];
+      drawn(c3);
+      this.sized = { scenario, axes, export: { scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
+      this.svgs.set('size-rate', () => e.sizingRateSvg(input, { ...rate, scale: 1 }, 1000, 500));
+      this.svgs.set('size-time', () => e.sizingTimeSvg(input, { ...time, scale: 1 }, 1000, 500));
+      this.svgs.set('size-heat', () => e.sizingHeatmapSvg(input, 1000, 500));
+      if (rows.length > 0) {
+        if (!await later()) return;
+        const c4 = $('size-compare-chart');
+        e.drawSensors(c4, input, { ...sensors, scale: fit(c4) });
+        drawn(c4);
+        this.svgs.set('size-compare-chart', () => e.sensorsSvg(input, { ...sensors, scale: 1 }, 1000, 500));
+      }
+    } catch (err) {
+      status.textContent = errorText(err);
+    }
+    count('sized');
   }
 }

@@ -1,0 +1,88 @@
+//! Axis units and tick labels shared by every chart: time in s, min or h;
+//! position in m or km; log-axis ticks as short numbers. Values arrive in
+//! SI; only the axes scale them, for display.
+
+/// The display unit of a time axis reaching `duration` (s): its length in
+/// seconds and its name. s below 2 min, min below 3 h, then h.
+pub fn time_unit(duration: f64) -> (f64, &'static str) {
+    if duration < 120.0 {
+        (1.0, "s")
+    } else if duration < 3.0 * 3600.0 {
+        (60.0, "min")
+    } else {
+        (3600.0, "h")
+    }
+}
+
+/// The display unit of a position axis whose largest magnitude is `peak`
+/// (m): its scale from metres and the axis label.
+pub fn position_unit(peak: f64) -> (f64, &'static str) {
+    if peak >= 1e3 {
+        (1e-3, "S (km)")
+    } else {
+        (1.0, "S (m)")
+    }
+}
+
+/// A tick label for a log axis: 1e5 style beyond [1e-3, 1e4), else the
+/// number with at most four significant digits and no trailing zeros.
+pub fn log_tick(v: &f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e4).contains(&a) {
+        let exp = a.log10().floor();
+        let m = v / 10f64.powf(exp);
+        let m = format!("{m:.2}");
+        let m = m.trim_end_matches('0').trim_end_matches('.');
+        format!("{m}e{exp}")
+    } else {
+        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+        let t = format!("{v:.digits$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    }
+}
+
+/// The finite range of `values` (the positive ones on a log axis), or a
+/// unit range when there is none.
+pub fn range_of<'a>(values: impl Iterator<Item = &'a f64>, log: bool) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite() && (!log || **v > 0.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return if log { (1e-3, 1.0) } else { (0.0, 1.0) };
+    }
+    if hi <= lo {
+        return if log {
+            (lo / 2.0, hi * 2.0)
+        } else {
+            (lo - 1.0, hi + 1.0)
+        };
+    }
+    (lo, hi)
+}
+
+/// `x` to `digits` significant digits, trailing zeros dropped (0.63, 1.26,
+/// 10.5), in exponent form outside [1e-3, 1e7): how legends write a rate.
+pub fn significant(x: f64, digits: usize) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let a = x.abs();
+    if !(1e-3..1e7).contains(&a) {
+        return format!("{x:.*e}", digits.saturating_sub(1));
+    }
+    let decimals = (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize;
+    let t = format!("{x:.decimals$}");
+    if t.contains('.') {
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        t
+    }
+}

@@ -1,0 +1,185 @@
+//! Bars on a log scale in labelled groups, one bar per series, with an
+//! optional budget line: the building block of the scheme and sensor
+//! comparisons. Values in SI.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use serde::{Deserialize, Serialize};
+
+use super::axes::log_tick;
+use super::legend::{draw_legend, Corner, Key};
+use super::{check_scale, draw_error, palette, to_svg};
+use crate::error::Error;
+use crate::model::nav::Quantity;
+
+/// Bars on a log scale, in labelled groups of one bar per series.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BarsChart {
+    pub title: String,
+    pub quantity: Quantity,
+    /// One label per group.
+    pub labels: Vec<String>,
+    /// Group-major: `values[g · k + s]` is series s of group g (k series).
+    pub values: Vec<f64>,
+    /// The series' names, in the legend; none for a single unnamed series.
+    #[serde(default)]
+    pub series: Vec<String>,
+    #[serde(default = "super::unit_scale")]
+    pub scale: f64,
+    /// A budget drawn across the bars (SI), if any.
+    #[serde(default)]
+    pub budget: Option<f64>,
+}
+
+/// The most bars one chart holds.
+pub const MAX_BARS: usize = 32;
+
+/// The most series a bar chart holds (one colour each).
+pub const MAX_SERIES: usize = 4;
+
+/// Series colours: the fixed platform's and the rotating one's as in the
+/// other charts, then their z axes'.
+const BAR_COLORS: [RGBColor; MAX_SERIES] = [
+    palette::FIXED,
+    palette::ROTATING,
+    palette::FIXED_Z,
+    palette::ROTATING_Z,
+];
+
+/// The one colour of a chart with a single unnamed series.
+const BAR_COLOR: RGBColor = palette::ROTATING;
+
+pub fn draw_bars<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &BarsChart,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+{
+    let k = chart.series.len().max(1);
+    if chart.series.len() > MAX_SERIES {
+        return Err(Error::field(
+            "chart.series",
+            format!(
+                "{} series; allowed: at most {MAX_SERIES}",
+                chart.series.len()
+            ),
+        ));
+    }
+    let n = chart.values.len();
+    let groups = chart.labels.len();
+    if n == 0 || n > MAX_BARS || n != groups * k {
+        return Err(Error::field(
+            "chart.values",
+            format!(
+                "{n} values for {groups} labels × {k} series; allowed: 1 to {MAX_BARS}, one per label and series"
+            ),
+        ));
+    }
+    check_scale(chart.scale)?;
+    let positive = chart
+        .values
+        .iter()
+        .chain(chart.budget.iter())
+        .filter(|v| v.is_finite() && **v > 0.0);
+    let (lo, hi) = positive.fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+    let (lo, hi) = if hi > 0.0 {
+        (lo / 3.0, hi * 3.0)
+    } else {
+        (1e-3, 1.0)
+    };
+    let y_label = match chart.quantity {
+        Quantity::Velocity => "|V|ₕ at T (m/s)",
+        Quantity::Position => "|S|ₕ at T (m)",
+    };
+    let sc = chart.scale;
+    let font = |size: f64| ("sans-serif", size * sc).into_font();
+    root.fill(&WHITE).map_err(draw_error)?;
+    // Groups are the unit-wide slots [g, g + 1) of a plain axis, labelled
+    // at their middles.
+    let mut c = ChartBuilder::on(root)
+        .margin((10.0 * sc) as u32)
+        .caption(&chart.title, font(16.0))
+        .x_label_area_size((48.0 * sc) as u32)
+        .y_label_area_size((64.0 * sc) as u32)
+        .build_cartesian_2d(0.0..groups as f64, (lo..hi).log_scale())
+        .map_err(draw_error)?;
+    let labels = chart.labels.clone();
+    c.configure_mesh()
+        .disable_x_mesh()
+        .y_desc(y_label)
+        .y_label_formatter(&log_tick)
+        .x_labels(0)
+        .label_style(font(11.0))
+        .axis_desc_style(font(13.0))
+        .draw()
+        .map_err(draw_error)?;
+    for (g, label) in labels.iter().enumerate() {
+        let (x, y) = c.backend_coord(&(g as f64 + 0.5, lo));
+        root.draw(&Text::new(
+            label.as_str(),
+            (x, y + (8.0 * sc) as i32),
+            TextStyle::from(font(11.0)).pos(Pos::new(HPos::Center, VPos::Top)),
+        ))
+        .map_err(draw_error)?;
+    }
+    let color = |s: usize| {
+        if chart.series.is_empty() {
+            BAR_COLOR
+        } else {
+            BAR_COLORS[s]
+        }
+    };
+    // Bars fill the middle 80 % of their group's slot.
+    let width = 0.8 / k as f64;
+    c.draw_series(
+        chart
+            .values
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite() && **v > 0.0)
+            .map(|(i, &v)| {
+                let x = (i / k) as f64 + 0.1 + (i % k) as f64 * width;
+                Rectangle::new([(x, lo), (x + width, v)], color(i % k).mix(0.85).filled())
+            }),
+    )
+    .map_err(draw_error)?;
+    let mut keys: Vec<Key> = chart
+        .series
+        .iter()
+        .enumerate()
+        .map(|(s, name)| Key {
+            label: name.as_str(),
+            style: color(s)
+                .filled()
+                .stroke_width((8.0 * sc).round().max(1.0) as u32),
+        })
+        .collect();
+    if let Some(b) = chart.budget.filter(|b| b.is_finite() && *b > 0.0) {
+        let style = palette::BUDGET.stroke_width((2.0 * sc).max(1.0) as u32);
+        c.draw_series(LineSeries::new([(0.0, b), (groups as f64, b)], style))
+            .map_err(draw_error)?;
+        if !keys.is_empty() {
+            keys.push(Key {
+                label: "budget",
+                style,
+            });
+        }
+    }
+    draw_legend(
+        &c.plotting_area().strip_coord_spec(),
+        &keys,
+        Corner::UpperRight,
+        &font(11.0).into(),
+        sc,
+        BLACK.mix(0.3),
+    )?;
+    root.present().map_err(draw_error)
+}
+
+/// A `BarsChart` as SVG text.
+pub fn bars_svg(chart: &BarsChart, width: u32, height: u32) -> Result<String, Error> {
+    to_svg(width, height, |root| draw_bars(root, chart))
+}

@@ -1,0 +1,99 @@
+//! Sensors compared on one mission: each sensor's horizontal position error
+//! at T, fixed beside rotating, as grouped bars on a log scale with the
+//! budget. A sensor is the scenario as entered or a preset's sensor errors
+//! on the scenario's mission (`Preset::sensor_on`).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Deserialize;
+
+use super::bars::{draw_bars, BarsChart, MAX_BARS};
+use super::to_svg;
+use crate::error::Error;
+use crate::model::closed_form;
+use crate::model::nav::{Horizontal, Quantity};
+use crate::model::presets;
+use crate::scenario::Scenario;
+use crate::sizing::Requirement;
+
+/// The id that stands for the scenario as entered.
+pub const ENTERED: &str = "entered";
+
+/// Which sensors, by preset id (or `ENTERED`), in order.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorsOptions {
+    pub sensors: Vec<String>,
+    #[serde(default = "super::unit_scale")]
+    pub scale: f64,
+}
+
+fn chart(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<BarsChart, Error> {
+    if opts.sensors.len() * 2 > MAX_BARS {
+        return Err(Error::field(
+            "chart.sensors",
+            format!(
+                "{} sensors; allowed: at most {}",
+                opts.sensors.len(),
+                MAX_BARS / 2
+            ),
+        ));
+    }
+    let (mut labels, mut values) = (Vec::new(), Vec::new());
+    for (i, id) in opts.sensors.iter().enumerate() {
+        let sensor = if id == ENTERED {
+            s.clone()
+        } else {
+            presets::find(id)
+                .ok_or_else(|| {
+                    Error::field(
+                        &format!("chart.sensors[{i}]"),
+                        format!("{id:?} is not a preset; allowed: {ENTERED:?} or a preset's id"),
+                    )
+                })?
+                .sensor_on(s)
+        };
+        let at = |omega| {
+            Horizontal::of(&closed_form::by_source_with(&sensor, omega, s.duration).total())
+        };
+        labels.push(if id == ENTERED {
+            "as entered".to_string()
+        } else {
+            id.clone()
+        });
+        values.push(at(0.0).position);
+        values.push(at(s.omega).position);
+    }
+    Ok(BarsChart {
+        title: "Position error at T by sensor".into(),
+        quantity: Quantity::Position,
+        labels,
+        values,
+        series: vec!["fixed".into(), "rotating".into()],
+        scale: opts.scale,
+        budget: req.position,
+    })
+}
+
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Scenario,
+    req: &Requirement,
+    opts: &SensorsOptions,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+{
+    draw_bars(root, &chart(s, req, opts)?)
+}
+
+pub fn svg(
+    s: &Scenario,
+    req: &Requirement,
+    opts: &SensorsOptions,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
+    let c = chart(s, req, opts)?;
+    to_svg(width, height, |root| draw_bars(root, &c))
+}

@@ -1,0 +1,246 @@
+//! The simulation chart: one quantity on one axis of a sampled run — the
+//! sample path with its analytic ±1σ band about the noiseless path, or the
+//! Monte Carlo mean with its 5/95 % band and the mean ± analytic 1σ — beside
+//! the closed form: at the scheme's rate when it turns continuously, and on
+//! request continuous rotation at the calculator's ω and the fixed
+//! platform. Times in s, V in m/s, S in m or km.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Deserialize;
+
+use super::axes::significant;
+use super::frame::Frame;
+use super::lines::{draw_lines, Line, LinesChart};
+use super::{palette, to_svg};
+use crate::error::Error;
+use crate::model::nav::Quantity;
+use crate::scenario::Scenario;
+use crate::sim::montecarlo::{Band, DecimatedStats};
+use crate::sim::scheme::Scheme;
+use crate::sim::sinks::{Curve, Decimated};
+use crate::sim::Simulation;
+
+/// Which quantity and axis, and what beside the run.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationOptions {
+    pub quantity: Quantity,
+    /// 0, 1, 2: x, y, z.
+    pub axis: usize,
+    #[serde(default)]
+    pub log: bool,
+    /// Continuous rotation (when the scheme is another) and the fixed
+    /// platform, closed form, beside the run.
+    #[serde(default)]
+    pub beside: bool,
+    #[serde(default = "super::unit_scale")]
+    pub scale: f64,
+}
+
+/// What was simulated, as the facade's `simulateOne` (`{single: …}`) and
+/// `simulationStats` (`{stats: …}`) give it; only what the chart draws is read.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Simulated {
+    Single(Box<OneRun>),
+    Stats(Box<Runs>),
+}
+
+/// A single run's decimated path and its band (with noise).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct OneRun {
+    pub curves: Decimated,
+    #[serde(default)]
+    pub band: Option<Band>,
+}
+
+/// Monte Carlo statistics as decimated curves.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct Runs {
+    pub curves: DecimatedStats,
+}
+
+/// Points of the closed-form curves drawn beside a run.
+const REFERENCE_POINTS: usize = 2001;
+
+/// The rate of the closed form beside a run: the scheme's when it turns
+/// continuously, else the calculator's ω.
+pub fn reference_rate(s: &Scenario, sim: &Simulation) -> f64 {
+    match sim.rotation {
+        Scheme::Continuous { rate, .. } => rate,
+        _ => s.omega,
+    }
+}
+
+fn line(label: String, color: RGBColor, dashed: bool, c: &Curve) -> Line {
+    Line {
+        label,
+        color: palette::hex(color),
+        dashed,
+        t: c.t.clone(),
+        v: c.v.clone(),
+    }
+}
+
+/// The chart's lines (see the module doc).
+fn lines(
+    s: &Scenario,
+    sim: &Simulation,
+    result: &Simulated,
+    opts: &SimulationOptions,
+) -> Result<(String, Vec<Line>), Error> {
+    if opts.axis > 2 {
+        return Err(Error::field(
+            "chart.axis",
+            format!(
+                "{} is out of range; allowed: 0, 1 or 2 (x, y, z)",
+                opts.axis
+            ),
+        ));
+    }
+    let (q, axis) = (opts.quantity, opts.axis);
+    let a = ["x", "y", "z"][axis];
+    let pick = |d: &Decimated| match q {
+        Quantity::Velocity => d.velocity[axis].clone(),
+        Quantity::Position => d.position[axis].clone(),
+    };
+    let continuous = matches!(sim.rotation, Scheme::Continuous { .. });
+    let mut out = Vec::new();
+    if continuous || opts.beside {
+        let omega = reference_rate(s, sim);
+        let reference = crate::curves(&Scenario { omega, ..s.clone() }, REFERENCE_POINTS)?;
+        let series = |rotating: bool| {
+            let series = if rotating {
+                &reference.rotating
+            } else {
+                &reference.fixed
+            };
+            Curve {
+                t: reference.t.clone(),
+                v: q_column(series, q, axis).to_vec(),
+            }
+        };
+        let label = if continuous {
+            format!("closed form {a}")
+        } else {
+            format!(
+                "continuous at {} rad/s, closed form {a}",
+                significant(omega.abs(), 3)
+            )
+        };
+        out.push(line(label, palette::CLOSED_FORM, false, &series(true)));
+        if opts.beside {
+            let fixed = format!("fixed platform, closed form {a}");
+            out.push(line(
+                fixed,
+                palette::platform(false, axis),
+                false,
+                &series(false),
+            ));
+        }
+    }
+    let rotating = palette::platform(true, axis);
+    let what = match result {
+        Simulated::Single(one) => {
+            out.push(line(
+                format!("sample path {a}"),
+                rotating,
+                false,
+                &pick(&one.curves),
+            ));
+            if let Some(band) = &one.band {
+                let label = "±1σ (analytic, about the noiseless path)".to_string();
+                out.push(line(label, palette::ENVELOPE, true, &pick(&band.low)));
+                out.push(line(
+                    String::new(),
+                    palette::ENVELOPE,
+                    true,
+                    &pick(&band.high),
+                ));
+            }
+            "one sample path".to_string()
+        }
+        Simulated::Stats(runs) => {
+            let c = &runs.curves;
+            out.push(line(
+                format!("Monte Carlo mean {a}"),
+                rotating,
+                false,
+                &pick(&c.mean),
+            ));
+            out.push(line(
+                "5 % / 95 %".into(),
+                palette::BAND,
+                true,
+                &pick(&c.p05),
+            ));
+            out.push(line(String::new(), palette::BAND, true, &pick(&c.p95)));
+            let sigma = "mean ± 1σ (analytic)".to_string();
+            out.push(line(sigma, palette::ENVELOPE, true, &pick(&c.envelope_low)));
+            out.push(line(
+                String::new(),
+                palette::ENVELOPE,
+                true,
+                &pick(&c.envelope_high),
+            ));
+            format!("{} runs", sim.runs)
+        }
+    };
+    let name = match q {
+        Quantity::Velocity => "Velocity",
+        Quantity::Position => "Position",
+    };
+    Ok((format!("{name} error, {what}"), out))
+}
+
+fn q_column(series: &crate::Series, q: Quantity, axis: usize) -> &[f64] {
+    match q {
+        Quantity::Velocity => &series.velocity[axis],
+        Quantity::Position => &series.position[axis],
+    }
+}
+
+fn chart(
+    s: &Scenario,
+    sim: &Simulation,
+    result: &Simulated,
+    opts: &SimulationOptions,
+) -> Result<LinesChart, Error> {
+    let (title, lines) = lines(s, sim, result, opts)?;
+    Ok(LinesChart {
+        title,
+        quantity: opts.quantity,
+        duration: s.duration,
+        lines,
+        log: opts.log,
+        scale: opts.scale,
+    })
+}
+
+/// Draws the chart on `root`, filling it; where its plot area landed.
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Scenario,
+    sim: &Simulation,
+    result: &Simulated,
+    opts: &SimulationOptions,
+) -> Result<Frame, Error>
+where
+    DB::ErrorType: 'static,
+{
+    draw_lines(root, &chart(s, sim, result, opts)?)
+}
+
+/// The chart as an SVG document.
+pub fn svg(
+    s: &Scenario,
+    sim: &Simulation,
+    result: &Simulated,
+    opts: &SimulationOptions,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
+    let c = chart(s, sim, result, opts)?;
+    to_svg(width, height, |root| draw_lines(root, &c).map(|_| ()))
+}

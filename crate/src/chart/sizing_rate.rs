@@ -1,0 +1,103 @@
+//! The error at T against the rotation rate (log axes), the total and each
+//! error source beside it: where the modulated bias (falling as 1/ω) gives
+//! way to what rotation leaves of scale factor, non-orthogonality and the
+//! angle error; the fixed platform, the budget and ω* marked. Rates from
+//! 10⁻⁴ of the requirement's cap up to it, in rad/s; errors in m.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Deserialize;
+
+use super::xy::{draw_xy, XyChart, XyLine};
+use super::{palette, to_svg};
+use crate::error::Error;
+use crate::model::closed_form;
+use crate::model::nav::Horizontal;
+use crate::scenario::Scenario;
+use crate::sizing::sweep::{sources_over_rate, Axis, MAX_SWEEP_RATE};
+use crate::sizing::Requirement;
+
+/// An answer to mark on the chart's x axis (ω* here, T* on the time chart), SI.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MarkerOptions {
+    #[serde(default)]
+    pub marker: Option<f64>,
+    #[serde(default = "super::unit_scale")]
+    pub scale: f64,
+}
+
+/// Rates on the chart.
+const POINTS: usize = 600;
+
+fn chart(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> Result<XyChart, Error> {
+    let cap = req.max_rate;
+    let w0 = (cap * 1e-4).max(1e-6);
+    let axis = Axis::new(
+        "requirement.max_rate",
+        w0,
+        cap,
+        POINTS,
+        true,
+        MAX_SWEEP_RATE,
+    )?;
+    let rate = sources_over_rate(s, &axis);
+    let ws: Vec<f64> = rate.omega.iter().map(|w| w.abs()).collect();
+    let p = &rate.position;
+    let mut lines: Vec<XyLine> = [
+        (&p.total, "rotating, all sources", palette::ROTATING),
+        (&p.bias, "bias", palette::BIAS),
+        (&p.scale_factor, "scale factor", palette::SCALE_FACTOR),
+        (&p.misalignment, "non-orthogonality", palette::MISALIGNMENT),
+        (&p.angle_error, "angle error", palette::ANGLE_ERROR),
+    ]
+    .into_iter()
+    .filter(|(y, _, _)| y.iter().any(|&v| v > 0.0))
+    .map(|(y, label, color)| XyLine {
+        label: label.into(),
+        color: palette::hex(color),
+        x: ws.clone(),
+        y: y.clone(),
+    })
+    .collect();
+    let fixed = Horizontal::of(&closed_form::by_source_with(s, 0.0, s.duration).total()).position;
+    lines.push(XyLine {
+        label: "fixed".into(),
+        color: palette::hex(palette::FIXED),
+        x: vec![w0, cap],
+        y: vec![fixed, fixed],
+    });
+    Ok(XyChart {
+        title: "Position error at T against rotation rate".into(),
+        x_desc: "ω (rad/s)".into(),
+        y_desc: "|S|ₕ at T (m)".into(),
+        x_log: true,
+        lines,
+        budget: req.position,
+        marker: opts.marker.map(f64::abs).filter(|&m| m > 0.0),
+        scale: opts.scale,
+    })
+}
+
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Scenario,
+    req: &Requirement,
+    opts: &MarkerOptions,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+{
+    draw_xy(root, &chart(s, req, opts)?)
+}
+
+pub fn svg(
+    s: &Scenario,
+    req: &Requirement,
+    opts: &MarkerOptions,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
+    let c = chart(s, req, opts)?;
+    to_svg(width, height, |root| draw_xy(root, &c))
+}

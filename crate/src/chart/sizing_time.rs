@@ -1,0 +1,86 @@
+//! The horizontal position error against the mission time, rotating at the
+//! scenario's rate beside the fixed platform, with the budget and T*
+//! marked: from 0 to twice T (or past T*, if that is later). Time in the
+//! display unit of its range; errors in m.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::axes::{significant, time_unit};
+use super::sizing_rate::MarkerOptions;
+use super::xy::{draw_xy, XyChart, XyLine};
+use super::{palette, to_svg};
+use crate::error::Error;
+use crate::model::closed_form;
+use crate::model::nav::Horizontal;
+use crate::scenario::Scenario;
+use crate::sizing::Requirement;
+
+/// Mission times on the chart.
+const POINTS: usize = 600;
+
+fn chart(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> XyChart {
+    let t_end = (2.0 * s.duration).max(opts.marker.unwrap_or(0.0) * 1.2);
+    let (unit, name) = time_unit(t_end);
+    let ts: Vec<f64> = (0..POINTS)
+        .map(|i| {
+            if i == POINTS - 1 {
+                t_end
+            } else {
+                t_end * i as f64 / (POINTS - 1) as f64
+            }
+        })
+        .collect();
+    let at = |omega: f64| -> Vec<f64> {
+        ts.iter()
+            .map(|&t| Horizontal::of(&closed_form::by_source_with(s, omega, t).total()).position)
+            .collect()
+    };
+    let x: Vec<f64> = ts.iter().map(|t| t / unit).collect();
+    XyChart {
+        title: "Position error against mission time".into(),
+        x_desc: format!("T ({name})"),
+        y_desc: "|S|ₕ (m)".into(),
+        x_log: false,
+        lines: vec![
+            XyLine {
+                label: format!("rotating at {} rad/s", significant(s.omega.abs(), 3)),
+                color: palette::hex(palette::ROTATING),
+                x: x.clone(),
+                y: at(s.omega),
+            },
+            XyLine {
+                label: "fixed".into(),
+                color: palette::hex(palette::FIXED),
+                x,
+                y: at(0.0),
+            },
+        ],
+        budget: req.position,
+        marker: opts.marker.map(|m| m / unit),
+        scale: opts.scale,
+    }
+}
+
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &Scenario,
+    req: &Requirement,
+    opts: &MarkerOptions,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+{
+    draw_xy(root, &chart(s, req, opts))
+}
+
+pub fn svg(
+    s: &Scenario,
+    req: &Requirement,
+    opts: &MarkerOptions,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
+    let c = chart(s, req, opts);
+    to_svg(width, height, |root| draw_xy(root, &c))
+}
