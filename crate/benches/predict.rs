@@ -26,6 +26,11 @@ fn benches(c: &mut Criterion) {
             )
         })
     });
+    // The paper's case: a horizontal bias alone, the vertical channel zero.
+    let table2 = rotmod::Scenario::table2();
+    c.bench_function("predict_table2", |b| {
+        b.iter(|| rotmod::predict(black_box(&table2)))
+    });
     c.bench_function("predict_full", |b| {
         b.iter(|| rotmod::predict(black_box(&s)))
     });

@@ -35,9 +35,12 @@ async function main() {
   }
   const mc = { ...SCENARIO, simulation: { ...SIM, noise: NOISE, runs: 10 } };
   out.monte_carlo = (10 * samples) / best(3, () => rotmod.simulateRuns(mc, 0, 10, quiet));
+  // crate/benches/predict.rs: the paper's case, and every error source at once.
   const tableCase = { bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0] };
+  const full = { ...SCENARIO, misalignment: { xz: 1e-4, yx: -2e-4 }, duration: 5400 };
   const n = 200;
-  out.predict_full = best(5, () => { for (let i = 0; i < n; i++) rotmod.predict(tableCase); }) / n;
+  out.predict_table2 = best(5, () => { for (let i = 0; i < n; i++) rotmod.predict(tableCase); }) / n;
+  out.predict_full = best(5, () => { for (let i = 0; i < n; i++) rotmod.predict(full); }) / n;
   // Sizing (crate/benches/size.rs): the STIM300 / 2 h / 500 m answers, the
   // 200 × 200 (ω, T) sweep, and the same sweep drawn as the page's heat map.
   const mg = 9.80665e-3;

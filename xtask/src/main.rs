@@ -417,7 +417,8 @@ fn bench() -> Result {
         }
     }
     for (label, key, path) in [
-        ("predict (full)", "predict_full", "predict_full"),
+        ("predict (Table 2)", "predict_table2", "predict_table2"),
+        ("predict (every source)", "predict_full", "predict_full"),
         ("size (STIM300, 500 m, 2 h)", "size", "size_stim300"),
         ("sweep 200 × 200", "sweep_200", "sweep_200x200"),
     ] {

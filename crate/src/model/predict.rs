@@ -245,6 +245,12 @@ fn max_abs(s: &Scenario, m: &Modulation) -> Nav {
             let ys: Vec<f64> = navs.iter().map(|n| c.of(n).abs()).collect();
             let top = ys.iter().cloned().fold(0.0, f64::max);
             let mut best = top;
+            // A component that is zero throughout the window (the vertical
+            // channel of a horizontal bias) is flat: every sample would be a
+            // local peak, each refined for nothing. Its peak is 0, as `out` has.
+            if top == 0.0 {
+                continue;
+            }
             for i in 0..=SAMPLES {
                 let left = i == 0 || ys[i] >= ys[i - 1];
                 let right = i == SAMPLES || ys[i] >= ys[i + 1];
