@@ -1,4 +1,4 @@
-//! The closed forms (SPEC §3) against direct quadrature of δA(t).
+//! The closed forms (docs/open-loop.md §3) against direct quadrature of δA(t).
 #![cfg(not(target_arch = "wasm32"))]
 mod common;
 

@@ -1,5 +1,5 @@
-//! The paper's printed formulas (SPEC §4): each misprint is exactly the
-//! difference SPEC names, and with every correction the first-order formulas
+//! The paper's printed formulas (docs/open-loop.md §4): each misprint is exactly the
+//! difference docs/open-loop.md §4 names, and with every correction the first-order formulas
 //! agree with the exact closed form at whole periods.
 #![cfg(not(target_arch = "wasm32"))]
 mod common;

@@ -1,4 +1,4 @@
-//! Identities the closed forms must satisfy (SPEC §3): continuity at ω → 0,
+//! Identities the closed forms must satisfy (docs/open-loop.md §3): continuity at ω → 0,
 //! mirror symmetry, the breakdown, the whole-period consequences, and the
 //! derived quantities (period mean, residual bias, peaks, curves).
 #![cfg(not(target_arch = "wasm32"))]
@@ -129,10 +129,20 @@ fn breakdown_sums_to_total_and_each_share_is_its_source_alone() {
             ..only(&s, "angle_error")
         };
         let q = quadrature(&no_errors, s.duration);
+        assert!(close(&b.angle_error.velocity, &q.velocity, 1e-9, 1e-300));
         assert!(close(&b.angle_error.position, &q.position, 1e-9, 1e-300));
+        // The four shares add up to the whole scenario's quadrature (not to
+        // `total()`, which is the same sum): nothing is left out or counted twice.
         let sum = b.bias + b.scale_factor + b.misalignment + b.angle_error;
-        assert!(close(&sum.velocity, &p.rotating.velocity, 1e-15, 0.0));
-        assert!(close(&sum.position, &p.rotating.position, 1e-15, 0.0));
+        let whole = quadrature(&s, s.duration);
+        assert!(
+            close(&sum.velocity, &whole.velocity, 1e-9, 1e-300),
+            "V: {sum:?} vs {whole:?}"
+        );
+        assert!(
+            close(&sum.position, &whole.position, 1e-9, 1e-300),
+            "S: {sum:?} vs {whole:?}"
+        );
     }
 }
 
@@ -149,7 +159,7 @@ fn bias_only(bx: f64, bz: f64, omega: f64, phi: f64, duration: f64) -> Scenario 
     }
 }
 
-/// SPEC §3 whole-period consequences for a bias: V(nP) = 0, the period mean,
+/// docs/open-loop.md §3 whole-period consequences for a bias: V(nP) = 0, the period mean,
 /// the constant amplitude |b|/ω about it, and S(nP) = V̄·nP.
 #[test]
 fn bias_whole_period_identities() {

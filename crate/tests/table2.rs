@@ -1,4 +1,4 @@
-//! The paper's Table 2 (SPEC §5): every exact and every paper number.
+//! The paper's Table 2 (docs/open-loop.md §5): every exact and every paper number.
 #![cfg(not(target_arch = "wasm32"))]
 use rotmod::model::paper::{self, Corrections};
 use rotmod::{predict, Scenario};
@@ -13,18 +13,18 @@ fn rounds_to(got: f64, want: f64, digits_after_point: i32) {
 }
 
 #[test]
-fn fixed_platform_matches_spec_exact_values() {
+fn fixed_platform_matches_the_exact_values() {
     let p = predict(&Scenario::table2());
     rounds_to(p.fixed.velocity.x, 124.2, 1);
     rounds_to(p.fixed.velocity.z, 70.2, 1);
     rounds_to(p.fixed.position.x / 1e3, 335.34, 2);
     rounds_to(p.fixed.position.z / 1e3, 189.54, 2);
-    // No rotation, no Δφ: the fixed platform is the same for max over [0, T].
-    assert_eq!(p.fixed.velocity.y, 0.0);
+    // No vertical bias and nothing else: the vertical channel stays exactly zero.
+    assert_eq!((p.fixed.velocity.y, p.fixed.position.y), (0.0, 0.0));
 }
 
 #[test]
-fn rotating_platform_matches_spec_exact_values_at_t() {
+fn rotating_platform_matches_the_exact_values_at_t() {
     let p = predict(&Scenario::table2());
     rounds_to(p.rotating.velocity.x, -0.0277, 4);
     rounds_to(p.rotating.velocity.z, 0.0778, 4);
@@ -33,7 +33,7 @@ fn rotating_platform_matches_spec_exact_values_at_t() {
 }
 
 #[test]
-fn rotating_platform_peaks_over_the_mission_match_spec() {
+fn rotating_platform_peaks_over_the_mission_match_the_exact_values() {
     let p = predict(&Scenario::table2());
     rounds_to(p.max_abs.velocity.x, 0.0626, 4);
     rounds_to(p.max_abs.velocity.z, 0.0784, 4);
@@ -60,7 +60,7 @@ fn paper_formulas_as_printed_give_the_papers_analytic_columns() {
     assert_eq!(paper::ideal(&s, Corrections::PRINTED), p.paper.rotating);
 }
 
-/// SPEC §5: the paper's mode-2 velocities are |period mean|, not V(T) nor the peak.
+/// docs/open-loop.md §5: the paper's mode-2 velocities are |period mean|, not V(T) nor the peak.
 #[test]
 fn papers_rotating_velocities_are_the_period_mean_magnitudes() {
     let p = predict(&Scenario::table2());
@@ -100,5 +100,23 @@ fn table2_rows_hold_paper_exact_and_experiment() {
     let text = rotmod::model::table2::render(&rows);
     for needle in ["124.2000", "-0.0277", "0.0784", "0.1972", "342", "0.6"] {
         assert!(text.contains(needle), "table text lacks {needle}:\n{text}");
+    }
+}
+
+/// `rotmod table2 --format csv`: one line a row, every number the rows hold.
+#[test]
+fn table2_csv_carries_the_rows() {
+    let rows = rotmod::model::table2::rows();
+    let csv = rotmod::model::table2::csv(&rows);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 1 + rows.len());
+    assert!(lines[0].starts_with("quantity,unit,paper_fixed,"));
+    for (line, r) in lines[1..].iter().zip(&rows) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!((cells[0], cells[1]), (r.quantity, r.unit));
+        let num = |i: usize| cells[i].parse::<f64>().unwrap();
+        assert_eq!(num(6), r.exact_fixed);
+        assert_eq!(num(7), r.exact_rotating);
+        assert_eq!(num(8), r.max_rotating);
     }
 }

@@ -59,7 +59,7 @@ fn predict_returns_the_native_numbers_for_table2() {
     let got = to_json(&wasm::predict(js(TABLE2)).unwrap());
     let native: Value = serde_json::from_str(NATIVE).unwrap();
     same(&got, &native, "prediction");
-    // And the paper's case itself, SPEC §5.
+    // And the paper's case itself, docs/open-loop.md §5.
     let vx = got["rotating"]["velocity"][0].as_f64().unwrap();
     let sz = got["rotating"]["position"][2].as_f64().unwrap();
     assert!(

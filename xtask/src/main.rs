@@ -2,7 +2,8 @@
 //!
 //! Set-up is idempotent and downloads nothing but packages from the registries:
 //! the wasm32 target (rustup), the pinned wasm-bindgen-cli and wasm-pack
-//! (crates.io), Chromium and ChromeDriver (Debian). wasm-pack always runs with
+//! (crates.io), Chromium and ChromeDriver (Debian), playwright-core and eslint
+//! (npm, from tests/e2e/package-lock.json). wasm-pack always runs with
 //! `--mode no-install` and wasm-opt disabled, so it never fetches a binary.
 
 use std::env;
@@ -236,6 +237,7 @@ fn serve() -> Result {
 fn test() -> Result {
     setup_wasm()?;
     setup_browser()?;
+    setup_node()?;
     run(cmd("cargo", &["fmt", "--all", "--", "--check"]))?;
     run(cmd(
         "cargo",
@@ -263,10 +265,21 @@ fn test() -> Result {
             "warnings",
         ],
     ))?;
+    // The documentation builds without a broken link or a bad doc comment,
+    // natively and for the WASM facade.
+    for target in [None, Some(WASM_TARGET)] {
+        let mut args = vec!["doc", "--package", "rotmod", "--lib", "--no-deps"];
+        if let Some(t) = target {
+            args.extend(["--target", t]);
+        }
+        let mut doc = cmd("cargo", &args);
+        doc.env("RUSTDOCFLAGS", "-D warnings");
+        run(doc)?;
+    }
+    run(eslint())?;
     run(cmd("cargo", &["test", "--workspace"]))?;
     run(wasm_tests())?;
     build()?;
-    setup_node()?;
     let mut units = cmd(
         "node",
         &["--experimental-detect-module", "--test", "tests/web/"],
@@ -308,14 +321,45 @@ fn wasm_tests() -> Command {
     wasm
 }
 
-/// playwright-core from the lock file, for the end-to-end test; it drives
-/// Debian's Chromium and never downloads a browser.
+/// eslint over the page's modules and the JS tests (tests/e2e/eslint.config.js).
+fn eslint() -> Command {
+    cmd(
+        "node",
+        &[
+            "tests/e2e/node_modules/eslint/bin/eslint.js",
+            "--config",
+            "tests/e2e/eslint.config.js",
+            "--max-warnings",
+            "0",
+            "web/js",
+            "tests/web",
+            "tests/bench",
+            "tests/e2e/page.test.js",
+            "tests/e2e/bench.mjs",
+            "tests/e2e/eslint.config.js",
+        ],
+    )
+}
+
+/// The JS tooling from tests/e2e's lock file: playwright-core for the
+/// end-to-end test (it drives Debian's Chromium and never downloads a
+/// browser) and eslint. Installed again when any of package.json's
+/// devDependencies is missing.
 fn setup_node() -> Result {
     let e2e = root().join("tests/e2e");
-    if e2e
-        .join("node_modules/playwright-core/package.json")
-        .exists()
-    {
+    let manifest: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(e2e.join("package.json")).map_err(|e| e.to_string())?,
+    )
+    .map_err(|e| format!("tests/e2e/package.json: {e}"))?;
+    let wanted = manifest["devDependencies"]
+        .as_object()
+        .ok_or("tests/e2e/package.json has no devDependencies")?;
+    if wanted.keys().all(|name| {
+        e2e.join("node_modules")
+            .join(name)
+            .join("package.json")
+            .exists()
+    }) {
         return Ok(());
     }
     let mut c = cmd(
@@ -454,7 +498,9 @@ fn bench() -> Result {
 fn main() -> ExitCode {
     let task = env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
-        "setup" => setup_wasm().and_then(|_| setup_browser()),
+        "setup" => setup_wasm()
+            .and_then(|_| setup_browser())
+            .and_then(|_| setup_node()),
         "build" => build(),
         "serve" => serve(),
         "test" => test(),

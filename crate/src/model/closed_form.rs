@@ -4,7 +4,7 @@
 //! (velocity, k = 1) or w₂ = T − t (position, k = 2), δA splits into constant
 //! terms (weight P_k = ∫w_k), terms at ω and terms at 2ω. Every integral is
 //! written with the entire helpers `sinc`, `c2`, `h`, `q` (series near 0), so
-//! nothing divides by ω and ω = 0 needs no special case (SPEC §6).
+//! nothing divides by ω and ω = 0 needs no special case (docs/open-loop.md §6).
 //! One function per error source; their sum is the total. Units: SI.
 
 use nalgebra::Vector3;

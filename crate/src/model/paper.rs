@@ -1,4 +1,4 @@
-//! The paper's printed formulas, evaluated as printed (Chernyak & Lesiuk; SPEC §4).
+//! The paper's printed formulas, evaluated as printed (Chernyak & Lesiuk; docs/open-loop.md §4).
 //!
 //! Fixed platform, eqs. (7)–(8): `V = (K1 + Kα)·A·T + K0·T`, `S = V·T/2`.
 //! Rotating platform, whole periods, first order in Δφ, eqs. (18)–(24):
@@ -6,7 +6,7 @@
 //! (Kα = 0, Δφ = 0) is eqs. (25)–(26). Units: SI; the paper's Δ1, α, Δ0 are
 //! our `scale_factor`, `misalignment`, `bias`.
 //!
-//! Misprints (SPEC §4), each reproduced here unless its [`Corrections`] flag is set:
+//! Misprints (docs/open-loop.md §4), each reproduced here unless its [`Corrections`] flag is set:
 //! - (7)–(8) print K1, Kα multiplying ΔA_B; it must be A_B (= A on a fixed
 //!   platform). We read them with A: with ΔA_B they would be second order.
 //! - (6) should read `∫₀ᵗ(t−τ)ΔA dτ`; `closed_form` integrates that.

@@ -10,7 +10,7 @@
 //! - period-mean velocity `V̄ = S(P)/P` (m/s), the mean of V over the first
 //!   period, and the position drift rate `d = V̄ − r·P/2`.
 //!
-//! Both come from the closed forms' own per-source formulas.
+//! Both come from the closed forms' own per-source formulas (docs/open-loop.md §9).
 //! Units: SI.
 
 use nalgebra::Vector3;

@@ -1,4 +1,4 @@
-//! Sizing: from a horizontal error budget at T to the sensor bias, the
+//! Sizing (docs/open-loop.md §10): from a horizontal error budget at T to the sensor bias, the
 //! rotation rate and the mission time that meet it, on the exact closed form.
 //!
 //! "Meets" means ‖(V_x, V_z)(T)‖ ≤ velocity budget and ‖(S_x, S_z)(T)‖ ≤

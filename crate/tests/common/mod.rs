@@ -110,7 +110,7 @@ pub fn quadrature(s: &Scenario, t_end: f64) -> Nav {
     }
 }
 
-/// |got − want| ≤ tol·max|want| (SPEC §6: compare vectors norm-wise), with a
+/// |got − want| ≤ tol·max|want| (docs/open-loop.md §6: compare vectors norm-wise), with a
 /// floor for an all-zero reference.
 pub fn close(got: &Vector3<f64>, want: &Vector3<f64>, tol: f64, floor: f64) -> bool {
     (got - want).amax() <= tol * want.amax().max(floor)

@@ -126,7 +126,7 @@ export function simFromLink(params, schemeIds) {
     if (f.choice) {
       if (!schemeIds.includes(raw)) return { error: `unknown ${f.key}` };
     } else if (f.json) {
-      let parsed = null;
+      let parsed;
       try {
         parsed = raw.length <= MAX_SCHEME_TEXT ? JSON.parse(raw) : null;
       } catch {
