@@ -355,3 +355,71 @@ fn size_and_sweep_refuse_bad_input_naming_the_field() {
             .stderr(predicate::str::starts_with(want));
     }
 }
+
+/// `predict --format csv` is the JSON's numbers, one `key,value_si` a line;
+/// `table2 --format csv` is CSV, not the text table.
+#[test]
+fn csv_formats_carry_the_json_numbers() {
+    let json: Value = serde_json::from_slice(&stdout_of(&["predict"], TABLE2)).unwrap();
+    let csv = String::from_utf8(stdout_of(&["predict", "--format", "csv"], TABLE2)).unwrap();
+    assert!(csv.starts_with("key,value_si\n"));
+    let get = |key: &str| -> String {
+        csv.lines()
+            .find_map(|l| l.strip_prefix(&format!("{key},")))
+            .unwrap_or_else(|| panic!("no {key} in\n{csv}"))
+            .to_string()
+    };
+    for (key, want) in [
+        ("rotating.position.z", &json["rotating"]["position"][2]),
+        ("fixed.velocity.x", &json["fixed"]["velocity"][0]),
+        ("max_abs.velocity.x", &json["max_abs"]["velocity"][0]),
+        ("improvement.position", &json["improvement"]["position"]),
+    ] {
+        assert_eq!(
+            get(key).parse::<f64>().unwrap(),
+            want.as_f64().unwrap(),
+            "{key}"
+        );
+    }
+    assert_eq!(get("shares.dominant"), "bias");
+    let table = String::from_utf8(stdout_of(&["table2", "--format", "csv"], "")).unwrap();
+    assert!(table.starts_with("quantity,unit,paper_fixed,"), "{table}");
+    assert_eq!(table.lines().count(), 5);
+}
+
+/// A reader that stops early (`rotmod sweep … | head -1`) is no failure:
+/// exit 0, nothing on stderr.
+#[test]
+fn a_closed_pipe_ends_the_command_quietly() {
+    use std::io::{BufRead, BufReader, Write};
+    use std::process::{Command as Std, Stdio};
+    let mut child = Std::new(env!("CARGO_BIN_EXE_rotmod"))
+        .args([
+            "sweep",
+            "-",
+            "--omega",
+            "0.01:10:400",
+            "--duration",
+            "60:7200:400",
+        ])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(TABLE2.as_bytes())
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("omega_rad_s,"), "{first}");
+    // The reader is dropped here: the rest of the 160 000 rows meets a closed pipe.
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{:?}", out.status);
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "");
+}

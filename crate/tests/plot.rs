@@ -336,3 +336,251 @@ mod line_charts {
         assert!((lin[0] - lin[1]) < 0.2 * (lin[1] - lin[2]), "{lin:?}");
     }
 }
+
+/// The named charts draw the library's own numbers, labelled as the page
+/// shows them.
+mod named_charts {
+    use rotmod::chart::{palette, schemes, sensors, simulation, sizing_rate, sizing_time};
+    use rotmod::model::closed_form::by_source_with;
+    use rotmod::model::presets;
+    use rotmod::sim::report::{self, Output};
+    use rotmod::sim::scheme::Scheme;
+    use rotmod::sim::{Control, Simulation};
+    use rotmod::sizing::Requirement;
+    use rotmod::{Horizontal, Quantity, Scenario};
+
+    fn stim300() -> Scenario {
+        presets::find("stim300").unwrap().sensor_on(&Scenario {
+            duration: 7200.0,
+            ..Scenario::table2()
+        })
+    }
+
+    fn budget(position: f64) -> Requirement {
+        Requirement {
+            position: Some(position),
+            velocity: None,
+            max_rate: std::f64::consts::TAU,
+            max_duration: 30.0 * 86400.0,
+        }
+    }
+
+    fn at_t(s: &Scenario, omega: f64, t: f64) -> f64 {
+        Horizontal::of(&by_source_with(s, omega, t).total()).position
+    }
+
+    #[test]
+    fn the_rate_chart_splits_the_error_at_t_by_source_over_the_requirements_rates() {
+        let s = stim300();
+        let req = budget(500.0);
+        let opts = sizing_rate::MarkerOptions {
+            marker: Some(0.35),
+            scale: 1.0,
+        };
+        let c = sizing_rate::spec(&s, &req, &opts).unwrap();
+        let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            ["rotating, all sources", "bias", "non-orthogonality", "fixed"],
+            "in level cruise (A_x = A_z = 0) the scale factor and the angle error leave nothing horizontal: no line for them"
+        );
+        let total = &c.lines[0];
+        assert_eq!(total.x.len(), 600);
+        assert!((total.x[0] - 2.0 * std::f64::consts::PI * 1e-4).abs() < 1e-15);
+        assert_eq!(*total.x.last().unwrap(), std::f64::consts::TAU);
+        for i in [0, 299, 599] {
+            assert_eq!(total.y[i], at_t(&s, total.x[i], s.duration));
+        }
+        assert_eq!(c.lines[3].y, vec![at_t(&s, 0.0, s.duration); 2]);
+        assert_eq!(c.lines[3].color, palette::hex(palette::FIXED));
+        assert_eq!((c.budget, c.marker), (Some(500.0), Some(0.35)));
+    }
+
+    #[test]
+    fn the_time_chart_runs_to_twice_t_or_past_t_star() {
+        let s = stim300();
+        let req = budget(500.0);
+        let c = sizing_time::spec(
+            &s,
+            &req,
+            &sizing_rate::MarkerOptions {
+                marker: None,
+                scale: 1.0,
+            },
+        );
+        assert_eq!(c.x_desc, "T (h)");
+        let rot = &c.lines[0];
+        assert_eq!(rot.label, "rotating at 0.63 rad/s");
+        assert_eq!(*rot.x.last().unwrap(), 4.0, "2 × 2 h, in hours");
+        assert_eq!(rot.y[599], at_t(&s, 0.63, 14400.0));
+        assert_eq!(c.lines[1].y[300], at_t(&s, 0.0, 14400.0 * 300.0 / 599.0));
+        // A later T* stretches the axis to 1.2 T*, marked in the axis' unit.
+        let late = sizing_time::spec(
+            &s,
+            &req,
+            &sizing_rate::MarkerOptions {
+                marker: Some(36000.0),
+                scale: 1.0,
+            },
+        );
+        assert_eq!(*late.lines[0].x.last().unwrap(), 12.0);
+        assert_eq!(late.marker, Some(10.0));
+    }
+
+    #[test]
+    fn the_sensor_bars_are_each_sensors_prediction() {
+        let s = Scenario {
+            duration: 7200.0,
+            ..Scenario::table2()
+        };
+        let ids = ["entered", "stim300", "adis16488"];
+        let opts = sensors::SensorsOptions {
+            sensors: ids.iter().map(|s| s.to_string()).collect(),
+            scale: 1.0,
+        };
+        let c = sensors::spec(&s, &budget(800.0), &opts).unwrap();
+        assert_eq!(c.labels, ["as entered", "stim300", "adis16488"]);
+        assert_eq!(c.series, ["fixed", "rotating"]);
+        for (i, id) in ids.iter().enumerate() {
+            let sensor = match *id {
+                "entered" => s.clone(),
+                id => presets::find(id).unwrap().sensor_on(&s),
+            };
+            let p = rotmod::predict(&sensor);
+            for (k, nav) in [p.fixed, p.rotating].iter().enumerate() {
+                let want = Horizontal::of(nav).position;
+                assert!(
+                    (c.values[2 * i + k] - want).abs() <= 1e-12 * want,
+                    "{id} {k}"
+                );
+            }
+        }
+        let bad = sensors::SensorsOptions {
+            sensors: vec!["nonesuch".into()],
+            scale: 1.0,
+        };
+        assert_eq!(
+            sensors::spec(&s, &budget(800.0), &bad)
+                .unwrap_err()
+                .to_string(),
+            "chart.sensors[0]: \"nonesuch\" is not a preset; allowed: \"entered\" or a preset's id"
+        );
+    }
+
+    fn simulated(runs: usize, rotation: Scheme) -> (Scenario, Simulation, Output) {
+        let s = Scenario {
+            duration: 600.0,
+            ..Scenario::table2()
+        };
+        let sim = Simulation {
+            sample_rate: 20.0,
+            rotation,
+            noise: rotmod::sim::noise::Noise {
+                vrw: [1e-3; 3],
+                ..Default::default()
+            },
+            tilt: [0.0; 2],
+            seed: 3,
+            runs,
+            points: 200,
+            compare: vec![],
+        };
+        let out = rotmod::sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+            .unwrap()
+            .result;
+        (s, sim, out)
+    }
+
+    /// The result as the page hands it back: `{single: …}` or `{stats: …}`.
+    fn as_drawn(out: &Output) -> simulation::Simulated {
+        let (key, value) = match out {
+            Output::Single(one) => ("single", serde_json::to_value(one).unwrap()),
+            Output::MonteCarlo(st) => ("stats", serde_json::to_value(st).unwrap()),
+        };
+        serde_json::from_value(serde_json::json!({ key: value })).unwrap()
+    }
+
+    #[test]
+    fn the_simulation_chart_draws_the_run_beside_the_closed_form() {
+        let continuous = Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        };
+        let (s, sim, out) = simulated(20, continuous);
+        let Output::MonteCarlo(st) = &out else {
+            panic!("20 runs")
+        };
+        let opts = simulation::SimulationOptions {
+            quantity: Quantity::Position,
+            axis: 2,
+            log: false,
+            beside: true,
+            scale: 1.0,
+        };
+        let c = simulation::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
+        assert_eq!(c.title, "Position error, 20 runs");
+        let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "closed form z",
+                "fixed platform, closed form z",
+                "Monte Carlo mean z",
+                "5 % / 95 %",
+                "",
+                "mean ± 1σ (analytic)",
+                ""
+            ]
+        );
+        let exact = rotmod::curves(&s, 2001).unwrap();
+        assert_eq!(c.lines[0].v, exact.rotating.position[2]);
+        assert_eq!(c.lines[1].v, exact.fixed.position[2]);
+        assert_eq!(c.lines[2].v, st.curves.mean.position[2].v);
+        assert_eq!(c.lines[2].color, palette::hex(palette::ROTATING_Z));
+        // Another scheme: the closed form beside it is continuous rotation at
+        // the calculator's ω, named so; one run shows its path and band.
+        let (s, sim, out) = simulated(1, Scheme::Fixed);
+        let c = simulation::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
+        assert_eq!(c.title, "Position error, one sample path");
+        assert_eq!(c.lines[0].label, "continuous at 0.63 rad/s, closed form z");
+        assert_eq!(c.lines[2].label, "sample path z");
+        assert_eq!(c.lines[3].label, "±1σ (analytic, about the noiseless path)");
+        let bad = simulation::SimulationOptions { axis: 3, ..opts };
+        assert!(simulation::spec(&s, &sim, &as_drawn(&out), &bad)
+            .unwrap_err()
+            .to_string()
+            .starts_with("chart.axis: 3 is out of range"));
+    }
+
+    #[test]
+    fn the_scheme_bars_are_the_comparisons_horizontal_positions() {
+        let s = Scenario::table2();
+        let sim = Simulation {
+            sample_rate: 20.0,
+            rotation: Scheme::Fixed,
+            noise: Default::default(),
+            tilt: [0.0; 2],
+            seed: 1,
+            runs: 1,
+            points: 100,
+            compare: vec![Scheme::Continuous {
+                rate: 0.63,
+                acceleration: None,
+            }],
+        };
+        let rows = report::compare(&s, &sim, &mut |_, _| Control::Continue).unwrap();
+        let opts = schemes::SchemesOptions {
+            labels: vec!["yours".into(), "continuous".into()],
+            scale: 1.0,
+        };
+        let c = schemes::spec(&rows, &opts);
+        assert_eq!(
+            c.values,
+            [rows[0].horizontal.position, rows[1].horizontal.position]
+        );
+        assert!(c.values[0] > 100.0 * c.values[1], "fixed ≫ rotating");
+        assert!(schemes::svg(&rows, &opts, 600, 300)
+            .unwrap()
+            .contains("Position error at T by scheme"));
+    }
+}

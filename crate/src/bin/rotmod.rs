@@ -31,6 +31,8 @@ enum Command {
         /// Scenario file, or - for standard input.
         #[arg(default_value = "-", value_name = "FILE|-")]
         file: String,
+        #[arg(long, value_enum, default_value_t = PredictFormat::Json)]
+        format: PredictFormat,
     },
     /// Simulate at sensor rate: a scenario plus its "simulation" object (SI).
     Simulate {
@@ -66,6 +68,12 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Table2Format::Text)]
         format: Table2Format,
     },
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum PredictFormat {
+    Json,
+    Csv,
 }
 
 #[derive(Clone, Copy, PartialEq, ValueEnum)]
@@ -111,11 +119,15 @@ fn json<T: serde::Serialize>(value: &T) -> String {
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
-        Command::Predict { file } => {
+        Command::Predict { file, format } => {
             let text = read_input(&file)?;
             let scenario =
                 rotmod::Scenario::from_json(&text).map_err(|e| Failure::Input(e.to_string()))?;
-            Ok(json(&rotmod::predict(&scenario)) + "\n")
+            let p = rotmod::predict(&scenario);
+            Ok(match format {
+                PredictFormat::Json => json(&p) + "\n",
+                PredictFormat::Csv => rotmod::model::predict::csv(&p),
+            })
         }
         Command::Simulate { file, format } => {
             let text = read_input(&file)?;

@@ -20,7 +20,8 @@ pub struct SchemesOptions {
     pub scale: f64,
 }
 
-fn chart(rows: &[Compared], opts: &SchemesOptions) -> BarsChart {
+/// What the chart draws: its lines or bars, title and axes (the tests read it).
+pub fn spec(rows: &[Compared], opts: &SchemesOptions) -> BarsChart {
     BarsChart {
         title: "Position error at T by scheme".into(),
         quantity: Quantity::Position,
@@ -40,7 +41,7 @@ pub fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    draw_bars(root, &chart(rows, opts))
+    draw_bars(root, &spec(rows, opts))
 }
 
 pub fn svg(
@@ -49,6 +50,6 @@ pub fn svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = chart(rows, opts);
+    let c = spec(rows, opts);
     to_svg(width, height, |root| draw_bars(root, &c))
 }

@@ -28,7 +28,8 @@ pub struct SensorsOptions {
     pub scale: f64,
 }
 
-fn chart(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<BarsChart, Error> {
+/// What the chart draws: its lines or bars, title and axes (the tests read it).
+pub fn spec(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<BarsChart, Error> {
     if opts.sensors.len() * 2 > MAX_BARS {
         return Err(Error::field(
             "chart.sensors",
@@ -84,7 +85,7 @@ pub fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    draw_bars(root, &chart(s, req, opts)?)
+    draw_bars(root, &spec(s, req, opts)?)
 }
 
 pub fn svg(
@@ -94,6 +95,6 @@ pub fn svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = chart(s, req, opts)?;
+    let c = spec(s, req, opts)?;
     to_svg(width, height, |root| draw_bars(root, &c))
 }

@@ -201,7 +201,8 @@ fn q_column(series: &crate::Series, q: Quantity, axis: usize) -> &[f64] {
     }
 }
 
-fn chart(
+/// What the chart draws: its lines or bars, title and axes (the tests read it).
+pub fn spec(
     s: &Scenario,
     sim: &Simulation,
     result: &Simulated,
@@ -229,7 +230,7 @@ pub fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    draw_lines(root, &chart(s, sim, result, opts)?)
+    draw_lines(root, &spec(s, sim, result, opts)?)
 }
 
 /// The chart as an SVG document.
@@ -241,6 +242,6 @@ pub fn svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = chart(s, sim, result, opts)?;
+    let c = spec(s, sim, result, opts)?;
     to_svg(width, height, |root| draw_lines(root, &c).map(|_| ()))
 }

@@ -30,7 +30,8 @@ pub struct MarkerOptions {
 /// Rates on the chart.
 const POINTS: usize = 600;
 
-fn chart(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> Result<XyChart, Error> {
+/// What the chart draws: its lines or bars, title and axes (the tests read it).
+pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> Result<XyChart, Error> {
     let cap = req.max_rate;
     let w0 = (cap * 1e-4).max(1e-6);
     let axis = Axis::new(
@@ -88,7 +89,7 @@ pub fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    draw_xy(root, &chart(s, req, opts)?)
+    draw_xy(root, &spec(s, req, opts)?)
 }
 
 pub fn svg(
@@ -98,6 +99,6 @@ pub fn svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = chart(s, req, opts)?;
+    let c = spec(s, req, opts)?;
     to_svg(width, height, |root| draw_xy(root, &c))
 }

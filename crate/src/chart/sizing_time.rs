@@ -19,7 +19,8 @@ use crate::sizing::Requirement;
 /// Mission times on the chart.
 const POINTS: usize = 600;
 
-fn chart(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> XyChart {
+/// What the chart draws: its lines or bars, title and axes (the tests read it).
+pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> XyChart {
     let t_end = (2.0 * s.duration).max(opts.marker.unwrap_or(0.0) * 1.2);
     let (unit, name) = time_unit(t_end);
     let ts: Vec<f64> = (0..POINTS)
@@ -71,7 +72,7 @@ pub fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    draw_xy(root, &chart(s, req, opts))
+    draw_xy(root, &spec(s, req, opts))
 }
 
 pub fn svg(
@@ -81,6 +82,6 @@ pub fn svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = chart(s, req, opts);
+    let c = spec(s, req, opts);
     to_svg(width, height, |root| draw_xy(root, &c))
 }
