@@ -110,6 +110,17 @@ fn sizing_input(value: &JsValue) -> Result<(Scenario, Requirement), JsError> {
     crate::sizing::from_value(v).map_err(js_error)
 }
 
+/// A sizing chart's input and options, read, then drawn (or written) by `f`.
+fn sizing_chart<O: serde::de::DeserializeOwned, R>(
+    input: &JsValue,
+    options: &JsValue,
+    f: impl FnOnce(&Scenario, &Requirement, &O) -> Result<R, Error>,
+) -> Result<R, JsError> {
+    let (s, req) = sizing_input(input)?;
+    let opts: O = from_js(options, "chart")?;
+    f(&s, &req, &opts).map_err(js_error)
+}
+
 /// A chart's options (or a result to draw) from JS; `what` names it in errors.
 fn from_js<T: serde::de::DeserializeOwned>(value: &JsValue, what: &str) -> Result<T, JsError> {
     let v = json_value(value, &format!("{what} must be a plain object"))?;
@@ -164,10 +175,12 @@ fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> Control + '_
     }
 }
 
-fn area(canvas: HtmlCanvasElement) -> Result<DrawingArea<Canvas, plotters::coord::Shift>, JsError> {
-    Ok(Canvas::new(canvas)
-        .ok_or_else(|| js_error(Error::Draw("the canvas has no 2D context".into())))?
-        .into_drawing_area())
+fn area(canvas: HtmlCanvasElement) -> Result<DrawingArea<Canvas, plotters::coord::Shift>, Error> {
+    Ok(canvas_backend(canvas)?.into_drawing_area())
+}
+
+fn canvas_backend(canvas: HtmlCanvasElement) -> Result<Canvas, Error> {
+    Canvas::new(canvas).ok_or_else(|| Error::Draw("the canvas has no 2D context".into()))
 }
 
 // --- the calculator ---------------------------------------------------------
@@ -246,7 +259,7 @@ pub fn draw_chart(
 ) -> Result<JsValue, JsError> {
     let s = scenario(&scenario_js)?;
     let opts: chart::calculator::ChartOptions = from_js(&options, "chart")?;
-    to_js(&chart::calculator::draw(&area(canvas)?, &s, &opts).map_err(js_error)?)
+    to_js(&chart::calculator::draw(&area(canvas).map_err(js_error)?, &s, &opts).map_err(js_error)?)
 }
 
 /// `chartSvg(scenario, options, width, height)`: the same chart as SVG text.
@@ -360,7 +373,10 @@ pub fn draw_simulation(
     let (s, sim, _) = simulation_input(&input)?;
     let result: chart::simulation::Simulated = result_from_js(result, "result")?;
     let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
-    to_js(&chart::simulation::draw(&area(canvas)?, &s, &sim, &result, &opts).map_err(js_error)?)
+    to_js(
+        &chart::simulation::draw(&area(canvas).map_err(js_error)?, &s, &sim, &result, &opts)
+            .map_err(js_error)?,
+    )
 }
 
 /// `simulationSvg(input, result, options, width, height)`: the same as SVG text.
@@ -388,7 +404,7 @@ pub fn draw_schemes(
 ) -> Result<(), JsError> {
     let rows: Vec<crate::sim::report::Compared> = from_js(&rows, "comparison")?;
     let opts: chart::schemes::SchemesOptions = from_js(&options, "chart")?;
-    chart::schemes::draw(&area(canvas)?, &rows, &opts).map_err(js_error)
+    chart::schemes::draw(&area(canvas).map_err(js_error)?, &rows, &opts).map_err(js_error)
 }
 
 /// `schemesSvg(comparison, options, width, height)`: the same as SVG text.
@@ -469,9 +485,9 @@ pub fn draw_sizing_rate(
     input: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
-    chart::sizing_rate::draw(&area(canvas)?, &s, &req, &opts).map_err(js_error)
+    sizing_chart(&input, &options, |s, req, opts| {
+        chart::sizing_rate::draw(&area(canvas)?, s, req, opts)
+    })
 }
 
 /// `sizingRateSvg(input, options, width, height)`.
@@ -482,9 +498,9 @@ pub fn sizing_rate_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
-    chart::sizing_rate::svg(&s, &req, &opts, width, height).map_err(js_error)
+    sizing_chart(&input, &options, |s, req, opts| {
+        chart::sizing_rate::svg(s, req, opts, width, height)
+    })
 }
 
 /// `drawSizingTime(canvas, {…scenario, requirement}, {marker, scale})`: the
@@ -495,9 +511,9 @@ pub fn draw_sizing_time(
     input: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
-    chart::sizing_time::draw(&area(canvas)?, &s, &req, &opts).map_err(js_error)
+    sizing_chart(&input, &options, |s, req, opts| {
+        chart::sizing_time::draw(&area(canvas)?, s, req, opts)
+    })
 }
 
 /// `sizingTimeSvg(input, options, width, height)`.
@@ -508,9 +524,9 @@ pub fn sizing_time_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let opts: chart::sizing_rate::MarkerOptions = from_js(&options, "chart")?;
-    chart::sizing_time::svg(&s, &req, &opts, width, height).map_err(js_error)
+    sizing_chart(&input, &options, |s, req, opts| {
+        chart::sizing_time::svg(s, req, opts, width, height)
+    })
 }
 
 /// `drawSizingHeatmap(canvas, {…scenario, requirement}, scale)`: the (ω, T)
@@ -525,8 +541,7 @@ pub fn draw_sizing_heatmap(
 ) -> Result<JsValue, JsError> {
     use wasm_bindgen::Clamped;
     let (s, req) = sizing_input(&input)?;
-    let backend = Canvas::new(canvas)
-        .ok_or_else(|| js_error(Error::Draw("the canvas has no 2D context".into())))?;
+    let backend = canvas_backend(canvas).map_err(js_error)?;
     let ctx = backend.context().clone();
     let mut paint = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| -> Result<(), Error> {
         let cannot = |_| Error::Draw("cannot paint the heat map's cells".to_string());
@@ -560,9 +575,9 @@ pub fn draw_sensors(
     input: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let opts: chart::sensors::SensorsOptions = from_js(&options, "chart")?;
-    chart::sensors::draw(&area(canvas)?, &s, &req, &opts).map_err(js_error)
+    sizing_chart(&input, &options, |s, req, opts| {
+        chart::sensors::draw(&area(canvas)?, s, req, opts)
+    })
 }
 
 /// `sensorsSvg(input, options, width, height)`.
@@ -573,7 +588,7 @@ pub fn sensors_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let opts: chart::sensors::SensorsOptions = from_js(&options, "chart")?;
-    chart::sensors::svg(&s, &req, &opts, width, height).map_err(js_error)
+    sizing_chart(&input, &options, |s, req, opts| {
+        chart::sensors::svg(s, req, opts, width, height)
+    })
 }
