@@ -10,6 +10,7 @@ import { SimulationPanel, applyNoisePreset, simFromLink, applySimSettings, simSe
 import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
 import { $, notice, errorText } from './dom.js';
+import { useTimeUnits } from './units.js';
 
 async function start() {
   const params = new URLSearchParams(window.location.search);
@@ -23,6 +24,7 @@ async function start() {
     return;
   }
 
+  useTimeUnits(engine.timeUnits());
   const presets = engine.presets();
   let state = defaultState();
   const link = fromLink(window.location.hash);

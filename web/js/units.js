@@ -107,12 +107,14 @@ const DISPLAY = {
     { unit: 'mg', si: 1e-3 * G0, from: 1e-3 * G0 },
     { unit: 'm/s²', si: 1, from: 1 },
   ],
-  time: [
-    { unit: 's', si: 1, from: 0 },
-    { unit: 'min', si: 60, from: 120 },
-    { unit: 'h', si: 3600, from: 3 * 3600 },
-  ],
+  // The library's rule (`timeUnits()`), set at boot by `useTimeUnits`.
+  time: [{ unit: 's', si: 1, from: 0 }],
 };
+
+// Shows times as the library's charts do: `units` is its `timeUnits()`.
+export function useTimeUnits(units) {
+  DISPLAY.time = units.map((u) => ({ unit: u.name, si: u.seconds, from: u.from }));
+}
 
 export function displayUnit(quantity, magnitude) {
   const steps = DISPLAY[quantity];

@@ -5,14 +5,41 @@
 /// The display unit of a time axis reaching `duration` (s): its length in
 /// seconds and its name. s below 2 min, min below 3 h, then h.
 pub fn time_unit(duration: f64) -> (f64, &'static str) {
-    if duration < 120.0 {
-        (1.0, "s")
-    } else if duration < 3.0 * 3600.0 {
-        (60.0, "min")
-    } else {
-        (3600.0, "h")
-    }
+    let u = TIME_UNITS
+        .iter()
+        .rev()
+        .find(|u| duration >= u.from)
+        .unwrap_or(&TIME_UNITS[0]);
+    (u.seconds, u.name)
 }
+
+/// A display unit of time and the magnitude (s) from which it is used.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TimeUnit {
+    pub name: &'static str,
+    pub seconds: f64,
+    pub from: f64,
+}
+
+/// The one rule for showing a time, on the charts' axes and in the page's
+/// text (the facade's `timeUnits()`): s below 2 min, min below 3 h, then h.
+pub const TIME_UNITS: [TimeUnit; 3] = [
+    TimeUnit {
+        name: "s",
+        seconds: 1.0,
+        from: 0.0,
+    },
+    TimeUnit {
+        name: "min",
+        seconds: 60.0,
+        from: 120.0,
+    },
+    TimeUnit {
+        name: "h",
+        seconds: 3600.0,
+        from: 3.0 * 3600.0,
+    },
+];
 
 /// The display unit of a position axis whose largest magnitude is `peak`
 /// (m): its scale from metres and the axis label.

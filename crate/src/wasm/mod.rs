@@ -199,6 +199,13 @@ pub fn prediction_csv(scenario_js: JsValue) -> Result<String, JsError> {
     )?)))
 }
 
+/// `timeUnits()`: how a time is shown, `[{name, seconds, from}]` (the
+/// charts' rule, for the page's text).
+#[wasm_bindgen(js_name = timeUnits)]
+pub fn time_units() -> Result<JsValue, JsError> {
+    to_js(&chart::axes::TIME_UNITS)
+}
+
 /// `table2()`: the rows of `rotmod table2 --format json`.
 #[wasm_bindgen]
 pub fn table2() -> Result<JsValue, JsError> {
