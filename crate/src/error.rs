@@ -61,7 +61,7 @@ impl Error {
 
 /// Parses JSON text into T, with the text's line and column for syntax
 /// errors and the field's path for the rest.
-pub(crate) fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Error> {
+pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Error> {
     let de = &mut serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(de).map_err(Error::from_json)
 }

@@ -423,3 +423,46 @@ fn a_closed_pipe_ends_the_command_quietly() {
     assert!(out.status.success(), "{:?}", out.status);
     assert_eq!(String::from_utf8_lossy(&out.stderr), "");
 }
+
+/// `predict` with `ins`: the INS section beside the open-loop numbers, the
+/// golden the WASM test compares with; bad `ins` input exits 2 naming the field.
+#[test]
+fn predict_with_ins_adds_the_ins_section() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/wasm/");
+    let input = std::fs::read_to_string(format!("{dir}ins_input.json")).unwrap();
+    let out = stdout_of(&["predict"], &input);
+    let path = format!("{dir}ins_prediction.json");
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, &out).unwrap();
+    }
+    let golden: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let now: Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
+    let ins = &now["ins"];
+    for key in [
+        "rotating",
+        "fixed",
+        "by_source",
+        "improvement",
+        "schuler_period",
+        "warnings",
+    ] {
+        assert!(!ins[key].is_null(), "ins.{key}");
+    }
+    assert!(
+        ins["fixed"]["horizontal"].as_f64().unwrap()
+            > 10.0 * ins["rotating"]["horizontal"].as_f64().unwrap()
+    );
+    assert_eq!(ins["warnings"], serde_json::json!([]));
+    // The open-loop numbers are as without `ins`.
+    let plain: Value = serde_json::from_slice(&stdout_of(&["predict"], TABLE2)).unwrap();
+    assert!(plain.get("ins").is_none());
+    rotmod()
+        .arg("predict")
+        .write_stdin(TABLE2.replace("\"duration\"", "\"ins\": {\"latitude\": 9}, \"duration\""))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::starts_with(
+            "rotmod: ins.latitude: 9 is out of range; allowed: |value| ≤ 1.5 rad",
+        ));
+}

@@ -26,6 +26,11 @@ fn to_json(v: &JsValue) -> Value {
 /// Every number equal to 1e-13 relative (WASM's libm may differ from glibc
 /// in the last ulp of a sine); every key and null in the same place.
 fn same(a: &Value, b: &Value, path: &str) {
+    within(a, b, path, 1e-13)
+}
+
+/// `same` to `tol` relative.
+fn within(a: &Value, b: &Value, path: &str, tol: f64) {
     match (a, b) {
         (Value::Object(x), Value::Object(y)) => {
             assert_eq!(
@@ -34,19 +39,19 @@ fn same(a: &Value, b: &Value, path: &str) {
                 "keys at {path}"
             );
             for (k, v) in x {
-                same(v, &y[k], &format!("{path}.{k}"));
+                within(v, &y[k], &format!("{path}.{k}"), tol);
             }
         }
         (Value::Array(x), Value::Array(y)) => {
             assert_eq!(x.len(), y.len(), "length at {path}");
             for (i, (p, q)) in x.iter().zip(y).enumerate() {
-                same(p, q, &format!("{path}[{i}]"));
+                within(p, q, &format!("{path}[{i}]"), tol);
             }
         }
         (Value::Number(x), Value::Number(y)) => {
             let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
             assert!(
-                (x - y).abs() <= 1e-13 * x.abs().max(y.abs()),
+                (x - y).abs() <= tol * x.abs().max(y.abs()),
                 "{path}: {x} vs {y}"
             );
         }
@@ -65,6 +70,24 @@ fn predict_returns_the_native_numbers_for_table2() {
     assert!(
         (vx + 0.0277).abs() < 5e-5 && (sz - 197.2).abs() < 0.05,
         "{vx} {sz}"
+    );
+}
+
+/// Written by the native `rotmod predict` of ins_input.json (crate/tests/cli.rs).
+const INS_INPUT: &str = include_str!("ins_input.json");
+const INS_NATIVE: &str = include_str!("ins_prediction.json");
+
+#[wasm_bindgen_test]
+fn predict_with_ins_returns_the_native_ins_section() {
+    let got = to_json(&wasm::predict(js(INS_INPUT)).unwrap());
+    let native: Value = serde_json::from_str(INS_NATIVE).unwrap();
+    // 1e-12: the matrix exponential sums many products of libm's sines.
+    within(&got, &native, "prediction", 1e-12);
+    assert!(got["ins"]["fixed"]["horizontal"].as_f64().unwrap() > 1e4);
+    let bad = INS_INPUT.replace("\"latitude\": 0.88", "\"latitude\": 9");
+    assert_eq!(
+        thrown(wasm::predict(js(&bad))),
+        "ins.latitude: 9 is out of range; allowed: |value| ≤ 1.5 rad"
     );
 }
 

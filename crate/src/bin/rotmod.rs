@@ -121,9 +121,11 @@ fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
-            let scenario =
-                rotmod::Scenario::from_json(&text).map_err(|e| Failure::Input(e.to_string()))?;
-            let p = rotmod::predict(&scenario);
+            let input = |e: rotmod::Error| Failure::Input(e.to_string());
+            let (scenario, ins) =
+                rotmod::model::ins::split(rotmod::error::parse_json(&text).map_err(input)?)
+                    .map_err(input)?;
+            let p = rotmod::model::predict::predict_with(&scenario, ins.as_ref());
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
                 PredictFormat::Csv => rotmod::model::predict::csv(&p),

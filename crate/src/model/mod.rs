@@ -3,6 +3,7 @@
 //! - [`nav`]: the error vectors every model reports;
 //! - [`rotation`]: frames and the error integrand δA of the open-loop model;
 //! - [`closed_form`]: its exact V(T), S(T), by source;
+//! - [`ins`]: the INS error model (Schuler loop, Earth rate, gyros, alignment), exact;
 //! - [`paper`]: the paper's printed formulas, misprints and all;
 //! - [`predict`]: a whole prediction at T (fixed beside rotating, peaks,
 //!   breakdown, residual bias) and curves;
@@ -12,6 +13,7 @@
 //! The maths is in docs/open-loop.md; every quantity is SI.
 
 pub mod closed_form;
+pub mod ins;
 pub mod nav;
 pub mod paper;
 pub mod predict;

@@ -66,6 +66,9 @@ pub struct Prediction {
     /// Which source dominates the rotating horizontal position error at T;
     /// `None` when every source leaves zero.
     pub shares: Option<Shares>,
+    /// The INS model's answer (docs/ins.md), when the scenario has `ins`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ins: Option<super::ins::InsPrediction>,
 }
 
 /// Each source's own horizontal position error at T (rotating) as a share
@@ -99,7 +102,15 @@ fn ratio(fixed: f64, rotating: f64) -> Option<f64> {
     (rotating != 0.0 && r.is_finite()).then_some(r)
 }
 
-/// The full prediction for a validated scenario.
+/// The full prediction, with the INS model's beside it when given.
+pub fn predict_with(s: &Scenario, ins: Option<&super::ins::Ins>) -> Prediction {
+    Prediction {
+        ins: ins.map(|i| super::ins::predict(s, i)),
+        ..predict(s)
+    }
+}
+
+/// The full prediction for a validated scenario (the open-loop model).
 pub fn predict(s: &Scenario) -> Prediction {
     let t = s.duration;
     let rot = closed_form::by_source(s, t);
@@ -126,6 +137,7 @@ pub fn predict(s: &Scenario) -> Prediction {
             position: ratio(horizontal(&fixed.position), horizontal(&rotating.position)),
         },
         shares: Shares::of(&rot),
+        ins: None,
     }
 }
 

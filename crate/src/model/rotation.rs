@@ -186,6 +186,15 @@ impl Harmonics {
         h[0] + h[1] * c + h[2] * s + h[3] * c2 + h[4] * s2
     }
 
+    /// `[mean, cos θ, sin θ, cos 2θ, sin 2θ]` coefficients.
+    pub fn coefficients(&self) -> [Vector3<f64>; 5] {
+        if self.zero {
+            [Vector3::zeros(); 5]
+        } else {
+            self.h
+        }
+    }
+
     /// The mean coefficient: the part of δA no rotation about y modulates.
     pub fn mean(&self) -> Vector3<f64> {
         self.h[0]

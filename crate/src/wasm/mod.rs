@@ -185,10 +185,16 @@ fn canvas_backend(canvas: HtmlCanvasElement) -> Result<Canvas, Error> {
 
 // --- the calculator ---------------------------------------------------------
 
-/// `predict(scenario)`: the prediction object, as `rotmod predict` prints it.
+/// `predict(scenario)`: the prediction object, as `rotmod predict` prints
+/// it (with its `ins` section when the scenario has `ins`).
 #[wasm_bindgen]
 pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
-    to_js(&crate::predict(&scenario(&scenario_js)?))
+    let v = json_value(
+        &scenario_js,
+        "the scenario must be a plain object of numbers",
+    )?;
+    let (s, ins) = crate::model::ins::split(v).map_err(js_error)?;
+    to_js(&crate::model::predict::predict_with(&s, ins.as_ref()))
 }
 
 /// `predictionCsv(scenario)`: the prediction as `rotmod predict --format csv` prints it.

@@ -1,0 +1,749 @@
+//! The INS error model (docs/ins.md): the navigator's own error dynamics —
+//! the Schuler loop, the Earth rate, gyro errors and alignment — driven by
+//! the accelerometer and gyro errors of a platform turning about the
+//! vertical. Beside the open-loop model, never instead of it.
+//!
+//! Frames (docs/ins.md §1): the instrument frame П has y up and x, z level;
+//! at heading ψ its x points at azimuth ψ and z at ψ + 90°, so a level
+//! vector maps to north and east as `N = cos ψ·v_x − sin ψ·v_z`,
+//! `E = sin ψ·v_x + cos ψ·v_z`, and `D = −v_y`. The Earth rate in П is
+//! `Ω^П = (Ω cos L cos ψ, Ω sin L, −Ω cos L sin ψ)`.
+//!
+//! Forcing (§2): the accelerometers' δA(θ) of the complete open-loop model
+//! with A = (0, g, 0), and the gyros'
+//! `δΩ(θ) = Ĉᵀ·(C·Ω^П + G·(C·Ω^П − θ̇·ŷ) + G0) − Ω^П`, G = G1 + Gα: the
+//! same form as δA with K → G, K0 → G0 − θ̇·G·ŷ, A → Ω^П, so both are the
+//! degree-2 trigonometric polynomials in θ of `rotation::Integrand`.
+//!
+//! Dynamics (§3), state x = (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N, δr_E):
+//!
+//! ```text
+//! φ̇_N = −Ω sin L·φ_E + δv_E/R − Ω sin L·δr_N/R − δω_N
+//! φ̇_E =  Ω sin L·φ_N + Ω cos L·φ_D − δv_N/R − δω_E
+//! φ̇_D = −Ω cos L·φ_E − tan L·δv_E/R − Ω cos L·δr_N/R − δω_D
+//! δv̇_N =  g·φ_E − 2Ω sin L·δv_E + δf_N
+//! δv̇_E = −g·φ_N + 2Ω sin L·δv_N + δf_E
+//! δṙ_N = δv_N,  δṙ_E = δv_E
+//! ```
+//!
+//! Exact solution (§4): on a constant-rate stretch the forcing is
+//! `H·z(t)` with `z = (1, cos θ, sin θ, cos 2θ, sin 2θ)`, `ż = W·z`, so
+//! `(x, z)` obeys a time-invariant linear system and x(T) is one matrix
+//! exponential. It is taken in scaled variables — velocity in units of
+//! √(gR), position in units of R — where every entry of the dynamics is a
+//! rate of the order of the Schuler, Earth or platform rate, so scaling
+//! and squaring sees a well-balanced matrix. Units: SI (rad, m/s, m, s).
+
+use nalgebra::{SMatrix, SVector, Vector3};
+use serde::{Deserialize, Serialize};
+
+use super::rotation::{Integrand, UPRIGHT};
+use crate::error::Error;
+use crate::scenario::{Misalignment, Model, Scenario};
+
+/// The Earth's rotation rate (rad/s) and mean radius (m), the defaults.
+pub const EARTH_RATE: f64 = 7.292115e-5;
+pub const EARTH_RADIUS: f64 = 6_371_000.0;
+
+/// The largest attitude error (rad) the small-angle model is trusted at.
+pub const SMALL_ANGLE: f64 = 0.05;
+
+/// The `ins` object of a scenario, as it arrives.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawIns {
+    latitude: Option<f64>,
+    #[serde(default)]
+    heading: f64,
+    #[serde(default)]
+    gyro: RawGyro,
+    #[serde(default)]
+    initial: RawInitial,
+    earth_rate: Option<f64>,
+    radius: Option<f64>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct RawGyro {
+    bias: [f64; 3],
+    scale_factor: [f64; 3],
+    misalignment: Misalignment,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawInitial {
+    attitude: Option<[f64; 3]>,
+    velocity: Option<[f64; 2]>,
+    position: Option<[f64; 2]>,
+    alignment: Option<Alignment>,
+}
+
+/// How the navigator starts (docs/ins.md §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Alignment {
+    /// Zero initial errors.
+    None,
+    /// Self-aligned with the platform held at θ = 0, then the scheme starts.
+    Static,
+    /// Self-aligned while turning at the mission's rate.
+    Rotating,
+}
+
+/// The initial errors, given or left by an alignment.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Initial {
+    Given {
+        /// φ_N, φ_E, φ_D (rad).
+        attitude: Vector3<f64>,
+        /// δv_N, δv_E (m/s).
+        velocity: [f64; 2],
+        /// δr_N, δr_E (m).
+        position: [f64; 2],
+    },
+    Aligned(Alignment),
+}
+
+/// The gyro triad's errors, platform frame (as the accelerometers').
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Gyro {
+    /// G0 (rad/s).
+    pub bias: Vector3<f64>,
+    /// G1's diagonal (—).
+    pub scale_factor: Vector3<f64>,
+    /// Gα (rad), axis i toward j.
+    pub misalignment: Misalignment,
+}
+
+/// The INS settings, validated (module doc for the symbols).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Ins {
+    /// L (rad), north positive.
+    pub latitude: f64,
+    /// ψ (rad), clockwise from north.
+    pub heading: f64,
+    pub gyro: Gyro,
+    pub initial: Initial,
+    /// Ω (rad/s).
+    pub earth_rate: f64,
+    /// R (m); 1e30 switches the Schuler loop off.
+    pub radius: f64,
+}
+
+fn check(path: &str, v: f64, ok: impl Fn(f64) -> bool, allowed: &str) -> Result<f64, Error> {
+    if v.is_finite() && ok(v) {
+        Ok(v)
+    } else {
+        Err(Error::field(
+            path,
+            format!("{v} is out of range; allowed: {allowed}"),
+        ))
+    }
+}
+
+fn check3(path: &str, v: [f64; 3], max: f64, unit: &str) -> Result<Vector3<f64>, Error> {
+    let mut out = Vector3::zeros();
+    for i in 0..3 {
+        out[i] = check(
+            &format!("{path}[{i}]"),
+            v[i],
+            |x| x.abs() <= max,
+            &format!("|value| ≤ {max:e} {unit}"),
+        )?;
+    }
+    Ok(out)
+}
+
+impl RawIns {
+    fn validate(self, s: &Scenario) -> Result<Ins, Error> {
+        let latitude = match self.latitude {
+            Some(l) => check("ins.latitude", l, |x| x.abs() <= 1.5, "|value| ≤ 1.5 rad")?,
+            None => {
+                return Err(Error::field(
+                    "ins.latitude",
+                    "is required; allowed: |value| ≤ 1.5 rad".into(),
+                ))
+            }
+        };
+        let heading = check(
+            "ins.heading",
+            self.heading,
+            |x| x.abs() <= std::f64::consts::TAU,
+            "|value| ≤ 2π rad",
+        )?;
+        let m = self.gyro.misalignment;
+        let angle = |name: &str, v: f64| {
+            check(
+                &format!("ins.gyro.misalignment.{name}"),
+                v,
+                |x| x.abs() <= 1.0,
+                "|value| ≤ 1 rad",
+            )
+        };
+        let gyro = Gyro {
+            bias: check3("ins.gyro.bias", self.gyro.bias, 0.1, "rad/s")?,
+            scale_factor: check3(
+                "ins.gyro.scale_factor",
+                self.gyro.scale_factor,
+                1.0,
+                "(dimensionless)",
+            )?,
+            misalignment: Misalignment {
+                xy: angle("xy", m.xy)?,
+                xz: angle("xz", m.xz)?,
+                yx: angle("yx", m.yx)?,
+                yz: angle("yz", m.yz)?,
+                zx: angle("zx", m.zx)?,
+                zy: angle("zy", m.zy)?,
+            },
+        };
+        let earth_rate = check(
+            "ins.earth_rate",
+            self.earth_rate.unwrap_or(EARTH_RATE),
+            |x| (0.0..=1e-2).contains(&x),
+            "0 ≤ value ≤ 1e-2 rad/s",
+        )?;
+        let radius = check(
+            "ins.radius",
+            self.radius.unwrap_or(EARTH_RADIUS),
+            |x| (1e3..=1e30).contains(&x),
+            "1e3 ≤ value ≤ 1e30 m",
+        )?;
+        let r = self.initial;
+        let given = r.attitude.is_some() || r.velocity.is_some() || r.position.is_some();
+        let initial = match (r.alignment, given) {
+            (Some(_), true) => {
+                return Err(Error::field(
+                    "ins.initial",
+                    "either attitude, velocity and position, or an alignment; not both".into(),
+                ))
+            }
+            (Some(a), false) => Initial::Aligned(a),
+            (None, _) => {
+                let two =
+                    |path: &str, v: [f64; 2], max: f64, unit: &str| -> Result<[f64; 2], Error> {
+                        let w = check3(path, [v[0], v[1], 0.0], max, unit)?;
+                        Ok([w.x, w.y])
+                    };
+                Initial::Given {
+                    attitude: check3(
+                        "ins.initial.attitude",
+                        r.attitude.unwrap_or([0.0; 3]),
+                        0.5,
+                        "rad",
+                    )?,
+                    velocity: two(
+                        "ins.initial.velocity",
+                        r.velocity.unwrap_or([0.0; 2]),
+                        1e3,
+                        "m/s",
+                    )?,
+                    position: two(
+                        "ins.initial.position",
+                        r.position.unwrap_or([0.0; 2]),
+                        1e7,
+                        "m",
+                    )?,
+                }
+            }
+        };
+        if let Initial::Aligned(Alignment::Static | Alignment::Rotating) = initial {
+            if earth_rate == 0.0 {
+                return Err(Error::field(
+                    "ins.earth_rate",
+                    "0 is out of range for an alignment; allowed: > 0 rad/s (gyrocompassing needs the Earth rate)".into(),
+                ));
+            }
+        }
+        let a = s.specific_force;
+        for (i, v) in [(0, a.x), (2, a.z)] {
+            if v != 0.0 {
+                return Err(Error::field(
+                    &format!("specific_force[{i}]"),
+                    format!("{v} is out of range with `ins`; allowed: 0 (the INS model is level: A = (0, g, 0))"),
+                ));
+            }
+        }
+        if a.y <= 0.0 {
+            return Err(Error::field(
+                "specific_force[1]",
+                format!(
+                    "{} is out of range with `ins`; allowed: > 0 m/s² (g, up)",
+                    a.y
+                ),
+            ));
+        }
+        Ok(Ins {
+            latitude,
+            heading,
+            gyro,
+            initial,
+            earth_rate,
+            radius,
+        })
+    }
+}
+
+/// A scenario document that may carry `ins`: the scenario, and the INS
+/// settings when present (checked against the scenario: level specific force).
+pub fn split(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error> {
+    let serde_json::Value::Object(mut fields) = value else {
+        return Scenario::from_value(value).map(|s| (s, None));
+    };
+    let raw = fields.remove("ins");
+    let s = Scenario::from_value(serde_json::Value::Object(fields))?;
+    let ins = match raw {
+        None => None,
+        Some(v) => Some(crate::error::from_value::<RawIns>(v, "ins")?.validate(&s)?),
+    };
+    Ok((s, ins))
+}
+
+/// State size and the forcing's: (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N, δr_E)
+/// and (δf_N, δf_E, δω_N, δω_E, δω_D).
+pub const STATE: usize = 7;
+pub const FORCING: usize = 5;
+/// The harmonics z = (1, cos θ, sin θ, cos 2θ, sin 2θ).
+const HARMONICS: usize = 5;
+/// State and harmonics together.
+const AUGMENTED: usize = STATE + HARMONICS;
+
+pub type State = SVector<f64, STATE>;
+type Forcing = SVector<f64, FORCING>;
+
+/// The pieces of the model that do not change along a mission.
+#[derive(Debug, Clone)]
+pub struct Dynamics {
+    ins: Ins,
+    g: f64,
+    /// √(gR): the velocity unit of the scaled state.
+    v_unit: f64,
+    /// The scaled dynamics F (module doc).
+    f: SMatrix<f64, STATE, STATE>,
+    /// Whether Δφ misrotates the Earth rate (off to split out a source).
+    angle_error_on: bool,
+}
+
+impl Dynamics {
+    pub fn new(s: &Scenario, ins: &Ins) -> Dynamics {
+        let g = s.specific_force.y;
+        let (r, w) = (ins.radius, ins.earth_rate);
+        let (sl, cl) = ins.latitude.sin_cos();
+        let ws = (g / r).sqrt();
+        let mut f = SMatrix::<f64, STATE, STATE>::zeros();
+        // φ_N, φ_E, φ_D, v_N/√(gR), v_E/√(gR), r_N/R, r_E/R.
+        f[(0, 1)] = -w * sl;
+        f[(0, 4)] = ws;
+        f[(0, 5)] = -w * sl;
+        f[(1, 0)] = w * sl;
+        f[(1, 2)] = w * cl;
+        f[(1, 3)] = -ws;
+        f[(2, 1)] = -w * cl;
+        f[(2, 4)] = -ins.latitude.tan() * ws;
+        f[(2, 5)] = -w * cl;
+        f[(3, 1)] = ws;
+        f[(3, 4)] = -2.0 * w * sl;
+        f[(4, 0)] = -ws;
+        f[(4, 3)] = 2.0 * w * sl;
+        f[(5, 3)] = ws;
+        f[(6, 4)] = ws;
+        Dynamics {
+            ins: *ins,
+            g,
+            v_unit: (g * r).sqrt(),
+            f,
+            angle_error_on: true,
+        }
+    }
+
+    /// The Schuler period 2π·√(R/g) (s).
+    pub fn schuler_period(&self) -> f64 {
+        std::f64::consts::TAU * (self.ins.radius / self.g).sqrt()
+    }
+
+    /// The Earth rate in the instrument frame (module doc).
+    pub fn earth_rate_instrument(&self) -> Vector3<f64> {
+        let i = &self.ins;
+        let (sl, cl) = i.latitude.sin_cos();
+        let (sp, cp) = i.heading.sin_cos();
+        i.earth_rate * Vector3::new(cl * cp, sl, -cl * sp)
+    }
+
+    /// The gyros' error as an open-loop scenario of the same form as the
+    /// accelerometers' (module doc), for a platform turning at `rate`.
+    fn gyro_scenario(&self, s: &Scenario, rate: f64) -> Scenario {
+        let g = &self.ins.gyro;
+        let m = g.misalignment;
+        // G·ŷ: the column of the rotation axis.
+        let g_y = Vector3::new(m.xy, g.scale_factor.y, m.zy);
+        Scenario {
+            bias: g.bias - g_y * rate,
+            scale_factor: g.scale_factor,
+            misalignment: m,
+            specific_force: self.earth_rate_instrument(),
+            model: if self.angle_error_on {
+                Model::Complete
+            } else {
+                Model::Paper17
+            },
+            ..s.clone()
+        }
+    }
+
+    /// The forcing's harmonic coefficients, `FORCING × HARMONICS`, on a
+    /// platform turning at `rate`. The accelerometers' δA is the complete
+    /// model's (`predict` passes the scenario so; splitting out the sources
+    /// turns its angle term off with paper17).
+    pub fn forcing_harmonics(&self, s: &Scenario, rate: f64) -> SMatrix<f64, FORCING, HARMONICS> {
+        let acc = Integrand::new(s, UPRIGHT).harmonics().coefficients();
+        let gyro = Integrand::new(&self.gyro_scenario(s, rate), UPRIGHT)
+            .harmonics()
+            .coefficients();
+        let mut h = SMatrix::<f64, FORCING, HARMONICS>::zeros();
+        for k in 0..HARMONICS {
+            h.set_column(k, &self.to_navigation(&acc[k], &gyro[k]));
+        }
+        h
+    }
+
+    /// (δf_N, δf_E, δω_N, δω_E, δω_D) from δA and δΩ in the instrument frame.
+    pub fn to_navigation(&self, acc: &Vector3<f64>, gyro: &Vector3<f64>) -> Forcing {
+        let (sp, cp) = self.ins.heading.sin_cos();
+        Forcing::from([
+            cp * acc.x - sp * acc.z,
+            sp * acc.x + cp * acc.z,
+            cp * gyro.x - sp * gyro.z,
+            sp * gyro.x + cp * gyro.z,
+            -gyro.y,
+        ])
+    }
+
+    /// The initial state (SI) the scenario's `initial` gives, for a mission
+    /// turning at `rate` (the rotating alignment averages over a turn).
+    pub fn initial(&self, s: &Scenario, rate: f64) -> State {
+        let i = &self.ins;
+        match i.initial {
+            Initial::Given {
+                attitude,
+                velocity,
+                position,
+            } => State::from([
+                attitude.x,
+                attitude.y,
+                attitude.z,
+                velocity[0],
+                velocity[1],
+                position[0],
+                position[1],
+            ]),
+            Initial::Aligned(Alignment::None) => State::zeros(),
+            Initial::Aligned(a) => {
+                // The forcing the alignment sees: at θ = 0 and at rest
+                // (static, and any fixed platform), or its mean over a turn.
+                let s = &Scenario {
+                    model: Model::Complete,
+                    ..s.clone()
+                };
+                let u = if a == Alignment::Rotating && rate != 0.0 {
+                    self.forcing_harmonics(s, rate).column(0).into_owned()
+                } else {
+                    self.forcing_harmonics(s, 0.0) * z_at(0.0)
+                };
+                let (sl, cl) = i.latitude.sin_cos();
+                let phi_n = u[1] / self.g;
+                let phi_e = -u[0] / self.g;
+                let phi_d = (u[3] - i.earth_rate * sl * phi_n) / (i.earth_rate * cl);
+                State::from([phi_n, phi_e, phi_d, 0.0, 0.0, 0.0, 0.0])
+            }
+        }
+    }
+
+    fn scale(&self) -> State {
+        let (v, r) = (self.v_unit, self.ins.radius);
+        State::from([1.0, 1.0, 1.0, v, v, r, r])
+    }
+
+    /// x(T) on a platform turning at the constant `rate` from angle θ0,
+    /// from `x0` (SI), exact (module doc).
+    pub fn propagate(&self, s: &Scenario, rate: f64, theta0: f64, x0: &State, t: f64) -> State {
+        let (e, scale) = self.propagator(s, rate, t);
+        let out = e * self.augmented(x0, theta0, &scale);
+        out.fixed_rows::<STATE>(0).component_mul(&scale)
+    }
+
+    /// (x/scale, z(θ0)).
+    fn augmented(&self, x0: &State, theta0: f64, scale: &State) -> SVector<f64, AUGMENTED> {
+        let mut y = SVector::<f64, AUGMENTED>::zeros();
+        y.fixed_rows_mut::<STATE>(0)
+            .copy_from(&x0.component_div(scale));
+        y.fixed_rows_mut::<HARMONICS>(STATE)
+            .copy_from(&z_at(theta0));
+        y
+    }
+
+    /// The exact propagator of the augmented scaled system over `t`, and
+    /// the state's scale.
+    fn propagator(
+        &self,
+        s: &Scenario,
+        rate: f64,
+        t: f64,
+    ) -> (SMatrix<f64, AUGMENTED, AUGMENTED>, State) {
+        let h = self.forcing_harmonics(s, rate);
+        let scale = self.scale();
+        let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
+        m.fixed_view_mut::<STATE, STATE>(0, 0).copy_from(&self.f);
+        // B·H in scaled units: δω enters φ̇ with a minus sign, δf enters δv̇/√(gR).
+        for k in 0..HARMONICS {
+            m[(0, STATE + k)] = -h[(2, k)];
+            m[(1, STATE + k)] = -h[(3, k)];
+            m[(2, STATE + k)] = -h[(4, k)];
+            m[(3, STATE + k)] = h[(0, k)] / self.v_unit;
+            m[(4, STATE + k)] = h[(1, k)] / self.v_unit;
+        }
+        let (a, b) = (STATE + 1, STATE + 2);
+        m[(a, b)] = -rate;
+        m[(b, a)] = rate;
+        let (c, d) = (STATE + 3, STATE + 4);
+        m[(c, d)] = -2.0 * rate;
+        m[(d, c)] = 2.0 * rate;
+        ((m * t).exp(), scale)
+    }
+}
+
+/// z = (1, cos θ, sin θ, cos 2θ, sin 2θ).
+fn z_at(theta: f64) -> SVector<f64, HARMONICS> {
+    let (s, c) = theta.sin_cos();
+    SVector::from([1.0, c, s, c * c - s * s, 2.0 * s * c])
+}
+
+/// The errors in the navigation frame (SI): φ_N, φ_E, φ_D (rad); δv_N, δv_E
+/// (m/s); δr_N, δr_E (m); and the horizontal position error ‖(δr_N, δr_E)‖.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct InsNav {
+    pub attitude: Vector3<f64>,
+    pub velocity: [f64; 2],
+    pub position: [f64; 2],
+    pub horizontal: f64,
+}
+
+impl InsNav {
+    pub fn of(x: &State) -> InsNav {
+        InsNav {
+            attitude: Vector3::new(x[0], x[1], x[2]),
+            velocity: [x[3], x[4]],
+            position: [x[5], x[6]],
+            horizontal: x[5].hypot(x[6]),
+        }
+    }
+}
+
+/// An error source of the INS model: the accelerometers', the gyros', the
+/// angle sensor's (misrotating both the specific force and the Earth rate)
+/// and the initial errors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InsSource {
+    AccelerometerBias,
+    AccelerometerScaleFactor,
+    AccelerometerMisalignment,
+    AngleError,
+    GyroBias,
+    GyroScaleFactor,
+    GyroMisalignment,
+    Initial,
+}
+
+impl InsSource {
+    pub const ALL: [InsSource; 8] = [
+        InsSource::AccelerometerBias,
+        InsSource::AccelerometerScaleFactor,
+        InsSource::AccelerometerMisalignment,
+        InsSource::AngleError,
+        InsSource::GyroBias,
+        InsSource::GyroScaleFactor,
+        InsSource::GyroMisalignment,
+        InsSource::Initial,
+    ];
+}
+
+/// The errors at T split by source; they add up to the total (the model is
+/// linear), each the answer of that source alone.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct InsBySource {
+    pub accelerometer_bias: InsNav,
+    pub accelerometer_scale_factor: InsNav,
+    pub accelerometer_misalignment: InsNav,
+    pub angle_error: InsNav,
+    pub gyro_bias: InsNav,
+    pub gyro_scale_factor: InsNav,
+    pub gyro_misalignment: InsNav,
+    pub initial: InsNav,
+    /// The source with the largest horizontal position error.
+    pub dominant: Option<InsSource>,
+}
+
+impl InsBySource {
+    fn slot(&mut self, src: InsSource) -> &mut InsNav {
+        match src {
+            InsSource::AccelerometerBias => &mut self.accelerometer_bias,
+            InsSource::AccelerometerScaleFactor => &mut self.accelerometer_scale_factor,
+            InsSource::AccelerometerMisalignment => &mut self.accelerometer_misalignment,
+            InsSource::AngleError => &mut self.angle_error,
+            InsSource::GyroBias => &mut self.gyro_bias,
+            InsSource::GyroScaleFactor => &mut self.gyro_scale_factor,
+            InsSource::GyroMisalignment => &mut self.gyro_misalignment,
+            InsSource::Initial => &mut self.initial,
+        }
+    }
+}
+
+/// Fixed ÷ rotating horizontal position error at T (`None` where rotating is 0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsImprovement {
+    pub position: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsBreakdown {
+    pub rotating: InsBySource,
+    pub fixed: InsBySource,
+}
+
+/// What `rotmod predict` adds under `ins`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InsPrediction {
+    /// At T, turning continuously at the scenario's ω.
+    pub rotating: InsNav,
+    /// At T, with ω = 0.
+    pub fixed: InsNav,
+    pub by_source: InsBreakdown,
+    pub improvement: InsImprovement,
+    /// 2π·√(R/g) (s).
+    pub schuler_period: f64,
+    /// Where the small-angle model no longer holds, in words.
+    pub warnings: Vec<String>,
+}
+
+/// Times at which the attitude error is checked against `SMALL_ANGLE`.
+const CHECKS: usize = 512;
+
+impl Dynamics {
+    /// The accelerometer scenario and gyro errors that carry one source
+    /// alone (all of them for `None`), and whether the initial errors do.
+    fn only(&self, s: &Scenario, src: Option<InsSource>) -> (Scenario, Dynamics, bool) {
+        use InsSource::*;
+        let on = |x: InsSource| src.is_none_or(|s| s == x);
+        let zero3 = Vector3::zeros();
+        let acc = Scenario {
+            bias: if on(AccelerometerBias) { s.bias } else { zero3 },
+            scale_factor: if on(AccelerometerScaleFactor) {
+                s.scale_factor
+            } else {
+                zero3
+            },
+            misalignment: if on(AccelerometerMisalignment) {
+                s.misalignment
+            } else {
+                Misalignment::default()
+            },
+            model: if on(AngleError) {
+                Model::Complete
+            } else {
+                Model::Paper17
+            },
+            ..s.clone()
+        };
+        let mut d = self.clone();
+        let g = &mut d.ins.gyro;
+        if !on(GyroBias) {
+            g.bias = zero3;
+        }
+        if !on(GyroScaleFactor) {
+            g.scale_factor = zero3;
+        }
+        if !on(GyroMisalignment) {
+            g.misalignment = Misalignment::default();
+        }
+        d.angle_error_on = on(AngleError);
+        (acc, d, on(Initial))
+    }
+
+    /// x(T) at `rate` from θ = 0, from the scenario's initial errors, with
+    /// one source alone (or all).
+    fn at_t(&self, s: &Scenario, rate: f64, src: Option<InsSource>) -> State {
+        let x0 = self.initial(s, rate);
+        let (acc, d, initial) = self.only(s, src);
+        let x0 = if initial { x0 } else { State::zeros() };
+        d.propagate(&acc, rate, 0.0, &x0, s.duration)
+    }
+
+    /// The largest |φ| on `CHECKS` evenly spaced times of [0, T].
+    fn largest_angle(&self, s: &Scenario, rate: f64) -> f64 {
+        self.grid(s, rate, &self.initial(s, rate), s.duration, CHECKS)
+            .iter()
+            .map(|x| x.fixed_rows::<3>(0).amax())
+            .fold(0.0, f64::max)
+    }
+
+    /// The state at n + 1 evenly spaced times of [0, t_end] at `rate` from
+    /// θ = 0: one step's exact propagator applied n times.
+    pub fn grid(&self, s: &Scenario, rate: f64, x0: &State, t_end: f64, n: usize) -> Vec<State> {
+        let (e, scale) = self.propagator(s, rate, t_end / n as f64);
+        let mut y = self.augmented(x0, 0.0, &scale);
+        let mut out = Vec::with_capacity(n + 1);
+        out.push(*x0);
+        for _ in 0..n {
+            y = e * y;
+            out.push(y.fixed_rows::<STATE>(0).component_mul(&scale));
+        }
+        out
+    }
+}
+
+/// The INS section of a prediction (module doc).
+pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
+    let d = Dynamics::new(s, ins);
+    let breakdown = |rate: f64| {
+        let mut b = InsBySource::default();
+        let mut top = (None, 0.0);
+        for src in InsSource::ALL {
+            let n = InsNav::of(&d.at_t(s, rate, Some(src)));
+            if n.horizontal > top.1 {
+                top = (Some(src), n.horizontal);
+            }
+            *b.slot(src) = n;
+        }
+        b.dominant = top.0;
+        b
+    };
+    let rotating = InsNav::of(&d.at_t(s, s.omega, None));
+    let fixed = InsNav::of(&d.at_t(s, 0.0, None));
+    let mut warnings = Vec::new();
+    for (rate, name) in [(s.omega, "rotating"), (0.0, "fixed")] {
+        let phi = d.largest_angle(s, rate);
+        if phi > SMALL_ANGLE {
+            warnings.push(format!(
+                "{name}: the attitude error reaches {phi:.3} rad, over {SMALL_ANGLE} rad: the small-angle model no longer holds"
+            ));
+        }
+    }
+    InsPrediction {
+        rotating,
+        fixed,
+        by_source: InsBreakdown {
+            rotating: breakdown(s.omega),
+            fixed: breakdown(0.0),
+        },
+        improvement: InsImprovement {
+            position: (rotating.horizontal > 0.0)
+                .then(|| fixed.horizontal / rotating.horizontal)
+                .filter(|r| r.is_finite()),
+        },
+        schuler_period: d.schuler_period(),
+        warnings,
+    }
+}

@@ -1,0 +1,540 @@
+//! The INS error model (docs/ins.md) against what pins it: the Schuler
+//! responses in closed form, the open-loop limit, direct numerical
+//! integration of its equations with the forcing built from the matrices,
+//! superposition, heading, alignment and the input's checks.
+#![cfg(not(target_arch = "wasm32"))]
+mod common;
+
+use common::rng;
+use nalgebra::{Matrix3, Vector3};
+use rand::Rng;
+use rotmod::model::ins::{self, Dynamics, Ins, InsPrediction, State};
+use rotmod::model::rotation::c;
+use rotmod::scenario::Misalignment;
+use rotmod::{Model, Scenario};
+use serde_json::{json, Value};
+
+const G: f64 = 9.80665;
+
+fn level(bias: [f64; 3], omega: f64, duration: f64) -> Scenario {
+    Scenario {
+        bias: Vector3::from(bias),
+        scale_factor: Vector3::zeros(),
+        misalignment: Misalignment::default(),
+        angle_error: 0.0,
+        omega,
+        duration,
+        specific_force: Vector3::new(0.0, G, 0.0),
+        model: Model::Complete,
+    }
+}
+
+/// A scenario document with `ins`, parsed as `rotmod predict` parses it.
+fn parse(doc: Value) -> (Scenario, Ins) {
+    let (s, i) = ins::split(doc).unwrap();
+    (s, i.expect("the document has ins"))
+}
+
+fn doc(s: &Scenario, ins: Value) -> Value {
+    let mut v = serde_json::to_value(s).unwrap();
+    v["ins"] = ins;
+    v
+}
+
+fn predict(s: &Scenario, ins: Value) -> InsPrediction {
+    let (s, i) = parse(doc(s, ins));
+    ins::predict(&s, &i)
+}
+
+/// docs/ins.md §5: a north accelerometer bias on a fixed platform with no
+/// Earth rate is the Schuler pendulum, δr_N = b/ω_s²·(1 − cos ω_s t).
+#[test]
+fn accelerometer_bias_rings_at_the_schuler_frequency() {
+    let b = 1e-3;
+    for t in [600.0, 2532.0, 5400.0, 86400.0] {
+        let p = predict(
+            &level([b, 0.0, 0.0], 0.0, t),
+            json!({"latitude": 0.7, "earth_rate": 0}),
+        );
+        let ws = (G / ins::EARTH_RADIUS).sqrt();
+        let (rn, vn) = (
+            b / (ws * ws) * (1.0 - (ws * t).cos()),
+            b / ws * (ws * t).sin(),
+        );
+        let scale = b / (ws * ws);
+        assert!(
+            (p.fixed.position[0] - rn).abs() <= 1e-10 * scale,
+            "{t}: {} vs {rn}",
+            p.fixed.position[0]
+        );
+        assert!(
+            (p.fixed.velocity[0] - vn).abs() <= 1e-10 * b / ws,
+            "{t}: {} vs {vn}",
+            p.fixed.velocity[0]
+        );
+        assert!(p.fixed.position[1].abs() <= 1e-12 * scale);
+        assert!((p.schuler_period - 5064.345577352393).abs() < 1e-6);
+    }
+}
+
+/// A north gyro bias tilts the frame steadily: δr_E = R·ε·(t − sin(ω_s t)/ω_s).
+#[test]
+fn gyro_bias_grows_as_the_schuler_integral() {
+    let eps = 4.8481368e-6; // 1 °/h
+    for t in [600.0, 5400.0, 86400.0] {
+        let p = predict(
+            &level([0.0; 3], 0.0, t),
+            json!({"latitude": -0.4, "earth_rate": 0, "gyro": {"bias": [eps, 0, 0]}}),
+        );
+        let ws = (G / ins::EARTH_RADIUS).sqrt();
+        let want = ins::EARTH_RADIUS * eps * (t - (ws * t).sin() / ws);
+        assert!(
+            (p.fixed.position[1] - want).abs() <= 1e-10 * want.abs(),
+            "{t}: {} vs {want}",
+            p.fixed.position[1]
+        );
+    }
+}
+
+/// With no Earth rate and the Schuler loop switched off (R = 1e24), the INS
+/// position and velocity are the open-loop model's, x → north, z → east.
+#[test]
+fn open_loop_limit_is_the_papers_complete_model() {
+    let mut r = rng(41);
+    for _ in 0..50 {
+        let mut s = common::random_scenario(&mut r);
+        s.specific_force = Vector3::new(0.0, s.specific_force.y, 0.0);
+        s.model = Model::Complete;
+        s.duration = s.duration.min(1e5);
+        let p = predict(
+            &s,
+            json!({"latitude": 0.3, "earth_rate": 0, "radius": 1e24}),
+        );
+        let open = rotmod::predict(&s);
+        for (got, want) in [
+            (p.rotating.position, open.rotating.position),
+            (p.rotating.velocity, open.rotating.velocity),
+            (p.fixed.position, open.fixed.position),
+        ] {
+            let scale = want.x.abs().max(want.z.abs()).max(1e-300);
+            assert!(
+                (got[0] - want.x).abs() <= 1e-9 * scale,
+                "north {} vs {}",
+                got[0],
+                want.x
+            );
+            assert!(
+                (got[1] - want.z).abs() <= 1e-9 * scale,
+                "east {} vs {}",
+                got[1],
+                want.z
+            );
+        }
+    }
+}
+
+/// The forcing built from the matrices, term by term, as docs/ins.md §2
+/// defines it (not from the harmonic coefficients the exact solution uses).
+struct Reference {
+    s: Scenario,
+    ins: Ins,
+}
+
+impl Reference {
+    fn forcing(&self, theta: f64, rate: f64) -> [f64; 5] {
+        let (s, i) = (&self.s, &self.ins);
+        let k = s.error_matrix();
+        let gy = &i.gyro;
+        let m = gy.misalignment;
+        let g_mat = Matrix3::new(
+            gy.scale_factor.x,
+            m.xy,
+            m.xz,
+            m.yx,
+            gy.scale_factor.y,
+            m.yz,
+            m.zx,
+            m.zy,
+            gy.scale_factor.z,
+        );
+        let ct = c(theta);
+        let chat_t = ct.transpose() * c(s.angle_error).transpose();
+        let a = s.specific_force;
+        let da = chat_t * (ct * a + k * ct * a + s.bias) - a;
+        let (sl, cl) = i.latitude.sin_cos();
+        let (sp, cp) = i.heading.sin_cos();
+        let w = i.earth_rate * Vector3::new(cl * cp, sl, -cl * sp);
+        let omega_b = ct * w - Vector3::new(0.0, rate, 0.0);
+        let dw = chat_t * (ct * w + g_mat * omega_b + gy.bias) - w;
+        [
+            cp * da.x - sp * da.z,
+            sp * da.x + cp * da.z,
+            cp * dw.x - sp * dw.z,
+            sp * dw.x + cp * dw.z,
+            -dw.y,
+        ]
+    }
+
+    /// The equations of docs/ins.md §3, in SI.
+    fn derivative(&self, x: &State, theta: f64, rate: f64) -> State {
+        let i = &self.ins;
+        let (r, w, g) = (i.radius, i.earth_rate, self.s.specific_force.y);
+        let (sl, cl) = i.latitude.sin_cos();
+        let u = self.forcing(theta, rate);
+        let [pn, pe, pd, vn, ve, rn, _] = [x[0], x[1], x[2], x[3], x[4], x[5], x[6]];
+        State::from([
+            -w * sl * pe + ve / r - w * sl * rn / r - u[2],
+            w * sl * pn + w * cl * pd - vn / r - u[3],
+            -w * cl * pe - i.latitude.tan() * ve / r - w * cl * rn / r - u[4],
+            g * pe - 2.0 * w * sl * ve + u[0],
+            -g * pn + 2.0 * w * sl * vn + u[1],
+            vn,
+            ve,
+        ])
+    }
+
+    /// Classical Runge–Kutta at `steps` steps over [0, T], θ = rate·t.
+    fn integrate(&self, x0: State, rate: f64, steps: usize) -> State {
+        let h = self.s.duration / steps as f64;
+        let mut x = x0;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let f = |x: &State, t: f64| self.derivative(x, rate * t, rate);
+            let k1 = f(&x, t);
+            let k2 = f(&(x + k1 * (0.5 * h)), t + 0.5 * h);
+            let k3 = f(&(x + k2 * (0.5 * h)), t + 0.5 * h);
+            let k4 = f(&(x + k3 * h), t + h);
+            x += (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (h / 6.0);
+        }
+        x
+    }
+}
+
+fn signed(r: &mut impl Rng, lo: f64, hi: f64) -> f64 {
+    let m = (lo.ln() + r.random::<f64>() * (hi / lo).ln()).exp();
+    if r.random_bool(0.5) {
+        m
+    } else {
+        -m
+    }
+}
+
+fn v3(r: &mut impl Rng, lo: f64, hi: f64) -> [f64; 3] {
+    [signed(r, lo, hi), signed(r, lo, hi), signed(r, lo, hi)]
+}
+
+/// Each vector (attitude, velocity, position) within `tol` of the
+/// reference's largest component.
+fn close(got: &State, want: &State, tol: f64, what: &str) {
+    for (lo, n) in [(0, 3), (3, 2), (5, 2)] {
+        let scale = (lo..lo + n).map(|i| want[i].abs()).fold(0.0, f64::max);
+        for i in lo..lo + n {
+            assert!(
+                (got[i] - want[i]).abs() <= tol * scale + 1e-300,
+                "{what}: state[{i}] {} vs {} (scale {scale})",
+                got[i],
+                want[i]
+            );
+        }
+    }
+}
+
+/// docs/ins.md §5: the exact solution against RK4 of the equations with the
+/// forcing from the matrices, on seeded scenarios with the Earth rate,
+/// every error source, latitudes to ±1.3 rad, headings, initial errors and
+/// alignments, fixed and turning (ωT to 300 rad here: the reference's steps
+/// keep ω·h ≤ 0.004 for 1e-9).
+#[test]
+fn exact_solution_matches_direct_integration() {
+    let mut r = rng(42);
+    for n in 0..100 {
+        let duration = 600.0 + r.random::<f64>() * 9400.0;
+        let rate = match n % 4 {
+            0 => 0.0,
+            _ => signed(&mut r, 1e-3, 300.0 / duration),
+        };
+        let s = Scenario {
+            bias: Vector3::from(v3(&mut r, 1e-5, 1e-2)),
+            scale_factor: Vector3::from(v3(&mut r, 1e-6, 1e-3)),
+            misalignment: Misalignment {
+                xy: signed(&mut r, 1e-6, 1e-3),
+                xz: signed(&mut r, 1e-6, 1e-3),
+                yx: signed(&mut r, 1e-6, 1e-3),
+                yz: signed(&mut r, 1e-6, 1e-3),
+                zx: signed(&mut r, 1e-6, 1e-3),
+                zy: signed(&mut r, 1e-6, 1e-3),
+            },
+            angle_error: signed(&mut r, 1e-6, 1e-2),
+            omega: rate,
+            duration,
+            specific_force: Vector3::new(0.0, G + r.random_range(-0.05..0.05), 0.0),
+            model: Model::Complete,
+        };
+        let initial = match n % 3 {
+            0 => {
+                json!({"attitude": v3(&mut r, 1e-6, 1e-3), "velocity": [signed(&mut r, 1e-3, 1.0), signed(&mut r, 1e-3, 1.0)], "position": [signed(&mut r, 1.0, 100.0), signed(&mut r, 1.0, 100.0)]})
+            }
+            1 => json!({"alignment": "static"}),
+            _ => json!({"alignment": "rotating"}),
+        };
+        let gm: Vec<f64> = (0..6).map(|_| signed(&mut r, 1e-6, 1e-3)).collect();
+        let m =
+            json!({"xy": gm[0], "xz": gm[1], "yx": gm[2], "yz": gm[3], "zx": gm[4], "zy": gm[5]});
+        let ins_doc = json!({
+            "latitude": r.random_range(-1.3..1.3),
+            "heading": r.random_range(-3.0..3.0),
+            "gyro": {"bias": v3(&mut r, 1e-8, 1e-5), "scale_factor": v3(&mut r, 1e-6, 1e-3), "misalignment": m},
+            "initial": initial,
+        });
+        let (s, i) = parse(doc(&s, ins_doc));
+        let d = Dynamics::new(&s, &i);
+        let x0 = d.initial(&s, rate);
+        let exact = d.propagate(&s, rate, 0.0, &x0, s.duration);
+        let reference = Reference {
+            s: s.clone(),
+            ins: i,
+        };
+        let steps =
+            ((rate.abs() * s.duration / 0.004).ceil() as usize).max((s.duration / 2.0) as usize);
+        let direct = reference.integrate(x0, rate, steps);
+        close(
+            &exact,
+            &direct,
+            1e-9,
+            &format!("scenario {n}, ω = {rate}, T = {}", s.duration),
+        );
+    }
+}
+
+/// The breakdown by source adds up to the total, and a source's share is
+/// what a scenario with that source alone gives.
+#[test]
+fn breakdown_adds_up_and_each_share_is_its_source_alone() {
+    let s = Scenario {
+        scale_factor: Vector3::new(1e-4, 2e-4, -3e-4),
+        misalignment: Misalignment {
+            xz: 1e-4,
+            zy: -2e-4,
+            ..Default::default()
+        },
+        angle_error: 1e-3,
+        ..level([1e-3, 2e-4, -5e-4], 0.63, 5400.0)
+    };
+    let gyro = json!({"bias": [1e-6, -2e-6, 3e-7], "scale_factor": [1e-4, 5e-4, -2e-4], "misalignment": {"xy": 1e-4, "zy": -1e-4}});
+    let full =
+        json!({"latitude": 0.88, "gyro": gyro, "initial": {"attitude": [1e-5, -2e-5, 3e-4]}});
+    let p = predict(&s, full);
+    for (total, by) in [
+        (p.rotating, p.by_source.rotating),
+        (p.fixed, p.by_source.fixed),
+    ] {
+        let parts = [
+            by.accelerometer_bias,
+            by.accelerometer_scale_factor,
+            by.accelerometer_misalignment,
+            by.angle_error,
+            by.gyro_bias,
+            by.gyro_scale_factor,
+            by.gyro_misalignment,
+            by.initial,
+        ];
+        for k in 0..2 {
+            let sum: f64 = parts.iter().map(|n| n.position[k]).sum();
+            assert!(
+                (sum - total.position[k]).abs() <= 1e-12 * total.horizontal,
+                "position[{k}]"
+            );
+        }
+        let sum: Vector3<f64> = parts.iter().map(|n| n.attitude).sum();
+        assert!((sum - total.attitude).amax() <= 1e-12 * total.attitude.amax());
+    }
+    // Alone: the gyro bias with nothing else but Δφ (which rotates it, as it
+    // rotates every source; with no Earth rate Δφ adds nothing of its own on
+    // a level platform), and the angle error alone (it misrotates both the
+    // specific force and the Earth rate).
+    let still = json!({"latitude": 0.88, "earth_rate": 0, "gyro": gyro, "initial": {"attitude": [1e-5, -2e-5, 3e-4]}});
+    let q = predict(&s, still);
+    let only_gyro = Scenario {
+        angle_error: 1e-3,
+        ..level([0.0; 3], 0.63, 5400.0)
+    };
+    let alone = predict(
+        &only_gyro,
+        json!({"latitude": 0.88, "earth_rate": 0, "gyro": {"bias": [1e-6, -2e-6, 3e-7]}}),
+    );
+    for k in 0..2 {
+        let share = q.by_source.rotating.gyro_bias.position[k];
+        assert!(
+            (alone.rotating.position[k] - share).abs() <= 1e-12 * share.abs(),
+            "{k}"
+        );
+    }
+    let angle = predict(
+        &Scenario {
+            angle_error: 1e-3,
+            ..level([0.0; 3], 0.63, 5400.0)
+        },
+        json!({"latitude": 0.88}),
+    );
+    let share = p.by_source.rotating.angle_error.position;
+    for (got, want) in angle.rotating.position.iter().zip(share) {
+        assert!(
+            (got - want).abs() <= 1e-12 * want.abs().max(1e-300),
+            "{got} vs {want}"
+        );
+    }
+    // The rotation-axis gyro scale factor times the platform's rate: continuous
+    // rotation's heading error is −s_y·ω·T (δω_D = s_y·θ̇, φ̇_D = −δω_D), and
+    // it dominates the rotating platform.
+    let sy = predict(
+        &level([0.0; 3], 0.63, 600.0),
+        json!({"latitude": 0.88, "gyro": {"scale_factor": [0, 5e-4, 0]}}),
+    );
+    let drift = -5e-4 * 0.63 * 600.0;
+    assert!(
+        (sy.rotating.attitude.z - drift).abs() <= 0.01 * drift.abs(),
+        "{} vs {drift}",
+        sy.rotating.attitude.z
+    );
+    assert_eq!(
+        sy.by_source.rotating.dominant,
+        Some(ins::InsSource::GyroScaleFactor)
+    );
+}
+
+/// Turning the heading rotates the horizontal forcing of an accelerometer
+/// bias, and nothing else.
+#[test]
+fn heading_rotates_the_horizontal_forcing() {
+    let (b, psi) = ([1e-3, 0.0, -4e-4], 0.7f64);
+    let (sp, cp) = psi.sin_cos();
+    let turned = predict(
+        &level(b, 0.0, 3600.0),
+        json!({"latitude": 0.5, "heading": psi}),
+    );
+    let rotated = [cp * b[0] - sp * b[2], 0.0, sp * b[0] + cp * b[2]];
+    let plain = predict(&level(rotated, 0.0, 3600.0), json!({"latitude": 0.5}));
+    for k in 0..2 {
+        assert!(
+            (turned.fixed.position[k] - plain.fixed.position[k]).abs()
+                <= 1e-10 * plain.fixed.horizontal
+        );
+    }
+}
+
+/// A fixed platform aligned at rest with an accelerometer bias alone starts
+/// at rest (levelling cancels the bias), and its error then grows only
+/// through the Earth rate: a hundred times less Earth rate, a hundred times
+/// less error.
+#[test]
+fn a_static_alignment_cancels_the_accelerometer_bias_at_first() {
+    let s = level([1e-3, 0.0, 5e-4], 0.0, 3600.0);
+    let (s, i) = parse(doc(
+        &s,
+        json!({"latitude": 0.8, "initial": {"alignment": "static"}}),
+    ));
+    let d = Dynamics::new(&s, &i);
+    let x0 = d.initial(&s, 0.0);
+    let path = d.grid(&s, 0.0, &x0, 3600.0, 3600);
+    let after = path[1];
+    // Unaligned, the bias alone would give 1e-3 m/s after 1 s.
+    assert!(
+        after[3].abs().max(after[4].abs()) < 1e-7,
+        "velocity after 1 s: {after:?}"
+    );
+    let aligned = path[3600].fixed_rows::<2>(5).amax();
+    let slow = predict(
+        &level([1e-3, 0.0, 5e-4], 0.0, 3600.0),
+        json!({"latitude": 0.8, "earth_rate": ins::EARTH_RATE / 100.0, "initial": {"alignment": "static"}}),
+    );
+    let ratio = slow.fixed.horizontal / aligned;
+    assert!(
+        (ratio - 0.01).abs() < 0.001,
+        "{} m at Ω/100 against {aligned} m",
+        slow.fixed.horizontal
+    );
+}
+
+/// The paper's Table 2 case at 50° N (docs/ins.md): a few km fixed, tens
+/// of metres rotating, against 335 km open loop.
+#[test]
+fn table2_case_in_a_schuler_tuned_ins() {
+    let p = predict(&Scenario::table2(), json!({"latitude": 0.88}));
+    assert!(
+        (p.fixed.horizontal - 4.87e3).abs() < 0.01e3,
+        "{}",
+        p.fixed.horizontal
+    );
+    assert!(
+        (p.rotating.horizontal - 13.8).abs() < 0.05,
+        "{}",
+        p.rotating.horizontal
+    );
+    assert_eq!(
+        p.by_source.fixed.dominant,
+        Some(ins::InsSource::AccelerometerBias)
+    );
+    assert!(p.warnings.is_empty());
+    let big = predict(
+        &Scenario::table2(),
+        json!({"latitude": 0.88, "gyro": {"bias": [1e-3, 0, 0]}}),
+    );
+    assert!(
+        big.warnings.iter().any(|w| w.contains("small-angle")),
+        "{:?}",
+        big.warnings
+    );
+}
+
+#[test]
+fn bad_ins_input_names_the_field() {
+    let s = Scenario::table2();
+    for (ins_doc, want) in [
+        (
+            json!({}),
+            "ins.latitude: is required; allowed: |value| ≤ 1.5 rad",
+        ),
+        (
+            json!({"latitude": 2}),
+            "ins.latitude: 2 is out of range; allowed: |value| ≤ 1.5 rad",
+        ),
+        (
+            json!({"latitude": 0.5, "radius": 10}),
+            "ins.radius: 10 is out of range; allowed: 1e3 ≤ value ≤ 1e30 m",
+        ),
+        (
+            json!({"latitude": 0.5, "gyro": {"bias": [0, 1, 0]}}),
+            "ins.gyro.bias[1]: 1 is out of range; allowed: |value| ≤ 1e-1 rad/s",
+        ),
+        (
+            json!({"latitude": 0.5, "initial": {"alignment": "static", "velocity": [1, 0]}}),
+            "ins.initial: either attitude, velocity and position, or an alignment; not both",
+        ),
+        (
+            json!({"latitude": 0.5, "earth_rate": 0, "initial": {"alignment": "rotating"}}),
+            "ins.earth_rate: 0 is out of range for an alignment",
+        ),
+        (
+            json!({"latitude": 0.5, "typo": 1}),
+            "ins.typo: unknown field `typo`",
+        ),
+    ] {
+        let err = ins::split(doc(&s, ins_doc)).unwrap_err().to_string();
+        assert!(err.starts_with(want), "{err}\nwanted {want}");
+    }
+    let tilted = Scenario {
+        specific_force: Vector3::new(0.1, G, 0.0),
+        ..Scenario::table2()
+    };
+    let err = ins::split(doc(&tilted, json!({"latitude": 0.5})))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with("specific_force[0]: 0.1 is out of range with `ins`"),
+        "{err}"
+    );
+    // Without `ins` nothing changes: the same prediction as ever.
+    let (plain, none) = ins::split(serde_json::to_value(&s).unwrap()).unwrap();
+    assert!(none.is_none());
+    assert_eq!(rotmod::predict(&plain), rotmod::predict(&s));
+}
