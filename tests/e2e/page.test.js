@@ -282,6 +282,9 @@ test('embed mode and a 360 px screen', async () => {
   assert.equal(await page.locator('header.site').isVisible(), false);
   assert.equal(await page.locator('#table2').isVisible(), false);
   assert.equal(await page.locator('#inputs').isVisible(), true);
+  // The open-loop results say what they leave out, in the embed view too.
+  assert.equal(await page.locator('#open-loop-caveat').isVisible(), true);
+  assert.match(await page.textContent('#open-loop-caveat'), /Schuler loop/);
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   assert.ok(overflow <= 1, `page is ${overflow}px wider than a 360 px screen`);
   await page.screenshot({ path: join(ARTIFACTS, 'embed-360.png'), fullPage: true });
