@@ -538,3 +538,36 @@ fn bad_ins_input_names_the_field() {
     assert!(none.is_none());
     assert_eq!(rotmod::predict(&plain), rotmod::predict(&s));
 }
+
+/// The curves are the exact solution at every time: they start at the
+/// initial errors and end at the prediction's values at T.
+#[test]
+fn curves_run_from_the_initial_errors_to_the_values_at_t() {
+    let s = Scenario::table2();
+    let (s, i) = parse(doc(
+        &s,
+        json!({"latitude": 0.88, "gyro": {"bias": [1e-6, 0, 0]}, "initial": {"alignment": "static"}}),
+    ));
+    let p = ins::predict(&s, &i);
+    let c = ins::curves(&s, &i, 301);
+    assert_eq!((c.t.len(), c.t[300]), (301, 5400.0));
+    let x0 = Dynamics::new(&s, &i).initial(&s, 0.0);
+    assert_eq!(c.fixed.attitude[1][0], x0[1]);
+    for (series, end) in [(&c.rotating, &p.rotating), (&c.fixed, &p.fixed)] {
+        for k in 0..2 {
+            let got = series.position[k][300];
+            assert!(
+                (got - end.position[k]).abs() <= 1e-9 * end.horizontal,
+                "{got} vs {}",
+                end.position[k]
+            );
+        }
+    }
+    // The fixed platform's north error swings with the Schuler period.
+    let north = &c.fixed.position[0];
+    let turns = north
+        .windows(3)
+        .filter(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0)
+        .count();
+    assert!((1..=3).contains(&turns), "{turns} turning points in 90 min");
+}

@@ -92,6 +92,28 @@ fn predict_with_ins_returns_the_native_ins_section() {
 }
 
 #[wasm_bindgen_test]
+fn curves_with_ins_end_at_the_ins_values_at_t() {
+    let c: JsValue = wasm::curves(js(INS_INPUT), 201.0).unwrap().into();
+    let native: Value = serde_json::from_str(INS_NATIVE).unwrap();
+    let ins = get(&c, "ins");
+    for mode in ["rotating", "fixed"] {
+        let pos = js_sys::Array::from(&get(&get(&ins, mode), "position"));
+        for k in 0..2 {
+            let arr: Float64Array = pos.get(k).dyn_into().unwrap();
+            assert_eq!(arr.length(), 201);
+            let want = native["ins"][mode]["position"][k as usize]
+                .as_f64()
+                .unwrap();
+            let scale = native["ins"][mode]["horizontal"].as_f64().unwrap();
+            assert!(
+                (arr.get_index(200) - want).abs() <= 1e-9 * scale,
+                "{mode} {k}"
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test]
 fn table2_rows_come_through() {
     let rows = to_json(&wasm::table2().unwrap());
     assert_eq!(rows.as_array().unwrap().len(), 4);

@@ -683,7 +683,11 @@ impl Dynamics {
 
     /// The largest |φ| on `CHECKS` evenly spaced times of [0, T].
     fn largest_angle(&self, s: &Scenario, rate: f64) -> f64 {
-        self.grid(s, rate, &self.initial(s, rate), s.duration, CHECKS)
+        let full = Scenario {
+            model: Model::Complete,
+            ..s.clone()
+        };
+        self.grid(&full, rate, &self.initial(s, rate), s.duration, CHECKS)
             .iter()
             .map(|x| x.fixed_rows::<3>(0).amax())
             .fold(0.0, f64::max)
@@ -745,5 +749,60 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
         },
         schuler_period: d.schuler_period(),
         warnings,
+    }
+}
+
+/// The INS errors over time (SI): attitude N, E, D; velocity and position N, E.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct InsSeries {
+    pub attitude: [Vec<f64>; 3],
+    pub velocity: [Vec<f64>; 2],
+    pub position: [Vec<f64>; 2],
+}
+
+impl InsSeries {
+    fn of(path: &[State]) -> InsSeries {
+        let col = |i: usize| path.iter().map(|x| x[i]).collect::<Vec<f64>>();
+        InsSeries {
+            attitude: [col(0), col(1), col(2)],
+            velocity: [col(3), col(4)],
+            position: [col(5), col(6)],
+        }
+    }
+}
+
+/// The INS errors at `n` evenly spaced times of [0, T], rotating and fixed.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct InsCurves {
+    pub t: Vec<f64>,
+    pub rotating: InsSeries,
+    pub fixed: InsSeries,
+}
+
+/// `n` ≥ 2 points (checked by `predict::points`), each exact: one grid
+/// step's propagator applied repeatedly.
+pub fn curves(s: &Scenario, ins: &Ins, n: usize) -> InsCurves {
+    let d = Dynamics::new(s, ins);
+    let steps = n.max(2) - 1;
+    let path = |rate: f64| {
+        let full = Scenario {
+            model: Model::Complete,
+            ..s.clone()
+        };
+        d.grid(&full, rate, &d.initial(s, rate), s.duration, steps)
+    };
+    let t = (0..=steps)
+        .map(|k| {
+            if k == steps {
+                s.duration
+            } else {
+                s.duration * k as f64 / steps as f64
+            }
+        })
+        .collect();
+    InsCurves {
+        t,
+        rotating: InsSeries::of(&path(s.omega)),
+        fixed: InsSeries::of(&path(0.0)),
     }
 }

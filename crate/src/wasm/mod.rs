@@ -235,16 +235,43 @@ pub fn with_preset(scenario_js: JsValue, id: &str) -> Result<JsValue, JsError> {
 }
 
 /// `curves(scenario, n)`: `{t, rotating: {velocity: [x, y, z], position: [x, y, z]}, fixed: …}`,
-/// every leaf a `Float64Array` of n values at evenly spaced times in [0, T].
+/// every leaf a `Float64Array` of n values at evenly spaced times in [0, T];
+/// with `ins`, also `ins: {rotating: {attitude: [N, E, D], velocity: [N, E],
+/// position: [N, E]}, fixed: …}` at the same times.
 #[wasm_bindgen]
 pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
-    let s = scenario(&scenario_js)?;
+    let v = json_value(
+        &scenario_js,
+        "the scenario must be a plain object of numbers",
+    )?;
+    let (s, ins) = crate::model::ins::split(v).map_err(js_error)?;
     let n = crate::model::predict::points(n).map_err(js_error)?;
     let c = crate::curves(&s, n).map_err(js_error)?;
     let obj = Object::new();
     set(&obj, "t", &Float64Array::from(c.t.as_slice()))?;
     set(&obj, "rotating", &series(&c.rotating)?)?;
     set(&obj, "fixed", &series(&c.fixed)?)?;
+    if let Some(ins) = ins {
+        let ic = crate::model::ins::curves(&s, &ins, n);
+        let part = |p: &crate::model::ins::InsSeries| -> Result<JsValue, JsError> {
+            let o = Object::new();
+            let arrays = |xs: &[Vec<f64>]| {
+                let list = Array::new();
+                for a in xs {
+                    list.push(&Float64Array::from(a.as_slice()));
+                }
+                list
+            };
+            set(&o, "attitude", &arrays(&p.attitude))?;
+            set(&o, "velocity", &arrays(&p.velocity))?;
+            set(&o, "position", &arrays(&p.position))?;
+            Ok(o.into())
+        };
+        let i = Object::new();
+        set(&i, "rotating", &part(&ic.rotating)?)?;
+        set(&i, "fixed", &part(&ic.fixed)?)?;
+        set(&obj, "ins", &i)?;
+    }
     Ok(obj)
 }
 
