@@ -571,3 +571,53 @@ fn curves_run_from_the_initial_errors_to_the_values_at_t() {
         .count();
     assert!((1..=3).contains(&turns), "{turns} turning points in 90 min");
 }
+
+/// The peaks over [0, T] (docs/ins.md): for the Table 2 case, 34.2 km fixed
+/// and 33.8 m rotating; and never below any point of a grid six times
+/// finer than the search's, nor above its highest by more than that grid's
+/// sampling error.
+#[test]
+fn peaks_are_the_largest_errors_over_the_mission() {
+    let (s, i) = parse(doc(&Scenario::table2(), json!({"latitude": 0.88})));
+    let p = ins::predict(&s, &i);
+    assert!(
+        (p.max_abs.fixed.horizontal - 34.2e3).abs() < 0.05e3,
+        "{}",
+        p.max_abs.fixed.horizontal
+    );
+    assert!(
+        (p.max_abs.rotating.horizontal - 33.8).abs() < 0.05,
+        "{}",
+        p.max_abs.rotating.horizontal
+    );
+    assert!(p.max_abs.rotating.horizontal >= p.rotating.horizontal);
+    let d = Dynamics::new(&s, &i);
+    for (rate, peaks) in [(0.63, &p.max_abs.rotating), (0.0, &p.max_abs.fixed)] {
+        // 200 samples a 10 s turn: a sampled peak within 1.3e-4 of the true one.
+        let path = d.grid(&s, rate, &State::zeros(), s.duration, 108_000);
+        let finest = |f: &dyn Fn(&State) -> f64| path.iter().map(f).fold(0.0, f64::max);
+        for (got, want, what) in [
+            (
+                peaks.horizontal,
+                finest(&|x: &State| x[5].hypot(x[6])),
+                "horizontal",
+            ),
+            (
+                peaks.velocity[0],
+                finest(&|x: &State| x[3].abs()),
+                "velocity north",
+            ),
+            (peaks.attitude.z, finest(&|x: &State| x[2].abs()), "heading"),
+        ] {
+            assert!(
+                got >= want * (1.0 - 1e-12),
+                "{rate} {what}: {got} below the grid's {want}"
+            );
+            assert!(
+                got <= want * (1.0 + 1.3e-4),
+                "{rate} {what}: {got} above the grid's {want}"
+            );
+        }
+    }
+    assert!(p.improvement.peak.unwrap() > 1000.0);
+}

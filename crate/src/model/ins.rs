@@ -492,6 +492,12 @@ impl Dynamics {
         rate: f64,
         t: f64,
     ) -> (SMatrix<f64, AUGMENTED, AUGMENTED>, State) {
+        let (m, scale) = self.system(s, rate);
+        ((m * t).exp(), scale)
+    }
+
+    /// The augmented scaled system's matrix M (module doc), and the state's scale.
+    fn system(&self, s: &Scenario, rate: f64) -> (SMatrix<f64, AUGMENTED, AUGMENTED>, State) {
         let h = self.forcing_harmonics(s, rate);
         let scale = self.scale();
         let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
@@ -510,7 +516,7 @@ impl Dynamics {
         let (c, d) = (STATE + 3, STATE + 4);
         m[(c, d)] = -2.0 * rate;
         m[(d, c)] = 2.0 * rate;
-        ((m * t).exp(), scale)
+        (m, scale)
     }
 }
 
@@ -601,10 +607,25 @@ impl InsBySource {
     }
 }
 
-/// Fixed ÷ rotating horizontal position error at T (`None` where rotating is 0).
+/// Fixed ÷ rotating horizontal position error, at T and of the peaks over
+/// [0, T] (`None` where rotating is 0).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct InsImprovement {
     pub position: Option<f64>,
+    pub peak: Option<f64>,
+}
+
+fn ratio(fixed: f64, rotating: f64) -> Option<f64> {
+    (rotating > 0.0)
+        .then(|| fixed / rotating)
+        .filter(|r| r.is_finite())
+}
+
+/// The largest |value| of each error over [0, T], rotating and fixed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsPeaks {
+    pub rotating: InsNav,
+    pub fixed: InsNav,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -620,6 +641,8 @@ pub struct InsPrediction {
     pub rotating: InsNav,
     /// At T, with ω = 0.
     pub fixed: InsNav,
+    /// max |·| of each error, and of the horizontal norm, over [0, T].
+    pub max_abs: InsPeaks,
     pub by_source: InsBreakdown,
     pub improvement: InsImprovement,
     /// 2π·√(R/g) (s).
@@ -630,6 +653,25 @@ pub struct InsPrediction {
 
 /// Times at which the attitude error is checked against `SMALL_ANGLE`.
 const CHECKS: usize = 512;
+
+/// Samples per rotation period and per Schuler period in the peak search,
+/// and the most samples one search takes.
+const PER_TURN: f64 = 32.0;
+const PER_SCHULER: f64 = 256.0;
+const MAX_SAMPLES: usize = 4_000_000;
+/// Sampled peaks refined per series, and golden-section steps each.
+const REFINED: usize = 8;
+const PEAK_STEPS: usize = 40;
+
+/// The 8 series whose peaks are wanted: the 7 state components and the
+/// horizontal norm ‖(δr_N, δr_E)‖.
+fn series_of(x: &State, i: usize) -> f64 {
+    if i < STATE {
+        x[i].abs()
+    } else {
+        x[5].hypot(x[6])
+    }
+}
 
 impl Dynamics {
     /// The accelerometer scenario and gyro errors that carry one source
@@ -681,6 +723,90 @@ impl Dynamics {
         d.propagate(&acc, rate, 0.0, &x0, s.duration)
     }
 
+    /// max |·| over [0, T] of each error and of the horizontal norm. The
+    /// exact solution is sampled (at least `PER_TURN` samples a rotation
+    /// period and `PER_SCHULER` a Schuler period, at most `MAX_SAMPLES`),
+    /// and each series' `REFINED` highest local peaks are refined by
+    /// golden-section search on the exact solution between their neighbours:
+    /// with 32 samples a turn a sampled peak is within 0.5 % of its true
+    /// height, so a missed peak would need eight others within 0.5 % of it.
+    fn peaks(&self, s: &Scenario, rate: f64) -> InsNav {
+        let full = Scenario {
+            model: Model::Complete,
+            ..s.clone()
+        };
+        let t_end = s.duration;
+        let mut h = (self.schuler_period() / PER_SCHULER).min(t_end / 64.0);
+        if rate != 0.0 {
+            h = h.min(std::f64::consts::TAU / rate.abs() / PER_TURN);
+        }
+        let n = ((t_end / h).ceil() as usize).clamp(64, MAX_SAMPLES);
+        let dt = t_end / n as f64;
+        let (m, scale) = self.system(&full, rate);
+        let e = (m * dt).exp();
+        let x0 = self.initial(s, rate);
+        let mut y = self.augmented(&x0, 0.0, &scale);
+        let state = |y: &SVector<f64, AUGMENTED>| y.fixed_rows::<STATE>(0).component_mul(&scale);
+        const SERIES: usize = STATE + 1;
+        let mut best = [0.0f64; SERIES];
+        // Per series, the highest sampled local peaks: (value, y one sample before).
+        let mut candidates: Vec<Vec<(f64, SVector<f64, AUGMENTED>)>> = vec![Vec::new(); SERIES];
+        let (mut before, mut here) = (y, state(&y));
+        for i in 0..SERIES {
+            best[i] = series_of(&here, i);
+        }
+        let mut prev = here;
+        for k in 1..=n {
+            let next_y = e * y;
+            let next = state(&next_y);
+            for i in 0..SERIES {
+                let (a, b, c) = (
+                    series_of(&prev, i),
+                    series_of(&here, i),
+                    series_of(&next, i),
+                );
+                best[i] = best[i].max(c);
+                if k >= 2 && b >= a && b >= c && b > 0.0 {
+                    let list = &mut candidates[i];
+                    if list.len() < REFINED {
+                        list.push((b, before));
+                    } else if let Some(low) = list
+                        .iter_mut()
+                        .min_by(|p, q| p.0.total_cmp(&q.0))
+                        .filter(|low| low.0 < b)
+                    {
+                        *low = (b, before);
+                    }
+                }
+            }
+            if k >= 2 {
+                before = y;
+            }
+            prev = here;
+            here = next;
+            y = next_y;
+            if k == 1 {
+                before = self.augmented(&x0, 0.0, &scale);
+            }
+        }
+        for (i, list) in candidates.iter().enumerate() {
+            for (_, start) in list {
+                // The peak lies within two samples of `start`.
+                let at = |tau: f64| series_of(&state(&((m * tau).exp() * start)), i);
+                let (_, top) = crate::search::golden_max(&at, 0.0, 2.0 * dt, PEAK_STEPS);
+                best[i] = best[i].max(top);
+            }
+        }
+        let mut out = State::zeros();
+        for i in 0..STATE {
+            out[i] = best[i];
+        }
+        InsNav {
+            horizontal: best[STATE],
+            ..InsNav::of(&out)
+        }
+    }
+
     /// The largest |φ| on `CHECKS` evenly spaced times of [0, T].
     fn largest_angle(&self, s: &Scenario, rate: f64) -> f64 {
         let full = Scenario {
@@ -726,6 +852,10 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
     };
     let rotating = InsNav::of(&d.at_t(s, s.omega, None));
     let fixed = InsNav::of(&d.at_t(s, 0.0, None));
+    let peaks = InsPeaks {
+        rotating: d.peaks(s, s.omega),
+        fixed: d.peaks(s, 0.0),
+    };
     let mut warnings = Vec::new();
     for (rate, name) in [(s.omega, "rotating"), (0.0, "fixed")] {
         let phi = d.largest_angle(s, rate);
@@ -743,10 +873,10 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
             fixed: breakdown(0.0),
         },
         improvement: InsImprovement {
-            position: (rotating.horizontal > 0.0)
-                .then(|| fixed.horizontal / rotating.horizontal)
-                .filter(|r| r.is_finite()),
+            position: ratio(fixed.horizontal, rotating.horizontal),
+            peak: ratio(peaks.fixed.horizontal, peaks.rotating.horizontal),
         },
+        max_abs: peaks,
         schuler_period: d.schuler_period(),
         warnings,
     }
