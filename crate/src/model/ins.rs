@@ -752,8 +752,8 @@ impl Dynamics {
         // Per series, the highest sampled local peaks: (value, y one sample before).
         let mut candidates: Vec<Vec<(f64, SVector<f64, AUGMENTED>)>> = vec![Vec::new(); SERIES];
         let (mut before, mut here) = (y, state(&y));
-        for i in 0..SERIES {
-            best[i] = series_of(&here, i);
+        for (i, b) in best.iter_mut().enumerate() {
+            *b = series_of(&here, i);
         }
         let mut prev = here;
         for k in 1..=n {
@@ -798,9 +798,7 @@ impl Dynamics {
             }
         }
         let mut out = State::zeros();
-        for i in 0..STATE {
-            out[i] = best[i];
-        }
+        out.copy_from_slice(&best[..STATE]);
         InsNav {
             horizontal: best[STATE],
             ..InsNav::of(&out)
