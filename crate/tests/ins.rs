@@ -621,3 +621,127 @@ fn peaks_are_the_largest_errors_over_the_mission() {
     }
     assert!(p.improvement.peak.unwrap() > 1000.0);
 }
+
+/// docs/ins.md §5 at large ωT (1e4 to 1e6 rad), by a second method: each
+/// harmonic's particular solution Re(P·e^{iνt}) from the complex solve
+/// (iν − F)·P = B·(h_c − i·h_s), and the slow rest — the constant forcing
+/// and the homogeneous correction — by Runge–Kutta of the §3 equations in SI
+/// (steps of 2 s: nothing fast is left in them). The exact solution is one
+/// matrix exponential of the whole; the two agree to 1e-9.
+#[test]
+fn exact_solution_matches_harmonic_balance_at_large_rotation_angles() {
+    let mut r = rng(43);
+    for n in 0..20 {
+        let duration = 1e3 + r.random::<f64>() * 2e4;
+        let omega_t = 10f64.powf(4.0 + 2.0 * n as f64 / 19.0);
+        let rate = if n % 2 == 0 { 1.0 } else { -1.0 } * omega_t / duration;
+        let s = Scenario {
+            bias: Vector3::from(v3(&mut r, 1e-5, 1e-2)),
+            scale_factor: Vector3::from(v3(&mut r, 1e-6, 1e-3)),
+            misalignment: Misalignment {
+                xz: signed(&mut r, 1e-6, 1e-3),
+                zx: signed(&mut r, 1e-6, 1e-3),
+                xy: signed(&mut r, 1e-6, 1e-3),
+                yz: signed(&mut r, 1e-6, 1e-3),
+                ..Default::default()
+            },
+            angle_error: signed(&mut r, 1e-6, 1e-2),
+            omega: rate,
+            duration,
+            specific_force: Vector3::new(0.0, G, 0.0),
+            model: Model::Complete,
+        };
+        let ins_doc = json!({
+            "latitude": r.random_range(-1.3..1.3),
+            "heading": r.random_range(-3.0..3.0),
+            "gyro": {"bias": v3(&mut r, 1e-8, 1e-5), "scale_factor": v3(&mut r, 1e-7, 1e-5),
+                     "misalignment": {"xy": signed(&mut r, 1e-6, 1e-4), "zy": signed(&mut r, 1e-6, 1e-4), "xz": 1e-5}},
+            "initial": {"attitude": v3(&mut r, 1e-6, 1e-4), "velocity": [0.1, -0.2], "position": [10, -5]},
+        });
+        harmonic_balance(&s, ins_doc, &format!("scenario {n}, ωT = {omega_t:e}"));
+        // Modulated sources alone (level biases of both triads): all of the
+        // forcing is at ω, so the particular solutions carry the answer.
+        let level_only = Scenario {
+            bias: Vector3::new(s.bias.x, 0.0, s.bias.z),
+            scale_factor: Vector3::zeros(),
+            misalignment: Misalignment::default(),
+            angle_error: 0.0,
+            ..s.clone()
+        };
+        let gyro = json!({"latitude": 0.6, "gyro": {"bias": [3e-6, 0, -2e-6]}});
+        harmonic_balance(
+            &level_only,
+            gyro,
+            &format!("scenario {n}, level biases, ωT = {omega_t:e}"),
+        );
+    }
+}
+
+/// The exact solution of `s` with `ins_doc` against the harmonic balance
+/// (see the test above), to 1e-9 of each vector's largest component.
+fn harmonic_balance(s: &Scenario, ins_doc: Value, what: &str) {
+    use nalgebra::{Complex, SMatrix};
+    type C = Complex<f64>;
+    let rate = s.omega;
+    let (s, i) = parse(doc(s, ins_doc));
+    let d = Dynamics::new(&s, &i);
+    let x0 = d.initial(&s, rate);
+    let exact = d.propagate(&s, rate, 0.0, &x0, s.duration);
+    // F and B of §3 in SI.
+    let (w, rr, g) = (i.earth_rate, i.radius, G);
+    let (sl, cl) = i.latitude.sin_cos();
+    let mut f = SMatrix::<f64, 7, 7>::zeros();
+    f[(0, 1)] = -w * sl;
+    f[(0, 4)] = 1.0 / rr;
+    f[(0, 5)] = -w * sl / rr;
+    f[(1, 0)] = w * sl;
+    f[(1, 2)] = w * cl;
+    f[(1, 3)] = -1.0 / rr;
+    f[(2, 1)] = -w * cl;
+    f[(2, 4)] = -i.latitude.tan() / rr;
+    f[(2, 5)] = -w * cl / rr;
+    f[(3, 1)] = g;
+    f[(3, 4)] = -2.0 * w * sl;
+    f[(4, 0)] = -g;
+    f[(4, 3)] = 2.0 * w * sl;
+    f[(5, 3)] = 1.0;
+    f[(6, 4)] = 1.0;
+    let b = |u: &[f64; 5]| State::from([-u[2], -u[3], -u[4], u[0], u[1], 0.0, 0.0]);
+    let h = d.forcing_harmonics(&s, rate);
+    let col = |k: usize| [h[(0, k)], h[(1, k)], h[(2, k)], h[(3, k)], h[(4, k)]];
+    let c0 = b(&col(0));
+    // Particular solutions at ν = ω (columns 1, 2) and 2ω (3, 4).
+    let mut parts = Vec::new();
+    for (nu, kc, ks) in [(rate, 1, 2), (2.0 * rate, 3, 4)] {
+        let (bc, bs) = (b(&col(kc)), b(&col(ks)));
+        let rhs = SVector7C::from_fn(|j, _| C::new(bc[j], -bs[j]));
+        let a =
+            SMatrix::<C, 7, 7>::from_fn(|j, k| C::new(-f[(j, k)], if j == k { nu } else { 0.0 }));
+        parts.push((nu, a.lu().solve(&rhs).expect("ν is far from F's spectrum")));
+    }
+    let particular = |t: f64| {
+        let mut x = State::zeros();
+        for (nu, p) in &parts {
+            let e = C::new((nu * t).cos(), (nu * t).sin());
+            for j in 0..7 {
+                x[j] += (p[j] * e).re;
+            }
+        }
+        x
+    };
+    let mut x = x0 - particular(0.0);
+    let steps = (s.duration / 2.0).ceil() as usize;
+    let dt = s.duration / steps as f64;
+    let deriv = |x: &State| f * x + c0;
+    for _ in 0..steps {
+        let k1 = deriv(&x);
+        let k2 = deriv(&(x + k1 * (0.5 * dt)));
+        let k3 = deriv(&(x + k2 * (0.5 * dt)));
+        let k4 = deriv(&(x + k3 * dt));
+        x += (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (dt / 6.0);
+    }
+    let reference = x + particular(s.duration);
+    close(&exact, &reference, 1e-9, what);
+}
+
+type SVector7C = nalgebra::SVector<nalgebra::Complex<f64>, 7>;
