@@ -654,9 +654,10 @@ pub struct InsPrediction {
 /// Times at which the attitude error is checked against `SMALL_ANGLE`.
 const CHECKS: usize = 512;
 
-/// Samples per rotation period and per Schuler period in the peak search,
-/// and the most samples one search takes.
-const PER_TURN: f64 = 32.0;
+/// Samples per rotation period (the forcing's fastest terms turn at 2ω:
+/// 32 samples a period of theirs) and per Schuler period in the peak
+/// search, and the most samples one search takes.
+const PER_TURN: f64 = 64.0;
 const PER_SCHULER: f64 = 256.0;
 const MAX_SAMPLES: usize = 4_000_000;
 /// Sampled peaks refined per series, and golden-section steps each.
@@ -727,9 +728,10 @@ impl Dynamics {
     /// exact solution is sampled (at least `PER_TURN` samples a rotation
     /// period and `PER_SCHULER` a Schuler period, at most `MAX_SAMPLES`),
     /// and each series' `REFINED` highest local peaks are refined by
-    /// golden-section search on the exact solution between their neighbours:
-    /// with 32 samples a turn a sampled peak is within 0.5 % of its true
-    /// height, so a missed peak would need eight others within 0.5 % of it.
+    /// golden-section search on the exact solution between their
+    /// neighbours, those sampled within the sampling's shortfall of the
+    /// highest sample (0.5 % at 32 samples a period of the fastest terms):
+    /// a missed peak would need eight others that close to it.
     fn peaks(&self, s: &Scenario, rate: f64) -> InsNav {
         let full = Scenario {
             model: Model::Complete,
@@ -742,6 +744,14 @@ impl Dynamics {
         }
         let n = ((t_end / h).ceil() as usize).clamp(64, MAX_SAMPLES);
         let dt = t_end / n as f64;
+        // How far below its true height a sampled peak can be: the fastest
+        // oscillation's samples straddle its top by at most half a step.
+        let fastest = if rate != 0.0 {
+            (std::f64::consts::PI / rate.abs()).min(self.schuler_period())
+        } else {
+            self.schuler_period()
+        };
+        let shortfall = 1.0 - (std::f64::consts::PI * (dt / fastest).min(0.5)).cos();
         let (m, scale) = self.system(&full, rate);
         let e = (m * dt).exp();
         let x0 = self.initial(s, rate);
@@ -790,7 +800,13 @@ impl Dynamics {
             }
         }
         for (i, list) in candidates.iter().enumerate() {
-            for (_, start) in list {
+            // A peak sampled more than `shortfall` below the highest sample
+            // cannot be the maximum.
+            let sampled = best[i];
+            for (_, start) in list
+                .iter()
+                .filter(|(v, _)| *v >= (1.0 - shortfall) * sampled)
+            {
                 // The peak lies within two samples of `start`.
                 let at = |tau: f64| series_of(&state(&((m * tau).exp() * start)), i);
                 let (_, top) = crate::search::golden_max(&at, 0.0, 2.0 * dt, PEAK_STEPS);
