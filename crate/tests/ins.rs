@@ -223,6 +223,29 @@ fn v3(r: &mut impl Rng, lo: f64, hi: f64) -> [f64; 3] {
     [signed(r, lo, hi), signed(r, lo, hi), signed(r, lo, hi)]
 }
 
+/// A level scenario with every accelerometer error source, at `rate` for `duration`.
+fn random_level(r: &mut impl Rng, rate: f64, duration: f64) -> Scenario {
+    let mut m = || signed(r, 1e-6, 1e-3);
+    let misalignment = Misalignment {
+        xy: m(),
+        xz: m(),
+        yx: m(),
+        yz: m(),
+        zx: m(),
+        zy: m(),
+    };
+    Scenario {
+        bias: Vector3::from(v3(r, 1e-5, 1e-2)),
+        scale_factor: Vector3::from(v3(r, 1e-6, 1e-3)),
+        misalignment,
+        angle_error: signed(r, 1e-6, 1e-2),
+        omega: rate,
+        duration,
+        specific_force: Vector3::new(0.0, G + r.random_range(-0.05..0.05), 0.0),
+        model: Model::Complete,
+    }
+}
+
 /// Each vector (attitude, velocity, position) within `tol` of the
 /// reference's largest component.
 fn close(got: &State, want: &State, tol: f64, what: &str) {
@@ -253,23 +276,7 @@ fn exact_solution_matches_direct_integration() {
             0 => 0.0,
             _ => signed(&mut r, 1e-3, 300.0 / duration),
         };
-        let s = Scenario {
-            bias: Vector3::from(v3(&mut r, 1e-5, 1e-2)),
-            scale_factor: Vector3::from(v3(&mut r, 1e-6, 1e-3)),
-            misalignment: Misalignment {
-                xy: signed(&mut r, 1e-6, 1e-3),
-                xz: signed(&mut r, 1e-6, 1e-3),
-                yx: signed(&mut r, 1e-6, 1e-3),
-                yz: signed(&mut r, 1e-6, 1e-3),
-                zx: signed(&mut r, 1e-6, 1e-3),
-                zy: signed(&mut r, 1e-6, 1e-3),
-            },
-            angle_error: signed(&mut r, 1e-6, 1e-2),
-            omega: rate,
-            duration,
-            specific_force: Vector3::new(0.0, G + r.random_range(-0.05..0.05), 0.0),
-            model: Model::Complete,
-        };
+        let s = random_level(&mut r, rate, duration);
         let initial = match n % 3 {
             0 => {
                 json!({"attitude": v3(&mut r, 1e-6, 1e-3), "velocity": [signed(&mut r, 1e-3, 1.0), signed(&mut r, 1e-3, 1.0)], "position": [signed(&mut r, 1.0, 100.0), signed(&mut r, 1.0, 100.0)]})
@@ -635,22 +642,7 @@ fn exact_solution_matches_harmonic_balance_at_large_rotation_angles() {
         let duration = 1e3 + r.random::<f64>() * 2e4;
         let omega_t = 10f64.powf(4.0 + 2.0 * n as f64 / 19.0);
         let rate = if n % 2 == 0 { 1.0 } else { -1.0 } * omega_t / duration;
-        let s = Scenario {
-            bias: Vector3::from(v3(&mut r, 1e-5, 1e-2)),
-            scale_factor: Vector3::from(v3(&mut r, 1e-6, 1e-3)),
-            misalignment: Misalignment {
-                xz: signed(&mut r, 1e-6, 1e-3),
-                zx: signed(&mut r, 1e-6, 1e-3),
-                xy: signed(&mut r, 1e-6, 1e-3),
-                yz: signed(&mut r, 1e-6, 1e-3),
-                ..Default::default()
-            },
-            angle_error: signed(&mut r, 1e-6, 1e-2),
-            omega: rate,
-            duration,
-            specific_force: Vector3::new(0.0, G, 0.0),
-            model: Model::Complete,
-        };
+        let s = random_level(&mut r, rate, duration);
         let ins_doc = json!({
             "latitude": r.random_range(-1.3..1.3),
             "heading": r.random_range(-3.0..3.0),
@@ -688,7 +680,7 @@ fn harmonic_balance(s: &Scenario, ins_doc: Value, what: &str) {
     let x0 = d.initial(&s, rate);
     let exact = d.propagate(&s, rate, 0.0, &x0, s.duration);
     // F and B of §3 in SI.
-    let (w, rr, g) = (i.earth_rate, i.radius, G);
+    let (w, rr, g) = (i.earth_rate, i.radius, s.specific_force.y);
     let (sl, cl) = i.latitude.sin_cos();
     let mut f = SMatrix::<f64, 7, 7>::zeros();
     f[(0, 1)] = -w * sl;
