@@ -13,14 +13,7 @@ fn benches(c: &mut Criterion) {
     let s = rotmod::Scenario {
         bias: Vector3::repeat(0.75 * mg),
         scale_factor: Vector3::repeat(3e-4),
-        misalignment: Misalignment {
-            xy: m,
-            xz: m,
-            yx: m,
-            yz: m,
-            zx: m,
-            zy: m,
-        },
+        misalignment: Misalignment::uniform(m),
         duration: 7200.0,
         ..rotmod::Scenario::table2()
     };

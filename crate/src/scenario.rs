@@ -49,6 +49,20 @@ pub struct Misalignment {
     pub zy: f64,
 }
 
+impl Misalignment {
+    /// One angle on all six m_ij (how a datasheet's single figure is spread).
+    pub fn uniform(m: f64) -> Misalignment {
+        Misalignment {
+            xy: m,
+            xz: m,
+            yx: m,
+            yz: m,
+            zx: m,
+            zy: m,
+        }
+    }
+}
+
 /// A validated scenario, SI units (see the module table).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scenario {

@@ -101,10 +101,12 @@ fn lines(
     }
     let (q, axis) = (opts.quantity, opts.axis);
     let a = ["x", "y", "z"][axis];
-    let pick = |d: &Decimated| match q {
-        Quantity::Velocity => d.velocity[axis].clone(),
-        Quantity::Position => d.position[axis].clone(),
+    // Component c of V x, y, z, S x, y, z.
+    let c = match q {
+        Quantity::Velocity => axis,
+        Quantity::Position => 3 + axis,
     };
+    let pick = |d: &Decimated| d.component(c).clone();
     let continuous = matches!(sim.rotation, Scheme::Continuous { .. });
     let mut out = Vec::new();
     if continuous || opts.beside {
@@ -118,7 +120,7 @@ fn lines(
             };
             Curve {
                 t: reference.t.clone(),
-                v: q_column(series, q, axis).to_vec(),
+                v: series.column(c).to_vec(),
             }
         };
         let label = if continuous {
@@ -192,13 +194,6 @@ fn lines(
         Quantity::Position => "Position",
     };
     Ok((format!("{name} error, {what}"), out))
-}
-
-fn q_column(series: &crate::Series, q: Quantity, axis: usize) -> &[f64] {
-    match q {
-        Quantity::Velocity => &series.velocity[axis],
-        Quantity::Position => &series.position[axis],
-    }
 }
 
 /// What the chart draws: its lines or bars, title and axes (the tests read it).

@@ -651,9 +651,6 @@ pub struct InsPrediction {
     pub warnings: Vec<String>,
 }
 
-/// Times at which the attitude error is checked against `SMALL_ANGLE`.
-const CHECKS: usize = 512;
-
 /// Samples per rotation period (the forcing's fastest terms turn at 2ω:
 /// 32 samples a period of theirs) and per Schuler period in the peak
 /// search, and the most samples one search takes.
@@ -789,15 +786,12 @@ impl Dynamics {
                     }
                 }
             }
-            if k >= 2 {
-                before = y;
-            }
+            // `before` is the sample ahead of `here`: a peak at `here` lies
+            // between `before` and `next`.
+            before = y;
             prev = here;
             here = next;
             y = next_y;
-            if k == 1 {
-                before = self.augmented(&x0, 0.0, &scale);
-            }
         }
         for (i, list) in candidates.iter().enumerate() {
             // A peak sampled more than `shortfall` below the highest sample
@@ -819,18 +813,6 @@ impl Dynamics {
             horizontal: best[STATE],
             ..InsNav::of(&out)
         }
-    }
-
-    /// The largest |φ| on `CHECKS` evenly spaced times of [0, T].
-    fn largest_angle(&self, s: &Scenario, rate: f64) -> f64 {
-        let full = Scenario {
-            model: Model::Complete,
-            ..s.clone()
-        };
-        self.grid(&full, rate, &self.initial(s, rate), s.duration, CHECKS)
-            .iter()
-            .map(|x| x.fixed_rows::<3>(0).amax())
-            .fold(0.0, f64::max)
     }
 
     /// The state at n + 1 evenly spaced times of [0, t_end] at `rate` from
@@ -870,9 +852,10 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
         rotating: d.peaks(s, s.omega),
         fixed: d.peaks(s, 0.0),
     };
+    // The peaks hold the largest attitude error on the way.
     let mut warnings = Vec::new();
-    for (rate, name) in [(s.omega, "rotating"), (0.0, "fixed")] {
-        let phi = d.largest_angle(s, rate);
+    for (peak, name) in [(&peaks.rotating, "rotating"), (&peaks.fixed, "fixed")] {
+        let phi = peak.attitude.amax();
         if phi > SMALL_ANGLE {
             warnings.push(format!(
                 "{name}: the attitude error reaches {phi:.3} rad, over {SMALL_ANGLE} rad: the small-angle model no longer holds"

@@ -49,23 +49,11 @@ pub struct Preset {
     pub fields: Fields,
 }
 
-/// One angle on all six m_ij.
-fn every(m: f64) -> Misalignment {
-    Misalignment {
-        xy: m,
-        xz: m,
-        yx: m,
-        yz: m,
-        zx: m,
-        zy: m,
-    }
-}
-
 fn sensor(bias: f64, scale_factor: f64, misalignment: f64) -> Fields {
     Fields {
         bias: [bias; 3],
         scale_factor: [scale_factor; 3],
-        misalignment: every(misalignment),
+        misalignment: Misalignment::uniform(misalignment),
         omega: None,
         duration: None,
         specific_force: None,
@@ -101,7 +89,7 @@ pub fn all() -> Vec<Preset> {
             fields: Fields {
                 bias: [0.023, 0.0, 0.013],
                 scale_factor: [0.0; 3],
-                misalignment: every(0.0),
+                misalignment: Misalignment::uniform(0.0),
                 omega: Some(0.63),
                 duration: Some(5400.0),
                 specific_force: Some([0.0, G, 0.0]),
