@@ -10,11 +10,12 @@ fn count(hay: &str, needle: &str) -> usize {
 #[test]
 fn svg_holds_axis_labels_and_one_path_per_curve() {
     let s = Scenario::table2();
-    for (quantity, zoom, curves, y) in [
-        (Quantity::Velocity, false, 4, "V (m/s)"),
-        (Quantity::Velocity, true, 2, "V (m/s)"),
-        (Quantity::Position, false, 4, "S (km)"),
-        (Quantity::Position, true, 2, "S (m)"),
+    // The rotating velocity alone opens on its first four turns (40 s).
+    for (quantity, zoom, curves, y, t) in [
+        (Quantity::Velocity, false, 4, "V (m/s)", "t (min)"),
+        (Quantity::Velocity, true, 2, "V (m/s)", "t (s)"),
+        (Quantity::Position, false, 4, "S (km)", "t (min)"),
+        (Quantity::Position, true, 2, "S (m)", "t (min)"),
     ] {
         let out = svg(
             &s,
@@ -30,7 +31,7 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
         if let Ok(dir) = std::env::var("ROTMOD_SVG_DIR") {
             std::fs::write(format!("{dir}/{quantity:?}-{zoom}.svg"), &out).unwrap();
         }
-        assert!(out.contains("t (min)"), "time axis label");
+        assert!(out.contains(t), "time axis label {t}");
         assert!(out.contains(y), "value axis label {y}");
         // One polyline per curve, plus its legend sample; nothing else in its colour.
         let drawn: Vec<_> = rotmod::chart::calculator::legend()
@@ -298,12 +299,14 @@ mod line_charts {
             lines: vec![Line {
                 label: "path".into(),
                 color: "#1b9e77".into(),
-                dashed: false,
+                look: Default::default(),
                 t: vec![0.0, 50.0, 100.0],
                 v,
+                hi: None,
             }],
             log,
             scale: 1.0,
+            window: None,
         }
     }
 
@@ -340,6 +343,7 @@ mod line_charts {
 /// The named charts draw the library's own numbers, labelled as the page
 /// shows them.
 mod named_charts {
+    use rotmod::chart::frame::Look;
     use rotmod::chart::{palette, schemes, sensors, simulation, sizing_rate, sizing_time};
     use rotmod::model::closed_form::by_source_with;
     use rotmod::model::presets;
@@ -516,6 +520,7 @@ mod named_charts {
             log: false,
             beside: true,
             scale: 1.0,
+            window: None,
         };
         let c = simulation::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
         assert_eq!(c.title, "Position error, 20 runs");
@@ -525,18 +530,21 @@ mod named_charts {
             [
                 "closed form z",
                 "fixed platform, closed form z",
+                "5 % to 95 % of runs",
                 "Monte Carlo mean z",
-                "5 % / 95 %",
-                "",
-                "mean ± 1σ (analytic)",
+                "mean ± 1σ (analytic, by covariance propagation)",
                 ""
             ]
         );
         let exact = rotmod::curves(&s, 2001).unwrap();
         assert_eq!(c.lines[0].v, exact.rotating.position[2]);
         assert_eq!(c.lines[1].v, exact.fixed.position[2]);
-        assert_eq!(c.lines[2].v, st.curves.mean.position[2].v);
-        assert_eq!(c.lines[2].color, palette::hex(palette::ROTATING_Z));
+        // The band is one shaded area between the 5 % and 95 % curves.
+        assert_eq!(c.lines[2].look, Look::Area);
+        assert_eq!(c.lines[2].v, st.curves.p05.position[2].v);
+        assert_eq!(c.lines[2].hi.as_ref(), Some(&st.curves.p95.position[2].v));
+        assert_eq!(c.lines[3].v, st.curves.mean.position[2].v);
+        assert_eq!(c.lines[3].color, palette::hex(palette::ROTATING_Z));
         // Another scheme: the closed form beside it is continuous rotation at
         // the calculator's ω, named so; one run shows its path and band.
         let (s, sim, out) = simulated(1, Scheme::Fixed);
@@ -588,6 +596,7 @@ mod named_charts {
 mod ins_charts {
     use rotmod::chart::ins::{spec, svg, InsChartOptions, Shown};
     use rotmod::chart::palette;
+    use rotmod::chart::window::Window;
     use rotmod::model::ins;
     use serde_json::json;
 
@@ -611,8 +620,9 @@ mod ins_charts {
             shown: Shown::Position,
             log: false,
             scale: 1.0,
+            window: None,
         };
-        let c = spec(&s, &i, &opts, 400);
+        let c = spec(&s, &i, &opts, &Window::whole(s.duration), 400);
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
             labels,
@@ -672,6 +682,26 @@ mod ins_charts {
             .filter(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0)
             .count();
         assert!(ripple > 300, "{ripple}");
+        // A window is the same exact response, sampled over the window only.
+        let w = Window {
+            start: 2000.0,
+            end: 2030.0,
+        };
+        let z = spec(&s, &i, &opts, &w, 400);
+        for line in &z.lines {
+            assert_eq!((line.t[0], *line.t.last().unwrap()), (2000.0, 2030.0));
+        }
+        let rotating = &z.lines[2];
+        for j in (0..rotating.t.len()).step_by(53) {
+            let want = ins::at(&s, &i, rotating.t[j]).unwrap().rotating.position[0];
+            let scale = want.abs().max(1.0);
+            assert!(
+                (rotating.v[j] - want).abs() <= 1e-9 * scale,
+                "{} vs {want} at {}",
+                rotating.v[j],
+                rotating.t[j]
+            );
+        }
     }
 
     #[test]
@@ -681,8 +711,9 @@ mod ins_charts {
             shown: Shown::Heading,
             log: false,
             scale: 1.0,
+            window: None,
         };
-        let c = spec(&s, &i, &opts, 400);
+        let c = spec(&s, &i, &opts, &Window::whole(s.duration), 400);
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(labels, ["fixed", "rotating"]);
         let peak = c.lines[0].v.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -693,5 +724,152 @@ mod ins_charts {
         assert!(out.contains(&format!("|φD| ({unit})")), "log axis label");
         assert!(out.contains("INS heading error"));
         assert!(out.contains("t (min)"));
+    }
+}
+
+mod windows {
+    use plotters::prelude::*;
+    use rotmod::chart::calculator::{draw, svg, ChartOptions};
+    use rotmod::chart::window::{trace, Window};
+    use rotmod::{Quantity, Scenario};
+
+    /// Dense samples: one (lo, hi) per column holding exactly the samples
+    /// that fall in it, the line at its centre; sparse ones: the samples
+    /// themselves, the window's edges interpolated.
+    #[test]
+    fn a_trace_is_the_band_of_each_column_or_the_samples() {
+        let w = Window {
+            start: 10.0,
+            end: 20.0,
+        };
+        let f = |t: f64| (3.0 * t).sin() + 0.1 * t;
+        // Sample times between the columns' edges (0.1 apart), so each
+        // sample's column is plain.
+        let dense: Vec<(f64, f64, f64)> = (0..30_000)
+            .map(|j| {
+                let t = (j as f64 + 0.5) * 1e-3;
+                (t, f(t), f(t))
+            })
+            .collect();
+        let tr = trace(&dense, &w, 100);
+        assert_eq!(tr.band.len(), 102, "100 columns and both edges");
+        for (c, &(t, lo, hi)) in tr.band[1..101].iter().enumerate() {
+            assert!((t - (10.05 + 0.1 * c as f64)).abs() < 1e-9);
+            let (from, to) = (10.0 + 0.1 * c as f64, 10.0 + 0.1 * (c + 1) as f64);
+            let (a, b) = dense
+                .iter()
+                .filter(|s| s.0 > from && s.0 < to)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+                    (a.min(s.1), b.max(s.1))
+                });
+            // The first and last columns also hold the edges' interpolated values.
+            if c == 0 || c == 99 {
+                assert!(lo <= a && hi >= b && hi - lo < b - a + 1e-2, "column {c}");
+            } else {
+                assert!(
+                    (lo - a).abs() < 1e-12 && (hi - b).abs() < 1e-12,
+                    "column {c}"
+                );
+            }
+        }
+        for (p, b) in tr.line.iter().zip(&tr.band) {
+            assert_eq!(p.1, 0.5 * (b.1 + b.2));
+        }
+        assert_eq!((tr.line[0].0, tr.line.last().unwrap().0), (10.0, 20.0));
+        // Sparse: a line through the samples, cut at the edges exactly.
+        let sparse: Vec<(f64, f64, f64)> = (0..=30)
+            .map(|j| (j as f64, 2.0 * j as f64, 2.0 * j as f64))
+            .collect();
+        let w = Window {
+            start: 10.5,
+            end: 19.25,
+        };
+        let tr = trace(&sparse, &w, 100);
+        assert!(tr.band.is_empty(), "a curve has no band");
+        assert_eq!(tr.line.first(), Some(&(10.5, 21.0)));
+        assert_eq!(tr.line.last(), Some(&(19.25, 38.5)));
+        assert_eq!(tr.line.len(), 11);
+    }
+
+    #[test]
+    fn a_window_outside_the_mission_is_refused_with_its_range() {
+        let whole = Window::whole(100.0);
+        let bad = Window {
+            start: 50.0,
+            end: 120.0,
+        };
+        let e = Window::check(Some(bad), 100.0, whole)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with(
+                "chart.window: 50 to 120 s is out of range; allowed: 0 ≤ start < end ≤ 100 s"
+            ),
+            "{e}"
+        );
+        for w in [
+            Window {
+                start: -1.0,
+                end: 5.0,
+            },
+            Window {
+                start: 5.0,
+                end: 5.0,
+            },
+            Window {
+                start: f64::NAN,
+                end: 5.0,
+            },
+        ] {
+            assert!(Window::check(Some(w), 100.0, whole).is_err(), "{w:?}");
+        }
+        assert_eq!(Window::check(None, 100.0, whole).unwrap(), whole);
+    }
+
+    /// The chart draws the window asked for: its frame says so, its time
+    /// axis is in the window's unit with round ticks, and the rotating
+    /// velocity over 90 min is a band per axis while four turns are lines.
+    #[test]
+    fn the_calculator_chart_draws_its_window() {
+        let s = Scenario::table2();
+        let opts = |window| ChartOptions {
+            quantity: Quantity::Velocity,
+            zoom: true,
+            window,
+            ..Default::default()
+        };
+        let mut out = String::new();
+        let frame = {
+            let root = SVGBackend::with_string(&mut out, (800, 400)).into_drawing_area();
+            draw(&root, &s, &opts(None)).unwrap()
+        };
+        let period = std::f64::consts::TAU / s.omega;
+        assert_eq!((frame.start, frame.end), (0.0, 4.0 * period));
+        assert!(out.contains("t (s)"));
+        assert!(
+            !out.contains("<polygon"),
+            "four turns: the curves themselves"
+        );
+        let whole = svg(&s, &opts(Some(Window::whole(s.duration))), 800, 400).unwrap();
+        assert!(whole.contains("t (min)"));
+        assert_eq!(whole.matches("<polygon").count(), 2, "a band per axis");
+        for tick in ["0", "30", "60", "90"] {
+            assert!(
+                whole.contains(&format!(">\n{tick}\n</text>")),
+                "tick {tick}"
+            );
+        }
+        assert!(!whole.contains(">\n90.0\n</text>"), "no needless decimals");
+        let late = Window {
+            start: 3000.0,
+            end: 3060.0,
+        };
+        let mut out = String::new();
+        let frame = {
+            let root = SVGBackend::with_string(&mut out, (800, 400)).into_drawing_area();
+            draw(&root, &s, &opts(Some(late))).unwrap()
+        };
+        assert_eq!((frame.start, frame.end), (3000.0, 3060.0));
+        assert!(out.contains(">\n3000\n</text>") && out.contains(">\n3060\n</text>"));
     }
 }

@@ -197,6 +197,63 @@ test('editing a field updates results, charts and the permalink, which round-tri
   await page.close();
 });
 
+test('time zoom: a dragged stretch, keys and the read-out follow the window', async () => {
+  const { page, log } = await open(BASE);
+  for (const id of ['chart-velocity', 'chart-velocity-zoom']) await page.waitForFunction((c) => Number(document.getElementById(c).dataset.drawn) > 0, id);
+  const bar = (id) => page.evaluate((c) => {
+    const b = document.getElementById(c).parentElement.querySelector('.zoom-bar');
+    return { start: Number(b.dataset.start), end: Number(b.dataset.end), text: b.querySelector('.zoom-shown').textContent };
+  }, id);
+  // The rotating velocity opens on four turns of 2π/0.63 s; the others on the mission.
+  const turns = (4 * 2 * Math.PI) / 0.63;
+  const zoomed = await bar('chart-velocity-zoom');
+  assert.equal(zoomed.start, 0);
+  assert.ok(Math.abs(zoomed.end - turns) < 1e-9, `${zoomed.end}`);
+  assert.equal(zoomed.text, 't = 0 s to 39.89 s');
+  assert.deepEqual(await bar('chart-velocity'), { start: 0, end: 5400, text: 'whole mission' });
+  // Drag across the middle tenth of the plot area: the chart shows that stretch.
+  await page.locator('#chart-velocity').scrollIntoViewIfNeeded();
+  const box = await page.locator('#chart-velocity').boundingBox();
+  const drawn = await page.evaluate(() => Number(document.getElementById('chart-velocity').dataset.drawn));
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.6);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.6, { steps: 4 });
+  await page.mouse.up();
+  await page.waitForFunction((d) => Number(document.getElementById('chart-velocity').dataset.drawn) > d, drawn);
+  const w = await bar('chart-velocity');
+  assert.ok(w.start > 1800 && w.end < 3600 && w.end - w.start > 200 && w.end - w.start < 800, JSON.stringify(w));
+  assert.match(w.text, /^t = \d+(\.\d+)? min to \d+(\.\d+)? min$/);
+  // The read-out follows the window: the pointer at its middle reads its middle time.
+  await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.5);
+  const t = Number(await page.getAttribute('#readout', 'data-t'));
+  assert.ok(t > w.start && t < w.end, `${t} in ${w.start}…${w.end}`);
+  const frac = (t - w.start) / (w.end - w.start);
+  assert.ok(Math.abs(frac - 0.55) < 0.1, `read-out at ${frac} of the window`);
+  // Its cursor line stands at that time on every chart showing it.
+  assert.equal(await page.locator('#chart-velocity ~ .cursor-line').isVisible(), true);
+  assert.equal(await page.locator('#chart-position ~ .cursor-line').isVisible(), true);
+  assert.equal(await page.locator('#chart-velocity-zoom ~ .cursor-line').isVisible(), false, '40 s window: the cursor is off it');
+  await page.screenshot({ path: join(ARTIFACTS, 'zoomed.png'), fullPage: false });
+  // Keys on the focused chart: + halves the window about its centre, 0 shows the mission.
+  let n = await page.evaluate(() => Number(document.getElementById('chart-velocity').dataset.drawn));
+  await page.focus('#chart-velocity');
+  await page.keyboard.press('+');
+  await page.waitForFunction((d) => Number(document.getElementById('chart-velocity').dataset.drawn) > d, n);
+  const half = await bar('chart-velocity');
+  assert.ok(Math.abs((half.end - half.start) * 2 - (w.end - w.start)) < 1e-6, JSON.stringify(half));
+  n = await page.evaluate(() => Number(document.getElementById('chart-velocity').dataset.drawn));
+  await page.keyboard.press('0');
+  await page.waitForFunction((d) => Number(document.getElementById('chart-velocity').dataset.drawn) > d, n);
+  assert.deepEqual(await bar('chart-velocity'), { start: 0, end: 5400, text: 'whole mission' });
+  // The rotating chart's "Whole mission" button: a band per axis over 90 min.
+  n = await page.evaluate(() => Number(document.getElementById('chart-velocity-zoom').dataset.drawn));
+  await page.click('button[aria-label="Show the whole mission (rotating velocity chart)"]');
+  await page.waitForFunction((d) => Number(document.getElementById('chart-velocity-zoom').dataset.drawn) > d, n);
+  assert.equal((await bar('chart-velocity-zoom')).text, 'whole mission');
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
 test('a hostile permalink runs nothing and falls back to the defaults', async () => {
   for (const payload of ['<img src=x onerror="window.__pwned=1">', '<script>window.__pwned=1</script>', '"><svg onload=window.__pwned=1>']) {
     const url = `${BASE}#v=1&bias_x=${encodeURIComponent(payload)}&bias_u=m%2Fs2`;
@@ -743,9 +800,10 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
   assert.ok(s4 < Math.abs(exact.fixed.position[0]) / 10 && s4 > Math.abs(exact.rotating.position[0]), `four-position ${s4} m`);
   // The charts carry the bands, the envelope and both references.
   const chart = (await grab('#sim-chart-position-svg')).toString();
-  for (const label of ['Monte Carlo mean x', '5 % / 95 %', 'mean ± 1σ (analytic)', 'continuous at 0.63 rad/s, closed form x', 'fixed platform, closed form x']) {
+  for (const label of ['Monte Carlo mean x', '5 % to 95 % of runs', 'mean ± 1σ (analytic, by covariance propagation)', 'continuous at 0.63 rad/s, closed form x', 'fixed platform, closed form x']) {
     assert.ok(chart.includes(label), `position chart lacks “${label}”`);
   }
+  assert.ok(chart.includes('<polygon'), 'the 5–95 % band is a shaded area');
   n = await drawnNow();
   await page.check('#sim-log');
   await page.waitForFunction((k) => Number(document.getElementById('sim-chart-position').dataset.drawn) > k, n);

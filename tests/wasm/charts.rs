@@ -66,7 +66,13 @@ fn chart_on_a_canvas_has_ink_in_its_plot_area() {
             "plot area {quantity}: {}",
             String::from(JSON::stringify(&frame).unwrap())
         );
-        assert_eq!(num(&frame, "duration"), 5400.0);
+        // The rotating velocity opens on its first four turns, the rest on the mission.
+        let end = if zoom && quantity == "velocity" {
+            4.0 * std::f64::consts::TAU / 0.63
+        } else {
+            5400.0
+        };
+        assert_eq!((num(&frame, "start"), num(&frame, "end")), (0.0, end));
         let share = ink(&c, &frame);
         // Grid lines alone are light grey (≥ 0xcc); the curves add real ink.
         assert!(
@@ -98,7 +104,7 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
             r#"{{"shown": "{shown}", "log": false, "scale": 1}}"#
         ));
         let frame = wasm::draw_ins_chart(c.clone(), js(INS_INPUT), opts).unwrap();
-        assert_eq!(num(&frame, "duration"), 5400.0);
+        assert_eq!((num(&frame, "start"), num(&frame, "end")), (0.0, 5400.0));
         let share = ink(&c, &frame);
         assert!(share > 0.01, "{shown}: only {share} of the plot area inked");
     }
@@ -112,6 +118,28 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
     let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
     assert!(
         msg.starts_with("chart.shown: unknown variant `altitude`"),
+        "{msg}"
+    );
+}
+
+/// A window asked for is the window drawn; one past the mission is refused
+/// with its range, as an `Error`.
+#[wasm_bindgen_test]
+fn a_time_window_is_drawn_or_refused() {
+    let c = canvas(640, 320);
+    let opts = js(r#"{"quantity": "velocity", "window": {"start": 600, "end": 660}}"#);
+    let frame = wasm::draw_chart(c.clone(), js(TABLE2), opts).unwrap();
+    assert_eq!((num(&frame, "start"), num(&frame, "end")), (600.0, 660.0));
+    assert!(ink(&c, &frame) > 0.01);
+    let bad = js(r#"{"shown": "position", "window": {"start": 0, "end": 6000}}"#);
+    let err: JsValue = wasm::draw_ins_chart(c, js(INS_INPUT), bad)
+        .unwrap_err()
+        .into();
+    let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
+    assert!(
+        msg.starts_with(
+            "chart.window: 0 to 6000 s is out of range; allowed: 0 ≤ start < end ≤ 5400 s"
+        ),
         "{msg}"
     );
 }

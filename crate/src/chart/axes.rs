@@ -116,6 +116,31 @@ pub fn log_tick(v: &f64) -> String {
     }
 }
 
+/// A tick label on a linear axis `span` long (about ten ticks): the
+/// value with as many decimals as the tick step needs, trailing zeros
+/// dropped (0, 15, 30, 45; 2.5, 5, 7.5), never "-0".
+pub fn round_tick(v: f64, span: f64) -> String {
+    if !(v.is_finite() && span.is_finite() && span > 0.0) {
+        return format!("{v}");
+    }
+    let a = v.abs();
+    if a != 0.0 && !(1e-4..1e9).contains(&a) && a > span {
+        return log_tick(&v);
+    }
+    let decimals = (1.0 - (span / 10.0).log10().floor()).clamp(0.0, 15.0) as usize;
+    let t = format!("{v:.decimals$}");
+    let t = if t.contains('.') {
+        t.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        t.as_str()
+    };
+    if t == "-0" {
+        "0".into()
+    } else {
+        t.to_string()
+    }
+}
+
 /// The finite range of `values` (the positive ones on a log axis), or a
 /// unit range when there is none.
 pub fn range_of<'a>(values: impl Iterator<Item = &'a f64>, log: bool) -> (f64, f64) {

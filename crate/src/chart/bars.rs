@@ -152,9 +152,8 @@ where
         .enumerate()
         .map(|(s, name)| Key {
             label: name.as_str(),
-            style: color(s)
-                .filled()
-                .stroke_width((8.0 * sc).round().max(1.0) as u32),
+            // A thick line: the swatch of a bar.
+            style: color(s).stroke_width((8.0 * sc).round().max(1.0) as u32),
         })
         .collect();
     if let Some(b) = chart.budget.filter(|b| b.is_finite() && *b > 0.0) {

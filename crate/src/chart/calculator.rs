@@ -1,26 +1,28 @@
 //! The calculator's charts: V(t) or S(t), fixed beside rotating, or the
 //! rotating curves alone at their own scale (the paper's Fig. 3 B, D).
 //!
-//! Each curve is one horizontal component (x or z) of the closed form. A
-//! curve is sampled as a min/max envelope per pixel column (k sub-samples
-//! each, enough for ≥ 24 samples per turn up to a cap), drawn as one
-//! polyline that zig-zags between each column's extremes in the order they
-//! occur: a 0.63 rad/s oscillation over 90 min (541 turns on a few hundred
-//! pixels) shows as the band it is instead of aliasing away. The log scale
-//! plots |value|. Time in s, min or h; position in m or km; velocity in m/s.
+//! Each curve is one horizontal component (x or z) of the closed form over
+//! the chart's time window (the whole mission, or what the caller zoomed
+//! to), sampled ≥ 24 times a turn (at most 64 a pixel column) and drawn as
+//! the frame draws a dense series: each column's min–max band translucent,
+//! its centre line on top (see `window`). A 0.63 rad/s oscillation over
+//! 90 min (541 turns on a few hundred pixels) shows as the band it is, x
+//! and z both visible; zoomed to a few turns, as the oscillation. The
+//! rotating velocity alone opens on its first turns. The log scale plots
+//! |value|. Time in s, min or h; position in m or km; velocity in m/s.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::axes::{position_unit, time_unit};
-use super::frame::{render_auto, Frame, Labels, Styled};
+use super::axes::position_unit;
+use super::frame::{columns, per_column, render_time, Frame, Labels, Look, Styled};
+use super::window::{Sample, Window};
 use super::{check_scale, palette, to_svg};
 use crate::error::Error;
 use crate::model::closed_form;
 use crate::model::nav::Quantity;
 use crate::scenario::Scenario;
-use crate::sim::sinks::{Curve, MinMax};
 
 /// Which of the four charts; `scale` multiplies fonts and line widths
 /// (the device pixel ratio).
@@ -32,6 +34,8 @@ pub struct ChartOptions {
     pub zoom: bool,
     pub log: bool,
     pub scale: f64,
+    /// The time window drawn (s); without one, [`default_window`].
+    pub window: Option<Window>,
 }
 
 impl Default for ChartOptions {
@@ -41,6 +45,7 @@ impl Default for ChartOptions {
             zoom: false,
             log: false,
             scale: 1.0,
+            window: None,
         }
     }
 }
@@ -88,54 +93,35 @@ pub fn legend() -> Vec<(&'static str, String)> {
         .collect()
 }
 
-/// Samples per pixel column are capped here (a 1e5 rad mission on 800 px
-/// would otherwise need thousands).
-const MAX_SUBSAMPLES: usize = 64;
-
-/// The min/max envelopes of components `axes` of one quantity over
-/// `columns` columns of [0, T], `k` samples a column (`MinMax` per column):
-/// one evaluation of the closed form per sample serves every axis.
-fn envelopes(
+/// The samples (t, v, v) of components `axes` of one quantity at `times`:
+/// one evaluation of the closed form per time serves every axis.
+fn samples(
     s: &Scenario,
     omega: f64,
     quantity: Quantity,
     axes: &[usize],
-    columns: usize,
-    k: usize,
-) -> Vec<Curve> {
-    let t_end = s.duration;
-    let mut out: Vec<Curve> = axes
-        .iter()
-        .map(|_| {
-            let mut c = Curve {
-                t: Vec::with_capacity(2 * columns + 1),
-                v: Vec::with_capacity(2 * columns + 1),
-            };
-            c.t.push(0.0);
-            c.v.push(0.0);
-            c
-        })
-        .collect();
-    let width = t_end / columns as f64;
-    let mut buckets = vec![MinMax::EMPTY; axes.len()];
-    for c in 0..columns {
-        for j in 1..=k {
-            let t = if c + 1 == columns && j == k {
-                t_end
-            } else {
-                width * (c as f64 + j as f64 / k as f64)
-            };
-            let n = closed_form::by_source_with(s, omega, t).total();
-            let q = quantity.of(&n);
-            for (bucket, &axis) in buckets.iter_mut().zip(axes) {
-                bucket.add(t, q[axis]);
-            }
-        }
-        for (curve, bucket) in out.iter_mut().zip(buckets.iter_mut()) {
-            bucket.flush_into(curve);
+    times: impl Iterator<Item = f64>,
+) -> Vec<Vec<Sample>> {
+    let mut out: Vec<Vec<Sample>> = axes.iter().map(|_| Vec::new()).collect();
+    for t in times {
+        let n = closed_form::by_source_with(s, omega, t).total();
+        let q = quantity.of(&n);
+        for (curve, &axis) in out.iter_mut().zip(axes) {
+            curve.push((t, q[axis], q[axis]));
         }
     }
     out
+}
+
+/// The window a chart opens on without one asked: the first turns for the
+/// rotating velocity alone (its oscillation, not a solid block), else the
+/// whole mission.
+pub fn default_window(s: &Scenario, opts: &ChartOptions) -> Window {
+    if opts.zoom && opts.quantity == Quantity::Velocity {
+        Window::first_turns(s.duration, s.omega)
+    } else {
+        Window::whole(s.duration)
+    }
 }
 
 /// Draws one chart on `root`, filling it.
@@ -148,30 +134,13 @@ where
     DB::ErrorType: 'static,
 {
     check_scale(opts.scale)?;
-    let (w, _) = root.dim_in_pixel();
-    let px = |v: f64| (v * opts.scale).round().max(1.0) as u32;
-    let columns = ((w as usize).saturating_sub(px(70.0) as usize)).max(16);
-    let turns = s.omega.abs() * s.duration / std::f64::consts::TAU;
-    let k = ((24.0 * turns / columns as f64).ceil() as usize).clamp(1, MAX_SUBSAMPLES);
-    let (t_scale, t_unit) = time_unit(s.duration);
-    let (y_scale, y_label) = {
-        let peak = CURVES
-            .iter()
-            .filter(|c| c.rotating || !opts.zoom)
-            .map(|c| {
-                let omega = if c.rotating { s.omega } else { 0.0 };
-                let n = closed_form::by_source_with(s, omega, s.duration).total();
-                opts.quantity.of(&n)[c.axis].abs()
-            })
-            .fold(0.0, f64::max);
-        match opts.quantity {
-            Quantity::Velocity => (1.0, "V (m/s)"),
-            Quantity::Position => position_unit(peak),
-        }
-    };
+    let window = Window::check(opts.window, s.duration, default_window(s, opts))?;
+    let columns = columns(root.dim_in_pixel().0, opts.scale);
+    let turns = s.omega.abs() * window.span() / std::f64::consts::TAU;
     // Fixed curves, then rotating ones (CURVES' order), each group from
-    // one pass over its sample times.
-    let mut series: Vec<(&Line, Vec<(f64, f64)>)> = Vec::new();
+    // one pass over its sample times; a fixed platform's curves are
+    // smooth: one sample a column.
+    let mut series: Vec<(&Line, Vec<Sample>)> = Vec::new();
     for rotating in [false, true] {
         let group: Vec<&Line> = CURVES
             .iter()
@@ -180,48 +149,53 @@ where
         if group.is_empty() {
             continue;
         }
-        // A fixed platform's curves are smooth: one sample a column.
-        let (omega, per_column) = if rotating { (s.omega, k) } else { (0.0, 1) };
+        let (omega, k) = if rotating {
+            (s.omega, per_column(turns, columns))
+        } else {
+            (0.0, 1)
+        };
         let axes: Vec<usize> = group.iter().map(|c| c.axis).collect();
-        let curves = envelopes(s, omega, opts.quantity, &axes, columns, per_column);
-        for (c, curve) in group.into_iter().zip(curves) {
-            let pts = curve
-                .t
-                .iter()
-                .zip(&curve.v)
-                .map(|(t, v)| (t / t_scale, v * y_scale))
-                .collect();
-            series.push((c, pts));
-        }
+        let curves = samples(s, omega, opts.quantity, &axes, window.times(columns * k));
+        series.extend(group.into_iter().zip(curves));
     }
+    let (y_scale, y_label) = match opts.quantity {
+        Quantity::Velocity => (1.0, "V (m/s)"),
+        Quantity::Position => {
+            let peak = series
+                .iter()
+                .flat_map(|(_, c)| c.iter())
+                .fold(0.0f64, |m, p| m.max(p.1.abs()));
+            position_unit(peak)
+        }
+    };
     let title = match (opts.quantity, opts.zoom) {
         (Quantity::Velocity, false) => "Velocity error, fixed vs rotating",
         (Quantity::Velocity, true) => "Velocity error, rotating (zoomed)",
         (Quantity::Position, false) => "Position error, fixed vs rotating",
         (Quantity::Position, true) => "Position error, rotating (zoomed)",
     };
-    let x_desc = format!("t ({t_unit})");
     let lines: Vec<Styled> = series
         .into_iter()
-        .map(|(c, points)| Styled {
+        .map(|(c, samples)| Styled {
             label: c.label,
             color: c.color,
-            light: false,
-            points,
+            look: Look::Line,
+            samples: samples
+                .into_iter()
+                .map(|(t, v, _)| (t, v * y_scale, v * y_scale))
+                .collect(),
         })
         .collect();
-    render_auto(
+    render_time(
         root,
-        0.0..s.duration / t_scale,
+        window,
         lines,
         opts.log,
         &Labels {
             title,
-            x_desc: &x_desc,
             y_desc: y_label,
             scale: opts.scale,
         },
-        s.duration,
     )
 }
 

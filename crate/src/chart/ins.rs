@@ -2,9 +2,10 @@
 //! errors, the north and east velocity errors, or the heading error φ_D
 //! over [0, T], the fixed platform beside continuous rotation at ω.
 //!
-//! Each curve is the exact response of `model::ins`, sampled on a grid of
-//! one exact step and drawn as a min/max envelope per pixel column (the
-//! calculator chart's rule: ≥ 24 samples a turn, at most 64 a column), so
+//! Each curve is the exact response of `model::ins` over the chart's time
+//! window, sampled on a grid of one exact step (the calculator chart's
+//! rule: ≥ 24 samples a turn, at most 64 a pixel column) and drawn as the
+//! frame draws a dense series (a min–max band, its centre line on top), so
 //! a rotating platform's 10 s ripple over 90 min shows as the band it is
 //! and the Schuler oscillation (84 min) as the swing it is. The log scale
 //! plots |value|. Time in s, min or h; position in m or km; velocity in
@@ -14,14 +15,14 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::Deserialize;
 
-use super::axes::{angle_unit, time_unit};
-use super::frame::{render_auto, Frame, Labels, Styled};
+use super::axes::angle_unit;
+use super::frame::{columns, per_column, render_time, Frame, Labels, Look, Styled};
 use super::lines::Line;
+use super::window::{curve_samples, Window};
 use super::{check_scale, palette, to_svg};
 use crate::error::Error;
-use crate::model::ins::{self, Ins, State};
+use crate::model::ins::{self, Ins};
 use crate::scenario::Scenario;
-use crate::sim::sinks::{Curve, MinMax};
 
 /// Which errors a chart shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -54,6 +55,9 @@ pub struct InsChartOptions {
     pub log: bool,
     #[serde(default = "super::unit_scale")]
     pub scale: f64,
+    /// The time window drawn (s); the whole mission without one.
+    #[serde(default)]
+    pub window: Option<Window>,
 }
 
 /// What the chart draws (the tests read it): its title, the y axis's name
@@ -66,26 +70,28 @@ pub struct InsChart {
     pub lines: Vec<Line>,
 }
 
-/// Samples per pixel column are capped here, as in the calculator chart.
-const MAX_SUBSAMPLES: usize = 64;
-
-/// The chart's lines over `columns` pixel columns.
-pub fn spec(s: &Scenario, i: &Ins, opts: &InsChartOptions, columns: usize) -> InsChart {
+/// The chart's lines over `window`, sampled for `columns` pixel columns.
+pub fn spec(
+    s: &Scenario,
+    i: &Ins,
+    opts: &InsChartOptions,
+    window: &Window,
+    columns: usize,
+) -> InsChart {
     let columns = columns.max(16);
-    let turns = s.omega.abs() * s.duration / std::f64::consts::TAU;
-    let schuler = s.duration / ins::Dynamics::new(s, i).schuler_period();
-    let per_column =
-        |cycles: f64| ((24.0 * cycles / columns as f64).ceil() as usize).clamp(1, MAX_SUBSAMPLES);
+    let turns = s.omega.abs() * window.span() / std::f64::consts::TAU;
+    let schuler = window.span() / ins::Dynamics::new(s, i).schuler_period();
     let mut lines = Vec::new();
     for rotating in [false, true] {
         let (rate, k) = if rotating {
-            (s.omega, per_column(turns.max(schuler)))
+            (s.omega, per_column(turns.max(schuler), columns))
         } else {
-            (0.0, per_column(schuler))
+            (0.0, per_column(schuler, columns))
         };
-        let path = ins::path(s, i, rate, columns * k + 1);
+        let n = columns * k + 1;
+        let path = ins::path_between(s, i, rate, window.start, window.end, n);
+        let t: Vec<f64> = window.times(n - 1).collect();
         for &(c, name) in opts.shown.components() {
-            let curve = envelope(&path, c, k, s.duration);
             let axis = if name == "east" { 2 } else { 0 };
             let platform = if rotating { "rotating" } else { "fixed" };
             lines.push(Line {
@@ -95,9 +101,10 @@ pub fn spec(s: &Scenario, i: &Ins, opts: &InsChartOptions, columns: usize) -> In
                     format!("{platform} {name}")
                 },
                 color: palette::hex(palette::platform(rotating, axis)),
-                dashed: false,
-                t: curve.t,
-                v: curve.v,
+                look: Look::Line,
+                t: t.clone(),
+                v: path.iter().map(|x| x[c]).collect(),
+                hi: None,
             });
         }
     }
@@ -140,29 +147,6 @@ pub fn spec(s: &Scenario, i: &Ins, opts: &InsChartOptions, columns: usize) -> In
     }
 }
 
-/// Component `c` of `path` (evenly spaced over [0, t_end]) as one min/max
-/// envelope of `k` samples a column.
-fn envelope(path: &[State], c: usize, k: usize, t_end: f64) -> Curve {
-    let n = path.len() - 1;
-    let mut curve = Curve {
-        t: vec![0.0],
-        v: vec![path[0][c]],
-    };
-    let mut bucket = MinMax::EMPTY;
-    for (j, x) in path.iter().enumerate().skip(1) {
-        let t = if j == n {
-            t_end
-        } else {
-            t_end * j as f64 / n as f64
-        };
-        bucket.add(t, x[c]);
-        if j % k == 0 || j == n {
-            bucket.flush_into(&mut curve);
-        }
-    }
-    curve
-}
-
 /// Draws the chart on `root`, filling it; returns its plot area.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -174,38 +158,31 @@ where
     DB::ErrorType: 'static,
 {
     check_scale(opts.scale)?;
-    let (w, _) = root.dim_in_pixel();
-    let margin = (70.0 * opts.scale).round() as usize;
-    let chart = spec(s, i, opts, (w as usize).saturating_sub(margin));
-    let (t_scale, t_unit) = time_unit(s.duration);
+    let window = Window::check(opts.window, s.duration, Window::whole(s.duration))?;
+    let columns = columns(root.dim_in_pixel().0, opts.scale);
+    let chart = spec(s, i, opts, &window, columns);
     let lines: Vec<Styled> = chart
         .lines
         .iter()
         .map(|l| Styled {
             label: &l.label,
             color: super::lines::parse_color(&l.color).unwrap_or(palette::MARKER),
-            light: l.dashed,
-            points: l
-                .t
-                .iter()
-                .zip(&l.v)
-                .map(|(t, v)| (t / t_scale, v * chart.y_scale))
+            look: l.look,
+            samples: curve_samples(&l.t, &l.v)
+                .map(|(t, v, _)| (t, v * chart.y_scale, v * chart.y_scale))
                 .collect(),
         })
         .collect();
-    let x_desc = format!("t ({t_unit})");
-    render_auto(
+    render_time(
         root,
-        0.0..s.duration / t_scale,
+        window,
         lines,
         opts.log,
         &Labels {
             title: chart.title,
-            x_desc: &x_desc,
             y_desc: &chart.y_desc,
             scale: opts.scale,
         },
-        s.duration,
     )
 }
 

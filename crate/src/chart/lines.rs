@@ -6,23 +6,29 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::axes::{position_unit, time_unit};
-use super::frame::{render_auto, Frame, Labels, Styled};
+use super::axes::position_unit;
+use super::frame::{render_time, Frame, Labels, Look, Styled};
+use super::window::Window;
 use super::{check_scale, to_svg};
 use crate::error::Error;
 use crate::model::nav::Quantity;
 
 /// One line: times (s) and values (SI), a label, and a colour as
-/// `#RRGGBB`; `dashed` draws it lighter and thinner (envelopes, bands).
+/// `#RRGGBB`, drawn as its `look` says: a line (over its min–max band where
+/// the window is denser than the pixels), a light line (an envelope), or
+/// an area between `v` and `hi` (a band of statistics).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Line {
     pub label: String,
     pub color: String,
     #[serde(default)]
-    pub dashed: bool,
+    pub look: Look,
     pub t: Vec<f64>,
     pub v: Vec<f64>,
+    /// An area's upper side, on the same times; `v` is its lower.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hi: Option<Vec<f64>>,
 }
 
 /// Lines over time on the common frame: what `simulation` draws.
@@ -38,6 +44,9 @@ pub struct LinesChart {
     pub log: bool,
     #[serde(default = "super::unit_scale")]
     pub scale: f64,
+    /// The time window drawn (s); the whole mission without one.
+    #[serde(default)]
+    pub window: Option<Window>,
 }
 
 /// The most points all lines of one chart may hold together.
@@ -102,23 +111,36 @@ where
             format!("{} is out of range; allowed: > 0 s", chart.duration),
         ));
     }
+    let window = Window::check(chart.window, chart.duration, Window::whole(chart.duration))?;
     let shape: Vec<(&str, usize, usize)> = chart
         .lines
         .iter()
         .map(|l| (l.color.as_str(), l.t.len(), l.v.len()))
         .collect();
     let colors = line_colors(&shape, ("times", "values"), MAX_LINE_POINTS)?;
+    for (i, l) in chart.lines.iter().enumerate() {
+        let sides = l.hi.as_ref().map(|hi| hi.len());
+        if (l.look == Look::Area) != sides.is_some() || sides.is_some_and(|n| n != l.t.len()) {
+            return Err(Error::field(
+                &format!("chart.lines[{i}].hi"),
+                format!(
+                    "{} upper values for {} times; allowed: as many as the times, for an area only",
+                    sides.unwrap_or(0),
+                    l.t.len()
+                ),
+            ));
+        }
+    }
     let peak = chart
         .lines
         .iter()
-        .flat_map(|l| l.v.iter())
+        .flat_map(|l| l.v.iter().chain(l.hi.iter().flatten()))
         .filter(|v| v.is_finite())
         .fold(0.0f64, |m, v| m.max(v.abs()));
     let (y_scale, y_label) = match chart.quantity {
         Quantity::Velocity => (1.0, "V (m/s)"),
         Quantity::Position => position_unit(peak),
     };
-    let (t_scale, t_unit) = time_unit(chart.duration);
     let lines: Vec<Styled> = chart
         .lines
         .iter()
@@ -126,29 +148,34 @@ where
         .map(|(l, color)| Styled {
             label: &l.label,
             color,
-            light: l.dashed,
-            points: l
-                .t
-                .iter()
-                .zip(&l.v)
-                .filter(|(_, v)| v.is_finite())
-                .map(|(&t, &v)| (t / t_scale, v * y_scale))
-                .collect(),
+            look: l.look,
+            samples: match &l.hi {
+                Some(hi) => {
+                    l.t.iter()
+                        .zip(&l.v)
+                        .zip(hi)
+                        .map(|((&t, &lo), &hi)| (t, lo * y_scale, hi * y_scale))
+                        .collect()
+                }
+                None => {
+                    l.t.iter()
+                        .zip(&l.v)
+                        .map(|(&t, &v)| (t, v * y_scale, v * y_scale))
+                        .collect()
+                }
+            },
         })
         .collect();
-    let x_desc = format!("t ({t_unit})");
-    render_auto(
+    render_time(
         root,
-        0.0..chart.duration / t_scale,
+        window,
         lines,
         chart.log,
         &Labels {
             title: &chart.title,
-            x_desc: &x_desc,
             y_desc: y_label,
             scale: chart.scale,
         },
-        chart.duration,
     )
 }
 

@@ -10,8 +10,8 @@
 //! (the error at T against the rate and the mission time), [`heatmap`]
 //! (the (ω, T) map with the budget contour), [`sensors`] (sensors compared),
 //! [`ins`] (the INS model's position, velocity or heading over time).
-//! Their building blocks: [`frame`], [`lines`], [`bars`], [`xy`],
-//! [`legend`]. Values arrive in SI.
+//! Their building blocks: [`frame`] and its [`window`] in time, [`lines`],
+//! [`bars`], [`xy`], [`legend`]. Values arrive in SI.
 
 pub mod axes;
 pub mod bars;
@@ -27,6 +27,7 @@ pub mod sensors;
 pub mod simulation;
 pub mod sizing_rate;
 pub mod sizing_time;
+pub mod window;
 pub mod xy;
 
 use plotters::coord::Shift;

@@ -10,8 +10,9 @@ use plotters::prelude::*;
 use serde::Deserialize;
 
 use super::axes::significant;
-use super::frame::Frame;
+use super::frame::{Frame, Look};
 use super::lines::{draw_lines, Line, LinesChart};
+use super::window::Window;
 use super::{palette, to_svg};
 use crate::error::Error;
 use crate::model::nav::Quantity;
@@ -36,6 +37,9 @@ pub struct SimulationOptions {
     pub beside: bool,
     #[serde(default = "super::unit_scale")]
     pub scale: f64,
+    /// The time window drawn (s); the whole mission without one.
+    #[serde(default)]
+    pub window: Option<Window>,
 }
 
 /// What was simulated, as the facade's `simulateOne` (`{single: …}`) and
@@ -73,13 +77,22 @@ pub fn reference_rate(s: &Scenario, sim: &Simulation) -> f64 {
     }
 }
 
-fn line(label: String, color: RGBColor, dashed: bool, c: &Curve) -> Line {
+fn line(label: String, color: RGBColor, look: Look, c: &Curve) -> Line {
     Line {
         label,
         color: palette::hex(color),
-        dashed,
+        look,
         t: c.t.clone(),
         v: c.v.clone(),
+        hi: None,
+    }
+}
+
+/// The area between `lo` and `hi` (on the same times).
+fn area(label: String, color: RGBColor, lo: &Curve, hi: &Curve) -> Line {
+    Line {
+        hi: Some(hi.v.clone()),
+        ..line(label, color, Look::Area, lo)
     }
 }
 
@@ -131,13 +144,13 @@ fn lines(
                 significant(omega.abs(), 3)
             )
         };
-        out.push(line(label, palette::CLOSED_FORM, false, &series(true)));
+        out.push(line(label, palette::CLOSED_FORM, Look::Line, &series(true)));
         if opts.beside {
             let fixed = format!("fixed platform, closed form {a}");
             out.push(line(
                 fixed,
                 palette::platform(false, axis),
-                false,
+                Look::Line,
                 &series(false),
             ));
         }
@@ -148,16 +161,21 @@ fn lines(
             out.push(line(
                 format!("sample path {a}"),
                 rotating,
-                false,
+                Look::Line,
                 &pick(&one.curves),
             ));
             if let Some(band) = &one.band {
                 let label = "±1σ (analytic, about the noiseless path)".to_string();
-                out.push(line(label, palette::ENVELOPE, true, &pick(&band.low)));
+                out.push(line(
+                    label,
+                    palette::ENVELOPE,
+                    Look::Light,
+                    &pick(&band.low),
+                ));
                 out.push(line(
                     String::new(),
                     palette::ENVELOPE,
-                    true,
+                    Look::Light,
                     &pick(&band.high),
                 ));
             }
@@ -165,25 +183,29 @@ fn lines(
         }
         Simulated::Stats(runs) => {
             let c = &runs.curves;
+            out.push(area(
+                "5 % to 95 % of runs".into(),
+                palette::BAND,
+                &pick(&c.p05),
+                &pick(&c.p95),
+            ));
             out.push(line(
                 format!("Monte Carlo mean {a}"),
                 rotating,
-                false,
+                Look::Line,
                 &pick(&c.mean),
             ));
+            let sigma = "mean ± 1σ (analytic, by covariance propagation)".to_string();
             out.push(line(
-                "5 % / 95 %".into(),
-                palette::BAND,
-                true,
-                &pick(&c.p05),
+                sigma,
+                palette::ENVELOPE,
+                Look::Light,
+                &pick(&c.envelope_low),
             ));
-            out.push(line(String::new(), palette::BAND, true, &pick(&c.p95)));
-            let sigma = "mean ± 1σ (analytic)".to_string();
-            out.push(line(sigma, palette::ENVELOPE, true, &pick(&c.envelope_low)));
             out.push(line(
                 String::new(),
                 palette::ENVELOPE,
-                true,
+                Look::Light,
                 &pick(&c.envelope_high),
             ));
             format!("{} runs", sim.runs)
@@ -211,6 +233,7 @@ pub fn spec(
         lines,
         log: opts.log,
         scale: opts.scale,
+        window: opts.window,
     })
 }
 

@@ -862,8 +862,22 @@ impl Dynamics {
     /// The state at n + 1 evenly spaced times of [0, t_end] at `rate` from
     /// θ = 0: one step's exact propagator applied n times.
     pub fn grid(&self, s: &Scenario, rate: f64, x0: &State, t_end: f64, n: usize) -> Vec<State> {
-        let (e, scale) = self.propagator(s, rate, t_end / n as f64);
-        let mut y = self.augmented(x0, 0.0, &scale);
+        self.grid_from(s, rate, 0.0, x0, t_end, n)
+    }
+
+    /// The state at n + 1 evenly spaced times over `span` (s) from `x0`
+    /// with the platform at angle θ0 (rad), turning at `rate`.
+    pub fn grid_from(
+        &self,
+        s: &Scenario,
+        rate: f64,
+        theta0: f64,
+        x0: &State,
+        span: f64,
+        n: usize,
+    ) -> Vec<State> {
+        let (e, scale) = self.propagator(s, rate, span / n as f64);
+        let mut y = self.augmented(x0, theta0, &scale);
         let mut out = Vec::with_capacity(n + 1);
         out.push(*x0);
         for _ in 0..n {
@@ -961,6 +975,19 @@ pub fn path(s: &Scenario, ins: &Ins, rate: f64, n: usize) -> Vec<State> {
         ..s.clone()
     };
     d.grid(&full, rate, &d.initial(s, rate), s.duration, n.max(2) - 1)
+}
+
+/// The states at `n` ≥ 2 evenly spaced times of [t0, t1] ⊂ [0, T] at
+/// `rate`, exact: the state at t0 by one propagation from the initial
+/// errors, then [`path`]'s one-step propagator.
+pub fn path_between(s: &Scenario, ins: &Ins, rate: f64, t0: f64, t1: f64, n: usize) -> Vec<State> {
+    let d = Dynamics::new(s, ins);
+    let full = Scenario {
+        model: Model::Complete,
+        ..s.clone()
+    };
+    let x0 = d.propagate(&full, rate, 0.0, &d.initial(s, rate), t0);
+    d.grid_from(&full, rate, rate * t0, &x0, t1 - t0, n.max(2) - 1)
 }
 
 /// `n` ≥ 2 points (checked by `predict::points`), each exact ([`path`]).

@@ -309,7 +309,7 @@ pub fn at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
 
 /// `drawChart(canvas, scenario, {quantity, zoom, log, scale})`: one of the
 /// calculator's charts at the canvas's pixel size; returns the plot area
-/// `{left, top, width, height, duration}`.
+/// `{left, top, width, height, start, end}` (the window drawn, s).
 #[wasm_bindgen(js_name = drawChart)]
 pub fn draw_chart(
     canvas: HtmlCanvasElement,
@@ -344,7 +344,7 @@ pub fn ins_at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
 
 /// `drawInsChart(canvas, scenario, {shown: "position" | "velocity" |
 /// "heading", log, scale})`: an INS chart, fixed vs rotating; returns the
-/// plot area `{left, top, width, height, duration}`.
+/// plot area `{left, top, width, height, start, end}` (the window drawn, s).
 #[wasm_bindgen(js_name = drawInsChart)]
 pub fn draw_ins_chart(
     canvas: HtmlCanvasElement,

@@ -1,7 +1,8 @@
 // The calculator's charts: drawn by the library (plotters) onto canvases at
-// device-pixel resolution, redrawn on resize, with a cursor read-out of t,
-// V and S — and, with the INS model, its position and heading charts and
-// their read-out.
+// device-pixel resolution, redrawn on resize, each with its own time zoom
+// (zoom.js) and a cursor line at the read-out's time, with a read-out of
+// t, V and S — and, with the INS model, its position and heading charts
+// and their read-out.
 // Drawing stays on the main thread (plotters draws through the canvas's 2D
 // context); charts are drawn one a frame, each in a task of its own just
 // after the frame's rendering, so no task runs long and none pays for laying
@@ -9,6 +10,7 @@
 
 import { formatQuantity } from '../units.js';
 import { boxOf, fit, afterFrame, drawn } from '../dom.js';
+import { TimeZoom } from '../zoom.js';
 
 export const CHARTS = [
   { id: 'chart-velocity', quantity: 'velocity', zoom: false },
@@ -23,9 +25,20 @@ export const INS_CHARTS = [
   { id: 'chart-ins-heading', shown: 'heading', ins: true },
 ];
 
-export function chartOptions(chart, log, scale) {
-  return chart.ins ? { shown: chart.shown, log, scale } : { quantity: chart.quantity, zoom: chart.zoom, log, scale };
+// A chart's options for the library; `window` null is the chart's own default.
+export function chartOptions(chart, log, scale, timeWindow = null) {
+  const own = chart.ins ? { shown: chart.shown } : { quantity: chart.quantity, zoom: chart.zoom };
+  return { ...own, log, scale, window: timeWindow };
 }
+
+const NAMES = {
+  'chart-velocity': 'velocity chart',
+  'chart-velocity-zoom': 'rotating velocity chart',
+  'chart-position': 'position chart',
+  'chart-position-zoom': 'rotating position chart',
+  'chart-ins-position': 'INS position chart',
+  'chart-ins-heading': 'INS heading chart',
+};
 
 const fmt = (q, v, scale) => {
   const f = formatQuantity(q, v, scale);
@@ -43,12 +56,14 @@ export class Charts {
     // The INS model's input (scenario with `ins`), once computed; null without.
     this.ins = null;
     this.log = false;
-    this.frames = new Map();
+    this.zooms = new Map();
     this.pending = 0;
+    this.redrawing = new Set();
     this.observer = new ResizeObserver(() => this.draw());
     for (const c of [...CHARTS, ...INS_CHARTS]) {
       const canvas = document.getElementById(c.id);
       this.observer.observe(canvas);
+      this.zooms.set(c.id, new TimeZoom(canvas, NAMES[c.id], () => this.redraw(c)));
       canvas.addEventListener('pointermove', (e) => this.pointer(c.id, e));
     }
     slider.addEventListener('input', () => {
@@ -57,6 +72,8 @@ export class Charts {
   }
 
   update(scenario, log) {
+    // Another mission length: each chart opens on its own window again.
+    if (this.scenario && this.scenario.duration !== scenario.duration) for (const z of this.zooms.values()) z.forget();
     this.scenario = scenario;
     this.log = log;
     this.draw();
@@ -81,16 +98,26 @@ export class Charts {
     }
   }
 
+  // One chart again (its window changed), in a task after a frame.
+  async redraw(chart) {
+    if (this.redrawing.has(chart.id)) return;
+    this.redrawing.add(chart.id);
+    await afterFrame();
+    this.redrawing.delete(chart.id);
+    this.drawOne(chart);
+  }
+
   drawOne(chart) {
     const canvas = document.getElementById(chart.id);
-    if (boxOf(canvas).width < 10) return;
+    if (boxOf(canvas).width < 10 || (chart.ins && !this.ins)) return;
     const dpr = fit(canvas);
+    const zoom = this.zooms.get(chart.id);
     try {
-      const opts = chartOptions(chart, this.log, dpr);
-      const frame = chart.ins
-        ? this.engine.drawInsChart(canvas, this.ins, opts)
-        : this.engine.drawChart(canvas, this.scenario, opts);
-      this.frames.set(chart.id, { ...frame, dpr });
+      const opts = chartOptions(chart, this.log, dpr, zoom.window);
+      const input = chart.ins ? this.ins : this.scenario;
+      const frame = chart.ins ? this.engine.drawInsChart(canvas, input, opts) : this.engine.drawChart(canvas, input, opts);
+      zoom.drawnWith(frame, dpr, input.duration);
+      zoom.cursor(this.cursorAt ?? null);
       drawn(canvas);
     } catch (e) {
       this.onError(e);
@@ -98,23 +125,21 @@ export class Charts {
   }
 
   pointer(id, event) {
-    const f = this.frames.get(id);
-    if (!f || !this.scenario) return;
-    const canvas = document.getElementById(id);
-    const r = canvas.getBoundingClientRect();
-    const x = (event.clientX - r.left) * f.dpr;
-    const frac = (x - f.left) / f.width;
-    if (frac < 0 || frac > 1) return;
-    this.slider.value = String(Math.round(frac * 1000));
-    this.showAt(frac * f.duration);
+    const zoom = this.zooms.get(id);
+    if (!this.scenario || zoom.drag) return;
+    const t = zoom.timeAt(event.clientX);
+    if (t === null) return;
+    this.slider.value = String(Math.round((t / this.scenario.duration) * 1000));
+    this.showAt(t);
   }
 
-  // The chart `id` as SVG text (1000 × 500), as last drawn; null before.
+  // The chart `id` as SVG text (1000 × 500), over the window shown; null before.
   svg(id) {
     const chart = [...CHARTS, ...INS_CHARTS].find((c) => c.id === id);
     if (!chart || !this.scenario) return null;
-    if (chart.ins) return this.ins ? this.engine.insChartSvg(this.ins, chartOptions(chart, this.log, 1), 1000, 500) : null;
-    return this.engine.chartSvg(this.scenario, chartOptions(chart, this.log, 1), 1000, 500);
+    const opts = chartOptions(chart, this.log, 1, this.zooms.get(id).window);
+    if (chart.ins) return this.ins ? this.engine.insChartSvg(this.ins, opts, 1000, 500) : null;
+    return this.engine.chartSvg(this.scenario, opts, 1000, 500);
   }
 
   showAt(t) {
@@ -134,6 +159,8 @@ export class Charts {
       `t = ${time(this.scenario.duration)}; rotating V = (x ${fmt('velocity', at.velocity[0], vs)}, z ${fmt('velocity', at.velocity[2], vs)}); ` +
       `S = (x ${fmt('position', at.position[0], ss)}, z ${fmt('position', at.position[2], ss)})`;
     this.readout.dataset.t = String(t);
+    this.cursorAt = t;
+    for (const z of this.zooms.values()) z.cursor(t);
     if (this.ins) this.showInsAt(t);
   }
 

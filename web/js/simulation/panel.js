@@ -7,6 +7,7 @@ import { UNITS, GM_PEAK, IEEE_B_FLOOR, parseNumber, toSI, formatNumber, formatQu
 import { $, el, clearTable, numberField, setFieldUnit, fit, drawn, afterFrame, errorText, count } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
+import { TimeZoom } from '../zoom.js';
 
 const NOISE_FIELDS = [
   { id: 'sim-vrw', kind: 'density', unit: 'm/s/rth', label: 'Velocity random walk' },
@@ -317,6 +318,8 @@ export class SimulationPanel {
     this.input = null;
     this.drawing = 0;
     buildPanel($('sim-panel'), engine.schemePresets(0.63));
+    // Each chart's time zoom; a zoom redraws that chart alone.
+    this.zooms = new Map(['position', 'velocity'].map((q) => [q, new TimeZoom($(`sim-chart-${q}`), `simulated ${q} chart`, () => this.drawOne(q))]));
     $('sim-scheme-preset').addEventListener('change', () => this.fillScheme());
     this.fillScheme();
     $('sim-panel').addEventListener('input', onSettings);
@@ -364,20 +367,27 @@ export class SimulationPanel {
   async draw() {
     if (!this.result) return;
     const generation = ++this.drawing;
-    const options = (quantity, scale) => ({ quantity, axis: Number($('sim-axis').value), log: $('sim-log').checked, beside: $('sim-refs').checked, scale });
     for (const q of ['position', 'velocity']) {
       await afterFrame();
       if (generation !== this.drawing) return;
-      const canvas = $(`sim-chart-${q}`);
-      const { input, result } = this;
-      const svgOptions = options(q, 1);
-      try {
-        this.engine.drawSimulation(canvas, input, result, options(q, fit(canvas)));
-        drawn(canvas);
-        this.svgs.set(canvas.id, () => this.engine.simulationSvg(input, result, svgOptions, 1000, 500));
-      } catch (e) {
-        $('sim-status').textContent = errorText(e);
-      }
+      this.drawOne(q);
+    }
+  }
+
+  drawOne(q) {
+    const canvas = $(`sim-chart-${q}`);
+    const zoom = this.zooms.get(q);
+    const { input, result } = this;
+    if (!result) return;
+    const options = (scale) => ({ quantity: q, axis: Number($('sim-axis').value), log: $('sim-log').checked, beside: $('sim-refs').checked, scale, window: zoom.window });
+    const svgOptions = options(1);
+    try {
+      const dpr = fit(canvas);
+      zoom.drawnWith(this.engine.drawSimulation(canvas, input, result, options(dpr)), dpr, input.duration);
+      drawn(canvas);
+      this.svgs.set(canvas.id, () => this.engine.simulationSvg(input, result, svgOptions, 1000, 500));
+    } catch (e) {
+      $('sim-status').textContent = errorText(e);
     }
   }
 
@@ -390,6 +400,7 @@ export class SimulationPanel {
     try {
       const result = await this.runner.run(input, (f) => { $('sim-progress').value = f; });
       [this.result, this.input] = [result, input];
+      for (const z of this.zooms.values()) z.forget();
       // The closed form beside the run: at the scheme's rate when it turns
       // continuously, else at the calculator's ω; and the fixed platform.
       const { simulation: sim, ...scenario } = input;
