@@ -113,10 +113,19 @@ mod sizing_charts {
         let opts = HeatOptions {
             position: true,
             budget: Some(1e4),
+            mark: Some([0.63, 3600.0]),
             scale: 1.0,
         };
         let svg = heatmap_svg(&sw, true, &opts, 800, 400).unwrap();
         assert!(svg.contains("ω (rad/s)") && svg.contains("T (h)"));
+        // Round hours on the T axis, the colour bar's unit, the user's point.
+        for text in ["1", "2", "m", "your ω, T"] {
+            assert!(svg.contains(&format!(">\n{text}\n</text>")), "{text}");
+        }
+        assert!(
+            !svg.contains("0.278"),
+            "ticks at round values, not cell centres"
+        );
         let colours: std::collections::HashSet<String> = svg
             .match_indices("fill=\"#")
             .map(|(i, _)| svg[i + 6..i + 13].to_string())
@@ -170,10 +179,15 @@ mod sizing_charts {
             }],
             budget: Some(500.0),
             marker: Some(2.0),
+            marker_label: Some("ω* = 2 rad/s".into()),
             scale: 1.0,
         };
         let svg = xy_svg(&chart, 600, 300).unwrap();
         assert!(svg.contains("budget") && svg.contains("rotating") && svg.contains("ω (rad/s)"));
+        assert!(
+            svg.contains(">\nω* = 2 rad/s\n</text>"),
+            "the marker is labelled"
+        );
         let mut bad = chart.clone();
         bad.lines[0].y.pop();
         assert_eq!(
@@ -443,7 +457,15 @@ mod named_charts {
             scale: 1.0,
         };
         let c = sensors::spec(&s, &budget(800.0), &opts).unwrap();
-        assert_eq!(c.labels, ["as entered", "stim300", "adis16488"]);
+        // Sensors by name, not by id.
+        assert_eq!(
+            c.labels,
+            [
+                "as entered",
+                "Safran Sensonor STIM300",
+                "Analog Devices ADIS16488A"
+            ]
+        );
         assert_eq!(c.series, ["fixed", "rotating"]);
         for (i, id) in ids.iter().enumerate() {
             let sensor = match *id {

@@ -8,7 +8,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::{Deserialize, Serialize};
 
 use super::axes::log_tick;
-use super::legend::{draw_legend, Corner, Key};
+use super::legend::{head, Key};
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
 use crate::model::nav::Quantity;
@@ -96,12 +96,39 @@ where
     };
     let sc = chart.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
+    let color = |s: usize| {
+        if chart.series.is_empty() {
+            BAR_COLOR
+        } else {
+            BAR_COLORS[s]
+        }
+    };
+    let budget = chart.budget.filter(|b| b.is_finite() && *b > 0.0);
+    let budget_style = palette::BUDGET.stroke_width((2.0 * sc).max(1.0) as u32);
+    let mut keys: Vec<Key> = chart
+        .series
+        .iter()
+        .enumerate()
+        .map(|(s, name)| Key {
+            label: name.as_str(),
+            // A thick line: the swatch of a bar.
+            style: color(s).stroke_width((8.0 * sc).round().max(1.0) as u32),
+        })
+        .collect();
+    if budget.is_some() && !keys.is_empty() {
+        keys.push(Key {
+            label: "budget",
+            style: budget_style,
+        });
+    }
     root.fill(&WHITE).map_err(draw_error)?;
+    // The legend in a row above the bars, where it hides none.
+    let px = |v: f64| (v * sc).round() as i32;
+    let body = head(root, &chart.title, &keys, sc, px(74.0), px(10.0))?;
     // Groups are the unit-wide slots [g, g + 1) of a plain axis, labelled
     // at their middles.
-    let mut c = ChartBuilder::on(root)
+    let mut c = ChartBuilder::on(&body)
         .margin((10.0 * sc) as u32)
-        .caption(&chart.title, font(16.0))
         .x_label_area_size((48.0 * sc) as u32)
         .y_label_area_size((64.0 * sc) as u32)
         .build_cartesian_2d(0.0..groups as f64, (lo..hi).log_scale())
@@ -116,22 +143,33 @@ where
         .axis_desc_style(font(13.0))
         .draw()
         .map_err(draw_error)?;
+    // Each group's label under it, broken at spaces into lines as wide as
+    // its slot (two lines at most; the second keeps the rest).
+    let style = TextStyle::from(font(11.0)).pos(Pos::new(HPos::Center, VPos::Top));
+    let slot = (c.backend_coord(&(1.0, lo)).0 - c.backend_coord(&(0.0, lo)).0) as u32;
     for (g, label) in labels.iter().enumerate() {
         let (x, y) = c.backend_coord(&(g as f64 + 0.5, lo));
-        root.draw(&Text::new(
-            label.as_str(),
-            (x, y + (8.0 * sc) as i32),
-            TextStyle::from(font(11.0)).pos(Pos::new(HPos::Center, VPos::Top)),
-        ))
-        .map_err(draw_error)?;
-    }
-    let color = |s: usize| {
-        if chart.series.is_empty() {
-            BAR_COLOR
-        } else {
-            BAR_COLORS[s]
+        let fits = |t: &str| {
+            root.estimate_text_size(t, &style)
+                .map(|(w, _)| w + (6.0 * sc) as u32 <= slot)
+                .unwrap_or(true)
+        };
+        let words: Vec<&str> = label.split(' ').collect();
+        let mut first = words.len();
+        while first > 1 && !fits(&words[..first].join(" ")) {
+            first -= 1;
         }
-    };
+        let lines = [words[..first].join(" "), words[first..].join(" ")];
+        let row = (13.0 * sc) as i32;
+        for (k, line) in lines.iter().filter(|l| !l.is_empty()).enumerate() {
+            root.draw(&Text::new(
+                line.as_str(),
+                (x, y + (8.0 * sc) as i32 + k as i32 * row),
+                style.clone(),
+            ))
+            .map_err(draw_error)?;
+        }
+    }
     // Bars fill the middle 80 % of their group's slot.
     let width = 0.8 / k as f64;
     c.draw_series(
@@ -146,35 +184,13 @@ where
             }),
     )
     .map_err(draw_error)?;
-    let mut keys: Vec<Key> = chart
-        .series
-        .iter()
-        .enumerate()
-        .map(|(s, name)| Key {
-            label: name.as_str(),
-            // A thick line: the swatch of a bar.
-            style: color(s).stroke_width((8.0 * sc).round().max(1.0) as u32),
-        })
-        .collect();
-    if let Some(b) = chart.budget.filter(|b| b.is_finite() && *b > 0.0) {
-        let style = palette::BUDGET.stroke_width((2.0 * sc).max(1.0) as u32);
-        c.draw_series(LineSeries::new([(0.0, b), (groups as f64, b)], style))
-            .map_err(draw_error)?;
-        if !keys.is_empty() {
-            keys.push(Key {
-                label: "budget",
-                style,
-            });
-        }
+    if let Some(b) = budget {
+        c.draw_series(LineSeries::new(
+            [(0.0, b), (groups as f64, b)],
+            budget_style,
+        ))
+        .map_err(draw_error)?;
     }
-    draw_legend(
-        &c.plotting_area().strip_coord_spec(),
-        &keys,
-        Corner::UpperRight,
-        &font(11.0).into(),
-        sc,
-        BLACK.mix(0.3),
-    )?;
     root.present().map_err(draw_error)
 }
 

@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use super::axes::{log_tick, round_tick, time_unit};
-use super::legend::{draw_rows, rows, Key};
+use super::legend::{head, Key};
 use super::window::{trace, Trace, Window};
 use super::{draw_error, palette};
 use crate::error::Error;
@@ -253,36 +253,14 @@ impl Plot<'_> {
             })
             .collect();
         // The caption, then the legend's rows, in a strip above the plot.
-        let (w, _) = root.dim_in_pixel();
-        let legend_font: TextStyle = font(12.0).into();
-        let inset = px(MARGIN) + px(Y_LABELS);
-        let (at, legend_h) = rows(
+        let body = head(
             root,
-            &keys,
-            &legend_font,
-            sc,
-            w as i32 - inset - px(RIGHT_MARGIN),
-        )?;
-        let title_font: TextStyle = font(16.0).into();
-        let (title_w, title_h) = root
-            .estimate_text_size(self.text.title, &title_font)
-            .map_err(draw_error)?;
-        let head = px(MARGIN) + title_h as i32 + px(6.0) + legend_h;
-        root.draw(&Text::new(
             self.text.title,
-            ((w as i32 - title_w as i32) / 2, px(MARGIN)),
-            title_font,
-        ))
-        .map_err(draw_error)?;
-        draw_rows(
-            root,
             &keys,
-            &at,
-            (inset, px(MARGIN) + title_h as i32 + px(6.0)),
-            &legend_font,
             sc,
+            px(MARGIN) + px(Y_LABELS),
+            px(RIGHT_MARGIN),
         )?;
-        let (_, body) = root.split_vertically(head);
         let mut chart = ChartBuilder::on(&body)
             .margin_left(px(MARGIN))
             .margin_right(px(RIGHT_MARGIN))

@@ -7,7 +7,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::axes::{log_tick, range_of, time_unit};
+use super::axes::{log_tick, range_of, round_tick, time_unit};
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
 use crate::scenario::Scenario;
@@ -23,6 +23,9 @@ pub struct HeatOptions {
     /// The budget to contour (m or m/s), if any.
     #[serde(default)]
     pub budget: Option<f64>,
+    /// A point to mark, (ω in rad/s, T in s): the user's own.
+    #[serde(default)]
+    pub mark: Option<[f64; 2]>,
     #[serde(default = "super::unit_scale")]
     pub scale: f64,
 }
@@ -101,7 +104,7 @@ where
     let sc = opts.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
     root.fill(&WHITE).map_err(draw_error)?;
-    let (plot, bar) = root.split_horizontally(root.dim_in_pixel().0 as i32 - (70.0 * sc) as i32);
+    let (plot, bar) = root.split_horizontally(root.dim_in_pixel().0 as i32 - (80.0 * sc) as i32);
     let w: Vec<f64> = sw.omega.iter().map(|w| w.abs()).collect();
     // Cell edges: midpoints between grid values (in log for log axes).
     let edges = |v: &[f64], log: bool| -> Vec<f64> {
@@ -124,8 +127,10 @@ where
         e
     };
     let log_x = omega_log && w[0] > 0.0;
-    let (xe, ye) = (edges(&w, log_x), edges(&sw.duration, false));
+    // Times in the axis's unit, so its ticks fall on round values of it.
     let (t_unit, t_name) = time_unit(sw.duration[nr - 1]);
+    let durations: Vec<f64> = sw.duration.iter().map(|t| t / t_unit).collect();
+    let (xe, ye) = (edges(&w, log_x), edges(&durations, false));
     let y_desc = format!("T ({t_name})");
     let what = if opts.position {
         "|S|ₕ at T (m)"
@@ -135,6 +140,7 @@ where
     let title = format!("{what}, log colour scale");
     let mut b = ChartBuilder::on(&plot);
     b.margin((10.0 * sc) as u32)
+        .margin_right((16.0 * sc) as u32)
         .caption(title.as_str(), font(15.0))
         .x_label_area_size((40.0 * sc) as u32)
         .y_label_area_size((56.0 * sc) as u32);
@@ -153,6 +159,7 @@ where
         }
     };
     let stroke = (2.0 * sc).max(1.0) as u32;
+    let y_span = ye[nr] - ye[0];
     let mut blit = blit;
     macro_rules! body {
         ($c:expr) => {{
@@ -162,7 +169,7 @@ where
                 .x_desc("ω (rad/s)")
                 .y_desc(y_desc.as_str())
                 .x_label_formatter(&log_tick)
-                .y_label_formatter(&|v| format!("{:.3}", v / t_unit))
+                .y_label_formatter(&|v| round_tick(*v, y_span))
                 .label_style(font(11.0))
                 .axis_desc_style(font(13.0))
                 .draw()
@@ -222,12 +229,43 @@ where
             c.draw_series(contour_segments.iter().map(|s| {
                 PathElement::new(
                     s.iter()
-                        .map(|&(x, y)| (at(&w, x, log_x), at(&sw.duration, y, false)))
+                        .map(|&(x, y)| (at(&w, x, log_x), at(&durations, y, false)))
                         .collect::<Vec<_>>(),
                     WHITE.stroke_width(stroke),
                 )
             }))
             .map_err(draw_error)?;
+            // The user's own (ω, T): a ringed dot, labelled, where it falls on the map.
+            if let Some([mw, mt]) = opts.mark {
+                let (mw, mt) = (mw.abs(), mt / t_unit);
+                let inside =
+                    mw > xe[0].min(xe[nc]) && mw < xe[0].max(xe[nc]) && mt > ye[0] && mt < ye[nr];
+                if inside {
+                    let r = (5.0 * sc).round() as i32;
+                    let at = c.backend_coord(&(mw, mt));
+                    root.draw(&Circle::new(at, r, WHITE.stroke_width(stroke + 1)))
+                        .map_err(draw_error)?;
+                    root.draw(&Circle::new(at, r - stroke as i32, BLACK.filled()))
+                        .map_err(draw_error)?;
+                    let style: TextStyle = font(11.0).into();
+                    let label = "your ω, T";
+                    let (tw, th) = root.estimate_text_size(label, &style).map_err(draw_error)?;
+                    let (px, _) = c.plotting_area().get_pixel_range();
+                    let x = if at.0 + 2 * r + tw as i32 <= px.end {
+                        at.0 + 2 * r
+                    } else {
+                        at.0 - 2 * r - tw as i32
+                    };
+                    let (x0, y0) = (x - 2, at.1 - th as i32 / 2 - 1);
+                    root.draw(&Rectangle::new(
+                        [(x0, y0), (x0 + tw as i32 + 4, y0 + th as i32 + 2)],
+                        WHITE.mix(0.8).filled(),
+                    ))
+                    .map_err(draw_error)?;
+                    root.draw(&Text::new(label, (x, y0 + 1), style))
+                        .map_err(draw_error)?;
+                }
+            }
         }};
     }
     if log_x {
@@ -239,12 +277,15 @@ where
             .build_cartesian_2d(xe[0]..xe[nc], ye[0]..ye[nr])
             .map_err(draw_error)?);
     }
-    // The colour bar.
+    // The colour bar, its unit above it and its labels to its right.
+    let unit = if opts.position { "m" } else { "m/s" };
     let mut cb = ChartBuilder::on(&bar);
-    cb.margin_top((40.0 * sc) as u32)
+    cb.margin_top((30.0 * sc) as u32)
         .margin_bottom((50.0 * sc) as u32)
-        .margin_right((8.0 * sc) as u32)
-        .y_label_area_size((44.0 * sc) as u32);
+        .margin_left((4.0 * sc) as u32)
+        .margin_right((4.0 * sc) as u32)
+        .caption(unit, font(12.0))
+        .set_label_area_size(LabelAreaPosition::Right, (46.0 * sc) as u32);
     let mut c = cb
         .build_cartesian_2d(0.0..1.0, (lo..hi).log_scale())
         .map_err(draw_error)?;
@@ -307,13 +348,20 @@ pub struct SizingGrid {
     pub sweep: Sweep,
     /// Whether the rate axis is logarithmic.
     pub log: bool,
+    /// The scenario's own (ω, T), marked on the map.
+    pub here: [f64; 2],
 }
 
 /// The grid `draw_sizing` draws.
 pub fn sizing_grid(s: &Scenario, req: &Requirement) -> Result<SizingGrid, Error> {
     let axes = SizingAxes::of(s, req);
     let (sweep, log) = axes.sweep(s)?;
-    Ok(SizingGrid { axes, sweep, log })
+    Ok(SizingGrid {
+        axes,
+        sweep,
+        log,
+        here: [s.omega, s.duration],
+    })
 }
 
 /// Draws a grid `sizing_grid` computed, with `req`'s position budget.
@@ -330,6 +378,7 @@ where
     let opts = HeatOptions {
         position: true,
         budget: req.position,
+        mark: Some(grid.here),
         scale,
     };
     draw_heatmap(root, &grid.sweep, grid.log, &opts, blit)

@@ -1,7 +1,7 @@
 //! Legends drawn through the backend, so a canvas measures its labels on
 //! the canvas (plotters' own legend measures them through the page's DOM,
-//! see `wasm::canvas`): a box in a corner of the plot area, or rows of
-//! keys in a strip above it, where they hide no data.
+//! see `wasm::canvas`): rows of keys in a strip between the title and the
+//! plot, where they hide no data.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -103,57 +103,36 @@ where
     Ok(())
 }
 
-/// Where a legend sits in the plot area.
-pub(crate) enum Corner {
-    UpperRight,
-    MiddleRight,
-}
-
-/// Draws a legend box in `area` (the plot area), laid out as plotters lays
-/// out series labels (5 px from the edges, a 10 px margin, a 30 px column
-/// for the samples, rows 1.25 font sizes apart; lengths × `scale`), with
-/// labels measured through the backend: plotters' own legend measures them
-/// through the page's DOM on a canvas (see the `canvas` module).
-pub(crate) fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
+/// Draws `title` centred at the top of `root` and `keys` in rows under it,
+/// between `left` and `right` px from the sides (where the plot area will
+/// be); returns the part of `root` below them, for the plot.
+pub(crate) fn head<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
     keys: &[Key],
-    corner: Corner,
-    font: &TextStyle,
     scale: f64,
-    border: RGBAColor,
-) -> Result<(), Error>
+    left: i32,
+    right: i32,
+) -> Result<DrawingArea<DB, Shift>, Error>
 where
     DB::ErrorType: 'static,
 {
-    if keys.is_empty() {
-        return Ok(());
-    }
     let px = |v: f64| (v * scale).round() as i32;
-    let (edge, margin, column, sample) = (px(5.0), px(10.0), px(30.0), px(18.0));
-    let row = font.font.get_size() * 1.25;
-    let mut rows = Vec::with_capacity(keys.len());
-    for (i, k) in keys.iter().enumerate() {
-        let (w, h) = area.estimate_text_size(k.label, font).map_err(draw_error)?;
-        rows.push(((i as f64 * row).round() as i32, w as i32, h as i32));
-    }
-    let text_w = rows.iter().map(|r| r.1).max().unwrap_or(0);
-    let text_h = rows.last().map_or(0, |r| r.0 + r.2);
-    let (w, h) = (text_w + column + 2 * margin, text_h + 2 * margin);
-    let (aw, ah) = area.dim_in_pixel();
-    let (x0, y0) = match corner {
-        Corner::UpperRight => (aw as i32 - w - edge, edge),
-        Corner::MiddleRight => (aw as i32 - w - edge, (ah as i32 - h) / 2),
-    };
-    let bounds = [(x0, y0), (x0 + w, y0 + h)];
-    area.draw(&Rectangle::new(bounds, WHITE.mix(0.85).filled()))
+    let font = |size: f64| -> TextStyle { ("sans-serif", size * scale).into_font().into() };
+    let (w, _) = root.dim_in_pixel();
+    let (title_font, legend_font) = (font(16.0), font(12.0));
+    let (at, legend_h) = rows(root, keys, &legend_font, scale, w as i32 - left - right)?;
+    let (title_w, title_h) = root
+        .estimate_text_size(title, &title_font)
         .map_err(draw_error)?;
-    area.draw(&Rectangle::new(bounds, border))
-        .map_err(draw_error)?;
-    for (k, &(dy, _, th)) in keys.iter().zip(&rows) {
-        let (x, y) = (x0 + margin, y0 + margin + dy);
-        area.draw(&Text::new(k.label, (x + column, y), font.clone()))
-            .map_err(draw_error)?;
-        k.sample(area, (x, y + th / 2), sample, scale)?;
-    }
-    Ok(())
+    let top = px(10.0);
+    root.draw(&Text::new(
+        title,
+        ((w as i32 - title_w as i32) / 2, top),
+        title_font,
+    ))
+    .map_err(draw_error)?;
+    let legend_top = top + title_h as i32 + px(6.0);
+    draw_rows(root, keys, &at, (left, legend_top), &legend_font, scale)?;
+    Ok(root.split_vertically(legend_top + legend_h).1)
 }

@@ -42,26 +42,22 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<Ba
     }
     let (mut labels, mut values) = (Vec::new(), Vec::new());
     for (i, id) in opts.sensors.iter().enumerate() {
-        let sensor = if id == ENTERED {
-            s.clone()
+        // The bars are labelled with the sensor's name, not its id.
+        let (sensor, name) = if id == ENTERED {
+            (s.clone(), "as entered")
         } else {
-            presets::find(id)
-                .ok_or_else(|| {
-                    Error::field(
-                        &format!("chart.sensors[{i}]"),
-                        format!("{id:?} is not a preset; allowed: {ENTERED:?} or a preset's id"),
-                    )
-                })?
-                .sensor_on(s)
+            let p = presets::find(id).ok_or_else(|| {
+                Error::field(
+                    &format!("chart.sensors[{i}]"),
+                    format!("{id:?} is not a preset; allowed: {ENTERED:?} or a preset's id"),
+                )
+            })?;
+            (p.sensor_on(s), p.short_name())
         };
         let at = |omega| {
             Horizontal::of(&closed_form::by_source_with(&sensor, omega, s.duration).total())
         };
-        labels.push(if id == ENTERED {
-            "as entered".to_string()
-        } else {
-            id.clone()
-        });
+        labels.push(name.to_string());
         values.push(at(0.0).position);
         values.push(at(s.omega).position);
     }

@@ -8,6 +8,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::Deserialize;
 
+use super::axes::significant;
 use super::xy::{draw_xy, XyChart, XyLine};
 use super::{palette, to_svg};
 use crate::error::Error;
@@ -76,6 +77,9 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> Result<XyC
         lines,
         budget: req.position,
         marker: opts.marker.map(f64::abs).filter(|&m| m > 0.0),
+        marker_label: opts
+            .marker
+            .map(|m| format!("ω* = {} rad/s", significant(m.abs(), 3))),
         scale: opts.scale,
     })
 }

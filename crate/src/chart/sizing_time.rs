@@ -59,6 +59,9 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> XyChart {
         ],
         budget: req.position,
         marker: opts.marker.map(|m| m / unit),
+        marker_label: opts
+            .marker
+            .map(|m| format!("T* = {} {name}", significant(m / unit, 3))),
         scale: opts.scale,
     }
 }

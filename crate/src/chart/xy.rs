@@ -1,13 +1,14 @@
 //! An x–y chart on a log y axis (x linear or log), with an optional budget
-//! (horizontal line) and marker (vertical line, e.g. ω*): the building
-//! block of the sizing charts. Values in SI.
+//! (horizontal line) and a labelled marker (vertical line, e.g. ω*), its
+//! legend above the plot: the building block of the sizing charts. Values
+//! in SI.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::axes::{log_tick, range_of};
-use super::legend::{draw_legend, Corner, Key};
+use super::axes::{log_tick, range_of, round_tick};
+use super::legend::{head, Key};
 use super::lines::line_colors;
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
@@ -38,6 +39,9 @@ pub struct XyChart {
     pub budget: Option<f64>,
     #[serde(default)]
     pub marker: Option<f64>,
+    /// The marker's label, written beside it ("ω* = 0.27 rad/s").
+    #[serde(default)]
+    pub marker_label: Option<String>,
     #[serde(default = "super::unit_scale")]
     pub scale: f64,
 }
@@ -72,13 +76,42 @@ where
     let (y0, y1) = (y0 / 2.0, y1 * 2.0);
     let sc = chart.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
+    let stroke = (1.5 * sc).max(1.0) as u32;
+    let budget_style = palette::BUDGET.stroke_width(stroke);
+    let mut keys: Vec<Key> = chart
+        .lines
+        .iter()
+        .zip(&colors)
+        .map(|(l, color)| Key {
+            label: l.label.as_str(),
+            style: color.stroke_width(stroke),
+        })
+        .collect();
+    if chart.budget.is_some() {
+        keys.push(Key {
+            label: "budget",
+            style: budget_style,
+        });
+    }
     root.fill(&WHITE).map_err(draw_error)?;
-    let mut b = ChartBuilder::on(root);
-    b.margin((10.0 * sc) as u32)
-        .caption(&chart.title, font(16.0))
+    // The legend in rows above the plot: it hides no crossing.
+    let px = |v: f64| (v * sc).round() as i32;
+    let body = head(root, &chart.title, &keys, sc, px(74.0), px(24.0))?;
+    let mut b = ChartBuilder::on(&body);
+    b.margin_left(px(10.0))
+        .margin_right(px(24.0))
+        .margin_bottom(px(10.0))
+        .margin_top(px(6.0))
         .x_label_area_size((40.0 * sc) as u32)
         .y_label_area_size((64.0 * sc) as u32);
-    let stroke = (1.5 * sc).max(1.0) as u32;
+    let x_span = x1 - x0;
+    let x_ticks = |v: &f64| {
+        if chart.x_log {
+            log_tick(v)
+        } else {
+            round_tick(*v, x_span)
+        }
+    };
     macro_rules! body {
         ($c:expr) => {{
             let mut c = $c;
@@ -86,13 +119,12 @@ where
                 .x_desc(chart.x_desc.as_str())
                 .y_desc(chart.y_desc.as_str())
                 .y_label_formatter(&log_tick)
-                .x_label_formatter(&log_tick)
+                .x_label_formatter(&x_ticks)
                 .label_style(font(11.0))
                 .axis_desc_style(font(13.0))
                 .draw()
                 .map_err(draw_error)?;
-            let mut keys = Vec::new();
-            for (l, color) in chart.lines.iter().zip(&colors) {
+            for (l, key) in chart.lines.iter().zip(&keys) {
                 let pts = l
                     .x
                     .iter()
@@ -101,22 +133,12 @@ where
                         x.is_finite() && y.is_finite() && **y > 0.0 && (!chart.x_log || **x > 0.0)
                     })
                     .map(|(&x, &y)| (x, y));
-                let style = color.stroke_width(stroke);
-                c.draw_series(LineSeries::new(pts, style))
+                c.draw_series(LineSeries::new(pts, key.style))
                     .map_err(draw_error)?;
-                keys.push(Key {
-                    label: l.label.as_str(),
-                    style,
-                });
             }
             if let Some(bud) = chart.budget {
-                let style = palette::BUDGET.stroke_width(stroke);
-                c.draw_series(LineSeries::new([(x0, bud), (x1, bud)], style))
+                c.draw_series(LineSeries::new([(x0, bud), (x1, bud)], budget_style))
                     .map_err(draw_error)?;
-                keys.push(Key {
-                    label: "budget",
-                    style,
-                });
             }
             if let Some(m) = chart.marker.filter(|m| *m > x0 && *m < x1) {
                 c.draw_series(LineSeries::new(
@@ -124,15 +146,30 @@ where
                     palette::MARKER.mix(0.6).stroke_width(stroke),
                 ))
                 .map_err(draw_error)?;
+                if let Some(label) = &chart.marker_label {
+                    // Beside the line near the top, on whichever side has room.
+                    let area = c.plotting_area();
+                    let (mx, my) = c.backend_coord(&(m, y1));
+                    let (px_range, _) = area.get_pixel_range();
+                    let style: TextStyle = font(11.0).into();
+                    let (tw, _) = area.estimate_text_size(label, &style).map_err(draw_error)?;
+                    let gap = px(4.0);
+                    let x = if mx + gap + tw as i32 <= px_range.end {
+                        mx + gap
+                    } else {
+                        mx - gap - tw as i32
+                    };
+                    let (_, th) = area.estimate_text_size(label, &style).map_err(draw_error)?;
+                    let y = my + px(4.0);
+                    root.draw(&Rectangle::new(
+                        [(x - 2, y - 1), (x + tw as i32 + 2, y + th as i32 + 1)],
+                        WHITE.mix(0.85).filled(),
+                    ))
+                    .map_err(draw_error)?;
+                    root.draw(&Text::new(label.as_str(), (x, y), style))
+                        .map_err(draw_error)?;
+                }
             }
-            draw_legend(
-                &c.plotting_area().strip_coord_spec(),
-                &keys,
-                Corner::MiddleRight,
-                &font(11.0).into(),
-                sc,
-                BLACK.mix(0.3),
-            )?;
         }};
     }
     if chart.x_log {

@@ -305,6 +305,12 @@ pub fn find(id: &str) -> Option<Preset> {
 }
 
 impl Preset {
+    /// The name without its parenthesised detail ("Safran Sensonor
+    /// STIM300"): what a chart's label has room for.
+    pub fn short_name(&self) -> &'static str {
+        self.name.split(" (").next().unwrap_or(self.name)
+    }
+
     /// `s` with this preset's sensor errors (bias, scale factor,
     /// non-orthogonality) and everything else — the mission, Δφ, the
     /// model — as `s` has it.

@@ -625,9 +625,10 @@ pub fn sizing_time_svg(
 
 /// `sizingGrid({…scenario, requirement})`: the heat map's cells, for a
 /// worker to compute and `drawSizingHeatmap` to paint: `{axes, log, omega,
-/// duration, velocity, position, fixed}`, the last five `Float64Array`s
+/// duration, velocity, position, fixed, here}`, the last six `Float64Array`s
 /// (cells row-major by duration; `fixed` as (velocity, position) pairs per
-/// duration), so that passing them between threads is a copy, not a parse.
+/// duration; `here` the scenario's (ω, T), marked on the map), so that
+/// passing them between threads is a copy, not a parse.
 #[wasm_bindgen(js_name = sizingGrid)]
 pub fn sizing_grid(input: JsValue) -> Result<JsValue, JsError> {
     let (s, req) = sizing_input(&input)?;
@@ -644,6 +645,7 @@ pub fn sizing_grid(input: JsValue) -> Result<JsValue, JsError> {
     let fail = |_| JsError::new("cannot build the heat map's grid");
     put("axes", &to_js(&g.axes)?).map_err(fail)?;
     put("log", &g.log.into()).map_err(fail)?;
+    put("here", &Float64Array::from(g.here.as_slice())).map_err(fail)?;
     put("omega", &Float64Array::from(g.sweep.omega.as_slice())).map_err(fail)?;
     put("duration", &Float64Array::from(g.sweep.duration.as_slice())).map_err(fail)?;
     put("velocity", &flat(&g.sweep.velocity)).map_err(fail)?;
@@ -687,12 +689,17 @@ fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
         )));
     }
     let axes = Reflect::get(v, &"axes".into()).map_err(|_| JsError::new("grid.axes: missing"))?;
+    let here = array("here")?;
+    let here: [f64; 2] = here.try_into().map_err(|h: Vec<f64>| {
+        JsError::new(&format!("grid.here: {} values; allowed: 2 (ω, T)", h.len()))
+    })?;
     Ok(chart::heatmap::SizingGrid {
         axes: from_js(&axes, "grid.axes")?,
         log: Reflect::get(v, &"log".into())
             .ok()
             .and_then(|l| l.as_bool())
             .unwrap_or(false),
+        here,
         sweep: crate::sizing::sweep::Sweep {
             omega,
             duration,

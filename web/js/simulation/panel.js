@@ -432,7 +432,7 @@ export class SimulationPanel {
       renderCompareTable($('sim-compare-table'), rows, ['Your scheme (editor)', ...schemes.map((s) => s.label)]);
       $('sim-compare-out').hidden = false;
       const canvas = $('sim-compare-chart');
-      const labels = ['yours', ...schemes.map((s) => s.id)];
+      const labels = ['Your scheme', ...schemes.map((s) => s.label)];
       this.engine.drawSchemes(canvas, rows, { labels, scale: fit(canvas) });
       drawn(canvas);
       this.svgs.set('sim-compare-chart', () => this.engine.schemesSvg(rows, { labels, scale: 1 }, 1000, 500));
