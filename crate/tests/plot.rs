@@ -229,6 +229,8 @@ mod bar_charts {
             series: vec!["fixed".into(), "rotating".into()],
             scale: 1.0,
             budget: Some(500.0),
+            ranges: vec![],
+            range_label: String::new(),
         }
     }
 
@@ -601,6 +603,7 @@ mod named_charts {
         let rows = report::compare(&s, &sim, &mut |_, _| Control::Continue).unwrap();
         let opts = schemes::SchemesOptions {
             labels: vec!["yours".into(), "continuous".into()],
+            budget: None,
             scale: 1.0,
         };
         let c = schemes::spec(&rows, &opts);
@@ -612,6 +615,32 @@ mod named_charts {
         assert!(schemes::svg(&rows, &opts, 600, 300)
             .unwrap()
             .contains("Position error at T by scheme"));
+        assert!(c.ranges.is_empty(), "one run each: no whiskers");
+        // With runs and noise: the runs' mean of |S|ₕ, its 5–95 % whisker
+        // and the budget.
+        let mc = Simulation {
+            runs: 30,
+            noise: rotmod::sim::noise::Noise {
+                vrw: [1e-2; 3],
+                ..Default::default()
+            },
+            ..sim
+        };
+        let rows = report::compare(&s, &mc, &mut |_, _| Control::Continue).unwrap();
+        let opts = schemes::SchemesOptions {
+            budget: Some(1e4),
+            ..opts
+        };
+        let c = schemes::spec(&rows, &opts);
+        for (k, r) in rows.iter().enumerate() {
+            let sp = r.spread.as_ref().unwrap();
+            assert_eq!(c.values[k], sp.mean.position);
+            assert_eq!(c.ranges[k], [sp.p05.position, sp.p95.position]);
+        }
+        let out = schemes::svg(&rows, &opts, 600, 300).unwrap();
+        for text in ["5 % to 95 % of runs", "budget", "mean of the runs"] {
+            assert!(out.contains(text), "{text}");
+        }
     }
 }
 

@@ -629,6 +629,78 @@ fn scheme_comparison_reports_each_scheme_at_t() {
     );
 }
 
+/// With runs, the comparison is a Monte Carlo per scheme: a fixed
+/// platform with white accelerometer noise alone (the same on x and z) has
+/// S(T) Gaussian with σ² = q²·T³/3 per axis, so |S|ₕ is Rayleigh: its mean
+/// σ·√(π/2) and its 95 % point σ·√(−2 ln 0.05). The rows' mean is the runs'.
+#[test]
+fn scheme_comparison_with_runs_spreads_like_the_noise() {
+    let s = Scenario {
+        bias: Vector3::zeros(),
+        duration: 600.0,
+        ..Scenario::table2()
+    };
+    let q = 1e-3;
+    let sim = Simulation {
+        noise: Noise {
+            vrw: [q; 3],
+            ..Default::default()
+        },
+        runs: 400,
+        compare: vec![Scheme::Fixed],
+        ..settings(20.0, Scheme::Fixed)
+    };
+    let mut polls = 0.0f64;
+    let rows = report::compare(&s, &sim, &mut |d, t| {
+        assert!(
+            d <= t * (1.0 + 1e-12) && d >= polls - 1e-12,
+            "progress {d}/{t} after {polls}"
+        );
+        polls = d;
+        Control::Continue
+    })
+    .unwrap();
+    assert_eq!(rows.len(), 2);
+    let sigma = q * (s.duration.powi(3) / 3.0).sqrt();
+    for row in &rows {
+        let spread = row.spread.as_ref().expect("runs > 1");
+        assert_eq!(spread.runs, 400);
+        let mean = sigma * (PI / 2.0).sqrt();
+        let p95 = sigma * (-2.0 * 0.05f64.ln()).sqrt();
+        let close = |got: f64, want: f64, tol: f64, what: &str| {
+            assert!((got / want - 1.0).abs() < tol, "{what}: {got} vs {want}")
+        };
+        close(spread.mean.position, mean, 0.08, "mean |S|");
+        close(spread.p95.position, p95, 0.12, "95 % of |S|");
+        assert!(
+            spread.p05.position < spread.mean.position
+                && spread.mean.position < spread.p95.position
+        );
+    }
+    // The same seed, the same runs: both rows of the same scheme agree.
+    assert_eq!(rows[0], rows[1]);
+    // The spread is of the runs' own finals, sorted and counted here.
+    let one = Simulation {
+        compare: vec![],
+        points: 4,
+        ..sim.clone()
+    };
+    let plan = one.plan(&s).unwrap();
+    let all = montecarlo::runs(&s, &one, &plan, 0, 400, &mut |_, _| Control::Continue).unwrap();
+    let mut norms: Vec<f64> = all
+        .finals
+        .iter()
+        .map(|n| n.position.x.hypot(n.position.z))
+        .collect();
+    let mean = norms.iter().sum::<f64>() / 400.0;
+    norms.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let spread = rows[0].spread.as_ref().unwrap();
+    assert!((spread.mean.position - mean).abs() < 1e-12 * mean);
+    // The 5 % point: between the 20th and 21st of 400 sorted (h = 19.95).
+    let p05 = norms[19] + 0.95 * (norms[20] - norms[19]);
+    assert!((spread.p05.position - p05).abs() < 1e-12 * p05);
+}
+
 /// Monte Carlo curves keep the oscillation a grid would alias (60 turns on
 /// 50 points): the faithful mean reaches the closed form's peak and follows
 /// the noiseless path's decimation; bands and envelopes sit either side.

@@ -128,8 +128,11 @@ test('choosing a preset sets its figures; choosing Table 2 brings the paper back
   await page.selectOption('#preset', 'stim300');
   await computedAfter(page, n);
   assert.match(await page.textContent('#preset-source'), /STIM300 datasheet/);
-  // 0.75 mg shown in the bias unit in use (m/s²), and the mission kept.
-  assert.ok(Math.abs(Number(await page.inputValue('#in-bias-x')) - 0.75 * 9.80665e-3) < 1e-12);
+  // 0.75 mg shown as the datasheet states it, in mg, and the mission kept.
+  assert.equal(await page.inputValue('#in-bias-x'), '0.75');
+  assert.equal(await page.inputValue('#unit-bias'), 'mg');
+  assert.equal(await page.inputValue('#in-sf-x'), '300');
+  assert.equal(await page.inputValue('#unit-sf'), 'ppm');
   assert.equal(await page.inputValue('#in-omega'), '0.63');
   // Its gyro figures go to the INS model's inputs, in their units (5 °/h, 500 ppm).
   assert.equal(await page.inputValue('#in-gb-x'), '5');
@@ -142,6 +145,40 @@ test('choosing a preset sets its figures; choosing Table 2 brings the paper back
   await computedAfter(page, n);
   near(await value(page, 'fixed.velocity.x'), cli(TABLE2).fixed.velocity[0], 'Table 2 again');
   assert.equal(await page.textContent('#results [data-key="fixed.position.x"]'), '335.3 km');
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
+test('every preset loads in its datasheet units, and a unit change keeps the preset', async () => {
+  const { page, log } = await open(BASE);
+  // The library's own presets, from the page's WASM build.
+  const presets = await page.evaluate(async () => (await (await import('./js/engine.js')).loadEngine()).presets());
+  const groups = { bias: 'bias', scale_factor: 'sf', misalignment: 'mis', gyro_bias: 'gb', gyro_scale_factor: 'gsf', gyro_misalignment: 'gmis' };
+  for (const p of presets) {
+    const n = await computed(page);
+    await page.selectOption('#preset', p.id);
+    await computedAfter(page, n);
+    for (const [key, group] of Object.entries(groups)) {
+      if (p.units[key] && (p.fields.gyro || !key.startsWith('gyro'))) assert.equal(await page.inputValue(`#unit-${group}`), p.units[key], `${p.id} ${key}`);
+    }
+    if (p.units.vrw) assert.equal(await page.inputValue('#sim-vrw-unit'), p.units.vrw, `${p.id} vrw`);
+    if (p.units.bias_instability) assert.equal(await page.inputValue('#sim-bi-unit'), p.units.bias_instability, `${p.id} bias instability`);
+  }
+  // The ADIS16488A's figures read as its datasheet prints them.
+  let n = await computed(page);
+  await page.selectOption('#preset', 'adis16488');
+  await computedAfter(page, n);
+  for (const [id, want] of [['#in-bias-x', '16'], ['#in-sf-x', '0.5'], ['#in-mis-xy', '0.035'], ['#in-gb-x', '0.2'], ['#in-gsf-x', '1'], ['#in-gmis-xy', '0.05'], ['#sim-vrw', '0.029'], ['#sim-bi', '0.1']]) {
+    assert.equal(await page.inputValue(id), want, id);
+  }
+  const before = await value(page, 'rotating.position.x');
+  // Another unit: the value converts, the preset stays chosen, the physics too.
+  n = await computed(page);
+  await page.selectOption('#unit-bias', 'm/s2');
+  await computedAfter(page, n);
+  assert.equal(await page.inputValue('#preset'), 'adis16488');
+  assert.equal(await page.inputValue('#in-bias-x'), '0.1569064');
+  near(await value(page, 'rotating.position.x'), before, 'same physics');
   assert.deepEqual(log.errors, []);
   await page.close();
 });
@@ -757,6 +794,31 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   }
   assert.match(await page.textContent('#sim-compare-table [data-key="comparison.5.residual_words"]'), /^100 % of it from the moves: each move sweeps the bias/);
   await page.waitForFunction(() => Number(document.getElementById('sim-compare-chart').dataset.drawn) > 0);
+  // With Runs, a Monte Carlo per scheme: the runs' mean and 5–95 % of
+  // |S|ₕ as the CLI gives them; the previous comparison stays meanwhile.
+  await page.fill('#sim-runs', '20');
+  await page.fill('#sim-vrw', '0.001');
+  const drawnBefore = Number(await page.getAttribute('#sim-compare-chart', 'data-drawn'));
+  await page.click('#sim-compare');
+  assert.match(await page.textContent('#sim-status'), /previous one/);
+  assert.equal(await page.isVisible('#sim-compare-table'), true);
+  await page.waitForFunction(() => /Comparison done|out of range|error/.test(document.getElementById('sim-status').textContent), null, { timeout: 120000 });
+  assert.equal(await page.textContent('#sim-status'), 'Comparison done.');
+  // 0.001 m/s/√h, the field's unit.
+  const q = 1e-3 / 60;
+  const noise = { vrw: [q, q, q], bias_instability: [0, 0, 0], correlation_time: [1, 1, 1], bias_random_walk: [0, 0, 0] };
+  const mc = cliSimulate({ ...TABLE2, simulation: { sample_rate: 20, rotation: schemes[0], runs: 20, points: 400, seed: 1, noise, tilt: [0, 0], compare: schemes } }).comparison;
+  for (let i = 0; i < 7; i++) {
+    const mean = Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.spread.mean.position"]`, 'data-value'));
+    near(mean, mc[i].spread.mean.position, `scheme ${i}, mean of 20 runs`);
+    const p95 = Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.spread.p95.position"]`, 'data-value'));
+    near(p95, mc[i].spread.p95.position, `scheme ${i}, 95 %`);
+    assert.equal(mc[i].spread.runs, 20);
+  }
+  assert.match(await page.textContent('#sim-compare-table caption'), /^20 runs per scheme/);
+  await page.waitForFunction((d) => Number(document.getElementById('sim-compare-chart').dataset.drawn) > d, drawnBefore);
+  const bars = (await download(page, '#sim-compare-chart-svg')).toString();
+  for (const text of ['5 % to 95 % of runs', 'budget', 'Four-position', 'Fixed']) assert.ok(bars.includes(text), `comparison chart lacks ${text}`);
   assert.deepEqual(log.errors, []);
   await page.close();
 });

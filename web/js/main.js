@@ -5,7 +5,7 @@
 import { defaultState, fromLink, toLink } from './state.js';
 import { Calculator } from './calculator/panel.js';
 import { renderTable2 } from './calculator/results.js';
-import { SizingPanel, sizingFromLink } from './sizing/panel.js';
+import { SizingPanel, sizingFromLink, positionBudget } from './sizing/panel.js';
 import { SimulationPanel, applyNoisePreset, simFromLink, applySimSettings, simSettings } from './simulation/panel.js';
 import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
@@ -86,14 +86,14 @@ async function start() {
       simulation?.follow();
       writeLink();
     },
-    onPreset: (p) => applyNoisePreset(p.fields),
+    onPreset: (p) => applyNoisePreset(p.fields, p.units),
   });
   sizing = new SizingPanel(engine, presets, state.sizing, newWorker, {
     svgs,
     onChange: () => calculator.schedule(),
     durationText: () => calculator.durationText(),
   });
-  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.scenario(), onSettings: writeLink });
+  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.scenario(), budgetOf: positionBudget, onSettings: writeLink });
   if (link.params) {
     const sim = simFromLink(link.params, engine.schemePresets(0.63).map((s) => s.id));
     if (sim.error) notice(`This link could not be read (${sim.error}); showing the default simulation settings.`, 'error');

@@ -87,7 +87,7 @@ export class Runner {
     return this.call(this.workers[0], { kind: 'size', inputs }, () => {});
   }
 
-  // The editor's scheme and each of `simulation.compare`, one run each on the same noise.
+  // The editor's scheme and each of `simulation.compare` on the same noise (one run or the Runs each).
   async compare(input, onProgress) {
     this.spawn(1);
     return this.call(this.workers[0], { kind: 'compare', input }, (d, t) => onProgress(d / t));

@@ -31,6 +31,13 @@ pub struct BarsChart {
     /// A budget drawn across the bars (SI), if any.
     #[serde(default)]
     pub budget: Option<f64>,
+    /// Per bar, a range (lo, hi) drawn as a whisker over it (SI; the
+    /// 5–95 % of Monte Carlo runs), named `range_label` in the legend;
+    /// empty for none.
+    #[serde(default)]
+    pub ranges: Vec<[f64; 2]>,
+    #[serde(default)]
+    pub range_label: String,
 }
 
 /// The most bars one chart holds.
@@ -79,10 +86,20 @@ where
         ));
     }
     check_scale(chart.scale)?;
+    if !chart.ranges.is_empty() && chart.ranges.len() != n {
+        return Err(Error::field(
+            "chart.ranges",
+            format!(
+                "{} ranges for {n} bars; allowed: one per bar, or none",
+                chart.ranges.len()
+            ),
+        ));
+    }
     let positive = chart
         .values
         .iter()
         .chain(chart.budget.iter())
+        .chain(chart.ranges.iter().flatten())
         .filter(|v| v.is_finite() && **v > 0.0);
     let (lo, hi) = positive.fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
     let (lo, hi) = if hi > 0.0 {
@@ -115,7 +132,16 @@ where
             style: color(s).stroke_width((8.0 * sc).round().max(1.0) as u32),
         })
         .collect();
-    if budget.is_some() && !keys.is_empty() {
+    let whisker = BLACK
+        .mix(0.8)
+        .stroke_width((1.5 * sc).round().max(1.0) as u32);
+    if !chart.ranges.is_empty() {
+        keys.push(Key {
+            label: chart.range_label.as_str(),
+            style: whisker,
+        });
+    }
+    if budget.is_some() && (!keys.is_empty() || !chart.ranges.is_empty()) {
         keys.push(Key {
             label: "budget",
             style: budget_style,

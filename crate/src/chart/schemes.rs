@@ -1,5 +1,7 @@
 //! The scheme comparison: each scheme's horizontal position error at T
-//! (one run each on the same sensor and noise), as bars on a log scale.
+//! (one run each on the same sensor and noise, or the mean of its Monte
+//! Carlo runs with their 5–95 % as a whisker), as bars on a log scale,
+//! with the position budget when there is one.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -16,6 +18,9 @@ use crate::sim::report::Compared;
 #[serde(deny_unknown_fields)]
 pub struct SchemesOptions {
     pub labels: Vec<String>,
+    /// A position budget (m) drawn across the bars.
+    #[serde(default)]
+    pub budget: Option<f64>,
     #[serde(default = "super::unit_scale")]
     pub scale: f64,
 }
@@ -23,13 +28,34 @@ pub struct SchemesOptions {
 /// What the chart draws: its lines or bars, title and axes (the tests read it).
 pub fn spec(rows: &[Compared], opts: &SchemesOptions) -> BarsChart {
     BarsChart {
-        title: "Position error at T by scheme".into(),
+        title: if rows.iter().any(|r| r.spread.is_some()) {
+            "Position error at T by scheme, mean of the runs".into()
+        } else {
+            "Position error at T by scheme".into()
+        },
         quantity: Quantity::Position,
         labels: opts.labels.clone(),
-        values: rows.iter().map(|r| r.horizontal.position).collect(),
+        // With runs, the mean of their norms (what the whisker spreads).
+        values: rows
+            .iter()
+            .map(|r| {
+                r.spread
+                    .as_ref()
+                    .map_or(r.horizontal.position, |s| s.mean.position)
+            })
+            .collect(),
         series: vec![],
         scale: opts.scale,
-        budget: None,
+        budget: opts.budget,
+        ranges: if rows.iter().all(|r| r.spread.is_some()) {
+            rows.iter()
+                .filter_map(|r| r.spread.as_ref())
+                .map(|s| [s.p05.position, s.p95.position])
+                .collect()
+        } else {
+            Vec::new()
+        },
+        range_label: "5 % to 95 % of runs".into(),
     }
 }
 

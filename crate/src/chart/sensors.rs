@@ -69,6 +69,8 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<Ba
         series: vec!["fixed".into(), "rotating".into()],
         scale: opts.scale,
         budget: req.position,
+        ranges: Vec::new(),
+        range_label: String::new(),
     })
 }
 

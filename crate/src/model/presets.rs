@@ -76,6 +76,25 @@ pub struct Preset {
     /// Which datasheet figure went to which input, and what was left out.
     pub notes: Vec<&'static str>,
     pub fields: Fields,
+    /// The units its figures are stated in.
+    pub units: Units,
+}
+
+/// The unit each figure of a preset is stated in, by the page's unit names
+/// (`mg`, `ppm`, `mrad`, `deg`, `deg/h`, `m/s/rth` …): the page shows a
+/// preset in them, so the datasheet's ±16 mg reads as 16 mg. None where the
+/// preset gives no figure (the field keeps the unit in use).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Units {
+    pub bias: Option<&'static str>,
+    pub scale_factor: Option<&'static str>,
+    pub misalignment: Option<&'static str>,
+    pub gyro_bias: Option<&'static str>,
+    pub gyro_scale_factor: Option<&'static str>,
+    pub gyro_misalignment: Option<&'static str>,
+    /// The simulation's velocity random walk and bias-instability floor.
+    pub vrw: Option<&'static str>,
+    pub bias_instability: Option<&'static str>,
 }
 
 fn sensor(bias: f64, scale_factor: f64, misalignment: f64) -> Fields {
@@ -157,6 +176,10 @@ pub fn all() -> Vec<Preset> {
                 bias_instability_tau: None,
                 gyro: None,
             },
+            units: Units {
+                bias: Some("m/s2"),
+                ..Units::default()
+            },
         },
         Preset {
             id: "stim300",
@@ -195,6 +218,16 @@ pub fn all() -> Vec<Preset> {
                     Some(0.5 * DEG_PER_HOUR),
                 ),
             ),
+            units: Units {
+                bias: Some("mg"),
+                scale_factor: Some("ppm"),
+                misalignment: Some("mrad"),
+                gyro_bias: Some("deg/h"),
+                gyro_scale_factor: Some("ppm"),
+                gyro_misalignment: Some("mrad"),
+                vrw: Some("m/s/rth"),
+                bias_instability: Some("mg"),
+            },
         },
         Preset {
             id: "adis16488",
@@ -227,6 +260,16 @@ pub fn all() -> Vec<Preset> {
                     Some(5.1 * DEG_PER_HOUR),
                 ),
             ),
+            units: Units {
+                bias: Some("mg"),
+                scale_factor: Some("%"),
+                misalignment: Some("deg"),
+                gyro_bias: Some("deg/s"),
+                gyro_scale_factor: Some("%"),
+                gyro_misalignment: Some("deg"),
+                vrw: Some("m/s/rth"),
+                bias_instability: Some("mg"),
+            },
         },
         Preset {
             id: "mti300",
@@ -255,6 +298,13 @@ pub fn all() -> Vec<Preset> {
                     Some(10.0 * DEG_PER_HOUR),
                 ),
             ),
+            units: Units {
+                misalignment: Some("deg"),
+                gyro_misalignment: Some("deg"),
+                vrw: Some("ug/rtHz"),
+                bias_instability: Some("ug"),
+                ..Units::default()
+            },
         },
         Preset {
             id: "hg1700",
@@ -281,6 +331,12 @@ pub fn all() -> Vec<Preset> {
                     None,
                 ),
             ),
+            units: Units {
+                bias: Some("mg"),
+                gyro_bias: Some("deg/h"),
+                vrw: Some("ft/s/rth"),
+                ..Units::default()
+            },
         },
         Preset {
             id: "asm330lhh",
@@ -295,6 +351,10 @@ pub fn all() -> Vec<Preset> {
                  tolerance in the INS model's gyro inputs",
             ],
             fields: sensor(20.0 * MG, 0.0, 0.0),
+            units: Units {
+                bias: Some("mg"),
+                ..Units::default()
+            },
         },
     ]
 }

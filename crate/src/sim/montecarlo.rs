@@ -167,6 +167,30 @@ pub fn runs(
     Ok(Runs { values, finals })
 }
 
+/// The mean and the sample standard deviation of `xs` (n ≥ 1; 0 for one),
+/// the mean shifted by the first value: identical values (no noise) give
+/// themselves and a spread of exactly 0, not rounding's 1e-17.
+pub(crate) fn mean_std(xs: &[f64]) -> (f64, f64) {
+    let n = xs.len();
+    let x0 = xs[0];
+    let m = x0 + xs.iter().map(|x| x - x0).sum::<f64>() / n as f64;
+    let var = if n > 1 {
+        xs.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1) as f64
+    } else {
+        0.0
+    };
+    (m, var.sqrt())
+}
+
+/// The `p` quantile of `sorted` (ascending, n ≥ 1), interpolated linearly
+/// between order statistics.
+pub(crate) fn quantile(sorted: &[f64], p: f64) -> f64 {
+    let n = sorted.len();
+    let h = p * (n - 1) as f64;
+    let (lo, frac) = (h.floor() as usize, h - h.floor());
+    sorted[lo] + frac * (sorted[(lo + 1).min(n - 1)] - sorted[lo])
+}
+
 /// The grid's times (the same for every run).
 pub fn grid_times(plan: &Plan, points: usize, duration: f64) -> Vec<f64> {
     (0..points)
@@ -282,25 +306,12 @@ pub fn statistics(
         for c in 0..6 {
             column.clear();
             column.extend((0..runs).map(|r| values[(r * points + j) * 6 + c]));
-            // Shifted by the first run: identical runs (no noise) give
-            // their value and a spread of exactly 0, not rounding's 1e-17.
-            let x0 = column[0];
-            let m = x0 + column.iter().map(|x| x - x0).sum::<f64>() / runs as f64;
-            let var = if runs > 1 {
-                column.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (runs - 1) as f64
-            } else {
-                0.0
-            };
+            let (m, sd) = mean_std(&column);
             column.sort_by(|a, b| a.total_cmp(b));
-            let q = |p: f64| {
-                let h = p * (runs - 1) as f64;
-                let (lo, frac) = (h.floor() as usize, h - h.floor());
-                column[lo] + frac * (column[(lo + 1).min(runs - 1)] - column[lo])
-            };
             mean[j][c] = m;
-            std[j][c] = var.sqrt();
-            p05[j][c] = q(0.05);
-            p95[j][c] = q(0.95);
+            std[j][c] = sd;
+            p05[j][c] = quantile(&column, 0.05);
+            p95[j][c] = quantile(&column, 0.95);
         }
     }
     let spread = |f: fn(&Nav) -> nalgebra::Vector3<f64>| {

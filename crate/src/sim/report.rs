@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::envelope::envelope;
 use super::integrator::{run, run_split};
-use super::montecarlo::{along, grid_times, runs, summarise, Band, Stats};
+use super::montecarlo::{along, grid_times, mean_std, quantile, runs, summarise, Band, Stats};
 use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
 use super::{Control, OnProgress, Plan, Simulation};
@@ -52,6 +52,42 @@ pub struct Compared {
     /// bias swept over the angles a move passes, not cancelled by an
     /// opposite move); the rest is the dwells'.
     pub residual_from_moves: Vector3<f64>,
+    /// Over Monte Carlo runs (`runs` > 1 with noise), the spread of the
+    /// horizontal norms at T; `final` and `horizontal` are then the runs'
+    /// mean (without noise every run is the same, and one is run).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spread: Option<Spread>,
+}
+
+/// The horizontal norms at T over a scheme's Monte Carlo runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Spread {
+    pub runs: usize,
+    pub mean: Horizontal,
+    pub std: Horizontal,
+    pub p05: Horizontal,
+    pub p95: Horizontal,
+}
+
+impl Spread {
+    fn of(finals: &[Nav]) -> Spread {
+        let norms: Vec<Horizontal> = finals.iter().map(Horizontal::of).collect();
+        let stat = |pick: fn(&Horizontal) -> f64| {
+            let mut xs: Vec<f64> = norms.iter().map(pick).collect();
+            let (m, sd) = mean_std(&xs);
+            xs.sort_by(|a, b| a.total_cmp(b));
+            (m, sd, quantile(&xs, 0.05), quantile(&xs, 0.95))
+        };
+        let (v, s) = (stat(|h| h.velocity), stat(|h| h.position));
+        let h = |velocity, position| Horizontal { velocity, position };
+        Spread {
+            runs: finals.len(),
+            mean: h(v.0, s.0),
+            std: h(v.1, s.1),
+            p05: h(v.2, s.2),
+            p95: h(v.3, s.3),
+        }
+    }
 }
 
 /// The mean of δA over one cycle of `scheme` (all of it, and the moves'
@@ -147,16 +183,32 @@ pub fn compare(
     for (i, rotation) in schemes.into_iter().enumerate() {
         let one = Simulation {
             rotation: rotation.clone(),
-            runs: 1,
             compare: vec![],
+            // Only the finals are kept: the smallest grid.
+            points: 4,
             ..sim.clone()
         };
         let plan = one.plan(scn)?;
-        let steps = plan.steps as f64;
-        let end = run(scn, &one, &plan, sim.seed, &mut Discard, &mut |k| {
-            progress(i as f64 * steps + k as f64, n * steps) == Control::Cancel
-        })
-        .ok_or(Error::Cancelled)?;
+        let mut share = |done: f64, total: f64| progress(i as f64 + done / total, n);
+        // Without noise every run is the same: one is run, with no spread.
+        let (end, spread) = if sim.runs == 1 || sim.noise.is_zero() {
+            let steps = plan.steps as f64;
+            let end = run(scn, &one, &plan, sim.seed, &mut Discard, &mut |k| {
+                share(k as f64, steps) == Control::Cancel
+            })
+            .ok_or(Error::Cancelled)?;
+            (end, None)
+        } else {
+            let all = runs(scn, &one, &plan, 0, sim.runs, &mut share)?;
+            let mean = |f: fn(&Nav) -> Vector3<f64>| {
+                all.finals.iter().map(f).sum::<Vector3<f64>>() / all.finals.len() as f64
+            };
+            let end = Nav {
+                velocity: mean(|n| n.velocity),
+                position: mean(|n| n.position),
+            };
+            (end, Some(Spread::of(&all.finals)))
+        };
         let (residual_bias, residual_from_moves) = residual(scn, sim, &rotation)?;
         out.push(Compared {
             rotation,
@@ -164,6 +216,7 @@ pub fn compare(
             r#final: end,
             residual_bias,
             residual_from_moves,
+            spread,
         });
     }
     Ok(out)

@@ -190,9 +190,17 @@ export function showError(message, state) {
   return true;
 }
 
-// Puts a preset's SI values into the form's current units.
+// The form's unit groups for a preset's `units` (the library's names).
+const PRESET_UNIT_GROUPS = { bias: 'bias', scale_factor: 'sf', misalignment: 'mis', gyro_bias: 'gb', gyro_scale_factor: 'gsf', gyro_misalignment: 'gmis' };
+
+// Puts a preset's SI values into the form, each group in the unit its
+// datasheet states it in (the rest in the units in use).
 export function applyPreset(state, preset) {
   const p = preset.fields;
+  for (const [key, group] of Object.entries(PRESET_UNIT_GROUPS)) {
+    const unit = preset.units?.[key];
+    if (unit && (p.gyro || !key.startsWith('gyro'))) state.units[group] = unit;
+  }
   const put = (key, si) => {
     const f = byKey[key];
     state.values[key] = numberText(fromSI(f.kind, state.units[f.group], si));

@@ -180,7 +180,10 @@ export function applySimSettings(sim) {
 }
 
 // Sets the noise fields from a preset's datasheet figures (SI → field units).
-export function applyNoisePreset(fields) {
+export function applyNoisePreset(fields, units = {}) {
+  // The datasheet's own units for its noise figures, where it states them.
+  if (units.vrw) setFieldUnit('sim-vrw', units.vrw);
+  if (units.bias_instability) setFieldUnit('sim-bi', units.bias_instability);
   const set = (id, kind, si) => {
     const u = UNITS[kind].find((x) => x.id === $(`${id}-unit`).value);
     $(id).value = String(Number((si / u.si).toPrecision(6)));
@@ -219,22 +222,42 @@ function residualWords(r) {
 // residual bias it leaves unmodulated, with where it comes from.
 export function renderCompareTable(table, rows, names) {
   clearTable(table);
+  const runs = rows[0]?.spread?.runs;
+  const caption = table.querySelector('caption');
+  if (caption) {
+    caption.textContent = runs
+      ? `${runs} runs per scheme on the same noise seeds: the runs' mean of the horizontal norms at T, the 5 % to 95 % of |S|ₕ, and the residual bias each scheme leaves unmodulated`
+      : 'One run per scheme, the same noise: horizontal norms at T, and the residual bias each scheme leaves unmodulated';
+  }
   const head = el('tr');
-  for (const h of ['Scheme', '|V|ₕ at T', '|S|ₕ at T', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from']) head.append(el('th', { scope: 'col' }, h));
+  const heads = runs
+    ? ['Scheme', '|V|ₕ at T (mean)', '|S|ₕ at T (mean ± σ)', '|S|ₕ at T, 5 % to 95 %', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from']
+    : ['Scheme', '|V|ₕ at T', '|S|ₕ at T', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from'];
+  for (const h of heads) head.append(el('th', { scope: 'col' }, h));
   const thead = el('thead');
   thead.append(head);
   const body = el('tbody');
   rows.forEach((r, i) => {
     const tr = el('tr');
     tr.append(el('th', { scope: 'row' }, names[i]));
-    const put = (key, quantity, si) => {
+    const put = (key, quantity, si, extra = '') => {
       const f = formatQuantity(quantity, si);
-      const td = el('td', { class: 'num' }, `${f.text} ${f.unit}`);
+      const td = el('td', { class: 'num' }, `${f.text} ${f.unit}${extra}`);
       td.dataset.key = key;
       td.dataset.value = String(si);
       tr.append(td);
     };
-    for (const q of ['velocity', 'position']) put(`comparison.${i}.horizontal.${q}`, q, r.horizontal[q]);
+    const sp = r.spread;
+    if (sp) {
+      put(`comparison.${i}.spread.mean.velocity`, 'velocity', sp.mean.velocity);
+      const sd = formatQuantity('position', sp.std.position, sp.mean.position);
+      put(`comparison.${i}.spread.mean.position`, 'position', sp.mean.position, ` ± ${sd.text} ${sd.unit}`);
+      const [a, b] = [sp.p05.position, sp.p95.position].map((v) => formatQuantity('position', v, sp.p95.position));
+      const td = el('td', { class: 'num', 'data-key': `comparison.${i}.spread.p95.position`, 'data-value': String(sp.p95.position) }, `${a.text} to ${b.text} ${b.unit}`);
+      tr.append(td);
+    } else {
+      for (const q of ['velocity', 'position']) put(`comparison.${i}.horizontal.${q}`, q, r.horizontal[q]);
+    }
     put(`comparison.${i}.residual_bias`, 'acceleration', Math.hypot(r.residual_bias[0], r.residual_bias[2]));
     tr.append(el('td', { 'data-key': `comparison.${i}.residual_words` }, residualWords(r)));
     body.append(tr);
@@ -309,9 +332,10 @@ export function renderSimTable(table, result, ref, name) {
 // export. `scenarioOf()` gives the calculator's scenario (SI); `onSettings`
 // is called when a setting the permalink keeps has changed.
 export class SimulationPanel {
-  constructor(engine, newWorker, { scenarioOf, onSettings, svgs }) {
+  constructor(engine, newWorker, { scenarioOf, budgetOf, onSettings, svgs }) {
     this.engine = engine;
     this.scenarioOf = scenarioOf;
+    this.budgetOf = budgetOf;
     this.svgs = svgs;
     this.runner = new Runner(newWorker);
     this.result = null;
@@ -420,22 +444,27 @@ export class SimulationPanel {
     }
   }
 
-  // Every preset scheme beside the editor's, one run each on the same sensor and noise.
+  // Every preset scheme beside the editor's, on the same sensor and noise:
+  // one run each, or the Runs given each (a Monte Carlo per scheme, its
+  // spread shown). The comparison shown stays until a new one finishes.
   async compare() {
     const schemes = this.schemes();
-    const sim = { ...simulationOf(), runs: 1, compare: schemes.map((s) => s.scheme) };
+    const sim = { ...simulationOf(), compare: schemes.map((s) => s.scheme) };
     const input = { ...this.scenarioOf(), simulation: sim };
     this.busy(true);
-    $('sim-status').textContent = 'Comparing…';
+    const shown = !$('sim-compare-out').hidden;
+    $('sim-status').textContent = shown ? 'Comparing… (the comparison below is the previous one)' : 'Comparing…';
     try {
       const rows = await this.runner.compare(input, (f) => { $('sim-progress').value = f; });
-      renderCompareTable($('sim-compare-table'), rows, ['Your scheme (editor)', ...schemes.map((s) => s.label)]);
+      const names = ['Your scheme (editor)', ...schemes.map((s) => s.label)];
+      renderCompareTable($('sim-compare-table'), rows, names);
       $('sim-compare-out').hidden = false;
+      const budget = this.budgetOf();
+      const opts = (scale) => ({ labels: ['Your scheme', ...schemes.map((s) => s.label)], budget, scale });
       const canvas = $('sim-compare-chart');
-      const labels = ['Your scheme', ...schemes.map((s) => s.label)];
-      this.engine.drawSchemes(canvas, rows, { labels, scale: fit(canvas) });
+      this.engine.drawSchemes(canvas, rows, opts(fit(canvas)));
       drawn(canvas);
-      this.svgs.set('sim-compare-chart', () => this.engine.schemesSvg(rows, { labels, scale: 1 }, 1000, 500));
+      this.svgs.set('sim-compare-chart', () => this.engine.schemesSvg(rows, opts(1), 1000, 500));
       $('sim-status').textContent = 'Comparison done.';
       $('sim-progress').value = 1;
     } catch (e) {

@@ -92,6 +92,12 @@ export function requirementOf(s) {
   return req;
 }
 
+// The position budget typed in the panel (m), or null without a usable one.
+export function positionBudget() {
+  const b = requirementOf(readSizing()).position;
+  return typeof b === 'number' && b > 0 ? b : null;
+}
+
 function q(quantity, si) {
   const f = formatQuantity(quantity, si);
   return `${f.text} ${f.unit}`;
