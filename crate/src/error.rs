@@ -36,23 +36,17 @@ impl Error {
         match inner.classify() {
             Category::Syntax | Category::Eof | Category::Io => {
                 let (line, column) = (inner.line(), inner.column());
-                let text = inner.to_string();
-                // serde_json appends " at line L column C"; we say it once, up front.
-                let message = match text.rfind(" at line ") {
-                    Some(i) => text[..i].to_string(),
-                    None => text,
-                };
                 Error::Syntax {
                     line,
                     column,
-                    message: format!("malformed JSON: {message}"),
+                    message: format!("malformed JSON: {}", without_place(&inner.to_string())),
                 }
             }
             Category::Data => {
                 let path = err.path().to_string();
                 Error::Field {
                     path: if path == "." { "(root)".into() } else { path },
-                    message: inner.to_string(),
+                    message: plain(without_place(&inner.to_string())),
                 }
             }
         }
@@ -82,9 +76,114 @@ pub(crate) fn from_value<T: serde::de::DeserializeOwned>(
         };
         Error::Field {
             path,
-            message: e.into_inner().to_string(),
+            message: plain(&e.into_inner().to_string()),
         }
     })
+}
+
+/// serde_json's message without the " at line L column C" it appends: a
+/// syntax error says its place once, up front; a field error by its path.
+fn without_place(text: &str) -> &str {
+    match text.rfind(" at line ") {
+        Some(i) => &text[..i],
+        None => text,
+    }
+}
+
+/// What a value the parser met is, in words ("text \"abc\"", "empty").
+fn found(what: &str) -> String {
+    let quoted = |prefix: &str| what.strip_prefix(prefix).map(str::to_string);
+    if let Some(text) = quoted("string ") {
+        return format!("the text {text}");
+    }
+    for (name, words) in [
+        ("floating point ", "the number "),
+        ("integer ", "the number "),
+        ("boolean ", ""),
+    ] {
+        if let Some(v) = what.strip_prefix(name) {
+            return format!("{words}{}", v.trim_matches('`'));
+        }
+    }
+    match what {
+        "null" | "unit value" => "empty".into(),
+        "map" => "an object".into(),
+        "sequence" => "a list".into(),
+        other => other.into(),
+    }
+}
+
+/// What the parser expected, in words.
+fn wanted(what: &str) -> String {
+    let what = what.trim();
+    if let Some(n) = what.strip_prefix("an array of length ") {
+        return format!("a list of {n} numbers");
+    }
+    match what {
+        "f64" | "f32" => "a number".into(),
+        "usize" | "u64" | "u32" | "u16" | "u8" => "a whole number ≥ 0".into(),
+        "i64" | "i32" => "a whole number".into(),
+        "a boolean" => "true or false".into(),
+        "a string" | "a borrowed string" => "text".into(),
+        "a sequence" => "a list".into(),
+        w if w.starts_with("struct ") || w == "a map" => "an object".into(),
+        w if w.starts_with("enum ") => "one of the names listed".into(),
+        w => w.into(),
+    }
+}
+
+/// serde's messages in plain words: "invalid type: string \"abc\",
+/// expected f64" → "not a number (the text \"abc\")". What it does not
+/// recognise passes as it is.
+pub(crate) fn plain(message: &str) -> String {
+    let names = |list: &str| list.replace('`', "");
+    if let Some(rest) = message.strip_prefix("invalid type: ") {
+        if let Some((what, expected)) = rest.rsplit_once(", expected ") {
+            let (what, expected) = (found(what), wanted(expected));
+            return match expected.as_str() {
+                "a number" => format!("not a number ({what})"),
+                _ => format!("must be {expected}, not {what}"),
+            };
+        }
+    }
+    if let Some(rest) = message.strip_prefix("invalid value: ") {
+        if let Some((what, expected)) = rest.rsplit_once(", expected ") {
+            return format!("must be {}, not {}", wanted(expected), found(what));
+        }
+    }
+    if let Some(rest) = message.strip_prefix("invalid length ") {
+        if let Some((n, expected)) = rest.split_once(", expected ") {
+            return format!("has {n} values; must be {}", wanted(expected));
+        }
+    }
+    if let Some(rest) = message.strip_prefix("missing field ") {
+        return format!("{} is missing; it is required", names(rest));
+    }
+    if let Some(rest) = message.strip_prefix("unknown field ") {
+        return match rest.split_once(", expected one of ") {
+            Some((f, list)) => format!("{} is not a known field; known: {}", names(f), names(list)),
+            None => match rest.split_once(", there are no fields") {
+                Some((f, _)) => {
+                    format!("{} is not a known field; this object takes none", names(f))
+                }
+                None => format!("{} is not a known field", names(rest)),
+            },
+        };
+    }
+    if let Some(rest) = message.strip_prefix("unknown variant ") {
+        return match rest.split_once(", expected one of ") {
+            Some((v, list)) => format!("{} is not one of: {}", names(v), names(list)),
+            None => match rest.split_once(", expected ") {
+                Some((v, few)) => format!(
+                    "{} is not one of: {}",
+                    names(v),
+                    names(few).replace(" or ", ", ")
+                ),
+                None => format!("{} is not allowed", names(rest)),
+            },
+        };
+    }
+    message.to_string()
 }
 
 impl fmt::Display for Error {
@@ -105,3 +204,65 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::plain;
+
+    #[test]
+    fn serde_messages_read_as_plain_words() {
+        for (raw, want) in [
+            (
+                "invalid type: string \"abc\", expected f64",
+                "not a number (the text \"abc\")",
+            ),
+            ("invalid type: null, expected f64", "not a number (empty)"),
+            (
+                "invalid type: boolean `true`, expected f64",
+                "not a number (true)",
+            ),
+            (
+                "invalid type: floating point `1.5`, expected usize",
+                "must be a whole number ≥ 0, not the number 1.5",
+            ),
+            (
+                "invalid value: integer `-1`, expected usize",
+                "must be a whole number ≥ 0, not the number -1",
+            ),
+            (
+                "invalid type: floating point `1`, expected an array of length 3",
+                "must be a list of 3 numbers, not the number 1",
+            ),
+            (
+                "invalid length 2, expected an array of length 3",
+                "has 2 values; must be a list of 3 numbers",
+            ),
+            (
+                "invalid type: string \"x\", expected struct RawScenario",
+                "must be an object, not the text \"x\"",
+            ),
+            (
+                "missing field `duration`",
+                "duration is missing; it is required",
+            ),
+            (
+                "unknown field `speed`, expected one of `position`, `velocity`",
+                "speed is not a known field; known: position, velocity",
+            ),
+            (
+                "unknown variant `spin`, expected one of `fixed`, `continuous`",
+                "spin is not one of: fixed, continuous",
+            ),
+            (
+                "unknown variant `exact`, expected `complete` or `paper17`",
+                "exact is not one of: complete, paper17",
+            ),
+            (
+                "3 is out of range; allowed: ≤ 2",
+                "3 is out of range; allowed: ≤ 2",
+            ),
+        ] {
+            assert_eq!(plain(raw), want, "{raw}");
+        }
+    }
+}

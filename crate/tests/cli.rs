@@ -115,7 +115,7 @@ fn invalid_input_exits_2_with_one_line_naming_the_field() {
         .assert()
         .code(2)
         .stderr(predicate::str::starts_with(
-            "rotmod: omega: invalid type: string \"fast\", expected f64",
+            "rotmod: omega: not a number (the text \"fast\")",
         ));
 }
 
@@ -221,7 +221,7 @@ fn simulate_rejects_bad_settings_with_exit_2() {
         ),
         (
             r#"{"duration": 1, "simulation": {"sample_rate": 10, "rotation": {"kind": "spin"}}}"#,
-            "rotmod: simulation.rotation.kind: unknown variant `spin`",
+            "rotmod: simulation.rotation.kind: spin is not one of: ",
         ),
         (
             r#"{"duration": 1, "simulation": {"sample_rate": 10, "rotation": {"kind": "fixed"}, "noise": {"vrw": [1, -1, 0]}}}"#,

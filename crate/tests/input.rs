@@ -73,33 +73,30 @@ fn messages_name_the_field_the_value_and_the_range() {
 fn type_errors_name_the_path() {
     let e = err(r#"{"duration": 1, "bias": [0, "x", 0]}"#);
     assert!(
-        e.starts_with("bias[1]: invalid type: string \"x\", expected f64"),
+        e.starts_with("bias[1]: not a number (the text \"x\")"),
         "{e}"
     );
     let e = err(r#"{"duration": 1, "bias": [0, 0]}"#);
     assert!(
-        e.starts_with("bias: invalid length 2, expected an array of length 3"),
+        e.starts_with("bias: has 2 values; must be a list of 3 numbers"),
         "{e}"
     );
     let e = err(r#"{"duration": 1, "misalignment": {"xx": 1}}"#);
     assert!(
-        e.contains("misalignment") && e.contains("unknown field `xx`"),
+        e.contains("misalignment") && e.contains("xx is not a known field; known: "),
         "{e}"
     );
     let e = err(r#"{"duration": 1, "speed": 1}"#);
-    assert!(e.contains("unknown field `speed`"), "{e}");
+    assert!(e.contains("speed is not a known field"), "{e}");
     let e = err(r#"{"duration": 1, "model": "exact"}"#);
-    assert!(e.starts_with("model: unknown variant `exact`"), "{e}");
+    assert!(e.starts_with("model: exact is not one of: "), "{e}");
     // null is no number: for the one required field that reads as absent.
     assert_eq!(
         err(r#"{"duration": null}"#),
         "duration: is required; allowed: 0 < value ≤ 1e8 s"
     );
     let e = err(r#"{"duration": 1, "omega": null}"#);
-    assert!(
-        e.starts_with("omega: invalid type: null, expected f64"),
-        "{e}"
-    );
+    assert!(e.starts_with("omega: not a number (empty)"), "{e}");
 }
 
 #[test]

@@ -523,7 +523,7 @@ fn bad_ins_input_names_the_field() {
         ),
         (
             json!({"latitude": 0.5, "typo": 1}),
-            "ins.typo: unknown field `typo`",
+            "ins.typo: typo is not a known field",
         ),
     ] {
         let err = ins::split(doc(&s, ins_doc)).unwrap_err().to_string();

@@ -291,6 +291,34 @@ test('time zoom: a dragged stretch, keys and the read-out follow the window', as
   await page.close();
 });
 
+test('every input has its one line of help; a long run says how long it will take and how long is left', async () => {
+  const { page, log } = await open(BASE);
+  // Each text input names its help with aria-describedby, and the help says something.
+  const missing = await page.evaluate(() => [...document.querySelectorAll('#form input[type=text], #sim-panel input[type=text], #size-panel input[type=text], #sim-scheme')]
+    .filter((i) => {
+      const ids = (i.getAttribute('aria-describedby') || '').split(' ').filter(Boolean);
+      const help = ids.map((id) => document.getElementById(id)).find((e) => e && e.classList.contains('help'));
+      return !help || help.textContent.trim().length < 20;
+    })
+    .map((i) => i.id));
+  assert.deepEqual(missing, []);
+  assert.match(await page.textContent('#help-bias'), /turn-on or repeatability bias/);
+  assert.match(await page.textContent('#sim-scheme-format'), /"kind": "indexed"/);
+  // Before a run: the estimate from the library's count of steps.
+  await page.fill('#sim-runs', '300');
+  await page.waitForFunction(() => /^Run: about .*; Compare schemes: about/.test(document.getElementById('sim-estimate').textContent));
+  const steps = Number(await page.getAttribute('#sim-estimate', 'data-run'));
+  assert.equal(steps, 90 * 60 * 100 * 301, 'steps: 540 000 per run, the noiseless path and 300 runs');
+  // During it: the fraction done and the time left; then cancel.
+  await page.fill('#sim-vrw', '0.05');
+  await page.click('#sim-run');
+  await page.waitForFunction(() => / %, about .* left$/.test(document.getElementById('sim-status').textContent), null, { timeout: 60000 });
+  await page.click('#sim-cancel');
+  assert.equal(await page.textContent('#sim-status'), 'Cancelled.');
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
 test('a hostile permalink runs nothing and falls back to the defaults', async () => {
   for (const payload of ['<img src=x onerror="window.__pwned=1">', '<script>window.__pwned=1</script>', '"><svg onload=window.__pwned=1>']) {
     const url = `${BASE}#v=1&bias_x=${encodeURIComponent(payload)}&bias_u=m%2Fs2`;
@@ -314,7 +342,7 @@ test('bad input gets the library\'s message inline, and never NaN', async () => 
   await page.fill('#in-bias-y', 'abc');
   await page.fill('#in-T', '90');
   await page.waitForSelector('#in-bias-y[aria-invalid="true"]');
-  assert.match(await page.textContent('#in-bias-y-msg'), /^bias\[1\]: invalid type: string "abc", expected f64/);
+  assert.match(await page.textContent('#in-bias-y-msg'), /^bias\[1\]: not a number \(the text "abc"\)/);
   assert.ok(await page.evaluate(() => document.getElementById('results').classList.contains('stale')));
   near(await value(page, 'rotating.position.z'), keep, 'last valid results stay');
   assert.ok(!(await page.textContent('body')).includes('NaN'));

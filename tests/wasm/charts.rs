@@ -117,7 +117,7 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
         .into();
     let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
     assert!(
-        msg.starts_with("chart.shown: unknown variant `altitude`"),
+        msg.starts_with("chart.shown: altitude is not one of: position, velocity, heading"),
         "{msg}"
     );
 }

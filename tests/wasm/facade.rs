@@ -190,9 +190,9 @@ fn bad_input_throws_a_js_error_with_the_cli_message() {
         "duration: -1 is out of range; allowed: 0 < value ≤ 1e8 s"
     );
     let e = thrown(wasm::predict(js(r#"{"duration": 1, "bias": [0, "x", 0]}"#)));
-    assert!(e.starts_with("bias[1]: invalid type"), "{e}");
+    assert!(e.starts_with("bias[1]: not a number"), "{e}");
     let e = thrown(wasm::predict(js(r#"{"duration": 1, "typo": 0}"#)));
-    assert!(e.contains("unknown field `typo`"), "{e}");
+    assert!(e.contains("typo is not a known field"), "{e}");
     // NaN cannot be written in JSON, but a page can send it.
     let obj = Object::new();
     Reflect::set(&obj, &"duration".into(), &JsValue::from_f64(f64::NAN)).unwrap();
@@ -214,10 +214,7 @@ fn bad_input_throws_a_js_error_with_the_cli_message() {
         "{e}"
     );
     let e = thrown(wasm::predict(JsValue::from_str("nope")));
-    assert_eq!(
-        e,
-        "(root): invalid type: string \"nope\", expected struct RawScenario"
-    );
+    assert_eq!(e, "(root): must be an object, not the text \"nope\"");
     assert_eq!(
         thrown(wasm::predict(JsValue::UNDEFINED)),
         "(root): the scenario must be a plain object of numbers"

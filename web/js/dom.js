@@ -21,11 +21,13 @@ export function el(tag, attrs = {}, ...children) {
 // Choosing another unit converts the typed value, so the physical value
 // stays (as the calculator's selectors do); the listener runs before any
 // the panel adds on its container.
-export function numberField(id, label, value, unitKind, unit) {
+// `help` is the field's one line of help, shown under it and read with it.
+export function numberField(id, label, value, unitKind, unit, help) {
   const cell = el('div', { class: 'cell' });
   cell.append(el('label', { for: id }, label));
   const row = el('div', { class: 'with-unit' });
   const input = el('input', { id, type: 'text', inputmode: 'decimal', value, autocomplete: 'off' });
+  if (help) input.setAttribute('aria-describedby', `${id}-help`);
   row.append(input);
   if (unitKind) {
     const sel = el('select', { id: `${id}-unit`, 'aria-label': `${label}: unit` });
@@ -40,6 +42,7 @@ export function numberField(id, label, value, unitKind, unit) {
     row.append(sel);
   }
   cell.append(row);
+  if (help) cell.append(el('p', { class: 'help', id: `${id}-help` }, help));
   return cell;
 }
 

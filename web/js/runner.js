@@ -35,11 +35,16 @@ export class Runner {
     });
   }
 
+  // Workers a Monte Carlo is shared over (the issue on every core widens it).
+  cores() {
+    return Math.max(1, Math.min(2, navigator.hardwareConcurrency || 1));
+  }
+
   // Runs the whole simulation: `{single}` or `{stats}`; `onProgress(fraction)`
   // from the library's own counts of samples done and to do.
   async run(input, onProgress) {
     const runs = input.simulation.runs;
-    const cores = Math.max(1, Math.min(2, navigator.hardwareConcurrency || 1));
+    const cores = this.cores();
     if (runs === 1) {
       this.spawn(1);
       return { single: await this.call(this.workers[0], { kind: 'one', input }, (d, t) => onProgress(d / t)) };

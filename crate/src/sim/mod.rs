@@ -96,7 +96,34 @@ pub struct Plan {
     pub dt: f64,
 }
 
+/// The integration steps a simulation takes, for an estimate of its time:
+/// the run or Monte Carlo (the noiseless path once, then each run's noise),
+/// and the scheme comparison (each scheme the same way; one run each
+/// without noise).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Work {
+    pub run: u64,
+    pub compare: u64,
+}
+
 impl Simulation {
+    /// The work `plan` implies (see [`Work`]), for the run and for a
+    /// comparison of `rotation` and `compare`.
+    pub fn work(&self, plan: &Plan) -> Work {
+        let monte_carlo = |noisy: bool| {
+            if self.runs > 1 && noisy {
+                plan.steps.saturating_mul(self.runs as u64 + 1)
+            } else {
+                plan.steps
+            }
+        };
+        Work {
+            run: monte_carlo(true),
+            compare: monte_carlo(!self.noise.is_zero())
+                .saturating_mul(self.compare.len() as u64 + 1),
+        }
+    }
+
     /// Checks every setting and the work it implies, before anything is
     /// allocated; errors name `simulation.*`.
     pub fn plan(&self, s: &Scenario) -> Result<Plan, Error> {

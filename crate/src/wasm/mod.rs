@@ -378,6 +378,15 @@ pub fn scheme_presets(omega: f64) -> Result<JsValue, JsError> {
     to_js(&crate::sim::scheme::presets(omega))
 }
 
+/// `simulationWork(input)`: `{run, compare}`, the integration steps the run
+/// (or Monte Carlo) and a scheme comparison of the input take, checked as
+/// they would be: the page's time estimate before it starts.
+#[wasm_bindgen(js_name = simulationWork)]
+pub fn simulation_work(input: JsValue) -> Result<JsValue, JsError> {
+    let (_, sim, plan) = simulation_input(&input)?;
+    to_js(&sim.work(&plan))
+}
+
 /// `simulateOne(input, progress)`: one run, decimated (the CLI's JSON for runs = 1).
 /// Meant for a Web Worker; cancel by terminating the worker.
 #[wasm_bindgen(js_name = simulateOne)]

@@ -43,6 +43,27 @@ const INS_SECTIONS = [
   ] },
 ];
 
+// One line per input group: what it is in the model, and typical values.
+const HELP = {
+  bias: 'A constant offset of each accelerometer (δA = K0): the datasheet\'s turn-on or repeatability bias; navigation grade 25 µg, tactical 1 mg, MEMS 2 to 20 mg.',
+  sf: 'Error of each accelerometer\'s gain (δA = K1·A): the datasheet\'s scale-factor accuracy; 100 to 1000 ppm tactical, up to 1 % MEMS.',
+  mis: 'How far axis i leans toward axis j (δA_i = Kα_ij·A_j): the datasheet\'s misalignment or cross-axis figure; about 0.1 to 1 mrad (0.05°).',
+  omega: 'The platform\'s turning rate about its vertical y axis; the paper\'s turntable turned at 0.63 rad/s (6 rpm); 0 is a fixed platform.',
+  T: 'The mission\'s length: the errors are given at T and over [0, T]; minutes to hours.',
+  dphi: 'The error of the platform\'s angle sensor (encoder), constant; arcseconds for a good encoder, 0 in the paper.',
+  A: 'What the accelerometers feel in the navigation frame: level cruise is (0, g, 0); with it, scale factor and non-orthogonality become a bias.',
+  lat: 'The vehicle\'s latitude: it sets the Earth rate\'s north and vertical parts.',
+  heading: 'Which way the instrument x axis points, clockwise from north.',
+  gb: 'A constant gyro drift (δω = G0): the datasheet\'s turn-on bias; navigation grade 0.01 °/h, tactical 1 to 10 °/h, MEMS 0.1 °/s and more.',
+  gsf: 'Error of each gyro\'s gain: times the platform\'s rate on the rotation axis it is a drift continuous rotation does not cancel; 10 to 500 ppm.',
+  gmis: 'How far gyro axis i leans toward axis j; about 0.1 to 1 mrad.',
+  att: 'Attitude errors at the start: tilts about north and east, and the heading error.',
+  vel: 'Velocity errors at the start, north and east.',
+  pos: 'Position errors at the start, north and east.',
+  earth: 'The Earth\'s rotation rate, 7.292115e-5 rad/s (15.04 °/h); 0 switches its terms off.',
+  radius: 'The Earth\'s radius, 6 371 km: with g it sets the Schuler period (84.4 min); 1e30 m switches the loop off.',
+};
+
 const NAV_WORDS = {
   open: 'Open loop (the paper, no Schuler feedback)',
   ins: 'INS: Schuler loop and Earth rate',
@@ -70,6 +91,7 @@ function buildSection(section, onChange) {
     const row = el('div', { class: 'group' });
     const unitId = `unit-${g.group}`;
     const head = el('div', { class: 'group-head' }, el('span', { class: 'group-title', id: `title-${g.group}` }, g.title));
+    const helpId = `help-${g.group}`;
     const select = el('select', { id: unitId, 'aria-label': `${g.title}: unit`, 'data-group': g.group });
     for (const u of UNITS[kind]) select.append(el('option', { value: u.id }, u.label));
     select.addEventListener('change', () => onChange('unit', g.group));
@@ -81,7 +103,7 @@ function buildSection(section, onChange) {
       const id = inputId(key);
       const input = el('input', {
         id, type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false',
-        'aria-describedby': `${id}-msg`, 'data-key': key,
+        'aria-describedby': `${helpId} ${id}-msg`, 'data-key': key,
       });
       input.addEventListener('input', () => onChange('value', key));
       const label = el('label', { for: id }, g.short[i] || 'value');
@@ -90,6 +112,7 @@ function buildSection(section, onChange) {
       cells.append(el('div', { class: 'cell' }, label, input, msg));
     });
     row.append(cells);
+    if (HELP[g.group]) row.append(el('p', { class: 'help', id: helpId }, HELP[g.group]));
     fs.append(row);
   }
   return fs;

@@ -10,10 +10,14 @@ import { Runner } from '../runner.js';
 import { TimeZoom } from '../zoom.js';
 
 const NOISE_FIELDS = [
-  { id: 'sim-vrw', kind: 'density', unit: 'm/s/rth', label: 'Velocity random walk' },
-  { id: 'sim-bi', kind: 'acceleration', unit: 'ug', label: 'Bias instability' },
-  { id: 'sim-bi-tau', kind: 'time', unit: 's', label: 'averaging time of the floor' },
-  { id: 'sim-brw', kind: 'walk', unit: 'ug/rts', label: 'Bias random walk' },
+  { id: 'sim-vrw', kind: 'density', unit: 'm/s/rth', label: 'Velocity random walk',
+    help: 'White accelerometer noise, the Allan deviation\'s −½ slope: 0.03 to 0.1 m/s/√h tactical MEMS, 60 µg/√Hz consumer.' },
+  { id: 'sim-bi', kind: 'acceleration', unit: 'ug', label: 'Bias instability',
+    help: 'The Allan deviation\'s floor, simulated as a Gauss–Markov bias: 15 to 100 µg for good MEMS.' },
+  { id: 'sim-bi-tau', kind: 'time', unit: 's', label: 'averaging time of the floor',
+    help: 'Where the Allan curve is lowest (sets the Gauss–Markov correlation time); 100 to 1000 s typically.' },
+  { id: 'sim-brw', kind: 'walk', unit: 'ug/rts', label: 'Bias random walk',
+    help: 'The Allan deviation\'s +½ slope: the bias wandering without bound; often not stated, 0 then.' },
 ];
 
 function read(id, kind) {
@@ -55,6 +59,22 @@ export function simulationOf() {
   };
 }
 
+// The scheme editor's format, under it (the README says the same).
+function schemeFormat() {
+  const d = el('details', { class: 'help', id: 'sim-scheme-format' });
+  d.append(el('summary', {}, 'The scheme format'));
+  const ul = el('ul');
+  for (const [code, words] of [
+    ['{"kind": "fixed"}', 'the platform does not turn'],
+    ['{"kind": "continuous", "rate": 0.63}', 'turns at rate rad/s from t = 0'],
+    ['{"kind": "reversing", "rate": 0.63, "turns": 1}', 'turns (may be fractional) one way at rate, as many back, repeating'],
+    ['{"kind": "indexed", "angles": [0, 3.1416], "dwell": 30, "transition": 4}', 'dwells dwell s at each angle (rad, 2 to 64 of them) in turn, moving in transition s'],
+  ]) ul.append(el('li', {}, el('code', {}, code), `: ${words}.`));
+  d.append(ul);
+  d.append(el('p', {}, 'Any of them may add "acceleration" (rad/s²): the platform then ramps to its rate, and an indexed move takes as long as the acceleration allows when no transition is given. Rates up to 1e4 rad/s; angles in radians, times in seconds.'));
+  return d;
+}
+
 // `schemes`: the library's scheme presets ([{id, label}]).
 export function buildPanel(root, schemes) {
   const grid = el('div', { class: 'sim-grid' });
@@ -64,13 +84,14 @@ export function buildPanel(root, schemes) {
   for (const s of schemes) preset.append(el('option', { value: s.id }, s.label));
   schemeCell.append(preset);
   schemeCell.append(el('label', { for: 'sim-scheme' }, 'Scheme as data (rad, s, rad/s; edit freely)'));
-  schemeCell.append(el('textarea', { id: 'sim-scheme', rows: '2', spellcheck: 'false' }));
+  schemeCell.append(el('textarea', { id: 'sim-scheme', rows: '2', spellcheck: 'false', 'aria-describedby': 'sim-scheme-format' }));
+  schemeCell.append(schemeFormat());
   grid.append(schemeCell);
-  grid.append(numberField('sim-rate', 'Sample rate (Hz)', '100'));
-  grid.append(numberField('sim-runs', 'Runs (1 = one sample path)', '200'));
-  grid.append(numberField('sim-seed', 'Seed', '1'));
-  grid.append(numberField('sim-points', 'Points per curve', '400'));
-  for (const f of NOISE_FIELDS) grid.append(numberField(f.id, f.label, f.id === 'sim-bi-tau' ? '100' : '0', f.kind, f.unit));
+  grid.append(numberField('sim-rate', 'Sample rate (Hz)', '100', undefined, undefined, 'How often the errors are integrated: 100 Hz resolves a 10 s turn finely; the cost grows with it.'));
+  grid.append(numberField('sim-runs', 'Runs (1 = one sample path)', '200', undefined, undefined, 'Monte Carlo runs, each with its own noise; 100 to 1000 give the spread to a few per cent.'));
+  grid.append(numberField('sim-seed', 'Seed', '1', undefined, undefined, 'Starts the noise generator: the same seed gives the same runs.'));
+  grid.append(numberField('sim-points', 'Points per curve', '400', undefined, undefined, 'Times at which the runs are kept for their statistics; the curves keep the oscillation between them.'));
+  for (const f of NOISE_FIELDS) grid.append(numberField(f.id, f.label, f.id === 'sim-bi-tau' ? '100' : '0', f.kind, f.unit, f.help));
   const kind = el('div', { class: 'cell' });
   kind.append(el('label', { for: 'sim-bi-kind' }, 'The bias-instability figure is'));
   const select = el('select', { id: 'sim-bi-kind' });
@@ -78,8 +99,9 @@ export function buildPanel(root, schemes) {
   select.append(el('option', { value: 'ieee' }, 'IEEE 952 B (floor ÷ 0.664)'));
   kind.append(select);
   grid.append(kind);
-  grid.append(numberField('sim-tilt-x', 'Axis tilt εx', '0', 'angle', 'arcsec'));
-  grid.append(numberField('sim-tilt-z', 'Axis tilt εz', '0', 'angle', 'arcsec'));
+  const tilt = 'How far the turntable\'s axis leans from the vertical: it leaks g·ε into the horizontal channels, which no rotation modulates; arcseconds.';
+  grid.append(numberField('sim-tilt-x', 'Axis tilt εx', '0', 'angle', 'arcsec', tilt));
+  grid.append(numberField('sim-tilt-z', 'Axis tilt εz', '0', 'angle', 'arcsec', tilt));
   root.append(grid);
 }
 
@@ -328,6 +350,49 @@ export function renderSimTable(table, result, ref, name) {
   table.append(thead, body);
 }
 
+// Integration steps a second, per worker, before this page has measured its
+// own (a mid-range laptop's, from the README's benchmark); each finished
+// run replaces it with what it took here.
+const GUESSED_RATE = 2e7;
+
+const seconds = (t) => (t < 1 ? 'under a second' : t < 90 ? `${Math.round(t)} s` : `${(t / 60).toFixed(1)} min`);
+
+// A long computation's progress in words: the estimate before, the
+// remaining time during (from the elapsed time and the fraction done).
+class Timing {
+  constructor() {
+    this.rate = null;
+  }
+
+  // Steps a second this page reaches with `workers` workers.
+  speed(workers) {
+    return this.rate ?? GUESSED_RATE * workers;
+  }
+
+  estimate(steps, workers) {
+    return steps / this.speed(workers);
+  }
+
+  start(steps) {
+    this.steps = steps;
+    this.t0 = performance.now();
+  }
+
+  // "45 %, about 3 s left" once a tenth of a second has passed and some is done.
+  during(fraction) {
+    const elapsed = (performance.now() - this.t0) / 1000;
+    if (!(fraction > 0.01) || elapsed < 0.1) return `${Math.round(fraction * 100)} %`;
+    return `${Math.round(fraction * 100)} %, about ${seconds((elapsed * (1 - fraction)) / fraction)} left`;
+  }
+
+  // The run finished: its speed is the next estimate's.
+  done() {
+    const elapsed = (performance.now() - this.t0) / 1000;
+    if (this.steps > 0 && elapsed > 0.05) this.rate = this.steps / elapsed;
+    return elapsed;
+  }
+}
+
 // The panel's behaviour: Run, Compare schemes, Cancel, the charts and the
 // export. `scenarioOf()` gives the calculator's scenario (SI); `onSettings`
 // is called when a setting the permalink keeps has changed.
@@ -341,6 +406,7 @@ export class SimulationPanel {
     this.result = null;
     this.input = null;
     this.drawing = 0;
+    this.timing = new Timing();
     buildPanel($('sim-panel'), engine.schemePresets(0.63));
     // Each chart's time zoom; a zoom redraws that chart alone.
     this.zooms = new Map(['position', 'velocity'].map((q) => [q, new TimeZoom($(`sim-chart-${q}`), `simulated ${q} chart`, () => this.drawOne(q))]));
@@ -348,6 +414,8 @@ export class SimulationPanel {
     this.fillScheme();
     $('sim-panel').addEventListener('input', onSettings);
     $('sim-panel').addEventListener('change', onSettings);
+    $('sim-panel').addEventListener('input', () => this.estimate());
+    $('sim-panel').addEventListener('change', () => this.estimate());
     $('sim-export').addEventListener('click', () => this.input && download('rotmod-simulation.json', 'application/json', JSON.stringify(this.input, null, 2)));
     for (const id of ['sim-refs', 'sim-log']) {
       $(id).addEventListener('change', () => {
@@ -378,6 +446,27 @@ export class SimulationPanel {
   // (a scheme edited by hand, or read from a link, stays as it is).
   follow() {
     if (this.filled !== undefined && $('sim-scheme').value === this.filled) this.fillScheme();
+    this.estimate();
+  }
+
+  // Workers a run of `input` uses (the runner's rule).
+  workersFor(input) {
+    return input.simulation.runs > 1 ? this.runner.cores() : 1;
+  }
+
+  // The time the settings would take, before Run: the library's count of
+  // steps at this page's measured speed (a guess until a run has finished).
+  estimate() {
+    const out = $('sim-estimate');
+    try {
+      const input = { ...this.scenarioOf(), simulation: { ...simulationOf(), compare: this.schemes().map((s) => s.scheme) } };
+      const work = this.engine.simulationWork(input);
+      const guess = this.timing.rate === null ? ' (a first guess)' : '';
+      out.textContent = `Run: about ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}; Compare schemes: about ${seconds(this.timing.estimate(work.compare, 1))}.`;
+      out.dataset.run = String(work.run);
+    } catch {
+      out.textContent = '';
+    }
   }
 
   busy(running) {
@@ -415,14 +504,32 @@ export class SimulationPanel {
     }
   }
 
+  // Steps of `input`'s run or comparison, or 0 when the library refuses it
+  // (the run then reports why).
+  work(input, which) {
+    try {
+      return this.engine.simulationWork(input)[which];
+    } catch {
+      return 0;
+    }
+  }
+
+  progress(f) {
+    $('sim-progress').value = f;
+    $('sim-status').textContent = `Running… ${this.timing.during(f)}`;
+  }
+
   async run() {
     const input = { ...this.scenarioOf(), simulation: simulationOf() };
     this.busy(true);
     $('sim-progress').value = 0;
-    $('sim-status').textContent = 'Running…';
-    const t0 = performance.now();
+    const steps = this.work(input, 'run');
+    $('sim-status').textContent = steps ? `Running… about ${seconds(this.timing.estimate(steps, this.workersFor(input)))}` : 'Running…';
+    this.timing.start(steps);
     try {
-      const result = await this.runner.run(input, (f) => { $('sim-progress').value = f; });
+      const result = await this.runner.run(input, (f) => this.progress(f));
+      const elapsed = this.timing.done();
+      this.estimate();
       [this.result, this.input] = [result, input];
       for (const z of this.zooms.values()) z.forget();
       // The closed form beside the run: at the scheme's rate when it turns
@@ -431,7 +538,7 @@ export class SimulationPanel {
       const omega = sim.rotation.kind === 'continuous' ? sim.rotation.rate : scenario.omega;
       const reference = { omega, prediction: this.engine.predict({ ...scenario, omega }) };
       $('sim-progress').value = 1;
-      $('sim-status').textContent = `Done in ${((performance.now() - t0) / 1000).toFixed(1)} s.`;
+      $('sim-status').textContent = `Done in ${elapsed.toFixed(1)} s.`;
       const runs = result.single ? 'one run' : `${sim.runs} runs (mean ± σ)`;
       renderSimTable($('sim-table'), result, reference, `${schemeWords(sim.rotation)}, ${runs}`);
       $('sim-out').hidden = false;
@@ -453,9 +560,17 @@ export class SimulationPanel {
     const input = { ...this.scenarioOf(), simulation: sim };
     this.busy(true);
     const shown = !$('sim-compare-out').hidden;
-    $('sim-status').textContent = shown ? 'Comparing… (the comparison below is the previous one)' : 'Comparing…';
+    const previous = shown ? ' (the comparison below is the previous one)' : '';
+    const steps = this.work(input, 'compare');
+    $('sim-status').textContent = `Comparing…${previous}`;
+    const timing = new Timing();
+    timing.rate = this.timing.rate;
+    timing.start(steps);
     try {
-      const rows = await this.runner.compare(input, (f) => { $('sim-progress').value = f; });
+      const rows = await this.runner.compare(input, (f) => {
+        $('sim-progress').value = f;
+        $('sim-status').textContent = `Comparing… ${timing.during(f)}${previous}`;
+      });
       const names = ['Your scheme (editor)', ...schemes.map((s) => s.label)];
       renderCompareTable($('sim-compare-table'), rows, names);
       $('sim-compare-out').hidden = false;

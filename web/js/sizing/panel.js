@@ -54,9 +54,9 @@ export function sizingToLink(s, params) {
 }
 
 export function buildSizePanel(root, presets, sizing) {
-  root.append(numberField('size-p', 'Position budget over the mission', sizing.p, 'distance', sizing.pu));
-  root.append(numberField('size-v', 'Velocity budget over the mission', sizing.v, 'speed', sizing.vu));
-  root.append(numberField('size-cap', 'Highest rate considered', sizing.cap, 'rate', sizing.capu));
+  root.append(numberField('size-p', 'Position budget over the mission', sizing.p, 'distance', sizing.pu, 'The largest horizontal position error allowed at any time in [0, T]; empty for none.'));
+  root.append(numberField('size-v', 'Velocity budget over the mission', sizing.v, 'speed', sizing.vu, 'The largest horizontal velocity error allowed at any time in [0, T]; empty for none.'));
+  root.append(numberField('size-cap', 'Highest rate considered', sizing.cap, 'rate', sizing.capu, 'The fastest your turntable can turn: the rate answers stay at or below it.'));
   const box = $('size-compare');
   for (const p of [{ id: ENTERED, name: 'Your sensor, as entered above' }, ...presets]) {
     const id = `size-cmp-${p.id}`;
