@@ -8,6 +8,7 @@
 //! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
 //! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
 //! - [`chart`]: every chart, by name, on any plotters backend;
+//! - [`export`]: what every CSV export shares (its header block, units);
 //! - [`search`]: the one-dimensional searches the answers share;
 //! - `wasm` (WebAssembly only): the JavaScript facade and canvas backend.
 //!
@@ -20,6 +21,7 @@
 
 pub mod chart;
 pub mod error;
+pub mod export;
 pub mod model;
 pub mod scenario;
 pub mod search;

@@ -192,7 +192,7 @@ fn simulate_prints_curves_and_final_values_close_to_the_closed_form() {
     let csv = stdout_of(&["simulate", "--format", "csv"], SIM);
     let csv = String::from_utf8(csv).unwrap();
     assert!(
-        csv.starts_with("quantity,axis,t_s,value_si\nvelocity,x,0,0\n"),
+        table(&csv).starts_with("quantity,axis,t (s),value,unit\nvelocity,x,0,0,m/s\n"),
         "{}",
         &csv[..60]
     );
@@ -293,10 +293,11 @@ fn size_answers_fed_back_into_predict_hit_the_budget() {
 fn sweep_prints_csv_and_json_grids() {
     let args = ["sweep", "--omega", "0.01:10:5", "--duration", "600:7200:3"];
     let csv = String::from_utf8(stdout_of(&args, TABLE2)).unwrap();
-    let lines: Vec<&str> = csv.lines().collect();
+    let body = table(&csv);
+    let lines: Vec<&str> = body.lines().collect();
     assert_eq!(
         lines[0],
-        "omega_rad_s,duration_s,velocity_m_s,position_m,fixed_velocity_m_s,fixed_position_m"
+        "omega (rad/s),duration (s),velocity (m/s),position (m),fixed velocity (m/s),fixed position (m)"
     );
     assert_eq!(lines.len(), 1 + 15);
     let json_args = [&args[..], &["--format", "json"]].concat();
@@ -356,35 +357,65 @@ fn size_and_sweep_refuse_bad_input_naming_the_field() {
     }
 }
 
-/// `predict --format csv` is the JSON's numbers, one `key,value_si` a line;
+/// `predict --format csv` is the JSON's numbers, one `key,value,unit` a
+/// line under its header block, whose input line alone reproduces it;
 /// `table2 --format csv` is CSV, not the text table.
 #[test]
 fn csv_formats_carry_the_json_numbers() {
     let json: Value = serde_json::from_slice(&stdout_of(&["predict"], TABLE2)).unwrap();
     let csv = String::from_utf8(stdout_of(&["predict", "--format", "csv"], TABLE2)).unwrap();
-    assert!(csv.starts_with("key,value_si\n"));
-    let get = |key: &str| -> String {
-        csv.lines()
+    assert!(csv.starts_with("# rotmod "), "{csv}");
+    assert!(table(&csv).starts_with("key,value,unit\n"));
+    let get = |key: &str| -> (String, String) {
+        let rest = csv
+            .lines()
             .find_map(|l| l.strip_prefix(&format!("{key},")))
-            .unwrap_or_else(|| panic!("no {key} in\n{csv}"))
-            .to_string()
+            .unwrap_or_else(|| panic!("no {key} in\n{csv}"));
+        let (v, u) = rest.split_once(',').unwrap();
+        (v.to_string(), u.to_string())
     };
-    for (key, want) in [
-        ("rotating.position.z", &json["rotating"]["position"][2]),
-        ("fixed.velocity.x", &json["fixed"]["velocity"][0]),
-        ("max_abs.velocity.x", &json["max_abs"]["velocity"][0]),
-        ("improvement.position", &json["improvement"]["position"]),
+    for (key, want, unit) in [
+        ("rotating.position.z", &json["rotating"]["position"][2], "m"),
+        ("fixed.velocity.x", &json["fixed"]["velocity"][0], "m/s"),
+        ("max_abs.velocity.x", &json["max_abs"]["velocity"][0], "m/s"),
+        (
+            "improvement.position",
+            &json["improvement"]["position"],
+            "1",
+        ),
+        ("residual_bias.x", &json["residual_bias"][0], "m/s²"),
+        ("period", &json["period"], "s"),
     ] {
-        assert_eq!(
-            get(key).parse::<f64>().unwrap(),
-            want.as_f64().unwrap(),
-            "{key}"
-        );
+        let (v, u) = get(key);
+        assert_eq!(v.parse::<f64>().unwrap(), want.as_f64().unwrap(), "{key}");
+        assert_eq!(u, unit, "{key}");
     }
-    assert_eq!(get("shares.dominant"), "bias");
-    let table = String::from_utf8(stdout_of(&["table2", "--format", "csv"], "")).unwrap();
-    assert!(table.starts_with("quantity,unit,paper_fixed,"), "{table}");
-    assert_eq!(table.lines().count(), 5);
+    assert_eq!(get("shares.dominant").0, "bias");
+    // Every number has a unit; only text and yes/no values have none.
+    for line in table(&csv).lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        if cells[1].parse::<f64>().is_ok() {
+            assert!(!cells[2].is_empty(), "{line} has no unit");
+        }
+    }
+    // The input line is what predict needs to say it all again.
+    let input = csv
+        .lines()
+        .find_map(|l| l.strip_prefix("# input: "))
+        .expect("an input line");
+    let again = String::from_utf8(stdout_of(&["predict", "--format", "csv"], input)).unwrap();
+    assert_eq!(again, csv);
+    let t2 = String::from_utf8(stdout_of(&["table2", "--format", "csv"], "")).unwrap();
+    assert!(table(&t2).starts_with("quantity,unit,paper_fixed,"), "{t2}");
+    assert_eq!(table(&t2).lines().count(), 5);
+}
+
+/// A CSV export without its `#` header block.
+fn table(csv: &str) -> String {
+    csv.lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }
 
 /// A reader that stops early (`rotmod sweep … | head -1`) is no failure:
@@ -417,7 +448,7 @@ fn a_closed_pipe_ends_the_command_quietly() {
     BufReader::new(child.stdout.take().unwrap())
         .read_line(&mut first)
         .unwrap();
-    assert!(first.starts_with("omega_rad_s,"), "{first}");
+    assert!(first.starts_with("# rotmod "), "{first}");
     // The reader is dropped here: the rest of the 160 000 rows meets a closed pipe.
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "{:?}", out.status);
@@ -461,7 +492,12 @@ fn predict_with_ins_adds_the_ins_section() {
             .lines()
             .find(|l| l.starts_with(&format!("{key},")))
             .unwrap_or_else(|| panic!("no {key} in the CSV"));
-        line[key.len() + 1..].parse().unwrap()
+        line[key.len() + 1..]
+            .split(',')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
     };
     for (key, json) in [
         (

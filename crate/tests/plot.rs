@@ -32,6 +32,9 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
             std::fs::write(format!("{dir}/{quantity:?}-{zoom}.svg"), &out).unwrap();
         }
         assert!(out.contains(t), "time axis label {t}");
+        // Text at the sizes the chart laid out: the 16 px title, 12 px ticks.
+        assert!(out.contains("font-size=\"16\""), "title at 16 px");
+        assert!(out.contains("font-size=\"12\""), "ticks at 12 px");
         assert!(out.contains(y), "value axis label {y}");
         // One polyline per curve, plus its legend sample; nothing else in its colour.
         let drawn: Vec<_> = rotmod::chart::calculator::legend()

@@ -103,12 +103,14 @@ fn table2_rows_hold_paper_exact_and_experiment() {
     }
 }
 
-/// `rotmod table2 --format csv`: one line a row, every number the rows hold.
+/// `rotmod table2 --format csv`: a `#` line saying what it is, then one
+/// line a row, every number the rows hold.
 #[test]
 fn table2_csv_carries_the_rows() {
     let rows = rotmod::model::table2::rows();
     let csv = rotmod::model::table2::csv(&rows);
-    let lines: Vec<&str> = csv.lines().collect();
+    assert!(csv.starts_with("# rotmod "), "{csv}");
+    let lines: Vec<&str> = csv.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(lines.len(), 1 + rows.len());
     assert!(lines[0].starts_with("quantity,unit,paper_fixed,"));
     for (line, r) in lines[1..].iter().zip(&rows) {

@@ -355,15 +355,32 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   const grab = (button) => download(page, button);
   const json = JSON.parse((await grab('#export-json')).toString());
   near(json.prediction.rotating.position[2], cli(TABLE2).rotating.position[2], 'JSON export');
+  // CSV: the header block (what, and the input as read), then a unit for every number.
   const csv = (await grab('#export-csv')).toString();
-  assert.ok(csv.startsWith('key,value_si\n') && csv.includes('\nrotating.position.z,'));
-  const curves = (await grab('#export-curves')).toString().trim().split('\n');
-  assert.ok(curves[0].startsWith('t_s,rotating_Vx'));
+  const body = (text) => text.split('\n').filter((l) => !l.startsWith('#'));
+  assert.match(csv, /^# rotmod [\d.]+: predict/);
+  const input = JSON.parse(csv.split('\n').find((l) => l.startsWith('# input: ')).slice(9));
+  assert.deepEqual([input.bias, input.omega, input.duration], [TABLE2.bias, TABLE2.omega, TABLE2.duration]);
+  assert.equal(body(csv)[0], 'key,value,unit');
+  assert.ok(csv.includes('\nrotating.position.z,') && /\nrotating\.position\.z,[^,]+,m\n/.test(csv));
+  // The CLI fed that input line prints the same file.
+  const again = execFileSync(join(ROOT, 'target/release/rotmod'), ['predict', '--format', 'csv', '-'], { input: JSON.stringify(input) }).toString();
+  assert.deepEqual(body(again), body(csv));
+  const curves = body((await grab('#export-curves')).toString().trim());
+  assert.ok(curves[0].startsWith('t (s),rotating Vx (m/s),'), curves[0]);
   assert.ok(curves.length > 2001, `${curves.length} rows resolve 541 turns`);
   const svg = (await grab('#chart-position-svg')).toString();
   assert.ok(svg.startsWith('<svg') && svg.includes('S (km)') && svg.includes('t (min)'));
+  assert.ok(svg.includes('font-size="16"'), 'SVG text at its size');
+  // The PNG is drawn again at 2× the chart's size on screen (button named for it).
+  assert.equal(await page.getAttribute('#chart-velocity-png', 'aria-label'), 'Velocity error over time, fixed and rotating, as PNG');
+  const css = await page.evaluate(() => document.getElementById('chart-velocity').getBoundingClientRect().width);
   const png = await grab('#chart-velocity-png');
   assert.deepEqual([...png.subarray(1, 4)], [0x50, 0x4e, 0x47]);
+  assert.equal(png.readUInt32BE(16), Math.round(2 * css), 'PNG width: 2× the screen');
+  await page.selectOption('#png-width', '2400');
+  const wide = await grab('#chart-velocity-png');
+  assert.equal(wide.readUInt32BE(16), 2400, 'PNG width as chosen');
   await page.close();
 });
 
@@ -383,7 +400,12 @@ test('sizing exports: answers JSON, the CLI\'s sweep CSV, charts as SVG and PNG'
   const axes = await page.evaluate(() => ({ ...document.getElementById('size-heat').dataset }));
   const cliCsv = execFileSync(join(ROOT, 'target/release/rotmod'), ['sweep', '-', '--omega', axes.omega, '--duration', axes.duration, '--format', 'csv'],
     { input: JSON.stringify(TABLE2), maxBuffer: 1 << 26 }).toString().trim().split('\n');
-  assert.equal(sweepCsv[0], 'omega_rad_s,duration_s,velocity_m_s,position_m,fixed_velocity_m_s,fixed_position_m');
+  // The same header block, then the same table.
+  const headerLines = sweepCsv.filter((l) => l.startsWith('#'));
+  assert.deepEqual(headerLines, cliCsv.filter((l) => l.startsWith('#')));
+  sweepCsv.splice(0, headerLines.length);
+  cliCsv.splice(0, headerLines.length);
+  assert.equal(sweepCsv[0], 'omega (rad/s),duration (s),velocity (m/s),position (m),fixed velocity (m/s),fixed position (m)');
   assert.equal(sweepCsv[0], cliCsv[0]);
   assert.equal(sweepCsv.length, 1 + 200 * 200);
   assert.equal(sweepCsv.length, cliCsv.length);
@@ -845,6 +867,10 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   }
   assert.match(await page.textContent('#sim-compare-table caption'), /^20 runs per scheme/);
   await page.waitForFunction((d) => Number(document.getElementById('sim-compare-chart').dataset.drawn) > d, drawnBefore);
+  const table = (await download(page, '#sim-compare-csv')).toString().split('\n').filter((l) => l && !l.startsWith('#'));
+  assert.ok(table[0].startsWith('scheme,velocity horizontal (m/s),position horizontal (m),runs,position mean of runs (m)'), table[0]);
+  assert.equal(table.length, 8);
+  near(Number(table[1].split(',').at(-7)), mc[0].spread.mean.position, 'comparison CSV, mean of the runs');
   const bars = (await download(page, '#sim-compare-chart-svg')).toString();
   for (const text of ['5 % to 95 % of runs', 'budget', 'Four-position', 'Fixed']) assert.ok(bars.includes(text), `comparison chart lacks ${text}`);
   assert.deepEqual(log.errors, []);
@@ -874,6 +900,19 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
   near(input.simulation.noise.bias_instability[0], (0.05e-3 * 9.80665) / 0.6174, 'σ from the floor', 1e-9);
 
   const want = cliSimulate(input);
+  // The curves and bands as CSV: `rotmod simulate --format csv`'s, header block and all.
+  const simCsv = (await grab('#sim-export-csv')).toString().trim().split('\n');
+  const cliSimCsv = execFileSync(join(ROOT, 'target/release/rotmod'), ['simulate', '--format', 'csv', '-'], { input: JSON.stringify(input), maxBuffer: 1 << 26 })
+    .toString().trim().split('\n');
+  assert.match(simCsv[0], /^# rotmod [\d.]+: simulate/);
+  assert.equal(simCsv.length, cliSimCsv.length);
+  const table = simCsv.filter((l) => !l.startsWith('#'));
+  assert.ok(table[0].startsWith('t (s),velocity x mean (m/s),velocity x std (m/s),'), table[0]);
+  cliSimCsv.filter((l) => !l.startsWith('#')).forEach((line, r) => {
+    if (r === 0) return assert.equal(table[0], line);
+    const got = table[r].split(',').map(Number);
+    line.split(',').map(Number).forEach((v, c) => assert.ok(Math.abs(got[c] - v) <= 1e-9 * Math.abs(v) + 1e-12, `row ${r}, column ${c}: page ${got[c]}, CLI ${v}`));
+  });
   const cell = async (key, attr = 'data-value') => Number(await page.getAttribute(`#sim-table [data-key="${key}"]`, attr));
   for (const [q, i, a] of [['position', 0, 'x'], ['position', 2, 'z'], ['velocity', 0, 'x'], ['velocity', 2, 'z']]) {
     near(await cell(`simulation.final.mean.${q}.${a}`), want.final.mean[q][i], `MC mean ${q}.${a}`);

@@ -128,16 +128,18 @@ fn ins_read_out_and_csv_agree_with_the_native_prediction() {
             .lines()
             .find(|l| l.starts_with(&format!("{key},")))
             .unwrap_or_else(|| panic!("no {key}"));
-        line[key.len() + 1..].parse().unwrap()
+        let (value, unit) = line[key.len() + 1..].split_once(',').unwrap();
+        assert_eq!(unit, "rad", "{key}");
+        value.parse().unwrap()
     };
     let want = native["ins"]["rotating"]["attitude"][2].as_f64().unwrap();
     assert!((row("ins.rotating.attitude.down") - want).abs() <= 1e-12 * want.abs());
     let curves = wasm::curves_csv(js(INS_INPUT)).unwrap();
     assert!(curves
         .lines()
-        .next()
+        .find(|l| !l.starts_with('#'))
         .unwrap()
-        .ends_with(",ins_fixed_position_north,ins_fixed_position_east"));
+        .ends_with(",ins fixed position north (m),ins fixed position east (m)"));
     assert_eq!(
         thrown(wasm::ins_at(js(TABLE2), 1.0)),
         "ins: is required here; allowed: the INS settings object (see the README)"

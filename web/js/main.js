@@ -61,15 +61,19 @@ async function start() {
     else state.sizing = sz.sizing;
   }
 
-  // Each drawn chart's SVG, for its export button.
+  // Each drawn chart's exports, `{svg(), draw(canvas, scale)}`, for its buttons.
   const svgs = new Map();
-  chartExports((id) => {
+  const guarded = (f) => (...args) => {
     try {
-      return svgs.has(id) ? svgs.get(id)() : null;
+      return f(...args);
     } catch (e) {
       notice(errorText(e), 'error');
       return null;
     }
+  };
+  chartExports((id) => {
+    const c = svgs.get(id);
+    return c ? { svg: guarded(c.svg), draw: c.draw && guarded(c.draw) } : null;
   });
 
   let simulation = null;

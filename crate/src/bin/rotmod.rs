@@ -128,7 +128,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             let p = rotmod::model::predict::predict_with(&scenario, ins.as_ref());
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
-                PredictFormat::Csv => rotmod::model::predict::csv(&p),
+                PredictFormat::Csv => rotmod::model::predict::csv(&p, &scenario, ins.as_ref()),
             })
         }
         Command::Simulate { file, format } => {
@@ -138,7 +138,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             let out = rotmod::sim::simulate(&scenario, &sim, &mut |_, _| Control::Continue)
                 .map_err(|e| Failure::Input(e.to_string()))?;
             Ok(match format {
-                SimulateFormat::Csv => rotmod::sim::report::csv(&out),
+                SimulateFormat::Csv => rotmod::sim::report::csv(&out, &scenario, &sim),
                 SimulateFormat::Json => json(&out) + "\n",
             })
         }
@@ -162,7 +162,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             let sw = sweep::sweep(&scenario, &omega, &duration).map_err(input)?;
             Ok(match format {
                 SweepFormat::Json => json(&sw) + "\n",
-                SweepFormat::Csv => sweep::csv(&sw),
+                SweepFormat::Csv => sweep::csv(&sw, &scenario),
             })
         }
         Command::Table2 { format } => {

@@ -75,5 +75,27 @@ pub fn to_svg(
         let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
         paint(&root)?;
     }
-    Ok(out)
+    Ok(true_font_sizes(&out))
+}
+
+/// plotters' SVG backend writes every font at its size ÷ 1.24 (its
+/// estimate of a font's ascent), so an exported chart's text came out at
+/// 81 % of what the chart laid out and the canvas shows (a 12 px tick
+/// label at 9.7 px). Each `font-size` is put back to the size drawn.
+fn true_font_sizes(svg: &str) -> String {
+    const KEY: &str = "font-size=\"";
+    let mut out = String::with_capacity(svg.len());
+    let mut rest = svg;
+    while let Some(i) = rest.find(KEY) {
+        let (head, tail) = rest.split_at(i + KEY.len());
+        out.push_str(head);
+        let end = tail.find('"').unwrap_or(tail.len());
+        match tail[..end].parse::<f64>() {
+            Ok(size) => out.push_str(&format!("{}", (size * 1.24 * 1e6).round() / 1e6)),
+            Err(_) => out.push_str(&tail[..end]),
+        }
+        rest = &tail[end..];
+    }
+    out.push_str(rest);
+    out
 }

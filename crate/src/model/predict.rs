@@ -21,6 +21,7 @@ use super::nav::{horizontal, Nav, Quantity, Series};
 use super::paper::{self, Corrections};
 use super::rounding;
 use crate::error::Error;
+use crate::export;
 use crate::scenario::Scenario;
 use crate::search::{refine_max, window_times};
 
@@ -382,12 +383,13 @@ pub fn at(s: &Scenario, t: f64) -> Result<Nav, Error> {
     Ok(closed_form::at(s, check_time(s, t)?))
 }
 
-/// A prediction as CSV: `key,value_si`, one line per number, keyed by its
-/// path in `rotmod predict`'s JSON with vectors' entries named by axis:
-/// `.x`, `.y`, `.z` in the instrument frame (`rotating.position.z`),
-/// `.north`, `.east`, `.down` under `ins` (`ins.rotating.position.north`);
-/// a `null` is an empty value.
-pub fn csv(p: &Prediction) -> String {
+/// A prediction as CSV: the header block of `s` (and `ins`), then
+/// `key,value,unit`, one line per number, keyed by its path in `rotmod
+/// predict`'s JSON with vectors' entries named by axis: `.x`, `.y`, `.z`
+/// in the instrument frame (`rotating.position.z`), `.north`, `.east`,
+/// `.down` under `ins` (`ins.rotating.position.north`); a `null` is an
+/// empty value; the unit is [`export::unit_of`]'s.
+pub fn csv(p: &Prediction, s: &Scenario, ins: Option<&super::ins::Ins>) -> String {
     fn flatten(v: &serde_json::Value, key: &str, out: &mut String) {
         use serde_json::Value;
         let join = |k: &str| {
@@ -408,7 +410,8 @@ pub fn csv(p: &Prediction) -> String {
                     && xs.iter().all(Value::is_number) =>
             {
                 for (axis, x) in axes.iter().zip(xs) {
-                    out.push_str(&format!("{},{x}\n", join(axis)));
+                    let k = join(axis);
+                    out.push_str(&format!("{k},{x},{}\n", export::unit_of(&k)));
                 }
             }
             Value::Array(xs) => {
@@ -421,15 +424,26 @@ pub fn csv(p: &Prediction) -> String {
                     flatten(x, &join(k), out);
                 }
             }
-            Value::Null => out.push_str(&format!("{key},\n")),
-            Value::String(s) => out.push_str(&format!("{key},{s}\n")),
-            other => out.push_str(&format!("{key},{other}\n")),
+            Value::Null => out.push_str(&format!("{key},,{}\n", export::unit_of(key))),
+            Value::String(s) => out.push_str(&format!("{key},{s},\n")),
+            Value::Bool(b) => out.push_str(&format!("{key},{b},\n")),
+            other => out.push_str(&format!("{key},{other},{}\n", export::unit_of(key))),
         }
     }
     let value = serde_json::to_value(p).expect("a prediction is plain data");
-    let mut out = String::from("key,value_si\n");
+    let mut out = export::header("predict, the errors at T", &Input { scenario: s, ins });
+    out.push_str("key,value,unit\n");
     flatten(&value, "", &mut out);
     out
+}
+
+/// A scenario and its INS inputs as an export's header states them.
+#[derive(Serialize)]
+struct Input<'a> {
+    #[serde(flatten)]
+    scenario: &'a Scenario,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ins: Option<&'a super::ins::Ins>,
 }
 
 /// Points enough to resolve the oscillation in an export: 40 a turn,
@@ -439,19 +453,21 @@ pub fn export_points(s: &Scenario) -> usize {
     ((40.0 * turns).ceil() as usize + 1).clamp(2001, 200_001)
 }
 
-/// The curves of an export as CSV: `t_s`, then V and S per axis rotating,
-/// then fixed (`rotating_Vx` … `fixed_Sz`), at `export_points` times; with
-/// `ins`, then the INS errors rotating and fixed (`ins_rotating_attitude_north`
-/// … `ins_fixed_position_east`, SI).
+/// The curves of an export as CSV: the header block, then `t (s)`, V and
+/// S per axis rotating, then fixed (`rotating Vx (m/s)` … `fixed Sz (m)`),
+/// at `export_points` times; with `ins`, then the INS errors rotating and
+/// fixed (`ins rotating attitude north (rad)` … `ins fixed position east
+/// (m)`).
 pub fn curves_csv(s: &Scenario, ins: Option<&super::ins::Ins>) -> Result<String, Error> {
     let n = export_points(s);
     let c = curves(s, n)?;
     let inertial = ins.map(|i| super::ins::curves(s, i, n));
-    let mut out = String::from("t_s");
+    let mut out = export::header("the curves over [0, T]", &Input { scenario: s, ins });
+    out.push_str("t (s)");
     for mode in ["rotating", "fixed"] {
-        for q in ["V", "S"] {
+        for (q, unit) in [("V", "m/s"), ("S", "m")] {
             for a in ["x", "y", "z"] {
-                out.push_str(&format!(",{mode}_{q}{a}"));
+                out.push_str(&format!(",{mode} {q}{a} ({unit})"));
             }
         }
     }
@@ -464,7 +480,7 @@ pub fn curves_csv(s: &Scenario, ins: Option<&super::ins::Ins>) -> Result<String,
                 ("position", &series.position[..]),
             ] {
                 for (axis, col) in ["north", "east", "down"].iter().zip(list) {
-                    out.push_str(&format!(",ins_{mode}_{q}_{axis}"));
+                    out.push_str(&format!(",ins {mode} {q} {axis} ({})", export::unit_of(q)));
                     columns.push(col);
                 }
             }

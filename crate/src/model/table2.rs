@@ -63,7 +63,10 @@ pub fn rows() -> Vec<Row> {
 /// The rows as CSV: one line a row, the columns named as in the JSON
 /// (velocities in m/s, positions in km, as the paper prints them).
 pub fn csv(rows: &[Row]) -> String {
-    let mut out = String::from(
+    let mut out = crate::export::header_alone(
+        "table2, the paper's Table 2 beside the exact closed forms (units in the unit column)",
+    );
+    out.push_str(
         "quantity,unit,paper_fixed,paper_rotating,printed_fixed,printed_rotating,exact_fixed,exact_rotating,max_rotating,experiment_fixed,experiment_rotating\n",
     );
     for r in rows {

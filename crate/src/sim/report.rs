@@ -222,6 +222,41 @@ pub fn compare(
     Ok(out)
 }
 
+/// The scheme comparison as a CSV table (units in the columns' names):
+/// each scheme as its JSON, its horizontal norms at T (the runs' mean),
+/// with runs their mean, σ, 5 % and 95 % of |S|ₕ, and its residual bias.
+pub fn comparison_table(rows: &[Compared]) -> String {
+    use std::fmt::Write;
+    let runs = rows.iter().all(|r| r.spread.is_some()) && !rows.is_empty();
+    let mut text = String::from("scheme,velocity horizontal (m/s),position horizontal (m)");
+    if runs {
+        text.push_str(
+            ",runs,position mean of runs (m),position std (m),position p05 (m),position p95 (m)",
+        );
+    }
+    text.push_str(",residual bias x (m/s²),residual bias y (m/s²),residual bias z (m/s²)\n");
+    for r in rows {
+        let scheme = serde_json::to_string(&r.rotation)
+            .unwrap_or_default()
+            .replace('"', "\"\"");
+        let _ = write!(
+            text,
+            "\"{scheme}\",{},{}",
+            r.horizontal.velocity, r.horizontal.position
+        );
+        if let (true, Some(s)) = (runs, &r.spread) {
+            let _ = write!(
+                text,
+                ",{},{},{},{},{}",
+                s.runs, s.mean.position, s.std.position, s.p05.position, s.p95.position
+            );
+        }
+        let b = r.residual_bias;
+        let _ = writeln!(text, ",{},{},{}", b.x, b.y, b.z);
+    }
+    text
+}
+
 /// The whole simulation, checked first: one decimated run or Monte Carlo
 /// statistics, and the scheme comparison when `compare` lists schemes.
 pub fn simulate(scn: &Scenario, sim: &Simulation, progress: OnProgress) -> Result<Report, Error> {
@@ -262,13 +297,28 @@ pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Simulation), Er
     Ok((scenario, sim))
 }
 
-/// CSV: one run as `quantity,axis,t,value` rows (each component has its own
+/// CSV of what `scn` and `sim` gave: the header block, then one run as
+/// `quantity,axis,t (s),value,unit` rows (each component has its own
 /// decimated times); Monte Carlo as one row per grid time with the mean,
-/// σ, 5 % and 95 % of each component and the analytic σ.
-pub fn csv(report: &Report) -> String {
+/// σ, 5 % and 95 % of each component and the analytic σ (units in the
+/// columns' names); then the comparison, when there is one.
+pub fn csv(report: &Report, scn: &Scenario, sim: &Simulation) -> String {
     let out = &report.result;
     use std::fmt::Write;
-    let mut text = String::new();
+    #[derive(Serialize)]
+    struct Input<'a> {
+        #[serde(flatten)]
+        scenario: &'a Scenario,
+        simulation: &'a Simulation,
+    }
+    let mut text = crate::export::header(
+        "simulate, sampled errors",
+        &Input {
+            scenario: scn,
+            simulation: sim,
+        },
+    );
+    let unit = |q: &str| if q == "velocity" { "m/s" } else { "m" };
     let names = [
         ("velocity", 'x'),
         ("velocity", 'y'),
@@ -279,19 +329,19 @@ pub fn csv(report: &Report) -> String {
     ];
     match out {
         Output::Single(one) => {
-            text.push_str("quantity,axis,t_s,value_si\n");
+            text.push_str("quantity,axis,t (s),value,unit\n");
             let curves = one.curves.velocity.iter().chain(one.curves.position.iter());
             for ((q, a), c) in names.iter().zip(curves) {
                 for (t, v) in c.t.iter().zip(&c.v) {
-                    let _ = writeln!(text, "{q},{a},{t},{v}");
+                    let _ = writeln!(text, "{q},{a},{t},{v},{}", unit(q));
                 }
             }
         }
         Output::MonteCarlo(st) => {
-            text.push_str("t_s");
+            text.push_str("t (s)");
             for (q, a) in names {
                 for stat in ["mean", "std", "p05", "p95", "envelope"] {
-                    let _ = write!(text, ",{q}_{a}_{stat}");
+                    let _ = write!(text, ",{q} {a} {stat} ({})", unit(q));
                 }
             }
             text.push('\n');
@@ -307,17 +357,8 @@ pub fn csv(report: &Report) -> String {
         }
     }
     if let Some(rows) = &report.comparison {
-        text.push_str("\nscheme,velocity_horizontal,position_horizontal\n");
-        for r in rows {
-            let scheme = serde_json::to_string(&r.rotation)
-                .unwrap_or_default()
-                .replace('"', "\"\"");
-            let _ = writeln!(
-                text,
-                "\"{scheme}\",{},{}",
-                r.horizontal.velocity, r.horizontal.position
-            );
-        }
+        text.push('\n');
+        text.push_str(&comparison_table(rows));
     }
     text
 }

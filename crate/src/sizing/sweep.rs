@@ -206,10 +206,12 @@ pub fn sources_over_rate(s: &Scenario, omega: &Axis) -> SourceSweep {
     out
 }
 
-/// `sweep` as CSV: one row per cell, SI units.
-pub fn csv(sw: &Sweep) -> String {
-    let mut out = String::from(
-        "omega_rad_s,duration_s,velocity_m_s,position_m,fixed_velocity_m_s,fixed_position_m\n",
+/// `sweep` of `s` as CSV: the header block, then one row per cell, each
+/// column's unit in its name.
+pub fn csv(sw: &Sweep, s: &Scenario) -> String {
+    let mut out = crate::export::header("sweep, the horizontal errors at T over (ω, T)", s);
+    out.push_str(
+        "omega (rad/s),duration (s),velocity (m/s),position (m),fixed velocity (m/s),fixed position (m)\n",
     );
     for (i, t) in sw.duration.iter().enumerate() {
         for (j, w) in sw.omega.iter().enumerate() {

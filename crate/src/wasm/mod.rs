@@ -217,6 +217,8 @@ pub fn prediction_csv(scenario_js: JsValue) -> Result<String, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
     Ok(crate::model::predict::csv(
         &crate::model::predict::predict_with(&s, ins.as_ref()),
+        &s,
+        ins.as_ref(),
     ))
 }
 
@@ -455,6 +457,48 @@ pub fn simulation_stats(
     to_js(&crate::sim::montecarlo::summarise(&s, &sim, &plan, runs))
 }
 
+/// `simulationCsv(input, result, comparison?)`: `rotmod simulate --format
+/// csv` of what the page ran: `result` is `simulateOne`'s or
+/// `simulationStats`' object (or null for a comparison alone), `comparison`
+/// `compareSchemes`' rows (or null).
+#[wasm_bindgen(js_name = simulationCsv)]
+pub fn simulation_csv(
+    input: JsValue,
+    result: JsValue,
+    comparison: JsValue,
+) -> Result<String, JsError> {
+    let (s, sim, _) = simulation_input(&input)?;
+    let rows: Option<Vec<crate::sim::report::Compared>> =
+        if comparison.is_null() || comparison.is_undefined() {
+            None
+        } else {
+            Some(result_from_js(comparison, "comparison")?)
+        };
+    if result.is_null() || result.is_undefined() {
+        let mut input = serde_json::to_value(&s).unwrap_or_default();
+        if let Some(m) = input.as_object_mut() {
+            m.insert(
+                "simulation".into(),
+                serde_json::to_value(&sim).unwrap_or_default(),
+            );
+        }
+        let mut text = crate::export::header("simulate, the scheme comparison", &input);
+        text.push_str(&crate::sim::report::comparison_table(
+            rows.as_deref().unwrap_or(&[]),
+        ));
+        return Ok(text);
+    }
+    let result: crate::sim::report::Output = result_from_js(result, "result")?;
+    Ok(crate::sim::report::csv(
+        &crate::sim::report::Report {
+            result,
+            comparison: rows,
+        },
+        &s,
+        &sim,
+    ))
+}
+
 /// `compareSchemes(input, progress)`: `rotation` and each of
 /// `simulation.compare`, one run each on the same sensor and noise.
 #[wasm_bindgen(js_name = compareSchemes)]
@@ -573,11 +617,11 @@ pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValu
 /// --format csv` prints it.
 #[wasm_bindgen(js_name = sweepCsv)]
 pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<String, JsError> {
-    Ok(crate::sizing::sweep::csv(&sweep_of(
-        &scenario_js,
-        omega,
-        duration,
-    )?))
+    let s = scenario(&scenario_js)?;
+    Ok(crate::sizing::sweep::csv(
+        &sweep_of(&scenario_js, omega, duration)?,
+        &s,
+    ))
 }
 
 /// `drawSizingRate(canvas, {…scenario, requirement}, {marker, scale})`: the

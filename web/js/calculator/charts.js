@@ -142,6 +142,15 @@ export class Charts {
     return this.engine.chartSvg(this.scenario, opts, 1000, 500);
   }
 
+  // The chart `id` as shown, drawn onto `canvas` at `scale` (the PNG export).
+  drawOnto(id, canvas, scale) {
+    const chart = [...CHARTS, ...INS_CHARTS].find((c) => c.id === id);
+    if (!chart || !this.scenario || (chart.ins && !this.ins)) return;
+    const opts = chartOptions(chart, this.log, scale, this.zooms.get(id).window);
+    if (chart.ins) this.engine.drawInsChart(canvas, this.ins, opts);
+    else this.engine.drawChart(canvas, this.scenario, opts);
+  }
+
   showAt(t) {
     const time = (d) => {
       const f = formatQuantity('time', t, d);

@@ -65,7 +65,7 @@ export class Calculator {
     });
     $('export-csv').addEventListener('click', () => this.exportCsv('predictionCsv', 'rotmod-results.csv'));
     $('export-curves').addEventListener('click', () => this.exportCsv('curvesCsv', 'rotmod-curves.csv'));
-    for (const c of [...CHARTS, ...INS_CHARTS]) svgs.set(c.id, () => this.charts.svg(c.id));
+    for (const c of [...CHARTS, ...INS_CHARTS]) svgs.set(c.id, { svg: () => this.charts.svg(c.id), draw: (canvas, scale) => this.charts.drawOnto(c.id, canvas, scale) });
     writeForm(state);
     this.showPreset();
   }

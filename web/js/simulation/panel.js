@@ -417,6 +417,9 @@ export class SimulationPanel {
     $('sim-panel').addEventListener('input', () => this.estimate());
     $('sim-panel').addEventListener('change', () => this.estimate());
     $('sim-export').addEventListener('click', () => this.input && download('rotmod-simulation.json', 'application/json', JSON.stringify(this.input, null, 2)));
+    // `rotmod simulate --format csv` of what was run (the library writes it).
+    $('sim-export-csv').addEventListener('click', () => this.csv(this.input, this.result?.single ?? this.result?.stats, null, 'rotmod-simulation.csv'));
+    $('sim-compare-csv').addEventListener('click', () => this.compared && this.csv(this.compared.input, null, this.compared.rows, 'rotmod-comparison.csv'));
     for (const id of ['sim-refs', 'sim-log']) {
       $(id).addEventListener('change', () => {
         this.draw();
@@ -447,6 +450,15 @@ export class SimulationPanel {
   follow() {
     if (this.filled !== undefined && $('sim-scheme').value === this.filled) this.fillScheme();
     this.estimate();
+  }
+
+  csv(input, result, rows, name) {
+    if (!input) return;
+    try {
+      download(name, 'text/csv', this.engine.simulationCsv(input, result ?? null, rows ?? null));
+    } catch (e) {
+      $('sim-status').textContent = errorText(e);
+    }
   }
 
   // Workers a run of `input` uses (the runner's rule).
@@ -498,7 +510,7 @@ export class SimulationPanel {
       const dpr = fit(canvas);
       zoom.drawnWith(this.engine.drawSimulation(canvas, input, result, options(dpr)), dpr, input.duration);
       drawn(canvas);
-      this.svgs.set(canvas.id, () => this.engine.simulationSvg(input, result, svgOptions, 1000, 500));
+      this.svgs.set(canvas.id, { svg: () => this.engine.simulationSvg(input, result, svgOptions, 1000, 500), draw: (c, scale) => this.engine.drawSimulation(c, input, result, options(scale)) });
     } catch (e) {
       $('sim-status').textContent = errorText(e);
     }
@@ -571,6 +583,7 @@ export class SimulationPanel {
         $('sim-progress').value = f;
         $('sim-status').textContent = `Comparing… ${timing.during(f)}${previous}`;
       });
+      this.compared = { input, rows };
       const names = ['Your scheme (editor)', ...schemes.map((s) => s.label)];
       renderCompareTable($('sim-compare-table'), rows, names);
       $('sim-compare-out').hidden = false;
@@ -579,7 +592,7 @@ export class SimulationPanel {
       const canvas = $('sim-compare-chart');
       this.engine.drawSchemes(canvas, rows, opts(fit(canvas)));
       drawn(canvas);
-      this.svgs.set('sim-compare-chart', () => this.engine.schemesSvg(rows, opts(1), 1000, 500));
+      this.svgs.set('sim-compare-chart', { svg: () => this.engine.schemesSvg(rows, opts(1), 1000, 500), draw: (c, scale) => this.engine.drawSchemes(c, rows, opts(scale)) });
       $('sim-status').textContent = 'Comparison done.';
       $('sim-progress').value = 1;
     } catch (e) {

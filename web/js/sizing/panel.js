@@ -274,15 +274,15 @@ export class SizingPanel {
       [c3.dataset.omega, c3.dataset.duration] = [axes.omega, axes.duration];
       drawn(c3);
       this.sized = { scenario, axes, export: { scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
-      this.svgs.set('size-rate', () => e.sizingRateSvg(input, { ...rate, scale: 1 }, 1000, 500));
-      this.svgs.set('size-time', () => e.sizingTimeSvg(input, { ...time, scale: 1 }, 1000, 500));
-      this.svgs.set('size-heat', () => e.sizingHeatmapSvg(input, 1000, 500));
+      this.svgs.set('size-rate', { svg: () => e.sizingRateSvg(input, { ...rate, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingRate(c, input, { ...rate, scale }) });
+      this.svgs.set('size-time', { svg: () => e.sizingTimeSvg(input, { ...time, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingTime(c, input, { ...time, scale }) });
+      this.svgs.set('size-heat', { svg: () => e.sizingHeatmapSvg(input, 1000, 500), draw: (c, scale) => e.drawSizingHeatmap(c, input, scale, results.grid) });
       if (rows.length > 0) {
         if (!await later()) return;
         const c4 = $('size-compare-chart');
         e.drawSensors(c4, input, { ...sensors, scale: fit(c4) });
         drawn(c4);
-        this.svgs.set('size-compare-chart', () => e.sensorsSvg(input, { ...sensors, scale: 1 }, 1000, 500));
+        this.svgs.set('size-compare-chart', { svg: () => e.sensorsSvg(input, { ...sensors, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSensors(c, input, { ...sensors, scale }) });
       }
     } catch (err) {
       status.textContent = errorText(err);
