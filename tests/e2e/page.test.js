@@ -582,6 +582,49 @@ test('at whole turns the page shows 0 with its reason, and no factor from a zero
   await page.close();
 });
 
+test('access: a skip link, a slider that says the time, print without buttons, a dark theme, a phone\'s way to the results, tables that say they scroll', async () => {
+  const { page, log } = await open(BASE);
+  await computed(page);
+  // The first Tab reaches the skip link, which goes to the results.
+  await page.keyboard.press('Tab');
+  assert.equal(await page.evaluate(() => document.activeElement.className), 'skip');
+  assert.equal(await page.getAttribute('.skip', 'href'), '#results');
+  // The cursor slider announces a time, not a number out of 1000.
+  await page.locator('#cursor').focus();
+  await page.keyboard.press('Home');
+  await page.keyboard.press('ArrowRight');
+  assert.match(await page.getAttribute('#cursor', 'aria-valuetext'), /^t = [\d.,]+ (s|min|h)$/);
+  // Print: no buttons, no zoom bars, no export menus; the charts and tables stay.
+  await page.emulateMedia({ media: 'print' });
+  for (const sel of ['#export-json', '#chart-velocity-svg', '.zoom-bar', '#sim-run']) {
+    assert.equal(await page.locator(sel).first().isVisible(), false, `${sel} printed`);
+  }
+  for (const sel of ['#table-main', '#chart-velocity', '#inputs']) assert.equal(await page.locator(sel).isVisible(), true, `${sel} not printed`);
+  await page.pdf({ path: join(ARTIFACTS, 'print.pdf') });
+  await page.emulateMedia({ media: 'screen', colorScheme: 'dark' });
+  const bg = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
+  assert.equal(bg, 'rgb(22, 24, 28)', 'dark background');
+  const ink = await page.evaluate(() => getComputedStyle(document.querySelector('#inputs-title')).color);
+  assert.equal(ink, 'rgb(230, 230, 230)', 'light text');
+  await page.screenshot({ path: join(ARTIFACTS, 'dark.png') });
+  await page.emulateMedia({ colorScheme: 'light' });
+  assert.deepEqual(log.errors, []);
+  await page.close();
+  // A phone: a button to the results at once, and the wide tables say they scroll.
+  const phone = await open(BASE, { viewport: { width: 390, height: 800 } });
+  await computed(phone.page);
+  assert.equal(await phone.page.locator('.to-results').isVisible(), true);
+  await phone.page.click('.to-results');
+  await phone.page.waitForFunction(() => Math.abs(document.getElementById('results').getBoundingClientRect().top) < 5);
+  const hinted = await phone.page.evaluate(() => [...document.querySelectorAll('.scroll[data-overflow="true"]')].map((b) => b.querySelector('table').id));
+  assert.ok(hinted.includes('table-main'), `hinted: ${hinted}`);
+  assert.equal(await phone.page.locator('#table-main').locator('xpath=../preceding-sibling::p[1]').textContent(), 'Scroll sideways for more columns →');
+  assert.equal(await phone.page.getAttribute('#table-main >> xpath=..', 'tabindex'), '0');
+  await phone.page.screenshot({ path: join(ARTIFACTS, 'phone.png') });
+  assert.deepEqual(phone.log.errors, []);
+  await phone.page.close();
+});
+
 test('embed mode and a 360 px screen', async () => {
   const { page } = await open(`${BASE}?embed=1`, { viewport: { width: 360, height: 800 } });
   assert.equal(await page.locator('header.site').isVisible(), false);

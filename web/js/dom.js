@@ -123,3 +123,33 @@ export function drawn(canvas) {
 export function count(name) {
   document.body.dataset[name] = String(Number(document.body.dataset[name] || 0) + 1);
 }
+
+// Tables wider than their box say so: the box gets data-overflow (a fade
+// at its edge), a line "Scroll sideways …" above it, and becomes a named,
+// focusable region so the keyboard can scroll it too.
+export function scrollHints() {
+  if (typeof ResizeObserver === 'undefined') return;
+  const check = (box) => {
+    const over = box.scrollWidth > box.clientWidth + 1;
+    box.dataset.overflow = String(over);
+    box.previousElementSibling.hidden = !over;
+    if (over) {
+      box.tabIndex = 0;
+      box.setAttribute('role', 'region');
+      const caption = box.querySelector('caption');
+      box.setAttribute('aria-label', `${caption ? caption.textContent : 'Table'} (scrolls sideways)`);
+    } else {
+      box.removeAttribute('tabindex');
+      box.removeAttribute('role');
+      box.removeAttribute('aria-label');
+    }
+  };
+  const seen = new ResizeObserver((entries) => {
+    for (const e of entries) check(e.target.classList.contains('scroll') ? e.target : e.target.parentElement);
+  });
+  for (const box of document.querySelectorAll('.scroll')) {
+    box.before(el('p', { class: 'scroll-hint', hidden: '' }, 'Scroll sideways for more columns →'));
+    seen.observe(box);
+    if (box.firstElementChild) seen.observe(box.firstElementChild);
+  }
+}

@@ -9,7 +9,7 @@ import { SizingPanel, sizingFromLink, positionBudget } from './sizing/panel.js';
 import { SimulationPanel, applyNoisePreset, simFromLink, applySimSettings, simSettings } from './simulation/panel.js';
 import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
-import { $, notice, errorText } from './dom.js';
+import { $, notice, errorText, scrollHints } from './dom.js';
 import { useTimeUnits, useAngleUnits } from './units.js';
 
 // The panels `?embed=1&panels=…` may add to the calculator.
@@ -71,6 +71,7 @@ async function start() {
       return null;
     }
   };
+  scrollHints();
   chartExports((id) => {
     const c = svgs.get(id);
     return c ? { svg: guarded(c.svg), draw: c.draw && guarded(c.draw) } : null;

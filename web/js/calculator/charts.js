@@ -168,6 +168,7 @@ export class Charts {
       `t = ${time(this.scenario.duration)}; rotating V = (x ${fmt('velocity', at.velocity[0], vs)}, z ${fmt('velocity', at.velocity[2], vs)}); ` +
       `S = (x ${fmt('position', at.position[0], ss)}, z ${fmt('position', at.position[2], ss)})`;
     this.readout.dataset.t = String(t);
+    this.slider.setAttribute('aria-valuetext', `t = ${time(this.scenario.duration)}`);
     this.cursorAt = t;
     for (const z of this.zooms.values()) z.cursor(t);
     if (this.ins) this.showInsAt(t);
