@@ -2,9 +2,10 @@
 //!
 //! Set-up is idempotent and downloads nothing but packages from the registries:
 //! the wasm32 target (rustup), the pinned wasm-bindgen-cli and wasm-pack
-//! (crates.io), Chromium and ChromeDriver (Debian), playwright-core and eslint
-//! (npm, from tests/e2e/package-lock.json). wasm-pack always runs with
-//! `--mode no-install` and wasm-opt disabled, so it never fetches a binary.
+//! (crates.io), Chromium, ChromeDriver and Firefox ESR (Debian), geckodriver
+//! (crates.io), playwright-core and eslint (npm, from
+//! tests/e2e/package-lock.json). wasm-pack always runs with `--mode
+//! no-install` and wasm-opt disabled, so it never fetches a binary.
 
 use std::env;
 use std::path::{Path, PathBuf};
@@ -17,6 +18,7 @@ type Result<T = ()> = std::result::Result<T, String>;
 const WASM_TARGET: &str = "wasm32-unknown-unknown";
 const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 const CHROMIUM: &str = "/usr/bin/chromium";
+const FIREFOX: &str = "/usr/bin/firefox-esr";
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -120,8 +122,18 @@ fn is_root() -> bool {
     output("id", &["-u"]).is_some_and(|u| u.trim() == "0")
 }
 
+/// Debian's Chromium, ChromeDriver and Firefox ESR, the ones missing only.
 fn setup_browser() -> Result {
-    if Path::new(CHROMIUM).exists() && Path::new(CHROMEDRIVER).exists() {
+    let missing: Vec<&str> = [
+        (CHROMIUM, "chromium"),
+        (CHROMEDRIVER, "chromium-driver"),
+        (FIREFOX, "firefox-esr"),
+    ]
+    .into_iter()
+    .filter(|(path, _)| !Path::new(path).exists())
+    .map(|(_, package)| package)
+    .collect();
+    if missing.is_empty() {
         return Ok(());
     }
     let (prog, pre): (&str, &[&str]) = if is_root() {
@@ -136,13 +148,17 @@ fn setup_browser() -> Result {
         c
     };
     run(with(&["update"]))?;
-    run(with(&[
-        "install",
-        "-y",
-        "--no-install-recommends",
-        "chromium",
-        "chromium-driver",
-    ]))
+    let mut install = vec!["install", "-y", "--no-install-recommends"];
+    install.extend(&missing);
+    run(with(&install))
+}
+
+/// geckodriver (crates.io; Debian has none), for Firefox through WebDriver.
+fn setup_geckodriver() -> Result<PathBuf> {
+    if output("geckodriver", &["--version"]).is_none() {
+        cargo_install("geckodriver", None)?;
+    }
+    Ok(cargo_bin().join("geckodriver"))
 }
 
 /// The wasm module that wasm-pack compiled (reused for the single-file build).
@@ -242,6 +258,7 @@ fn serve() -> Result {
 fn test() -> Result {
     setup_wasm()?;
     setup_browser()?;
+    let geckodriver = setup_geckodriver()?;
     setup_node()?;
     run(cmd("cargo", &["fmt", "--all", "--", "--check"]))?;
     run(cmd(
@@ -283,7 +300,8 @@ fn test() -> Result {
     }
     run(eslint())?;
     run(cmd("cargo", &["test", "--workspace"]))?;
-    run(wasm_tests())?;
+    run(wasm_tests(Browser::Chrome))?;
+    run(wasm_tests(Browser::Firefox(&geckodriver)))?;
     build()?;
     let mut units = cmd(
         "node",
@@ -298,31 +316,52 @@ fn test() -> Result {
     e2e.env("ROTMOD_URL", format!("http://{addr}/"))
         .env("ROTMOD_DIST", root().join("dist"))
         .env("ROTMOD_ARTIFACTS", root().join("target/e2e"))
-        .env("CHROMIUM", CHROMIUM);
+        .env("CHROMIUM", CHROMIUM)
+        .env("FIREFOX", FIREFOX)
+        .env("GECKODRIVER", &geckodriver);
     run(e2e)
 }
 
-fn wasm_tests() -> Command {
-    let mut wasm = cmd(
-        "wasm-pack",
-        &[
-            "test",
-            "--headless",
-            "--chrome",
-            "--chromedriver",
-            CHROMEDRIVER,
-            "--mode",
-            "no-install",
-            "crate",
-            "--test",
-            "browser",
-            "--test",
-            "browser_charts",
-            "--test",
-            "browser_sim",
+/// Which headless browser the wasm-bindgen tests run in.
+enum Browser<'a> {
+    Chrome,
+    /// Firefox ESR through this geckodriver.
+    Firefox(&'a Path),
+}
+
+fn wasm_tests(browser: Browser) -> Command {
+    let driver = match &browser {
+        Browser::Chrome => vec!["--chrome", "--chromedriver", CHROMEDRIVER],
+        Browser::Firefox(gecko) => vec![
+            "--firefox",
+            "--geckodriver",
+            gecko.to_str().unwrap_or("geckodriver"),
         ],
-    );
-    wasm.env("CHROMEDRIVER", CHROMEDRIVER);
+    };
+    let mut args = vec!["test", "--headless"];
+    args.extend(driver);
+    args.extend([
+        "--mode",
+        "no-install",
+        "crate",
+        "--test",
+        "browser",
+        "--test",
+        "browser_charts",
+        "--test",
+        "browser_sim",
+    ]);
+    let mut wasm = cmd("wasm-pack", &args);
+    match browser {
+        Browser::Chrome => {
+            wasm.env("CHROMEDRIVER", CHROMEDRIVER);
+        }
+        // geckodriver starts the `firefox` on PATH: firefox-esr's own
+        // /usr/bin/firefox.
+        Browser::Firefox(gecko) => {
+            wasm.env("GECKODRIVER", gecko);
+        }
+    }
     wasm
 }
 
@@ -340,6 +379,7 @@ fn eslint() -> Command {
             "tests/web",
             "tests/bench",
             "tests/e2e/page.test.js",
+            "tests/e2e/firefox.test.js",
             "tests/e2e/bench.mjs",
             "tests/e2e/eslint.config.js",
         ],
@@ -505,6 +545,7 @@ fn main() -> ExitCode {
     let result = match task.as_str() {
         "setup" => setup_wasm()
             .and_then(|_| setup_browser())
+            .and_then(|_| setup_geckodriver().map(|_| ()))
             .and_then(|_| setup_node()),
         "build" => build(),
         "serve" => serve(),
