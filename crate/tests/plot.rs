@@ -322,6 +322,7 @@ mod line_charts {
                 t: vec![0.0, 50.0, 100.0],
                 v,
                 hi: None,
+                extremes: false,
             }],
             log,
             scale: 1.0,
@@ -805,7 +806,7 @@ mod windows {
                 (t, f(t), f(t))
             })
             .collect();
-        let tr = trace(&dense, &w, 100);
+        let tr = trace(&dense, &w, 100, false);
         assert_eq!(tr.band.len(), 102, "100 columns and both edges");
         for (c, &(t, lo, hi)) in tr.band[1..101].iter().enumerate() {
             assert!((t - (10.05 + 0.1 * c as f64)).abs() < 1e-9);
@@ -838,11 +839,45 @@ mod windows {
             start: 10.5,
             end: 19.25,
         };
-        let tr = trace(&sparse, &w, 100);
+        let tr = trace(&sparse, &w, 100, false);
         assert!(tr.band.is_empty(), "a curve has no band");
         assert_eq!(tr.line.first(), Some(&(10.5, 21.0)));
         assert_eq!(tr.line.last(), Some(&(19.25, 38.5)));
         assert_eq!(tr.line.len(), 11);
+    }
+
+    /// A min/max decimation (400 buckets of an oscillation, each bucket's
+    /// low then high) on 730 columns: drawn as one band a bucket with the
+    /// drift as its line, not as a zig-zag through the extremes.
+    #[test]
+    fn decimated_extremes_are_a_band_not_a_zigzag() {
+        let w = Window {
+            start: 0.0,
+            end: 400.0,
+        };
+        let samples: Vec<(f64, f64, f64)> = (0..800)
+            .map(|j| {
+                let t = j as f64 * 0.5;
+                let v = 0.01 * t + if j % 2 == 0 { -1.0 } else { 1.0 };
+                (t, v, v)
+            })
+            .collect();
+        let raw = trace(&samples, &w, 730, false);
+        assert!(raw.band.is_empty(), "as a plain curve: the zig-zag itself");
+        let tr = trace(&samples, &w, 730, true);
+        assert!(tr.band.len() > 150, "{}", tr.band.len());
+        for &(t, lo, hi) in &tr.band[1..tr.band.len() - 1] {
+            assert!(
+                (hi - lo - 2.0).abs() < 0.05,
+                "a bucket's swing at {t}: {lo}..{hi}"
+            );
+        }
+        for p in tr.line.windows(2) {
+            assert!(
+                (p[1].1 - p[0].1).abs() < 0.05,
+                "the line is the drift: {p:?}"
+            );
+        }
     }
 
     #[test]

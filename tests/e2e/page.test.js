@@ -306,13 +306,13 @@ test('every input has its one line of help; a long run says how long it will tak
   assert.match(await page.textContent('#sim-scheme-format'), /"kind": "indexed"/);
   // Before a run: the estimate from the library's count of steps.
   await page.fill('#sim-runs', '300');
-  await page.waitForFunction(() => /^Run: about .*; Compare schemes: about/.test(document.getElementById('sim-estimate').textContent));
+  await page.waitForFunction(() => /^Run: (about|under) .*; Compare schemes: (about|under) /.test(document.getElementById('sim-estimate').textContent));
   const steps = Number(await page.getAttribute('#sim-estimate', 'data-run'));
   assert.equal(steps, 90 * 60 * 100 * 301, 'steps: 540 000 per run, the noiseless path and 300 runs');
   // During it: the fraction done and the time left; then cancel.
   await page.fill('#sim-vrw', '0.05');
   await page.click('#sim-run');
-  await page.waitForFunction(() => / %, about .* left$/.test(document.getElementById('sim-status').textContent), null, { timeout: 60000 });
+  await page.waitForFunction(() => / %, (about .*|under a second) left$/.test(document.getElementById('sim-status').textContent), null, { timeout: 60000 });
   await page.click('#sim-cancel');
   assert.equal(await page.textContent('#sim-status'), 'Cancelled.');
   assert.deepEqual(log.errors, []);

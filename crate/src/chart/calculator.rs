@@ -184,6 +184,7 @@ where
                 .into_iter()
                 .map(|(t, v, _)| (t, v * y_scale, v * y_scale))
                 .collect(),
+            extremes: false,
         })
         .collect();
     render_time(

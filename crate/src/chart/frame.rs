@@ -50,12 +50,14 @@ pub enum Look {
 }
 
 /// One series: its legend label (none if empty), colour, look, and its
-/// samples (t in s, lo, hi in display units; lo = hi for a curve).
+/// samples (t in s, lo, hi in display units; lo = hi for a curve);
+/// `extremes` when they are a min/max decimation (see `window::trace`).
 pub(crate) struct Styled<'a> {
     pub label: &'a str,
     pub color: RGBColor,
     pub look: Look,
     pub samples: Vec<(f64, f64, f64)>,
+    pub extremes: bool,
 }
 
 /// Bands' and areas' opacity: two overlapping stay readable.
@@ -126,7 +128,7 @@ where
     let traces: Vec<Trace> = series
         .iter()
         .map(|s| {
-            let t = trace(&s.samples, &window, columns);
+            let t = trace(&s.samples, &window, columns, s.extremes);
             Trace {
                 line: t.line.iter().map(|&(x, v)| (x / t_unit, v)).collect(),
                 band: t

@@ -105,6 +105,7 @@ pub fn spec(
                 t: t.clone(),
                 v: path.iter().map(|x| x[c]).collect(),
                 hi: None,
+                extremes: false,
             });
         }
     }
@@ -171,6 +172,7 @@ where
             samples: curve_samples(&l.t, &l.v)
                 .map(|(t, v, _)| (t, v * chart.y_scale, v * chart.y_scale))
                 .collect(),
+            extremes: false,
         })
         .collect();
     render_time(

@@ -29,6 +29,10 @@ pub struct Line {
     /// An area's upper side, on the same times; `v` is its lower.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hi: Option<Vec<f64>>,
+    /// The points are a min/max decimation (a simulation's curves): drawn
+    /// as a band of each bucket's extremes, never as a zig-zag between them.
+    #[serde(default)]
+    pub extremes: bool,
 }
 
 /// Lines over time on the common frame: what `simulation` draws.
@@ -164,6 +168,7 @@ where
                         .collect()
                 }
             },
+            extremes: l.extremes,
         })
         .collect();
     render_time(

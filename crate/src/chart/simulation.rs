@@ -77,6 +77,7 @@ pub fn reference_rate(s: &Scenario, sim: &Simulation) -> f64 {
     }
 }
 
+/// A simulated curve: its points are a min/max decimation.
 fn line(label: String, color: RGBColor, look: Look, c: &Curve) -> Line {
     Line {
         label,
@@ -85,6 +86,7 @@ fn line(label: String, color: RGBColor, look: Look, c: &Curve) -> Line {
         t: c.t.clone(),
         v: c.v.clone(),
         hi: None,
+        extremes: true,
     }
 }
 

@@ -128,9 +128,14 @@ fn between(a: (f64, f64, f64), b: (f64, f64, f64), t: f64) -> (f64, f64, f64) {
 }
 
 /// `samples` (t, lo, hi), in time order, on `columns` pixel columns of
-/// `w` (module doc). Non-finite samples are dropped.
-pub fn trace(samples: &[(f64, f64, f64)], w: &Window, columns: usize) -> Trace {
-    let columns = columns.max(1);
+/// `w` (module doc). Non-finite samples are dropped. `extremes` says the
+/// samples are already a min/max decimation (each bucket's lowest and
+/// highest, in the order they came): they are then always drawn as a
+/// band, on at most a quarter as many columns as the window holds
+/// samples, so a bucket's extremes meet in one column instead of
+/// zig-zagging.
+pub fn trace(samples: &[(f64, f64, f64)], w: &Window, columns: usize, extremes: bool) -> Trace {
+    let mut columns = columns.max(1);
     let finite: Vec<(f64, f64, f64)> = samples
         .iter()
         .copied()
@@ -147,6 +152,11 @@ pub fn trace(samples: &[(f64, f64, f64)], w: &Window, columns: usize) -> Trace {
     inside.extend_from_slice(&finite[first..last]);
     if last > 0 && last < finite.len() && finite[last - 1].0 < w.end {
         inside.push(between(finite[last - 1], finite[last], w.end));
+    }
+    if extremes && inside.len() > 8 {
+        // Two buckets (up to four extremes) a column at least: a column
+        // then always holds a whole bucket, and its centre is steady.
+        columns = columns.min(inside.len() / 4).max(1);
     }
     let spread = |s: &(f64, f64, f64)| s.2 != s.1;
     if inside.len() <= 2 * columns {

@@ -355,7 +355,8 @@ export function renderSimTable(table, result, ref, name) {
 // run replaces it with what it took here.
 const GUESSED_RATE = 2e7;
 
-const seconds = (t) => (t < 1 ? 'under a second' : t < 90 ? `${Math.round(t)} s` : `${(t / 60).toFixed(1)} min`);
+// A duration in words: 'under a second', 'about 4 s', 'about 2.5 min'.
+const seconds = (t) => (t < 1 ? 'under a second' : t < 90 ? `about ${Math.round(t)} s` : `about ${(t / 60).toFixed(1)} min`);
 
 // A long computation's progress in words: the estimate before, the
 // remaining time during (from the elapsed time and the fraction done).
@@ -382,7 +383,7 @@ class Timing {
   during(fraction) {
     const elapsed = (performance.now() - this.t0) / 1000;
     if (!(fraction > 0.01) || elapsed < 0.1) return `${Math.round(fraction * 100)} %`;
-    return `${Math.round(fraction * 100)} %, about ${seconds((elapsed * (1 - fraction)) / fraction)} left`;
+    return `${Math.round(fraction * 100)} %, ${seconds((elapsed * (1 - fraction)) / fraction)} left`;
   }
 
   // The run finished: its speed is the next estimate's.
@@ -474,7 +475,7 @@ export class SimulationPanel {
       const input = { ...this.scenarioOf(), simulation: { ...simulationOf(), compare: this.schemes().map((s) => s.scheme) } };
       const work = this.engine.simulationWork(input);
       const guess = this.timing.rate === null ? ' (a first guess)' : '';
-      out.textContent = `Run: about ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}; Compare schemes: about ${seconds(this.timing.estimate(work.compare, 1))}.`;
+      out.textContent = `Run: ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}; Compare schemes: ${seconds(this.timing.estimate(work.compare, 1))}.`;
       out.dataset.run = String(work.run);
     } catch {
       out.textContent = '';
@@ -536,7 +537,7 @@ export class SimulationPanel {
     this.busy(true);
     $('sim-progress').value = 0;
     const steps = this.work(input, 'run');
-    $('sim-status').textContent = steps ? `Running… about ${seconds(this.timing.estimate(steps, this.workersFor(input)))}` : 'Running…';
+    $('sim-status').textContent = steps ? `Running… ${seconds(this.timing.estimate(steps, this.workersFor(input)))}` : 'Running…';
     this.timing.start(steps);
     try {
       const result = await this.runner.run(input, (f) => this.progress(f));
