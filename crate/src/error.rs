@@ -160,14 +160,13 @@ pub(crate) fn plain(message: &str) -> String {
         return format!("{} is missing; it is required", names(rest));
     }
     if let Some(rest) = message.strip_prefix("unknown field ") {
+        // The path already ends with the field's name: it is not repeated.
         return match rest.split_once(", expected one of ") {
-            Some((f, list)) => format!("{} is not a known field; known: {}", names(f), names(list)),
-            None => match rest.split_once(", there are no fields") {
-                Some((f, _)) => {
-                    format!("{} is not a known field; this object takes none", names(f))
-                }
-                None => format!("{} is not a known field", names(rest)),
-            },
+            Some((_, list)) => format!("not a known field here; known: {}", names(list)),
+            None if rest.contains(", there are no fields") => {
+                "not a known field here; this object takes none".to_string()
+            }
+            None => "not a known field here".to_string(),
         };
     }
     if let Some(rest) = message.strip_prefix("unknown variant ") {
@@ -247,7 +246,7 @@ mod tests {
             ),
             (
                 "unknown field `speed`, expected one of `position`, `velocity`",
-                "speed is not a known field; known: position, velocity",
+                "not a known field here; known: position, velocity",
             ),
             (
                 "unknown variant `spin`, expected one of `fixed`, `continuous`",

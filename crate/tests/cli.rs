@@ -531,3 +531,56 @@ fn predict_with_ins_adds_the_ins_section() {
             "rotmod: ins.latitude: 9 is out of range; allowed: |value| ≤ 1.5 rad",
         ));
 }
+
+/// `simulate` with `ins`: the INS model sampled, its final errors as the
+/// exact response at T (continuous rotation, no noise); what it cannot do
+/// yet is refused by name; its CSV's input line reads back.
+#[test]
+fn simulate_with_ins_is_the_ins_model_sampled() {
+    let doc = serde_json::json!({
+        "bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 1800,
+        "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"bias": [1e-6, 0, 2e-6]}, "initial": {"alignment": "static"}},
+        "simulation": {"sample_rate": 100, "rotation": {"kind": "continuous", "rate": 0.63}, "points": 50}
+    });
+    let text = doc.to_string();
+    let v: Value = serde_json::from_slice(&stdout_of(&["simulate"], &text)).unwrap();
+    let mut scenario = doc.clone();
+    scenario.as_object_mut().unwrap().remove("simulation");
+    let exact: Value =
+        serde_json::from_slice(&stdout_of(&["predict"], &scenario.to_string())).unwrap();
+    let want = &exact["ins"]["rotating"];
+    for (q, n) in [("attitude", 3), ("velocity", 2), ("position", 2)] {
+        for k in 0..n {
+            let (got, w) = (
+                v["final"][q][k].as_f64().unwrap(),
+                want[q][k].as_f64().unwrap(),
+            );
+            let scale = (0..n)
+                .map(|j| want[q][j].as_f64().unwrap().abs())
+                .fold(0.0, f64::max);
+            assert!((got - w).abs() <= 1e-4 * scale, "{q}[{k}]: {got} vs {w}");
+        }
+    }
+    assert!(v["curves"]["position"][1]["t"].as_array().unwrap().len() <= 50);
+    let csv = String::from_utf8(stdout_of(&["simulate", "--format", "csv"], &text)).unwrap();
+    assert!(table(&csv).starts_with("quantity,axis,t (s),value,unit\nattitude,north,0,"));
+    let input = csv
+        .lines()
+        .find_map(|l| l.strip_prefix("# input: "))
+        .unwrap();
+    assert_eq!(
+        String::from_utf8(stdout_of(&["simulate", "--format", "csv"], input)).unwrap(),
+        csv
+    );
+    let mut mc = doc.clone();
+    mc["simulation"]["runs"] = 10.into();
+    rotmod()
+        .arg("simulate")
+        .write_stdin(mc.to_string())
+        .assert()
+        .code(2)
+        .stderr(predicate::str::starts_with(
+            "rotmod: simulation.runs: a Monte Carlo is not available with the INS model yet; allowed: 1",
+        ));
+}

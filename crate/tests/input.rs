@@ -83,11 +83,11 @@ fn type_errors_name_the_path() {
     );
     let e = err(r#"{"duration": 1, "misalignment": {"xx": 1}}"#);
     assert!(
-        e.contains("misalignment") && e.contains("xx is not a known field; known: "),
+        e.starts_with("misalignment.xx: not a known field here; known: "),
         "{e}"
     );
     let e = err(r#"{"duration": 1, "speed": 1}"#);
-    assert!(e.contains("speed is not a known field"), "{e}");
+    assert!(e.starts_with("speed: not a known field here"), "{e}");
     let e = err(r#"{"duration": 1, "model": "exact"}"#);
     assert!(e.starts_with("model: exact is not one of: "), "{e}");
     // null is no number: for the one required field that reads as absent.

@@ -523,7 +523,7 @@ fn bad_ins_input_names_the_field() {
         ),
         (
             json!({"latitude": 0.5, "typo": 1}),
-            "ins.typo: typo is not a known field",
+            "ins.typo: not a known field here",
         ),
     ] {
         let err = ins::split(doc(&s, ins_doc)).unwrap_err().to_string();

@@ -440,7 +440,7 @@ fn bad_requirements_and_axes_name_the_field() {
         ),
         (
             r#"{"duration": 60, "requirement": {"position": 1, "speed": 2}}"#,
-            "requirement.speed: speed is not a known field",
+            "requirement.speed: not a known field here",
         ),
         (
             r#"{"duration": -5, "requirement": {"position": 1}}"#,

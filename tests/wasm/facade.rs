@@ -194,7 +194,7 @@ fn bad_input_throws_a_js_error_with_the_cli_message() {
     let e = thrown(wasm::predict(js(r#"{"duration": 1, "bias": [0, "x", 0]}"#)));
     assert!(e.starts_with("bias[1]: not a number"), "{e}");
     let e = thrown(wasm::predict(js(r#"{"duration": 1, "typo": 0}"#)));
-    assert!(e.contains("typo is not a known field"), "{e}");
+    assert!(e.contains("typo: not a known field here"), "{e}");
     // NaN cannot be written in JSON, but a page can send it.
     let obj = Object::new();
     Reflect::set(&obj, &"duration".into(), &JsValue::from_f64(f64::NAN)).unwrap();

@@ -133,8 +133,19 @@ fn run(cli: Cli) -> Result<String, Failure> {
         }
         Command::Simulate { file, format } => {
             let text = read_input(&file)?;
-            let (scenario, sim) =
-                rotmod::sim::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
+            let input = |e: rotmod::Error| Failure::Input(e.to_string());
+            let (scenario, sim, ins) = rotmod::sim::report::parse_with_ins(&text).map_err(input)?;
+            if let Some(ins) = ins {
+                let plan = sim.plan(&scenario).map_err(input)?;
+                let run = rotmod::sim::inertial::run(&scenario, &ins, &sim, &plan, &mut |_| false)
+                    .ok_or_else(|| input(rotmod::Error::Cancelled))?;
+                return Ok(match format {
+                    SimulateFormat::Csv => {
+                        rotmod::sim::report::ins_csv(&run, &scenario, &sim, &ins)
+                    }
+                    SimulateFormat::Json => json(&run) + "\n",
+                });
+            }
             let out = rotmod::sim::simulate(&scenario, &sim, &mut |_, _| Control::Continue)
                 .map_err(|e| Failure::Input(e.to_string()))?;
             Ok(match format {

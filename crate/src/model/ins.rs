@@ -92,9 +92,10 @@ pub enum Alignment {
     Rotating,
 }
 
-/// The initial errors, given or left by an alignment.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "lowercase")]
+/// The initial errors, given or left by an alignment; written as the
+/// input reads them (`{"attitude", "velocity", "position"}` or
+/// `{"alignment": …}`), so an export's header block reads back.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Initial {
     Given {
         /// φ_N, φ_E, φ_D (rad).
@@ -105,6 +106,26 @@ pub enum Initial {
         position: [f64; 2],
     },
     Aligned(Alignment),
+}
+
+impl Serialize for Initial {
+    fn serialize<S: serde::Serializer>(&self, out: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = out.serialize_map(None)?;
+        match self {
+            Initial::Given {
+                attitude,
+                velocity,
+                position,
+            } => {
+                m.serialize_entry("attitude", attitude)?;
+                m.serialize_entry("velocity", velocity)?;
+                m.serialize_entry("position", position)?;
+            }
+            Initial::Aligned(a) => m.serialize_entry("alignment", a)?,
+        }
+        m.end()
+    }
 }
 
 /// The gyro triad's errors, platform frame (as the accelerometers').
@@ -297,9 +318,15 @@ pub fn split(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error>
     let s = Scenario::from_value(serde_json::Value::Object(fields))?;
     let ins = match raw {
         None => None,
-        Some(v) => Some(crate::error::from_value::<RawIns>(v, "ins")?.validate(&s)?),
+        Some(v) => Some(member(v, &s)?),
     };
     Ok((s, ins))
+}
+
+/// The `ins` member of a document (already taken out of it), checked
+/// against the scenario `s` beside it; errors name `ins.*`.
+pub fn member(raw: serde_json::Value, s: &Scenario) -> Result<Ins, Error> {
+    crate::error::from_value::<RawIns>(raw, "ins")?.validate(s)
 }
 
 /// State size and the forcing's: (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N, δr_E)
@@ -424,6 +451,12 @@ impl Dynamics {
     /// The initial state (SI) the scenario's `initial` gives, for a mission
     /// turning at `rate` (the rotating alignment averages over a turn).
     pub fn initial(&self, s: &Scenario, rate: f64) -> State {
+        self.initial_at(s, rate, 0.0)
+    }
+
+    /// As [`Dynamics::initial`], the platform starting at angle `theta`
+    /// (rad): a static alignment sees the forcing there.
+    pub fn initial_at(&self, s: &Scenario, rate: f64, theta: f64) -> State {
         let i = &self.ins;
         match i.initial {
             Initial::Given {
@@ -450,7 +483,7 @@ impl Dynamics {
                 let u = if a == Alignment::Rotating && rate != 0.0 {
                     self.forcing_harmonics(s, rate).column(0).into_owned()
                 } else {
-                    self.forcing_harmonics(s, 0.0) * z_at(0.0)
+                    self.forcing_harmonics(s, 0.0) * z_at(theta)
                 };
                 let (sl, cl) = i.latitude.sin_cos();
                 let phi_n = u[1] / self.g;
@@ -464,6 +497,20 @@ impl Dynamics {
     fn scale(&self) -> State {
         let (v, r) = (self.v_unit, self.ins.radius);
         State::from([1.0, 1.0, 1.0, v, v, r, r])
+    }
+
+    /// The model on a grid of step `dt` (s), for a sampled run under any
+    /// scheme: see [`Sampled`].
+    pub fn sampled(&self, s: &Scenario, dt: f64) -> Sampled {
+        let h0 = self.forcing_harmonics(s, 0.0);
+        Sampled {
+            phi: (self.f * dt).exp(),
+            h0,
+            h1: self.forcing_harmonics(s, 1.0) - h0,
+            scale: self.scale(),
+            v_unit: self.v_unit,
+            half: 0.5 * dt,
+        }
     }
 
     /// x(T) on a platform turning at the constant `rate` from angle θ0,
@@ -519,6 +566,66 @@ impl Dynamics {
         (m, scale)
     }
 }
+
+/// The error dynamics ẋ = F·x + B·u(t) on a grid of step Δt, for a
+/// platform whose angle θ and rate ω change along a scheme. The forcing is
+/// u = (H0 + ω·H1)·z(θ): `forcing_harmonics` is affine in the rate (the
+/// rate enters through the gyros' scale factor and misalignment on the
+/// rotation axis), so H0 and H1 are fixed for the run. A step applies the
+/// exact transition Φ = e^{F·Δt} to the state and the trapezoidal rule to
+/// the forcing's convolution:
+///
+/// `y_{k+1} = Φ·y_k + Δt/2·(Φ·b_k + b_{k+1})`, `b = B·u`,
+///
+/// second order in Δt, exact for the free response (the Schuler and Earth
+/// oscillations). The state is scaled as the exact solution's (module doc).
+#[derive(Debug, Clone)]
+pub struct Sampled {
+    phi: SMatrix<f64, STATE, STATE>,
+    h0: SMatrix<f64, FORCING, HARMONICS>,
+    h1: SMatrix<f64, FORCING, HARMONICS>,
+    scale: State,
+    v_unit: f64,
+    half: f64,
+}
+
+impl Sampled {
+    /// b = B·u in scaled units at the platform angle (cos θ, sin θ) and
+    /// rate ω, plus a forcing `extra` (δf_N, δf_E, δω_N, δω_E, δω_D) already
+    /// in the navigation frame (the noise).
+    #[inline]
+    pub fn input(&self, (c, s): (f64, f64), rate: f64, extra: &Forcing) -> State {
+        let z = SVector::<f64, HARMONICS>::from([1.0, c, s, c * c - s * s, 2.0 * s * c]);
+        let u = (self.h0 + self.h1 * rate) * z + extra;
+        State::from([
+            -u[2],
+            -u[3],
+            -u[4],
+            u[0] / self.v_unit,
+            u[1] / self.v_unit,
+            0.0,
+            0.0,
+        ])
+    }
+
+    /// One step from scaled `y` with the inputs at both ends.
+    #[inline]
+    pub fn step(&self, y: &State, b: &State, b_next: &State) -> State {
+        self.phi * (y + b * self.half) + b_next * self.half
+    }
+
+    /// A state in SI from its scaled form, and back.
+    pub fn unscaled(&self, y: &State) -> State {
+        y.component_mul(&self.scale)
+    }
+
+    pub fn scaled(&self, x: &State) -> State {
+        x.component_div(&self.scale)
+    }
+}
+
+/// The forcing's layout, for callers adding their own (noise).
+pub type NavForcing = Forcing;
 
 /// exp(M·τ)·y0 for 0 ≤ τ ≤ `reach`, as the refinement of a peak asks for it
 /// forty times: where ‖M‖₁·reach ≤ 1, its Taylor polynomial Σ c_k·τ^k

@@ -90,6 +90,14 @@ impl<'a> Angles<'a> {
         out
     }
 
+    /// The platform's rate (rad/s) at the sample `next` last gave: between
+    /// resyncs every sample lies in the current segment.
+    #[inline(always)]
+    pub(crate) fn rate_last(&self) -> f64 {
+        let t = (self.k - 1) as f64 * self.dt;
+        self.seg.rate + self.seg.acceleration * (t - self.seg_start)
+    }
+
     pub(crate) fn seg_end(&self) -> f64 {
         self.seg_start + self.seg.duration
     }

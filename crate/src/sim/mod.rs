@@ -16,6 +16,7 @@
 
 pub mod angles;
 pub mod envelope;
+pub mod inertial;
 pub mod integrator;
 pub mod montecarlo;
 pub mod noise;

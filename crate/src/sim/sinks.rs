@@ -134,6 +134,15 @@ impl Decimator {
         }
     }
 
+    /// The curves start at these values (V x, y, z, S x, y, z) instead of
+    /// 0: a run from non-zero initial errors.
+    pub fn starting_at(mut self, first: [f64; 6]) -> Decimator {
+        for (curve, v) in self.out.iter_mut().zip(first) {
+            curve.v[0] = v;
+        }
+        self
+    }
+
     pub fn finish(mut self) -> Decimated {
         self.flush();
         let [vx, vy, vz, sx, sy, sz] = self.out;

@@ -1,0 +1,166 @@
+//! The sampled INS run against the exact INS response: noiseless and
+//! turning continuously (or fixed), it agrees to 1e-4 at 100 Hz and its
+//! error falls as Δt² (the trapezoid's order); the curves start at the
+//! alignment's errors and end at the final ones.
+#![cfg(not(target_arch = "wasm32"))]
+
+use rotmod::model::ins::{self, Ins};
+use rotmod::sim::inertial::{self, InsSingle};
+use rotmod::sim::noise::Noise;
+use rotmod::sim::scheme::Scheme;
+use rotmod::sim::Simulation;
+use rotmod::Scenario;
+use serde_json::json;
+
+/// The Table 2 bias on a level platform at 50° N with every gyro error,
+/// a scale factor on the rotation axis, self-aligned while turning.
+fn case(alignment: &str) -> (Scenario, Ins) {
+    let doc = json!({
+        "bias": [0.023, 0.001, 0.013], "scale_factor": [1e-4, 2e-4, 3e-4],
+        "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],
+        "ins": {
+            "latitude": 0.8727, "heading": 0.3,
+            "gyro": {"bias": [2e-6, 1e-6, 3e-6], "scale_factor": [1e-4, 5e-4, 2e-4],
+                     "misalignment": {"xy": 1e-4, "zy": -2e-4, "yx": 5e-5}},
+            "initial": {"alignment": alignment}
+        }
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    (s, i.unwrap())
+}
+
+fn sampled(s: &Scenario, i: &Ins, scheme: Scheme, sample_rate: f64) -> InsSingle {
+    let sim = Simulation {
+        sample_rate,
+        rotation: scheme,
+        noise: Noise::default(),
+        tilt: [0.0; 2],
+        seed: 1,
+        runs: 1,
+        points: 200,
+        compare: vec![],
+    };
+    let plan = sim.plan(s).unwrap();
+    inertial::run(s, i, &sim, &plan, &mut |_| false).unwrap()
+}
+
+/// Largest difference over the state, relative to the largest magnitude of
+/// each group (attitude, velocity, position).
+fn worst(got: &InsSingle, want: &ins::InsNav) -> f64 {
+    let rel = |g: &[f64], w: &[f64]| {
+        let scale = w.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        g.iter()
+            .zip(w)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs() / scale))
+    };
+    let f = &got.r#final;
+    rel(&f.attitude, want.attitude.as_slice())
+        .max(rel(&f.velocity, &want.velocity))
+        .max(rel(&f.position, &want.position))
+}
+
+#[test]
+fn continuous_rotation_sampled_agrees_with_the_exact_response() {
+    for alignment in ["none", "static", "rotating"] {
+        let (s, i) = case(alignment);
+        let exact = ins::at(&s, &i, s.duration).unwrap();
+        let continuous = Scheme::Continuous {
+            rate: s.omega,
+            acceleration: None,
+        };
+        let at100 = sampled(&s, &i, continuous.clone(), 100.0);
+        let e100 = worst(&at100, &exact.rotating);
+        assert!(e100 <= 1e-4, "{alignment}: {e100} at 100 Hz");
+        // Second order: halving Δt quarters the error.
+        let e10 = worst(&sampled(&s, &i, continuous.clone(), 10.0), &exact.rotating);
+        let e20 = worst(&sampled(&s, &i, continuous, 20.0), &exact.rotating);
+        let order = (e10 / e20).log2();
+        assert!(
+            (order - 2.0).abs() < 0.3,
+            "{alignment}: order {order} ({e10} → {e20})"
+        );
+        // A fixed platform: the exact fixed response.
+        let fixed = sampled(&s, &i, Scheme::Fixed, 20.0);
+        let ef = worst(&fixed, &exact.fixed);
+        assert!(ef <= 1e-5, "{alignment}: fixed {ef}");
+    }
+}
+
+#[test]
+fn the_curves_run_from_the_alignment_to_the_final_errors() {
+    let (s, i) = case("static");
+    let run = sampled(
+        &s,
+        &i,
+        Scheme::Continuous {
+            rate: s.omega,
+            acceleration: None,
+        },
+        20.0,
+    );
+    let d = ins::Dynamics::new(&s, &i);
+    let x0 = d.initial(&s, s.omega);
+    // The last bucket (of 99, 200 points a curve) holds T: its extremes
+    // bound the final value.
+    let last_bucket = |c: &rotmod::sim::sinks::Curve, end: f64, what: &str| {
+        let n = c.t.len();
+        assert!(n <= 201, "{what}: {n} points");
+        let from = s.duration * (1.0 - 1.0 / 99.0) - 1.0;
+        let tail: Vec<f64> = (0..n).filter(|&j| c.t[j] >= from).map(|j| c.v[j]).collect();
+        let (lo, hi) = tail
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        assert!(lo <= end && end <= hi, "{what}: {end} outside {lo}..{hi}");
+    };
+    for (k, c) in run.curves.attitude.iter().enumerate() {
+        assert_eq!(c.v[0], x0[k], "attitude {k} starts at the alignment's");
+        last_bucket(c, run.r#final.attitude[k], "attitude");
+    }
+    for (k, c) in run.curves.position.iter().enumerate() {
+        assert_eq!(c.v[0], 0.0);
+        last_bucket(c, run.r#final.position[k], "position");
+    }
+    // The heading error drifts: the vertical gyro's bias is not modulated.
+    assert!(run.r#final.attitude[2].abs() > 1e-4);
+}
+
+/// The rotation-axis gyro's scale factor s senses the platform's own rate:
+/// turning continuously it is a drift s·ω about the vertical, and the
+/// heading error grows as s·ω·T; a scheme that turns back (reversing, four
+/// positions out and back) cancels it and the heading stays bounded.
+#[test]
+fn continuous_rotation_turns_the_scale_factor_into_heading_drift_and_reversals_cancel_it() {
+    let doc = json!({
+        "omega": 0.63, "duration": 3600, "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"scale_factor": [0, 1e-3, 0]}}
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    let i = i.unwrap();
+    let drift = 1e-3 * 0.63 * 3600.0;
+    let heading = |scheme: Scheme| sampled(&s, &i, scheme, 20.0).r#final.attitude[2].abs();
+    let continuous = heading(Scheme::Continuous {
+        rate: 0.63,
+        acceleration: None,
+    });
+    assert!(
+        (continuous / drift - 1.0).abs() < 0.1,
+        "continuous: {continuous} vs s·ω·T = {drift}"
+    );
+    let reversing = heading(Scheme::Reversing {
+        rate: 0.63,
+        turns: 1.0,
+        acceleration: None,
+    });
+    let pi = std::f64::consts::PI;
+    let four = heading(Scheme::Indexed {
+        angles: vec![0.0, pi, 2.0 * pi, pi],
+        dwell: 30.0,
+        transition: Some(4.0),
+        acceleration: None,
+    });
+    for (name, h) in [("reversing", reversing), ("four positions", four)] {
+        assert!(h < 0.01 * drift, "{name}: {h} rad against {drift}");
+    }
+}
