@@ -4,11 +4,11 @@
 //! alignment's errors and end at the final ones.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use rotmod::model::ins::{self, Ins};
 use rotmod::sim::inertial::{self, InsSingle};
-use rotmod::sim::noise::Noise;
 use rotmod::sim::scheme::Scheme;
-use rotmod::sim::Simulation;
 use rotmod::Scenario;
 use serde_json::json;
 
@@ -30,16 +30,7 @@ fn case(alignment: &str) -> (Scenario, Ins) {
 }
 
 fn sampled(s: &Scenario, i: &Ins, scheme: Scheme, sample_rate: f64) -> InsSingle {
-    let sim = Simulation {
-        sample_rate,
-        rotation: scheme,
-        noise: Noise::default(),
-        tilt: [0.0; 2],
-        seed: 1,
-        runs: 1,
-        points: 200,
-        compare: vec![],
-    };
+    let sim = common::settings(sample_rate, scheme);
     let plan = sim.plan(s).unwrap();
     inertial::run(s, i, &sim, &plan, &mut |_| false).unwrap()
 }

@@ -14,18 +14,7 @@ use rotmod::sim::{self, Control, Simulation};
 use rotmod::{predict, Model, Nav, Scenario};
 use std::f64::consts::PI;
 
-fn settings(rate: f64, rotation: Scheme) -> Simulation {
-    Simulation {
-        sample_rate: rate,
-        rotation,
-        noise: Noise::default(),
-        tilt: [0.0; 2],
-        seed: 1,
-        runs: 1,
-        points: 200,
-        compare: vec![],
-    }
-}
+use common::settings;
 
 fn run_final(s: &Scenario, sim: &Simulation) -> Nav {
     let plan = sim.plan(s).unwrap();

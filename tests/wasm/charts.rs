@@ -26,6 +26,12 @@ fn canvas(w: u32, h: u32) -> HtmlCanvasElement {
     c
 }
 
+/// The message of the `Error` a facade call returned.
+fn message(err: wasm_bindgen::JsError) -> String {
+    let err: JsValue = err.into();
+    String::from(err.dyn_into::<js_sys::Error>().unwrap().message())
+}
+
 fn num(v: &JsValue, key: &str) -> f64 {
     Reflect::get(v, &key.into()).unwrap().as_f64().unwrap()
 }
@@ -112,10 +118,7 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
     let svg = wasm::ins_chart_svg(js(INS_INPUT), opts, 1000, 500).unwrap();
     assert!(svg.contains("INS heading error") && svg.contains("t (min)"));
     let bad = js(r#"{"shown": "altitude"}"#);
-    let err: JsValue = wasm::draw_ins_chart(canvas(200, 100), js(INS_INPUT), bad)
-        .unwrap_err()
-        .into();
-    let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
+    let msg = message(wasm::draw_ins_chart(canvas(200, 100), js(INS_INPUT), bad).unwrap_err());
     assert!(
         msg.starts_with("chart.shown: altitude is not one of: position, velocity, heading"),
         "{msg}"
@@ -132,10 +135,7 @@ fn a_time_window_is_drawn_or_refused() {
     assert_eq!((num(&frame, "start"), num(&frame, "end")), (600.0, 660.0));
     assert!(ink(&c, &frame) > 0.01);
     let bad = js(r#"{"shown": "position", "window": {"start": 0, "end": 6000}}"#);
-    let err: JsValue = wasm::draw_ins_chart(c, js(INS_INPUT), bad)
-        .unwrap_err()
-        .into();
-    let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
+    let msg = message(wasm::draw_ins_chart(c, js(INS_INPUT), bad).unwrap_err());
     assert!(
         msg.starts_with(
             "chart.window: 0 to 6000 s is out of range; allowed: 0 ≤ start < end ≤ 5400 s"
@@ -152,8 +152,7 @@ fn log_scale_and_high_dpi_draw_too() {
     assert!(num(&frame, "width") > 900.0);
     assert!(ink(&c, &frame) > 0.005);
     let bad = js(r#"{"quantity": "position", "zoom": false, "log": false, "scale": 100}"#);
-    let err: JsValue = wasm::draw_chart(c, js(TABLE2), bad).unwrap_err().into();
-    let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
+    let msg = message(wasm::draw_chart(c, js(TABLE2), bad).unwrap_err());
     assert_eq!(
         msg,
         "chart.scale: 100 is out of range; allowed: 0.25 ≤ scale ≤ 8"

@@ -194,3 +194,17 @@ pub fn random_scenario(rng: &mut StdRng) -> Scenario {
 pub fn rng(seed: u64) -> StdRng {
     StdRng::seed_from_u64(seed)
 }
+
+/// A noiseless single run of `rotation` at `rate` Hz, seed 1, 200 points.
+pub fn settings(rate: f64, rotation: rotmod::sim::scheme::Scheme) -> rotmod::sim::Simulation {
+    rotmod::sim::Simulation {
+        sample_rate: rate,
+        rotation,
+        noise: rotmod::sim::noise::Noise::default(),
+        tilt: [0.0; 2],
+        seed: 1,
+        runs: 1,
+        points: 200,
+        compare: vec![],
+    }
+}
