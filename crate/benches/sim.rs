@@ -33,6 +33,7 @@ fn benches(c: &mut Criterion) {
             bias_instability: [5e-4; 3],
             correlation_time: [300.0; 3],
             bias_random_walk: [1e-6; 3],
+            ..Default::default()
         },
         ..base.clone()
     };

@@ -573,6 +573,18 @@ fn simulate_with_ins_is_the_ins_model_sampled() {
         String::from_utf8(stdout_of(&["simulate", "--format", "csv"], input)).unwrap(),
         csv
     );
+    // Gyro noise drives the INS model only.
+    let mut open = doc.clone();
+    open.as_object_mut().unwrap().remove("ins");
+    open["simulation"]["noise"] = serde_json::json!({"gyro": {"arw": [1e-5, 0, 0]}});
+    rotmod()
+        .arg("simulate")
+        .write_stdin(open.to_string())
+        .assert()
+        .code(2)
+        .stderr(predicate::str::starts_with(
+            "rotmod: simulation.noise.gyro: gyro noise drives the INS model only",
+        ));
     let mut mc = doc.clone();
     mc["simulation"]["runs"] = 10.into();
     rotmod()

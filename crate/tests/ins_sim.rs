@@ -155,3 +155,47 @@ fn continuous_rotation_turns_the_scale_factor_into_heading_drift_and_reversals_c
         assert!(h < 0.01 * drift, "{name}: {h} rad against {drift}");
     }
 }
+
+/// Gyro angle random walk alone on a fixed platform: the heading error is
+/// a random walk, var φ_D(T) = arw²·T (the Earth rate's coupling adds
+/// well under a per cent over 10 min); the same seed gives the same run.
+#[test]
+fn gyro_angle_random_walk_spreads_the_heading_as_its_density() {
+    let doc = json!({
+        "duration": 600, "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727}
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    let i = i.unwrap();
+    let arw = 1e-4;
+    let noisy = |seed: u64, gyro: bool, vrw: f64| {
+        let mut sim = common::settings(10.0, Scheme::Fixed);
+        sim.seed = seed;
+        sim.noise.vrw = [vrw; 3];
+        if gyro {
+            sim.noise.gyro.arw = [arw; 3];
+        }
+        let plan = sim.plan(&s).unwrap();
+        inertial::run(&s, &i, &sim, &plan, &mut |_| false)
+            .unwrap()
+            .r#final
+    };
+    let runs = 400;
+    let heading: Vec<f64> = (0..runs).map(|r| noisy(r, true, 0.0).attitude[2]).collect();
+    let mean = heading.iter().sum::<f64>() / runs as f64;
+    let var = heading.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / (runs - 1) as f64;
+    let want = arw * arw * s.duration;
+    assert!(
+        (var / want - 1.0).abs() < 0.2,
+        "var φ_D {var} vs arw²·T {want}"
+    );
+    assert_eq!(
+        noisy(7, true, 1e-3),
+        noisy(7, true, 1e-3),
+        "a seed, one run"
+    );
+    let (a, b) = (noisy(7, false, 1e-3), noisy(7, true, 1e-3));
+    assert_ne!(a, b, "the gyros' noise moves the errors");
+    // Without gyro noise the heading moves only through the couplings.
+    assert!(a.attitude[2].abs() < 0.1 * (arw * arw * s.duration).sqrt());
+}

@@ -398,6 +398,7 @@ fn envelope_equals_the_dense_covariance_propagation() {
         bias_instability: [5e-4, 2e-4, 8e-4],
         correlation_time: [30.0, 300.0, 3.0],
         bias_random_walk: [1e-5, 3e-5, 2e-5],
+        ..Default::default()
     };
     let schemes = [
         Scheme::Fixed,
@@ -496,6 +497,7 @@ fn same_seed_same_numbers_other_seed_other_numbers() {
         bias_instability: [1e-4; 3],
         correlation_time: [100.0; 3],
         bias_random_walk: [1e-6; 3],
+        ..Default::default()
     };
     let (s, sim) = noisy(
         Scheme::Continuous {

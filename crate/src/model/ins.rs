@@ -596,7 +596,14 @@ impl Sampled {
     #[inline]
     pub fn input(&self, (c, s): (f64, f64), rate: f64, extra: &Forcing) -> State {
         let z = SVector::<f64, HARMONICS>::from([1.0, c, s, c * c - s * s, 2.0 * s * c]);
-        let u = (self.h0 + self.h1 * rate) * z + extra;
+        self.scaled_forcing(&((self.h0 + self.h1 * rate) * z + extra))
+    }
+
+    /// B·u in scaled units: δω enters φ̇ with a minus sign, δf enters δv̇.
+    /// Applied to a step's white increments (δv in m/s, δθ in rad) it is
+    /// their jump of the scaled state.
+    #[inline]
+    pub fn scaled_forcing(&self, u: &Forcing) -> State {
         State::from([
             -u[2],
             -u[3],

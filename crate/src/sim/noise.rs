@@ -33,9 +33,47 @@ pub struct Noise {
     pub bias_instability: [f64; 3],
     pub correlation_time: [f64; 3],
     pub bias_random_walk: [f64; 3],
+    /// The gyros' noise, for the INS model (docs/ins.md).
+    #[serde(skip_serializing_if = "GyroNoise::is_zero")]
+    pub gyro: GyroNoise,
+}
+
+/// The gyros' noise per platform axis, the accelerometers' processes in
+/// angular units: angle random walk `arw` (rad/√s: white rate noise, over
+/// a step an angle N(0, arw²·Δt)), a Gauss–Markov bias of stationary σ
+/// `bias_instability` (rad/s) and correlation time τ, and a rate random
+/// walk `rate_random_walk` (rad/s/√s).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GyroNoise {
+    pub arw: [f64; 3],
+    pub bias_instability: [f64; 3],
+    pub correlation_time: [f64; 3],
+    pub rate_random_walk: [f64; 3],
+}
+
+impl GyroNoise {
+    pub fn is_zero(&self) -> bool {
+        self.arw == [0.0; 3]
+            && self.bias_instability == [0.0; 3]
+            && self.rate_random_walk == [0.0; 3]
+    }
+
+    /// The same processes as an accelerometer's [`Noise`] (white, Gauss–
+    /// Markov, random walk), for [`Processes`].
+    pub fn as_processes(&self) -> Noise {
+        Noise {
+            vrw: self.arw,
+            bias_instability: self.bias_instability,
+            correlation_time: self.correlation_time,
+            bias_random_walk: self.rate_random_walk,
+            gyro: GyroNoise::default(),
+        }
+    }
 }
 
 impl Noise {
+    /// No accelerometer noise (the gyros' is the INS model's alone).
     pub fn is_zero(&self) -> bool {
         self.vrw == [0.0; 3]
             && self.bias_instability == [0.0; 3]
@@ -57,17 +95,37 @@ impl Noise {
         check("vrw", self.vrw, 10.0, "m/s/√s")?;
         check("bias_instability", self.bias_instability, 10.0, "m/s²")?;
         check("bias_random_walk", self.bias_random_walk, 1.0, "m/s²/√s")?;
-        for i in 0..3 {
-            let tau = self.correlation_time[i];
-            if self.bias_instability[i] > 0.0 && !(tau.is_finite() && tau > 0.0 && tau <= 1e9) {
-                return Err(Error::field(
-                    &format!("simulation.noise.correlation_time[{i}]"),
-                    format!("{tau} is out of range; allowed: 0 < value ≤ 1e9 s where bias_instability > 0"),
-                ));
-            }
-        }
-        Ok(())
+        check_tau(
+            "simulation.noise",
+            self.bias_instability,
+            self.correlation_time,
+        )?;
+        let g = &self.gyro;
+        check("gyro.arw", g.arw, 1.0, "rad/√s")?;
+        check("gyro.bias_instability", g.bias_instability, 1.0, "rad/s")?;
+        check("gyro.rate_random_walk", g.rate_random_walk, 1.0, "rad/s/√s")?;
+        check_tau(
+            "simulation.noise.gyro",
+            g.bias_instability,
+            g.correlation_time,
+        )
     }
+}
+
+/// A Gauss–Markov process's correlation time, where it has a σ.
+fn check_tau(path: &str, sigma: [f64; 3], tau: [f64; 3]) -> Result<(), Error> {
+    for i in 0..3 {
+        let t = tau[i];
+        if sigma[i] > 0.0 && !(t.is_finite() && t > 0.0 && t <= 1e9) {
+            return Err(Error::field(
+                &format!("{path}.correlation_time[{i}]"),
+                format!(
+                    "{t} is out of range; allowed: 0 < value ≤ 1e9 s where bias_instability > 0"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The seeded generator every noise draw comes from.

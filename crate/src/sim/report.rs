@@ -288,8 +288,21 @@ pub fn parse(text: &str) -> Result<(Scenario, Simulation), Error> {
     from_value(crate::error::parse_json(text)?)
 }
 
-/// The same from a document already read as JSON.
+/// The same from a document already read as JSON (the open-loop model:
+/// gyro noise needs `ins`).
 pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Simulation), Error> {
+    let (scenario, sim) = with_simulation(value)?;
+    if !sim.noise.gyro.is_zero() {
+        return Err(Error::field(
+            "simulation.noise.gyro",
+            "gyro noise drives the INS model only; allowed: an `ins` object beside it, or no gyro noise"
+                .into(),
+        ));
+    }
+    Ok((scenario, sim))
+}
+
+fn with_simulation(value: serde_json::Value) -> Result<(Scenario, Simulation), Error> {
     let (scenario, sim) = Scenario::with_member(
         value,
         "simulation",
@@ -301,15 +314,17 @@ pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Simulation), Er
 
 /// A simulation document that may hold `ins` (the INS model): the
 /// scenario, its simulation and the INS inputs. With `ins` the sampled
-/// run is the INS model's; its Monte Carlo, noise and scheme comparison
-/// are not built yet, and asking for them is refused, not ignored.
+/// run is the INS model's, with the accelerometers' and gyros' noise; its
+/// Monte Carlo and scheme comparison are not built yet, and asking for
+/// them is refused, not ignored.
 pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
     let mut value: serde_json::Value = crate::error::parse_json(text)?;
     let raw = value.as_object_mut().and_then(|m| m.remove("ins"));
-    let (scenario, sim) = from_value(value)?;
     let Some(raw) = raw else {
+        let (scenario, sim) = from_value(value)?;
         return Ok((scenario, sim, None));
     };
+    let (scenario, sim) = with_simulation(value)?;
     let ins = crate::model::ins::member(raw, &scenario)?;
     let refuse = |path: &str, what: &str| {
         Err(Error::field(
@@ -326,9 +341,6 @@ pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>),
     };
     if sim.runs != 1 {
         return refuse("simulation.runs", "a Monte Carlo");
-    }
-    if !sim.noise.is_zero() {
-        return refuse("simulation.noise", "sensor noise");
     }
     if !sim.compare.is_empty() {
         return refuse("simulation.compare", "a scheme comparison");
