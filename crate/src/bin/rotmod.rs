@@ -136,14 +136,16 @@ fn run(cli: Cli) -> Result<String, Failure> {
             let input = |e: rotmod::Error| Failure::Input(e.to_string());
             let (scenario, sim, ins) = rotmod::sim::report::parse_with_ins(&text).map_err(input)?;
             if let Some(ins) = ins {
-                let plan = sim.plan(&scenario).map_err(input)?;
-                let run = rotmod::sim::inertial::run(&scenario, &ins, &sim, &plan, &mut |_| false)
-                    .ok_or_else(|| input(rotmod::Error::Cancelled))?;
+                let out =
+                    rotmod::sim::inertial::report::simulate(&scenario, &ins, &sim, &mut |_, _| {
+                        Control::Continue
+                    })
+                    .map_err(input)?;
                 return Ok(match format {
                     SimulateFormat::Csv => {
-                        rotmod::sim::report::ins_csv(&run, &scenario, &sim, &ins)
+                        rotmod::sim::inertial::report::csv(&out, &scenario, &sim, &ins)
                     }
-                    SimulateFormat::Json => json(&run) + "\n",
+                    SimulateFormat::Json => json(&out) + "\n",
                 });
             }
             let out = rotmod::sim::simulate(&scenario, &sim, &mut |_, _| Control::Continue)

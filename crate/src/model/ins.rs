@@ -621,6 +621,11 @@ impl Sampled {
         self.phi * (y + b * self.half) + b_next * self.half
     }
 
+    /// Φ = e^{F·Δt}, the exact transition of one step (scaled state).
+    pub fn transition(&self) -> &SMatrix<f64, STATE, STATE> {
+        &self.phi
+    }
+
     /// A state in SI from its scaled form, and back.
     pub fn unscaled(&self, y: &State) -> State {
         y.component_mul(&self.scale)
@@ -1052,7 +1057,7 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
 }
 
 /// The INS errors over time (SI): attitude N, E, D; velocity and position N, E.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct InsSeries {
     pub attitude: [Vec<f64>; 3],
     pub velocity: [Vec<f64>; 2],
@@ -1061,11 +1066,26 @@ pub struct InsSeries {
 
 impl InsSeries {
     fn of(path: &[State]) -> InsSeries {
-        let col = |i: usize| path.iter().map(|x| x[i]).collect::<Vec<f64>>();
+        let rows: Vec<[f64; STATE]> = path.iter().map(|x| (*x).into()).collect();
+        InsSeries::from_rows(&rows)
+    }
+
+    /// Rows of the seven components in state order, one a time.
+    pub fn from_rows(rows: &[[f64; STATE]]) -> InsSeries {
+        let col = |i: usize| rows.iter().map(|x| x[i]).collect::<Vec<f64>>();
         InsSeries {
             attitude: [col(0), col(1), col(2)],
             velocity: [col(3), col(4)],
             position: [col(5), col(6)],
+        }
+    }
+
+    /// Component c in state order.
+    pub fn column(&self, c: usize) -> &[f64] {
+        match c {
+            0..=2 => &self.attitude[c],
+            3 | 4 => &self.velocity[c - 3],
+            _ => &self.position[c - 5],
         }
     }
 }

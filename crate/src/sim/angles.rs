@@ -7,6 +7,7 @@
 use super::scheme::{Profile, Segment};
 
 /// e^{iθ_k} for k = 0, 1, 2, … along a profile.
+#[derive(Clone)]
 pub(crate) struct Angles<'a> {
     profile: &'a Profile,
     dt: f64,

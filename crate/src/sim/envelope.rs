@@ -4,11 +4,10 @@
 //! the random-walk bias r; the y channel apart, as rotation about y never
 //! mixes it. Units: SI (σ of V in m/s, of S in m).
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{SMatrix, SVector};
 
 use super::angles::{cis, Angles};
 use super::noise;
-use super::sinks::{Grid, Sink};
 use super::{Plan, Simulation};
 use crate::scenario::Scenario;
 
@@ -169,9 +168,9 @@ impl<const N: usize> Channel<N> {
 
 /// The covariance map of m steps, `P ↦ Φ·P·Φᵀ + Q`.
 #[derive(Clone, Copy)]
-struct Block<const M: usize> {
-    phi: SMatrix<f64, M, M>,
-    q: SMatrix<f64, M, M>,
+pub(crate) struct Block<const M: usize> {
+    pub phi: SMatrix<f64, M, M>,
+    pub q: SMatrix<f64, M, M>,
 }
 
 impl<const M: usize> Block<M> {
@@ -227,7 +226,7 @@ impl<const M: usize> Block<M> {
         }
     }
 
-    fn apply(&self, p: &SMatrix<f64, M, M>) -> SMatrix<f64, M, M> {
+    pub fn apply(&self, p: &SMatrix<f64, M, M>) -> SMatrix<f64, M, M> {
         self.phi * p * self.phi.transpose() + self.q
     }
 }
@@ -236,9 +235,9 @@ impl<const M: usize> Block<M> {
 /// steps compose from the powers Φ^(2^j) by binary expansion, exactly (to
 /// rounding). A few composed blocks are kept, as the grid's intervals
 /// repeat two lengths.
-struct Blocks<const M: usize> {
+pub(crate) struct Blocks<const M: usize> {
     /// The turn per step's bits, identifying the table.
-    key: u64,
+    pub key: u64,
     powers: Vec<Block<M>>,
     kept: Vec<(u64, Block<M>)>,
     slot: usize,
@@ -247,7 +246,7 @@ struct Blocks<const M: usize> {
 const KEPT_BLOCKS: usize = 4;
 
 impl<const M: usize> Blocks<M> {
-    fn new(key: u64, one: Block<M>) -> Blocks<M> {
+    pub fn new(key: u64, one: Block<M>) -> Blocks<M> {
         Blocks {
             key,
             powers: vec![one],
@@ -256,7 +255,7 @@ impl<const M: usize> Blocks<M> {
         }
     }
 
-    fn block(&mut self, m: u64) -> Block<M> {
+    pub fn block(&mut self, m: u64) -> Block<M> {
         if let Some((_, b)) = self.kept.iter().find(|(n, _)| *n == m) {
             return *b;
         }
@@ -298,10 +297,91 @@ fn last_sample(end: f64, dt: f64, steps: u64) -> u64 {
     last
 }
 
-/// The envelope's output: σ at the grid's samples, the y channel advanced
-/// there in one block (it never turns).
-struct Recorder<'a, F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> {
-    grid: Grid,
+/// A covariance carried through a run by [`walk`]: whole stretches of a
+/// constant-rate segment at once, other steps one by one, and read at the
+/// grid's samples.
+pub(crate) trait Propagation {
+    /// `m` ≥ 1 steps from platform angle θ0, each turning it by `d` (rad).
+    fn steady(&mut self, theta0: f64, d: f64, m: u64);
+    /// One step turning the platform from θ0 to θ1 (rad).
+    fn step(&mut self, theta0: f64, theta1: f64);
+    /// Grid point j is sample k, at platform angle θ (called once per grid
+    /// point, in order; a sample may hold several when points > steps + 1).
+    fn record(&mut self, j: usize, k: u64, theta: f64);
+}
+
+/// Walks a run's samples segment by segment, not sample by sample: through
+/// a constant-rate segment (fixed, continuous, a dwell, a cruise) in
+/// `steady` stretches that end at grid points or at the segment's last
+/// sample; accelerating segments and the steps that straddle a segment
+/// boundary (by the exact turn across it) one `step` at a time. Grid point
+/// j is sample ⌊j·steps/(points − 1)⌋, as `sinks::Grid` takes them.
+pub(crate) fn walk(plan: &Plan, points: usize, p: &mut impl Propagation) {
+    let dt = plan.dt;
+    let grid_k = |j: usize| (j as u128 * plan.steps as u128 / (points as u128 - 1)) as u64;
+    let mut j = 0usize;
+    // Records every grid point at sample k; the next grid point's sample.
+    let mut record = |p: &mut dyn FnMut(usize, u64), k: u64| {
+        while j < points && grid_k(j) == k {
+            p(j, k);
+            j += 1;
+        }
+        if j < points {
+            grid_k(j)
+        } else {
+            u64::MAX
+        }
+    };
+    let mut angles = Angles::new(&plan.profile, dt);
+    let mut k = 0u64;
+    let theta0 = angles.theta_at(0.0);
+    let mut next = record(&mut |j, k| p.record(j, k, theta0), 0);
+    while k < plan.steps {
+        let seg = angles.seg;
+        // The last sample in this segment (samples at t_k = k·Δt as the
+        // simulator counts them), and at most the last one.
+        let last = last_sample(angles.seg_end(), dt, plan.steps).max(k);
+        if seg.acceleration == 0.0 {
+            while k < last {
+                let stop = last.min(next);
+                p.steady(angles.theta_at(k as f64 * dt), seg.rate * dt, stop - k);
+                k = stop;
+                let theta = angles.theta_at(k as f64 * dt);
+                next = record(&mut |j, k| p.record(j, k, theta), k);
+            }
+        } else {
+            while k < last {
+                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+                let theta = angles.theta_at(t1);
+                p.step(angles.theta_at(t0), theta);
+                k += 1;
+                // (The next grid sample matters from the next segment on,
+                // which the boundary step below finds.)
+                record(&mut |j, k| p.record(j, k, theta), k);
+            }
+        }
+        if k == plan.steps {
+            break;
+        }
+        // The step out of the segment, by the exact turn across the boundary.
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+        let theta0 = angles.theta_at(t0);
+        angles.seek(t1);
+        let theta = angles.theta_at(t1);
+        p.step(theta0, theta);
+        k += 1;
+        next = record(&mut |j, k| p.record(j, k, theta), k);
+    }
+}
+
+/// The open-loop envelope's state: the (x, z) channel in the platform frame
+/// of the current sample, its blocks per turn, and the y channel, advanced
+/// to each grid sample in one block (it never turns).
+struct OpenLoop<'a, F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> {
+    xz: Channel<2>,
+    horizontal: Drive<2>,
+    tables: Vec<Blocks<8>>,
+    dt: f64,
     out: Vec<[f64; 6]>,
     y: SMatrix<f64, 4, 4>,
     y_at: u64,
@@ -309,31 +389,50 @@ struct Recorder<'a, F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> {
     rot: &'a F,
 }
 
-impl<F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> Recorder<'_, F> {
-    /// Records sample k if it is a grid point (θ its platform angle).
-    fn record(&mut self, k: u64, theta: f64, xz: &Channel<2>) {
-        if self.grid.next_k != k {
-            return;
-        }
+/// The turn by Δθ (R(θ)ᵀ·R(θ + Δθ), whatever Δφ).
+fn turn(d: f64) -> SMatrix<f64, 2, 2> {
+    let (s, c) = d.sin_cos();
+    SMatrix::<f64, 2, 2>::new(c, -s, s, c)
+}
+
+impl<F: Fn((f64, f64)) -> SMatrix<f64, 2, 2>> Propagation for OpenLoop<'_, F> {
+    fn steady(&mut self, _: f64, d: f64, m: u64) {
+        let key = d.to_bits();
+        let table = match self.tables.iter().position(|t| t.key == key) {
+            Some(i) => i,
+            None => {
+                let one = Block::step(&turn(d), &self.horizontal, self.dt);
+                self.tables.push(Blocks::new(key, one));
+                self.tables.len() - 1
+            }
+        };
+        let p = self.tables[table].block(m).apply(&self.xz.to_dense::<8>());
+        self.xz = Channel::from_dense(&p);
+    }
+
+    fn step(&mut self, theta0: f64, theta1: f64) {
+        self.xz
+            .advance(&turn(theta1 - theta0), &self.horizontal, self.dt);
+    }
+
+    fn record(&mut self, _: usize, k: u64, theta: f64) {
         if k > self.y_at {
             self.y = self.y_blocks.block(k - self.y_at).apply(&self.y);
             self.y_at = k;
         }
         let r = (self.rot)(cis(theta));
-        let (vv, ss) = (r * xz.vv * r.transpose(), r * xz.ss * r.transpose());
-        let before = self.grid.values.len();
-        self.grid
-            .sample(k, 0.0, &Vector3::zeros(), &Vector3::zeros());
-        for _ in before..self.grid.values.len() {
-            self.out.push([
-                vv[(0, 0)].sqrt(),
-                self.y[(0, 0)].sqrt(),
-                vv[(1, 1)].sqrt(),
-                ss[(0, 0)].sqrt(),
-                self.y[(1, 1)].sqrt(),
-                ss[(1, 1)].sqrt(),
-            ]);
-        }
+        let (vv, ss) = (
+            r * self.xz.vv * r.transpose(),
+            r * self.xz.ss * r.transpose(),
+        );
+        self.out.push([
+            vv[(0, 0)].sqrt(),
+            self.y[(0, 0)].sqrt(),
+            vv[(1, 1)].sqrt(),
+            ss[(0, 0)].sqrt(),
+            self.y[(1, 1)].sqrt(),
+            ss[(1, 1)].sqrt(),
+        ]);
     }
 }
 
@@ -369,7 +468,6 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
             white: pick1(c.white),
         },
     );
-    let mut xz = Channel::new(pick2(n.bias_instability));
     let (sp, cp) = scn.angle_error.sin_cos();
     // Platform → instrument on (x, z) at θ: C(θ)ᵀ·C(Δφ)ᵀ.
     let rot = |(c, s): (f64, f64)| {
@@ -380,14 +478,11 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
             c * cp - s * sp,
         )
     };
-    // The turn by Δθ (R(θ)ᵀ·R(θ + Δθ), whatever Δφ).
-    let turn = |d: f64| {
-        let (s, c) = d.sin_cos();
-        SMatrix::<f64, 2, 2>::new(c, -s, s, c)
-    };
-
-    let mut rec = Recorder {
-        grid: Grid::new(plan.steps, points),
+    let mut state = OpenLoop {
+        xz: Channel::new(pick2(n.bias_instability)),
+        horizontal,
+        tables: Vec::new(),
+        dt,
         out: Vec::with_capacity(points),
         y: Channel::new(pick1(n.bias_instability)).to_dense::<4>(),
         y_at: 0,
@@ -397,57 +492,6 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
         ),
         rot: &rot,
     };
-    // Walked segment by segment, not sample by sample.
-    let mut walk = Angles::new(&plan.profile, dt);
-    let mut tables: Vec<Blocks<8>> = Vec::new();
-    let mut k = 0u64;
-    rec.record(0, walk.theta_at(0.0), &xz);
-    while k < plan.steps {
-        let seg = walk.seg;
-        // The last sample in this segment (samples at t_k = k·Δt as the
-        // simulator counts them), and at most the last one.
-        let end = walk.seg_end();
-        let last = last_sample(end, dt, plan.steps).max(k);
-        if seg.acceleration == 0.0 {
-            let d = seg.rate * dt;
-            let key = d.to_bits();
-            let table = match tables.iter().position(|t| t.key == key) {
-                Some(i) => i,
-                None => {
-                    tables.push(Blocks::new(key, Block::step(&turn(d), &horizontal, dt)));
-                    tables.len() - 1
-                }
-            };
-            while k < last {
-                let stop = last.min(rec.grid.next_k);
-                let mut p = xz.to_dense::<8>();
-                p = tables[table].block(stop - k).apply(&p);
-                xz = Channel::from_dense(&p);
-                k = stop;
-                rec.record(k, walk.theta_at(k as f64 * dt), &xz);
-            }
-        } else {
-            while k < last {
-                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-                xz.advance(
-                    &turn(walk.theta_at(t1) - walk.theta_at(t0)),
-                    &horizontal,
-                    dt,
-                );
-                k += 1;
-                rec.record(k, walk.theta_at(t1), &xz);
-            }
-        }
-        if k == plan.steps {
-            break;
-        }
-        // The step out of the segment, by the exact turn across the boundary.
-        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-        let theta0 = walk.theta_at(t0);
-        walk.seek(t1);
-        xz.advance(&turn(walk.theta_at(t1) - theta0), &horizontal, dt);
-        k += 1;
-        rec.record(k, walk.theta_at(t1), &xz);
-    }
-    rec.out
+    walk(plan, points, &mut state);
+    state.out
 }

@@ -67,8 +67,8 @@ pub fn run_split<S: Sink, Q: Sink>(
     let mut dq = harmonics.at(c0, s0);
     let mut d = dq + noise_bias(rot, b);
     let (mut vq, mut sq) = (v, s);
-    sink.sample(0, 0.0, &v, &s);
-    quiet.sample(0, 0.0, &vq, &sq);
+    sink.sample(0, 0.0, &six(&v, &s));
+    quiet.sample(0, 0.0, &six(&vq, &sq));
     let half = 0.5 * dt;
     for k in 1..=plan.steps {
         if k & 0xFFFF == 0 && cancel(k) {
@@ -100,17 +100,23 @@ pub fn run_split<S: Sink, Q: Sink>(
         } else {
             k as f64 * dt
         };
-        sink.sample(k, t, &v, &s);
+        sink.sample(k, t, &six(&v, &s));
         if Q::USED {
             let vq_next = vq + (dq + dq_next) * half;
             sq += (vq + vq_next) * half;
             vq = vq_next;
             dq = dq_next;
-            quiet.sample(k, t, &vq, &sq);
+            quiet.sample(k, t, &six(&vq, &sq));
         }
     }
     Some(Nav {
         velocity: v,
         position: s,
     })
+}
+
+/// V and S as a sink's six components.
+#[inline(always)]
+fn six(v: &Vector3<f64>, s: &Vector3<f64>) -> [f64; 6] {
+    [v.x, v.y, v.z, s.x, s.y, s.z]
 }

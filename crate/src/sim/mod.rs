@@ -204,23 +204,31 @@ impl Simulation {
                 format!("{} runs and {} compared schemes × {samples:e} samples; allowed: at most {MAX_TOTAL_SAMPLES:e} in all", self.runs, self.compare.len()),
             ));
         }
-        if self.runs > 1 && self.runs * self.points * 6 > MAX_STORED {
-            return Err(Error::field(
-                "simulation.points",
-                format!(
-                    "{} runs × {} points keep {} values; allowed: at most {MAX_STORED}",
-                    self.runs,
-                    self.points,
-                    self.runs * self.points * 6
-                ),
-            ));
-        }
+        self.check_stored(6)?;
         let steps = samples as u64;
         Ok(Plan {
             profile,
             steps,
             dt: s.duration / steps as f64,
         })
+    }
+
+    /// Checks that a Monte Carlo's kept values, `width` a grid point (the
+    /// open-loop model's 6, the INS model's 7), fit in `MAX_STORED`.
+    pub fn check_stored(&self, width: u64) -> Result<(), Error> {
+        let kept = (self.runs as u64)
+            .saturating_mul(self.points as u64)
+            .saturating_mul(width);
+        if self.runs > 1 && kept > MAX_STORED as u64 {
+            return Err(Error::field(
+                "simulation.points",
+                format!(
+                    "{} runs × {} points keep {kept} values; allowed: at most {MAX_STORED}",
+                    self.runs, self.points
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Checks that runs `first..first + count` are some of this

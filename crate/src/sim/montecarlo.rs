@@ -234,35 +234,43 @@ pub fn summarise(scn: &Scenario, sim: &Simulation, plan: &Plan, runs: Runs) -> S
     st
 }
 
-/// The decimated path moved at each of its times by `offset(j, c)`, a
-/// slowly varying quantity known at the grid times `t` (≥ 2 of them;
-/// component c: V x, y, z, S x, y, z), interpolated linearly in between.
+/// A decimated curve moved at each of its times by `offset(j)`, a slowly
+/// varying quantity known at the grid times `t` (≥ 2 of them), interpolated
+/// linearly in between.
+pub(crate) fn shifted(path: &Curve, t: &[f64], offset: &dyn Fn(usize) -> f64) -> Curve {
+    let v = path
+        .t
+        .iter()
+        .zip(&path.v)
+        .map(|(&x, &v)| {
+            // The grid bucket holding x (grid times ascend from 0 to T).
+            let j = t.partition_point(|&g| g <= x).clamp(1, t.len() - 1) - 1;
+            let span = t[j + 1] - t[j];
+            let f = if span > 0.0 {
+                ((x - t[j]) / span).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            v + offset(j) + f * (offset(j + 1) - offset(j))
+        })
+        .collect();
+    Curve {
+        t: path.t.clone(),
+        v,
+    }
+}
+
+/// The decimated path, component c (V x, y, z, S x, y, z) moved by
+/// `offset(j, c)` as [`shifted`] moves one curve.
 pub(crate) fn along(
     path: &Decimated,
     t: &[f64],
     offset: &dyn Fn(usize, usize) -> f64,
 ) -> Decimated {
-    let curve = |c: usize, p: &Curve| {
-        let v =
-            p.t.iter()
-                .zip(&p.v)
-                .map(|(&x, &v)| {
-                    // The grid bucket holding x (grid times ascend from 0 to T).
-                    let j = t.partition_point(|&g| g <= x).clamp(1, t.len() - 1) - 1;
-                    let span = t[j + 1] - t[j];
-                    let f = if span > 0.0 {
-                        ((x - t[j]) / span).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    v + offset(j, c) + f * (offset(j + 1, c) - offset(j, c))
-                })
-                .collect();
-        Curve { t: p.t.clone(), v }
-    };
+    let curve = |c: usize| shifted(path.component(c), t, &|j| offset(j, c));
     Decimated {
-        velocity: std::array::from_fn(|a| curve(a, &path.velocity[a])),
-        position: std::array::from_fn(|a| curve(3 + a, &path.position[a])),
+        velocity: std::array::from_fn(curve),
+        position: std::array::from_fn(|a| curve(3 + a)),
     }
 }
 
@@ -283,6 +291,51 @@ fn decimated_stats(st: &Stats, det: &[[f64; 6]], path: &Decimated) -> DecimatedS
     }
 }
 
+/// Per grid point and component: the runs' mean, σ and 5 / 95 % quantiles.
+pub(crate) struct Columns<const W: usize> {
+    pub mean: Vec<[f64; W]>,
+    pub std: Vec<[f64; W]>,
+    pub p05: Vec<[f64; W]>,
+    pub p95: Vec<[f64; W]>,
+}
+
+/// [`Columns`] of `values` (run-major, then grid point, then W components)
+/// for `runs` runs: [`mean_std`] and [`quantile`] of each column.
+pub(crate) fn columns<const W: usize>(values: &[f64], runs: usize, points: usize) -> Columns<W> {
+    let mut out = Columns {
+        mean: vec![[0.0; W]; points],
+        std: vec![[0.0; W]; points],
+        p05: vec![[0.0; W]; points],
+        p95: vec![[0.0; W]; points],
+    };
+    let mut column = Vec::with_capacity(runs);
+    for j in 0..points {
+        for c in 0..W {
+            column.clear();
+            column.extend((0..runs).map(|r| values[(r * points + j) * W + c]));
+            let (m, sd) = mean_std(&column);
+            column.sort_by(|a, b| a.total_cmp(b));
+            out.mean[j][c] = m;
+            out.std[j][c] = sd;
+            out.p05[j][c] = quantile(&column, 0.05);
+            out.p95[j][c] = quantile(&column, 0.95);
+        }
+    }
+    out
+}
+
+/// The mean and σ per component of each run's final values ([`mean_std`]).
+pub(crate) fn final_spread<const W: usize>(finals: &[[f64; W]]) -> ([f64; W], [f64; W]) {
+    let mut column = Vec::with_capacity(finals.len());
+    let (mut mean, mut std) = ([0.0; W], [0.0; W]);
+    for c in 0..W {
+        column.clear();
+        column.extend(finals.iter().map(|f| f[c]));
+        (mean[c], std[c]) = mean_std(&column);
+    }
+    (mean, std)
+}
+
 /// Mean (shifted by the first run, so that runs that agree have exactly
 /// their value and no spread), sample standard deviation and the 5 / 95 % quantiles (linear
 /// interpolation between order statistics) per grid point and component;
@@ -294,63 +347,26 @@ pub fn statistics(
     points: usize,
     envelope: &[[f64; 6]],
 ) -> Stats {
-    let runs = finals.len();
-    let (mut mean, mut std, mut p05, mut p95) = (
-        vec![[0.0; 6]; points],
-        vec![[0.0; 6]; points],
-        vec![[0.0; 6]; points],
-        vec![[0.0; 6]; points],
-    );
-    let mut column = Vec::with_capacity(runs);
-    for j in 0..points {
-        for c in 0..6 {
-            column.clear();
-            column.extend((0..runs).map(|r| values[(r * points + j) * 6 + c]));
-            let (m, sd) = mean_std(&column);
-            column.sort_by(|a, b| a.total_cmp(b));
-            mean[j][c] = m;
-            std[j][c] = sd;
-            p05[j][c] = quantile(&column, 0.05);
-            p95[j][c] = quantile(&column, 0.95);
-        }
-    }
-    let spread = |f: fn(&Nav) -> nalgebra::Vector3<f64>| {
-        let x0 = f(&finals[0]);
-        let m = x0
-            + finals
-                .iter()
-                .map(|n| f(n) - x0)
-                .sum::<nalgebra::Vector3<f64>>()
-                / runs as f64;
-        let v = if runs > 1 {
-            finals
-                .iter()
-                .map(|n| (f(n) - m).map(|x| x * x))
-                .sum::<nalgebra::Vector3<f64>>()
-                / (runs - 1) as f64
-        } else {
-            nalgebra::Vector3::zeros()
-        };
-        (m, v.map(f64::sqrt))
+    let cols = columns::<6>(values, finals.len(), points);
+    let flat: Vec<[f64; 6]> = finals
+        .iter()
+        .map(|n| std::array::from_fn(|c| n.component(c)))
+        .collect();
+    let (m, sd) = final_spread(&flat);
+    let nav = |x: [f64; 6]| Nav {
+        velocity: Vector3::new(x[0], x[1], x[2]),
+        position: Vector3::new(x[3], x[4], x[5]),
     };
-    let (vm, vs) = spread(|n| n.velocity);
-    let (sm, ss) = spread(|n| n.position);
     Stats {
         t,
-        mean: Series::from_rows(&mean),
-        std: Series::from_rows(&std),
-        p05: Series::from_rows(&p05),
-        p95: Series::from_rows(&p95),
+        mean: Series::from_rows(&cols.mean),
+        std: Series::from_rows(&cols.std),
+        p05: Series::from_rows(&cols.p05),
+        p95: Series::from_rows(&cols.p95),
         envelope: Series::from_rows(envelope),
         r#final: Spread {
-            mean: Nav {
-                velocity: vm,
-                position: sm,
-            },
-            std: Nav {
-                velocity: vs,
-                position: ss,
-            },
+            mean: nav(m),
+            std: nav(sd),
         },
         distribution: finals,
         curves: DecimatedStats::default(),

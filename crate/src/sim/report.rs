@@ -7,11 +7,10 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::envelope::envelope;
-use super::inertial::InsSingle;
 use super::integrator::{run, run_split};
 use super::montecarlo::{along, grid_times, mean_std, quantile, runs, summarise, Band, Stats};
 use super::scheme::Scheme;
-use super::sinks::{Curve, Decimated, Decimator, Discard};
+use super::sinks::{Decimated, Decimator, Discard};
 use super::{Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::ins::Ins;
@@ -314,9 +313,9 @@ fn with_simulation(value: serde_json::Value) -> Result<(Scenario, Simulation), E
 
 /// A simulation document that may hold `ins` (the INS model): the
 /// scenario, its simulation and the INS inputs. With `ins` the sampled
-/// run is the INS model's, with the accelerometers' and gyros' noise; its
-/// Monte Carlo and scheme comparison are not built yet, and asking for
-/// them is refused, not ignored.
+/// run or Monte Carlo is the INS model's, with the accelerometers' and
+/// gyros' noise; an axis tilt and the scheme comparison are not built for
+/// it yet, and asking for them is refused, not ignored.
 pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
     let mut value: serde_json::Value = crate::error::parse_json(text)?;
     let raw = value.as_object_mut().and_then(|m| m.remove("ins"));
@@ -331,17 +330,10 @@ pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>),
             path,
             format!(
                 "{what} is not available with the INS model yet; allowed: {}",
-                match path {
-                    "simulation.runs" => "1 (one sampled run)",
-                    "simulation.noise" => "no noise (all 0)",
-                    _ => "none",
-                }
+                "none"
             ),
         ))
     };
-    if sim.runs != 1 {
-        return refuse("simulation.runs", "a Monte Carlo");
-    }
     if !sim.compare.is_empty() {
         return refuse("simulation.compare", "a scheme comparison");
     }
@@ -349,43 +341,6 @@ pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>),
         return refuse("simulation.tilt", "an axis tilt");
     }
     Ok((scenario, sim, Some(ins)))
-}
-
-/// The INS model's sampled run as CSV: the header block, then
-/// `quantity,axis,t (s),value,unit` rows (attitude N, E, D in rad,
-/// velocity N, E in m/s, position N, E in m).
-pub fn ins_csv(run: &InsSingle, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
-    use std::fmt::Write;
-    #[derive(Serialize)]
-    struct Input<'a> {
-        #[serde(flatten)]
-        scenario: &'a Scenario,
-        ins: &'a Ins,
-        simulation: &'a Simulation,
-    }
-    let mut text = crate::export::header(
-        "simulate, the INS model sampled",
-        &Input {
-            scenario: scn,
-            ins,
-            simulation: sim,
-        },
-    );
-    text.push_str("quantity,axis,t (s),value,unit\n");
-    let c = &run.curves;
-    let groups: [(&str, &str, &[Curve], &[&str]); 3] = [
-        ("attitude", "rad", &c.attitude, &["north", "east", "down"]),
-        ("velocity", "m/s", &c.velocity, &["north", "east"]),
-        ("position", "m", &c.position, &["north", "east"]),
-    ];
-    for (q, unit, curves, axes) in groups {
-        for (curve, a) in curves.iter().zip(axes) {
-            for (t, v) in curve.t.iter().zip(&curve.v) {
-                let _ = writeln!(text, "{q},{a},{t},{v},{unit}");
-            }
-        }
-    }
-    text
 }
 
 /// CSV of what `scn` and `sim` gave: the header block, then one run as

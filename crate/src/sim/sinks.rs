@@ -1,16 +1,17 @@
 //! Where a run's samples go: min/max decimation for plotting, values on an
 //! evenly spaced grid of samples for Monte Carlo statistics, both, or
-//! nowhere. Times in s, V in m/s, S in m.
+//! nowhere. A sample is W numbers: the open-loop run's six (V x, y, z,
+//! S x, y, z; the default), the INS run's seven (attitude N, E, D,
+//! velocity N, E, position N, E). Times in s, values in SI.
 
-use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// Per-sample output: t, V, S.
-pub trait Sink {
+/// Per-sample output: sample index k, time t, the W components.
+pub trait Sink<const W: usize = 6> {
     /// False for a sink that ignores its samples: a run skips what would
     /// only feed it.
     const USED: bool = true;
-    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>);
+    fn sample(&mut self, k: u64, t: f64, x: &[f64; W]);
 }
 
 /// A curve as drawn: times (s) and values (SI).
@@ -91,21 +92,20 @@ impl MinMax {
     }
 }
 
-/// Min/max decimation of a run's six components into buckets of samples.
-pub struct Decimator {
+/// Min/max decimation of a run's W components into buckets of samples.
+pub struct Decimator<const W: usize = 6> {
     steps: u64,
     buckets: u64,
     current: u64,
     /// The first sample of the next bucket.
     next_start: u64,
-    /// Per component: V x, y, z, S x, y, z.
-    acc: [MinMax; 6],
-    out: [Curve; 6],
+    acc: [MinMax; W],
+    out: [Curve; W],
 }
 
-impl Decimator {
-    /// At most `points` points a curve: the start (0, 0) and two per bucket.
-    pub fn new(steps: u64, points: usize) -> Decimator {
+impl<const W: usize> Decimator<W> {
+    /// At most `points` points a curve: the start (sample 0) and two per bucket.
+    pub fn new(steps: u64, points: usize) -> Decimator<W> {
         let buckets = (((points.max(3) - 1) / 2) as u64).min(steps.max(1));
         let start = || Curve {
             t: vec![0.0],
@@ -116,7 +116,7 @@ impl Decimator {
             buckets,
             current: 0,
             next_start: 0,
-            acc: [MinMax::EMPTY; 6],
+            acc: [MinMax::EMPTY; W],
             out: std::array::from_fn(|_| start()),
         };
         d.next_start = d.bucket_start(1);
@@ -134,18 +134,16 @@ impl Decimator {
         }
     }
 
-    /// The curves start at these values (V x, y, z, S x, y, z) instead of
-    /// 0: a run from non-zero initial errors.
-    pub fn starting_at(mut self, first: [f64; 6]) -> Decimator {
-        for (curve, v) in self.out.iter_mut().zip(first) {
-            curve.v[0] = v;
-        }
-        self
-    }
-
-    pub fn finish(mut self) -> Decimated {
+    /// The W curves, in component order.
+    pub fn curves(mut self) -> [Curve; W] {
         self.flush();
-        let [vx, vy, vz, sx, sy, sz] = self.out;
+        self.out
+    }
+}
+
+impl Decimator {
+    pub fn finish(self) -> Decimated {
+        let [vx, vy, vz, sx, sy, sz] = self.curves();
         Decimated {
             velocity: [vx, vy, vz],
             position: [sx, sy, sz],
@@ -153,37 +151,41 @@ impl Decimator {
     }
 }
 
-impl Sink for Decimator {
+impl<const W: usize> Sink<W> for Decimator<W> {
     #[inline(always)]
-    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
+    fn sample(&mut self, k: u64, t: f64, x: &[f64; W]) {
         if k == 0 {
-            return; // V(0) = S(0) = 0 is the curves' first point already
+            // The curves' first point (0 at t = 0 until a run says otherwise:
+            // the initial errors).
+            for (curve, &x) in self.out.iter_mut().zip(x) {
+                curve.v[0] = x;
+            }
+            return;
         }
         if k >= self.next_start {
             self.flush();
             self.current += 1;
             self.next_start = self.bucket_start(self.current + 1);
         }
-        let vals = [v.x, v.y, v.z, s.x, s.y, s.z];
-        for (acc, x) in self.acc.iter_mut().zip(vals) {
+        for (acc, &x) in self.acc.iter_mut().zip(x) {
             acc.add(t, x);
         }
     }
 }
 
 /// Values at `points` evenly spaced sample indices (including 0 and n).
-pub struct Grid {
+pub struct Grid<const W: usize = 6> {
     steps: u64,
     points: usize,
     next: usize,
     /// The sample index of grid point `next`.
     pub(crate) next_k: u64,
     pub t: Vec<f64>,
-    pub values: Vec<[f64; 6]>,
+    pub values: Vec<[f64; W]>,
 }
 
-impl Grid {
-    pub fn new(steps: u64, points: usize) -> Grid {
+impl<const W: usize> Grid<W> {
+    pub fn new(steps: u64, points: usize) -> Grid<W> {
         Grid {
             steps,
             points,
@@ -199,12 +201,12 @@ impl Grid {
     }
 }
 
-impl Sink for Grid {
+impl<const W: usize> Sink<W> for Grid<W> {
     #[inline(always)]
-    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
+    fn sample(&mut self, k: u64, t: f64, x: &[f64; W]) {
         while self.next < self.points && self.next_k == k {
             self.t.push(t);
-            self.values.push([v.x, v.y, v.z, s.x, s.y, s.z]);
+            self.values.push(*x);
             self.next += 1;
             self.next_k = if self.next < self.points {
                 self.index(self.next)
@@ -216,20 +218,20 @@ impl Sink for Grid {
 }
 
 /// Two sinks fed the same samples.
-pub struct Both<'a, A: Sink, B: Sink>(pub &'a mut A, pub &'a mut B);
+pub struct Both<'a, A, B>(pub &'a mut A, pub &'a mut B);
 
-impl<A: Sink, B: Sink> Sink for Both<'_, A, B> {
+impl<const W: usize, A: Sink<W>, B: Sink<W>> Sink<W> for Both<'_, A, B> {
     #[inline(always)]
-    fn sample(&mut self, k: u64, t: f64, v: &Vector3<f64>, s: &Vector3<f64>) {
-        self.0.sample(k, t, v, s);
-        self.1.sample(k, t, v, s);
+    fn sample(&mut self, k: u64, t: f64, x: &[f64; W]) {
+        self.0.sample(k, t, x);
+        self.1.sample(k, t, x);
     }
 }
 
 /// A sink that does nothing (for benchmarks and final values only).
 pub struct Discard;
 
-impl Sink for Discard {
+impl<const W: usize> Sink<W> for Discard {
     const USED: bool = false;
-    fn sample(&mut self, _: u64, _: f64, _: &Vector3<f64>, _: &Vector3<f64>) {}
+    fn sample(&mut self, _: u64, _: f64, _: &[f64; W]) {}
 }

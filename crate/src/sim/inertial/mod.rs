@@ -1,0 +1,348 @@
+//! Sampled runs of the INS model (docs/ins.md §3, §7) under any rotation
+//! scheme: the platform's angle θ_k and rate ω_k at each sample come from
+//! the scheme's profile (as for the open-loop run), the instrument errors
+//! are rotated to the navigation frame there, and the 7-state error
+//! x = (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N, δr_E) advances by
+//! [`Sampled::step`](crate::model::ins::Sampled): the exact transition of
+//! the Schuler and Earth-rate dynamics, the trapezoidal rule on the
+//! forcing — second order in Δt. It starts from the initial errors or the
+//! alignment `ins.initial` gives, for the scheme's platform held at its
+//! first angle (static) or turning at the scheme's first rate (rotating).
+//!
+//! Noise: the accelerometers' (as the open-loop run's, the same stream for
+//! a seed) and the gyros' (`noise.gyro`: angle random walk, Gauss–Markov
+//! bias, rate random walk; a stream of its own, so adding gyro noise
+//! leaves the accelerometers' draws as they were), per platform axis,
+//! rotated to the navigation frame at each sample's measured angle. A
+//! bias is forcing, taken at both ends of a step like the rest; a white
+//! term is the step's increment (δv, δθ), added to the state at its end.
+//! The alignment sees the sensor's fixed errors, not its noise.
+//!
+//! The model is linear: a run is its noiseless path plus its noise's
+//! response from zero, which is how the Monte Carlo ([`runs`]) shares the
+//! noiseless path among its runs, and how [`envelope`] propagates the
+//! noise's covariance. Units: SI (rad, m/s, m).
+
+pub mod envelope;
+pub mod report;
+pub mod runs;
+
+use serde::{Deserialize, Serialize};
+
+use nalgebra::Vector3;
+
+use super::angles::Angles;
+use super::montecarlo::{grid_times, shifted};
+use super::noise::{self, Normals, Processes};
+use super::sinks::{Curve, Decimator, Discard, Sink};
+use super::{Control, OnProgress, Plan, Simulation};
+use crate::error::Error;
+use crate::model::ins::{Dynamics, Ins, InsSeries, NavForcing, Sampled, State, STATE};
+use crate::model::rotation::{Integrand, UPRIGHT};
+use crate::scenario::{Model, Scenario};
+
+/// The gyros' stream seed from a run's seed: a SplitMix64 output of it
+/// under a constant of its own, so that it never meets an accelerometer
+/// stream (`run_seed` steps seeds by the golden ratio's bits).
+pub fn gyro_seed(seed: u64) -> u64 {
+    let mut z = seed ^ 0xD1B5_4A32_D192_ED03;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The errors at one time: attitude (N, E, D), velocity (N, E), position (N, E).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct InsFinal {
+    pub attitude: [f64; 3],
+    pub velocity: [f64; 2],
+    pub position: [f64; 2],
+}
+
+impl InsFinal {
+    pub fn of(x: &State) -> InsFinal {
+        InsFinal::from_array(&(*x).into())
+    }
+
+    pub fn from_array(x: &[f64; STATE]) -> InsFinal {
+        InsFinal {
+            attitude: [x[0], x[1], x[2]],
+            velocity: [x[3], x[4]],
+            position: [x[5], x[6]],
+        }
+    }
+
+    /// The seven numbers in state order.
+    pub fn to_array(&self) -> [f64; STATE] {
+        let (a, v, p) = (self.attitude, self.velocity, self.position);
+        [a[0], a[1], a[2], v[0], v[1], p[0], p[1]]
+    }
+
+    /// ‖(δr_N, δr_E)‖ (m).
+    pub fn horizontal_position(&self) -> f64 {
+        self.position[0].hypot(self.position[1])
+    }
+}
+
+/// Each error over the run, min/max decimated (see `sinks`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct InsCurves {
+    pub attitude: [Curve; 3],
+    pub velocity: [Curve; 2],
+    pub position: [Curve; 2],
+}
+
+impl InsCurves {
+    pub fn from_array(c: [Curve; STATE]) -> InsCurves {
+        let [a0, a1, a2, v0, v1, p0, p1] = c;
+        InsCurves {
+            attitude: [a0, a1, a2],
+            velocity: [v0, v1],
+            position: [p0, p1],
+        }
+    }
+
+    /// Component c in state order.
+    pub fn component(&self, c: usize) -> &Curve {
+        match c {
+            0..=2 => &self.attitude[c],
+            3 | 4 => &self.velocity[c - 3],
+            _ => &self.position[c - 5],
+        }
+    }
+}
+
+/// The noiseless path ∓ 1σ of the noise, as curves.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct InsBand {
+    pub low: InsCurves,
+    pub high: InsCurves,
+}
+
+/// One sampled INS run: the errors at T and their curves; with noise, the
+/// noise's analytic 1σ at `envelope_t` and the band it makes about the
+/// noiseless path (where the run should stay about two thirds of the time).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct InsSingle {
+    pub r#final: InsFinal,
+    pub curves: InsCurves,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub envelope_t: Vec<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub envelope: Option<InsSeries>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band: Option<InsBand>,
+}
+
+/// What every run of one INS simulation shares: the dynamics, their
+/// sampled form, the frames and the plan.
+pub struct Setup<'a> {
+    pub scenario: Scenario,
+    pub dynamics: Dynamics,
+    pub model: Sampled,
+    frames: Integrand,
+    pub sim: &'a Simulation,
+    pub plan: &'a Plan,
+}
+
+impl<'a> Setup<'a> {
+    pub fn new(scn: &Scenario, ins: &Ins, sim: &'a Simulation, plan: &'a Plan) -> Setup<'a> {
+        let full = Scenario {
+            model: Model::Complete,
+            ..scn.clone()
+        };
+        let dynamics = Dynamics::new(scn, ins);
+        Setup {
+            model: dynamics.sampled(&full, plan.dt),
+            frames: Integrand::new(&full, UPRIGHT),
+            scenario: scn.clone(),
+            dynamics,
+            sim,
+            plan,
+        }
+    }
+
+    /// The navigation-frame forcing of platform-frame accelerometer and
+    /// gyro vectors at the measured angle `rot`.
+    #[inline(always)]
+    fn to_nav(&self, rot: (f64, f64), a: [f64; 3], g: [f64; 3]) -> NavForcing {
+        self.dynamics.to_navigation(
+            &self.frames.to_instrument(rot, Vector3::from(a)),
+            &self.frames.to_instrument(rot, Vector3::from(g)),
+        )
+    }
+
+    /// The initial state of the noiseless path.
+    fn initial(&self, angles: &Angles) -> State {
+        let mut probe = angles.clone();
+        let first = probe.next();
+        self.dynamics
+            .initial_at(&self.scenario, probe.rate_last(), first.1.atan2(first.0))
+    }
+
+    /// Integrates one run into `sink` (from its first sample at t = 0):
+    /// with `deterministic`, the fixed errors from the initial state; with
+    /// `noisy`, the noise of the streams `seed` starts (accelerometers) and
+    /// [`gyro_seed`] of it (gyros). Both: the whole run; noise alone: its
+    /// response from zero. Returns x(T), or `None` when `cancel` (polled
+    /// every 2^16 samples) says stop.
+    pub fn run<S: Sink<STATE>>(
+        &self,
+        seed: u64,
+        deterministic: bool,
+        noisy: bool,
+        sink: &mut S,
+        cancel: &mut dyn FnMut(u64) -> bool,
+    ) -> Option<State> {
+        let (sim, plan, model) = (self.sim, self.plan, &self.model);
+        let mut angles = Angles::new(&plan.profile, plan.dt);
+        let mut acc_rng = noise::rng(seed);
+        let mut acc = Processes::new(&sim.noise, plan.dt, &mut acc_rng);
+        let mut acc_normals = Normals::new(acc.slots(), &mut acc_rng);
+        let mut gyro_rng = noise::rng(gyro_seed(seed));
+        let mut gyro = Processes::new(&sim.noise.gyro.as_processes(), plan.dt, &mut gyro_rng);
+        let mut gyro_normals = Normals::new(gyro.slots(), &mut gyro_rng);
+        let noisy =
+            noisy && (acc.has_bias() || acc.has_white() || gyro.has_bias() || gyro.has_white());
+        let x0 = if deterministic {
+            self.initial(&angles)
+        } else {
+            State::zeros()
+        };
+        let first = angles.next();
+        let mut rot = self.frames.measured(first.0, first.1);
+        // b = B·u at a sample: the fixed errors' forcing at (θ, ω), the
+        // noise's bias at the measured angle, either or both.
+        let input = |cs: (f64, f64), rate: f64, bias: &NavForcing| {
+            if deterministic {
+                model.input(cs, rate, bias)
+            } else {
+                model.scaled_forcing(bias)
+            }
+        };
+        let bias0 = if noisy {
+            self.to_nav(rot, acc.bias(), gyro.bias())
+        } else {
+            NavForcing::zeros()
+        };
+        let mut y = model.scaled(&x0);
+        let mut b = input(first, angles.rate_last(), &bias0);
+        sink.sample(0, 0.0, &x0.into());
+        for k in 1..=plan.steps {
+            if k & 0xFFFF == 0 && cancel(k) {
+                return None;
+            }
+            let cs = angles.next();
+            let (b_next, jump) = if noisy {
+                let (wa, ba) = acc.step(acc_normals.take());
+                let (wg, bg) = gyro.step(gyro_normals.take());
+                let white = model.scaled_forcing(&self.to_nav(rot, wa, wg));
+                rot = self.frames.measured(cs.0, cs.1);
+                (
+                    input(cs, angles.rate_last(), &self.to_nav(rot, ba, bg)),
+                    white,
+                )
+            } else {
+                (
+                    input(cs, angles.rate_last(), &NavForcing::zeros()),
+                    State::zeros(),
+                )
+            };
+            y = model.step(&y, &b, &b_next) + jump;
+            b = b_next;
+            if S::USED {
+                let t = if k == plan.steps {
+                    self.scenario.duration
+                } else {
+                    k as f64 * plan.dt
+                };
+                sink.sample(k, t, &model.unscaled(&y).into());
+            }
+        }
+        Some(model.unscaled(&y))
+    }
+
+    /// Whether the simulation has any noise (accelerometers' or gyros').
+    pub fn noisy(&self) -> bool {
+        !self.sim.noise.is_zero() || !self.sim.noise.gyro.is_zero()
+    }
+}
+
+/// Runs the INS model sampled at `plan`'s steps, noise and all, with
+/// `sim.seed`; `cancel` is polled every 2^16 samples. `points` bounds each
+/// curve's points. (The curves alone; [`single`] adds the band.)
+pub fn run(
+    scn: &Scenario,
+    ins: &Ins,
+    sim: &Simulation,
+    plan: &Plan,
+    cancel: &mut dyn FnMut(u64) -> bool,
+) -> Option<InsSingle> {
+    let setup = Setup::new(scn, ins, sim, plan);
+    let mut dec = Decimator::<STATE>::new(plan.steps, sim.points);
+    let x = setup.run(sim.seed, true, true, &mut dec, cancel)?;
+    Some(InsSingle {
+        r#final: InsFinal::of(&x),
+        curves: InsCurves::from_array(dec.curves()),
+        envelope_t: vec![],
+        envelope: None,
+        band: None,
+    })
+}
+
+/// One run for the report: [`run`], and with noise the noiseless path
+/// (a second pass) and the envelope's band about it.
+pub fn single(
+    scn: &Scenario,
+    ins: &Ins,
+    sim: &Simulation,
+    plan: &Plan,
+    progress: OnProgress,
+) -> Result<InsSingle, Error> {
+    let setup = Setup::new(scn, ins, sim, plan);
+    let noisy = setup.noisy();
+    let steps = plan.steps as f64;
+    let total = if noisy { 2.0 * steps } else { steps };
+    let mut dec = Decimator::<STATE>::new(plan.steps, sim.points);
+    let x = setup
+        .run(sim.seed, true, true, &mut dec, &mut |k| {
+            progress(k as f64, total) == Control::Cancel
+        })
+        .ok_or(Error::Cancelled)?;
+    let mut one = InsSingle {
+        r#final: InsFinal::of(&x),
+        curves: InsCurves::from_array(dec.curves()),
+        envelope_t: vec![],
+        envelope: None,
+        band: None,
+    };
+    if noisy {
+        let mut path = Decimator::<STATE>::new(plan.steps, sim.points);
+        setup
+            .run(sim.seed, true, false, &mut path, &mut |k| {
+                progress(steps + k as f64, total) == Control::Cancel
+            })
+            .ok_or(Error::Cancelled)?;
+        let path = path.curves();
+        let n = sim.points.min(1000);
+        let t = grid_times(plan, n, scn.duration);
+        let sigma = envelope::envelope(&setup, n);
+        let band = |sign: f64| {
+            InsCurves::from_array(std::array::from_fn(|c| {
+                shifted(&path[c], &t, &|j| sign * sigma[j][c])
+            }))
+        };
+        one.band = Some(InsBand {
+            low: band(-1.0),
+            high: band(1.0),
+        });
+        one.envelope = Some(InsSeries::from_rows(&sigma));
+        one.envelope_t = t;
+    }
+    Ok(one)
+}
+
+/// x(T) of one run with `seed` (final values only, for the comparison).
+pub fn final_of(setup: &Setup, seed: u64, cancel: &mut dyn FnMut(u64) -> bool) -> Option<State> {
+    setup.run(seed, true, true, &mut Discard, cancel)
+}

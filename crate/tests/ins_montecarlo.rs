@@ -1,0 +1,341 @@
+//! The INS model's Monte Carlo against covariance propagation: the runs'
+//! σ of every error at T within 5 % of the analytic envelope (1000 runs;
+//! the estimate's own relative error is ~2.2 % at 1σ) for the gyros' angle
+//! random walk, Gauss–Markov bias and rate random walk and for the
+//! accelerometers' noise with them, on a fixed and a turning platform; and
+//! the noiseless Monte Carlo is the single run, its mean the path.
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use rotmod::model::ins::{self, Ins};
+use rotmod::sim::inertial::report::{simulate, InsOutput};
+use rotmod::sim::inertial::runs::InsStats;
+use rotmod::sim::noise::Noise;
+use rotmod::sim::scheme::Scheme;
+use rotmod::sim::Control;
+use rotmod::Scenario;
+use serde_json::json;
+
+fn mission() -> (Scenario, Ins) {
+    let doc = json!({
+        "bias": [1e-3, 0, 5e-4], "duration": 1200, "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "heading": 0.4, "gyro": {"bias": [1e-7, 2e-7, 1e-7]}}
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    (s, i.unwrap())
+}
+
+fn monte_carlo(noise: Noise, rotation: Scheme, runs: usize) -> InsStats {
+    let (s, i) = mission();
+    let mut sim = common::settings(10.0, rotation);
+    sim.noise = noise;
+    sim.runs = runs;
+    sim.points = 20;
+    sim.seed = 11;
+    match simulate(&s, &i, &sim, &mut |_, _| Control::Continue)
+        .unwrap()
+        .result
+    {
+        InsOutput::MonteCarlo(st) => *st,
+        InsOutput::Single(_) => panic!("runs > 1 is a Monte Carlo"),
+    }
+}
+
+const NAMES: [&str; 7] = ["φN", "φE", "φD", "vN", "vE", "rN", "rE"];
+
+#[test]
+fn monte_carlo_spread_of_the_ins_errors_matches_covariance_propagation() {
+    let gyro = |f: &dyn Fn(&mut Noise)| {
+        let mut n = Noise::default();
+        f(&mut n);
+        n
+    };
+    let cases = [
+        ("angle random walk", gyro(&|n| n.gyro.arw = [3e-5; 3])),
+        (
+            "Gauss–Markov gyro bias",
+            gyro(&|n| {
+                n.gyro.bias_instability = [5e-6; 3];
+                n.gyro.correlation_time = [200.0; 3];
+            }),
+        ),
+        (
+            "rate random walk",
+            gyro(&|n| n.gyro.rate_random_walk = [2e-7; 3]),
+        ),
+        (
+            "accelerometers and gyros",
+            gyro(&|n| {
+                n.vrw = [1e-3; 3];
+                n.bias_instability = [2e-4; 3];
+                n.correlation_time = [100.0; 3];
+                n.bias_random_walk = [1e-6; 3];
+                n.gyro.arw = [1e-5; 3];
+            }),
+        ),
+    ];
+    for (name, noise) in cases {
+        for rotation in [
+            Scheme::Fixed,
+            Scheme::Continuous {
+                rate: 0.63,
+                acceleration: None,
+            },
+        ] {
+            let st = monte_carlo(noise, rotation.clone(), 1000);
+            let last = st.t.len() - 1;
+            for (c, name_c) in NAMES.iter().enumerate() {
+                let (mc, env) = (st.std.column(c)[last], st.envelope.column(c)[last]);
+                assert!(env > 0.0 && env.is_finite(), "{name}: envelope {env}");
+                let ratio = mc / env;
+                assert!(
+                    (ratio - 1.0).abs() <= 0.05,
+                    "{name} {rotation:?} {}: MC {mc} vs envelope {env}",
+                    name_c
+                );
+                // The final spread is the grid's last point.
+                let f = st.r#final.std.to_array()[c];
+                assert!(
+                    (f - mc).abs() <= 1e-12 * mc.abs(),
+                    "{}: {f} vs {mc}",
+                    name_c
+                );
+            }
+            assert_eq!(st.distribution.len(), 1000);
+        }
+    }
+}
+
+/// Without noise every run is the noiseless path: no spread, an envelope
+/// of zeros, and the mean is the single run's.
+#[test]
+fn a_noiseless_monte_carlo_is_the_single_run() {
+    let rotation = Scheme::Continuous {
+        rate: 0.63,
+        acceleration: None,
+    };
+    let st = monte_carlo(Noise::default(), rotation.clone(), 3);
+    let (s, i) = mission();
+    let sim = common::settings(10.0, rotation);
+    let one = match simulate(&s, &i, &sim, &mut |_, _| Control::Continue)
+        .unwrap()
+        .result
+    {
+        InsOutput::Single(one) => *one,
+        InsOutput::MonteCarlo(_) => panic!("one run"),
+    };
+    let (mean, single) = (st.r#final.mean.to_array(), one.r#final.to_array());
+    for (c, name_c) in NAMES.iter().enumerate() {
+        assert!(
+            (mean[c] - single[c]).abs() <= 1e-12 * single[c].abs().max(1e-300),
+            "{}: {} vs {}",
+            name_c,
+            mean[c],
+            single[c]
+        );
+        assert_eq!(st.std.column(c)[st.t.len() - 1], 0.0);
+        assert_eq!(st.envelope.column(c)[st.t.len() - 1], 0.0);
+    }
+    assert!(one.band.is_none() && one.envelope.is_none());
+}
+
+/// One noisy run carries its band: the noiseless path ∓ the envelope, and
+/// the run's errors at T lie in a few σ of the path.
+#[test]
+fn a_noisy_single_run_has_its_band() {
+    let (s, i) = mission();
+    let mut sim = common::settings(10.0, Scheme::Fixed);
+    sim.noise.gyro.arw = [3e-5; 3];
+    let InsOutput::Single(one) = simulate(&s, &i, &sim, &mut |_, _| Control::Continue)
+        .unwrap()
+        .result
+    else {
+        panic!("one run")
+    };
+    let band = one.band.as_ref().unwrap();
+    let env = one.envelope.as_ref().unwrap();
+    let last = one.envelope_t.len() - 1;
+    for (c, name_c) in NAMES.iter().enumerate() {
+        let (lo, hi) = (band.low.component(c), band.high.component(c));
+        let n = lo.v.len() - 1;
+        let mid = 0.5 * (lo.v[n] + hi.v[n]);
+        let half = 0.5 * (hi.v[n] - lo.v[n]);
+        assert!(
+            (half - env.column(c)[last]).abs() <= 1e-9 * half,
+            "{}",
+            name_c
+        );
+        let x = one.r#final.to_array()[c];
+        assert!(
+            (x - mid).abs() <= 5.0 * half,
+            "{}: {x} vs {mid} ± {half}",
+            name_c
+        );
+    }
+}
+
+/// The envelope's propagation (instrument frame, whole grid intervals at a
+/// time through constant-rate segments when x and z are alike) against
+/// the plain dense one: the 19-state system (scaled error, Gauss–Markov and
+/// random-walk biases of the six sensors) with the biases in the platform
+/// frame, `P ← A·P·Aᵀ + G·Gᵀ` at every sample, A and G built from the
+/// sample's turn. Schemes cover each path: fixed, constant rates, ramps,
+/// reversals and indexing; noise with x and z alike and unlike.
+#[test]
+fn ins_envelope_equals_the_dense_covariance_propagation() {
+    use nalgebra::{Matrix3, SMatrix, Vector3};
+    use rotmod::sim::inertial::{envelope::envelope, Setup};
+    use rotmod::sim::montecarlo::grid_times;
+    use std::f64::consts::PI;
+    type M19 = SMatrix<f64, 19, 19>;
+    let alike = Noise {
+        vrw: [1e-3, 2e-3, 1e-3],
+        bias_instability: [5e-4, 2e-4, 5e-4],
+        correlation_time: [30.0, 300.0, 30.0],
+        bias_random_walk: [1e-5, 3e-5, 1e-5],
+        gyro: rotmod::sim::noise::GyroNoise {
+            arw: [1e-5, 3e-5, 1e-5],
+            bias_instability: [2e-6, 1e-6, 2e-6],
+            correlation_time: [100.0, 50.0, 100.0],
+            rate_random_walk: [1e-7, 2e-7, 1e-7],
+        },
+    };
+    let mut unlike = alike;
+    unlike.vrw[2] = 5e-4;
+    unlike.correlation_time[2] = 3.0;
+    unlike.gyro.arw[0] = 2e-5;
+    unlike.gyro.bias_instability[2] = 4e-6;
+    unlike.gyro.rate_random_walk[0] = 3e-7;
+    let schemes = [
+        Scheme::Fixed,
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: Some(0.2),
+        },
+        Scheme::Reversing {
+            rate: 1.1,
+            turns: 2.0,
+            acceleration: Some(0.5),
+        },
+        Scheme::Indexed {
+            angles: vec![0.0, PI, 0.5 * PI, 1.5 * PI],
+            dwell: 7.0,
+            transition: Some(3.0),
+            acceleration: None,
+        },
+    ];
+    let (mut s, i) = mission();
+    s.duration = 120.0;
+    s.angle_error = 0.3;
+    for noise in [alike, unlike] {
+        for rotation in schemes.clone() {
+            let mut sim = common::settings(10.0, rotation.clone());
+            sim.noise = noise;
+            sim.points = 13;
+            let plan = sim.plan(&s).unwrap();
+            let setup = Setup::new(&s, &i, &sim, &plan);
+            let got = envelope(&setup, sim.points);
+            let (h, dt) = (0.5 * plan.dt, plan.dt);
+            // The sensors' per-step coefficients, accelerometers then gyros.
+            let (ca, cg) = (
+                rotmod::sim::noise::Coefficients::new(&noise, dt),
+                rotmod::sim::noise::Coefficients::new(&noise.gyro.as_processes(), dt),
+            );
+            let six = |a: [f64; 3], g: [f64; 3]| {
+                let mut m = SMatrix::<f64, 6, 6>::zeros();
+                for j in 0..3 {
+                    m[(j, j)] = a[j];
+                    m[(3 + j, 3 + j)] = g[j];
+                }
+                m
+            };
+            let decay = six(ca.decay, cg.decay);
+            let drive = six(ca.drive, cg.drive);
+            let walk = six(ca.walk, cg.walk);
+            let white = six(ca.white, cg.white);
+            // Platform → instrument at θ + Δφ, on both triads.
+            let rot = |(c, sn): (f64, f64)| {
+                let th = sn.atan2(c) + s.angle_error;
+                let (sn, c) = th.sin_cos();
+                let r = Matrix3::new(c, 0.0, -sn, 0.0, 1.0, 0.0, sn, 0.0, c);
+                let mut m = SMatrix::<f64, 6, 6>::zeros();
+                m.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+                m.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+                m
+            };
+            // K: scaled forcing of instrument (accelerometer, gyro) vectors.
+            let mut k = SMatrix::<f64, 7, 6>::zeros();
+            for c in 0..6 {
+                let mut v = [Vector3::zeros(), Vector3::zeros()];
+                v[c / 3][c % 3] = 1.0;
+                k.set_column(
+                    c,
+                    &setup
+                        .model
+                        .scaled_forcing(&setup.dynamics.to_navigation(&v[0], &v[1])),
+                );
+            }
+            let phi = *setup.model.transition();
+            let angles =
+                rotmod::sim::angles::platform_angles(&plan.profile, dt, plan.steps as usize + 1);
+            let mut p = M19::zeros();
+            for j in 0..3 {
+                p[(7 + j, 7 + j)] = if ca.drive[j] > 0.0 {
+                    noise.bias_instability[j].powi(2)
+                } else {
+                    0.0
+                };
+                p[(10 + j, 10 + j)] = if cg.drive[j] > 0.0 {
+                    noise.gyro.bias_instability[j].powi(2)
+                } else {
+                    0.0
+                };
+            }
+            let scale = setup
+                .model
+                .unscaled(&rotmod::model::ins::State::repeat(1.0));
+            let sigma =
+                |p: &M19| -> [f64; 7] { std::array::from_fn(|j| p[(j, j)].sqrt() * scale[j]) };
+            let mut want = vec![sigma(&p)];
+            for step in 0..plan.steps as usize {
+                let (r0, r1) = (rot(angles[step]), rot(angles[step + 1]));
+                let mut a = M19::identity();
+                a.fixed_view_mut::<7, 7>(0, 0).copy_from(&phi);
+                a.fixed_view_mut::<7, 6>(0, 7)
+                    .copy_from(&((phi * k * r0 + k * r1 * decay) * h));
+                a.fixed_view_mut::<7, 6>(0, 13)
+                    .copy_from(&((phi * k * r0 + k * r1) * h));
+                a.fixed_view_mut::<6, 6>(7, 7).copy_from(&decay);
+                let mut g = SMatrix::<f64, 19, 18>::zeros();
+                g.fixed_view_mut::<7, 6>(0, 0)
+                    .copy_from(&(k * r1 * drive * h));
+                g.fixed_view_mut::<7, 6>(0, 6)
+                    .copy_from(&(k * r1 * walk * h));
+                g.fixed_view_mut::<7, 6>(0, 12).copy_from(&(k * r0 * white));
+                g.fixed_view_mut::<6, 6>(7, 0).copy_from(&drive);
+                g.fixed_view_mut::<6, 6>(13, 6).copy_from(&walk);
+                p = a * p * a.transpose() + g * g.transpose();
+                want.push(sigma(&p));
+            }
+            let times = grid_times(&plan, sim.points, s.duration);
+            assert_eq!(got.len(), times.len());
+            for (row, t) in got.iter().zip(&times) {
+                let w = &want[(t / dt).round() as usize];
+                for j in 0..7 {
+                    assert!(
+                        (row[j] - w[j]).abs() <= 1e-9 * w[j].max(1e-300),
+                        "{rotation:?} t={t} {}: {} vs {}",
+                        NAMES[j],
+                        row[j],
+                        w[j]
+                    );
+                }
+            }
+        }
+    }
+}
