@@ -589,29 +589,56 @@ fn simulate_with_ins_is_the_ins_model_sampled() {
     let mut mc = doc.clone();
     mc["simulation"]["runs"] = 20.into();
     mc["simulation"]["sample_rate"] = 10.into();
-    mc["simulation"]["noise"] = serde_json::json!({"vrw": [1e-3, 1e-3, 1e-3], "gyro": {"arw": [1e-5, 1e-5, 1e-5]}});
+    mc["simulation"]["noise"] =
+        serde_json::json!({"vrw": [1e-3, 1e-3, 1e-3], "gyro": {"arw": [1e-5, 1e-5, 1e-5]}});
     let text = mc.to_string();
     let a: Value = serde_json::from_slice(&stdout_of(&["simulate"], &text)).unwrap();
-    assert_eq!(stdout_of(&["simulate"], &text), stdout_of(&["simulate"], &text));
+    assert_eq!(
+        stdout_of(&["simulate"], &text),
+        stdout_of(&["simulate"], &text)
+    );
     for (q, n) in [("attitude", 3), ("velocity", 2), ("position", 2)] {
         for k in 0..n {
             let (m, sd) = (&a["final"]["mean"][q][k], &a["final"]["std"][q][k]);
-            assert!(m.is_f64() && sd.as_f64().unwrap() > 0.0, "{q}[{k}]: {m} ± {sd}");
+            assert!(
+                m.is_f64() && sd.as_f64().unwrap() > 0.0,
+                "{q}[{k}]: {m} ± {sd}"
+            );
             let env = a["envelope"][q][k].as_array().unwrap();
-            assert!(env.last().unwrap().as_f64().unwrap() > 0.0, "{q}[{k}] envelope");
+            assert!(
+                env.last().unwrap().as_f64().unwrap() > 0.0,
+                "{q}[{k}] envelope"
+            );
         }
     }
     assert_eq!(a["distribution"].as_array().unwrap().len(), 20);
     let csv = String::from_utf8(stdout_of(&["simulate", "--format", "csv"], &text)).unwrap();
     assert!(table(&csv).starts_with("t (s),attitude north mean (rad),attitude north std (rad),"));
+    // The scheme comparison on the INS model: position and heading per scheme.
     let mut compare = doc.clone();
+    compare["simulation"]["sample_rate"] = 10.into();
     compare["simulation"]["compare"] = serde_json::json!([{"kind": "fixed"}]);
+    let text = compare.to_string();
+    let v: Value = serde_json::from_slice(&stdout_of(&["simulate"], &text)).unwrap();
+    let rows = v["comparison"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for r in rows {
+        assert!(r["horizontal"]["position"].as_f64().unwrap() > 0.0);
+        assert!(r["heading"].is_f64());
+    }
+    assert_eq!(v["final"], rows[0]["final"], "the scheme's row is its run");
+    let csv = String::from_utf8(stdout_of(&["simulate", "--format", "csv"], &text)).unwrap();
+    assert!(
+        csv.contains("\nscheme,velocity horizontal (m/s),position horizontal (m),heading (rad)\n")
+    );
+    let mut tilt = doc.clone();
+    tilt["simulation"]["tilt"] = serde_json::json!([1e-3, 0]);
     rotmod()
         .arg("simulate")
-        .write_stdin(compare.to_string())
+        .write_stdin(tilt.to_string())
         .assert()
         .code(2)
         .stderr(predicate::str::starts_with(
-            "rotmod: simulation.compare: a scheme comparison is not available with the INS model yet; allowed: none",
+            "rotmod: simulation.tilt: an axis tilt is not available with the INS model yet; allowed: none",
         ));
 }

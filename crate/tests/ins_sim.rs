@@ -199,3 +199,81 @@ fn gyro_angle_random_walk_spreads_the_heading_as_its_density() {
     // Without gyro noise the heading moves only through the couplings.
     assert!(a.attitude[2].abs() < 0.1 * (arw * arw * s.duration).sqrt());
 }
+
+/// The scheme comparison on the INS model: per scheme the horizontal
+/// norms and the heading at T, each scheme's own sampled run's (to the
+/// bit); with a rotation-axis scale factor continuous rotation's heading
+/// is s·ω·T and reversing and four-position indexing stay below 1 % of it;
+/// with noise and runs each row carries its runs' spread.
+#[test]
+fn the_comparison_reports_position_and_heading_per_scheme() {
+    use rotmod::sim::inertial::report::compare;
+    use rotmod::sim::Control;
+    let doc = json!({
+        "bias": [1e-3, 0, 1e-3], "omega": 0.63, "duration": 3600,
+        "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"scale_factor": [0, 1e-3, 0]}}
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    let i = i.unwrap();
+    let pi = std::f64::consts::PI;
+    let schemes = [
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
+        Scheme::Reversing {
+            rate: 0.63,
+            turns: 1.0,
+            acceleration: None,
+        },
+        Scheme::Indexed {
+            angles: vec![0.0, pi, 2.0 * pi, pi],
+            dwell: 30.0,
+            transition: Some(4.0),
+            acceleration: None,
+        },
+        Scheme::Fixed,
+    ];
+    let mut sim = common::settings(20.0, schemes[0].clone());
+    sim.compare = schemes[1..].to_vec();
+    let rows = compare(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    assert_eq!(rows.len(), 4);
+    for (row, scheme) in rows.iter().zip(&schemes) {
+        let one = sampled(&s, &i, scheme.clone(), 20.0).r#final;
+        assert_eq!(row.r#final, one, "{scheme:?}");
+        assert_eq!(row.heading, one.attitude[2]);
+        assert_eq!(
+            row.horizontal.position,
+            one.position[0].hypot(one.position[1])
+        );
+        assert!(row.spread.is_none());
+    }
+    let drift = 1e-3 * 0.63 * 3600.0;
+    assert!(
+        (rows[0].heading.abs() / drift - 1.0).abs() < 0.1,
+        "{}",
+        rows[0].heading
+    );
+    for r in &rows[1..3] {
+        assert!(
+            r.heading.abs() < 0.01 * drift,
+            "{:?}: {}",
+            r.rotation,
+            r.heading
+        );
+    }
+    // Runs with noise: the runs' mean and spread per scheme.
+    sim.runs = 40;
+    sim.sample_rate = 5.0;
+    sim.noise.gyro.arw = [1e-5; 3];
+    let rows = compare(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    for r in &rows {
+        let (sp, h) = (r.spread.as_ref().unwrap(), r.heading_spread.unwrap());
+        assert_eq!(sp.runs, 40);
+        assert_eq!(r.horizontal, sp.mean);
+        assert_eq!(r.heading, h.mean);
+        assert!(h.std > 0.0 && h.p05 < h.mean && h.mean < h.p95);
+    }
+    assert!((rows[0].heading.abs() / drift - 1.0).abs() < 0.1);
+}

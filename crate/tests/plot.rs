@@ -307,13 +307,12 @@ mod bar_charts {
 }
 
 mod line_charts {
-    use rotmod::chart::lines::{lines_svg, Line, LinesChart};
-    use rotmod::Quantity;
+    use rotmod::chart::lines::{lines_svg, Line, LinesChart, Measure};
 
     fn chart(v: Vec<f64>, log: bool) -> LinesChart {
         LinesChart {
             title: "S".into(),
-            quantity: Quantity::Position,
+            quantity: Measure::Position,
             duration: 100.0,
             lines: vec![Line {
                 label: "path".into(),
@@ -605,18 +604,19 @@ mod named_charts {
             }],
         };
         let rows = report::compare(&s, &sim, &mut |_, _| Control::Continue).unwrap();
+        let bars: Vec<schemes::SchemeBar> = rows.iter().map(Into::into).collect();
         let opts = schemes::SchemesOptions {
             labels: vec!["yours".into(), "continuous".into()],
             budget: None,
             scale: 1.0,
         };
-        let c = schemes::spec(&rows, &opts);
+        let c = schemes::spec(&bars, &opts);
         assert_eq!(
             c.values,
             [rows[0].horizontal.position, rows[1].horizontal.position]
         );
         assert!(c.values[0] > 100.0 * c.values[1], "fixed ≫ rotating");
-        assert!(schemes::svg(&rows, &opts, 600, 300)
+        assert!(schemes::svg(&bars, &opts, 600, 300)
             .unwrap()
             .contains("Position error at T by scheme"));
         assert!(c.ranges.is_empty(), "one run each: no whiskers");
@@ -631,17 +631,18 @@ mod named_charts {
             ..sim
         };
         let rows = report::compare(&s, &mc, &mut |_, _| Control::Continue).unwrap();
+        let bars: Vec<schemes::SchemeBar> = rows.iter().map(Into::into).collect();
         let opts = schemes::SchemesOptions {
             budget: Some(1e4),
             ..opts
         };
-        let c = schemes::spec(&rows, &opts);
+        let c = schemes::spec(&bars, &opts);
         for (k, r) in rows.iter().enumerate() {
             let sp = r.spread.as_ref().unwrap();
             assert_eq!(c.values[k], sp.mean.position);
             assert_eq!(c.ranges[k], [sp.p05.position, sp.p95.position]);
         }
-        let out = schemes::svg(&rows, &opts, 600, 300).unwrap();
+        let out = schemes::svg(&bars, &opts, 600, 300).unwrap();
         for text in ["5 % to 95 % of runs", "budget", "mean of the runs"] {
             assert!(out.contains(text), "{text}");
         }
@@ -779,6 +780,133 @@ mod ins_charts {
         assert!(out.contains(&format!("|φD| ({unit})")), "log axis label");
         assert!(out.contains("INS heading error"));
         assert!(out.contains("t (min)"));
+    }
+
+    /// The INS simulation chart: the runs (Monte Carlo area, mean and
+    /// envelope, or a sample path and its band) as the library gave them,
+    /// beside the exact response at the scheme's rate and the fixed
+    /// platform's (the INS chart's lines); the heading in an angle unit.
+    #[test]
+    fn the_ins_simulation_chart_draws_runs_beside_the_exact_response() {
+        use rotmod::chart::ins_simulation::{spec as sim_spec, svg as sim_svg};
+        use rotmod::chart::ins_simulation::{InsSimulated, InsSimulationOptions};
+        use rotmod::chart::lines::Measure;
+        use rotmod::sim::inertial::report::{simulate, InsOutput};
+        use rotmod::sim::scheme::Scheme;
+        use rotmod::sim::Control;
+        let (s, i) = table2_at_50_degrees(1e-6);
+        let mut sim = rotmod::sim::Simulation {
+            sample_rate: 5.0,
+            rotation: Scheme::Continuous {
+                rate: 0.63,
+                acceleration: None,
+            },
+            noise: Default::default(),
+            tilt: [0.0; 2],
+            seed: 1,
+            runs: 10,
+            points: 50,
+            compare: vec![],
+        };
+        sim.noise.gyro.arw = [1e-5; 3];
+        let out = simulate(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+        let InsOutput::MonteCarlo(st) = &out.result else {
+            panic!("10 runs")
+        };
+        let drawn: InsSimulated =
+            serde_json::from_value(json!({ "stats": serde_json::to_value(st).unwrap() })).unwrap();
+        let opts = InsSimulationOptions {
+            shown: Shown::Position,
+            axis: 1,
+            log: false,
+            beside: true,
+            scale: 1.0,
+            window: None,
+        };
+        let whole = Window::whole(s.duration);
+        let c = sim_spec(&s, &i, &sim, &drawn, &opts, whole, 400).unwrap();
+        assert_eq!(c.title, "INS position error, 10 runs");
+        assert_eq!(c.quantity, Measure::Position);
+        let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "exact, east",
+                "fixed platform, exact, east",
+                "5 % to 95 % of runs",
+                "Monte Carlo mean east",
+                "mean ± 1σ (analytic, by covariance propagation)",
+                ""
+            ]
+        );
+        let exact = spec(
+            &s,
+            &i,
+            &InsChartOptions {
+                shown: Shown::Position,
+                log: false,
+                scale: 1.0,
+                window: None,
+            },
+            &whole,
+            400,
+        );
+        // The INS chart's lines: fixed north, east, rotating north, east.
+        assert_eq!(c.lines[0].v, exact.lines[3].v);
+        assert_eq!(c.lines[1].v, exact.lines[1].v);
+        assert_eq!(c.lines[2].v, st.curves.p05.position[1].v);
+        assert_eq!(c.lines[2].hi.as_ref(), Some(&st.curves.p95.position[1].v));
+        assert_eq!(c.lines[3].v, st.curves.mean.position[1].v);
+        // The mean at T is the exact response there, to the sampling and
+        // the noise (4σ/√runs).
+        let (m, e) = (
+            c.lines[3].v.last().unwrap(),
+            exact.lines[3].v.last().unwrap(),
+        );
+        let sigma = st.envelope.position[1].last().unwrap();
+        assert!(
+            (m - e).abs() < 4.0 * sigma / 10f64.sqrt() + 0.01 * e.abs(),
+            "{m} vs {e} (σ {sigma})"
+        );
+        // One run and the heading.
+        sim.runs = 1;
+        let out = simulate(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+        let InsOutput::Single(one) = &out.result else {
+            panic!("one run")
+        };
+        let drawn: InsSimulated =
+            serde_json::from_value(json!({ "single": serde_json::to_value(one).unwrap() }))
+                .unwrap();
+        let heading = InsSimulationOptions {
+            shown: Shown::Heading,
+            beside: false,
+            ..opts
+        };
+        let c = sim_spec(&s, &i, &sim, &drawn, &heading, whole, 400).unwrap();
+        assert_eq!(c.title, "INS heading error, one sample path");
+        assert_eq!(c.quantity, Measure::Attitude);
+        let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "exact, heading",
+                "sample path heading",
+                "±1σ (analytic, about the noiseless path)",
+                ""
+            ]
+        );
+        assert_eq!(c.lines[1].v, one.curves.attitude[2].v);
+        let svg = sim_svg(&s, &i, &sim, &drawn, &heading, 800, 400).unwrap();
+        assert!(
+            svg.contains("INS heading error") && svg.contains("φ ("),
+            "{}",
+            &svg[..200]
+        );
+        let bad = InsSimulationOptions { axis: 2, ..opts };
+        assert!(sim_spec(&s, &i, &sim, &drawn, &bad, whole, 400)
+            .unwrap_err()
+            .to_string()
+            .starts_with("chart.axis: 2 is out of range"));
     }
 }
 

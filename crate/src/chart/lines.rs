@@ -6,7 +6,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::axes::position_unit;
+use super::axes::{angle_unit, position_unit};
 use super::frame::{render_time, Frame, Labels, Look, Styled};
 use super::window::Window;
 use super::{check_scale, to_svg};
@@ -35,12 +35,31 @@ pub struct Line {
     pub extremes: bool,
 }
 
+/// What a chart's values are, for its y axis's unit: velocity (m/s),
+/// position (m or km) or attitude (rad, drawn in arcsec, arcmin or °).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Measure {
+    Velocity,
+    Position,
+    Attitude,
+}
+
+impl From<Quantity> for Measure {
+    fn from(q: Quantity) -> Measure {
+        match q {
+            Quantity::Velocity => Measure::Velocity,
+            Quantity::Position => Measure::Position,
+        }
+    }
+}
+
 /// Lines over time on the common frame: what `simulation` draws.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LinesChart {
     pub title: String,
-    pub quantity: Quantity,
+    pub quantity: Measure,
     pub duration: f64,
     pub lines: Vec<Line>,
     /// Magnitudes on a log axis, as the calculator's charts' log scale.
@@ -142,8 +161,15 @@ where
         .filter(|v| v.is_finite())
         .fold(0.0f64, |m, v| m.max(v.abs()));
     let (y_scale, y_label) = match chart.quantity {
-        Quantity::Velocity => (1.0, "V (m/s)"),
-        Quantity::Position => position_unit(peak),
+        Measure::Velocity => (1.0, "V (m/s)".to_string()),
+        Measure::Position => {
+            let (scale, label) = position_unit(peak);
+            (scale, label.to_string())
+        }
+        Measure::Attitude => {
+            let (scale, unit) = angle_unit(peak);
+            (scale, format!("φ ({unit})"))
+        }
     };
     let lines: Vec<Styled> = chart
         .lines
@@ -178,7 +204,7 @@ where
         chart.log,
         &Labels {
             title: &chart.title,
-            y_desc: y_label,
+            y_desc: &y_label,
             scale: chart.scale,
         },
     )

@@ -19,6 +19,7 @@ pub mod calculator;
 pub mod frame;
 pub mod heatmap;
 pub mod ins;
+pub mod ins_simulation;
 pub mod legend;
 pub mod lines;
 pub mod palette;

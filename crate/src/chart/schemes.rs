@@ -10,8 +10,36 @@ use serde::Deserialize;
 use super::bars::{draw_bars, BarsChart};
 use super::to_svg;
 use crate::error::Error;
-use crate::model::nav::Quantity;
-use crate::sim::report::Compared;
+use crate::model::nav::{Horizontal, Quantity};
+use crate::sim::inertial::report::InsCompared;
+use crate::sim::report::{Compared, Spread};
+
+/// What a bar reads of a compared scheme, either model's (`Compared`,
+/// `InsCompared`): its horizontal norms at T and, with runs, their spread.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct SchemeBar {
+    pub horizontal: Horizontal,
+    #[serde(default)]
+    pub spread: Option<Spread>,
+}
+
+impl From<&Compared> for SchemeBar {
+    fn from(r: &Compared) -> SchemeBar {
+        SchemeBar {
+            horizontal: r.horizontal,
+            spread: r.spread.clone(),
+        }
+    }
+}
+
+impl From<&InsCompared> for SchemeBar {
+    fn from(r: &InsCompared) -> SchemeBar {
+        SchemeBar {
+            horizontal: r.horizontal,
+            spread: r.spread.clone(),
+        }
+    }
+}
 
 /// The schemes' names under their bars, in the comparison's order.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -26,7 +54,7 @@ pub struct SchemesOptions {
 }
 
 /// What the chart draws: its lines or bars, title and axes (the tests read it).
-pub fn spec(rows: &[Compared], opts: &SchemesOptions) -> BarsChart {
+pub fn spec(rows: &[SchemeBar], opts: &SchemesOptions) -> BarsChart {
     BarsChart {
         title: if rows.iter().any(|r| r.spread.is_some()) {
             "Position error at T by scheme, mean of the runs".into()
@@ -61,7 +89,7 @@ pub fn spec(rows: &[Compared], opts: &SchemesOptions) -> BarsChart {
 
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    rows: &[Compared],
+    rows: &[SchemeBar],
     opts: &SchemesOptions,
 ) -> Result<(), Error>
 where
@@ -71,7 +99,7 @@ where
 }
 
 pub fn svg(
-    rows: &[Compared],
+    rows: &[SchemeBar],
     opts: &SchemesOptions,
     width: u32,
     height: u32,

@@ -98,6 +98,74 @@ fn area(label: String, color: RGBColor, lo: &Curve, hi: &Curve) -> Line {
     }
 }
 
+/// One component of a run's curves, as the chart draws them.
+pub(crate) enum RunCurves {
+    /// The sample path and, with noise, the noiseless path ∓ 1σ.
+    Single {
+        path: Curve,
+        band: Option<(Curve, Curve)>,
+    },
+    /// Monte Carlo: the 5 and 95 % of runs, their mean, and mean ∓ 1σ.
+    Stats {
+        p05: Curve,
+        p95: Curve,
+        mean: Curve,
+        low: Curve,
+        high: Curve,
+    },
+}
+
+/// Pushes a run's lines onto `out` (`a` names the component in labels,
+/// `color` is the run's); returns what was run, for the title.
+pub(crate) fn run_lines(
+    curves: RunCurves,
+    a: &str,
+    color: RGBColor,
+    runs: usize,
+    out: &mut Vec<Line>,
+) -> String {
+    let light = |label: String, c: &Curve| line(label, palette::ENVELOPE, Look::Light, c);
+    match curves {
+        RunCurves::Single { path, band } => {
+            out.push(line(format!("sample path {a}"), color, Look::Line, &path));
+            if let Some((low, high)) = band {
+                out.push(light(
+                    "±1σ (analytic, about the noiseless path)".to_string(),
+                    &low,
+                ));
+                out.push(light(String::new(), &high));
+            }
+            "one sample path".to_string()
+        }
+        RunCurves::Stats {
+            p05,
+            p95,
+            mean,
+            low,
+            high,
+        } => {
+            out.push(area(
+                "5 % to 95 % of runs".into(),
+                palette::BAND,
+                &p05,
+                &p95,
+            ));
+            out.push(line(
+                format!("Monte Carlo mean {a}"),
+                color,
+                Look::Line,
+                &mean,
+            ));
+            out.push(light(
+                "mean ± 1σ (analytic, by covariance propagation)".to_string(),
+                &low,
+            ));
+            out.push(light(String::new(), &high));
+            format!("{runs} runs")
+        }
+    }
+}
+
 /// The chart's lines (see the module doc).
 fn lines(
     s: &Scenario,
@@ -157,62 +225,23 @@ fn lines(
             ));
         }
     }
-    let rotating = palette::platform(true, axis);
-    let what = match result {
-        Simulated::Single(one) => {
-            out.push(line(
-                format!("sample path {a}"),
-                rotating,
-                Look::Line,
-                &pick(&one.curves),
-            ));
-            if let Some(band) = &one.band {
-                let label = "±1σ (analytic, about the noiseless path)".to_string();
-                out.push(line(
-                    label,
-                    palette::ENVELOPE,
-                    Look::Light,
-                    &pick(&band.low),
-                ));
-                out.push(line(
-                    String::new(),
-                    palette::ENVELOPE,
-                    Look::Light,
-                    &pick(&band.high),
-                ));
-            }
-            "one sample path".to_string()
-        }
+    let curves = match result {
+        Simulated::Single(one) => RunCurves::Single {
+            path: pick(&one.curves),
+            band: one.band.as_ref().map(|b| (pick(&b.low), pick(&b.high))),
+        },
         Simulated::Stats(runs) => {
             let c = &runs.curves;
-            out.push(area(
-                "5 % to 95 % of runs".into(),
-                palette::BAND,
-                &pick(&c.p05),
-                &pick(&c.p95),
-            ));
-            out.push(line(
-                format!("Monte Carlo mean {a}"),
-                rotating,
-                Look::Line,
-                &pick(&c.mean),
-            ));
-            let sigma = "mean ± 1σ (analytic, by covariance propagation)".to_string();
-            out.push(line(
-                sigma,
-                palette::ENVELOPE,
-                Look::Light,
-                &pick(&c.envelope_low),
-            ));
-            out.push(line(
-                String::new(),
-                palette::ENVELOPE,
-                Look::Light,
-                &pick(&c.envelope_high),
-            ));
-            format!("{} runs", sim.runs)
+            RunCurves::Stats {
+                p05: pick(&c.p05),
+                p95: pick(&c.p95),
+                mean: pick(&c.mean),
+                low: pick(&c.envelope_low),
+                high: pick(&c.envelope_high),
+            }
         }
     };
+    let what = run_lines(curves, a, palette::platform(true, axis), sim.runs, &mut out);
     let name = match q {
         Quantity::Velocity => "Velocity",
         Quantity::Position => "Position",
@@ -230,7 +259,7 @@ pub fn spec(
     let (title, lines) = lines(s, sim, result, opts)?;
     Ok(LinesChart {
         title,
-        quantity: opts.quantity,
+        quantity: opts.quantity.into(),
         duration: s.duration,
         lines,
         log: opts.log,

@@ -111,17 +111,25 @@ impl Simulation {
     /// The work `plan` implies (see [`Work`]), for the run and for a
     /// comparison of `rotation` and `compare`.
     pub fn work(&self, plan: &Plan) -> Work {
-        let monte_carlo = |noisy: bool| {
-            if self.runs > 1 && noisy {
+        self.work_of(plan, false)
+    }
+
+    /// [`Simulation::work`] for the navigation model: with `ins`, a noisy
+    /// single run integrates its noiseless path in a second pass.
+    pub fn work_of(&self, plan: &Plan, ins: bool) -> Work {
+        let noisy = !self.noise.is_zero() || !self.noise.gyro.is_zero();
+        let monte_carlo = |runs_noisy: bool| {
+            if self.runs > 1 && runs_noisy {
                 plan.steps.saturating_mul(self.runs as u64 + 1)
+            } else if ins && noisy && self.runs == 1 {
+                plan.steps.saturating_mul(2)
             } else {
                 plan.steps
             }
         };
         Work {
             run: monte_carlo(true),
-            compare: monte_carlo(!self.noise.is_zero())
-                .saturating_mul(self.compare.len() as u64 + 1),
+            compare: monte_carlo(noisy).saturating_mul(self.compare.len() as u64 + 1),
         }
     }
 

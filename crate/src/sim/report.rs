@@ -70,23 +70,45 @@ pub struct Spread {
     pub p95: Horizontal,
 }
 
+/// A sample's mean, σ, 5 % and 95 %.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Stat {
+    pub mean: f64,
+    pub std: f64,
+    pub p05: f64,
+    pub p95: f64,
+}
+
+impl Stat {
+    /// Of `xs` (n ≥ 1): [`mean_std`] and [`quantile`].
+    pub fn of(mut xs: Vec<f64>) -> Stat {
+        let (mean, std) = mean_std(&xs);
+        xs.sort_by(|a, b| a.total_cmp(b));
+        Stat {
+            mean,
+            std,
+            p05: quantile(&xs, 0.05),
+            p95: quantile(&xs, 0.95),
+        }
+    }
+}
+
 impl Spread {
     fn of(finals: &[Nav]) -> Spread {
-        let norms: Vec<Horizontal> = finals.iter().map(Horizontal::of).collect();
-        let stat = |pick: fn(&Horizontal) -> f64| {
-            let mut xs: Vec<f64> = norms.iter().map(pick).collect();
-            let (m, sd) = mean_std(&xs);
-            xs.sort_by(|a, b| a.total_cmp(b));
-            (m, sd, quantile(&xs, 0.05), quantile(&xs, 0.95))
-        };
-        let (v, s) = (stat(|h| h.velocity), stat(|h| h.position));
+        Spread::of_norms(&finals.iter().map(Horizontal::of).collect::<Vec<_>>())
+    }
+
+    /// The spread of each run's horizontal norms.
+    pub fn of_norms(norms: &[Horizontal]) -> Spread {
+        let v = Stat::of(norms.iter().map(|h| h.velocity).collect());
+        let s = Stat::of(norms.iter().map(|h| h.position).collect());
         let h = |velocity, position| Horizontal { velocity, position };
         Spread {
-            runs: finals.len(),
-            mean: h(v.0, s.0),
-            std: h(v.1, s.1),
-            p05: h(v.2, s.2),
-            p95: h(v.3, s.3),
+            runs: norms.len(),
+            mean: h(v.mean, s.mean),
+            std: h(v.std, s.std),
+            p05: h(v.p05, s.p05),
+            p95: h(v.p95, s.p95),
         }
     }
 }
@@ -313,11 +335,17 @@ fn with_simulation(value: serde_json::Value) -> Result<(Scenario, Simulation), E
 
 /// A simulation document that may hold `ins` (the INS model): the
 /// scenario, its simulation and the INS inputs. With `ins` the sampled
-/// run or Monte Carlo is the INS model's, with the accelerometers' and
-/// gyros' noise; an axis tilt and the scheme comparison are not built for
-/// it yet, and asking for them is refused, not ignored.
+/// run, Monte Carlo or scheme comparison is the INS model's, with the
+/// accelerometers' and gyros' noise; an axis tilt is not built for it
+/// yet, and asking for one is refused, not ignored.
 pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
-    let mut value: serde_json::Value = crate::error::parse_json(text)?;
+    from_value_with_ins(crate::error::parse_json(text)?)
+}
+
+/// [`parse_with_ins`] of a document already read as JSON.
+pub fn from_value_with_ins(
+    mut value: serde_json::Value,
+) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
     let raw = value.as_object_mut().and_then(|m| m.remove("ins"));
     let Some(raw) = raw else {
         let (scenario, sim) = from_value(value)?;
@@ -334,9 +362,6 @@ pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>),
             ),
         ))
     };
-    if !sim.compare.is_empty() {
-        return refuse("simulation.compare", "a scheme comparison");
-    }
     if sim.tilt != [0.0; 2] {
         return refuse("simulation.tilt", "an axis tilt");
     }

@@ -114,12 +114,18 @@ fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
     }
 }
 
-/// A scenario with its `simulation`, checked, and the plan it makes.
-fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan), JsError> {
+/// A scenario with its `simulation`, checked, and the plan it makes; with
+/// `ins`, the INS settings (the INS model's simulation), its kept values
+/// checked at its width.
+fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Option<Ins>), JsError> {
     let v = json_value(value, "the input must be a plain object")?;
-    let (s, sim) = crate::sim::report::from_value(v).map_err(js_error)?;
+    let (s, sim, ins) = crate::sim::report::from_value_with_ins(v).map_err(js_error)?;
     let plan = sim.plan(&s).map_err(js_error)?;
-    Ok((s, sim, plan))
+    if ins.is_some() {
+        sim.check_stored(crate::model::ins::STATE as u64)
+            .map_err(js_error)?;
+    }
+    Ok((s, sim, plan, ins))
 }
 
 /// A scenario with its `requirement`.
@@ -385,24 +391,30 @@ pub fn scheme_presets(omega: f64) -> Result<JsValue, JsError> {
 /// they would be: the page's time estimate before it starts.
 #[wasm_bindgen(js_name = simulationWork)]
 pub fn simulation_work(input: JsValue) -> Result<JsValue, JsError> {
-    let (_, sim, plan) = simulation_input(&input)?;
-    to_js(&sim.work(&plan))
+    let (_, sim, plan, ins) = simulation_input(&input)?;
+    to_js(&sim.work_of(&plan, ins.is_some()))
 }
 
-/// `simulateOne(input, progress)`: one run, decimated (the CLI's JSON for runs = 1).
-/// Meant for a Web Worker; cancel by terminating the worker.
+/// `simulateOne(input, progress)`: one run, decimated (the CLI's JSON for
+/// runs = 1, the INS model's with `ins`). Meant for a Web Worker; cancel
+/// by terminating the worker.
 #[wasm_bindgen(js_name = simulateOne)]
 pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
-    let (s, sim, plan) = simulation_input(&input)?;
-    let one =
-        crate::sim::report::single(&s, &sim, &plan, &mut reporter(&progress)).map_err(js_error)?;
-    to_js(&one)
+    let (s, sim, plan, ins) = simulation_input(&input)?;
+    let mut report = reporter(&progress);
+    match ins {
+        Some(i) => to_js(
+            &crate::sim::inertial::single(&s, &i, &sim, &plan, &mut report).map_err(js_error)?,
+        ),
+        None => to_js(&crate::sim::report::single(&s, &sim, &plan, &mut report).map_err(js_error)?),
+    }
 }
 
 /// `simulateRuns(input, first, count, progress)`: Monte Carlo runs
 /// first..first+count on the output grid: `{values, finals}` as
-/// Float64Arrays (`montecarlo::Runs`' layout: run-major × points × 6, and
-/// count × 6: V then S).
+/// Float64Arrays, run-major × points × W and count × W: W = 6 (V then S,
+/// x y z each, `montecarlo::Runs`) or with `ins` 7 (the INS state:
+/// attitude N E D, velocity N E, position N E).
 #[wasm_bindgen(js_name = simulateRuns)]
 pub fn simulate_runs(
     input: JsValue,
@@ -410,7 +422,7 @@ pub fn simulate_runs(
     count: f64,
     progress: js_sys::Function,
 ) -> Result<Object, JsError> {
-    let (s, sim, plan) = simulation_input(&input)?;
+    let (s, sim, plan, ins) = simulation_input(&input)?;
     let whole = |name: &str, v: f64| {
         if v.is_finite() && v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
             Ok(v as u64)
@@ -423,22 +435,26 @@ pub fn simulate_runs(
     };
     let (first, count) = (whole("first", first)?, whole("count", count)?);
     sim.check_share(first, count).map_err(js_error)?;
-    let runs = crate::sim::montecarlo::runs(
-        &s,
-        &sim,
-        &plan,
-        first as usize,
-        count as usize,
-        &mut reporter(&progress),
-    )
-    .map_err(js_error)?;
+    let (first, count) = (first as usize, count as usize);
+    let mut report = reporter(&progress);
+    let (values, finals) = match ins {
+        Some(i) => {
+            let setup = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
+            let runs = crate::sim::inertial::runs::runs(&setup, first, count, &mut report)
+                .map_err(js_error)?;
+            let finals = runs.flat_finals();
+            (runs.values, finals)
+        }
+        None => {
+            let runs = crate::sim::montecarlo::runs(&s, &sim, &plan, first, count, &mut report)
+                .map_err(js_error)?;
+            let finals = runs.flat_finals();
+            (runs.values, finals)
+        }
+    };
     let obj = Object::new();
-    set(&obj, "values", &Float64Array::from(runs.values.as_slice()))?;
-    set(
-        &obj,
-        "finals",
-        &Float64Array::from(runs.flat_finals().as_slice()),
-    )?;
+    set(&obj, "values", &Float64Array::from(values.as_slice()))?;
+    set(&obj, "finals", &Float64Array::from(finals.as_slice()))?;
     Ok(obj)
 }
 
@@ -451,10 +467,25 @@ pub fn simulation_stats(
     values: Float64Array,
     finals: Float64Array,
 ) -> Result<JsValue, JsError> {
-    let (s, sim, plan) = simulation_input(&input)?;
-    let runs = crate::sim::montecarlo::Runs::from_flat(&sim, values.to_vec(), &finals.to_vec())
-        .map_err(js_error)?;
-    to_js(&crate::sim::montecarlo::summarise(&s, &sim, &plan, runs))
+    let (s, sim, plan, ins) = simulation_input(&input)?;
+    match ins {
+        Some(i) => {
+            let runs = crate::sim::inertial::runs::InsRuns::from_flat(
+                &sim,
+                values.to_vec(),
+                &finals.to_vec(),
+            )
+            .map_err(js_error)?;
+            let setup = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
+            to_js(&crate::sim::inertial::runs::summarise(&setup, runs))
+        }
+        None => {
+            let runs =
+                crate::sim::montecarlo::Runs::from_flat(&sim, values.to_vec(), &finals.to_vec())
+                    .map_err(js_error)?;
+            to_js(&crate::sim::montecarlo::summarise(&s, &sim, &plan, runs))
+        }
+    }
 }
 
 /// `simulationCsv(input, result, comparison?)`: `rotmod simulate --format
@@ -467,7 +498,30 @@ pub fn simulation_csv(
     result: JsValue,
     comparison: JsValue,
 ) -> Result<String, JsError> {
-    let (s, sim, _) = simulation_input(&input)?;
+    let (s, sim, _, ins) = simulation_input(&input)?;
+    let none = |v: &JsValue| v.is_null() || v.is_undefined();
+    if let Some(i) = ins {
+        use crate::sim::inertial::report as ins_report;
+        let rows: Option<Vec<ins_report::InsCompared>> = if none(&comparison) {
+            None
+        } else {
+            Some(result_from_js(comparison, "comparison")?)
+        };
+        if none(&result) {
+            let rows = rows.unwrap_or_default();
+            return Ok(ins_report::comparison_csv(&rows, &s, &sim, &i));
+        }
+        let result: ins_report::InsOutput = result_from_js(result, "result")?;
+        return Ok(ins_report::csv(
+            &ins_report::InsReport {
+                result,
+                comparison: rows,
+            },
+            &s,
+            &sim,
+            &i,
+        ));
+    }
     let rows: Option<Vec<crate::sim::report::Compared>> =
         if comparison.is_null() || comparison.is_undefined() {
             None
@@ -503,13 +557,21 @@ pub fn simulation_csv(
 /// `simulation.compare`, one run each on the same sensor and noise.
 #[wasm_bindgen(js_name = compareSchemes)]
 pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
-    let (s, sim, _) = simulation_input(&input)?;
-    to_js(&crate::sim::report::compare(&s, &sim, &mut reporter(&progress)).map_err(js_error)?)
+    let (s, sim, _, ins) = simulation_input(&input)?;
+    let mut report = reporter(&progress);
+    match ins {
+        Some(i) => to_js(
+            &crate::sim::inertial::report::compare(&s, &i, &sim, &mut report).map_err(js_error)?,
+        ),
+        None => to_js(&crate::sim::report::compare(&s, &sim, &mut report).map_err(js_error)?),
+    }
 }
 
-/// `drawSimulation(canvas, input, result, {quantity, axis, log, beside, scale})`:
-/// the simulation chart of `result` (`{single: simulateOne's}` or
-/// `{stats: simulationStats'}`) for the input that made it.
+/// `drawSimulation(canvas, input, result, options)`: the simulation chart
+/// of `result` (`{single: simulateOne's}` or `{stats: simulationStats'}`)
+/// for the input that made it: options `{quantity, axis, log, beside,
+/// scale, window}` for the open-loop model, `{shown: position | velocity |
+/// heading, axis: 0 north | 1 east, log, beside, scale, window}` with `ins`.
 #[wasm_bindgen(js_name = drawSimulation)]
 pub fn draw_simulation(
     canvas: HtmlCanvasElement,
@@ -517,13 +579,21 @@ pub fn draw_simulation(
     result: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let (s, sim, _) = simulation_input(&input)?;
-    let result: chart::simulation::Simulated = result_from_js(result, "result")?;
-    let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
-    to_js(
-        &chart::simulation::draw(&area(canvas).map_err(js_error)?, &s, &sim, &result, &opts)
-            .map_err(js_error)?,
-    )
+    let (s, sim, _, ins) = simulation_input(&input)?;
+    let root = area(canvas).map_err(js_error)?;
+    let frame = match ins {
+        Some(i) => {
+            let result: chart::ins_simulation::InsSimulated = result_from_js(result, "result")?;
+            let opts: chart::ins_simulation::InsSimulationOptions = from_js(&options, "chart")?;
+            chart::ins_simulation::draw(&root, &s, &i, &sim, &result, &opts)
+        }
+        None => {
+            let result: chart::simulation::Simulated = result_from_js(result, "result")?;
+            let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
+            chart::simulation::draw(&root, &s, &sim, &result, &opts)
+        }
+    };
+    to_js(&frame.map_err(js_error)?)
 }
 
 /// `simulationSvg(input, result, options, width, height)`: the same as SVG text.
@@ -535,10 +605,20 @@ pub fn simulation_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let (s, sim, _) = simulation_input(&input)?;
-    let result: chart::simulation::Simulated = result_from_js(result, "result")?;
-    let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
-    chart::simulation::svg(&s, &sim, &result, &opts, width, height).map_err(js_error)
+    let (s, sim, _, ins) = simulation_input(&input)?;
+    match ins {
+        Some(i) => {
+            let result: chart::ins_simulation::InsSimulated = result_from_js(result, "result")?;
+            let opts: chart::ins_simulation::InsSimulationOptions = from_js(&options, "chart")?;
+            chart::ins_simulation::svg(&s, &i, &sim, &result, &opts, width, height)
+        }
+        None => {
+            let result: chart::simulation::Simulated = result_from_js(result, "result")?;
+            let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
+            chart::simulation::svg(&s, &sim, &result, &opts, width, height)
+        }
+    }
+    .map_err(js_error)
 }
 
 /// `drawSchemes(canvas, comparison, {labels, scale})`: the scheme
@@ -549,7 +629,7 @@ pub fn draw_schemes(
     rows: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    let rows: Vec<crate::sim::report::Compared> = from_js(&rows, "comparison")?;
+    let rows: Vec<chart::schemes::SchemeBar> = result_from_js(rows, "comparison")?;
     let opts: chart::schemes::SchemesOptions = from_js(&options, "chart")?;
     chart::schemes::draw(&area(canvas).map_err(js_error)?, &rows, &opts).map_err(js_error)
 }
@@ -562,7 +642,7 @@ pub fn schemes_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let rows: Vec<crate::sim::report::Compared> = from_js(&rows, "comparison")?;
+    let rows: Vec<chart::schemes::SchemeBar> = result_from_js(rows, "comparison")?;
     let opts: chart::schemes::SchemesOptions = from_js(&options, "chart")?;
     chart::schemes::svg(&rows, &opts, width, height).map_err(js_error)
 }

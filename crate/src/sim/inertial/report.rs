@@ -5,11 +5,14 @@
 use serde::{Deserialize, Serialize};
 
 use super::runs::{runs, summarise, InsStats};
-use super::{single, InsCurves, InsSingle, Setup};
+use super::{final_of, single, InsCurves, InsFinal, InsSingle, Setup};
 use crate::error::Error;
 use crate::model::ins::{Ins, InsSeries, STATE};
+use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
-use crate::sim::{OnProgress, Simulation};
+use crate::sim::report::{Spread, Stat};
+use crate::sim::scheme::Scheme;
+use crate::sim::{Control, OnProgress, Simulation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -18,14 +21,102 @@ pub enum InsOutput {
     MonteCarlo(Box<InsStats>),
 }
 
-/// What `rotmod simulate` prints with `ins`.
+/// What `rotmod simulate` prints with `ins`: the run or Monte Carlo and,
+/// when asked, the scheme comparison.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct InsReport {
     #[serde(flatten)]
     pub result: InsOutput,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<Vec<InsCompared>>,
 }
 
-/// The whole simulation, checked first: one run, or `runs` Monte Carlo runs.
+/// One compared scheme on the INS model: its errors at T, the horizontal
+/// norms ‖(δv_N, δv_E)‖, ‖(δr_N, δr_E)‖ and the heading error φ_D there.
+/// With noise and `runs` > 1, each over the scheme's Monte Carlo runs:
+/// `final` the runs' mean, `horizontal` the mean of their norms, `heading`
+/// the mean of φ_D, and `spread` / `heading_spread` their spread.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct InsCompared {
+    pub rotation: Scheme,
+    pub r#final: InsFinal,
+    pub horizontal: Horizontal,
+    /// φ_D at T (rad).
+    pub heading: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spread: Option<Spread>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_spread: Option<Stat>,
+}
+
+fn norms(x: &InsFinal) -> Horizontal {
+    Horizontal {
+        velocity: x.velocity[0].hypot(x.velocity[1]),
+        position: x.horizontal_position(),
+    }
+}
+
+/// `rotation` then each of `compare` on the INS model, on the same sensor
+/// and noise seeds: one run each, or the `runs` given each (with noise).
+pub fn compare(
+    scn: &Scenario,
+    ins: &Ins,
+    sim: &Simulation,
+    progress: OnProgress,
+) -> Result<Vec<InsCompared>, Error> {
+    let schemes: Vec<Scheme> = std::iter::once(&sim.rotation)
+        .chain(&sim.compare)
+        .cloned()
+        .collect();
+    let n = schemes.len() as f64;
+    let mut out = Vec::with_capacity(schemes.len());
+    for (i, rotation) in schemes.into_iter().enumerate() {
+        let one = Simulation {
+            rotation: rotation.clone(),
+            compare: vec![],
+            points: 4,
+            ..sim.clone()
+        };
+        let plan = one.plan(scn)?;
+        let setup = Setup::new(scn, ins, &one, &plan);
+        let mut share = |done: f64, total: f64| progress(i as f64 + done / total, n);
+        let row = if sim.runs == 1 || !setup.noisy() {
+            let steps = plan.steps as f64;
+            let x = final_of(&setup, sim.seed, &mut |k| {
+                share(k as f64, steps) == Control::Cancel
+            })
+            .ok_or(Error::Cancelled)?;
+            let f = InsFinal::of(&x);
+            InsCompared {
+                rotation,
+                horizontal: norms(&f),
+                heading: f.attitude[2],
+                r#final: f,
+                spread: None,
+                heading_spread: None,
+            }
+        } else {
+            let all = runs(&setup, 0, sim.runs, &mut share)?;
+            let finals: Vec<InsFinal> = all.finals.iter().map(InsFinal::from_array).collect();
+            let (mean, _) = crate::sim::montecarlo::final_spread(&all.finals);
+            let spread = Spread::of_norms(&finals.iter().map(norms).collect::<Vec<_>>());
+            let heading = Stat::of(finals.iter().map(|f| f.attitude[2]).collect());
+            InsCompared {
+                rotation,
+                r#final: InsFinal::from_array(&mean),
+                horizontal: spread.mean,
+                heading: heading.mean,
+                spread: Some(spread),
+                heading_spread: Some(heading),
+            }
+        };
+        out.push(row);
+    }
+    Ok(out)
+}
+
+/// The whole simulation, checked first: one run, or `runs` Monte Carlo
+/// runs, and the scheme comparison when `compare` lists schemes.
 pub fn simulate(
     scn: &Scenario,
     ins: &Ins,
@@ -41,7 +132,69 @@ pub fn simulate(
         let all = runs(&setup, 0, sim.runs, progress)?;
         InsOutput::MonteCarlo(Box::new(summarise(&setup, all)))
     };
-    Ok(InsReport { result })
+    let comparison = if sim.compare.is_empty() {
+        None
+    } else {
+        Some(compare(scn, ins, sim, progress)?)
+    };
+    Ok(InsReport { result, comparison })
+}
+
+/// The INS comparison as a CSV table: each scheme as its JSON, its
+/// horizontal norms and heading error at T (the runs' means), and with runs
+/// the spread of |δr|ₕ and of φ_D.
+pub fn comparison_table(rows: &[InsCompared]) -> String {
+    use std::fmt::Write;
+    let runs = !rows.is_empty() && rows.iter().all(|r| r.spread.is_some());
+    let mut text =
+        String::from("scheme,velocity horizontal (m/s),position horizontal (m),heading (rad)");
+    if runs {
+        text.push_str(",runs,position std (m),position p05 (m),position p95 (m),heading std (rad)");
+    }
+    text.push('\n');
+    for r in rows {
+        let scheme = serde_json::to_string(&r.rotation)
+            .unwrap_or_default()
+            .replace('"', "\"\"");
+        let _ = write!(
+            text,
+            "\"{scheme}\",{},{},{}",
+            r.horizontal.velocity, r.horizontal.position, r.heading
+        );
+        if let (true, Some(s), Some(h)) = (runs, &r.spread, &r.heading_spread) {
+            let _ = write!(
+                text,
+                ",{},{},{},{},{}",
+                s.runs, s.std.position, s.p05.position, s.p95.position, h.std
+            );
+        }
+        text.push('\n');
+    }
+    text
+}
+
+/// The CSV header block with the input as `rotmod simulate` reads it.
+fn header(what: &str, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
+    #[derive(Serialize)]
+    struct Input<'a> {
+        #[serde(flatten)]
+        scenario: &'a Scenario,
+        ins: &'a Ins,
+        simulation: &'a Simulation,
+    }
+    crate::export::header(
+        what,
+        &Input {
+            scenario: scn,
+            ins,
+            simulation: sim,
+        },
+    )
+}
+
+/// The comparison alone as CSV: the header block, then [`comparison_table`].
+pub fn comparison_csv(rows: &[InsCompared], scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
+    header("simulate, the INS model's scheme comparison", scn, sim, ins) + &comparison_table(rows)
 }
 
 /// The errors' names in state order, with their units.
@@ -62,21 +215,7 @@ const NAMES: [(&str, &str, &str); STATE] = [
 /// columns' names).
 pub fn csv(report: &InsReport, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
     use std::fmt::Write;
-    #[derive(Serialize)]
-    struct Input<'a> {
-        #[serde(flatten)]
-        scenario: &'a Scenario,
-        ins: &'a Ins,
-        simulation: &'a Simulation,
-    }
-    let mut text = crate::export::header(
-        "simulate, the INS model sampled",
-        &Input {
-            scenario: scn,
-            ins,
-            simulation: sim,
-        },
-    );
+    let mut text = header("simulate, the INS model sampled", scn, sim, ins);
     match &report.result {
         InsOutput::Single(one) => {
             text.push_str("quantity,axis,t (s),value,unit\n");
@@ -107,6 +246,10 @@ pub fn csv(report: &InsReport, scn: &Scenario, sim: &Simulation, ins: &Ins) -> S
                 text.push('\n');
             }
         }
+    }
+    if let Some(rows) = &report.comparison {
+        text.push('\n');
+        text.push_str(&comparison_table(rows));
     }
     text
 }
