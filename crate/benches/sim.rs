@@ -80,6 +80,54 @@ fn benches(c: &mut Criterion) {
         })
     });
     g.finish();
+    // The INS model (tests/bench/bench.js times the same): ten Monte Carlo
+    // runs with the accelerometers' and gyros' noise, per run-sample.
+    let (si, ins) = ins_case();
+    let mut g = c.benchmark_group("ins_10_runs_of_1M");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(10_000_000));
+    let mc = Simulation {
+        runs: 10,
+        noise: ins_noise(),
+        ..base.clone()
+    };
+    let plan = mc.plan(&si).unwrap();
+    g.bench_function("all_noise", |b| {
+        b.iter(|| {
+            let setup = rotmod::sim::inertial::Setup::new(black_box(&si), &ins, &mc, &plan);
+            rotmod::sim::inertial::runs::runs(&setup, 0, 10, &mut |_, _| Control::Continue)
+        })
+    });
+    g.finish();
+}
+
+/// The INS benchmarks' mission: the Table 2 biases with the STIM300's gyro
+/// errors at 50° N, 100 s (1 M samples at 10 kHz).
+fn ins_case() -> (rotmod::Scenario, rotmod::model::ins::Ins) {
+    let doc = serde_json::json!({
+        "bias": [0.023, 0, 0.013], "scale_factor": [3e-4, 2e-4, -1e-4], "omega": 0.63,
+        "duration": 100, "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"bias": [2.4e-5, 2.4e-5, 2.4e-5], "scale_factor": [5e-4, 5e-4, 5e-4]},
+                "initial": {"alignment": "static"}}
+    });
+    let (s, i) = rotmod::model::ins::split(doc).unwrap();
+    (s, i.unwrap())
+}
+
+/// Every noise term of a STIM300, accelerometers and gyros (SI).
+fn ins_noise() -> Noise {
+    Noise {
+        vrw: [1e-3; 3],
+        bias_instability: [8e-4; 3],
+        correlation_time: [300.0; 3],
+        bias_random_walk: [1e-6; 3],
+        gyro: rotmod::sim::noise::GyroNoise {
+            arw: [4.4e-5; 3],
+            bias_instability: [3.9e-6; 3],
+            correlation_time: [300.0; 3],
+            rate_random_walk: [1e-8; 3],
+        },
+    }
 }
 
 criterion_group!(simulate, benches);

@@ -277,3 +277,41 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
     }
     assert!((rows[0].heading.abs() / drift - 1.0).abs() < 0.1);
 }
+
+/// A run whose attitude error leaves the small-angle model says so: the
+/// STIM300's 500 ppm rotation-axis scale factor turning continuously for
+/// 90 min drifts the heading by over a radian; the same gyro reversing
+/// stays inside it and says nothing.
+#[test]
+fn a_run_past_the_small_angle_model_says_so() {
+    use rotmod::sim::inertial::report::{compare, simulate, InsOutput};
+    use rotmod::sim::Control;
+    let doc = json!({
+        "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"scale_factor": [0, 5e-4, 0]}}
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    let i = i.unwrap();
+    let mut sim = common::settings(
+        5.0,
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
+    );
+    sim.compare = vec![Scheme::Reversing {
+        rate: 0.63,
+        turns: 1.0,
+        acceleration: None,
+    }];
+    let out = simulate(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    let InsOutput::Single(one) = &out.result else {
+        panic!("one run")
+    };
+    assert_eq!(one.warnings.len(), 1, "{:?}", one.warnings);
+    assert!(one.warnings[0].starts_with("the run: the attitude error reaches 1."));
+    assert!(one.warnings[0].ends_with("the small-angle model no longer holds"));
+    let rows = compare(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    assert!(rows[0].warnings[0].starts_with("at T: the attitude error reaches 1."));
+    assert!(rows[1].warnings.is_empty(), "{:?}", rows[1].warnings);
+}

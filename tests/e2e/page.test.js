@@ -857,6 +857,77 @@ test('a long simulation shows progress and can be cancelled', async () => {
   await page.close();
 });
 
+test('with the INS model the simulation takes the gyros\' datasheet noise and matches the CLI, runs, Monte Carlo and comparison', async () => {
+  const { page, log } = await open(BASE);
+  await page.selectOption('#preset', 'stim300');
+  let n = await insComputed(page);
+  await page.check('#nav-ins');
+  await insAfter(page, n);
+  // The gyros' noise in the datasheet's units; no axis tilt on this model.
+  assert.equal(await page.locator('#sim-arw').isVisible(), true);
+  assert.equal(await page.locator('#sim-tilt-x').isVisible(), false);
+  assert.deepEqual([await page.inputValue('#sim-arw'), await page.inputValue('#sim-arw-unit')], ['0.15', 'deg/rth']);
+  assert.deepEqual([await page.inputValue('#sim-gbi'), await page.inputValue('#sim-gbi-unit')], ['0.5', 'deg/h']);
+  assert.deepEqual(await page.evaluate(() => [...document.getElementById('sim-axis').options].map((o) => o.textContent)), ['north', 'east']);
+  await page.fill('#sim-rate', '10');
+  await page.fill('#sim-runs', '20');
+  await page.fill('#sim-points', '100');
+  let done = await page.evaluate(() => Number(document.body.dataset.simulated || 0));
+  await page.click('#sim-run');
+  await page.waitForFunction((d) => Number(document.body.dataset.simulated || 0) > d, done, { timeout: 120000 });
+  assert.match(await page.textContent('#sim-status'), /^Done in/);
+  const input = JSON.parse((await download(page, '#sim-export')).toString());
+  assert.ok(input.ins, 'the INS settings go with the run');
+  near(input.simulation.noise.gyro.arw[0], 0.15 * DEG / 60, 'ARW in rad/√s', 1e-12);
+  near(input.simulation.noise.gyro.bias_instability[0], (0.5 * DEG / 3600) / 0.6174, 'the gyro floor as a Gauss–Markov σ', 1e-12);
+  near(input.simulation.noise.gyro.correlation_time[0], 100 / 1.8926, 'its correlation time', 1e-12);
+  const want = cliSimulate(input);
+  for (const [q, k, i] of [['position', 'north', 0], ['position', 'east', 1], ['attitude', 'heading', 2], ['velocity', 'north', 0]]) {
+    const cell = page.locator(`#sim-table [data-key="simulation.final.mean.${q}.${k}"]`);
+    near(Number(await cell.getAttribute('data-value')), want.final.mean[q][i], `MC mean ${q} ${k}`, 1e-9);
+    near(Number(await cell.getAttribute('data-std')), want.final.std[q][i], `MC σ ${q} ${k}`, 1e-9);
+  }
+  // Beside it, the exact response at T (the CLI's prediction).
+  const { simulation, ...scenario } = input;
+  const exact = cli(scenario).ins;
+  near(Number(await page.getAttribute('#sim-table [data-key="reference.fixed.position.north"]', 'data-value')), exact.fixed.position[0], 'exact fixed', 1e-9);
+  for (const id of ['sim-chart-position', 'sim-chart-velocity']) {
+    await page.waitForFunction((c) => Number(document.getElementById(c).dataset.drawn) > 0, id);
+  }
+  const svg = (await download(page, '#sim-chart-velocity-svg')).toString();
+  assert.ok(svg.includes('INS heading error, 20 runs') && svg.includes('covariance propagation'), 'the heading chart');
+  await page.locator('#sim-out').screenshot({ path: join(ARTIFACTS, 'ins-simulation.png') });
+  // The comparison: position and heading per scheme, the CLI's numbers.
+  await page.fill('#sim-runs', '5');
+  await page.click('#sim-compare');
+  await page.waitForFunction(() => /^Comparison done|error|range/.test(document.getElementById('sim-status').textContent), null, { timeout: 180000 });
+  const csv = (await download(page, '#sim-compare-csv')).toString();
+  const compared = cliSimulate(JSON.parse(csv.split('\n').find((l) => l.startsWith('# input: ')).slice(9))).comparison;
+  for (const [i, row] of compared.entries()) {
+    near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.heading"]`, 'data-value')), row.heading, `heading of scheme ${i}`, 1e-9);
+    near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.horizontal.position"]`, 'data-value')), row.horizontal.position, `position of scheme ${i}`, 1e-9);
+  }
+  assert.match(await page.textContent('#sim-compare-summary'), /^Least position error at T: .+\. The largest heading error, .+, is Your scheme \(editor\)'s\.$/);
+  assert.match(await page.textContent('#sim-compare-table'), /scale factor × the rate is a steady drift about the vertical/);
+  await page.locator('#sim-compare-out').screenshot({ path: join(ARTIFACTS, 'ins-compare.png') });
+  // The link keeps the gyros' noise; an older link without it still reads.
+  const url = page.url();
+  const again = await open(url);
+  assert.equal(await again.page.inputValue('#sim-arw'), '0.15');
+  assert.equal(await again.page.locator('#sim-arw').isVisible(), true);
+  const old = url.replace(/&sim_arw=[^&]*&sim_arw_u=[^&]*/, '');
+  assert.notEqual(old, url);
+  const older = await open(old);
+  assert.equal(await older.page.locator('#notice').isVisible(), false, 'no complaint');
+  assert.equal(await older.page.inputValue('#sim-arw'), '0');
+  for (const p of [again, older]) {
+    assert.deepEqual(p.log.errors, []);
+    await p.page.close();
+  }
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
 test('the scheme comparison matches the CLI and is drawn', async () => {
   const { page, log } = await open(BASE);
   await page.fill('#sim-rate', '20');

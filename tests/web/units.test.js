@@ -25,6 +25,10 @@ const KNOWN = {
   density: { 'm/s/rts': 1, 'm/s/rth': 0.016666666666666666, 'ug/rtHz': 9.80665e-6, 'ft/s/rth': 0.00508 },
   // 1 m/s/h/√h = 1 m/s² / (3600 · 60) √s.
   walk: { 'm/s2/rts': 1, 'ug/rts': 9.80665e-6, 'm/s/h/rth': 4.6296296296296296e-6 },
+  // 1 °/√h = (π/180) rad / 60 √s; 1 °/s/√Hz = (π/180) rad/√s.
+  arw: { 'rad/rts': 1, 'deg/rth': 2.908882086657216e-4, 'deg/s/rtHz': 0.017453292519943295 },
+  // 1 °/h/√h = (π/180) rad / 3600 s / 60 √s.
+  rrw: { 'rad/s/rts': 1, 'deg/h/rth': 8.080228018492267e-8 },
 };
 
 test('every unit is what its definition says, both ways', () => {

@@ -98,7 +98,7 @@ async function start() {
     onChange: () => calculator.schedule(),
     durationText: () => calculator.durationText(),
   });
-  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.scenario(), budgetOf: positionBudget, onSettings: writeLink });
+  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: writeLink });
   if (link.params) {
     const sim = simFromLink(link.params, engine.schemePresets(0.63).map((s) => s.id));
     if (sim.error) notice(`This link could not be read (${sim.error}); showing the default simulation settings.`, 'error');

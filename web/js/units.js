@@ -57,6 +57,17 @@ export const UNITS = {
     { id: 'ug/rtHz', label: 'µg/√Hz', si: 1e-6 * G0 },
     { id: 'ft/s/rth', label: 'ft/s/√h', si: 0.3048 / 60 },
   ],
+  // Gyro angle random walk (white rate noise): rad/√s = rad/s/√Hz.
+  arw: [
+    { id: 'rad/rts', label: 'rad/√s', si: 1 },
+    { id: 'deg/rth', label: '°/√h', si: Math.PI / 180 / 60 },
+    { id: 'deg/s/rtHz', label: '°/s/√Hz', si: Math.PI / 180 },
+  ],
+  // Gyro rate random walk: density of the gyro bias's driving white noise.
+  rrw: [
+    { id: 'rad/s/rts', label: 'rad/s/√s', si: 1 },
+    { id: 'deg/h/rth', label: '°/h/√h', si: Math.PI / 180 / 3600 / 60 },
+  ],
   // Bias random walk: density of the bias's driving white noise, m/s²/√s.
   walk: [
     { id: 'm/s2/rts', label: 'm/s²/√s', si: 1 },

@@ -48,6 +48,16 @@ pub const EARTH_RADIUS: f64 = 6_371_000.0;
 /// The largest attitude error (rad) the small-angle model is trusted at.
 pub const SMALL_ANGLE: f64 = 0.05;
 
+/// The warning when an attitude error of `phi` (rad, the largest of
+/// `name`'s) is past [`SMALL_ANGLE`].
+pub fn small_angle_warning(name: &str, phi: f64) -> Option<String> {
+    (phi > SMALL_ANGLE).then(|| {
+        format!(
+            "{name}: the attitude error reaches {phi:.3} rad, over {SMALL_ANGLE} rad: the small-angle model no longer holds"
+        )
+    })
+}
+
 /// The `ins` object of a scenario, as it arrives.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -1030,15 +1040,10 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
         fixed: d.peaks(s, 0.0),
     };
     // The peaks hold the largest attitude error on the way.
-    let mut warnings = Vec::new();
-    for (peak, name) in [(&peaks.rotating, "rotating"), (&peaks.fixed, "fixed")] {
-        let phi = peak.attitude.amax();
-        if phi > SMALL_ANGLE {
-            warnings.push(format!(
-                "{name}: the attitude error reaches {phi:.3} rad, over {SMALL_ANGLE} rad: the small-angle model no longer holds"
-            ));
-        }
-    }
+    let warnings = [(&peaks.rotating, "rotating"), (&peaks.fixed, "fixed")]
+        .into_iter()
+        .filter_map(|(peak, name)| small_angle_warning(name, peak.attitude.amax()))
+        .collect();
     InsPrediction {
         rotating,
         fixed,

@@ -95,6 +95,9 @@ pub struct Units {
     /// The simulation's velocity random walk and bias-instability floor.
     pub vrw: Option<&'static str>,
     pub bias_instability: Option<&'static str>,
+    /// The simulation's gyro angle random walk and bias-instability floor.
+    pub arw: Option<&'static str>,
+    pub gyro_bias_instability: Option<&'static str>,
 }
 
 fn sensor(bias: f64, scale_factor: f64, misalignment: f64) -> Fields {
@@ -227,6 +230,8 @@ pub fn all() -> Vec<Preset> {
                 gyro_misalignment: Some("mrad"),
                 vrw: Some("m/s/rth"),
                 bias_instability: Some("mg"),
+                arw: Some("deg/rth"),
+                gyro_bias_instability: Some("deg/h"),
             },
         },
         Preset {
@@ -269,6 +274,8 @@ pub fn all() -> Vec<Preset> {
                 gyro_misalignment: Some("deg"),
                 vrw: Some("m/s/rth"),
                 bias_instability: Some("mg"),
+                arw: Some("deg/rth"),
+                gyro_bias_instability: Some("deg/h"),
             },
         },
         Preset {
@@ -303,6 +310,8 @@ pub fn all() -> Vec<Preset> {
                 gyro_misalignment: Some("deg"),
                 vrw: Some("ug/rtHz"),
                 bias_instability: Some("ug"),
+                arw: Some("deg/s/rtHz"),
+                gyro_bias_instability: Some("deg/h"),
                 ..Units::default()
             },
         },
@@ -335,6 +344,7 @@ pub fn all() -> Vec<Preset> {
                 bias: Some("mg"),
                 gyro_bias: Some("deg/h"),
                 vrw: Some("ft/s/rth"),
+                arw: Some("deg/rth"),
                 ..Units::default()
             },
         },

@@ -76,6 +76,18 @@ export class Calculator {
     return scenarioOf(this.state);
   }
 
+  // The navigation model chosen: 'open' or 'ins'.
+  nav() {
+    return this.state.nav;
+  }
+
+  // The scenario of the navigation model chosen: with its `ins` settings
+  // when the INS model is (what the simulation runs on).
+  navScenario() {
+    readForm(this.state);
+    return this.state.nav === 'ins' ? insScenarioOf(this.state) : scenarioOf(this.state);
+  }
+
   // What the duration field says, as typed ("2 h").
   durationText() {
     return this.typed('T');

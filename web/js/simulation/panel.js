@@ -20,6 +20,18 @@ const NOISE_FIELDS = [
     help: 'The Allan deviation\'s +½ slope: the bias wandering without bound; often not stated, 0 then.' },
 ];
 
+// The gyros' noise, for the INS model (shown with it only).
+const GYRO_FIELDS = [
+  { id: 'sim-arw', kind: 'arw', unit: 'deg/rth', label: 'Gyro angle random walk', value: '0',
+    help: 'White gyro noise, the Allan deviation\'s −½ slope: 0.15 °/√h for a STIM300, 0.002 to 0.01 °/√h navigation grade.' },
+  { id: 'sim-gbi', kind: 'drift', unit: 'deg/h', label: 'Gyro bias instability', value: '0',
+    help: 'The gyro Allan deviation\'s floor, simulated as a Gauss–Markov drift: 0.5 °/h for a STIM300, 0.01 °/h and below navigation grade.' },
+  { id: 'sim-gbi-tau', kind: 'time', unit: 's', label: 'averaging time of the gyro floor', value: '100',
+    help: 'Where the gyro Allan curve is lowest (sets the drift\'s correlation time); 100 to 1000 s typically.' },
+  { id: 'sim-rrw', kind: 'rrw', unit: 'deg/h/rth', label: 'Gyro rate random walk', value: '0',
+    help: 'The gyro Allan deviation\'s +½ slope: the drift wandering without bound; often not stated, 0 then.' },
+];
+
 function read(id, kind) {
   const raw = $(id).value;
   const n = parseNumber(raw);
@@ -27,32 +39,46 @@ function read(id, kind) {
   return kind ? toSI(kind, $(`${id}-unit`).value, n) : n;
 }
 
-// The `simulation` object (SI) from the panel; datasheet floors become a
-// Gauss–Markov σ and correlation time (see GM_PEAK).
-export function simulationOf() {
-  const vrw = read('sim-vrw', 'density');
-  const figure = read('sim-bi', 'acceleration');
-  // The datasheet's figure is the Allan floor itself, or IEEE's B (floor ÷ 0.664).
+// A datasheet bias-instability figure (field `id`, its averaging time in
+// `tauId`) as a Gauss–Markov process, per axis: σ = floor/0.6174 and
+// τ = τ_B/1.8926 (see GM_PEAK); the figure is the Allan floor itself, or
+// IEEE's B (floor ÷ 0.664) as the panel's choice says.
+function gaussMarkov(id, kind, tauId) {
+  const figure = read(id, kind);
   const floor = typeof figure === 'number' && $('sim-bi-kind').value === 'ieee' ? figure * IEEE_B_FLOOR : figure;
-  const tauB = read('sim-bi-tau', 'time');
-  const brw = read('sim-brw', 'walk');
+  const tauB = read(tauId, 'time');
   const gm = typeof floor === 'number' && floor > 0;
+  const three = (v) => [v, v, v];
+  return {
+    bias_instability: gm ? three(floor / GM_PEAK.ratio) : typeof floor === 'number' ? three(0) : three(floor),
+    correlation_time: gm && typeof tauB === 'number' ? three(tauB / GM_PEAK.tau) : gm ? three(tauB) : three(1),
+  };
+}
+
+// The `simulation` object (SI) from the panel; datasheet floors become a
+// Gauss–Markov σ and correlation time (see GM_PEAK). With `ins` (the INS
+// model) it adds the gyros' noise and has no axis tilt.
+export function simulationOf(ins = false) {
+  const vrw = read('sim-vrw', 'density');
+  const brw = read('sim-brw', 'walk');
+  const acc = gaussMarkov('sim-bi', 'acceleration', 'sim-bi-tau');
   let rotation;
   try {
     rotation = JSON.parse($('sim-scheme').value);
   } catch {
     rotation = $('sim-scheme').value;
   }
+  const noise = { vrw: [vrw, vrw, vrw], ...acc, bias_random_walk: [brw, brw, brw] };
+  if (ins) {
+    const arw = read('sim-arw', 'arw');
+    const rrw = read('sim-rrw', 'rrw');
+    noise.gyro = { arw: [arw, arw, arw], ...gaussMarkov('sim-gbi', 'drift', 'sim-gbi-tau'), rate_random_walk: [rrw, rrw, rrw] };
+  }
   return {
     sample_rate: read('sim-rate'),
     rotation,
-    noise: {
-      vrw: [vrw, vrw, vrw],
-      bias_instability: gm ? [floor / GM_PEAK.ratio, floor / GM_PEAK.ratio, floor / GM_PEAK.ratio] : [0, 0, 0],
-      correlation_time: gm && typeof tauB === 'number' ? [tauB / GM_PEAK.tau, tauB / GM_PEAK.tau, tauB / GM_PEAK.tau] : [1, 1, 1],
-      bias_random_walk: [brw, brw, brw],
-    },
-    tilt: [read('sim-tilt-x', 'angle'), read('sim-tilt-z', 'angle')],
+    noise,
+    tilt: ins ? [0, 0] : [read('sim-tilt-x', 'angle'), read('sim-tilt-z', 'angle')],
     seed: read('sim-seed'),
     runs: read('sim-runs'),
     points: read('sim-points'),
@@ -99,10 +125,24 @@ export function buildPanel(root, schemes) {
   select.append(el('option', { value: 'ieee' }, 'IEEE 952 B (floor ÷ 0.664)'));
   kind.append(select);
   grid.append(kind);
-  const tilt = 'How far the turntable\'s axis leans from the vertical: it leaks g·ε into the horizontal channels, which no rotation modulates; arcseconds.';
-  grid.append(numberField('sim-tilt-x', 'Axis tilt εx', '0', 'angle', 'arcsec', tilt));
-  grid.append(numberField('sim-tilt-z', 'Axis tilt εz', '0', 'angle', 'arcsec', tilt));
+  for (const f of GYRO_FIELDS) {
+    const cell = numberField(f.id, f.label, f.value, f.kind, f.unit, f.help);
+    cell.dataset.model = 'ins';
+    grid.append(cell);
+  }
+  const tilt = 'How far the turntable\'s axis leans from the vertical: it leaks g·ε into the horizontal channels, which no rotation modulates; arcseconds. (The open-loop model only.)';
+  for (const [id, label] of [['sim-tilt-x', 'Axis tilt εx'], ['sim-tilt-z', 'Axis tilt εz']]) {
+    const cell = numberField(id, label, '0', 'angle', 'arcsec', tilt);
+    cell.dataset.model = 'open';
+    grid.append(cell);
+  }
   root.append(grid);
+}
+
+// Shows the settings the navigation model uses: the gyros' noise with the
+// INS model, the axis tilt with the open loop's; `ins` says which.
+export function showModel(ins) {
+  for (const cell of document.querySelectorAll('#sim-panel [data-model]')) cell.hidden = cell.dataset.model !== (ins ? 'ins' : 'open');
 }
 
 // --- the panel in the permalink ---------------------------------------------
@@ -118,6 +158,8 @@ const SIM_LINK = [
   ...NOISE_FIELDS.map((f) => ({ id: f.id, key: f.id.replace(/-/g, '_'), kind: f.kind })),
   { id: 'sim-tilt-x', key: 'sim_tilt_x', kind: 'angle' },
   { id: 'sim-tilt-z', key: 'sim_tilt_z', kind: 'angle' },
+  // Optional: links made before the INS model's simulation lack them.
+  ...GYRO_FIELDS.map((f) => ({ id: f.id, key: f.id.replace(/-/g, '_'), kind: f.kind, optional: true })),
 ];
 
 // The charts' two switches, '1' when on; optional (older links lack them).
@@ -158,6 +200,7 @@ export function simFromLink(params, schemeIds) {
   const sim = {};
   for (const f of SIM_LINK) {
     const raw = params.get(f.key);
+    if (raw === null && f.optional) continue;
     if (raw === null) return { error: `missing ${f.key}` };
     if (f.choice) {
       if (!schemeIds.includes(raw)) return { error: `unknown ${f.key}` };
@@ -194,6 +237,7 @@ export function simFromLink(params, schemeIds) {
 
 export function applySimSettings(sim) {
   for (const f of SIM_LINK) {
+    if (sim[f.key] === undefined) continue;
     $(f.id).value = sim[f.key];
     if (f.kind) setFieldUnit(f.id, sim[`${f.key}_u`]);
   }
@@ -215,6 +259,11 @@ export function applyNoisePreset(fields, units = {}) {
   // Presets give the floor itself, and its averaging time where the datasheet states one.
   $('sim-bi-kind').value = 'floor';
   if (fields.bias_instability_tau) set('sim-bi-tau', 'time', fields.bias_instability_tau);
+  // The gyros' noise, where the datasheet gives it.
+  if (units.arw) setFieldUnit('sim-arw', units.arw);
+  if (units.gyro_bias_instability) setFieldUnit('sim-gbi', units.gyro_bias_instability);
+  set('sim-arw', 'arw', fields.gyro?.arw ?? 0);
+  set('sim-gbi', 'drift', fields.gyro?.bias_instability ?? 0);
 }
 
 // Where a scheme's residual comes from, in one sentence; `r` is its
@@ -304,6 +353,8 @@ export function schemeWords(r) {
 // (`ref.prediction`, predict's object).
 export function renderSimTable(table, result, ref, name) {
   clearTable(table);
+  const caption = table.querySelector('caption');
+  if (caption) caption.textContent = 'Errors at T: simulated, and the closed form (no noise, no tilt) beside it';
   const head = el('tr');
   for (const h of ['', 'V(T) x', 'V(T) z', 'S(T) x', 'S(T) z']) head.append(el('th', { scope: 'col' }, h));
   const thead = el('thead');
@@ -348,6 +399,161 @@ export function renderSimTable(table, result, ref, name) {
     });
   }
   table.append(thead, body);
+}
+
+// The INS result table: the north and east position, the horizontal
+// position, the heading and the north and east velocity at T (mean ± σ
+// for Monte Carlo) on the row named `name`, then the exact INS response at
+// T beside it: continuous rotation at `ref.omega` and the fixed platform
+// (`ref.at`, insAt's object).
+export function renderInsSimTable(table, result, ref, name) {
+  clearTable(table);
+  const caption = table.querySelector('caption');
+  if (caption) caption.textContent = 'Errors at T on the INS model: simulated, and its exact response (no noise) beside it';
+  const cells = [
+    ['position', 'north', 'δr N', (x) => x.position[0]],
+    ['position', 'east', 'δr E', (x) => x.position[1]],
+    ['position', 'horizontal', '|δr|ₕ', (x) => Math.hypot(x.position[0], x.position[1])],
+    ['angle', 'heading', 'heading φD', (x) => x.attitude[2]],
+    ['velocity', 'north', 'δv N', (x) => x.velocity[0]],
+    ['velocity', 'east', 'δv E', (x) => x.velocity[1]],
+  ];
+  const head = el('tr');
+  head.append(el('th', { scope: 'col' }, ''));
+  for (const [, , title] of cells) head.append(el('th', { scope: 'col' }, `${title} at T`));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  const fmt = (q, v, scale) => {
+    const f = formatQuantity(q, v, scale);
+    return `${f.text} ${f.unit}`;
+  };
+  const row = (title, key, fill) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, title));
+    for (const [q, axis, , pick] of cells) {
+      const td = el('td', { class: 'num' });
+      td.dataset.key = `${key}.${q === 'angle' ? 'attitude' : q}.${axis}`;
+      fill(td, q, pick, axis);
+      tr.append(td);
+    }
+    body.append(tr);
+  };
+  if (result.single) {
+    row(name, 'simulation.final', (td, q, pick) => {
+      const v = pick(result.single.final);
+      td.textContent = fmt(q, v);
+      td.dataset.value = String(v);
+    });
+  } else {
+    const { mean, std } = result.stats.final;
+    // The horizontal norm's spread over the runs (not the norm of the mean).
+    const norms = result.stats.distribution.map((x) => Math.hypot(x.position[0], x.position[1]));
+    const nm = norms.reduce((a, b) => a + b, 0) / norms.length;
+    const nsd = Math.sqrt(norms.reduce((a, b) => a + (b - nm) ** 2, 0) / Math.max(1, norms.length - 1));
+    row(name, 'simulation.final.mean', (td, q, pick, axis) => {
+      const [m, sd] = axis === 'horizontal' ? [nm, nsd] : [pick(mean), pick(std)];
+      const scale = Math.max(Math.abs(m), sd);
+      td.textContent = `${fmt(q, m, scale)} ± ${fmt(q, sd, scale)}`;
+      td.dataset.value = String(m);
+      td.dataset.std = String(sd);
+    });
+  }
+  for (const [key, title] of [['rotating', `Continuous rotation at ${rate(ref.omega)}, exact`], ['fixed', 'Fixed platform, exact']]) {
+    row(title, `reference.${key}`, (td, q, pick) => {
+      const v = pick(ref.at[key]);
+      td.textContent = fmt(q, v);
+      td.dataset.value = String(v);
+    });
+  }
+  table.append(thead, body);
+}
+
+// Why a scheme's heading error is what it is on the INS model, in one
+// sentence (`r` its comparison row, `worst` the largest |heading| of all).
+function headingWords(r, worst) {
+  const big = Math.abs(r.heading) >= 0.5 * worst && worst > 0;
+  switch (r.rotation.kind) {
+    case 'continuous':
+      return big
+        ? 'Turning one way, the rotation-axis gyro\'s scale factor × the rate is a steady drift about the vertical: the heading runs away.'
+        : 'Turning one way; the rotation-axis gyro\'s scale factor × rate is small here.';
+    case 'fixed':
+      return 'At rest nothing is modulated: the gyros\' biases stay whole, and the vertical one drifts the heading.';
+    default:
+      return 'Turning back and forth, the scale factor × rate cancels over each cycle: the heading stays bounded; no turn about the vertical modulates the vertical gyro\'s own bias.';
+  }
+}
+
+// The INS comparison table: each scheme's horizontal position and heading
+// at T (the runs' mean ± σ with runs), with why its heading is so.
+export function renderInsCompareTable(table, rows, names) {
+  clearTable(table);
+  const runs = rows[0]?.spread?.runs;
+  const caption = table.querySelector('caption');
+  if (caption) {
+    caption.textContent = runs
+      ? `The INS model, ${runs} runs per scheme on the same noise seeds: the runs' mean of the horizontal position error and of the heading error at T, and their spread`
+      : 'The INS model, one run per scheme on the same noise: the horizontal position error and the heading error at T';
+  }
+  const head = el('tr');
+  const heads = ['Scheme', runs ? '|δr|ₕ at T (mean ± σ)' : '|δr|ₕ at T', ...(runs ? ['|δr|ₕ at T, 5 % to 95 %'] : []), runs ? 'Heading at T (mean ± σ)' : 'Heading at T', 'Why the heading is so'];
+  for (const h of heads) head.append(el('th', { scope: 'col' }, h));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  const worst = Math.max(...rows.map((r) => Math.abs(r.heading)));
+  const text = (q, v, scale = v) => {
+    const f = formatQuantity(q, v, scale);
+    return `${f.text} ${f.unit}`;
+  };
+  rows.forEach((r, i) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, names[i]));
+    const cell = (key, value, content) => {
+      const td = el('td', { class: 'num' }, content);
+      td.dataset.key = key;
+      td.dataset.value = String(value);
+      tr.append(td);
+    };
+    const p = r.horizontal.position;
+    const sp = r.spread;
+    cell(`comparison.${i}.horizontal.position`, p, sp ? `${text('position', p)} ± ${text('position', sp.std.position, p)}` : text('position', p));
+    if (sp) cell(`comparison.${i}.spread.p95.position`, sp.p95.position, `${formatQuantity('position', sp.p05.position, sp.p95.position).text} to ${text('position', sp.p95.position)}`);
+    const h = r.heading;
+    const hs = r.heading_spread;
+    cell(`comparison.${i}.heading`, h, hs ? `${text('angle', h, Math.max(Math.abs(h), hs.std))} ± ${text('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : text('angle', h));
+    tr.append(el('td', { 'data-key': `comparison.${i}.heading_words` }, headingWords(r, worst)));
+    body.append(tr);
+  });
+  table.append(thead, body);
+}
+
+// The comparison in one sentence: the scheme with the least position
+// error at T, and the heading's part in it.
+export function compareSummary(rows, names) {
+  if (!rows.length) return '';
+  let best = 0;
+  rows.forEach((r, i) => {
+    if (r.horizontal.position < rows[best].horizontal.position) best = i;
+  });
+  const f = formatQuantity('position', rows[best].horizontal.position);
+  let out = `Least position error at T: ${names[best]}, ${f.text} ${f.unit}.`;
+  if ('heading' in rows[best]) {
+    let worst = 0;
+    rows.forEach((r, i) => {
+      if (Math.abs(r.heading) > Math.abs(rows[worst].heading)) worst = i;
+    });
+    const h = formatQuantity('angle', Math.abs(rows[worst].heading));
+    if (worst !== best) out += ` The largest heading error, ${h.text} ${h.unit}, is ${names[worst]}'s.`;
+  }
+  return out;
+}
+
+// The library's warnings as a list (hidden when there are none).
+function showWarnings(list, warnings) {
+  list.replaceChildren(...warnings.map((w) => el('li', {}, w)));
+  list.hidden = warnings.length === 0;
 }
 
 // Integration steps a second, per worker, before this page has measured its
@@ -413,6 +619,7 @@ export class SimulationPanel {
     this.zooms = new Map(['position', 'velocity'].map((q) => [q, new TimeZoom($(`sim-chart-${q}`), `simulated ${q} chart`, () => this.drawOne(q))]));
     $('sim-scheme-preset').addEventListener('change', () => this.fillScheme());
     this.fillScheme();
+    this.showModel();
     $('sim-panel').addEventListener('input', onSettings);
     $('sim-panel').addEventListener('change', onSettings);
     $('sim-panel').addEventListener('input', () => this.estimate());
@@ -447,10 +654,38 @@ export class SimulationPanel {
   }
 
   // The calculator changed: a preset scheme still as filled follows its ω
-  // (a scheme edited by hand, or read from a link, stays as it is).
+  // (a scheme edited by hand, or read from a link, stays as it is), and the
+  // panel shows the navigation model's settings.
   follow() {
     if (this.filled !== undefined && $('sim-scheme').value === this.filled) this.fillScheme();
+    this.showModel();
     this.estimate();
+  }
+
+  // Whether the calculator's navigation model is the INS model.
+  ins() {
+    return 'ins' in this.scenarioOf();
+  }
+
+  // The settings and chart choices of the navigation model chosen.
+  showModel() {
+    const ins = this.ins();
+    if (ins === this.shownIns) return;
+    this.shownIns = ins;
+    showModel(ins);
+    const axis = $('sim-axis');
+    const keep = axis.value;
+    axis.replaceChildren(...(ins ? [['0', 'north'], ['1', 'east']] : [['0', 'x'], ['2', 'z'], ['1', 'y']]).map(([v, t]) => el('option', { value: v }, t)));
+    if ([...axis.options].some((o) => o.value === keep)) axis.value = keep;
+    $('sim-chart-velocity').setAttribute('aria-label', ins ? 'Simulated heading error over time' : 'Simulated velocity error over time');
+    $('sim-refs-what').textContent = ins ? 'the exact INS response' : 'closed form';
+  }
+
+  // The input a run or comparison of the panel's settings takes: the
+  // calculator's scenario (with `ins` for the INS model) and `simulation`.
+  inputOf(extra = {}) {
+    const scenario = this.scenarioOf();
+    return { ...scenario, simulation: { ...simulationOf('ins' in scenario), ...extra } };
   }
 
   csv(input, result, rows, name) {
@@ -472,7 +707,7 @@ export class SimulationPanel {
   estimate() {
     const out = $('sim-estimate');
     try {
-      const input = { ...this.scenarioOf(), simulation: { ...simulationOf(), compare: this.schemes().map((s) => s.scheme) } };
+      const input = this.inputOf({ compare: this.schemes().map((s) => s.scheme) });
       const work = this.engine.simulationWork(input);
       const guess = this.timing.rate === null ? ' (a first guess)' : '';
       out.textContent = `Run: ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}; Compare schemes: ${seconds(this.timing.estimate(work.compare, 1))}.`;
@@ -505,7 +740,10 @@ export class SimulationPanel {
     const zoom = this.zooms.get(q);
     const { input, result } = this;
     if (!result) return;
-    const options = (scale) => ({ quantity: q, axis: Number($('sim-axis').value), log: $('sim-log').checked, beside: $('sim-refs').checked, scale, window: zoom.window });
+    const common = { axis: Number($('sim-axis').value), log: $('sim-log').checked, beside: $('sim-refs').checked, window: zoom.window };
+    // The INS model's charts: position (north or east) and heading.
+    const what = 'ins' in input ? { shown: q === 'position' ? 'position' : 'heading' } : { quantity: q };
+    const options = (scale) => ({ ...what, ...common, scale });
     const svgOptions = options(1);
     try {
       const dpr = fit(canvas);
@@ -533,7 +771,7 @@ export class SimulationPanel {
   }
 
   async run() {
-    const input = { ...this.scenarioOf(), simulation: simulationOf() };
+    const input = this.inputOf();
     this.busy(true);
     $('sim-progress').value = 0;
     const steps = this.work(input, 'run');
@@ -549,11 +787,18 @@ export class SimulationPanel {
       // continuously, else at the calculator's ω; and the fixed platform.
       const { simulation: sim, ...scenario } = input;
       const omega = sim.rotation.kind === 'continuous' ? sim.rotation.rate : scenario.omega;
-      const reference = { omega, prediction: this.engine.predict({ ...scenario, omega }) };
       $('sim-progress').value = 1;
       $('sim-status').textContent = `Done in ${elapsed.toFixed(1)} s.`;
       const runs = result.single ? 'one run' : `${sim.runs} runs (mean ± σ)`;
-      renderSimTable($('sim-table'), result, reference, `${schemeWords(sim.rotation)}, ${runs}`);
+      const name = `${schemeWords(sim.rotation)}, ${runs}`;
+      if ('ins' in scenario) {
+        // The exact INS response at T beside it (one matrix exponential each).
+        const at = this.engine.insAt({ ...scenario, omega }, scenario.duration);
+        renderInsSimTable($('sim-table'), result, { omega, at }, name);
+      } else {
+        renderSimTable($('sim-table'), result, { omega, prediction: this.engine.predict({ ...scenario, omega }) }, name);
+      }
+      showWarnings($('sim-warnings'), (result.single ?? result.stats).warnings ?? []);
       $('sim-out').hidden = false;
       this.draw();
       count('simulated');
@@ -569,8 +814,7 @@ export class SimulationPanel {
   // spread shown). The comparison shown stays until a new one finishes.
   async compare() {
     const schemes = this.schemes();
-    const sim = { ...simulationOf(), compare: schemes.map((s) => s.scheme) };
-    const input = { ...this.scenarioOf(), simulation: sim };
+    const input = this.inputOf({ compare: schemes.map((s) => s.scheme) });
     this.busy(true);
     const shown = !$('sim-compare-out').hidden;
     const previous = shown ? ' (the comparison below is the previous one)' : '';
@@ -586,7 +830,10 @@ export class SimulationPanel {
       });
       this.compared = { input, rows };
       const names = ['Your scheme (editor)', ...schemes.map((s) => s.label)];
-      renderCompareTable($('sim-compare-table'), rows, names);
+      if ('ins' in input) renderInsCompareTable($('sim-compare-table'), rows, names);
+      else renderCompareTable($('sim-compare-table'), rows, names);
+      $('sim-compare-summary').textContent = compareSummary(rows, names);
+      showWarnings($('sim-compare-warnings'), rows.flatMap((r, i) => (r.warnings ?? []).map((w) => `${names[i]}: ${w}`)));
       $('sim-compare-out').hidden = false;
       const budget = this.budgetOf();
       const opts = (scale) => ({ labels: ['Your scheme', ...schemes.map((s) => s.label)], budget, scale });

@@ -132,12 +132,33 @@ pub struct InsSingle {
     pub envelope: Option<InsSeries>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub band: Option<InsBand>,
+    /// Where the run leaves the small-angle model (docs/ins.md §3).
+    #[serde(default)]
+    pub warnings: Vec<String>,
+}
+
+/// The warning when an attitude error of `curves` (any of them) exceeds
+/// the small angle the model is trusted at; `what` names whose they are.
+pub(crate) fn small_angle_warnings<'a>(
+    curves: impl IntoIterator<Item = &'a InsCurves>,
+    what: &str,
+) -> Vec<String> {
+    let phi = curves
+        .into_iter()
+        .flat_map(|c| c.attitude.iter().flat_map(|a| a.v.iter()))
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    crate::model::ins::small_angle_warning(what, phi)
+        .into_iter()
+        .collect()
 }
 
 /// What every run of one INS simulation shares: the dynamics, their
 /// sampled form, the frames and the plan.
 pub struct Setup<'a> {
     pub scenario: Scenario,
+    /// The accelerometers' noise the model sees: the vertical axis's
+    /// dropped, as no channel senses it (no draws are spent on it).
+    acc_noise: super::noise::Noise,
     pub dynamics: Dynamics,
     pub model: Sampled,
     frames: Integrand,
@@ -152,7 +173,16 @@ impl<'a> Setup<'a> {
             ..scn.clone()
         };
         let dynamics = Dynamics::new(scn, ins);
+        let n = &sim.noise;
+        let level = |v: [f64; 3]| [v[0], 0.0, v[2]];
+        let acc_noise = super::noise::Noise {
+            vrw: level(n.vrw),
+            bias_instability: level(n.bias_instability),
+            bias_random_walk: level(n.bias_random_walk),
+            ..*n
+        };
         Setup {
+            acc_noise,
             model: dynamics.sampled(&full, plan.dt),
             frames: Integrand::new(&full, UPRIGHT),
             scenario: scn.clone(),
@@ -197,7 +227,7 @@ impl<'a> Setup<'a> {
         let (sim, plan, model) = (self.sim, self.plan, &self.model);
         let mut angles = Angles::new(&plan.profile, plan.dt);
         let mut acc_rng = noise::rng(seed);
-        let mut acc = Processes::new(&sim.noise, plan.dt, &mut acc_rng);
+        let mut acc = Processes::new(&self.acc_noise, plan.dt, &mut acc_rng);
         let mut acc_normals = Normals::new(acc.slots(), &mut acc_rng);
         let mut gyro_rng = noise::rng(gyro_seed(seed));
         let mut gyro = Processes::new(&sim.noise.gyro.as_processes(), plan.dt, &mut gyro_rng);
@@ -281,9 +311,11 @@ pub fn run(
     let setup = Setup::new(scn, ins, sim, plan);
     let mut dec = Decimator::<STATE>::new(plan.steps, sim.points);
     let x = setup.run(sim.seed, true, true, &mut dec, cancel)?;
+    let curves = InsCurves::from_array(dec.curves());
     Some(InsSingle {
         r#final: InsFinal::of(&x),
-        curves: InsCurves::from_array(dec.curves()),
+        warnings: small_angle_warnings([&curves], "the run"),
+        curves,
         envelope_t: vec![],
         envelope: None,
         band: None,
@@ -309,9 +341,11 @@ pub fn single(
             progress(k as f64, total) == Control::Cancel
         })
         .ok_or(Error::Cancelled)?;
+    let curves = InsCurves::from_array(dec.curves());
     let mut one = InsSingle {
         r#final: InsFinal::of(&x),
-        curves: InsCurves::from_array(dec.curves()),
+        warnings: small_angle_warnings([&curves], "the run"),
+        curves,
         envelope_t: vec![],
         envelope: None,
         band: None,

@@ -47,6 +47,18 @@ pub struct InsCompared {
     pub spread: Option<Spread>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heading_spread: Option<Stat>,
+    /// Where the scheme's errors at T leave the small-angle model.
+    #[serde(default)]
+    pub warnings: Vec<String>,
+}
+
+/// The warning for a scheme whose attitude error at T (`f`) exceeds the
+/// small angle the model is trusted at.
+fn at_t_warnings(f: &InsFinal) -> Vec<String> {
+    let phi = f.attitude.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    crate::model::ins::small_angle_warning("at T", phi)
+        .into_iter()
+        .collect()
 }
 
 fn norms(x: &InsFinal) -> Horizontal {
@@ -91,6 +103,7 @@ pub fn compare(
                 rotation,
                 horizontal: norms(&f),
                 heading: f.attitude[2],
+                warnings: at_t_warnings(&f),
                 r#final: f,
                 spread: None,
                 heading_spread: None,
@@ -101,9 +114,11 @@ pub fn compare(
             let (mean, _) = crate::sim::montecarlo::final_spread(&all.finals);
             let spread = Spread::of_norms(&finals.iter().map(norms).collect::<Vec<_>>());
             let heading = Stat::of(finals.iter().map(|f| f.attitude[2]).collect());
+            let mean = InsFinal::from_array(&mean);
             InsCompared {
                 rotation,
-                r#final: InsFinal::from_array(&mean),
+                warnings: at_t_warnings(&mean),
+                r#final: mean,
                 horizontal: spread.mean,
                 heading: heading.mean,
                 spread: Some(spread),

@@ -135,6 +135,9 @@ pub struct InsStats {
     pub r#final: InsSpread,
     pub distribution: Vec<InsFinal>,
     pub curves: InsStatsCurves,
+    /// Where the runs (their 5 to 95 %) leave the small-angle model.
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
 /// The statistics of `runs`: the noiseless path once more (at the grid and
@@ -169,7 +172,9 @@ pub fn summarise(setup: &Setup, runs: InsRuns) -> InsStats {
         envelope_low: curves(&cols.mean, -1.0),
         envelope_high: curves(&cols.mean, 1.0),
     };
+    let warnings = super::small_angle_warnings([&curves.p05, &curves.p95], "the runs");
     InsStats {
+        warnings,
         mean: InsSeries::from_rows(&cols.mean),
         std: InsSeries::from_rows(&cols.std),
         p05: InsSeries::from_rows(&cols.p05),
