@@ -642,3 +642,70 @@ fn simulate_with_ins_is_the_ins_model_sampled() {
             "rotmod: simulation.tilt: an axis tilt is not available with the INS model yet; allowed: none",
         ));
 }
+
+/// `size` and `sweep` with `ins` answer on the INS model: the band of
+/// rates and the sources that bound it; each sweep cell the exact INS
+/// response at (T, ω), on a linear and a log time axis; the CSV's input
+/// reads back.
+#[test]
+fn size_and_sweep_with_ins_answer_on_the_ins_model() {
+    let doc = serde_json::json!({
+        "bias": [2e-4, 0, 2e-4], "omega": 0.63, "duration": 7200,
+        "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"bias": [2e-8, 0, 2e-8], "scale_factor": [0, 1e-5, 0]}}
+    });
+    let mut sized = doc.clone();
+    sized["requirement"] = serde_json::json!({"position": 1000});
+    let v: Value = serde_json::from_slice(&stdout_of(&["size"], &sized.to_string())).unwrap();
+    assert_eq!(v["model"], "ins");
+    let band = v["rate"]["band"].as_array().unwrap();
+    assert!(band[0].as_f64().unwrap() < band[1].as_f64().unwrap());
+    assert_eq!(v["rate"]["limited_above"], "gyro_scale_factor");
+    assert!(
+        v["gyro_bias"]["fixed"]["magnitude"].is_f64()
+            || v["gyro_bias"]["fixed"]["unreachable"].is_object()
+    );
+    let text = doc.to_string();
+    let (s, i) = rotmod::model::ins::split(doc.clone()).unwrap();
+    let i = i.unwrap();
+    for spacing in ["lin", "log"] {
+        let axis = format!("600:7200:4:{spacing}");
+        let args = [
+            "sweep",
+            "--omega",
+            "0.01:1:3",
+            "--duration",
+            &axis,
+            "--format",
+            "json",
+        ];
+        let v: Value = serde_json::from_slice(&stdout_of(&args, &text)).unwrap();
+        for (r, t) in v["duration"].as_array().unwrap().iter().enumerate() {
+            for (c, w) in v["omega"].as_array().unwrap().iter().enumerate() {
+                let (t, w) = (t.as_f64().unwrap(), w.as_f64().unwrap());
+                let m = rotmod::Scenario {
+                    omega: w,
+                    duration: t,
+                    ..s.clone()
+                };
+                let exact = rotmod::model::ins::at(&m, &i, t)
+                    .unwrap()
+                    .rotating
+                    .horizontal;
+                let got = v["position"][r][c].as_f64().unwrap();
+                assert!(
+                    (got - exact).abs() <= 1e-9 * exact,
+                    "{spacing} ({t}, {w}): {got} vs {exact}"
+                );
+            }
+        }
+    }
+    let args = ["sweep", "--omega", "0.01:1:3", "--duration", "600:7200:4"];
+    let csv = String::from_utf8(stdout_of(&args, &text)).unwrap();
+    let input = csv
+        .lines()
+        .find_map(|l| l.strip_prefix("# input: "))
+        .unwrap();
+    assert_eq!(String::from_utf8(stdout_of(&args, input)).unwrap(), csv);
+    assert!(csv.contains("the INS model's horizontal errors"));
+}

@@ -157,9 +157,12 @@ fn run(cli: Cli) -> Result<String, Failure> {
         }
         Command::Size { file } => {
             let text = read_input(&file)?;
-            let (scenario, req) =
-                rotmod::sizing::parse(&text).map_err(|e| Failure::Input(e.to_string()))?;
-            Ok(json(&rotmod::sizing::size(&scenario, &req)) + "\n")
+            let (scenario, req, ins) =
+                rotmod::sizing::parse_with_ins(&text).map_err(|e| Failure::Input(e.to_string()))?;
+            Ok(match ins {
+                Some(i) => json(&rotmod::sizing::inertial::size(&scenario, &i, &req)),
+                None => json(&rotmod::sizing::size(&scenario, &req)),
+            } + "\n")
         }
         Command::Sweep {
             file,
@@ -171,11 +174,20 @@ fn run(cli: Cli) -> Result<String, Failure> {
             let omega = Axis::omega("--omega", &omega).map_err(input)?;
             let duration = Axis::duration("--duration", &duration).map_err(input)?;
             let text = read_input(&file)?;
-            let scenario = rotmod::Scenario::from_json(&text).map_err(input)?;
-            let sw = sweep::sweep(&scenario, &omega, &duration).map_err(input)?;
+            let (scenario, ins) =
+                rotmod::model::ins::split(rotmod::error::parse_json(&text).map_err(input)?)
+                    .map_err(input)?;
+            let sw = match &ins {
+                Some(i) => sweep::sweep_ins(&scenario, i, &omega, &duration),
+                None => sweep::sweep(&scenario, &omega, &duration),
+            }
+            .map_err(input)?;
             Ok(match format {
                 SweepFormat::Json => json(&sw) + "\n",
-                SweepFormat::Csv => sweep::csv(&sw, &scenario),
+                SweepFormat::Csv => match &ins {
+                    Some(i) => sweep::csv_ins(&sw, &scenario, i),
+                    None => sweep::csv(&sw, &scenario),
+                },
             })
         }
         Command::Table2 { format } => {

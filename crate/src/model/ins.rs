@@ -646,6 +646,21 @@ impl Sampled {
     }
 }
 
+/// The exact path one fixed step at a time ([`Dynamics::stepper`]).
+pub(crate) struct Stepper {
+    e: SMatrix<f64, AUGMENTED, AUGMENTED>,
+    scale: State,
+    y: SVector<f64, AUGMENTED>,
+}
+
+impl Stepper {
+    /// The state one step on (SI).
+    pub(crate) fn advance(&mut self) -> State {
+        self.y = self.e * self.y;
+        self.y.fixed_rows::<STATE>(0).component_mul(&self.scale)
+    }
+}
+
 /// The forcing's layout, for callers adding their own (noise).
 pub type NavForcing = Forcing;
 
@@ -833,15 +848,18 @@ const MAX_SAMPLES: usize = 4_000_000;
 const REFINED: usize = 8;
 const PEAK_STEPS: usize = 40;
 
-/// The 8 series whose peaks are wanted: the 7 state components and the
-/// horizontal norm ‖(δr_N, δr_E)‖.
+/// The 9 series whose peaks are wanted: the 7 state components, the
+/// horizontal norm ‖(δr_N, δr_E)‖ and the velocity's ‖(δv_N, δv_E)‖.
 fn series_of(x: &State, i: usize) -> f64 {
-    if i < STATE {
-        x[i].abs()
-    } else {
-        x[5].hypot(x[6])
+    match i {
+        0..STATE => x[i].abs(),
+        STATE => x[5].hypot(x[6]),
+        _ => x[3].hypot(x[4]),
     }
 }
+
+/// Peaks per series of `series_of`.
+const SERIES: usize = STATE + 2;
 
 impl Dynamics {
     /// The accelerometer scenario and gyro errors that carry one source
@@ -886,7 +904,7 @@ impl Dynamics {
 
     /// x(T) at `rate` from θ = 0, from the scenario's initial errors, with
     /// one source alone (or all).
-    fn at_t(&self, s: &Scenario, rate: f64, src: Option<InsSource>) -> State {
+    pub(crate) fn at_t(&self, s: &Scenario, rate: f64, src: Option<InsSource>) -> State {
         let x0 = self.initial(s, rate);
         let (acc, d, initial) = self.only(s, src);
         let x0 = if initial { x0 } else { State::zeros() };
@@ -902,6 +920,31 @@ impl Dynamics {
     /// highest sample (0.5 % at 32 samples a period of the fastest terms):
     /// a missed peak would need eight others that close to it.
     fn peaks(&self, s: &Scenario, rate: f64) -> InsNav {
+        let best = self.peak_series(s, rate);
+        let mut out = State::zeros();
+        out.copy_from_slice(&best[..STATE]);
+        InsNav {
+            horizontal: best[STATE],
+            ..InsNav::of(&out)
+        }
+    }
+
+    /// The peaks over [0, T] of the horizontal velocity and position
+    /// errors, as [`Dynamics::peaks`] finds them (what sizing judges).
+    pub(crate) fn horizontal_peaks(
+        &self,
+        s: &Scenario,
+        rate: f64,
+    ) -> crate::model::nav::Horizontal {
+        let best = self.peak_series(s, rate);
+        crate::model::nav::Horizontal {
+            velocity: best[STATE + 1],
+            position: best[STATE],
+        }
+    }
+
+    /// max over [0, T] of each of `series_of` (see [`Dynamics::peaks`]).
+    fn peak_series(&self, s: &Scenario, rate: f64) -> [f64; SERIES] {
         let full = Scenario {
             model: Model::Complete,
             ..s.clone()
@@ -926,7 +969,6 @@ impl Dynamics {
         let x0 = self.initial(s, rate);
         let mut y = self.augmented(&x0, 0.0, &scale);
         let state = |y: &SVector<f64, AUGMENTED>| y.fixed_rows::<STATE>(0).component_mul(&scale);
-        const SERIES: usize = STATE + 1;
         let mut best = [0.0f64; SERIES];
         // Per series, the highest sampled local peaks: (value, y one sample before).
         let mut candidates: Vec<Vec<(f64, SVector<f64, AUGMENTED>)>> = vec![Vec::new(); SERIES];
@@ -980,11 +1022,17 @@ impl Dynamics {
                 best[i] = best[i].max(top);
             }
         }
-        let mut out = State::zeros();
-        out.copy_from_slice(&best[..STATE]);
-        InsNav {
-            horizontal: best[STATE],
-            ..InsNav::of(&out)
+        best
+    }
+
+    /// A walk along the exact path at `rate` from `x0` (θ = 0), `step` (s)
+    /// at a time.
+    pub(crate) fn stepper(&self, s: &Scenario, rate: f64, x0: &State, step: f64) -> Stepper {
+        let (e, scale) = self.propagator(s, rate, step);
+        Stepper {
+            y: self.augmented(x0, 0.0, &scale),
+            e,
+            scale,
         }
     }
 
@@ -1127,6 +1175,49 @@ pub fn path_between(s: &Scenario, ins: &Ins, rate: f64, t0: f64, t1: f64, n: usi
     };
     let x0 = d.propagate(&full, rate, 0.0, &d.initial(s, rate), t0);
     d.grid_from(&full, rate, rate * t0, &x0, t1 - t0, n.max(2) - 1)
+}
+
+/// The horizontal errors ‖(δv_N, δv_E)‖, ‖(δr_N, δr_E)‖ at each of the
+/// ascending `times` (each ≥ 0) at `rate`, from the initial errors as a
+/// mission of that length starts (the alignment does not depend on T).
+/// `evenly`: the times are a + k·Δ (a linear axis) and one propagator of Δ
+/// steps along them; else each is propagated from the start.
+pub fn horizontal_at(
+    s: &Scenario,
+    ins: &Ins,
+    rate: f64,
+    times: &[f64],
+    evenly: bool,
+) -> Vec<crate::model::nav::Horizontal> {
+    let d = Dynamics::new(s, ins);
+    let full = Scenario {
+        model: Model::Complete,
+        ..s.clone()
+    };
+    let x0 = d.initial(s, rate);
+    let h = |x: &State| crate::model::nav::Horizontal {
+        velocity: x[3].hypot(x[4]),
+        position: x[5].hypot(x[6]),
+    };
+    let n = times.len();
+    if evenly && n >= 2 {
+        let step = (times[n - 1] - times[0]) / (n - 1) as f64;
+        let first = d.propagate(&full, rate, 0.0, &x0, times[0]);
+        let rest = d.grid_from(
+            &full,
+            rate,
+            rate * times[0],
+            &first,
+            step * (n - 1) as f64,
+            n - 1,
+        );
+        rest.iter().map(h).collect()
+    } else {
+        times
+            .iter()
+            .map(|&t| h(&d.propagate(&full, rate, 0.0, &x0, t)))
+            .collect()
+    }
 }
 
 /// `n` ≥ 2 points (checked by `predict::points`), each exact ([`path`]).

@@ -35,6 +35,7 @@
 //! times that the charts draw. This module holds the requirement.
 
 pub mod answers;
+pub mod inertial;
 pub mod sweep;
 
 use serde::{Deserialize, Serialize};
@@ -110,6 +111,26 @@ impl Requirement {
             (None, None) => (0.0, Quantity::Position),
         }
     }
+}
+
+/// A `size` document that may hold `ins`: the scenario, its requirement
+/// and, with `ins`, the INS settings (the answers on the INS model).
+pub fn parse_with_ins(
+    text: &str,
+) -> Result<(Scenario, Requirement, Option<crate::model::ins::Ins>), Error> {
+    from_value_with_ins(crate::error::parse_json(text)?)
+}
+
+/// [`parse_with_ins`] of a document already read as JSON.
+pub fn from_value_with_ins(
+    mut value: serde_json::Value,
+) -> Result<(Scenario, Requirement, Option<crate::model::ins::Ins>), Error> {
+    let raw = value.as_object_mut().and_then(|m| m.remove("ins"));
+    let (scenario, req) = from_value(value)?;
+    let ins = raw
+        .map(|raw| crate::model::ins::member(raw, &scenario))
+        .transpose()?;
+    Ok((scenario, req, ins))
 }
 
 /// Parses a `size` document: a scenario plus its `"requirement"`.

@@ -161,6 +161,46 @@ pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error
     })
 }
 
+/// The same on the INS model: ‖(δv_N, δv_E)‖ and ‖(δr_N, δr_E)‖ at each
+/// (T, ω), exact. Along a linear time axis one propagator of the axis's
+/// step carries each rate's state from one time to the next (the states at
+/// a + k·Δ, the axis's values to rounding); a log axis propagates each
+/// cell from the start.
+pub fn sweep_ins(
+    s: &Scenario,
+    ins: &crate::model::ins::Ins,
+    omega: &Axis,
+    duration: &Axis,
+) -> Result<Sweep, Error> {
+    let cells = omega.values.len() * duration.values.len();
+    if cells > MAX_CELLS {
+        return Err(Error::field(
+            "sweep",
+            format!("{cells} cells is out of range; allowed: ≤ {MAX_CELLS} (rates × durations)"),
+        ));
+    }
+    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
+    let omegas: Vec<f64> = omega.values.iter().map(|w| sense * w).collect();
+    let times = &duration.values;
+    let column = |w: f64| -> Vec<Horizontal> {
+        crate::model::ins::horizontal_at(s, ins, w, times, !duration.log)
+    };
+    let columns: Vec<Vec<Horizontal>> = omegas.iter().map(|&w| column(w)).collect();
+    let fixed = column(0.0);
+    let pick = |f: fn(&Horizontal) -> f64| -> Vec<Vec<f64>> {
+        (0..times.len())
+            .map(|i| columns.iter().map(|c| f(&c[i])).collect())
+            .collect()
+    };
+    Ok(Sweep {
+        velocity: pick(|h| h.velocity),
+        position: pick(|h| h.position),
+        omega: omegas,
+        duration: times.clone(),
+        fixed,
+    })
+}
+
 /// One quantity's horizontal error at T per rate: the total and each source.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct SourceLines {
@@ -209,7 +249,26 @@ pub fn sources_over_rate(s: &Scenario, omega: &Axis) -> SourceSweep {
 /// `sweep` of `s` as CSV: the header block, then one row per cell, each
 /// column's unit in its name.
 pub fn csv(sw: &Sweep, s: &Scenario) -> String {
-    let mut out = crate::export::header("sweep, the horizontal errors at T over (ω, T)", s);
+    csv_of(sw, "sweep, the horizontal errors at T over (ω, T)", s)
+}
+
+/// `sweep_ins` of `s` with `ins` as CSV (the header's input holds both).
+pub fn csv_ins(sw: &Sweep, s: &Scenario, ins: &crate::model::ins::Ins) -> String {
+    #[derive(Serialize)]
+    struct Input<'a> {
+        #[serde(flatten)]
+        scenario: &'a Scenario,
+        ins: &'a crate::model::ins::Ins,
+    }
+    csv_of(
+        sw,
+        "sweep, the INS model's horizontal errors at T over (ω, T)",
+        &Input { scenario: s, ins },
+    )
+}
+
+fn csv_of(sw: &Sweep, what: &str, input: &impl Serialize) -> String {
+    let mut out = crate::export::header(what, input);
     out.push_str(
         "omega (rad/s),duration (s),velocity (m/s),position (m),fixed velocity (m/s),fixed position (m)\n",
     );

@@ -653,8 +653,12 @@ pub fn schemes_svg(
 /// the answers of `rotmod size`.
 #[wasm_bindgen]
 pub fn size(input: JsValue) -> Result<JsValue, JsError> {
-    let (s, req) = sizing_input(&input)?;
-    to_js(&crate::sizing::size(&s, &req))
+    let v = json_value(&input, "the input must be a plain object of numbers")?;
+    let (s, req, ins) = crate::sizing::from_value_with_ins(v).map_err(js_error)?;
+    match ins {
+        Some(i) => to_js(&crate::sizing::inertial::size(&s, &i, &req)),
+        None => to_js(&crate::sizing::size(&s, &req)),
+    }
 }
 
 fn sweep_of(
@@ -662,11 +666,15 @@ fn sweep_of(
     omega: &str,
     duration: &str,
 ) -> Result<crate::sizing::sweep::Sweep, JsError> {
-    use crate::sizing::sweep::{sweep, Axis};
-    let s = scenario(scenario_js)?;
+    use crate::sizing::sweep::{sweep, sweep_ins, Axis};
+    let (s, ins) = scenario_with_ins(scenario_js)?;
     let omega = Axis::omega("omega", omega).map_err(js_error)?;
     let duration = Axis::duration("duration", duration).map_err(js_error)?;
-    sweep(&s, &omega, &duration).map_err(js_error)
+    match ins {
+        Some(i) => sweep_ins(&s, &i, &omega, &duration),
+        None => sweep(&s, &omega, &duration),
+    }
+    .map_err(js_error)
 }
 
 /// `sweep(scenario, "a:b:n", "a:b:n")`: horizontal errors over rates × times
@@ -697,11 +705,12 @@ pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValu
 /// --format csv` prints it.
 #[wasm_bindgen(js_name = sweepCsv)]
 pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<String, JsError> {
-    let s = scenario(&scenario_js)?;
-    Ok(crate::sizing::sweep::csv(
-        &sweep_of(&scenario_js, omega, duration)?,
-        &s,
-    ))
+    let (s, ins) = scenario_with_ins(&scenario_js)?;
+    let sw = sweep_of(&scenario_js, omega, duration)?;
+    Ok(match ins {
+        Some(i) => crate::sizing::sweep::csv_ins(&sw, &s, &i),
+        None => crate::sizing::sweep::csv(&sw, &s),
+    })
 }
 
 /// `drawSizingRate(canvas, {…scenario, requirement}, {marker, scale})`: the

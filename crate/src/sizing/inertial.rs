@@ -1,0 +1,563 @@
+//! Sizing on the INS model (docs/ins.md §8): from a horizontal budget —
+//! ‖(δv_N, δv_E)‖ and ‖(δr_N, δr_E)‖ held over the whole mission [0, T],
+//! the criterion of every answer — to the largest accelerometer bias, the
+//! largest gyro bias, the longest mission and the band of rotation rates
+//! that meet it, on the exact INS response. Units: SI.
+//!
+//! - **Biases.** The response is linear in each error: with the bias b
+//!   (accelerometers' horizontal pair, or the gyros' three axes) set to
+//!   zero the rest gives E(t), and each unit bias adds U_j(t) (the response
+//!   with it minus the rest's, alignment included). A bias β·û meets the
+//!   budget B while ‖E(t) + β·Σ û_j·U_j(t)‖ ≤ B at every t; at one t that
+//!   bounds β by a root of a quadratic. The worst direction û is the one
+//!   whose bound, the least over the sampled times, is smallest (searched
+//!   on a grid of directions, then refined); along it β is then solved on
+//!   the exact peaks (`Dynamics::horizontal_peaks`, the prediction's) by
+//!   regula falsi, so feeding the answer back to `predict` puts its peak
+//!   on the budget.
+//! - **Mission time.** The first crossing of the budget along the exact
+//!   path, sampled as the prediction's peaks are (64 samples a turn, 256 a
+//!   Schuler period), bisected in the step where it happens.
+//! - **Rate.** The rates in (0, max_rate] at all of which the budget holds:
+//!   scanned on 24 rates a decade over four decades below the cap (and the
+//!   cap), the widest run of meeting rates taken and its ends bisected.
+//!   Slow rates leave the biases unmodulated; fast ones multiply the
+//!   rotation-axis gyro's scale factor by the rate: the sources that break
+//!   the budget just outside the band are named. Beside the band, the rate
+//!   with the least position error at T.
+
+use nalgebra::{Vector2, Vector3};
+use serde::Serialize;
+
+use super::answers::{Pair, TimeAnswer, CRITERION};
+use super::Requirement;
+use crate::model::ins::{self, Dynamics, Ins, InsNav, InsSource, State};
+use crate::model::nav::{Horizontal, Quantity};
+use crate::scenario::{Model, Scenario};
+
+/// The errors that already break the budget with the bias at zero.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsFloor {
+    /// Their peaks over [0, T].
+    pub errors: Horizontal,
+    pub quantity: Quantity,
+    /// The source with the largest horizontal position error at T.
+    pub source: Option<InsSource>,
+}
+
+/// The largest bias magnitude on one platform, and its worst direction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsBiasAnswer {
+    /// β (m/s² or rad/s); `None` when no bias of this kind moves the errors.
+    pub magnitude: Option<f64>,
+    /// The worst-direction bias of that magnitude (instrument axes; the
+    /// accelerometers' y as given, it enters no channel).
+    pub bias: Option<Vector3<f64>>,
+    pub limited_by: Option<Quantity>,
+    pub unreachable: Option<InsFloor>,
+}
+
+/// The least position error at T over the rates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BestRate {
+    pub omega: f64,
+    /// ‖(δr_N, δr_E)‖ at T (m).
+    pub position: f64,
+}
+
+/// The band of rates meeting the budget.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsRateAnswer {
+    /// [lo, hi] (rad/s, the scenario's sense): the widest interval of the
+    /// scanned rates at all of which the budget holds, its ends bisected;
+    /// lo = 0 when the slowest scanned rate and the fixed platform meet it,
+    /// hi = the cap when the cap does. `None` when no scanned rate meets it.
+    pub band: Option<[f64; 2]>,
+    pub best: BestRate,
+    pub max_rate: f64,
+    /// The source with the largest position error at T just below the
+    /// band (too slow: a bias left unmodulated) and just above it (too
+    /// fast: the rotation-axis gyro's scale factor × rate).
+    pub limited_below: Option<InsSource>,
+    pub limited_above: Option<InsSource>,
+    /// The rates scanned.
+    pub scanned: usize,
+}
+
+/// What `rotmod size` reports with `ins`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InsSizing {
+    pub model: &'static str,
+    pub requirement: Requirement,
+    pub criterion: &'static str,
+    /// The scenario's own horizontal errors at T, and their peaks over [0, T].
+    pub errors: Pair<Horizontal>,
+    pub peaks: Pair<Horizontal>,
+    pub meets: Pair<bool>,
+    /// The accelerometers' horizontal bias.
+    pub bias: Pair<InsBiasAnswer>,
+    /// The gyros' bias, all three axes.
+    pub gyro_bias: Pair<InsBiasAnswer>,
+    pub rate: InsRateAnswer,
+    pub duration: Pair<TimeAnswer>,
+}
+
+/// Samples over [0, T] for the direction searches (the answer itself is
+/// solved on the exact peaks).
+const DIRECTION_SAMPLES: usize = 4000;
+/// Rates a decade, and decades below the cap, of the rate scan.
+const PER_DECADE: usize = 24;
+const DECADES: usize = 4;
+
+fn full(s: &Scenario) -> Scenario {
+    Scenario {
+        model: Model::Complete,
+        ..s.clone()
+    }
+}
+
+fn horizontal(x: &State) -> Horizontal {
+    Horizontal {
+        velocity: x[3].hypot(x[4]),
+        position: x[5].hypot(x[6]),
+    }
+}
+
+/// The peaks over [0, T] at `rate`.
+fn peaks(s: &Scenario, i: &Ins, rate: f64) -> Horizontal {
+    Dynamics::new(s, i).horizontal_peaks(&full(s), rate)
+}
+
+/// Which kind of bias an answer sizes.
+#[derive(Clone, Copy)]
+enum Kind {
+    Accelerometer,
+    Gyro,
+}
+
+impl Kind {
+    /// The components sized: instrument x and z for the accelerometers
+    /// (y enters no channel), x, y and z for the gyros.
+    fn axes(self) -> &'static [usize] {
+        match self {
+            Kind::Accelerometer => &[0, 2],
+            Kind::Gyro => &[0, 1, 2],
+        }
+    }
+
+    /// (s, i) with this bias's sized components set to `b` (the rest as given).
+    fn with(self, s: &Scenario, i: &Ins, b: &Vector3<f64>) -> (Scenario, Ins) {
+        let (mut s, mut i) = (s.clone(), *i);
+        let target = match self {
+            Kind::Accelerometer => &mut s.bias,
+            Kind::Gyro => &mut i.gyro.bias,
+        };
+        for &a in self.axes() {
+            target[a] = b[a];
+        }
+        (s, i)
+    }
+}
+
+/// The largest β ≥ 0 with ‖e + β·u‖ ≤ budget (‖e‖ ≤ budget): the larger
+/// root of ‖u‖²β² + 2(e·u)β + ‖e‖² − B² = 0; ∞ where u = 0.
+fn largest(e: Vector2<f64>, u: Vector2<f64>, budget: f64) -> f64 {
+    let (a, b, c) = (
+        u.norm_squared(),
+        e.dot(&u),
+        e.norm_squared() - budget * budget,
+    );
+    if a == 0.0 {
+        return f64::INFINITY;
+    }
+    let disc = (b * b - a * c).max(0.0);
+    ((-b + disc.sqrt()) / a).max(0.0)
+}
+
+/// The direction's components from its angles (one for a pair of axes, two
+/// for three).
+fn direction(kind: Kind, angles: (f64, f64)) -> Vector3<f64> {
+    let (a, e) = angles;
+    match kind {
+        Kind::Accelerometer => Vector3::new(a.cos(), 0.0, a.sin()),
+        Kind::Gyro => Vector3::new(e.cos() * a.cos(), e.sin(), e.cos() * a.sin()),
+    }
+}
+
+fn bias_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64, kind: Kind) -> InsBiasAnswer {
+    let none = InsBiasAnswer {
+        magnitude: None,
+        bias: None,
+        limited_by: None,
+        unreachable: None,
+    };
+    let (rs, ri) = kind.with(s, i, &Vector3::zeros());
+    let rest_peaks = peaks(&rs, &ri, rate);
+    let (ratio, q) = req.ratio_of(&rest_peaks);
+    if ratio > 1.0 {
+        return InsBiasAnswer {
+            unreachable: Some(InsFloor {
+                errors: rest_peaks,
+                quantity: q,
+                source: dominant(&rs, &ri, rate),
+            }),
+            limited_by: Some(q),
+            ..none
+        };
+    }
+    // The rest and each unit bias's response on the sampled times.
+    let n = DIRECTION_SAMPLES;
+    let rest = ins::path(&rs, &ri, rate, n + 1);
+    let units: Vec<Vec<State>> = kind
+        .axes()
+        .iter()
+        .map(|&a| {
+            let mut e = Vector3::zeros();
+            e[a] = 1.0;
+            let (us, ui) = kind.with(s, i, &e);
+            ins::path(&us, &ui, rate, n + 1)
+                .iter()
+                .zip(&rest)
+                .map(|(x, r)| x - r)
+                .collect()
+        })
+        .collect();
+    let budgets: Vec<(Quantity, f64, usize)> = [
+        (Quantity::Velocity, req.velocity, 3),
+        (Quantity::Position, req.position, 5),
+    ]
+    .into_iter()
+    .filter_map(|(q, b, c)| b.map(|b| (q, b, c)))
+    .collect();
+    // The bound on β in direction û: the least over times and budgets.
+    let bound = |d: &Vector3<f64>| {
+        let mut best = (f64::INFINITY, Quantity::Position);
+        for &(q, budget, c) in &budgets {
+            for (k, r) in rest.iter().enumerate() {
+                let pick = |x: &State| Vector2::new(x[c], x[c + 1]);
+                let mut u = Vector2::zeros();
+                for (j, &a) in kind.axes().iter().enumerate() {
+                    u += pick(&units[j][k]) * d[a];
+                }
+                let b = largest(pick(r), u, budget);
+                if b < best.0 {
+                    best = (b, q);
+                }
+            }
+        }
+        best
+    };
+    // A grid of directions, then a local refinement of the best.
+    let (na, ne) = match kind {
+        Kind::Accelerometer => (72, 1),
+        Kind::Gyro => (36, 17),
+    };
+    let angle = |ia: f64, ie: f64| {
+        (
+            std::f64::consts::TAU * ia / na as f64,
+            if ne > 1 {
+                std::f64::consts::PI * (ie / (ne - 1) as f64 - 0.5)
+            } else {
+                0.0
+            },
+        )
+    };
+    let mut best = (f64::INFINITY, (0.0, 0.0));
+    for ia in 0..na {
+        for ie in 0..ne {
+            let a = angle(ia as f64, ie as f64);
+            let b = bound(&direction(kind, a)).0;
+            if b < best.0 {
+                best = (b, a);
+            }
+        }
+    }
+    if !best.0.is_finite() {
+        return none;
+    }
+    let mut step = (
+        std::f64::consts::TAU / na as f64,
+        std::f64::consts::PI / 16.0,
+    );
+    for _ in 0..30 {
+        let (a, e) = best.1;
+        let mut moved = false;
+        let tries: &[(f64, f64)] = match kind {
+            Kind::Accelerometer => &[(1.0, 0.0), (-1.0, 0.0)],
+            Kind::Gyro => &[(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)],
+        };
+        for &(da, de) in tries {
+            let at = (
+                a + da * step.0,
+                (e + de * step.1).clamp(-0.5 * std::f64::consts::PI, 0.5 * std::f64::consts::PI),
+            );
+            let b = bound(&direction(kind, at)).0;
+            if b < best.0 {
+                best = (b, at);
+                moved = true;
+            }
+        }
+        if !moved {
+            step = (0.5 * step.0, 0.5 * step.1);
+        }
+    }
+    let d = direction(kind, best.1);
+    // β along û on the exact peaks: f(0) ≤ 0 and f(β_sampled) ≥ 0 (the
+    // sampled times are some of the mission's); regula falsi (Illinois).
+    let excess = |beta: f64| {
+        let (bs, bi) = kind.with(s, i, &(d * beta));
+        let (r, q) = req.ratio_of(&peaks(&bs, &bi, rate));
+        (r - 1.0, q)
+    };
+    let (mut lo, mut hi) = ((0.0, ratio - 1.0), (best.0, excess(best.0).0));
+    let mut limited = bound(&d).1;
+    for _ in 0..60 {
+        if hi.1 <= 0.0 || hi.0 - lo.0 <= 1e-15 * hi.0 {
+            break;
+        }
+        let x = hi.0 - hi.1 * (hi.0 - lo.0) / (hi.1 - lo.1);
+        let x = if x > lo.0 && x < hi.0 {
+            x
+        } else {
+            0.5 * (lo.0 + hi.0)
+        };
+        let (fx, q) = excess(x);
+        if fx.abs() <= 1e-13 {
+            lo = (x, fx);
+            limited = q;
+            break;
+        }
+        if fx > 0.0 {
+            hi = (x, fx);
+            lo.1 *= 0.5;
+        } else {
+            lo = (x, fx);
+            limited = q;
+            hi.1 *= 0.5;
+        }
+    }
+    let beta = if hi.1 <= 0.0 { hi.0 } else { lo.0 };
+    let (bs, bi) = kind.with(s, i, &(d * beta));
+    InsBiasAnswer {
+        magnitude: Some(beta),
+        bias: Some(match kind {
+            Kind::Accelerometer => bs.bias,
+            Kind::Gyro => bi.gyro.bias,
+        }),
+        limited_by: Some(limited),
+        unreachable: None,
+    }
+}
+
+/// The source with the largest horizontal position error at T at `rate`.
+fn dominant(s: &Scenario, i: &Ins, rate: f64) -> Option<InsSource> {
+    let d = Dynamics::new(s, i);
+    let mut top = (None, 0.0);
+    for src in InsSource::ALL {
+        let h = InsNav::of(&d.at_t(&full(s), rate, Some(src))).horizontal;
+        if h > top.1 {
+            top = (Some(src), h);
+        }
+    }
+    top.0
+}
+
+/// The first time the budget breaks at `rate`, up to `max_duration`.
+fn time_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64) -> TimeAnswer {
+    let long = Scenario {
+        duration: req.max_duration,
+        ..s.clone()
+    };
+    let d = Dynamics::new(&long, i);
+    let f = full(&long);
+    let mut h = d.schuler_period() / 256.0;
+    if rate != 0.0 {
+        h = h.min(std::f64::consts::TAU / rate.abs() / 64.0);
+    }
+    // At most 4 M samples over the longest mission.
+    h = h.max(req.max_duration / 4e6);
+    let x0 = d.initial(&f, rate);
+    let excess = |x: &State| {
+        let (r, q) = req.ratio_of(&horizontal(x));
+        (r - 1.0, q)
+    };
+    let n = (req.max_duration / h).ceil() as usize;
+    let step = req.max_duration / n as f64;
+    let mut x = x0;
+    let mut t = 0.0;
+    let mut walk = d.stepper(&f, rate, &x0, step);
+    for k in 1..=n {
+        let next = walk.advance();
+        let tk = if k == n {
+            req.max_duration
+        } else {
+            k as f64 * step
+        };
+        if excess(&next).0 > 0.0 {
+            // Bisect in (t, tk] from the state at t (turned to its angle).
+            let at = |tau: f64| d.propagate(&f, rate, rate * t, &x, tau);
+            let (mut good, mut bad) = (0.0, tk - t);
+            for _ in 0..200 {
+                let mid = 0.5 * (good + bad);
+                if mid == good || mid == bad {
+                    break;
+                }
+                if excess(&at(mid)).0 > 0.0 {
+                    bad = mid;
+                } else {
+                    good = mid;
+                }
+            }
+            return TimeAnswer {
+                duration: Some(t + good),
+                limited_by: Some(excess(&at(bad)).1),
+            };
+        }
+        x = next;
+        t = tk;
+    }
+    TimeAnswer {
+        duration: None,
+        limited_by: None,
+    }
+}
+
+fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement) -> InsRateAnswer {
+    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
+    let cap = req.max_rate;
+    let count = PER_DECADE * DECADES;
+    let rates: Vec<f64> = (0..=count)
+        .map(|j| {
+            if j == count {
+                cap
+            } else {
+                cap * 10f64.powf(-(DECADES as f64) + j as f64 / PER_DECADE as f64)
+            }
+        })
+        .collect();
+    let meets = |w: f64| req.ratio_of(&peaks(s, i, sense * w)).0 <= 1.0;
+    let d = Dynamics::new(s, i);
+    let f = full(s);
+    let at_t = |w: f64| InsNav::of(&d.at_t(&f, sense * w, None)).horizontal;
+    let ok: Vec<bool> = rates.iter().map(|&w| meets(w)).collect();
+    // The widest run of meeting rates (in rad/s).
+    let mut run: Option<(usize, usize)> = None;
+    let mut j = 0;
+    while j < rates.len() {
+        if ok[j] {
+            let start = j;
+            while j + 1 < rates.len() && ok[j + 1] {
+                j += 1;
+            }
+            if run.is_none_or(|(a, b)| rates[j] - rates[start] > rates[b] - rates[a]) {
+                run = Some((start, j));
+            }
+        }
+        j += 1;
+    }
+    let edge = |good: f64, bad: f64| {
+        let (mut good, mut bad) = (good, bad);
+        for _ in 0..60 {
+            let mid = 0.5 * (good + bad);
+            if (bad - good).abs() <= 1e-9 * good.abs().max(bad.abs()) {
+                break;
+            }
+            if meets(mid) {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        good
+    };
+    let (band, below, above) = match run {
+        None => (None, None, None),
+        Some((a, b)) => {
+            let lo = if a > 0 {
+                edge(rates[a], rates[a - 1])
+            } else if req.ratio_of(&peaks(s, i, 0.0)).0 <= 1.0 {
+                0.0
+            } else {
+                rates[0]
+            };
+            let hi = if b + 1 < rates.len() {
+                edge(rates[b], rates[b + 1])
+            } else {
+                cap
+            };
+            let below = (a > 0)
+                .then(|| dominant(s, i, sense * rates[a - 1]))
+                .flatten();
+            let above = (b + 1 < rates.len())
+                .then(|| dominant(s, i, sense * rates[b + 1]))
+                .flatten();
+            (Some([sense * lo, sense * hi]), below, above)
+        }
+    };
+    // The least position error at T: the best scanned rate, refined by
+    // golden section between its neighbours (on a log scale).
+    let errs: Vec<f64> = rates.iter().map(|&w| at_t(w)).collect();
+    let k = (0..rates.len())
+        .min_by(|&a, &b| errs[a].total_cmp(&errs[b]))
+        .unwrap_or(0);
+    let (la, lb) = (
+        rates[k.saturating_sub(1)].ln(),
+        rates[(k + 1).min(rates.len() - 1)].ln(),
+    );
+    let (x, v) = crate::search::golden_max(&|x: f64| -at_t(x.exp()), la, lb, 60);
+    let (omega, position) = if -v < errs[k] {
+        (x.exp(), -v)
+    } else {
+        (rates[k], errs[k])
+    };
+    InsRateAnswer {
+        band,
+        best: BestRate {
+            omega: sense * omega,
+            position,
+        },
+        max_rate: cap,
+        limited_below: below,
+        limited_above: above,
+        scanned: rates.len(),
+    }
+}
+
+/// All the sizing answers on the INS model for a validated scenario,
+/// INS settings and requirement.
+pub fn size(s: &Scenario, i: &Ins, req: &Requirement) -> InsSizing {
+    let d = Dynamics::new(s, i);
+    let f = full(s);
+    let at = |rate: f64| horizontal(&d.at_t(&f, rate, None));
+    let peaks = Pair {
+        fixed: d.horizontal_peaks(&f, 0.0),
+        rotating: d.horizontal_peaks(&f, s.omega),
+    };
+    InsSizing {
+        model: "ins",
+        requirement: *req,
+        criterion: CRITERION,
+        errors: Pair {
+            fixed: at(0.0),
+            rotating: at(s.omega),
+        },
+        meets: Pair {
+            fixed: req.ratio_of(&peaks.fixed).0 <= 1.0,
+            rotating: req.ratio_of(&peaks.rotating).0 <= 1.0,
+        },
+        peaks,
+        bias: Pair {
+            fixed: bias_answer(s, i, req, 0.0, Kind::Accelerometer),
+            rotating: bias_answer(s, i, req, s.omega, Kind::Accelerometer),
+        },
+        gyro_bias: Pair {
+            fixed: bias_answer(s, i, req, 0.0, Kind::Gyro),
+            rotating: bias_answer(s, i, req, s.omega, Kind::Gyro),
+        },
+        rate: rate_answer(s, i, req),
+        duration: Pair {
+            fixed: time_answer(s, i, req, 0.0),
+            rotating: time_answer(s, i, req, s.omega),
+        },
+    }
+}

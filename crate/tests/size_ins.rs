@@ -1,0 +1,175 @@
+//! Sizing on the INS model against the exact INS response: each answer
+//! fed back to the prediction sits on the budget (the bias answers'
+//! peaks, the mission time's crossing), the worst direction is worst, and
+//! the rate band's inside meets the budget while just outside does not,
+//! for the sources named.
+#![cfg(not(target_arch = "wasm32"))]
+
+use nalgebra::Vector3;
+use rotmod::model::ins::{self, Ins, InsSource};
+use rotmod::sizing::inertial::size;
+use rotmod::sizing::Requirement;
+use rotmod::Scenario;
+use serde_json::json;
+
+/// 200 µg accelerometers, 0.004 °/h gyros with a 10 ppm scale factor on
+/// the rotation axis, 2 h at 50° N, 1 km: too slow leaves the accelerometer
+/// bias, too fast the scale factor × rate.
+fn navigation_grade(omega: f64) -> (Scenario, Ins) {
+    let doc = json!({
+        "bias": [2e-4, 0, 2e-4], "omega": omega, "duration": 7200,
+        "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"bias": [2e-8, 0, 2e-8], "scale_factor": [0, 1e-5, 0]}}
+    });
+    let (s, i) = ins::split(doc).unwrap();
+    (s, i.unwrap())
+}
+
+fn budget() -> Requirement {
+    Requirement {
+        position: Some(1000.0),
+        velocity: None,
+        max_rate: std::f64::consts::TAU,
+        max_duration: 30.0 * 86400.0,
+    }
+}
+
+/// The prediction's peak of ‖(δr_N, δr_E)‖ over [0, T].
+fn peak(s: &Scenario, i: &Ins, rotating: bool) -> f64 {
+    let p = ins::predict(s, i);
+    if rotating {
+        p.max_abs.rotating.horizontal
+    } else {
+        p.max_abs.fixed.horizontal
+    }
+}
+
+#[test]
+fn the_bias_answers_put_the_peak_on_the_budget_in_the_worst_direction() {
+    let (s, i) = navigation_grade(0.005);
+    let out = size(&s, &i, &budget());
+    // The accelerometers' horizontal bias.
+    let acc = out.bias.rotating;
+    let (beta, b) = (acc.magnitude.unwrap(), acc.bias.unwrap());
+    assert!((b.x.hypot(b.z) - beta).abs() <= 1e-12 * beta);
+    let with = Scenario {
+        bias: b,
+        ..s.clone()
+    };
+    let p = peak(&with, &i, true);
+    assert!((p / 1000.0 - 1.0).abs() <= 1e-9, "fed back: {p}");
+    for k in 0..12 {
+        let a = std::f64::consts::TAU * k as f64 / 12.0;
+        let other = Scenario {
+            bias: Vector3::new(beta * a.cos(), 0.0, beta * a.sin()),
+            ..s.clone()
+        };
+        let p = peak(&other, &i, true);
+        assert!(p <= 1000.0 * (1.0 + 1e-6), "direction {a}: {p}");
+    }
+    // The gyros' bias, all three axes.
+    let gyro = out.gyro_bias.rotating;
+    let (beta, g) = (gyro.magnitude.unwrap(), gyro.bias.unwrap());
+    assert!((g.norm() - beta).abs() <= 1e-12 * beta);
+    let mut with = i;
+    with.gyro.bias = g;
+    let p = peak(&s, &with, true);
+    assert!((p / 1000.0 - 1.0).abs() <= 1e-9, "gyro fed back: {p}");
+    for k in 0..24 {
+        let (a, e) = (
+            std::f64::consts::TAU * (k % 8) as f64 / 8.0,
+            (k / 8) as f64 - 1.0,
+        );
+        let mut other = i;
+        other.gyro.bias = Vector3::new(e.cos() * a.cos(), e.sin(), e.cos() * a.sin()) * beta;
+        let p = peak(&s, &other, true);
+        assert!(p <= 1000.0 * (1.0 + 1e-6), "gyro direction {a}, {e}: {p}");
+    }
+    // A budget the other errors already break has no bias answer, and says why.
+    let fixed = out.bias.fixed;
+    assert!(fixed.magnitude.is_none());
+    assert_eq!(fixed.unreachable.unwrap().source, Some(InsSource::GyroBias));
+}
+
+#[test]
+fn the_longest_mission_is_where_the_error_first_reaches_the_budget() {
+    let (s, i) = navigation_grade(0.63);
+    let out = size(&s, &i, &budget());
+    for (rotating, t) in [(true, out.duration.rotating), (false, out.duration.fixed)] {
+        let t = t.duration.unwrap();
+        let omega = if rotating { s.omega } else { 0.0 };
+        let at = |d: f64| {
+            let m = Scenario {
+                duration: d,
+                omega,
+                ..s.clone()
+            };
+            ins::at(&m, &i, d).unwrap().rotating.horizontal
+        };
+        assert!(
+            (at(t) / 1000.0 - 1.0).abs() <= 1e-6,
+            "at T* = {t}: {}",
+            at(t)
+        );
+        let before = Scenario {
+            duration: t * (1.0 - 1e-6),
+            omega,
+            ..s.clone()
+        };
+        assert!(peak(&before, &i, true) <= 1000.0, "before T*");
+    }
+}
+
+#[test]
+fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
+    let (s, i) = navigation_grade(0.63);
+    let out = size(&s, &i, &budget());
+    let [lo, hi] = out.rate.band.unwrap();
+    assert!(
+        0.0 < lo && lo < hi && hi < std::f64::consts::TAU,
+        "{lo} {hi}"
+    );
+    let meets = |w: f64| {
+        peak(
+            &Scenario {
+                omega: w,
+                ..s.clone()
+            },
+            &i,
+            true,
+        ) <= 1000.0
+    };
+    for w in [lo * 1.001, (lo * hi).sqrt(), hi * 0.999] {
+        assert!(meets(w), "inside at {w}");
+    }
+    for w in [lo * 0.99, hi * 1.01] {
+        assert!(!meets(w), "outside at {w}");
+    }
+    assert_eq!(out.rate.limited_below, Some(InsSource::AccelerometerBias));
+    assert_eq!(out.rate.limited_above, Some(InsSource::GyroScaleFactor));
+    let best = out.rate.best;
+    assert!(lo <= best.omega && best.omega <= hi, "{best:?}");
+    let at_t = |w: f64| {
+        ins::at(
+            &Scenario {
+                omega: w,
+                ..s.clone()
+            },
+            &i,
+            s.duration,
+        )
+        .unwrap()
+        .rotating
+        .horizontal
+    };
+    assert!((at_t(best.omega) - best.position).abs() <= 1e-9 * best.position);
+    for w in [
+        lo,
+        hi,
+        (lo * hi).sqrt(),
+        best.omega * 1.05,
+        best.omega / 1.05,
+    ] {
+        assert!(best.position <= at_t(w) * (1.0 + 1e-9), "{w}: {}", at_t(w));
+    }
+}
