@@ -400,7 +400,7 @@ mod named_charts {
             marker: Some(0.35),
             scale: 1.0,
         };
-        let c = sizing_rate::spec(&s, &req, &opts).unwrap();
+        let c = sizing_rate::spec(&s, &req, &opts, None).unwrap();
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
             labels,
@@ -430,6 +430,7 @@ mod named_charts {
                 marker: None,
                 scale: 1.0,
             },
+            None,
         );
         assert_eq!(c.x_desc, "T (h)");
         let rot = &c.lines[0];
@@ -445,6 +446,7 @@ mod named_charts {
                 marker: Some(36000.0),
                 scale: 1.0,
             },
+            None,
         );
         assert_eq!(*late.lines[0].x.last().unwrap(), 12.0);
         assert_eq!(late.marker, Some(10.0));
@@ -461,7 +463,7 @@ mod named_charts {
             sensors: ids.iter().map(|s| s.to_string()).collect(),
             scale: 1.0,
         };
-        let c = sensors::spec(&s, &budget(800.0), &opts).unwrap();
+        let c = sensors::spec(&s, &budget(800.0), &opts, None).unwrap();
         // Sensors by name, not by id.
         assert_eq!(
             c.labels,
@@ -491,7 +493,7 @@ mod named_charts {
             scale: 1.0,
         };
         assert_eq!(
-            sensors::spec(&s, &budget(800.0), &bad)
+            sensors::spec(&s, &budget(800.0), &bad, None)
                 .unwrap_err()
                 .to_string(),
             "chart.sensors[0]: \"nonesuch\" is not a preset; allowed: \"entered\" or a preset's id"

@@ -173,3 +173,70 @@ fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
         assert!(best.position <= at_t(w) * (1.0 + 1e-9), "{w}: {}", at_t(w));
     }
 }
+
+/// The sizing charts on the INS model: the rate chart's lines are the
+/// exact INS errors at T by source (the accelerometer bias falling, the
+/// rotation-axis scale factor rising with the rate), the time chart's the
+/// exact error over T, and the sensor bars carry each preset's gyros.
+#[test]
+fn the_sizing_charts_draw_the_ins_model() {
+    use rotmod::chart::{sensors, sizing_rate, sizing_time};
+    let (s, i) = navigation_grade(0.63);
+    let req = budget();
+    let marks = sizing_rate::MarkerOptions {
+        marker: None,
+        scale: 1.0,
+    };
+    let c = sizing_rate::spec(&s, &req, &marks, Some(&i)).unwrap();
+    let line = |name: &str| c.lines.iter().find(|l| l.label == name).unwrap();
+    let total = line("rotating, all sources");
+    for k in [0, 300, 599] {
+        let w = total.x[k];
+        let exact = ins::at(
+            &Scenario {
+                omega: w,
+                ..s.clone()
+            },
+            &i,
+            s.duration,
+        )
+        .unwrap()
+        .rotating
+        .horizontal;
+        assert!((total.y[k] - exact).abs() <= 1e-9 * exact, "ω = {w}");
+    }
+    let (acc, sf) = (line("accelerometer bias"), line("gyro scale factor"));
+    assert!(
+        acc.y[0] > 10.0 * acc.y[599],
+        "the accelerometer bias modulated away"
+    );
+    assert!(sf.y[599] > 100.0 * sf.y[0], "scale factor × rate");
+    let t = sizing_time::spec(&s, &req, &marks, Some(&i));
+    let last = *t.lines[0].y.last().unwrap();
+    let long = Scenario {
+        duration: 2.0 * s.duration,
+        ..s.clone()
+    };
+    let exact = ins::at(&long, &i, long.duration)
+        .unwrap()
+        .rotating
+        .horizontal;
+    assert!((last - exact).abs() <= 1e-9 * exact, "{last} vs {exact}");
+    let bars = sensors::spec(
+        &s,
+        &req,
+        &sensors::SensorsOptions {
+            sensors: vec!["entered".into(), "stim300".into()],
+            scale: 1.0,
+        },
+        Some(&i),
+    )
+    .unwrap();
+    let stim = rotmod::model::presets::find("stim300").unwrap();
+    let with = ins::at(&stim.sensor_on(&s), &stim.gyros_on(&i), s.duration).unwrap();
+    assert!((bars.values[3] - with.rotating.horizontal).abs() <= 1e-9 * with.rotating.horizontal);
+    assert!(
+        bars.values[3] > 10.0 * bars.values[1],
+        "STIM300 gyros against these"
+    );
+}

@@ -1076,6 +1076,32 @@ function cliSize(input) {
   return JSON.parse(out.toString());
 }
 
+test('Size it on the INS model: the band of rates, the largest gyro bias and the charts, the CLI\'s numbers', async () => {
+  const { page, log } = await open(BASE);
+  await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  let n = await sized(page);
+  await page.check('#nav-ins');
+  await sizedAfter(page, n);
+  const sz = JSON.parse((await download(page, '#size-export')).toString());
+  assert.ok(sz.scenario.ins, 'the INS settings go with the sizing');
+  assert.equal(sz.sizing.model, 'ins');
+  const want = cliSize({ ...sz.scenario, requirement: sz.requirement });
+  const rate = page.locator('#size-answers [data-key="rate"]');
+  near(Number(await rate.getAttribute('data-value')), Math.abs(want.rate.band[1]), 'the band\'s upper end', 1e-9);
+  assert.match(await rate.textContent(), /^Rotation rate: rotate between [\d.]+ rad\/s .* and [\d.]+ rad\/s .*; the accelerometer bias limits it below\. The least position error at 90 min: /);
+  near(Number(await page.getAttribute('#size-answers [data-key="gyro-bias-rotating"]', 'data-value')), want.gyro_bias.rotating.magnitude, 'the largest gyro bias', 1e-9);
+  near(Number(await page.getAttribute('#size-answers [data-key="time-fixed"]', 'data-value')), want.duration.fixed.duration, 'T* fixed', 1e-9);
+  assert.match(await page.textContent('#size-hint'), /on the INS model/);
+  for (const id of ['size-rate', 'size-time', 'size-heat', 'size-compare-chart']) {
+    assert.ok(Number(await page.getAttribute(`#${id}`, 'data-drawn')) >= 1, `${id} drawn`);
+  }
+  const svg = (await download(page, '#size-rate-svg')).toString();
+  assert.ok(svg.includes('accelerometer bias'), 'the rate chart by the INS model\'s sources');
+  await page.locator('#sizing').screenshot({ path: join(ARTIFACTS, 'ins-sizing.png') });
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
 test('Size it: STIM300, 500 m in 2 h gives the CLI\'s rate, and the charts show its boundary', async () => {
   const mg = 9.80665e-3;
   const m = 1e-3;

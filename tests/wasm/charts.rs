@@ -186,7 +186,7 @@ fn heat_map_from_a_precomputed_grid_is_the_one_computed_in_place() {
     let input = js(text);
     let grid = wasm::sizing_grid(input.clone()).unwrap();
     let (s, req) = rotmod::sizing::parse(text).unwrap();
-    let native = rotmod::chart::heatmap::sizing_grid(&s, &req).unwrap();
+    let native = rotmod::chart::heatmap::sizing_grid(&s, &req, None).unwrap();
     let array = |k: &str| {
         Reflect::get(&grid, &k.into())
             .unwrap()

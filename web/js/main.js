@@ -86,8 +86,9 @@ async function start() {
   const calculator = new Calculator(engine, presets, state, {
     svgs,
     newWorker,
-    onComputed: (scenario) => {
-      sizing.update(scenario);
+    onComputed: () => {
+      // The sizing follows the navigation model chosen (with `ins` for the INS model's).
+      sizing.update(calculator.navScenario());
       simulation?.follow();
       writeLink();
     },

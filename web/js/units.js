@@ -129,6 +129,11 @@ const DISPLAY = {
     { unit: 'mg', si: 1e-3 * G0, from: 1e-3 * G0 },
     { unit: 'm/s²', si: 1, from: 1 },
   ],
+  // Gyro drifts: °/h, and °/s from 1 °/s.
+  drift: [
+    { unit: '°/h', si: Math.PI / 180 / 3600, from: 0 },
+    { unit: '°/s', si: Math.PI / 180, from: Math.PI / 180 },
+  ],
   // The library's rule (`angleUnits()`), set at boot by `useAngleUnits`.
   angle: [{ unit: 'rad', si: 1, from: 0 }],
   // The library's rule (`timeUnits()`), set at boot by `useTimeUnits`.

@@ -10,8 +10,9 @@ use serde::{Deserialize, Serialize};
 use super::axes::{log_tick, range_of, round_tick, time_unit};
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
+use crate::model::ins::Ins;
 use crate::scenario::Scenario;
-use crate::sizing::sweep::{sweep, Axis, Sweep};
+use crate::sizing::sweep::{sweep, sweep_ins, Axis, Sweep};
 use crate::sizing::Requirement;
 
 /// What the heat map shows.
@@ -329,13 +330,14 @@ pub fn draw_sizing<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &Scenario,
     req: &Requirement,
+    ins: Option<&Ins>,
     scale: f64,
     blit: Option<Blit>,
 ) -> Result<SizingAxes, Error>
 where
     DB::ErrorType: 'static,
 {
-    let grid = sizing_grid(s, req)?;
+    let grid = sizing_grid(s, req, ins)?;
     draw_sizing_grid(root, &grid, req, scale, blit)?;
     Ok(grid.axes)
 }
@@ -353,9 +355,13 @@ pub struct SizingGrid {
 }
 
 /// The grid `draw_sizing` draws.
-pub fn sizing_grid(s: &Scenario, req: &Requirement) -> Result<SizingGrid, Error> {
+pub fn sizing_grid(
+    s: &Scenario,
+    req: &Requirement,
+    ins: Option<&Ins>,
+) -> Result<SizingGrid, Error> {
     let axes = SizingAxes::of(s, req);
-    let (sweep, log) = axes.sweep(s)?;
+    let (sweep, log) = axes.sweep(s, ins)?;
     Ok(SizingGrid {
         axes,
         sweep,
@@ -388,11 +394,12 @@ where
 pub fn sizing_svg(
     s: &Scenario,
     req: &Requirement,
+    ins: Option<&Ins>,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
     to_svg(width, height, |root| {
-        draw_sizing(root, s, req, 1.0, None).map(|_| ())
+        draw_sizing(root, s, req, ins, 1.0, None).map(|_| ())
     })
 }
 
@@ -415,10 +422,15 @@ impl SizingAxes {
         }
     }
 
-    /// The sweep over these axes, and whether its rates are log-spaced.
-    pub fn sweep(&self, s: &Scenario) -> Result<(Sweep, bool), Error> {
+    /// The sweep over these axes (the INS model's with `ins`), and whether
+    /// its rates are log-spaced.
+    pub fn sweep(&self, s: &Scenario, ins: Option<&Ins>) -> Result<(Sweep, bool), Error> {
         let omega = Axis::omega("omega", &self.omega)?;
         let duration = Axis::duration("duration", &self.duration)?;
-        Ok((sweep(s, &omega, &duration)?, omega.log))
+        let sw = match ins {
+            Some(i) => sweep_ins(s, i, &omega, &duration)?,
+            None => sweep(s, &omega, &duration)?,
+        };
+        Ok((sw, omega.log))
     }
 }

@@ -29,7 +29,12 @@ pub struct SensorsOptions {
 }
 
 /// What the chart draws: its lines or bars, title and axes (the tests read it).
-pub fn spec(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<BarsChart, Error> {
+pub fn spec(
+    s: &Scenario,
+    req: &Requirement,
+    opts: &SensorsOptions,
+    ins: Option<&crate::model::ins::Ins>,
+) -> Result<BarsChart, Error> {
     if opts.sensors.len() * 2 > MAX_BARS {
         return Err(Error::field(
             "chart.sensors",
@@ -43,8 +48,8 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<Ba
     let (mut labels, mut values) = (Vec::new(), Vec::new());
     for (i, id) in opts.sensors.iter().enumerate() {
         // The bars are labelled with the sensor's name, not its id.
-        let (sensor, name) = if id == ENTERED {
-            (s.clone(), "as entered")
+        let (sensor, gyros, name) = if id == ENTERED {
+            (s.clone(), ins.copied(), "as entered")
         } else {
             let p = presets::find(id).ok_or_else(|| {
                 Error::field(
@@ -52,10 +57,16 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &SensorsOptions) -> Result<Ba
                     format!("{id:?} is not a preset; allowed: {ENTERED:?} or a preset's id"),
                 )
             })?;
-            (p.sensor_on(s), p.short_name())
+            (p.sensor_on(s), ins.map(|i| p.gyros_on(i)), p.short_name())
         };
-        let at = |omega| {
-            Horizontal::of(&closed_form::by_source_with(&sensor, omega, s.duration).total())
+        let at = |omega: f64| match &gyros {
+            Some(i) => {
+                let h = crate::model::ins::horizontal_at(&sensor, i, omega, &[s.duration], false);
+                h[0]
+            }
+            None => {
+                Horizontal::of(&closed_form::by_source_with(&sensor, omega, s.duration).total())
+            }
         };
         labels.push(name.to_string());
         values.push(at(0.0).position);
@@ -79,20 +90,22 @@ pub fn draw<DB: DrawingBackend>(
     s: &Scenario,
     req: &Requirement,
     opts: &SensorsOptions,
+    ins: Option<&crate::model::ins::Ins>,
 ) -> Result<(), Error>
 where
     DB::ErrorType: 'static,
 {
-    draw_bars(root, &spec(s, req, opts)?)
+    draw_bars(root, &spec(s, req, opts, ins)?)
 }
 
 pub fn svg(
     s: &Scenario,
     req: &Requirement,
     opts: &SensorsOptions,
+    ins: Option<&crate::model::ins::Ins>,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = spec(s, req, opts)?;
+    let c = spec(s, req, opts, ins)?;
     to_svg(width, height, |root| draw_bars(root, &c))
 }

@@ -1,7 +1,8 @@
 //! The horizontal position error against the mission time, rotating at the
 //! scenario's rate beside the fixed platform, with the budget and T*
-//! marked: from 0 to twice T (or past T*, if that is later). Time in the
-//! display unit of its range; errors in m.
+//! marked: from 0 to twice T (or past T*, if that is later); with `ins`
+//! the INS model's exact response. Time in the display unit of its range;
+//! errors in m.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -12,6 +13,7 @@ use super::xy::{draw_xy, XyChart, XyLine};
 use super::{palette, to_svg};
 use crate::error::Error;
 use crate::model::closed_form;
+use crate::model::ins::Ins;
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
 use crate::sizing::Requirement;
@@ -20,7 +22,7 @@ use crate::sizing::Requirement;
 const POINTS: usize = 600;
 
 /// What the chart draws: its lines or bars, title and axes (the tests read it).
-pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> XyChart {
+pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions, ins: Option<&Ins>) -> XyChart {
     let t_end = (2.0 * s.duration).max(opts.marker.unwrap_or(0.0) * 1.2);
     let (unit, name) = time_unit(t_end);
     let ts: Vec<f64> = (0..POINTS)
@@ -33,9 +35,18 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions) -> XyChart {
         })
         .collect();
     let at = |omega: f64| -> Vec<f64> {
-        ts.iter()
-            .map(|&t| Horizontal::of(&closed_form::by_source_with(s, omega, t).total()).position)
-            .collect()
+        match ins {
+            Some(i) => crate::model::ins::horizontal_at(s, i, omega, &ts, true)
+                .iter()
+                .map(|h| h.position)
+                .collect(),
+            None => ts
+                .iter()
+                .map(|&t| {
+                    Horizontal::of(&closed_form::by_source_with(s, omega, t).total()).position
+                })
+                .collect(),
+        }
     };
     let x: Vec<f64> = ts.iter().map(|t| t / unit).collect();
     XyChart {
@@ -71,20 +82,22 @@ pub fn draw<DB: DrawingBackend>(
     s: &Scenario,
     req: &Requirement,
     opts: &MarkerOptions,
+    ins: Option<&Ins>,
 ) -> Result<(), Error>
 where
     DB::ErrorType: 'static,
 {
-    draw_xy(root, &spec(s, req, opts))
+    draw_xy(root, &spec(s, req, opts, ins))
 }
 
 pub fn svg(
     s: &Scenario,
     req: &Requirement,
     opts: &MarkerOptions,
+    ins: Option<&Ins>,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = spec(s, req, opts);
+    let c = spec(s, req, opts, ins);
     to_svg(width, height, |root| draw_xy(root, &c))
 }

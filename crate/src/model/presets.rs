@@ -381,6 +381,18 @@ impl Preset {
         self.name.split(" (").next().unwrap_or(self.name)
     }
 
+    /// `ins` with this preset's gyro errors (bias, scale factor,
+    /// non-orthogonality), where the preset has them; as it was otherwise.
+    pub fn gyros_on(&self, ins: &crate::model::ins::Ins) -> crate::model::ins::Ins {
+        let mut out = *ins;
+        if let Some(g) = &self.fields.gyro {
+            out.gyro.bias = Vector3::from(g.bias);
+            out.gyro.scale_factor = Vector3::from(g.scale_factor);
+            out.gyro.misalignment = g.misalignment;
+        }
+        out
+    }
+
     /// `s` with this preset's sensor errors (bias, scale factor,
     /// non-orthogonality) and everything else — the mission, Δφ, the
     /// model — as `s` has it.

@@ -128,21 +128,22 @@ fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Opti
     Ok((s, sim, plan, ins))
 }
 
-/// A scenario with its `requirement`.
-fn sizing_input(value: &JsValue) -> Result<(Scenario, Requirement), JsError> {
+/// A scenario with its `requirement`, and `ins` when it has one (the
+/// sizing then on the INS model).
+fn sizing_input(value: &JsValue) -> Result<(Scenario, Requirement, Option<Ins>), JsError> {
     let v = json_value(value, "the input must be a plain object of numbers")?;
-    crate::sizing::from_value(v).map_err(js_error)
+    crate::sizing::from_value_with_ins(v).map_err(js_error)
 }
 
 /// A sizing chart's input and options, read, then drawn (or written) by `f`.
 fn sizing_chart<O: serde::de::DeserializeOwned, R>(
     input: &JsValue,
     options: &JsValue,
-    f: impl FnOnce(&Scenario, &Requirement, &O) -> Result<R, Error>,
+    f: impl FnOnce(&Scenario, &Requirement, &O, Option<&Ins>) -> Result<R, Error>,
 ) -> Result<R, JsError> {
-    let (s, req) = sizing_input(input)?;
+    let (s, req, ins) = sizing_input(input)?;
     let opts: O = from_js(options, "chart")?;
-    f(&s, &req, &opts).map_err(js_error)
+    f(&s, &req, &opts, ins.as_ref()).map_err(js_error)
 }
 
 /// A chart's options (or a result to draw) from JS; `what` names it in errors.
@@ -258,10 +259,18 @@ pub fn presets() -> Result<JsValue, JsError> {
 /// and everything else as given.
 #[wasm_bindgen(js_name = withPreset)]
 pub fn with_preset(scenario_js: JsValue, id: &str) -> Result<JsValue, JsError> {
-    let s = scenario(&scenario_js)?;
+    let (s, ins) = scenario_with_ins(&scenario_js)?;
     let p = crate::model::presets::find(id)
         .ok_or_else(|| js_error(Error::field("preset", format!("{id:?} is not a preset"))))?;
-    to_js(&p.sensor_on(&s))
+    let mut out = serde_json::to_value(p.sensor_on(&s))
+        .map_err(|e| JsError::new(&format!("internal: {e}")))?;
+    if let (Some(i), Some(m)) = (ins, out.as_object_mut()) {
+        // The preset's gyros too, where it has figures for them.
+        let gyros = serde_json::to_value(p.gyros_on(&i))
+            .map_err(|e| JsError::new(&format!("internal: {e}")))?;
+        m.insert("ins".into(), gyros);
+    }
+    to_js(&out)
 }
 
 /// `curves(scenario, n)`: `{t, rotating: {velocity: [x, y, z], position: [x, y, z]}, fixed: …}`,
@@ -721,8 +730,8 @@ pub fn draw_sizing_rate(
     input: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    sizing_chart(&input, &options, |s, req, opts| {
-        chart::sizing_rate::draw(&area(canvas)?, s, req, opts)
+    sizing_chart(&input, &options, |s, req, opts, ins| {
+        chart::sizing_rate::draw(&area(canvas)?, s, req, opts, ins)
     })
 }
 
@@ -734,8 +743,8 @@ pub fn sizing_rate_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    sizing_chart(&input, &options, |s, req, opts| {
-        chart::sizing_rate::svg(s, req, opts, width, height)
+    sizing_chart(&input, &options, |s, req, opts, ins| {
+        chart::sizing_rate::svg(s, req, opts, ins, width, height)
     })
 }
 
@@ -747,8 +756,8 @@ pub fn draw_sizing_time(
     input: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    sizing_chart(&input, &options, |s, req, opts| {
-        chart::sizing_time::draw(&area(canvas)?, s, req, opts)
+    sizing_chart(&input, &options, |s, req, opts, ins| {
+        chart::sizing_time::draw(&area(canvas)?, s, req, opts, ins)
     })
 }
 
@@ -760,8 +769,8 @@ pub fn sizing_time_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    sizing_chart(&input, &options, |s, req, opts| {
-        chart::sizing_time::svg(s, req, opts, width, height)
+    sizing_chart(&input, &options, |s, req, opts, ins| {
+        chart::sizing_time::svg(s, req, opts, ins, width, height)
     })
 }
 
@@ -773,8 +782,8 @@ pub fn sizing_time_svg(
 /// passing them between threads is a copy, not a parse.
 #[wasm_bindgen(js_name = sizingGrid)]
 pub fn sizing_grid(input: JsValue) -> Result<JsValue, JsError> {
-    let (s, req) = sizing_input(&input)?;
-    let g = chart::heatmap::sizing_grid(&s, &req).map_err(js_error)?;
+    let (s, req, ins) = sizing_input(&input)?;
+    let g = chart::heatmap::sizing_grid(&s, &req, ins.as_ref()).map_err(js_error)?;
     let obj = Object::new();
     let put = |k: &str, v: &JsValue| Reflect::set(&obj, &k.into(), v).map(|_| ());
     let flat = |rows: &[Vec<f64>]| Float64Array::from(rows.concat().as_slice());
@@ -870,9 +879,9 @@ pub fn draw_sizing_heatmap(
     grid: JsValue,
 ) -> Result<JsValue, JsError> {
     use wasm_bindgen::Clamped;
-    let (s, req) = sizing_input(&input)?;
+    let (s, req, ins) = sizing_input(&input)?;
     let grid: chart::heatmap::SizingGrid = if grid.is_undefined() || grid.is_null() {
-        chart::heatmap::sizing_grid(&s, &req).map_err(js_error)?
+        chart::heatmap::sizing_grid(&s, &req, ins.as_ref()).map_err(js_error)?
     } else {
         grid_from_js(&grid)?
     };
@@ -898,8 +907,8 @@ pub fn draw_sizing_heatmap(
 /// `sizingHeatmapSvg(input, width, height)`: the heat map as SVG.
 #[wasm_bindgen(js_name = sizingHeatmapSvg)]
 pub fn sizing_heatmap_svg(input: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let (s, req) = sizing_input(&input)?;
-    chart::heatmap::sizing_svg(&s, &req, width, height).map_err(js_error)
+    let (s, req, ins) = sizing_input(&input)?;
+    chart::heatmap::sizing_svg(&s, &req, ins.as_ref(), width, height).map_err(js_error)
 }
 
 /// `drawSensors(canvas, {…scenario, requirement}, {sensors, scale})`: the
@@ -910,8 +919,8 @@ pub fn draw_sensors(
     input: JsValue,
     options: JsValue,
 ) -> Result<(), JsError> {
-    sizing_chart(&input, &options, |s, req, opts| {
-        chart::sensors::draw(&area(canvas)?, s, req, opts)
+    sizing_chart(&input, &options, |s, req, opts, ins| {
+        chart::sensors::draw(&area(canvas)?, s, req, opts, ins)
     })
 }
 
@@ -923,7 +932,7 @@ pub fn sensors_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    sizing_chart(&input, &options, |s, req, opts| {
-        chart::sensors::svg(s, req, opts, width, height)
+    sizing_chart(&input, &options, |s, req, opts, ins| {
+        chart::sensors::svg(s, req, opts, ins, width, height)
     })
 }

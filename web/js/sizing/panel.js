@@ -119,6 +119,55 @@ function floorWords(f, tText) {
   return `${SOURCE_WORDS[f.source]} leaves ${v} at ${tText}`;
 }
 
+// The INS model's error sources in words (the library's names).
+const INS_SOURCE_WORDS = {
+  accelerometer_bias: 'the accelerometer bias',
+  accelerometer_scale_factor: 'the accelerometer scale factor',
+  accelerometer_misalignment: 'the accelerometer non-orthogonality',
+  angle_error: 'the angle-sensor error',
+  gyro_bias: 'the gyro bias',
+  gyro_scale_factor: 'the gyro scale factor × rate',
+  gyro_misalignment: 'the gyro non-orthogonality',
+  initial: 'the initial errors',
+};
+
+// The INS model's answers as sentences (see `answerLines`): the band of
+// rates, the largest accelerometer and gyro biases, the longest mission.
+export function insAnswerLines(sz, tText) {
+  const out = [];
+  const meets = (m) => (m ? 'meets' : 'does not meet');
+  const peaks = (which) => `peaks ${q('position', sz.peaks[which].position)}, ${q('velocity', sz.peaks[which].velocity)}`;
+  const src = (s) => INS_SOURCE_WORDS[s] ?? s;
+  out.push({ key: 'criterion', text: `On the INS model (Schuler loop, Earth rate, gyros): every answer holds the budget over the whole mission, from 0 to ${tText} (${sz.criterion}).` });
+  out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); rotating ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
+  const r = sz.rate;
+  if (r.band) {
+    const [lo, hi] = r.band.map(Math.abs);
+    const from = lo === 0 ? 'any rate up to' : `between ${rateWords(lo)} and`;
+    const why = [r.limited_below && `${src(r.limited_below)} limits it below`, r.limited_above && `${src(r.limited_above)} limits it above`].filter(Boolean).join('; ');
+    out.push({ key: 'rate', value: hi, text: `Rotation rate: rotate ${from} ${rateWords(hi)}${why ? `; ${why}` : ''}. The least position error at ${tText}: ${q('position', r.best.position)} at ${rateWords(r.best.omega)}.` });
+  } else {
+    out.push({ key: 'rate', value: null, text: `Rotation rate: no rate up to ${rateWords(r.max_rate)} meets it; the least position error at ${tText} is ${q('position', r.best.position)}, at ${rateWords(r.best.omega)}.` });
+  }
+  const bias = (b, quantity, what, which) => {
+    if (b.unreachable) return `no ${what} will do: ${src(b.unreachable.source)} already breaks the ${b.unreachable.quantity} budget`;
+    if (b.magnitude === null) return `any ${what} (it moves neither error)`;
+    return `up to ${q(quantity, b.magnitude)}, in the worst direction (bound by the ${b.limited_by} budget; ${which})`;
+  };
+  for (const which of ['fixed', 'rotating']) {
+    out.push({ key: `bias-${which}`, value: sz.bias[which].magnitude, text: `Largest accelerometer bias, ${which}: ${bias(sz.bias[which], 'acceleration', 'accelerometer bias', 'the horizontal pair')}.` });
+    out.push({ key: `gyro-bias-${which}`, value: sz.gyro_bias[which].magnitude, text: `Largest gyro bias, ${which}: ${bias(sz.gyro_bias[which], 'drift', 'gyro bias', 'all three axes')}.` });
+  }
+  for (const which of ['fixed', 'rotating']) {
+    const d = sz.duration[which];
+    const text = d.duration === null
+      ? `the budget holds for any mission up to ${q('time', sz.requirement.max_duration)}`
+      : `${timeWords(d.duration)} (then the ${d.limited_by} error reaches the budget)`;
+    out.push({ key: `time-${which}`, value: d.duration, text: `Longest mission, ${which}: ${text}.` });
+  }
+  return out;
+}
+
 // The answers as sentences: [{key, text, value}] (value in SI, for tests);
 // tText is T as the user typed it ("2 h"). The first states the one
 // criterion every answer uses (the library's); a value the library calls
@@ -244,7 +293,10 @@ export class SizingPanel {
     if (token !== this.token) return;
     this.running = false;
     const [sz, ...others] = results.answers;
-    renderAnswers($('size-answers'), answerLines(sz, this.durationText()));
+    $('size-hint').textContent = sz.model === 'ins'
+      ? 'Horizontal budgets over the mission (norms of north and east) for the scenario above, on the INS model chosen in the calculator (its gyros and alignment). Leave a budget empty to ignore it.'
+      : 'Horizontal budgets over the mission (norms of x and z) for the scenario above, on the open-loop model. Leave a budget empty to ignore it.';
+    renderAnswers($('size-answers'), sz.model === 'ins' ? insAnswerLines(sz, this.durationText()) : answerLines(sz, this.durationText()));
     let k = 0;
     const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
     renderCompare($('size-compare-table'), rows);
