@@ -9,6 +9,16 @@ const SCENARIO = {
 const SIM = { sample_rate: 10000, rotation: { kind: 'continuous', rate: 0.63 }, tilt: [1e-5, 0], seed: 1, runs: 1, points: 1000 };
 const NOISE = { vrw: [1e-3, 1e-3, 1e-3], bias_instability: [5e-4, 5e-4, 5e-4], correlation_time: [300, 300, 300], bias_random_walk: [1e-6, 1e-6, 1e-6] };
 
+// The INS benchmarks' mission and every noise term of a STIM300 (as crate/benches/sim.rs).
+const INS_CASE = {
+  bias: [0.023, 0, 0.013], scale_factor: [3e-4, 2e-4, -1e-4], omega: 0.63, duration: 100, specific_force: [0, 9.80665, 0],
+  ins: { latitude: 0.8727, gyro: { bias: [2.4e-5, 2.4e-5, 2.4e-5], scale_factor: [5e-4, 5e-4, 5e-4] }, initial: { alignment: 'static' } },
+};
+const INS_NOISE = {
+  vrw: [1e-3, 1e-3, 1e-3], bias_instability: [8e-4, 8e-4, 8e-4], correlation_time: [300, 300, 300], bias_random_walk: [1e-6, 1e-6, 1e-6],
+  gyro: { arw: [4.4e-5, 4.4e-5, 4.4e-5], bias_instability: [3.9e-6, 3.9e-6, 3.9e-6], correlation_time: [300, 300, 300], rate_random_walk: [1e-8, 1e-8, 1e-8] },
+};
+
 // The fastest of `reps` timed calls, after untimed ones (three, and 0.3 s
 // at least): V8 starts WASM in its baseline compiler and tiers hot
 // functions up while running, so the first calls are not the optimised code.
@@ -35,6 +45,9 @@ async function main() {
   }
   const mc = { ...SCENARIO, simulation: { ...SIM, noise: NOISE, runs: 10 } };
   out.monte_carlo = (10 * samples) / best(3, () => rotmod.simulateRuns(mc, 0, 10, quiet));
+  // The INS model's Monte Carlo, every noise term (crate/benches/sim.rs, ins_10_runs_of_1M).
+  const ins = { ...INS_CASE, simulation: { ...SIM, tilt: [0, 0], noise: INS_NOISE, runs: 10 } };
+  out.ins_monte_carlo = (10 * samples) / best(3, () => rotmod.simulateRuns(ins, 0, 10, quiet));
   // crate/benches/predict.rs: the paper's case, and every error source at once.
   const tableCase = { bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0] };
   const full = { ...SCENARIO, misalignment: { xz: 1e-4, yx: -2e-4 }, duration: 5400 };

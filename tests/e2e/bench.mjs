@@ -15,7 +15,7 @@ const context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir()
 // noisy neighbour, the tier-up compiler still busy), so the best of them is
 // what the code does and the spread says how noisy the machine was.
 const rounds = Number(process.env.ROUNDS || 3);
-const SPEEDS = ['noiseless', 'all_noise', 'monte_carlo'];
+const SPEEDS = ['noiseless', 'all_noise', 'monte_carlo', 'ins_monte_carlo'];
 const best = {};
 const worst = {};
 const keep = (key, v) => {

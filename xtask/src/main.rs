@@ -494,6 +494,12 @@ fn bench() -> Result {
             "monte_carlo_10_runs_of_1M/all_noise",
             1e7,
         ),
+        (
+            "10 INS Monte Carlo runs, all noise",
+            "ins_monte_carlo",
+            "ins_10_runs_of_1M/all_noise",
+            1e7,
+        ),
     ] {
         if let (Some((nb, nw)), Some((wb, ww))) = (native(path), web(key)) {
             let (nb, nw) = (samples / (nb * 1e-9), samples / (nw * 1e-9));
