@@ -306,7 +306,9 @@ test('every input has its one line of help; a long run says how long it will tak
   assert.match(await page.textContent('#sim-scheme-format'), /"kind": "indexed"/);
   // Before a run: the estimate from the library's count of steps.
   await page.fill('#sim-runs', '300');
-  await page.waitForFunction(() => /^Run: (about|under) .*; Compare schemes: (about|under) /.test(document.getElementById('sim-estimate').textContent));
+  // The estimate follows once typing pauses.
+  await page.waitForFunction(() => document.getElementById('sim-estimate').dataset.run === String(90 * 60 * 100 * 301));
+  assert.match(await page.textContent('#sim-estimate'), /^Run: (about|under) .*; Compare schemes: (about|under) /);
   const steps = Number(await page.getAttribute('#sim-estimate', 'data-run'));
   assert.equal(steps, 90 * 60 * 100 * 301, 'steps: 540 000 per run, the noiseless path and 300 runs');
   // During it: the fraction done and the time left; then cancel.
@@ -1051,7 +1053,8 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
   await page.check('#sim-log');
   await page.waitForFunction((k) => Number(document.getElementById('sim-chart-position').dataset.drawn) > k, n);
   assert.ok((await grab('#sim-chart-position-svg')).toString().includes('|S| ('), 'log scale');
-  assert.match(await page.evaluate(() => window.location.hash), /sim_refs=1&sim_log=1|sim_log=1.*sim_refs=1|sim_refs=1.*sim_log=1/);
+  // The link follows once the panel's settings pause.
+  await page.waitForFunction(() => /sim_refs=1.*sim_log=1|sim_log=1.*sim_refs=1/.test(window.location.hash));
   await page.locator('#simulation').screenshot({ path: join(ARTIFACTS, 'four-position.png') });
   // Read as IEEE's B instead, the same figure means a floor of 0.664·B.
   await page.selectOption('#sim-bi-kind', 'ieee');

@@ -99,7 +99,14 @@ async function start() {
     onChange: () => calculator.schedule(),
     durationText: () => calculator.durationText(),
   });
-  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: writeLink });
+  // Typing in the simulation panel rewrites the link once it pauses, not
+  // on every key (each rewrite of the long URL costs the main thread).
+  let linkTimer = 0;
+  const writeLinkSoon = () => {
+    clearTimeout(linkTimer);
+    linkTimer = setTimeout(writeLink, 200);
+  };
+  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: writeLinkSoon });
   if (link.params) {
     const sim = simFromLink(link.params, engine.schemePresets(0.63).map((s) => s.id));
     if (sim.error) notice(`This link could not be read (${sim.error}); showing the default simulation settings.`, 'error');

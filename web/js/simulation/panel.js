@@ -622,8 +622,13 @@ export class SimulationPanel {
     this.showModel();
     $('sim-panel').addEventListener('input', onSettings);
     $('sim-panel').addEventListener('change', onSettings);
-    $('sim-panel').addEventListener('input', () => this.estimate());
-    $('sim-panel').addEventListener('change', () => this.estimate());
+    // The estimate once typing pauses (it parses and checks the whole input).
+    const estimateSoon = () => {
+      clearTimeout(this.estimateTimer);
+      this.estimateTimer = setTimeout(() => this.estimate(), 150);
+    };
+    $('sim-panel').addEventListener('input', estimateSoon);
+    $('sim-panel').addEventListener('change', estimateSoon);
     $('sim-export').addEventListener('click', () => this.input && download('rotmod-simulation.json', 'application/json', JSON.stringify(this.input, null, 2)));
     // `rotmod simulate --format csv` of what was run (the library writes it).
     $('sim-export-csv').addEventListener('click', () => this.csv(this.input, this.result?.single ?? this.result?.stats, null, 'rotmod-simulation.csv'));
