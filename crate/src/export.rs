@@ -42,3 +42,34 @@ pub fn unit_of(key: &str) -> &'static str {
         _ => "",
     }
 }
+
+/// The statistics' names in a Monte Carlo table, in column order.
+pub const STATISTICS: [&str; 5] = ["mean", "std", "p05", "p95", "envelope"];
+
+/// A Monte Carlo table: one row per time of `t`, and for each component
+/// (`names`: its column prefix and unit) a column per statistic of
+/// [`STATISTICS`]; `value(c, k, j)` is component c's statistic k at time j.
+pub fn statistics_table(
+    names: &[(String, &str)],
+    t: &[f64],
+    value: &dyn Fn(usize, usize, usize) -> f64,
+) -> String {
+    use std::fmt::Write;
+    let mut text = String::from("t (s)");
+    for (name, unit) in names {
+        for stat in STATISTICS {
+            let _ = write!(text, ",{name} {stat} ({unit})");
+        }
+    }
+    text.push('\n');
+    for (j, t) in t.iter().enumerate() {
+        let _ = write!(text, "{t}");
+        for c in 0..names.len() {
+            for k in 0..STATISTICS.len() {
+                let _ = write!(text, ",{}", value(c, k, j));
+            }
+        }
+        text.push('\n');
+    }
+    text
+}

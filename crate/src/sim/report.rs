@@ -409,22 +409,16 @@ pub fn csv(report: &Report, scn: &Scenario, sim: &Simulation) -> String {
             }
         }
         Output::MonteCarlo(st) => {
-            text.push_str("t (s)");
-            for (q, a) in names {
-                for stat in ["mean", "std", "p05", "p95", "envelope"] {
-                    let _ = write!(text, ",{q} {a} {stat} ({})", unit(q));
-                }
-            }
-            text.push('\n');
-            for (j, t) in st.t.iter().enumerate() {
-                let _ = write!(text, "{t}");
-                for c in 0..6 {
-                    for s in [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope] {
-                        let _ = write!(text, ",{}", s.column(c)[j]);
-                    }
-                }
-                text.push('\n');
-            }
+            let columns: Vec<(String, &str)> = names
+                .iter()
+                .map(|(q, a)| (format!("{q} {a}"), unit(q)))
+                .collect();
+            let stats = [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope];
+            text.push_str(&crate::export::statistics_table(
+                &columns,
+                &st.t,
+                &|c, k, j| stats[k].column(c)[j],
+            ));
         }
     }
     if let Some(rows) = &report.comparison {

@@ -121,9 +121,8 @@ pub struct Sweep {
     pub fixed: Vec<Horizontal>,
 }
 
-/// The sweep; the cell count is checked by the caller through `Axis`'s
-/// limits (≤ MAX_AXIS² cells would be 4e6: `sweep` refuses above MAX_CELLS).
-pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error> {
+/// The sweep's rates in the scenario's sense, its cell count checked.
+fn rates(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Vec<f64>, Error> {
     let cells = omega.values.len() * duration.values.len();
     if cells > MAX_CELLS {
         return Err(Error::field(
@@ -132,7 +131,13 @@ pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error
         ));
     }
     let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
-    let omegas: Vec<f64> = omega.values.iter().map(|w| sense * w).collect();
+    Ok(omega.values.iter().map(|w| sense * w).collect())
+}
+
+/// The sweep; the cell count is checked by the caller through `Axis`'s
+/// limits (≤ MAX_AXIS² cells would be 4e6: `sweep` refuses above MAX_CELLS).
+pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error> {
+    let omegas = rates(s, omega, duration)?;
     let mut velocity = Vec::with_capacity(duration.values.len());
     let mut position = Vec::with_capacity(duration.values.len());
     let mut fixed = Vec::with_capacity(duration.values.len());
@@ -172,15 +177,7 @@ pub fn sweep_ins(
     omega: &Axis,
     duration: &Axis,
 ) -> Result<Sweep, Error> {
-    let cells = omega.values.len() * duration.values.len();
-    if cells > MAX_CELLS {
-        return Err(Error::field(
-            "sweep",
-            format!("{cells} cells is out of range; allowed: ≤ {MAX_CELLS} (rates × durations)"),
-        ));
-    }
-    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
-    let omegas: Vec<f64> = omega.values.iter().map(|w| sense * w).collect();
+    let omegas = rates(s, omega, duration)?;
     let times = &duration.values;
     let column = |w: f64| -> Vec<Horizontal> {
         crate::model::ins::horizontal_at(s, ins, w, times, !duration.log)

@@ -336,6 +336,12 @@ export function renderCompareTable(table, rows, names) {
   table.append(thead, body);
 }
 
+// A value with its display unit, scaled as `scale` would be ("1.2 km").
+function fmt(q, v, scale = v) {
+  const f = formatQuantity(q, v, scale);
+  return `${f.text} ${f.unit}`;
+}
+
 // A rate as the table and legends write it.
 const rate = (w) => `${formatNumber(Math.abs(w), 3)} rad/s`;
 
@@ -360,10 +366,6 @@ export function renderSimTable(table, result, ref, name) {
   const thead = el('thead');
   thead.append(head);
   const body = el('tbody');
-  const fmt = (q, v, scale) => {
-    const f = formatQuantity(q, v, scale);
-    return `${f.text} ${f.unit}`;
-  };
   const cells = ['velocity', 'position'].flatMap((q) => [0, 2].map((i) => [q, i]));
   const row = (title, fill) => {
     const tr = el('tr');
@@ -424,10 +426,6 @@ export function renderInsSimTable(table, result, ref, name) {
   const thead = el('thead');
   thead.append(head);
   const body = el('tbody');
-  const fmt = (q, v, scale) => {
-    const f = formatQuantity(q, v, scale);
-    return `${f.text} ${f.unit}`;
-  };
   const row = (title, key, fill) => {
     const tr = el('tr');
     tr.append(el('th', { scope: 'row' }, title));
@@ -503,10 +501,6 @@ export function renderInsCompareTable(table, rows, names) {
   thead.append(head);
   const body = el('tbody');
   const worst = Math.max(...rows.map((r) => Math.abs(r.heading)));
-  const text = (q, v, scale = v) => {
-    const f = formatQuantity(q, v, scale);
-    return `${f.text} ${f.unit}`;
-  };
   rows.forEach((r, i) => {
     const tr = el('tr');
     tr.append(el('th', { scope: 'row' }, names[i]));
@@ -518,11 +512,11 @@ export function renderInsCompareTable(table, rows, names) {
     };
     const p = r.horizontal.position;
     const sp = r.spread;
-    cell(`comparison.${i}.horizontal.position`, p, sp ? `${text('position', p)} ± ${text('position', sp.std.position, p)}` : text('position', p));
-    if (sp) cell(`comparison.${i}.spread.p95.position`, sp.p95.position, `${formatQuantity('position', sp.p05.position, sp.p95.position).text} to ${text('position', sp.p95.position)}`);
+    cell(`comparison.${i}.horizontal.position`, p, sp ? `${fmt('position', p)} ± ${fmt('position', sp.std.position, p)}` : fmt('position', p));
+    if (sp) cell(`comparison.${i}.spread.p95.position`, sp.p95.position, `${formatQuantity('position', sp.p05.position, sp.p95.position).text} to ${fmt('position', sp.p95.position)}`);
     const h = r.heading;
     const hs = r.heading_spread;
-    cell(`comparison.${i}.heading`, h, hs ? `${text('angle', h, Math.max(Math.abs(h), hs.std))} ± ${text('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : text('angle', h));
+    cell(`comparison.${i}.heading`, h, hs ? `${fmt('angle', h, Math.max(Math.abs(h), hs.std))} ± ${fmt('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : fmt('angle', h));
     tr.append(el('td', { 'data-key': `comparison.${i}.heading_words` }, headingWords(r, worst)));
     body.append(tr);
   });

@@ -243,23 +243,16 @@ pub fn csv(report: &InsReport, scn: &Scenario, sim: &Simulation, ins: &Ins) -> S
             }
         }
         InsOutput::MonteCarlo(st) => {
-            text.push_str("t (s)");
-            for (q, a, unit) in NAMES {
-                for stat in ["mean", "std", "p05", "p95", "envelope"] {
-                    let _ = write!(text, ",{q} {a} {stat} ({unit})");
-                }
-            }
-            text.push('\n');
+            let names: Vec<(String, &str)> = NAMES
+                .iter()
+                .map(|(q, a, unit)| (format!("{q} {a}"), *unit))
+                .collect();
             let stats: [&InsSeries; 5] = [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope];
-            for (j, t) in st.t.iter().enumerate() {
-                let _ = write!(text, "{t}");
-                for c in 0..STATE {
-                    for s in stats {
-                        let _ = write!(text, ",{}", s.column(c)[j]);
-                    }
-                }
-                text.push('\n');
-            }
+            text.push_str(&crate::export::statistics_table(
+                &names,
+                &st.t,
+                &|c, k, j| stats[k].column(c)[j],
+            ));
         }
     }
     if let Some(rows) = &report.comparison {
