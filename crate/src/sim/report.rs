@@ -80,7 +80,8 @@ pub struct Stat {
 }
 
 impl Stat {
-    /// Of `xs` (n ≥ 1): [`mean_std`] and [`quantile`].
+    /// Of `xs` (n ≥ 1): the mean and σ (`montecarlo::mean_std`) and the
+    /// 5 and 95 % points (`montecarlo::quantile`).
     pub fn of(mut xs: Vec<f64>) -> Stat {
         let (mean, std) = mean_std(&xs);
         xs.sort_by(|a, b| a.total_cmp(b));
