@@ -50,6 +50,22 @@ if (process.env.ROTMOD_PAGE) {
     keep('page_mc_1000', (Date.now() - t0) / 1000);
     await site.close();
   }
+  // The same on the INS model with the STIM300's accelerometer and gyro
+  // noise (the preset fills both); once, as it is the longest.
+  const site = await context.newPage();
+  await site.goto(process.env.ROTMOD_PAGE);
+  await site.waitForSelector('body[data-ready="true"]');
+  await site.selectOption('#preset', 'stim300');
+  await site.check('#nav-ins');
+  await site.waitForFunction(() => !document.getElementById('sim-arw').closest('[data-model]').hidden);
+  await site.fill('#sim-runs', '1000');
+  await site.fill('#sim-rate', '100');
+  const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
+  const t0 = Date.now();
+  await site.click('#sim-run');
+  await site.waitForFunction((n) => Number(document.body.dataset.simulated || 0) > n, before, { timeout: 1200000 });
+  keep('page_ins_mc_1000', (Date.now() - t0) / 1000);
+  await site.close();
 }
 const out = { ...best, worst, rounds };
 console.log(JSON.stringify(out));

@@ -542,6 +542,14 @@ fn bench() -> Result {
             format!("{b:.1} ({w:.1}) s")
         );
     }
+    if let Some((b, _)) = web("page_ins_mc_1000") {
+        println!(
+            "{:<32} {:>20} {:>20}",
+            "page: 1000 INS MC runs, 90 min",
+            "",
+            format!("{b:.1} s")
+        );
+    }
     println!("(ratio: WASM speed ÷ native speed, best against best)");
     Ok(())
 }
