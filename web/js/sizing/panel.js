@@ -119,6 +119,17 @@ function floorWords(f, tText) {
   return `${SOURCE_WORDS[f.source]} leaves ${v} at ${tText}`;
 }
 
+// The longest-mission answers as sentences, fixed and rotating (both models).
+function durationLines(sz) {
+  return ['fixed', 'rotating'].map((which) => {
+    const d = sz.duration[which];
+    const text = d.duration === null
+      ? `the budget holds for any mission up to ${q('time', sz.requirement.max_duration)}`
+      : `${timeWords(d.duration)} (then the ${d.limited_by} error reaches the budget)`;
+    return { key: `time-${which}`, value: d.duration, text: `Longest mission, ${which}: ${text}.` };
+  });
+}
+
 // The INS model's error sources in words (the library's names).
 const INS_SOURCE_WORDS = {
   accelerometer_bias: 'the accelerometer bias',
@@ -158,13 +169,7 @@ export function insAnswerLines(sz, tText) {
     out.push({ key: `bias-${which}`, value: sz.bias[which].magnitude, text: `Largest accelerometer bias, ${which}: ${bias(sz.bias[which], 'acceleration', 'accelerometer bias', 'the horizontal pair')}.` });
     out.push({ key: `gyro-bias-${which}`, value: sz.gyro_bias[which].magnitude, text: `Largest gyro bias, ${which}: ${bias(sz.gyro_bias[which], 'drift', 'gyro bias', 'all three axes')}.` });
   }
-  for (const which of ['fixed', 'rotating']) {
-    const d = sz.duration[which];
-    const text = d.duration === null
-      ? `the budget holds for any mission up to ${q('time', sz.requirement.max_duration)}`
-      : `${timeWords(d.duration)} (then the ${d.limited_by} error reaches the budget)`;
-    out.push({ key: `time-${which}`, value: d.duration, text: `Longest mission, ${which}: ${text}.` });
-  }
+  out.push(...durationLines(sz));
   return out;
 }
 
@@ -197,13 +202,7 @@ export function answerLines(sz, tText) {
     else text = `up to ${q('acceleration', b.magnitude)} horizontal, in the worst direction (bound by the ${b.limited_by} budget)`;
     out.push({ key: `bias-${which}`, value: b.magnitude, text: `Largest bias, ${which}: ${text}.` });
   }
-  for (const which of ['fixed', 'rotating']) {
-    const d = sz.duration[which];
-    const text = d.duration === null
-      ? `the budget holds for any mission up to ${q('time', sz.requirement.max_duration)}`
-      : `${timeWords(d.duration)} (then the ${d.limited_by} error reaches the budget)`;
-    out.push({ key: `time-${which}`, value: d.duration, text: `Longest mission, ${which}: ${text}.` });
-  }
+  out.push(...durationLines(sz));
   return out;
 }
 
