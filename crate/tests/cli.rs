@@ -709,3 +709,141 @@ fn size_and_sweep_with_ins_answer_on_the_ins_model() {
     assert_eq!(String::from_utf8(stdout_of(&args, input)).unwrap(), csv);
     assert!(csv.contains("the INS model's horizontal errors"));
 }
+
+/// A Monte Carlo of both models with every noise term, and a comparison.
+fn noisy_runs(ins: bool, runs: usize) -> String {
+    let mut doc = serde_json::json!({
+        "bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 600,
+        "specific_force": [0, 9.80665, 0],
+        "simulation": {"sample_rate": 50, "rotation": {"kind": "continuous", "rate": 0.63},
+                       "points": 20, "runs": runs, "seed": 7,
+                       "noise": {"vrw": [1e-3, 1e-3, 1e-3], "bias_instability": [1e-4, 1e-4, 1e-4],
+                                 "correlation_time": [300, 300, 300]},
+                       "compare": [{"kind": "fixed"}]}
+    });
+    if ins {
+        doc["ins"] = serde_json::json!({"latitude": 0.8727, "gyro": {"bias": [1e-6, 0, 2e-6]}});
+        doc["simulation"]["noise"]["gyro"] = serde_json::json!({"arw": [1e-5, 1e-5, 1e-5]});
+    }
+    doc.to_string()
+}
+
+/// `--threads`: the runs (and the compared schemes) shared over 1, 2, 3 or
+/// 8 threads print the very same bytes; a thread count out of range is refused.
+#[test]
+fn simulate_prints_the_same_numbers_whatever_the_thread_count() {
+    for ins in [false, true] {
+        // 13 runs: shares of whole lockstep groups and a remainder.
+        let text = noisy_runs(ins, 13);
+        let one = stdout_of(&["simulate", "--threads", "1"], &text);
+        let v: Value = serde_json::from_slice(&one).unwrap();
+        assert_eq!(v["distribution"].as_array().unwrap().len(), 13);
+        assert!(
+            v["comparison"][1]["spread"]["std"]["position"]
+                .as_f64()
+                .unwrap()
+                > 0.0
+        );
+        for n in ["2", "3", "8"] {
+            assert!(
+                stdout_of(&["simulate", "--threads", n], &text) == one,
+                "ins {ins}, {n} threads"
+            );
+        }
+        // The default (every core) too.
+        assert!(stdout_of(&["simulate"], &text) == one);
+        // One run a scheme: the comparison's schemes are what is shared.
+        let single = noisy_runs(ins, 1);
+        assert!(
+            stdout_of(&["simulate", "--threads", "2"], &single)
+                == stdout_of(&["simulate", "--threads", "1"], &single)
+        );
+    }
+    rotmod()
+        .args(["simulate", "--threads", "0"])
+        .write_stdin(noisy_runs(false, 2))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--threads"));
+}
+
+/// Ctrl-C (SIGINT) stops a long simulation at its next progress report:
+/// exit 130, one line on stderr, nothing on stdout.
+#[test]
+fn an_interrupt_stops_a_long_simulation_cleanly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    // 100 runs × 10⁶ samples: far longer than the test waits.
+    let text = noisy_runs(true, 100).replace("\"duration\":600", "\"duration\":20000");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("rotmod"))
+        .args(["simulate", "--threads", "2"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(text.as_bytes())
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let start = std::time::Instant::now();
+    let status = child.wait().unwrap();
+    let (mut out, mut err) = (String::new(), String::new());
+    child.stdout.unwrap().read_to_string(&mut out).unwrap();
+    child.stderr.unwrap().read_to_string(&mut err).unwrap();
+    assert_eq!(status.code(), Some(130), "{err}");
+    assert_eq!(err.trim(), "rotmod: interrupted");
+    assert!(out.is_empty());
+    // Generous for a stalling machine; the whole run would take minutes.
+    assert!(start.elapsed().as_secs() < 20);
+}
+
+/// The progress bar is drawn on a terminal (here `script`'s pseudo-terminal)
+/// and not at all into a pipe.
+#[test]
+fn progress_shows_on_a_terminal_only() {
+    let text = noisy_runs(true, 8);
+    let piped = rotmod()
+        .arg("simulate")
+        .write_stdin(text.clone())
+        .assert()
+        .success()
+        .get_output()
+        .stderr
+        .clone();
+    assert!(piped.is_empty());
+    let dir = std::env::temp_dir().join(format!("rotmod-progress-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("in.json");
+    std::fs::write(&input, text).unwrap();
+    let bin = assert_cmd::cargo::cargo_bin("rotmod");
+    let shown = std::process::Command::new("script")
+        .args(["-qec"])
+        .arg(format!(
+            "{} simulate {} > {}",
+            bin.display(),
+            input.display(),
+            dir.join("out.json").display()
+        ))
+        .arg("/dev/null")
+        .output()
+        .unwrap();
+    assert!(shown.status.success());
+    let terminal = String::from_utf8_lossy(&shown.stdout);
+    assert!(
+        terminal.contains("simulate") && terminal.contains('%'),
+        "{terminal}"
+    );
+    let out: Value = serde_json::from_slice(&std::fs::read(dir.join("out.json")).unwrap()).unwrap();
+    assert_eq!(out["distribution"].as_array().unwrap().len(), 8);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -33,7 +33,7 @@ fn monte_carlo(noise: Noise, rotation: Scheme, runs: usize) -> InsStats {
     sim.runs = runs;
     sim.points = 20;
     sim.seed = 11;
-    match simulate(&s, &i, &sim, &mut |_, _| Control::Continue)
+    match simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     {
@@ -128,7 +128,7 @@ fn a_noiseless_monte_carlo_is_the_single_run() {
     let st = monte_carlo(Noise::default(), rotation.clone(), 3);
     let (s, i) = mission();
     let sim = common::settings(10.0, rotation);
-    let one = match simulate(&s, &i, &sim, &mut |_, _| Control::Continue)
+    let one = match simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     {
@@ -157,7 +157,7 @@ fn a_noisy_single_run_has_its_band() {
     let (s, i) = mission();
     let mut sim = common::settings(10.0, Scheme::Fixed);
     sim.noise.gyro.arw = [3e-5; 3];
-    let InsOutput::Single(one) = simulate(&s, &i, &sim, &mut |_, _| Control::Continue)
+    let InsOutput::Single(one) = simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {

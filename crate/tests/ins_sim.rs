@@ -237,7 +237,7 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
     ];
     let mut sim = common::settings(20.0, schemes[0].clone());
     sim.compare = schemes[1..].to_vec();
-    let rows = compare(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    let rows = compare(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
     assert_eq!(rows.len(), 4);
     for (row, scheme) in rows.iter().zip(&schemes) {
         let one = sampled(&s, &i, scheme.clone(), 20.0).r#final;
@@ -267,7 +267,7 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
     sim.runs = 40;
     sim.sample_rate = 5.0;
     sim.noise.gyro.arw = [1e-5; 3];
-    let rows = compare(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    let rows = compare(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
     for r in &rows {
         let (sp, h) = (r.spread.as_ref().unwrap(), r.heading_spread.unwrap());
         assert_eq!(sp.runs, 40);
@@ -304,14 +304,14 @@ fn a_run_past_the_small_angle_model_says_so() {
         turns: 1.0,
         acceleration: None,
     }];
-    let out = simulate(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    let out = simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
     let InsOutput::Single(one) = &out.result else {
         panic!("one run")
     };
     assert_eq!(one.warnings.len(), 1, "{:?}", one.warnings);
     assert!(one.warnings[0].starts_with("the run: the attitude error reaches 1."));
     assert!(one.warnings[0].ends_with("the small-angle model no longer holds"));
-    let rows = compare(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+    let rows = compare(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
     assert!(rows[0].warnings[0].starts_with("at T: the attitude error reaches 1."));
     assert!(rows[1].warnings.is_empty(), "{:?}", rows[1].warnings);
 }

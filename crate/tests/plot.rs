@@ -518,7 +518,7 @@ mod named_charts {
             points: 200,
             compare: vec![],
         };
-        let out = rotmod::sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+        let out = rotmod::sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
             .unwrap()
             .result;
         (s, sim, out)
@@ -605,7 +605,7 @@ mod named_charts {
                 acceleration: None,
             }],
         };
-        let rows = report::compare(&s, &sim, &mut |_, _| Control::Continue).unwrap();
+        let rows = report::compare(&s, &sim, 1, &mut |_, _| Control::Continue).unwrap();
         let bars: Vec<schemes::SchemeBar> = rows.iter().map(Into::into).collect();
         let opts = schemes::SchemesOptions {
             labels: vec!["yours".into(), "continuous".into()],
@@ -632,7 +632,7 @@ mod named_charts {
             },
             ..sim
         };
-        let rows = report::compare(&s, &mc, &mut |_, _| Control::Continue).unwrap();
+        let rows = report::compare(&s, &mc, 1, &mut |_, _| Control::Continue).unwrap();
         let bars: Vec<schemes::SchemeBar> = rows.iter().map(Into::into).collect();
         let opts = schemes::SchemesOptions {
             budget: Some(1e4),
@@ -811,7 +811,7 @@ mod ins_charts {
             compare: vec![],
         };
         sim.noise.gyro.arw = [1e-5; 3];
-        let out = simulate(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+        let out = simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
         let InsOutput::MonteCarlo(st) = &out.result else {
             panic!("10 runs")
         };
@@ -872,7 +872,7 @@ mod ins_charts {
         );
         // One run and the heading.
         sim.runs = 1;
-        let out = simulate(&s, &i, &sim, &mut |_, _| Control::Continue).unwrap();
+        let out = simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
         let InsOutput::Single(one) = &out.result else {
             panic!("one run")
         };

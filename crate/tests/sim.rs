@@ -292,7 +292,7 @@ fn decimation_keeps_the_extremes() {
         points: 200,
         ..settings(100.0, continuous(&s))
     };
-    let Output::Single(out) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+    let Output::Single(out) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {
@@ -364,7 +364,7 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
             eight.clone(),
         ] {
             let (s, sim) = noisy(rotation.clone(), noise);
-            let Output::MonteCarlo(st) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+            let Output::MonteCarlo(st) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
                 .unwrap()
                 .result
             else {
@@ -609,7 +609,7 @@ fn scheme_comparison_reports_each_scheme_at_t() {
         ],
         ..settings(20.0, continuous(&s))
     };
-    let report = sim::simulate(&s, &sim, &mut |_, _| Control::Continue).unwrap();
+    let report = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue).unwrap();
     let rows = report.comparison.expect("asked for");
     assert_eq!(rows.len(), 3);
     for row in &rows {
@@ -666,7 +666,7 @@ fn scheme_comparison_with_runs_spreads_like_the_noise() {
         ..settings(20.0, Scheme::Fixed)
     };
     let mut polls = 0.0f64;
-    let rows = report::compare(&s, &sim, &mut |d, t| {
+    let rows = report::compare(&s, &sim, 1, &mut |d, t| {
         assert!(
             d <= t * (1.0 + 1e-12) && d >= polls - 1e-12,
             "progress {d}/{t} after {polls}"
@@ -734,7 +734,7 @@ fn monte_carlo_curves_keep_the_oscillation() {
         points: 50,
         ..settings(20.0, continuous(&s))
     };
-    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {
@@ -851,14 +851,14 @@ fn noiseless_runs_have_no_spread_at_all() {
     );
     s.bias = Vector3::new(3e-3, 1e-3, -2e-3);
     sim.runs = 7;
-    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {
         panic!("runs")
     };
     sim.runs = 1;
-    let Output::Single(one) = sim::simulate(&s, &sim, &mut |_, _| Control::Continue)
+    let Output::Single(one) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .result
     else {

@@ -7,8 +7,11 @@
 
 use std::io::{Read, Write};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotmod::model::table2;
 use rotmod::sim::Control;
 use rotmod::sizing::sweep::{self, Axis};
@@ -41,6 +44,10 @@ enum Command {
         file: String,
         #[arg(long, value_enum, default_value_t = SimulateFormat::Json)]
         format: SimulateFormat,
+        /// Threads the Monte Carlo runs (or compared schemes) are shared
+        /// over; the numbers are the same whatever the count. Default: every core.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=1024))]
+        threads: Option<u16>,
     },
     /// Size it: the largest bias, the smallest rotation rate and the longest
     /// mission time meeting a budget (a scenario plus its "requirement").
@@ -99,6 +106,54 @@ enum Table2Format {
 enum Failure {
     Input(String),
     Output(std::io::Error),
+    Interrupted,
+}
+
+/// A long command's progress bar on stderr (drawn only when stderr is a
+/// terminal), and Ctrl-C's way in: the work is told to stop at its next
+/// report, and the command ends without output.
+struct Progress<'a> {
+    bar: ProgressBar,
+    stop: &'a AtomicBool,
+}
+
+impl<'a> Progress<'a> {
+    fn new(what: &str, stop: &'a AtomicBool) -> Progress<'a> {
+        let bar = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
+        bar.set_style(
+            ProgressStyle::with_template("{msg} {wide_bar} {percent:>3}% {elapsed} (ETA {eta})")
+                .expect("a valid template"),
+        );
+        bar.set_message(what.to_string());
+        Progress { bar, stop }
+    }
+
+    /// (samples or steps done, in all) from the library.
+    fn report(&self, done: f64, total: f64) -> Control {
+        if total.is_finite() && total > 0.0 {
+            self.bar
+                .set_position((1000.0 * done / total).clamp(0.0, 1000.0) as u64);
+        }
+        if self.stop.load(Ordering::Relaxed) {
+            Control::Cancel
+        } else {
+            Control::Continue
+        }
+    }
+}
+
+impl Drop for Progress<'_> {
+    fn drop(&mut self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+/// The library's error as the command's: a cancellation is Ctrl-C's.
+fn input(e: rotmod::Error) -> Failure {
+    match e {
+        rotmod::Error::Cancelled => Failure::Interrupted,
+        e => Failure::Input(e.to_string()),
+    }
 }
 
 fn read_input(file: &str) -> Result<String, Failure> {
@@ -117,11 +172,10 @@ fn json<T: serde::Serialize>(value: &T) -> String {
     serde_json::to_string_pretty(value).expect("serialisable")
 }
 
-fn run(cli: Cli) -> Result<String, Failure> {
+fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
     match cli.command {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
-            let input = |e: rotmod::Error| Failure::Input(e.to_string());
             let (scenario, ins) =
                 rotmod::model::ins::split(rotmod::error::parse_json(&text).map_err(input)?)
                     .map_err(input)?;
@@ -131,16 +185,25 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 PredictFormat::Csv => rotmod::model::predict::csv(&p, &scenario, ins.as_ref()),
             })
         }
-        Command::Simulate { file, format } => {
+        Command::Simulate {
+            file,
+            format,
+            threads,
+        } => {
             let text = read_input(&file)?;
-            let input = |e: rotmod::Error| Failure::Input(e.to_string());
             let (scenario, sim, ins) = rotmod::sim::report::parse_with_ins(&text).map_err(input)?;
+            let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
+            let bar = Progress::new("simulate", stop);
+            let mut progress = |done, total| bar.report(done, total);
             if let Some(ins) = ins {
-                let out =
-                    rotmod::sim::inertial::report::simulate(&scenario, &ins, &sim, &mut |_, _| {
-                        Control::Continue
-                    })
-                    .map_err(input)?;
+                let out = rotmod::sim::inertial::report::simulate(
+                    &scenario,
+                    &ins,
+                    &sim,
+                    threads,
+                    &mut progress,
+                )
+                .map_err(input)?;
                 return Ok(match format {
                     SimulateFormat::Csv => {
                         rotmod::sim::inertial::report::csv(&out, &scenario, &sim, &ins)
@@ -148,8 +211,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     SimulateFormat::Json => json(&out) + "\n",
                 });
             }
-            let out = rotmod::sim::simulate(&scenario, &sim, &mut |_, _| Control::Continue)
-                .map_err(|e| Failure::Input(e.to_string()))?;
+            let out =
+                rotmod::sim::simulate(&scenario, &sim, threads, &mut progress).map_err(input)?;
             Ok(match format {
                 SimulateFormat::Csv => rotmod::sim::report::csv(&out, &scenario, &sim),
                 SimulateFormat::Json => json(&out) + "\n",
@@ -157,8 +220,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
         }
         Command::Size { file } => {
             let text = read_input(&file)?;
-            let (scenario, req, ins) =
-                rotmod::sizing::parse_with_ins(&text).map_err(|e| Failure::Input(e.to_string()))?;
+            let (scenario, req, ins) = rotmod::sizing::parse_with_ins(&text).map_err(input)?;
             Ok(match ins {
                 Some(i) => json(&rotmod::sizing::inertial::size(&scenario, &i, &req)),
                 None => json(&rotmod::sizing::size(&scenario, &req)),
@@ -170,7 +232,6 @@ fn run(cli: Cli) -> Result<String, Failure> {
             duration,
             format,
         } => {
-            let input = |e: rotmod::Error| Failure::Input(e.to_string());
             let omega = Axis::omega("--omega", &omega).map_err(input)?;
             let duration = Axis::duration("--duration", &duration).map_err(input)?;
             let text = read_input(&file)?;
@@ -203,7 +264,15 @@ fn run(cli: Cli) -> Result<String, Failure> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let out = run(cli).and_then(|text| {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    // The first Ctrl-C asks the work to stop; a second one ends at once.
+    let _ = ctrlc::set_handler(move || {
+        if flag.swap(true, Ordering::Relaxed) {
+            std::process::exit(130);
+        }
+    });
+    let out = run(cli, &stop).and_then(|text| {
         std::io::stdout()
             .write_all(text.as_bytes())
             .map_err(Failure::Output)
@@ -213,6 +282,10 @@ fn main() -> ExitCode {
         // A reader that has what it wants (`rotmod sweep … | head`) is not
         // a failure of ours.
         Err(Failure::Output(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(Failure::Interrupted) => {
+            eprintln!("rotmod: interrupted");
+            ExitCode::from(130)
+        }
         Err(Failure::Input(msg)) => {
             eprintln!("rotmod: {msg}");
             ExitCode::from(2)

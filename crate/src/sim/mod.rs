@@ -8,7 +8,8 @@
 //! - [`integrator`]: one run, trapezoidal twice, into a [`sinks::Sink`];
 //! - [`sinks`]: min/max decimation, grid values;
 //! - [`envelope`]: the noise's 1σ by covariance propagation;
-//! - [`montecarlo`]: runs and their statistics; [`report`]: one whole
+//! - [`montecarlo`]: runs and their statistics; [`parallel`]: runs or
+//!   schemes shared over threads; [`report`]: one whole
 //!   simulation as `rotmod simulate` prints it, and the scheme comparison.
 //!
 //! This module holds the settings, their limits and the [`Plan`] they make,
@@ -20,6 +21,7 @@ pub mod inertial;
 pub mod integrator;
 pub mod montecarlo;
 pub mod noise;
+pub mod parallel;
 pub mod report;
 pub mod scheme;
 pub mod sinks;
@@ -108,6 +110,11 @@ pub struct Work {
 }
 
 impl Simulation {
+    /// Whether any noise term is set (accelerometer or gyro).
+    pub fn noisy(&self) -> bool {
+        !self.noise.is_zero() || !self.noise.gyro.is_zero()
+    }
+
     /// The work `plan` implies (see [`Work`]), for the run and for a
     /// comparison of `rotation` and `compare`.
     pub fn work(&self, plan: &Plan) -> Work {
@@ -117,7 +124,7 @@ impl Simulation {
     /// [`Simulation::work`] for the navigation model: with `ins`, a noisy
     /// single run integrates its noiseless path in a second pass.
     pub fn work_of(&self, plan: &Plan, ins: bool) -> Work {
-        let noisy = !self.noise.is_zero() || !self.noise.gyro.is_zero();
+        let noisy = self.noisy();
         let monte_carlo = |runs_noisy: bool| {
             if self.runs > 1 && runs_noisy {
                 plan.steps.saturating_mul(self.runs as u64 + 1)

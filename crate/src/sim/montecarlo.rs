@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::envelope::envelope;
 use super::integrator::run;
 use super::sinks::{Both, Curve, Decimated, Decimator, Grid};
-use super::{run_seed, Control, OnProgress, Plan, Simulation};
+use super::{parallel, run_seed, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::nav::{Nav, Series};
 use crate::scenario::Scenario;
@@ -111,6 +111,33 @@ impl Runs {
             .collect();
         Ok(Runs { values, finals })
     }
+}
+
+impl Runs {
+    /// Shares of the runs, in run order, as one.
+    pub fn concat(parts: Vec<Runs>) -> Runs {
+        let mut all = Runs::default();
+        for p in parts {
+            all.values.extend(p.values);
+            all.finals.extend(p.finals);
+        }
+        all
+    }
+}
+
+/// Every run of `sim`, shared over up to `threads` threads
+/// (`parallel::split`); the same numbers whatever the count.
+pub fn all_runs(
+    scn: &Scenario,
+    sim: &Simulation,
+    plan: &Plan,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<Runs, Error> {
+    let parts = parallel::split(sim.runs, threads, 1, progress, |first, count, p| {
+        runs(scn, sim, plan, first, count, p)
+    })?;
+    Ok(Runs::concat(parts))
 }
 
 /// Runs `first..first + count` (checked by `Simulation::check_share`),

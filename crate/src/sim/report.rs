@@ -8,10 +8,10 @@ use serde::{Deserialize, Serialize};
 
 use super::envelope::envelope;
 use super::integrator::{run, run_split};
-use super::montecarlo::{along, grid_times, mean_std, quantile, runs, summarise, Band, Stats};
+use super::montecarlo::{all_runs, along, grid_times, mean_std, quantile, summarise, Band, Stats};
 use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
-use super::{Control, OnProgress, Plan, Simulation};
+use super::{parallel, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::ins::Ins;
 use crate::model::nav::{Horizontal, Nav, Series};
@@ -215,58 +215,83 @@ pub fn single(
     })
 }
 
-/// `rotation` then each of `compare`, one run each with `seed`.
+/// `rotation` then each of `compare`, one run each with `seed`, or the
+/// `runs` given each (with noise); on up to `threads` threads (the schemes
+/// shared among them, or each scheme's runs).
 pub fn compare(
     scn: &Scenario,
     sim: &Simulation,
+    threads: usize,
     progress: OnProgress,
 ) -> Result<Vec<Compared>, Error> {
-    let mut out = Vec::with_capacity(sim.compare.len() + 1);
     let schemes: Vec<_> = std::iter::once(&sim.rotation)
         .chain(&sim.compare)
         .cloned()
         .collect();
-    let n = schemes.len() as f64;
-    for (i, rotation) in schemes.into_iter().enumerate() {
-        let one = Simulation {
-            rotation: rotation.clone(),
-            compare: vec![],
-            // Only the finals are kept: the smallest grid.
-            points: 4,
-            ..sim.clone()
+    // Without noise every run is the same: one is run, with no spread.
+    let single = sim.runs == 1 || sim.noise.is_zero();
+    let parts = parallel::split(
+        schemes.len(),
+        if single { threads } else { 1 },
+        1,
+        progress,
+        |first, count, p| {
+            (first..first + count)
+                .map(|i| {
+                    let mut share =
+                        |done: f64, total: f64| p((i - first) as f64 + done / total, count as f64);
+                    compared(scn, sim, &schemes[i], single, threads, &mut share)
+                })
+                .collect::<Result<Vec<_>, _>>()
+        },
+    )?;
+    Ok(parts.concat())
+}
+
+/// One scheme's row of the comparison (see [`compare`]).
+fn compared(
+    scn: &Scenario,
+    sim: &Simulation,
+    rotation: &Scheme,
+    single: bool,
+    threads: usize,
+    share: OnProgress,
+) -> Result<Compared, Error> {
+    let one = Simulation {
+        rotation: rotation.clone(),
+        compare: vec![],
+        // Only the finals are kept: the smallest grid.
+        points: 4,
+        ..sim.clone()
+    };
+    let plan = one.plan(scn)?;
+    let (end, spread) = if single {
+        let steps = plan.steps as f64;
+        let end = run(scn, &one, &plan, sim.seed, &mut Discard, &mut |k| {
+            share(k as f64, steps) == Control::Cancel
+        })
+        .ok_or(Error::Cancelled)?;
+        (end, None)
+    } else {
+        let all = all_runs(scn, &one, &plan, threads, share)?;
+        let mean = |f: fn(&Nav) -> Vector3<f64>| {
+            all.finals.iter().map(f).sum::<Vector3<f64>>() / all.finals.len() as f64
         };
-        let plan = one.plan(scn)?;
-        let mut share = |done: f64, total: f64| progress(i as f64 + done / total, n);
-        // Without noise every run is the same: one is run, with no spread.
-        let (end, spread) = if sim.runs == 1 || sim.noise.is_zero() {
-            let steps = plan.steps as f64;
-            let end = run(scn, &one, &plan, sim.seed, &mut Discard, &mut |k| {
-                share(k as f64, steps) == Control::Cancel
-            })
-            .ok_or(Error::Cancelled)?;
-            (end, None)
-        } else {
-            let all = runs(scn, &one, &plan, 0, sim.runs, &mut share)?;
-            let mean = |f: fn(&Nav) -> Vector3<f64>| {
-                all.finals.iter().map(f).sum::<Vector3<f64>>() / all.finals.len() as f64
-            };
-            let end = Nav {
-                velocity: mean(|n| n.velocity),
-                position: mean(|n| n.position),
-            };
-            (end, Some(Spread::of(&all.finals)))
+        let end = Nav {
+            velocity: mean(|n| n.velocity),
+            position: mean(|n| n.position),
         };
-        let (residual_bias, residual_from_moves) = residual(scn, sim, &rotation)?;
-        out.push(Compared {
-            rotation,
-            horizontal: Horizontal::of(&end),
-            r#final: end,
-            residual_bias,
-            residual_from_moves,
-            spread,
-        });
-    }
-    Ok(out)
+        (end, Some(Spread::of(&all.finals)))
+    };
+    let (residual_bias, residual_from_moves) = residual(scn, sim, rotation)?;
+    Ok(Compared {
+        rotation: rotation.clone(),
+        horizontal: Horizontal::of(&end),
+        r#final: end,
+        residual_bias,
+        residual_from_moves,
+        spread,
+    })
 }
 
 /// The scheme comparison as a CSV table (units in the columns' names):
@@ -305,23 +330,35 @@ pub fn comparison_table(rows: &[Compared]) -> String {
 }
 
 /// The whole simulation, checked first: one decimated run or Monte Carlo
-/// statistics, and the scheme comparison when `compare` lists schemes.
-pub fn simulate(scn: &Scenario, sim: &Simulation, progress: OnProgress) -> Result<Report, Error> {
-    let result = simulate_main(scn, sim, progress)?;
+/// statistics, and the scheme comparison when `compare` lists schemes;
+/// the runs and schemes shared over up to `threads` threads (the numbers
+/// the same whatever the count).
+pub fn simulate(
+    scn: &Scenario,
+    sim: &Simulation,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<Report, Error> {
+    let result = simulate_main(scn, sim, threads, progress)?;
     let comparison = if sim.compare.is_empty() {
         None
     } else {
-        Some(compare(scn, sim, progress)?)
+        Some(compare(scn, sim, threads, progress)?)
     };
     Ok(Report { result, comparison })
 }
 
-fn simulate_main(scn: &Scenario, sim: &Simulation, progress: OnProgress) -> Result<Output, Error> {
+fn simulate_main(
+    scn: &Scenario,
+    sim: &Simulation,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<Output, Error> {
     let plan = sim.plan(scn)?;
     if sim.runs == 1 {
         return single(scn, sim, &plan, progress).map(|one| Output::Single(Box::new(one)));
     }
-    let all = runs(scn, sim, &plan, 0, sim.runs, progress)?;
+    let all = all_runs(scn, sim, &plan, threads, progress)?;
     Ok(Output::MonteCarlo(Box::new(summarise(
         scn, sim, &plan, all,
     ))))

@@ -585,9 +585,10 @@ pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsV
     let mut report = reporter(&progress);
     match ins {
         Some(i) => to_js(
-            &crate::sim::inertial::report::compare(&s, &i, &sim, &mut report).map_err(js_error)?,
+            &crate::sim::inertial::report::compare(&s, &i, &sim, 1, &mut report)
+                .map_err(js_error)?,
         ),
-        None => to_js(&crate::sim::report::compare(&s, &sim, &mut report).map_err(js_error)?),
+        None => to_js(&crate::sim::report::compare(&s, &sim, 1, &mut report).map_err(js_error)?),
     }
 }
 

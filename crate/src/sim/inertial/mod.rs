@@ -353,7 +353,7 @@ impl<'a> Setup<'a> {
 
     /// Whether the simulation has any noise (accelerometers' or gyros').
     pub fn noisy(&self) -> bool {
-        !self.sim.noise.is_zero() || !self.sim.noise.gyro.is_zero()
+        self.sim.noisy()
     }
 }
 

@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::runs::{runs, summarise, InsStats};
+use super::runs::{all_runs, summarise, InsStats};
 use super::{final_of, single, InsCurves, InsFinal, InsSingle, Setup};
 use crate::error::Error;
 use crate::model::ins::{Ins, InsSeries, STATE};
@@ -12,7 +12,7 @@ use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
 use crate::sim::report::{Spread, Stat};
 use crate::sim::scheme::Scheme;
-use crate::sim::{Control, OnProgress, Simulation};
+use crate::sim::{parallel, Control, OnProgress, Simulation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -73,65 +73,90 @@ fn norms(x: &InsFinal) -> Horizontal {
 }
 
 /// `rotation` then each of `compare` on the INS model, on the same sensor
-/// and noise seeds: one run each, or the `runs` given each (with noise).
+/// and noise seeds: one run each, or the `runs` given each (with noise);
+/// on up to `threads` threads (the schemes shared among them, or each
+/// scheme's runs).
 pub fn compare(
     scn: &Scenario,
     ins: &Ins,
     sim: &Simulation,
+    threads: usize,
     progress: OnProgress,
 ) -> Result<Vec<InsCompared>, Error> {
     let schemes: Vec<Scheme> = std::iter::once(&sim.rotation)
         .chain(&sim.compare)
         .cloned()
         .collect();
-    let n = schemes.len() as f64;
-    let mut out = Vec::with_capacity(schemes.len());
-    for (i, rotation) in schemes.into_iter().enumerate() {
-        let one = Simulation {
+    let single = sim.runs == 1 || !sim.noisy();
+    let parts = parallel::split(
+        schemes.len(),
+        if single { threads } else { 1 },
+        1,
+        progress,
+        |first, count, p| {
+            (first..first + count)
+                .map(|i| {
+                    let mut share =
+                        |done: f64, total: f64| p((i - first) as f64 + done / total, count as f64);
+                    compared(scn, ins, sim, &schemes[i], single, threads, &mut share)
+                })
+                .collect::<Result<Vec<_>, _>>()
+        },
+    )?;
+    Ok(parts.concat())
+}
+
+/// One scheme's row of the comparison (see [`compare`]).
+fn compared(
+    scn: &Scenario,
+    ins: &Ins,
+    sim: &Simulation,
+    rotation: &Scheme,
+    single: bool,
+    threads: usize,
+    share: OnProgress,
+) -> Result<InsCompared, Error> {
+    let one = Simulation {
+        rotation: rotation.clone(),
+        compare: vec![],
+        points: 4,
+        ..sim.clone()
+    };
+    let plan = one.plan(scn)?;
+    let setup = Setup::new(scn, ins, &one, &plan);
+    Ok(if single {
+        let steps = plan.steps as f64;
+        let x = final_of(&setup, sim.seed, &mut |k| {
+            share(k as f64, steps) == Control::Cancel
+        })
+        .ok_or(Error::Cancelled)?;
+        let f = InsFinal::of(&x);
+        InsCompared {
             rotation: rotation.clone(),
-            compare: vec![],
-            points: 4,
-            ..sim.clone()
-        };
-        let plan = one.plan(scn)?;
-        let setup = Setup::new(scn, ins, &one, &plan);
-        let mut share = |done: f64, total: f64| progress(i as f64 + done / total, n);
-        let row = if sim.runs == 1 || !setup.noisy() {
-            let steps = plan.steps as f64;
-            let x = final_of(&setup, sim.seed, &mut |k| {
-                share(k as f64, steps) == Control::Cancel
-            })
-            .ok_or(Error::Cancelled)?;
-            let f = InsFinal::of(&x);
-            InsCompared {
-                rotation,
-                horizontal: norms(&f),
-                heading: f.attitude[2],
-                warnings: at_t_warnings(&f),
-                r#final: f,
-                spread: None,
-                heading_spread: None,
-            }
-        } else {
-            let all = runs(&setup, 0, sim.runs, &mut share)?;
-            let finals: Vec<InsFinal> = all.finals.iter().map(InsFinal::from_array).collect();
-            let (mean, _) = crate::sim::montecarlo::final_spread(&all.finals);
-            let spread = Spread::of_norms(&finals.iter().map(norms).collect::<Vec<_>>());
-            let heading = Stat::of(finals.iter().map(|f| f.attitude[2]).collect());
-            let mean = InsFinal::from_array(&mean);
-            InsCompared {
-                rotation,
-                warnings: at_t_warnings(&mean),
-                r#final: mean,
-                horizontal: spread.mean,
-                heading: heading.mean,
-                spread: Some(spread),
-                heading_spread: Some(heading),
-            }
-        };
-        out.push(row);
-    }
-    Ok(out)
+            horizontal: norms(&f),
+            heading: f.attitude[2],
+            warnings: at_t_warnings(&f),
+            r#final: f,
+            spread: None,
+            heading_spread: None,
+        }
+    } else {
+        let all = all_runs(&setup, threads, share)?;
+        let finals: Vec<InsFinal> = all.finals.iter().map(InsFinal::from_array).collect();
+        let (mean, _) = crate::sim::montecarlo::final_spread(&all.finals);
+        let spread = Spread::of_norms(&finals.iter().map(norms).collect::<Vec<_>>());
+        let heading = Stat::of(finals.iter().map(|f| f.attitude[2]).collect());
+        let mean = InsFinal::from_array(&mean);
+        InsCompared {
+            rotation: rotation.clone(),
+            warnings: at_t_warnings(&mean),
+            r#final: mean,
+            horizontal: spread.mean,
+            heading: heading.mean,
+            spread: Some(spread),
+            heading_spread: Some(heading),
+        }
+    })
 }
 
 /// The whole simulation, checked first: one run, or `runs` Monte Carlo
@@ -140,6 +165,7 @@ pub fn simulate(
     scn: &Scenario,
     ins: &Ins,
     sim: &Simulation,
+    threads: usize,
     progress: OnProgress,
 ) -> Result<InsReport, Error> {
     let plan = sim.plan(scn)?;
@@ -148,13 +174,13 @@ pub fn simulate(
         InsOutput::Single(Box::new(single(scn, ins, sim, &plan, progress)?))
     } else {
         let setup = Setup::new(scn, ins, sim, &plan);
-        let all = runs(&setup, 0, sim.runs, progress)?;
+        let all = all_runs(&setup, threads, progress)?;
         InsOutput::MonteCarlo(Box::new(summarise(&setup, all)))
     };
     let comparison = if sim.compare.is_empty() {
         None
     } else {
-        Some(compare(scn, ins, sim, progress)?)
+        Some(compare(scn, ins, sim, threads, progress)?)
     };
     Ok(InsReport {
         exact: super::exact::at_end(scn, ins, &sim.rotation)?,

@@ -15,7 +15,7 @@ use crate::error::Error;
 use crate::model::ins::{InsSeries, STATE};
 use crate::sim::montecarlo::{columns, final_spread, grid_times, shifted};
 use crate::sim::sinks::{Both, Decimator, Grid};
-use crate::sim::{run_seed, Control, OnProgress, Simulation};
+use crate::sim::{parallel, run_seed, Control, OnProgress, Simulation};
 
 /// Numbers per grid point and per run's final values: the state's seven.
 pub const WIDTH: usize = STATE;
@@ -59,6 +59,31 @@ impl InsRuns {
             .collect();
         Ok(InsRuns { values, finals })
     }
+}
+
+impl InsRuns {
+    /// Shares of the runs, in run order, as one.
+    pub fn concat(parts: Vec<InsRuns>) -> InsRuns {
+        let mut all = InsRuns::default();
+        for p in parts {
+            all.values.extend(p.values);
+            all.finals.extend(p.finals);
+        }
+        all
+    }
+}
+
+/// Every run, shared over up to `threads` threads (`parallel::split`, in
+/// shares of whole lockstep groups); the same numbers whatever the count.
+pub fn all_runs(setup: &Setup, threads: usize, progress: OnProgress) -> Result<InsRuns, Error> {
+    let parts = parallel::split(
+        setup.sim.runs,
+        threads,
+        LANES,
+        progress,
+        |first, count, p| runs(setup, first, count, p),
+    )?;
+    Ok(InsRuns::concat(parts))
 }
 
 /// Runs `first..first + count` (checked by `Simulation::check_share`),
