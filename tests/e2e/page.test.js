@@ -34,9 +34,10 @@ after(async () => {
 });
 
 // Every request, console error and page error, per page.
-async function open(url, { viewport } = {}) {
+async function open(url, { viewport, init } = {}) {
   const page = await context.newPage();
   if (viewport) await page.setViewportSize(viewport);
+  if (init) await page.addInitScript(init);
   const log = { requests: [], errors: [] };
   page.on('request', (r) => log.requests.push(r.url()));
   page.on('console', (m) => { if (m.type() === 'error') log.errors.push(m.text()); });
@@ -935,6 +936,69 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
   }
   assert.deepEqual(log.errors, []);
   await page.close();
+});
+
+// Before the page's scripts: `navigator.hardwareConcurrency` reads `n`,
+// and `window.__workers` counts the workers the page starts.
+const cores = (n) => `Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => ${n} });
+  { const W = window.Worker; window.__workers = 0; window.Worker = class extends W { constructor(...a) { super(...a); window.__workers += 1; } }; }`;
+
+test('Monte Carlo and the comparison give the same bytes on 1, 2 and 4 workers, and as the CLI on 1 and 3 threads', async () => {
+  const seen = [];
+  for (const [n, workers] of [[1, 1], [2, 2], [5, 4]]) {
+    const { page, log } = await open(BASE, { init: cores(n) });
+    await page.selectOption('#preset', 'stim300');
+    const k = await insComputed(page);
+    await page.check('#nav-ins');
+    await insAfter(page, k);
+    await page.fill('#sim-rate', '5');
+    // 11 runs: uneven shares, with lockstep groups and a remainder.
+    await page.fill('#sim-runs', '11');
+    await page.fill('#sim-points', '50');
+    const done = await page.evaluate(() => Number(document.body.dataset.simulated || 0));
+    await page.click('#sim-run');
+    await page.waitForFunction((d) => Number(document.body.dataset.simulated || 0) > d, done, { timeout: 120000 });
+    assert.match(await page.textContent('#sim-status'), /^Done in/);
+    const started = await page.evaluate(() => window.__workers);
+    assert.ok(started >= workers, `${n} cores: ${started} workers started, want ${workers} at least`);
+    const runs = (await download(page, '#sim-export-csv')).toString();
+    await page.fill('#sim-runs', '3');
+    await page.click('#sim-compare');
+    await page.waitForFunction(() => /^Comparison done|error|range/.test(document.getElementById('sim-status').textContent), null, { timeout: 180000 });
+    assert.equal(await page.textContent('#sim-status'), 'Comparison done.');
+    const compared = (await download(page, '#sim-compare-csv')).toString();
+    seen.push({ n, runs, compared });
+    assert.deepEqual(log.errors, []);
+    await page.close();
+  }
+  for (const s of seen.slice(1)) {
+    assert.ok(s.runs === seen[0].runs, `Monte Carlo CSV on ${s.n} cores differs from 1 core's`);
+    assert.ok(s.compared === seen[0].compared, `comparison CSV on ${s.n} cores differs from 1 core's`);
+  }
+  // The CLI on the same inputs: the same bytes at 1 and 3 threads, and the
+  // page's numbers to the last digits (WASM's libm and the platform's
+  // differ in the last bit of an exp or a sin).
+  const inputOf = (csv) => csv.split('\n').find((l) => l.startsWith('# input: ')).slice(9);
+  const cliOut = (input, format, threads) => execFileSync(join(ROOT, 'target/release/rotmod'), ['simulate', '--format', format, '--threads', String(threads), '-'], { input }).toString();
+  const numbers = (lines) => lines.flatMap((l) => l.split(',')).map(Number).filter((x) => !Number.isNaN(x));
+  const body = (csv) => csv.split('\n').filter((l) => l && !l.startsWith('#')).slice(1);
+  const runs = inputOf(seen[0].runs);
+  const one = cliOut(runs, 'csv', 1);
+  assert.ok(cliOut(runs, 'csv', 3) === one, 'the CLI\'s Monte Carlo on 3 threads differs from 1 thread\'s');
+  const [page, want] = [numbers(body(seen[0].runs)), numbers(body(one))];
+  assert.equal(page.length, want.length);
+  for (const [i, x] of page.entries()) near(x, want[i], `Monte Carlo number ${i}`, 1e-12);
+  const cmp = inputOf(seen[0].compared);
+  const json = cliOut(cmp, 'json', 1);
+  assert.ok(cliOut(cmp, 'json', 3) === json, 'the CLI\'s comparison on 3 threads differs from 1 thread\'s');
+  const rows = JSON.parse(json).comparison;
+  // Each row after its scheme's JSON: |v|ₕ, |r|ₕ, heading, runs, σ, 5 %, 95 % of |r|ₕ, σ of heading.
+  const lines = body(seen[0].compared).map((l) => numbers([l.slice(l.lastIndexOf('"') + 2)]));
+  assert.equal(lines.length, rows.length);
+  for (const [i, r] of rows.entries()) {
+    const w = [r.horizontal.velocity, r.horizontal.position, r.heading, r.spread.runs, r.spread.std.position, r.spread.p05.position, r.spread.p95.position, r.heading_spread.std];
+    for (const [j, x] of w.entries()) near(lines[i][j], x, `comparison row ${i} column ${j}`, 1e-12);
+  }
 });
 
 // A dual-axis sequence of half turns from its order ('x+ y- …'), each in

@@ -3,7 +3,7 @@
 // initialised WASM build; `post(message, transfer)` answers.
 // Messages: {id, kind: 'one' | 'runs' | 'stats' | 'compare' | 'size' |
 // 'predict' | 'predictionCsv' | 'curvesCsv', input,
-// first, count, values, finals, inputs};
+// first, count, values, finals, inputs, grid};
 // replies {id, type: 'progress', done, total} and {id, type: 'done' | 'error'}.
 // Cancelling is terminating the worker.
 
@@ -23,12 +23,12 @@ export function handle(rotmod, data, post) {
     } else if (kind === 'compare') {
       post({ id, type: 'done', out: rotmod.compareSchemes(input, progress) });
     } else if (kind === 'size') {
-      // The answers for every input, and the first one's heat-map cells:
-      // the main thread only paints them.
+      // The answers for every input, and the heat-map cells of `grid`
+      // when it is given: the main thread only paints them.
       const answers = data.inputs.map((x) => rotmod.size(x));
       let grid = null;
       try {
-        grid = rotmod.sizingGrid(data.inputs[0]);
+        if (data.grid) grid = rotmod.sizingGrid(data.grid);
       } catch {
         // The drawing call computes it again and says why it cannot.
       }

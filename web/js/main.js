@@ -9,6 +9,7 @@ import { SizingPanel, sizingFromLink, positionBudget } from './sizing/panel.js';
 import { SimulationPanel, applyNoisePreset, simFromLink, applySimSettings, simSettings } from './simulation/panel.js';
 import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
+import { Pool } from './runner.js';
 import { $, notice, errorText, scrollHints } from './dom.js';
 import { useTimeUnits, useAngleUnits } from './units.js';
 
@@ -47,6 +48,8 @@ async function start() {
     return;
   }
 
+  // The page's workers, shared by its panels.
+  const pool = new Pool(newWorker);
   useTimeUnits(engine.timeUnits());
   useAngleUnits(engine.angleUnits());
   const presets = engine.presets();
@@ -85,7 +88,7 @@ async function start() {
   let sizing = null;
   const calculator = new Calculator(engine, presets, state, {
     svgs,
-    newWorker,
+    pool,
     onComputed: () => {
       // The sizing follows the navigation model chosen (with `ins` for the INS model's).
       sizing.update(calculator.navScenario());
@@ -94,7 +97,7 @@ async function start() {
     },
     onPreset: (p) => applyNoisePreset(p.fields, p.units),
   });
-  sizing = new SizingPanel(engine, presets, state.sizing, newWorker, {
+  sizing = new SizingPanel(engine, presets, state.sizing, pool, {
     svgs,
     onChange: () => calculator.schedule(),
     durationText: () => calculator.durationText(),
@@ -106,7 +109,7 @@ async function start() {
     clearTimeout(linkTimer);
     linkTimer = setTimeout(writeLink, 200);
   };
-  simulation = new SimulationPanel(engine, newWorker, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: writeLinkSoon });
+  simulation = new SimulationPanel(engine, pool, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: writeLinkSoon });
   if (link.params) {
     const sim = simFromLink(link.params, engine.schemePresets(0.63).map((s) => s.id));
     if (sim.error) notice(`This link could not be read (${sim.error}); showing the default simulation settings.`, 'error');

@@ -1,100 +1,174 @@
 // Web Workers running the library's long jobs (simulation, Monte Carlo,
-// scheme comparison, sizing, the INS model's prediction) off the main thread: one per core, two at
-// most; cancelling terminates them. The workers run jobs.js.
+// scheme comparison, sizing, the INS model's prediction) off the main
+// thread. One pool for the page: as many workers as the machine has cores,
+// less one for the page itself when it has more than two; each panel's
+// Runner takes workers from it for a job and gives them back, and
+// cancelling a job terminates only that job's workers. The workers run
+// jobs.js.
 
-export class Runner {
-  // `newWorker()` starts a worker running jobs.js.
-  constructor(newWorker) {
+// Workers a job may be shared over on this machine.
+export function cores() {
+  const n = navigator.hardwareConcurrency || 1;
+  return Math.max(1, n > 2 ? n - 1 : n);
+}
+
+// Contiguous shares {first, count} of `0..total` among at most `n`.
+export function shares(total, n) {
+  const k = Math.max(1, Math.min(n, total));
+  const out = [];
+  for (let i = 0; i < k; i++) {
+    const first = Math.floor((i * total) / k);
+    out.push({ first, count: Math.floor(((i + 1) * total) / k) - first });
+  }
+  return out;
+}
+
+export class Pool {
+  // `newWorker()` starts a worker running jobs.js (with the page's one
+  // compiled WebAssembly.Module); `size` workers at most stay idle.
+  constructor(newWorker, size = cores()) {
     this.newWorker = newWorker;
-    this.workers = [];
-    this.job = 0;
+    this.idle = [];
+    this.size = size;
   }
 
-  spawn(n) {
-    while (this.workers.length < n) this.workers.push(this.newWorker());
+  // `n` workers, idle ones first.
+  take(n) {
+    const out = this.idle.splice(0, n);
+    while (out.length < n) out.push(this.newWorker());
+    return out;
+  }
+
+  // Workers back after a job; beyond the pool's size (jobs of two panels
+  // at once) they end.
+  give(workers) {
+    for (const w of workers) {
+      if (this.idle.length < this.size) this.idle.push(w);
+      else w.terminate();
+    }
+  }
+}
+
+let job = 0;
+
+function call(worker, message, onProgress) {
+  const id = ++job;
+  return new Promise((resolve, reject) => {
+    worker.onmessage = (e) => {
+      const m = e.data;
+      if (m.id !== id) return;
+      if (m.type === 'progress') onProgress(m.done, m.total);
+      else if (m.type === 'done') resolve(m.out);
+      else reject(new Error(m.message));
+    };
+    worker.onerror = (e) => reject(new Error(e.message || 'the simulation worker failed'));
+    worker.postMessage({ id, ...message });
+  });
+}
+
+const sum = (xs) => xs.reduce((a, b) => a + b, 0);
+
+export class Runner {
+  constructor(pool) {
+    this.pool = pool;
+    // The workers of this runner's jobs under way.
+    this.held = new Set();
+  }
+
+  cores() {
+    return this.pool.size;
   }
 
   cancel() {
-    for (const w of this.workers) w.terminate();
-    this.workers = [];
-    this.job++;
+    for (const w of this.held) w.terminate();
+    this.held.clear();
   }
 
-  call(worker, message, onProgress) {
-    const id = ++this.job;
-    return new Promise((resolve, reject) => {
-      worker.onmessage = (e) => {
-        const m = e.data;
-        if (m.id !== id) return;
-        if (m.type === 'progress') onProgress(m.done, m.total);
-        else if (m.type === 'done') resolve(m.out);
-        else reject(new Error(m.message));
-      };
-      worker.onerror = (e) => reject(new Error(e.message || 'the simulation worker failed'));
-      worker.postMessage({ id, ...message });
+  // `work(workers)` on `n` workers of the pool, given back when it ends
+  // (a cancelled job's are terminated instead).
+  async on(n, work) {
+    const workers = this.pool.take(n);
+    for (const w of workers) this.held.add(w);
+    try {
+      return await work(workers);
+    } finally {
+      const mine = workers.filter((w) => this.held.delete(w));
+      if (mine.length === workers.length) this.pool.give(mine);
+    }
+  }
+
+  // Jobs `messages[i]` on workers of their own at once; `onProgress`
+  // gets the fraction of the whole from each job's (done, total), weighed
+  // by `weights[i]`.
+  async spread(messages, weights, onProgress) {
+    return this.on(messages.length, (workers) => {
+      const f = new Array(messages.length).fill(0);
+      const whole = sum(weights);
+      return Promise.all(messages.map((m, i) => call(workers[i], m, (d, t) => {
+        f[i] = t > 0 ? d / t : 0;
+        onProgress(sum(f.map((x, j) => x * weights[j])) / whole);
+      })));
     });
   }
 
-  // Workers a Monte Carlo is shared over (the issue on every core widens it).
-  cores() {
-    return Math.max(1, Math.min(2, navigator.hardwareConcurrency || 1));
-  }
-
   // Runs the whole simulation: `{single}` or `{stats}`; `onProgress(fraction)`
-  // from the library's own counts of samples done and to do.
+  // from the library's own counts of samples done and to do. Monte Carlo
+  // runs are shared over the pool in run order: run r's noise depends on
+  // the seed and r only, so the statistics are the same on any number of
+  // workers.
   async run(input, onProgress) {
     const runs = input.simulation.runs;
-    const cores = this.cores();
     if (runs === 1) {
-      this.spawn(1);
-      return { single: await this.call(this.workers[0], { kind: 'one', input }, (d, t) => onProgress(d / t)) };
+      return { single: await this.on(1, ([w]) => call(w, { kind: 'one', input }, (d, t) => onProgress(d / t))) };
     }
-    const n = Math.min(cores, runs);
-    this.spawn(n);
-    const shares = [];
-    for (let i = 0; i < n; i++) {
-      const first = Math.floor((i * runs) / n);
-      shares.push({ first, count: Math.floor(((i + 1) * runs) / n) - first });
-    }
-    const done = new Array(n).fill(0);
-    const total = new Array(n).fill(Infinity);
-    const sum = (xs) => xs.reduce((a, b) => a + b, 0);
-    const parts = await Promise.all(shares.map((s, i) => this.call(this.workers[i], { kind: 'runs', input, ...s }, (d, t) => {
-      done[i] = d;
-      total[i] = t;
-      onProgress(sum(done) / sum(total));
-    })));
-    const length = (k) => parts.reduce((a, p) => a + p[k].length, 0);
+    const parts = shares(runs, this.cores());
+    const byRun = (progress) => this.spread(parts.map((s) => ({ kind: 'runs', input, ...s })), parts.map((s) => s.count), progress);
+    const done = await byRun(onProgress);
+    const length = (k) => done.reduce((a, p) => a + p[k].length, 0);
     const values = new Float64Array(length('values'));
     const finals = new Float64Array(length('finals'));
     let vo = 0;
     let fo = 0;
-    for (const p of parts) {
+    for (const p of done) {
       values.set(p.values, vo);
       finals.set(p.finals, fo);
       vo += p.values.length;
       fo += p.finals.length;
     }
-    const stats = await this.call(this.workers[0], { kind: 'stats', input, values, finals }, () => {});
+    const stats = await this.on(1, ([w]) => call(w, { kind: 'stats', input, values, finals }, () => {}));
     return { stats };
   }
 
-  // One of the library's calls on a scenario, in the worker: 'predict',
+  // One of the library's calls on a scenario, in a worker: 'predict',
   // 'predictionCsv' or 'curvesCsv' (the INS model's, which may be long).
   async compute(kind, input) {
-    this.spawn(1);
-    return this.call(this.workers[0], { kind, input }, () => {});
+    return this.on(1, ([w]) => call(w, { kind, input }, () => {}));
   }
 
-  // The sizing answers for each input (a scenario with its requirement).
+  // The sizing answers for each input (a scenario with its requirement)
+  // and the first one's heat-map cells, shared over the pool: the cells
+  // on one worker, the inputs over the others.
   async size(inputs) {
-    this.spawn(1);
-    return this.call(this.workers[0], { kind: 'size', inputs }, () => {});
+    const parts = shares(inputs.length, this.cores() - 1);
+    const messages = [{ kind: 'size', inputs: [], grid: inputs[0] }];
+    if (this.cores() === 1) messages[0].inputs = inputs;
+    else for (const s of parts) messages.push({ kind: 'size', inputs: inputs.slice(s.first, s.first + s.count) });
+    const out = await this.spread(messages, messages.map(() => 1), () => {});
+    return { answers: out.flatMap((o) => o.answers), grid: out[0].grid };
   }
 
-  // The editor's scheme and each of `simulation.compare` on the same noise (one run or the Runs each).
+  // The editor's scheme and each of `simulation.compare` on the same noise
+  // (one run or the Runs each), the schemes shared over the pool: a
+  // scheme's row does not depend on the others.
   async compare(input, onProgress) {
-    this.spawn(1);
-    return this.call(this.workers[0], { kind: 'compare', input }, (d, t) => onProgress(d / t));
+    const sim = input.simulation;
+    const schemes = [sim.rotation, ...sim.compare];
+    const parts = shares(schemes.length, this.cores());
+    const messages = parts.map(({ first, count }) => {
+      const [rotation, ...compare] = schemes.slice(first, first + count);
+      return { kind: 'compare', input: { ...input, simulation: { ...sim, rotation, compare } } };
+    });
+    const rows = await this.spread(messages, parts.map((s) => s.count), onProgress);
+    return rows.flat();
   }
 }

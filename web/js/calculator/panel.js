@@ -15,8 +15,8 @@ const DEBOUNCE_MS = 120;
 export class Calculator {
   // `onComputed(scenario)` after every valid computation; `onPreset(preset)`
   // when a preset is chosen; `svgs` takes each chart's SVG export;
-  // `newWorker()` starts the worker the INS model's prediction runs in.
-  constructor(engine, presets, state, { onComputed, onPreset, svgs, newWorker }) {
+  // `pool` holds the workers the INS model's prediction runs in.
+  constructor(engine, presets, state, { onComputed, onPreset, svgs, pool }) {
     this.engine = engine;
     this.presets = presets;
     this.state = state;
@@ -26,7 +26,7 @@ export class Calculator {
     this.lastIns = null;
     this.insJob = 0;
     this.insBusy = false;
-    this.insRunner = new Runner(newWorker);
+    this.insRunner = new Runner(pool);
     this.timer = 0;
     buildNavChoice($('nav-choice'), (kind) => this.edited(kind));
     buildForm($('form'), (kind, which) => this.edited(kind, which));

@@ -615,12 +615,12 @@ class Timing {
 // export. `scenarioOf()` gives the calculator's scenario (SI); `onSettings`
 // is called when a setting the permalink keeps has changed.
 export class SimulationPanel {
-  constructor(engine, newWorker, { scenarioOf, budgetOf, onSettings, svgs }) {
+  constructor(engine, pool, { scenarioOf, budgetOf, onSettings, svgs }) {
     this.engine = engine;
     this.scenarioOf = scenarioOf;
     this.budgetOf = budgetOf;
     this.svgs = svgs;
-    this.runner = new Runner(newWorker);
+    this.runner = new Runner(pool);
     this.result = null;
     this.input = null;
     this.drawing = 0;

@@ -235,12 +235,12 @@ export function renderCompare(table, rows) {
 // while for long missions; an edit while one runs cancels it), then the
 // charts, one a task, each after a frame.
 export class SizingPanel {
-  constructor(engine, presets, sizing, newWorker, { onChange, svgs, durationText }) {
+  constructor(engine, presets, sizing, pool, { onChange, svgs, durationText }) {
     this.engine = engine;
     this.presets = presets;
     this.svgs = svgs;
     this.durationText = durationText;
-    this.sizer = new Runner(newWorker);
+    this.sizer = new Runner(pool);
     this.token = 0;
     this.running = false;
     this.sized = null;

@@ -1,0 +1,102 @@
+// The page's worker pool, in Node: how jobs are shared and which workers
+// a cancel ends (fake workers answering as jobs.js does).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { Pool, Runner, shares } from '../../web/js/runner.js';
+
+test('shares cover 0..total once, in order, as evenly as can be', () => {
+  for (const total of [1, 2, 3, 7, 11, 1000]) {
+    for (const n of [1, 2, 3, 4, 7, 64]) {
+      const s = shares(total, n);
+      assert.equal(s.length, Math.min(n, total));
+      let next = 0;
+      for (const { first, count } of s) {
+        assert.equal(first, next);
+        assert.ok(count >= Math.floor(total / s.length) && count <= Math.ceil(total / s.length));
+        next = first + count;
+      }
+      assert.equal(next, total);
+    }
+  }
+});
+
+// A worker that answers a job after `delay` ms: its share's runs back as
+// 'values' (one number a run, the run's index), or the message itself.
+class FakeWorker {
+  constructor(log) {
+    this.log = log;
+    this.ended = false;
+    log.started += 1;
+  }
+
+  postMessage(m) {
+    this.log.jobs.push(m);
+    setTimeout(() => {
+      if (this.ended) return;
+      this.onmessage({ data: { id: m.id, type: 'progress', done: 1, total: 2 } });
+      const out = m.kind === 'runs'
+        ? { values: Float64Array.from({ length: m.count }, (_, i) => m.first + i), finals: new Float64Array(0) }
+        : m.kind === 'compare' ? [m.input.simulation.rotation, ...m.input.simulation.compare]
+          : m.kind === 'size' ? { answers: m.inputs.map((x) => x.toUpperCase()), grid: m.grid ? `cells of ${m.grid}` : null } : m;
+      this.onmessage({ data: { id: m.id, type: 'done', out } });
+    }, this.log.delay);
+  }
+
+  terminate() {
+    this.ended = true;
+    this.log.ended += 1;
+  }
+}
+
+function pool(size, delay = 1) {
+  const log = { started: 0, ended: 0, jobs: [], delay };
+  const p = new Pool(() => new FakeWorker(log), size);
+  return { p, log };
+}
+
+test('Monte Carlo shares go to the pool\'s workers and come back in run order', async () => {
+  const { p, log } = pool(3);
+  const r = new Runner(p);
+  const fractions = [];
+  const { stats } = await r.run({ simulation: { runs: 10 } }, (f) => fractions.push(f));
+  // The statistics job gets every run's values in run order.
+  assert.deepEqual([...stats.values], [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]);
+  assert.equal(log.started, 3);
+  assert.deepEqual(log.jobs.filter((j) => j.kind === 'runs').map((j) => [j.first, j.count]), [[0, 3], [3, 3], [6, 4]]);
+  assert.ok(fractions.every((f) => f >= 0 && f <= 1));
+  // The workers are back in the pool: a second job starts none.
+  await r.run({ simulation: { runs: 4 } }, () => {});
+  assert.equal(log.started, 3);
+});
+
+test('the comparison\'s schemes are shared out and their rows kept in order', async () => {
+  const { p } = pool(2);
+  const rows = await new Runner(p).compare({ simulation: { rotation: 'a', compare: ['b', 'c', 'd', 'e'] } }, () => {});
+  assert.deepEqual(rows, ['a', 'b', 'c', 'd', 'e']);
+});
+
+test('sizing: the heat map on one worker, the inputs over the others', async () => {
+  const { p, log } = pool(3);
+  const out = await new Runner(p).size(['x', 'y', 'z']);
+  const jobs = log.jobs.filter((j) => j.kind === 'size');
+  assert.equal(jobs.length, 3);
+  assert.equal(jobs[0].grid, 'x');
+  assert.deepEqual(jobs.flatMap((j) => j.inputs), ['x', 'y', 'z']);
+  assert.deepEqual(out, { answers: ['X', 'Y', 'Z'], grid: 'cells of x' });
+});
+
+test('a cancel ends that runner\'s workers only; the others serve on', async () => {
+  const { p, log } = pool(2, 50);
+  const [a, b] = [new Runner(p), new Runner(p)];
+  const slow = a.compute('predict', {});
+  const other = b.compute('predict', {});
+  a.cancel();
+  assert.equal(log.ended, 1);
+  // The other runner's job finishes; the cancelled one never does.
+  assert.ok(await other);
+  const settled = await Promise.race([slow.then(() => 'done'), new Promise((r) => setTimeout(() => r('pending'), 100))]);
+  assert.equal(settled, 'pending');
+  // The next job takes the other runner's worker, given back idle.
+  await a.compute('predict', {});
+  assert.deepEqual([log.started, log.ended], [2, 1]);
+});
