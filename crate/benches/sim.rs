@@ -99,6 +99,21 @@ fn benches(c: &mut Criterion) {
         })
     });
     g.finish();
+    // The generator alone: 9 normals a step, as a sample's noise draws them.
+    let mut g = c.benchmark_group("normals");
+    g.throughput(Throughput::Elements(9 * 100_000));
+    g.bench_function("9_slots_100k_steps", |b| {
+        let mut r = rotmod::sim::noise::rng(1);
+        let mut z = rotmod::sim::noise::Normals::new([true; rotmod::sim::noise::SLOTS], &mut r);
+        b.iter(|| {
+            let mut sum = 0.0;
+            for _ in 0..100_000 {
+                sum += z.take().iter().sum::<f64>();
+            }
+            black_box(sum)
+        })
+    });
+    g.finish();
 }
 
 /// The INS benchmarks' mission: the Table 2 biases with the STIM300's gyro
