@@ -845,5 +845,60 @@ fn progress_shows_on_a_terminal_only() {
     );
     let out: Value = serde_json::from_slice(&std::fs::read(dir.join("out.json")).unwrap()).unwrap();
     assert_eq!(out["distribution"].as_array().unwrap().len(), 8);
+    // The INS model's sizing and sweep, the long ones of their commands.
+    let doc: Value = serde_json::from_str(&noisy_runs(true, 1)).unwrap();
+    let mut scenario = doc.clone();
+    scenario.as_object_mut().unwrap().remove("simulation");
+    std::fs::write(dir.join("sweep.json"), scenario.to_string()).unwrap();
+    scenario["requirement"] = serde_json::json!({"position": 500});
+    std::fs::write(dir.join("size.json"), scenario.to_string()).unwrap();
+    for (what, args) in [
+        ("size", format!("size {}", dir.join("size.json").display())),
+        (
+            "sweep",
+            format!(
+                "sweep --omega 0.01:10:300 --duration 60:7200:300 {}",
+                dir.join("sweep.json").display()
+            ),
+        ),
+    ] {
+        let shown = std::process::Command::new("script")
+            .args(["-qec"])
+            .arg(format!("{} {args} > /dev/null", bin.display()))
+            .arg("/dev/null")
+            .output()
+            .unwrap();
+        assert!(shown.status.success());
+        let terminal = String::from_utf8_lossy(&shown.stdout);
+        assert!(
+            terminal.contains(what) && terminal.contains('%'),
+            "{what}: {terminal}"
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `sweep --threads`: the INS model's columns shared over threads give the
+/// same bytes.
+#[test]
+fn sweep_prints_the_same_numbers_whatever_the_thread_count() {
+    let mut doc: Value = serde_json::from_str(&noisy_runs(true, 1)).unwrap();
+    doc.as_object_mut().unwrap().remove("simulation");
+    let text = doc.to_string();
+    let args = |n: &'static str| {
+        [
+            "sweep",
+            "--omega",
+            "0.01:10:37",
+            "--duration",
+            "60:7200:11",
+            "--threads",
+            n,
+        ]
+    };
+    let one = stdout_of(&args("1"), &text);
+    assert!(String::from_utf8_lossy(&one).lines().count() > 11);
+    for n in ["2", "3", "64"] {
+        assert!(stdout_of(&args(n), &text) == one, "{n} threads");
+    }
 }

@@ -240,3 +240,43 @@ fn the_sizing_charts_draw_the_ins_model() {
         "STIM300 gyros against these"
     );
 }
+
+/// `size_with` reports its ten parts in order up to all done, gives what
+/// `size` gives, and a cancel at any report ends it with `Cancelled`.
+#[test]
+fn sizing_reports_progress_and_can_be_cancelled() {
+    use rotmod::sim::Control;
+    use rotmod::sizing::inertial::size_with;
+    let (s, i) = navigation_grade(0.01);
+    let req = budget();
+    let mut seen = Vec::new();
+    let out = size_with(&s, &i, &req, &mut |d, t| {
+        seen.push((d, t));
+        Control::Continue
+    })
+    .unwrap();
+    assert_eq!(
+        serde_json::to_value(&out).unwrap(),
+        serde_json::to_value(size(&s, &i, &req)).unwrap()
+    );
+    assert_eq!(seen.len(), 11);
+    assert!(seen
+        .iter()
+        .enumerate()
+        .all(|(k, &(d, t))| d == k as f64 && t == 10.0));
+    for stop in [0, 4, 10] {
+        let mut calls = 0;
+        let out = size_with(&s, &i, &req, &mut |_, _| {
+            calls += 1;
+            if calls > stop {
+                Control::Cancel
+            } else {
+                Control::Continue
+            }
+        });
+        assert!(
+            matches!(out, Err(rotmod::Error::Cancelled)),
+            "stop after {stop}"
+        );
+    }
+}

@@ -5,6 +5,11 @@
 //! the field, the value and what is allowed), 1 if the output cannot be
 //! written.
 
+// The CLI is native (threads, a terminal, signals); the WASM build is the
+// page's library, so for wasm32 this binary is empty.
+#![cfg_attr(target_arch = "wasm32", no_main)]
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::io::{Read, Write};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -69,6 +74,10 @@ enum Command {
         duration: String,
         #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
         format: SweepFormat,
+        /// Threads the INS model's rates are shared over (the numbers the
+        /// same whatever the count). Default: every core.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=1024))]
+        threads: Option<u16>,
     },
     /// The paper's Table 2 beside the exact values.
     Table2 {
@@ -222,7 +231,14 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let text = read_input(&file)?;
             let (scenario, req, ins) = rotmod::sizing::parse_with_ins(&text).map_err(input)?;
             Ok(match ins {
-                Some(i) => json(&rotmod::sizing::inertial::size(&scenario, &i, &req)),
+                Some(i) => {
+                    let bar = Progress::new("size", stop);
+                    let mut progress = |done, total| bar.report(done, total);
+                    json(
+                        &rotmod::sizing::inertial::size_with(&scenario, &i, &req, &mut progress)
+                            .map_err(input)?,
+                    )
+                }
                 None => json(&rotmod::sizing::size(&scenario, &req)),
             } + "\n")
         }
@@ -231,6 +247,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             omega,
             duration,
             format,
+            threads,
         } => {
             let omega = Axis::omega("--omega", &omega).map_err(input)?;
             let duration = Axis::duration("--duration", &duration).map_err(input)?;
@@ -238,11 +255,21 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let (scenario, ins) =
                 rotmod::model::ins::split(rotmod::error::parse_json(&text).map_err(input)?)
                     .map_err(input)?;
+            let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
+            let bar = Progress::new("sweep", stop);
             let sw = match &ins {
-                Some(i) => sweep::sweep_ins(&scenario, i, &omega, &duration),
+                Some(i) => sweep::sweep_ins_on(
+                    &scenario,
+                    i,
+                    &omega,
+                    &duration,
+                    threads,
+                    &mut |done, total| bar.report(done, total),
+                ),
                 None => sweep::sweep(&scenario, &omega, &duration),
             }
             .map_err(input)?;
+            drop(bar);
             Ok(match format {
                 SweepFormat::Json => json(&sw) + "\n",
                 SweepFormat::Csv => match &ins {

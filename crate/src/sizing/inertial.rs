@@ -31,9 +31,11 @@ use serde::Serialize;
 
 use super::answers::{Pair, TimeAnswer, CRITERION};
 use super::Requirement;
+use crate::error::Error;
 use crate::model::ins::{self, Dynamics, Ins, InsNav, InsSource, State};
 use crate::model::nav::{Horizontal, Quantity};
 use crate::scenario::{Model, Scenario};
+use crate::sim::{Control, OnProgress};
 
 /// The errors that already break the budget with the bias at zero.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -526,38 +528,80 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement) -> InsRateAnswer {
 /// All the sizing answers on the INS model for a validated scenario,
 /// INS settings and requirement.
 pub fn size(s: &Scenario, i: &Ins, req: &Requirement) -> InsSizing {
+    // Never cancelled: the callback always goes on.
+    size_with(s, i, req, &mut |_, _| Control::Continue).expect("never cancelled")
+}
+
+/// [`size`], telling `progress` the parts found of its ten (the peaks and
+/// errors, then each answer: a search over the mission) and ending with `Error::Cancelled` when it
+/// says stop.
+pub fn size_with(
+    s: &Scenario,
+    i: &Ins,
+    req: &Requirement,
+    progress: OnProgress,
+) -> Result<InsSizing, Error> {
+    const STEPS: f64 = 10.0;
+    let mut done = 0.0;
+    let mut step = || {
+        let go = progress(done, STEPS);
+        done += 1.0;
+        if go == Control::Cancel {
+            Err(Error::Cancelled)
+        } else {
+            Ok(())
+        }
+    };
     let d = Dynamics::new(s, i);
     let f = full(s);
     let at = |rate: f64| horizontal(&d.at_t(&f, rate, None));
+    step()?;
+    let peaks_fixed = d.horizontal_peaks(&f, 0.0);
+    step()?;
     let peaks = Pair {
-        fixed: d.horizontal_peaks(&f, 0.0),
+        fixed: peaks_fixed,
         rotating: d.horizontal_peaks(&f, s.omega),
     };
-    InsSizing {
+    step()?;
+    let errors = Pair {
+        fixed: at(0.0),
+        rotating: at(s.omega),
+    };
+    let mut answer = |rate: f64, kind: Kind| {
+        step()?;
+        Ok::<_, Error>(bias_answer(s, i, req, rate, kind))
+    };
+    let bias = Pair {
+        fixed: answer(0.0, Kind::Accelerometer)?,
+        rotating: answer(s.omega, Kind::Accelerometer)?,
+    };
+    let gyro_bias = Pair {
+        fixed: answer(0.0, Kind::Gyro)?,
+        rotating: answer(s.omega, Kind::Gyro)?,
+    };
+    step()?;
+    let rate = rate_answer(s, i, req);
+    step()?;
+    let fixed_time = time_answer(s, i, req, 0.0);
+    step()?;
+    let duration = Pair {
+        fixed: fixed_time,
+        rotating: time_answer(s, i, req, s.omega),
+    };
+    step()?;
+    Ok(InsSizing {
         model: "ins",
         requirement: *req,
         criterion: CRITERION,
-        errors: Pair {
-            fixed: at(0.0),
-            rotating: at(s.omega),
-        },
+        errors,
         meets: Pair {
             fixed: req.ratio_of(&peaks.fixed).0 <= 1.0,
             rotating: req.ratio_of(&peaks.rotating).0 <= 1.0,
         },
         peaks,
-        bias: Pair {
-            fixed: bias_answer(s, i, req, 0.0, Kind::Accelerometer),
-            rotating: bias_answer(s, i, req, s.omega, Kind::Accelerometer),
-        },
-        gyro_bias: Pair {
-            fixed: bias_answer(s, i, req, 0.0, Kind::Gyro),
-            rotating: bias_answer(s, i, req, s.omega, Kind::Gyro),
-        },
-        rate: rate_answer(s, i, req),
-        duration: Pair {
-            fixed: time_answer(s, i, req, 0.0),
-            rotating: time_answer(s, i, req, s.omega),
-        },
-    }
+        bias,
+        gyro_bias,
+        rate,
+        duration,
+    })
 }

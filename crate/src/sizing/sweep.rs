@@ -8,6 +8,7 @@ use crate::error::Error;
 use crate::model::closed_form::{self, BySource};
 use crate::model::nav::{horizontal, Horizontal, Nav};
 use crate::scenario::Scenario;
+use crate::sim::{parallel, Control, OnProgress};
 
 /// A grid axis `a:b:n`, spaced logarithmically (`a:b:n:log`, the default
 /// for rates when a > 0) or linearly (`:lin`).
@@ -177,13 +178,44 @@ pub fn sweep_ins(
     omega: &Axis,
     duration: &Axis,
 ) -> Result<Sweep, Error> {
+    sweep_ins_on(s, ins, omega, duration, 1, &mut |_, _| Control::Continue)
+}
+
+/// [`sweep_ins`] with its rates' columns shared over up to `threads`
+/// threads (the same numbers whatever the count), `progress` told the
+/// columns done of all; a cancel ends it with `Error::Cancelled`.
+pub fn sweep_ins_on(
+    s: &Scenario,
+    ins: &crate::model::ins::Ins,
+    omega: &Axis,
+    duration: &Axis,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<Sweep, Error> {
     let omegas = rates(s, omega, duration)?;
     let times = &duration.values;
-    let column = |w: f64| -> Vec<Horizontal> {
-        crate::model::ins::horizontal_at(s, ins, w, times, !duration.log)
-    };
-    let columns: Vec<Vec<Horizontal>> = omegas.iter().map(|&w| column(w)).collect();
-    let fixed = column(0.0);
+    // The rates' columns, then the fixed platform's.
+    let rate = |j: usize| omegas.get(j).copied().unwrap_or(0.0);
+    let parts = parallel::split(omegas.len() + 1, threads, 1, progress, |first, count, p| {
+        let mut share = Vec::with_capacity(count);
+        for j in first..first + count {
+            if p((j - first) as f64, count as f64) == Control::Cancel {
+                return Err(Error::Cancelled);
+            }
+            let linear = !duration.log;
+            share.push(crate::model::ins::horizontal_at(
+                s,
+                ins,
+                rate(j),
+                times,
+                linear,
+            ));
+        }
+        p(count as f64, count as f64);
+        Ok(share)
+    })?;
+    let mut columns: Vec<Vec<Horizontal>> = parts.into_iter().flatten().collect();
+    let fixed = columns.pop().unwrap_or_default();
     let pick = |f: fn(&Horizontal) -> f64| -> Vec<Vec<f64>> {
         (0..times.len())
             .map(|i| columns.iter().map(|c| f(&c[i])).collect())
