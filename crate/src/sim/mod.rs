@@ -110,6 +110,14 @@ pub struct Work {
 }
 
 impl Simulation {
+    /// `rotation` then each of `compare`: the schemes a comparison runs.
+    pub fn schemes(&self) -> Vec<Scheme> {
+        std::iter::once(&self.rotation)
+            .chain(&self.compare)
+            .cloned()
+            .collect()
+    }
+
     /// Whether any noise term is set (accelerometer or gyro).
     pub fn noisy(&self) -> bool {
         !self.noise.is_zero() || !self.noise.gyro.is_zero()

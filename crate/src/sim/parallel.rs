@@ -122,6 +122,33 @@ where
     })
 }
 
+/// `f(item, progress)` for each of `items`, shared over up to `threads`
+/// threads as [`split`] shares them; the answers in item order, each
+/// item's progress a part of its share's.
+pub fn map<T, R, F>(
+    items: &[T],
+    threads: usize,
+    progress: OnProgress,
+    f: F,
+) -> Result<Vec<R>, Error>
+where
+    T: Sync,
+    R: Send,
+    F: Fn(&T, OnProgress) -> Result<R, Error> + Sync,
+{
+    let parts = split(items.len(), threads, 1, progress, |first, count, p| {
+        items[first..first + count]
+            .iter()
+            .enumerate()
+            .map(|(k, item)| {
+                let mut share = |done: f64, total: f64| p(k as f64 + done / total, count as f64);
+                f(item, &mut share)
+            })
+            .collect::<Result<Vec<_>, _>>()
+    })?;
+    Ok(parts.into_iter().flatten().collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

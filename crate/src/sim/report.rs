@@ -224,28 +224,12 @@ pub fn compare(
     threads: usize,
     progress: OnProgress,
 ) -> Result<Vec<Compared>, Error> {
-    let schemes: Vec<_> = std::iter::once(&sim.rotation)
-        .chain(&sim.compare)
-        .cloned()
-        .collect();
     // Without noise every run is the same: one is run, with no spread.
     let single = sim.runs == 1 || sim.noise.is_zero();
-    let parts = parallel::split(
-        schemes.len(),
-        if single { threads } else { 1 },
-        1,
-        progress,
-        |first, count, p| {
-            (first..first + count)
-                .map(|i| {
-                    let mut share =
-                        |done: f64, total: f64| p((i - first) as f64 + done / total, count as f64);
-                    compared(scn, sim, &schemes[i], single, threads, &mut share)
-                })
-                .collect::<Result<Vec<_>, _>>()
-        },
-    )?;
-    Ok(parts.concat())
+    let on = if single { threads } else { 1 };
+    parallel::map(&sim.schemes(), on, progress, |scheme, share| {
+        compared(scn, sim, scheme, single, threads, share)
+    })
 }
 
 /// One scheme's row of the comparison (see [`compare`]).

@@ -195,26 +195,15 @@ pub fn sweep_ins_on(
     let omegas = rates(s, omega, duration)?;
     let times = &duration.values;
     // The rates' columns, then the fixed platform's.
-    let rate = |j: usize| omegas.get(j).copied().unwrap_or(0.0);
-    let parts = parallel::split(omegas.len() + 1, threads, 1, progress, |first, count, p| {
-        let mut share = Vec::with_capacity(count);
-        for j in first..first + count {
-            if p((j - first) as f64, count as f64) == Control::Cancel {
-                return Err(Error::Cancelled);
-            }
-            let linear = !duration.log;
-            share.push(crate::model::ins::horizontal_at(
-                s,
-                ins,
-                rate(j),
-                times,
-                linear,
-            ));
+    let all: Vec<f64> = omegas.iter().copied().chain([0.0]).collect();
+    let mut columns = parallel::map(&all, threads, progress, |&w, p| {
+        if p(0.0, 1.0) == Control::Cancel {
+            return Err(Error::Cancelled);
         }
-        p(count as f64, count as f64);
-        Ok(share)
+        let column = crate::model::ins::horizontal_at(s, ins, w, times, !duration.log);
+        p(1.0, 1.0);
+        Ok(column)
     })?;
-    let mut columns: Vec<Vec<Horizontal>> = parts.into_iter().flatten().collect();
     let fixed = columns.pop().unwrap_or_default();
     let pick = |f: fn(&Horizontal) -> f64| -> Vec<Vec<f64>> {
         (0..times.len())

@@ -83,27 +83,11 @@ pub fn compare(
     threads: usize,
     progress: OnProgress,
 ) -> Result<Vec<InsCompared>, Error> {
-    let schemes: Vec<Scheme> = std::iter::once(&sim.rotation)
-        .chain(&sim.compare)
-        .cloned()
-        .collect();
     let single = sim.runs == 1 || !sim.noisy();
-    let parts = parallel::split(
-        schemes.len(),
-        if single { threads } else { 1 },
-        1,
-        progress,
-        |first, count, p| {
-            (first..first + count)
-                .map(|i| {
-                    let mut share =
-                        |done: f64, total: f64| p((i - first) as f64 + done / total, count as f64);
-                    compared(scn, ins, sim, &schemes[i], single, threads, &mut share)
-                })
-                .collect::<Result<Vec<_>, _>>()
-        },
-    )?;
-    Ok(parts.concat())
+    let on = if single { threads } else { 1 };
+    parallel::map(&sim.schemes(), on, progress, |scheme, share| {
+        compared(scn, ins, sim, scheme, single, threads, share)
+    })
 }
 
 /// One scheme's row of the comparison (see [`compare`]).
