@@ -34,38 +34,35 @@ for (let r = 0; r < rounds; r++) {
   await page.close();
 }
 // The page itself: 1000 Monte Carlo runs of 90 min at 100 Hz with the
-// STIM300 preset's noise, in the simulation workers (both cores); twice.
-if (process.env.ROTMOD_PAGE) {
-  for (let r = 0; r < 2; r++) {
-    const site = await context.newPage();
-    await site.goto(process.env.ROTMOD_PAGE);
-    await site.waitForSelector('body[data-ready="true"]');
-    await site.selectOption('#preset', 'stim300');
-    await site.fill('#sim-runs', '1000');
-    await site.fill('#sim-rate', '100');
-    const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
-    const t0 = Date.now();
-    await site.click('#sim-run');
-    await site.waitForFunction((n) => Number(document.body.dataset.simulated || 0) > n, before, { timeout: 600000 });
-    keep('page_mc_1000', (Date.now() - t0) / 1000);
-    await site.close();
-  }
-  // The same on the INS model with the STIM300's accelerometer and gyro
-  // noise (the preset fills both); once, as it is the longest.
+// STIM300 preset's noise, in the simulation workers, timed from Run to the
+// result; `cores` overrides what the page is told the machine has, `ins`
+// picks the INS model (the preset fills its gyros' noise too).
+async function pageRuns({ cores, ins } = {}) {
   const site = await context.newPage();
+  if (cores) await site.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
   await site.goto(process.env.ROTMOD_PAGE);
   await site.waitForSelector('body[data-ready="true"]');
   await site.selectOption('#preset', 'stim300');
-  await site.check('#nav-ins');
-  await site.waitForFunction(() => !document.getElementById('sim-arw').closest('[data-model]').hidden);
+  if (ins) {
+    await site.check('#nav-ins');
+    await site.waitForFunction(() => !document.getElementById('sim-arw').closest('[data-model]').hidden);
+  }
   await site.fill('#sim-runs', '1000');
   await site.fill('#sim-rate', '100');
   const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
   const t0 = Date.now();
   await site.click('#sim-run');
   await site.waitForFunction((n) => Number(document.body.dataset.simulated || 0) > n, before, { timeout: 1200000 });
-  keep('page_ins_mc_1000', (Date.now() - t0) / 1000);
+  const seconds = (Date.now() - t0) / 1000;
   await site.close();
+  return seconds;
+}
+if (process.env.ROTMOD_PAGE) {
+  // Every core, twice; one worker once (the per-worker rate, which times
+  // the cores says what more would do); the INS model once, the longest.
+  for (let r = 0; r < 2; r++) keep('page_mc_1000', await pageRuns());
+  keep('page_mc_1000_one_worker', await pageRuns({ cores: 1 }));
+  keep('page_ins_mc_1000', await pageRuns({ ins: true }));
 }
 const out = { ...best, worst, rounds };
 console.log(JSON.stringify(out));

@@ -416,10 +416,106 @@ fn setup_node() -> Result {
     run(c)
 }
 
+/// The CLI's whole-process workloads: (label, input, runs × samples, the
+/// times each is taken, the thread counts to take it at).
+fn cli_workloads() -> Vec<(&'static str, serde_json::Value, f64, usize, Vec<usize>)> {
+    let table2 = serde_json::json!({"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 5400,
+                                    "specific_force": [0, 9.80665, 0]});
+    // The STIM300 preset's accelerometer noise as the page converts it:
+    // VRW 0.07 m/s/√h, the 0.05 mg floor at 100 s as a Gauss–Markov bias.
+    let stim300 = serde_json::json!({"vrw": [1.167e-3, 1.167e-3, 1.167e-3],
+        "bias_instability": [7.94e-4, 7.94e-4, 7.94e-4], "correlation_time": [52.84, 52.84, 52.84]});
+    let with = |extra: serde_json::Value| {
+        let mut doc = table2.clone();
+        doc["simulation"] = extra;
+        doc
+    };
+    let mc = with(
+        serde_json::json!({"sample_rate": 100, "rotation": {"kind": "continuous", "rate": 0.63},
+                                     "runs": 1000, "points": 500, "seed": 1, "noise": stim300}),
+    );
+    let mut ins = mc.clone();
+    ins["ins"] =
+        serde_json::json!({"latitude": 0.8727, "gyro": {"bias": [2.4e-5, 2.4e-5, 2.4e-5]}});
+    ins["simulation"]["noise"]["gyro"] = serde_json::json!({"arw": [4.36e-5, 4.36e-5, 4.36e-5],
+        "bias_instability": [3.93e-6, 3.93e-6, 3.93e-6], "correlation_time": [52.84, 52.84, 52.84]});
+    let every = rotmod_threads();
+    vec![
+        (
+            "noiseless Table 2 at 2 kHz, one run",
+            with(
+                serde_json::json!({"sample_rate": 2000, "rotation": {"kind": "continuous", "rate": 0.63}}),
+            ),
+            10.8e6,
+            3,
+            vec![every],
+        ),
+        ("1000 MC runs, 90 min, 100 Hz", mc, 5.4e8, 1, vec![1, every]),
+        (
+            "1000 INS MC runs, 90 min, 100 Hz",
+            ins,
+            5.4e8,
+            1,
+            vec![every],
+        ),
+    ]
+}
+
+/// The cores `rotmod` uses by default.
+fn rotmod_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// Times the release CLI on `cli_workloads`, best of each one's tries:
+/// (label, threads, seconds, M samples/s).
+fn bench_cli() -> Result<Vec<(&'static str, usize, f64, f64)>> {
+    run(cmd(
+        "cargo",
+        &[
+            "build",
+            "--release",
+            "--package",
+            "rotmod",
+            "--bin",
+            "rotmod",
+        ],
+    ))?;
+    let dir = root().join("target/bench-cli");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let bin = root().join("target/release/rotmod");
+    let mut rows = Vec::new();
+    for (i, (label, input, samples, tries, threads)) in cli_workloads().into_iter().enumerate() {
+        let file = dir.join(format!("workload{i}.json"));
+        std::fs::write(&file, input.to_string())
+            .map_err(|e| format!("cannot write {}: {e}", file.display()))?;
+        for n in threads {
+            let mut best = f64::INFINITY;
+            for _ in 0..tries {
+                let t0 = std::time::Instant::now();
+                let out = Command::new(&bin)
+                    .args(["simulate", "--threads", &n.to_string()])
+                    .arg(&file)
+                    .output()
+                    .map_err(|e| format!("cannot start rotmod: {e}"))?;
+                if !out.status.success() {
+                    return Err(format!(
+                        "rotmod simulate failed on {label}: {}",
+                        String::from_utf8_lossy(&out.stderr)
+                    ));
+                }
+                best = best.min(t0.elapsed().as_secs_f64());
+            }
+            rows.push((label, n, best, samples / best / 1e6));
+        }
+    }
+    Ok(rows)
+}
+
 /// Criterion natively, then the same workloads in WASM in headless
 /// Chromium, in one run; prints both and their ratio.
 fn bench() -> Result {
     run(cmd("cargo", &["bench", "--package", "rotmod"]))?;
+    let cli = bench_cli()?;
     build()?;
     setup_browser()?;
     setup_node()?;
@@ -542,6 +638,14 @@ fn bench() -> Result {
             format!("{b:.1} ({w:.1}) s")
         );
     }
+    if let Some((b, _)) = web("page_mc_1000_one_worker") {
+        println!(
+            "{:<32} {:>20} {:>20}",
+            "page: the same on one worker",
+            "",
+            format!("{b:.1} s")
+        );
+    }
     if let Some((b, _)) = web("page_ins_mc_1000") {
         println!(
             "{:<32} {:>20} {:>20}",
@@ -551,6 +655,13 @@ fn bench() -> Result {
         );
     }
     println!("(ratio: WASM speed ÷ native speed, best against best)");
+    println!(
+        "\nThe release CLI, whole process ({} cores):",
+        rotmod_threads()
+    );
+    for (label, threads, secs, rate) in cli {
+        println!("{label:<40} {threads:>2} threads {secs:>8.2} s {rate:>8.1} M samples/s");
+    }
     Ok(())
 }
 
