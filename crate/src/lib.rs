@@ -22,6 +22,7 @@
 pub mod chart;
 pub mod error;
 pub mod export;
+pub mod math;
 pub mod model;
 pub mod scenario;
 pub mod search;

@@ -1,5 +1,6 @@
 //! The `rotmod` binary: exit codes, messages and output shape.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 use assert_cmd::Command;
 use predicates::prelude::*;
 use serde_json::Value;

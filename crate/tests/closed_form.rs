@@ -1,5 +1,6 @@
 //! The closed forms (docs/open-loop.md §3) against direct quadrature of δA(t).
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 mod common;
 
 use common::{close, quadrature, random_scenario, rng};

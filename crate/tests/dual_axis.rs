@@ -8,6 +8,7 @@
 //! longer drives the heading, and the vertical accelerometer's bias no
 //! longer grows the open-loop vertical velocity.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 mod common;
 

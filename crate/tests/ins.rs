@@ -3,6 +3,7 @@
 //! integration of its equations with the forcing built from the matrices,
 //! superposition, heading, alignment and the input's checks.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 mod common;
 
 use common::rng;

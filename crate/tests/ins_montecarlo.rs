@@ -5,6 +5,7 @@
 //! accelerometers' noise with them, on a fixed and a turning platform; and
 //! the noiseless Monte Carlo is the single run, its mean the path.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 mod common;
 

@@ -3,6 +3,7 @@
 //! error falls as Δt² (the trapezoid's order); the curves start at the
 //! alignment's errors and end at the final ones.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 mod common;
 
@@ -243,10 +244,9 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
         let one = sampled(&s, &i, scheme.clone(), 20.0).r#final;
         assert_eq!(row.r#final, one, "{scheme:?}");
         assert_eq!(row.heading, one.attitude[2]);
-        assert_eq!(
-            row.horizontal.position,
-            one.position[0].hypot(one.position[1])
-        );
+        // std's hypot beside the library's libm one: the same to an ulp.
+        let norm = one.position[0].hypot(one.position[1]);
+        assert!((row.horizontal.position - norm).abs() <= 2.0 * f64::EPSILON * norm);
         assert!(row.spread.is_none());
     }
     let drift = 1e-3 * 0.63 * 3600.0;

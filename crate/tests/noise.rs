@@ -1,5 +1,6 @@
 //! The normal generator against rand_distr's, and the noise processes' laws.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 use rotmod::sim::noise::{self, normal, Noise, Processes};

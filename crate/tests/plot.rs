@@ -1,5 +1,6 @@
 //! Charts: the SVG export carries the axis labels and one polyline per curve.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 use rotmod::chart::calculator::{svg, ChartOptions};
 use rotmod::{Quantity, Scenario};
 

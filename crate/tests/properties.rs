@@ -2,6 +2,7 @@
 //! mirror symmetry, the breakdown, the whole-period consequences, and the
 //! derived quantities (period mean, residual bias, peaks, curves).
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 mod common;
 
 use common::{close, quadrature, random_scenario, rng};

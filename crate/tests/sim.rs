@@ -1,6 +1,7 @@
 //! The sampled simulation against the closed form, its schemes, noise,
 //! tilt and Monte Carlo against the analytic envelopes, and its limits.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 mod common;
 
 use nalgebra::Vector3;

@@ -3,6 +3,7 @@
 //! [0, T] finds the peak on the budget (to 1e-6), a slightly worse value
 //! breaks it, and no violation where the answer says the budget holds.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 mod common;
 
 use nalgebra::Vector3;

@@ -4,6 +4,7 @@
 //! the rate band's inside meets the budget while just outside does not,
 //! for the sources named.
 #![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 use nalgebra::Vector3;
 use rotmod::model::ins::{self, Ins, InsSource};

@@ -943,7 +943,7 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
 const cores = (n) => `Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => ${n} });
   { const W = window.Worker; window.__workers = 0; window.Worker = class extends W { constructor(...a) { super(...a); window.__workers += 1; } }; }`;
 
-test('Monte Carlo and the comparison give the same bytes on 1, 2 and 4 workers, and as the CLI on 1 and 3 threads', async () => {
+test('Monte Carlo and the comparison give the same bytes on 1, 2 and 4 workers as the CLI on 1 and 3 threads', async () => {
   const seen = [];
   for (const [n, workers] of [[1, 1], [2, 2], [5, 4]]) {
     const { page, log } = await open(BASE, { init: cores(n) });
@@ -975,29 +975,26 @@ test('Monte Carlo and the comparison give the same bytes on 1, 2 and 4 workers, 
     assert.ok(s.runs === seen[0].runs, `Monte Carlo CSV on ${s.n} cores differs from 1 core's`);
     assert.ok(s.compared === seen[0].compared, `comparison CSV on ${s.n} cores differs from 1 core's`);
   }
-  // The CLI on the same inputs: the same bytes at 1 and 3 threads, and the
-  // page's numbers to the last digits (WASM's libm and the platform's
-  // differ in the last bit of an exp or a sin).
+  // The CLI on the same inputs: the same bytes at 1 and 3 threads, and
+  // the page's bytes (both take their sines and exponentials from the
+  // library's one libm).
   const inputOf = (csv) => csv.split('\n').find((l) => l.startsWith('# input: ')).slice(9);
   const cliOut = (input, format, threads) => execFileSync(join(ROOT, 'target/release/rotmod'), ['simulate', '--format', format, '--threads', String(threads), '-'], { input }).toString();
-  const numbers = (lines) => lines.flatMap((l) => l.split(',')).map(Number).filter((x) => !Number.isNaN(x));
-  const body = (csv) => csv.split('\n').filter((l) => l && !l.startsWith('#')).slice(1);
   const runs = inputOf(seen[0].runs);
-  const one = cliOut(runs, 'csv', 1);
-  assert.ok(cliOut(runs, 'csv', 3) === one, 'the CLI\'s Monte Carlo on 3 threads differs from 1 thread\'s');
-  const [page, want] = [numbers(body(seen[0].runs)), numbers(body(one))];
-  assert.equal(page.length, want.length);
-  for (const [i, x] of page.entries()) near(x, want[i], `Monte Carlo number ${i}`, 1e-12);
+  for (const threads of [1, 3]) {
+    assert.ok(cliOut(runs, 'csv', threads) === seen[0].runs, `the CLI's Monte Carlo CSV on ${threads} threads differs from the page's`);
+  }
   const cmp = inputOf(seen[0].compared);
   const json = cliOut(cmp, 'json', 1);
   assert.ok(cliOut(cmp, 'json', 3) === json, 'the CLI\'s comparison on 3 threads differs from 1 thread\'s');
   const rows = JSON.parse(json).comparison;
   // Each row after its scheme's JSON: |v|ₕ, |r|ₕ, heading, runs, σ, 5 %, 95 % of |r|ₕ, σ of heading.
-  const lines = body(seen[0].compared).map((l) => numbers([l.slice(l.lastIndexOf('"') + 2)]));
+  const body = seen[0].compared.split('\n').filter((l) => l && !l.startsWith('#')).slice(1);
+  const lines = body.map((l) => l.slice(l.lastIndexOf('"') + 2).split(',').map(Number));
   assert.equal(lines.length, rows.length);
   for (const [i, r] of rows.entries()) {
     const w = [r.horizontal.velocity, r.horizontal.position, r.heading, r.spread.runs, r.spread.std.position, r.spread.p05.position, r.spread.p95.position, r.heading_spread.std];
-    for (const [j, x] of w.entries()) near(lines[i][j], x, `comparison row ${i} column ${j}`, 1e-12);
+    assert.deepEqual(lines[i], w, `comparison row ${i}`);
   }
 });
 

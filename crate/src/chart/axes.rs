@@ -100,13 +100,13 @@ pub fn log_tick(v: &f64) -> String {
     if a == 0.0 {
         "0".into()
     } else if !(1e-3..1e4).contains(&a) {
-        let exp = a.log10().floor();
-        let m = v / 10f64.powf(exp);
+        let exp = crate::math::log10(a).floor();
+        let m = v / crate::math::powf(10f64, exp);
         let m = format!("{m:.2}");
         let m = m.trim_end_matches('0').trim_end_matches('.');
         format!("{m}e{exp}")
     } else {
-        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+        let digits = (3 - crate::math::log10(a).floor() as i32).max(0) as usize;
         let t = format!("{v:.digits$}");
         if t.contains('.') {
             t.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -127,7 +127,7 @@ pub fn round_tick(v: f64, span: f64) -> String {
     if a != 0.0 && !(1e-4..1e9).contains(&a) && a > span {
         return log_tick(&v);
     }
-    let decimals = (1.0 - (span / 10.0).log10().floor()).clamp(0.0, 15.0) as usize;
+    let decimals = (1.0 - crate::math::log10(span / 10.0).floor()).clamp(0.0, 15.0) as usize;
     let t = format!("{v:.decimals$}");
     let t = if t.contains('.') {
         t.trim_end_matches('0').trim_end_matches('.')
@@ -172,7 +172,7 @@ pub fn significant(x: f64, digits: usize) -> String {
     if !(1e-3..1e7).contains(&a) {
         return format!("{x:.*e}", digits.saturating_sub(1));
     }
-    let decimals = (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize;
+    let decimals = (digits as i32 - 1 - crate::math::log10(a).floor() as i32).max(0) as usize;
     let t = format!("{x:.decimals$}");
     if t.contains('.') {
         t.trim_end_matches('0').trim_end_matches('.').to_string()

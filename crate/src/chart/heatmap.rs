@@ -34,8 +34,8 @@ pub struct HeatOptions {
 /// Segments of the contour `value = level` on a grid (rows by y), in grid
 /// coordinates (column, row), interpolated in log10 value.
 pub fn contour(values: &[Vec<f64>], level: f64) -> Vec<[(f64, f64); 2]> {
-    let lv = level.log10();
-    let g = |r: usize, c: usize| values[r][c].max(1e-300).log10() - lv;
+    let lv = crate::math::log10(level);
+    let g = |r: usize, c: usize| crate::math::log10(values[r][c].max(1e-300)) - lv;
     let mut out = Vec::new();
     for (r, row) in values
         .iter()
@@ -101,7 +101,10 @@ where
         ));
     }
     let (lo, hi) = range_of(grid.iter().flatten(), true);
-    let (llo, lhi) = (lo.log10(), hi.log10().max(lo.log10() + 1e-9));
+    let (llo, lhi) = (
+        crate::math::log10(lo),
+        crate::math::log10(hi).max(crate::math::log10(lo) + 1e-9),
+    );
     let sc = opts.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
     root.fill(&WHITE).map_err(draw_error)?;
@@ -154,7 +157,7 @@ where
         let i = (x.floor() as usize).min(v.len() - 2);
         let f = x - i as f64;
         if log {
-            v[i] * (v[i + 1] / v[i]).powf(f)
+            v[i] * crate::math::powf(v[i + 1] / v[i], f)
         } else {
             v[i] + (v[i + 1] - v[i]) * f
         }
@@ -178,7 +181,7 @@ where
             let colour = |r: usize, col: usize| {
                 let v = grid[r][col];
                 palette::ramp(if v > 0.0 {
-                    (v.log10() - llo) / (lhi - llo)
+                    (crate::math::log10(v) - llo) / (lhi - llo)
                 } else {
                     0.0
                 })
@@ -300,8 +303,8 @@ where
     c.draw_series((0..64).map(|i| {
         let (a, b) = (i as f64 / 64.0, (i + 1) as f64 / 64.0);
         let (ya, yb) = (
-            10f64.powf(llo + a * (lhi - llo)),
-            10f64.powf(llo + b * (lhi - llo)),
+            crate::math::powf(10f64, llo + a * (lhi - llo)),
+            crate::math::powf(10f64, llo + b * (lhi - llo)),
         );
         Rectangle::new([(0.0, ya), (1.0, yb)], palette::ramp(a).filled())
     }))

@@ -44,7 +44,7 @@ fn q_of(x: f64, sin_half: f64) -> f64 {
 
 /// sin x / x.
 pub fn sinc(x: f64) -> f64 {
-    sinc_of(x, x.sin())
+    sinc_of(x, crate::math::sin(x))
 }
 
 /// (1 − cos x)/x² = ½·sinc(x/2)².
@@ -55,12 +55,12 @@ pub fn c2(x: f64) -> f64 {
 
 /// (x − sin x)/x³ = Σ (−1)^j x^{2j}/(2j+3)!.
 pub fn h(x: f64) -> f64 {
-    h_of(x, x.sin())
+    h_of(x, crate::math::sin(x))
 }
 
 /// (cos x − 1 + x²/2)/x⁴ = Σ (−1)^j x^{2j}/(2j+4)!.
 pub fn q(x: f64) -> f64 {
-    q_of(x, (0.5 * x).sin())
+    q_of(x, crate::math::sin(0.5 * x))
 }
 
 /// (−1)^j/(2j + first)! for j < N.
@@ -115,7 +115,7 @@ impl Order {
     fn both(omega: f64, t: f64) -> (Order, Order) {
         let x = omega * t;
         let y = 2.0 * x;
-        let (sh, ch) = (0.5 * x).sin_cos();
+        let (sh, ch) = crate::math::sin_cos(0.5 * x);
         let sin_x = 2.0 * sh * ch;
         let cos_x = (ch - sh) * (ch + sh);
         let sin_y = 2.0 * sin_x * cos_x;
@@ -178,8 +178,8 @@ struct Phase {
 
 impl Phase {
     fn of(phi: f64) -> Phase {
-        let (sin, cos) = phi.sin_cos();
-        let half = (0.5 * phi).sin();
+        let (sin, cos) = crate::math::sin_cos(phi);
+        let half = crate::math::sin(0.5 * phi);
         Phase {
             sin,
             cos,

@@ -79,7 +79,7 @@ impl Frame {
     pub fn turn_axis(&self) -> Vector3<f64> {
         match self.axis {
             Axis::Y => {
-                let (s, c) = self.held.sin_cos();
+                let (s, c) = crate::math::sin_cos(self.held);
                 -Vector3::new(0.0, c, s)
             }
             Axis::X => -Vector3::x(),
@@ -89,7 +89,7 @@ impl Frame {
 
 /// (cos x, sin x).
 pub fn cis(x: f64) -> (f64, f64) {
-    let (s, c) = x.sin_cos();
+    let (s, c) = crate::math::sin_cos(x);
     (c, s)
 }
 

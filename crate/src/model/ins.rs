@@ -364,13 +364,15 @@ pub struct Dynamics {
     f: SMatrix<f64, STATE, STATE>,
     /// Whether Δφ misrotates the Earth rate (off to split out a source).
     angle_error_on: bool,
+    /// (sin ψ, cos ψ) of the heading: every forcing turns by it.
+    heading: (f64, f64),
 }
 
 impl Dynamics {
     pub fn new(s: &Scenario, ins: &Ins) -> Dynamics {
         let g = s.specific_force.y;
         let (r, w) = (ins.radius, ins.earth_rate);
-        let (sl, cl) = ins.latitude.sin_cos();
+        let (sl, cl) = crate::math::sin_cos(ins.latitude);
         let ws = (g / r).sqrt();
         let mut f = SMatrix::<f64, STATE, STATE>::zeros();
         // φ_N, φ_E, φ_D, v_N/√(gR), v_E/√(gR), r_N/R, r_E/R.
@@ -381,7 +383,7 @@ impl Dynamics {
         f[(1, 2)] = w * cl;
         f[(1, 3)] = -ws;
         f[(2, 1)] = -w * cl;
-        f[(2, 4)] = -ins.latitude.tan() * ws;
+        f[(2, 4)] = -crate::math::tan(ins.latitude) * ws;
         f[(2, 5)] = -w * cl;
         f[(3, 1)] = ws;
         f[(3, 4)] = -2.0 * w * sl;
@@ -395,6 +397,7 @@ impl Dynamics {
             v_unit: (g * r).sqrt(),
             f,
             angle_error_on: true,
+            heading: crate::math::sin_cos(ins.heading),
         }
     }
 
@@ -412,8 +415,8 @@ impl Dynamics {
     /// The Earth rate in the instrument frame (module doc).
     pub fn earth_rate_instrument(&self) -> Vector3<f64> {
         let i = &self.ins;
-        let (sl, cl) = i.latitude.sin_cos();
-        let (sp, cp) = i.heading.sin_cos();
+        let (sl, cl) = crate::math::sin_cos(i.latitude);
+        let (sp, cp) = crate::math::sin_cos(i.heading);
         i.earth_rate * Vector3::new(cl * cp, sl, -cl * sp)
     }
 
@@ -470,7 +473,7 @@ impl Dynamics {
 
     /// (δf_N, δf_E, δω_N, δω_E, δω_D) from δA and δΩ in the instrument frame.
     pub fn to_navigation(&self, acc: &Vector3<f64>, gyro: &Vector3<f64>) -> Forcing {
-        let (sp, cp) = self.ins.heading.sin_cos();
+        let (sp, cp) = self.heading;
         Forcing::from([
             cp * acc.x - sp * acc.z,
             sp * acc.x + cp * acc.z,
@@ -521,7 +524,7 @@ impl Dynamics {
                 } else {
                     self.forcing_harmonics_in(s, 0.0, frame) * z_at(theta)
                 };
-                let (sl, cl) = i.latitude.sin_cos();
+                let (sl, cl) = crate::math::sin_cos(i.latitude);
                 let phi_n = u[1] / self.g;
                 let phi_e = -u[0] / self.g;
                 let phi_d = (u[3] - i.earth_rate * sl * phi_n) / (i.earth_rate * cl);
@@ -791,7 +794,7 @@ impl Local {
 
 /// z = (1, cos θ, sin θ, cos 2θ, sin 2θ).
 fn z_at(theta: f64) -> SVector<f64, HARMONICS> {
-    let (s, c) = theta.sin_cos();
+    let (s, c) = crate::math::sin_cos(theta);
     SVector::from([1.0, c, s, c * c - s * s, 2.0 * s * c])
 }
 
@@ -811,7 +814,7 @@ impl InsNav {
             attitude: Vector3::new(x[0], x[1], x[2]),
             velocity: [x[3], x[4]],
             position: [x[5], x[6]],
-            horizontal: x[5].hypot(x[6]),
+            horizontal: crate::math::hypot(x[5], x[6]),
         }
     }
 }
@@ -935,8 +938,8 @@ const PEAK_STEPS: usize = 40;
 fn series_of(x: &State, i: usize) -> f64 {
     match i {
         0..STATE => x[i].abs(),
-        STATE => x[5].hypot(x[6]),
-        _ => x[3].hypot(x[4]),
+        STATE => crate::math::hypot(x[5], x[6]),
+        _ => crate::math::hypot(x[3], x[4]),
     }
 }
 
@@ -1045,7 +1048,7 @@ impl Dynamics {
         } else {
             self.schuler_period()
         };
-        let shortfall = 1.0 - (std::f64::consts::PI * (dt / fastest).min(0.5)).cos();
+        let shortfall = 1.0 - crate::math::cos(std::f64::consts::PI * (dt / fastest).min(0.5));
         let (m, scale) = self.system(&full, rate);
         let e = (m * dt).exp();
         let x0 = self.initial(s, rate);
@@ -1278,8 +1281,8 @@ pub fn horizontal_at(
     };
     let x0 = d.initial(s, rate);
     let h = |x: &State| crate::model::nav::Horizontal {
-        velocity: x[3].hypot(x[4]),
-        position: x[5].hypot(x[6]),
+        velocity: crate::math::hypot(x[3], x[4]),
+        position: crate::math::hypot(x[5], x[6]),
     };
     let n = times.len();
     if evenly && n >= 2 {

@@ -27,7 +27,7 @@ use crate::scenario::{Model, Scenario};
 
 /// C(θ): instrument frame → platform frame, a turn by θ about y.
 pub fn c(theta: f64) -> Matrix3<f64> {
-    let (s, c) = theta.sin_cos();
+    let (s, c) = crate::math::sin_cos(theta);
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
@@ -36,7 +36,7 @@ pub const UPRIGHT: [f64; 2] = [0.0, 0.0];
 
 /// δA at time t on a platform turning at the scenario's ω, untilted (m/s²).
 pub fn delta_a(s: &Scenario, t: f64) -> Vector3<f64> {
-    let (sn, c) = (s.omega * t).sin_cos();
+    let (sn, c) = crate::math::sin_cos(s.omega * t);
     Integrand::new(s, UPRIGHT).at(c, sn)
 }
 
@@ -87,8 +87,8 @@ pub struct Harmonics {
 
 /// R = R_z(ε_z)·R_x(ε_x): instrument frame → tilted axis frame.
 pub fn tilt_matrix(tilt: [f64; 2]) -> Matrix3<f64> {
-    let (sx, cx) = tilt[0].sin_cos();
-    let (sz, cz) = tilt[1].sin_cos();
+    let (sx, cx) = crate::math::sin_cos(tilt[0]);
+    let (sz, cz) = crate::math::sin_cos(tilt[1]);
     let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cx, -sx, 0.0, sx, cx);
     let rz = Matrix3::new(cz, -sz, 0.0, sz, cz, 0.0, 0.0, 0.0, 1.0);
     rz * rx
@@ -105,8 +105,8 @@ impl Integrand {
     pub fn framed(s: &Scenario, tilt: [f64; 2], frame: Frame) -> Integrand {
         let r = tilt_matrix(tilt);
         let a = s.specific_force;
-        let (sin_phi, cos_phi) = s.angle_error.sin_cos();
-        let half = (0.5 * s.angle_error).sin();
+        let (sin_phi, cos_phi) = crate::math::sin_cos(s.angle_error);
+        let half = crate::math::sin(0.5 * s.angle_error);
         let complete = s.model == Model::Complete;
         // (R − I)·A with R − I formed entry by entry (its diagonal is 1 − O(ε²)).
         let mut r_minus_i = r;
@@ -288,6 +288,8 @@ impl Harmonics {
 }
 
 #[cfg(test)]
+// References with std's functions, apart from the library's.
+#[allow(clippy::disallowed_methods)]
 mod tests {
     use super::*;
 

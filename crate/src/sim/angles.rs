@@ -33,7 +33,7 @@ pub(crate) fn mul(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
 }
 
 pub(crate) fn cis(x: f64) -> (f64, f64) {
-    let (s, c) = x.sin_cos();
+    let (s, c) = crate::math::sin_cos(x);
     (c, s)
 }
 

@@ -400,7 +400,7 @@ impl OpenLoop {
     /// Platform → instrument at `at` (the measured angle's Ĉᵀ).
     fn rot(&self, at: At) -> Matrix3<f64> {
         let f = &self.frames[at.frame];
-        let (s, c) = at.theta.sin_cos();
+        let (s, c) = crate::math::sin_cos(at.theta);
         f.turn_matrix(f.measured(c, s))
     }
 

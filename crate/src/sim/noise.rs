@@ -162,19 +162,19 @@ fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();
     T.get_or_init(|| {
         let mut x = [0.0; LAYERS + 1];
-        let mut f = (-0.5 * ZIG_R * ZIG_R).exp();
+        let mut f = crate::math::exp(-0.5 * ZIG_R * ZIG_R);
         x[0] = ZIG_V / f;
         x[1] = ZIG_R;
         for i in 2..LAYERS {
-            x[i] = (-2.0 * (ZIG_V / x[i - 1] + f).ln()).sqrt();
-            f = (-0.5 * x[i] * x[i]).exp();
+            x[i] = (-2.0 * crate::math::ln(ZIG_V / x[i - 1] + f)).sqrt();
+            f = crate::math::exp(-0.5 * x[i] * x[i]);
         }
         let (mut k, mut w) = ([0u32; LAYERS], [0.0; LAYERS]);
         for i in 0..LAYERS {
             k[i] = (x[i + 1] / x[i] * TWO23) as u32;
             w[i] = x[i] / TWO23;
         }
-        let f = x.map(|x| (-0.5 * x * x).exp());
+        let f = x.map(|x| crate::math::exp(-0.5 * x * x));
         Tables { x, k, w, f }
     })
 }
@@ -220,8 +220,8 @@ fn slow(t: &Tables, j: i32, i: usize, rng: &mut Rng) -> Option<f64> {
     if i == 0 {
         // The tail beyond R (Marsaglia's method).
         loop {
-            let x = open01(rng).ln() / ZIG_R;
-            let y = open01(rng).ln();
+            let x = crate::math::ln(open01(rng)) / ZIG_R;
+            let y = crate::math::ln(open01(rng));
             if -2.0 * y >= x * x {
                 return Some(if u < 0.0 { x - ZIG_R } else { ZIG_R - x });
             }
@@ -229,7 +229,7 @@ fn slow(t: &Tables, j: i32, i: usize, rng: &mut Rng) -> Option<f64> {
     }
     // The wedge: under the curve between f(x_i) and f(x_{i+1})?
     let x = u * t.x[i];
-    (t.f[i + 1] + open01(rng) * (t.f[i] - t.f[i + 1]) < (-0.5 * x * x).exp()).then_some(x)
+    (t.f[i + 1] + open01(rng) * (t.f[i] - t.f[i + 1]) < crate::math::exp(-0.5 * x * x)).then_some(x)
 }
 
 /// The per-step coefficients, per platform axis: Gauss–Markov decay
@@ -255,9 +255,10 @@ impl Coefficients {
             c.white[i] = noise.vrw[i] * dt.sqrt();
             if noise.bias_instability[i] > 0.0 {
                 let tau = noise.correlation_time[i];
-                c.decay[i] = (-dt / tau).exp();
+                c.decay[i] = crate::math::exp(-dt / tau);
                 // 1 − e^{−2Δt/τ} without cancellation for Δt ≪ τ.
-                c.drive[i] = noise.bias_instability[i] * (-(-2.0 * dt / tau).exp_m1()).sqrt();
+                c.drive[i] =
+                    noise.bias_instability[i] * (-crate::math::exp_m1(-2.0 * dt / tau)).sqrt();
             }
             c.walk[i] = noise.bias_random_walk[i] * dt.sqrt();
         }

@@ -157,7 +157,7 @@ pub fn residual(
         }
         // At rest δA stays whole, at its start angle.
         (Scheme::Fixed, None) | (Scheme::Continuous { rate: 0.0, .. }, None) => {
-            let (sn, c) = profile.at(0.0).0.sin_cos();
+            let (sn, c) = crate::math::sin_cos(profile.at(0.0).0);
             (harmonics.at(c, sn), Vector3::zeros())
         }
         (_, None) => (harmonics.mean(), Vector3::zeros()),

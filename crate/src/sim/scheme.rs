@@ -575,8 +575,8 @@ impl Profile {
                 let mid = (i as f64 + 0.5) * h;
                 for (xk, wk) in x.iter().zip(&w) {
                     let th = at(mid + 0.5 * h * xk);
-                    let (s1, c1) = th.sin_cos();
-                    let (s2, c2) = (2.0 * th).sin_cos();
+                    let (s1, c1) = crate::math::sin_cos(th);
+                    let (s2, c2) = crate::math::sin_cos(2.0 * th);
                     for (acc, v) in sum.iter_mut().zip([c1, s1, c2, s2]) {
                         *acc += 0.5 * h * wk * v;
                     }

@@ -120,8 +120,8 @@ fn full(s: &Scenario) -> Scenario {
 
 fn horizontal(x: &State) -> Horizontal {
     Horizontal {
-        velocity: x[3].hypot(x[4]),
-        position: x[5].hypot(x[6]),
+        velocity: crate::math::hypot(x[3], x[4]),
+        position: crate::math::hypot(x[5], x[6]),
     }
 }
 
@@ -181,8 +181,12 @@ fn largest(e: Vector2<f64>, u: Vector2<f64>, budget: f64) -> f64 {
 fn direction(kind: Kind, angles: (f64, f64)) -> Vector3<f64> {
     let (a, e) = angles;
     match kind {
-        Kind::Accelerometer => Vector3::new(a.cos(), 0.0, a.sin()),
-        Kind::Gyro => Vector3::new(e.cos() * a.cos(), e.sin(), e.cos() * a.sin()),
+        Kind::Accelerometer => Vector3::new(crate::math::cos(a), 0.0, crate::math::sin(a)),
+        Kind::Gyro => Vector3::new(
+            crate::math::cos(e) * crate::math::cos(a),
+            crate::math::sin(e),
+            crate::math::cos(e) * crate::math::sin(a),
+        ),
     }
 }
 
@@ -433,7 +437,7 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement) -> InsRateAnswer {
             if j == count {
                 cap
             } else {
-                cap * 10f64.powf(-(DECADES as f64) + j as f64 / PER_DECADE as f64)
+                cap * crate::math::powf(10f64, -(DECADES as f64) + j as f64 / PER_DECADE as f64)
             }
         })
         .collect();
@@ -503,12 +507,12 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement) -> InsRateAnswer {
         .min_by(|&a, &b| errs[a].total_cmp(&errs[b]))
         .unwrap_or(0);
     let (la, lb) = (
-        rates[k.saturating_sub(1)].ln(),
-        rates[(k + 1).min(rates.len() - 1)].ln(),
+        crate::math::ln(rates[k.saturating_sub(1)]),
+        crate::math::ln(rates[(k + 1).min(rates.len() - 1)]),
     );
-    let (x, v) = crate::search::golden_max(&|x: f64| -at_t(x.exp()), la, lb, 60);
+    let (x, v) = crate::search::golden_max(&|x: f64| -at_t(crate::math::exp(x)), la, lb, 60);
     let (omega, position) = if -v < errs[k] {
-        (x.exp(), -v)
+        (crate::math::exp(x), -v)
     } else {
         (rates[k], errs[k])
     };

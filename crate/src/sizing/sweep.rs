@@ -97,7 +97,7 @@ impl Axis {
                 if i == n - 1 {
                     b
                 } else if log {
-                    a * (b / a).powf(f)
+                    a * crate::math::powf(b / a, f)
                 } else {
                     a + (b - a) * f
                 }

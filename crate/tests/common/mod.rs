@@ -1,6 +1,7 @@
 //! Test helpers: an independent reference (quadrature of δA(t) built from the
 //! matrices) and seeded random scenarios.
 #![allow(dead_code)]
+#![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 use nalgebra::Vector3;
 use rand::rngs::StdRng;

@@ -82,7 +82,7 @@ impl InsFinal {
 
     /// ‖(δr_N, δr_E)‖ (m).
     pub fn horizontal_position(&self) -> f64 {
-        self.position[0].hypot(self.position[1])
+        crate::math::hypot(self.position[0], self.position[1])
     }
 }
 
@@ -220,7 +220,7 @@ impl<'a> Setup<'a> {
     /// The platform → instrument turn on frame `f` at the turning axis's
     /// true angle θ (measured inside), as a matrix.
     pub(crate) fn turn_matrix(&self, f: usize, theta: f64) -> nalgebra::Matrix3<f64> {
-        let (s, c) = theta.sin_cos();
+        let (s, c) = crate::math::sin_cos(theta);
         let frame = &self.frames[f];
         frame.turn_matrix(frame.measured(c, s))
     }
@@ -234,7 +234,7 @@ impl<'a> Setup<'a> {
             &self.scenario,
             probe.rate_last(),
             &frame,
-            first.1.atan2(first.0),
+            crate::math::atan2(first.1, first.0),
         )
     }
 
@@ -338,7 +338,7 @@ impl<'a> Setup<'a> {
             * cy(crate::model::gimbal::cis(alpha + self.scenario.angle_error)))
         .transpose();
         let g = self.dynamics.gyro_matrix();
-        let (sb, cb) = beta.sin_cos();
+        let (sb, cb) = crate::math::sin_cos(beta);
         let part = |a: [f64; 2], b: [f64; 2], span: f64| {
             if span <= 0.0 {
                 return NavForcing::zeros();

@@ -67,7 +67,7 @@ fn at_t_warnings(f: &InsFinal) -> Vec<String> {
 
 fn norms(x: &InsFinal) -> Horizontal {
     Horizontal {
-        velocity: x.velocity[0].hypot(x.velocity[1]),
+        velocity: crate::math::hypot(x.velocity[0], x.velocity[1]),
         position: x.horizontal_position(),
     }
 }
