@@ -7,12 +7,25 @@
 // replies {id, type: 'progress', done, total} and {id, type: 'done' | 'error'}.
 // Cancelling is terminating the worker.
 
+// The shortest time between two progress messages of a job (ms).
+const PROGRESS_MS = 100;
+
 // The library's calls on one scenario a worker makes for the calculator.
 const CALLS = ['predict', 'predictionCsv', 'curvesCsv'];
 
 export function handle(rotmod, data, post) {
   const { id, kind, input } = data;
-  const progress = (done, total) => post({ id, type: 'progress', done, total });
+  // The library reports every 65 536 samples, a few hundred times a
+  // second over the workers: posted at most every PROGRESS_MS (and at the
+  // end), so the page's main thread is not kept busy repainting the bar
+  // on the cores the workers need.
+  let last = -Infinity;
+  const progress = (done, total) => {
+    const now = performance.now();
+    if (now - last < PROGRESS_MS && done < total) return;
+    last = now;
+    post({ id, type: 'progress', done, total });
+  };
   try {
     if (kind === 'one') {
       post({ id, type: 'done', out: rotmod.simulateOne(input, progress) });
