@@ -229,7 +229,37 @@ fn slow(t: &Tables, j: i32, i: usize, rng: &mut Rng) -> Option<f64> {
     }
     // The wedge: under the curve between f(x_i) and f(x_{i+1})?
     let x = u * t.x[i];
-    (t.f[i + 1] + open01(rng) * (t.f[i] - t.f[i + 1]) < crate::math::exp(-0.5 * x * x)).then_some(x)
+    let y = t.f[i + 1] + open01(rng) * (t.f[i] - t.f[i + 1]);
+    let under = squeeze(t, i, x.abs(), y).unwrap_or_else(|| y < crate::math::exp(-0.5 * x * x));
+    under.then_some(x)
+}
+
+/// Whether (x, y) of layer i's wedge (x_{i+1} ≤ x ≤ x_i) lies under
+/// f = e^{−x²/2}, where straight lines decide it for sure: f is convex
+/// beyond 1 (its tangents at the layer's ends below it, the chord above)
+/// and concave within (the other way round). `None` within a margin of
+/// the lines, far above the rounding of them and of exp, and on the layer
+/// across x = 1: then only exp decides. So the answer is always exp's, and
+/// most wedge draws skip it.
+fn squeeze(t: &Tables, i: usize, x: f64, y: f64) -> Option<bool> {
+    const MARGIN: f64 = 1e-12;
+    let (a, b, fa, fb) = (t.x[i + 1], t.x[i], t.f[i + 1], t.f[i]);
+    let chord = fa + (fb - fa) * (x - a) / (b - a);
+    let (ta, tb) = (fa * (1.0 - a * (x - a)), fb * (1.0 - b * (x - b)));
+    let (below, above) = if a >= 1.0 {
+        (ta.max(tb), chord)
+    } else if b <= 1.0 {
+        (chord, ta.min(tb))
+    } else {
+        return None;
+    };
+    if y < below - MARGIN {
+        Some(true)
+    } else if y > above + MARGIN {
+        Some(false)
+    } else {
+        None
+    }
 }
 
 /// The per-step coefficients, per platform axis: Gauss–Markov decay
@@ -440,5 +470,44 @@ fn draw(lanes: &mut [Rng; LANES], out: &mut [f64]) {
     }
     for (i, x) in chunks.into_remainder().iter_mut().enumerate() {
         *x = normal_from(t, &mut lanes[i % LANES]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The squeeze answers as exp does wherever it answers, on a grid of
+    /// every layer's wedge, points near the curve included; and it answers
+    /// most of them.
+    #[test]
+    fn the_squeeze_never_disagrees_with_exp() {
+        let t = tables();
+        let (mut asked, mut answered) = (0u32, 0u32);
+        for i in 1..LAYERS {
+            let (a, b, fa, fb) = (t.x[i + 1], t.x[i], t.f[i + 1], t.f[i]);
+            for p in 0..=40 {
+                let x = a + (b - a) * p as f64 / 40.0;
+                let f = crate::math::exp(-0.5 * x * x);
+                let ys = (0..=40).map(|q| fb + (fa - fb) * q as f64 / 40.0).chain([
+                    f,
+                    f * (1.0 + 1e-14),
+                    f * (1.0 - 1e-14),
+                    f * (1.0 + 1e-9),
+                    f * (1.0 - 1e-9),
+                ]);
+                for y in ys {
+                    asked += 1;
+                    if let Some(under) = squeeze(t, i, x, y) {
+                        answered += 1;
+                        assert_eq!(under, y < f, "layer {i}, x {x}, y {y}");
+                    }
+                }
+            }
+        }
+        assert!(
+            answered as f64 > 0.8 * asked as f64,
+            "{answered} of {asked}"
+        );
     }
 }
