@@ -32,52 +32,78 @@ impl Error {
 
     pub(crate) fn from_json(err: serde_path_to_error::Error<serde_json::Error>) -> Error {
         use serde_json::error::Category;
+        let path = match err.path().to_string() {
+            p if p == "." => None,
+            p => Some(p),
+        };
         let inner = err.inner();
-        match inner.classify() {
-            Category::Syntax | Category::Eof | Category::Io => {
-                let (line, column) = (inner.line(), inner.column());
-                Error::Syntax {
-                    line,
-                    column,
-                    message: format!("malformed JSON: {}", without_place(&inner.to_string())),
-                }
-            }
-            Category::Data => {
-                let path = err.path().to_string();
-                Error::Field {
-                    path: if path == "." { "(root)".into() } else { path },
-                    message: plain(without_place(&inner.to_string())),
-                }
-            }
+        let message = without_place(&inner.to_string()).to_string();
+        if let Some(key) = message
+            .strip_prefix("duplicate field `")
+            .and_then(|k| k.strip_suffix('`'))
+        {
+            return Error::Field {
+                path: match path {
+                    Some(p) => format!("{p}.{key}"),
+                    None => key.to_string(),
+                },
+                message: "appears twice; allowed: each field once".into(),
+            };
+        }
+        match (inner.classify(), path) {
+            (Category::Data, path) => Error::Field {
+                path: path.unwrap_or_else(|| "(root)".into()),
+                message: plain(&message),
+            },
+            // serde_json reports some wrong values inside a field as syntax:
+            // a list longer than its type, a number past f64's range.
+            (Category::Syntax, Some(path)) if message == "trailing characters" => Error::Field {
+                path,
+                message: "has more values than it takes".into(),
+            },
+            (Category::Syntax, Some(path)) if message == "number out of range" => Error::Field {
+                path,
+                message: "the number is out of range; allowed: a finite number (|value| < 1.8e308) within the field's range".into(),
+            },
+            (_, path) => Error::Syntax {
+                line: inner.line(),
+                column: inner.column(),
+                message: match path {
+                    Some(p) => format!("malformed JSON in {p}: {message}"),
+                    None => format!("malformed JSON: {message}"),
+                },
+            },
         }
     }
 }
 
-/// Parses JSON text into T, with the text's line and column for syntax
-/// errors and the field's path for the rest.
+/// Parses JSON text into T, strictly: the field's path for wrong values,
+/// the text's line and column for syntax errors, and nothing but white
+/// space after the value.
 pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Error> {
     let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(de).map_err(Error::from_json)
+    let value = serde_path_to_error::deserialize(&mut *de).map_err(Error::from_json)?;
+    de.end().map_err(|e| Error::Syntax {
+        line: e.line(),
+        column: e.column(),
+        message: "malformed JSON: text after the document's end".into(),
+    })?;
+    Ok(value)
 }
 
-/// Deserialises a JSON value into T; paths in errors start with `prefix`.
-pub(crate) fn from_value<T: serde::de::DeserializeOwned>(
-    value: serde_json::Value,
-    prefix: &str,
-) -> Result<T, Error> {
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let inner = e.path().to_string();
-        let path = match (prefix.is_empty(), inner == ".") {
-            (true, true) => "(root)".to_string(),
-            (true, false) => inner,
-            (false, true) => prefix.to_string(),
-            (false, false) if inner.starts_with('[') => format!("{prefix}{inner}"),
-            (false, false) => format!("{prefix}.{inner}"),
-        };
-        Error::Field {
-            path,
-            message: plain(&e.into_inner().to_string()),
-        }
+/// [`parse_json`] of a part of a larger input (a chart's options, a
+/// result handed back to draw it): paths in errors start with `prefix`.
+pub fn parse_json_in<T: serde::de::DeserializeOwned>(text: &str, prefix: &str) -> Result<T, Error> {
+    parse_json(text).map_err(|e| match e {
+        Error::Field { path, message } => Error::Field {
+            path: match path.as_str() {
+                "(root)" => prefix.to_string(),
+                p if p.starts_with('[') => format!("{prefix}{p}"),
+                p => format!("{prefix}.{p}"),
+            },
+            message,
+        },
+        other => other,
     })
 }
 
@@ -185,6 +211,56 @@ pub(crate) fn plain(message: &str) -> String {
     message.to_string()
 }
 
+/// `text` as one printable line of at most `max` characters: control
+/// characters (a newline, ESC, NUL) and other invisible ones escaped as
+/// `\u{…}`, the rest cut with "…". Input text reaches messages (a key, a
+/// name); a terminal or a page shows them as they are.
+pub fn printable(text: &str, max: usize) -> String {
+    let mut out = String::new();
+    for (n, c) in text.chars().enumerate() {
+        if n == max {
+            out.push('…');
+            break;
+        }
+        let invisible = c.is_control()
+            || matches!(c, '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}' | '\u{2060}'..='\u{2069}' | '\u{feff}');
+        if invisible {
+            out.extend(c.escape_unicode());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// A number as a message shows it: as written for ordinary magnitudes
+/// (0.63, 5400), in exponent form past them (1e300, 1.5e-12), never a
+/// 300-digit expansion.
+pub fn shown(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e7).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// `text` read as one of `names`, or why not (the text shown printable):
+/// the unit enums' parser, so a wrong type or name says which are allowed.
+pub(crate) fn named<T: Copy>(text: &str, names: &[(&str, T)]) -> Result<T, String> {
+    names
+        .iter()
+        .find(|(n, _)| *n == text)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let list: Vec<&str> = names.iter().map(|(n, _)| *n).collect();
+            format!("{} is not one of: {}", printable(text, 40), list.join(", "))
+        })
+}
+
+/// The longest path an error shows, and message.
+const MAX_PATH: usize = 120;
+const MAX_MESSAGE: usize = 400;
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -193,11 +269,24 @@ impl fmt::Display for Error {
                 column,
                 message,
             } => {
-                write!(f, "line {line}, column {column}: {message}")
+                write!(
+                    f,
+                    "line {line}, column {column}: {}",
+                    printable(message, MAX_MESSAGE)
+                )
             }
-            Error::Field { path, message } => write!(f, "{path}: {message}"),
+            Error::Field { path, message } => write!(
+                f,
+                "{}: {}",
+                printable(path, MAX_PATH),
+                printable(message, MAX_MESSAGE)
+            ),
             Error::Cancelled => write!(f, "cancelled"),
-            Error::Draw(message) => write!(f, "cannot draw the chart: {message}"),
+            Error::Draw(message) => write!(
+                f,
+                "cannot draw the chart: {}",
+                printable(message, MAX_MESSAGE)
+            ),
         }
     }
 }

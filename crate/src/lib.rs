@@ -3,7 +3,8 @@
 //! modulation, after Chernyak & Lesiuk). The maths is in `docs/open-loop.md`;
 //! every quantity is SI.
 //!
-//! - [`scenario`]: the inputs and what is allowed;
+//! - [`input`]: the input document and its one strict parser;
+//! - [`scenario`]: the scenario's fields and what is allowed;
 //! - [`model`]: the navigation models, exact;
 //! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
 //! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
@@ -22,6 +23,7 @@
 pub mod chart;
 pub mod error;
 pub mod export;
+pub mod input;
 pub mod math;
 pub mod model;
 pub mod scenario;

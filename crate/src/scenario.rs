@@ -10,8 +10,8 @@
 //! | `scale_factor[i]`     | K1 diagonal (—)                           | finite, \|s\| ≤ 1        |
 //! | `misalignment.ij`     | Kα, angle of axis i toward j (rad)        | finite, \|m\| ≤ 1        |
 //! | `angle_error`         | Δφ, platform-angle sensor error (rad)     | finite, \|Δφ\| < π       |
-//! | `omega`               | ω, rotation rate about y (rad/s)          | finite, \|ω\| ≤ 1e4      |
-//! | `duration`            | T, mission time (s), required             | 0 < T ≤ 1e8              |
+//! | `omega`               | ω, rotation rate about y (rad/s)          | 0, or 1e-100 ≤ \|ω\| ≤ 1e4 |
+//! | `duration`            | T, mission time (s), required             | 1e-6 ≤ T ≤ 1e8           |
 //! | `specific_force[i]`   | A in the instrument frame (m/s²)          | finite, \|A\| ≤ 1e4      |
 //! | `model`               | `"complete"` (default) or `"paper17"`     |                          |
 //!
@@ -22,19 +22,30 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
+use crate::input::Document;
 
 /// Standard gravity (m/s²), for unit conversion at the edges and presets.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// Which δA(t) the closed forms integrate (docs/open-loop.md §2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "lowercase", try_from = "String")]
 pub enum Model {
     /// δA = Ĉᵀ(C·A + ΔA_B) − A: includes the angle-sensor error misrotating A.
     #[default]
     Complete,
     /// Paper eq. (17): δA = Ĉᵀ(K1 + Kα)C·A + Ĉᵀ·K0.
     Paper17,
+}
+
+impl TryFrom<String> for Model {
+    type Error = String;
+    fn try_from(name: String) -> Result<Model, String> {
+        crate::error::named(
+            &name,
+            &[("complete", Model::Complete), ("paper17", Model::Paper17)],
+        )
+    }
 }
 
 /// Kα's six off-diagonal angles (rad): `xy` is m_xy, axis x toward y.
@@ -81,26 +92,16 @@ pub struct Scenario {
     pub model: Model,
 }
 
-/// The scenario as it arrives (JSON or a JS object), before validation.
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct RawScenario {
-    pub bias: [f64; 3],
-    pub scale_factor: [f64; 3],
-    pub misalignment: Misalignment,
-    pub angle_error: f64,
-    pub omega: f64,
-    pub duration: Option<f64>,
-    pub specific_force: [f64; 3],
-    pub model: Model,
-}
-
-/// A field's allowed values: |v| ≤ max, |v| < max, or 0 < v ≤ max.
+/// A field's allowed values: |v| ≤ max, |v| < max, min ≤ v ≤ max, or
+/// v = 0 or min ≤ |v| ≤ max. A smallest value keeps every number the
+/// closed forms give finite (ω = 1e-153 would overflow b/ω²; a 1e-300 s
+/// mission, its powers of T).
 #[derive(Clone, Copy)]
 enum Bound {
     Abs,
     AbsBelow,
-    Positive,
+    Between(f64),
+    ZeroOrAbsBetween(f64),
 }
 
 struct Range {
@@ -117,8 +118,8 @@ const BIAS: Range = range(Bound::Abs, 1e3, "m/s²");
 const SCALE: Range = range(Bound::Abs, 1.0, "(dimensionless)");
 const ANGLE: Range = range(Bound::Abs, 1.0, "rad");
 const ANGLE_ERROR: Range = range(Bound::AbsBelow, std::f64::consts::PI, "rad");
-const OMEGA: Range = range(Bound::Abs, 1e4, "rad/s");
-const DURATION: Range = range(Bound::Positive, 1e8, "s");
+const OMEGA: Range = range(Bound::ZeroOrAbsBetween(1e-100), 1e4, "rad/s");
+const DURATION: Range = range(Bound::Between(1e-6), 1e8, "s");
 const FORCE: Range = range(Bound::Abs, 1e4, "m/s²");
 
 impl Range {
@@ -127,7 +128,8 @@ impl Range {
             && match self.bound {
                 Bound::Abs => v.abs() <= self.max,
                 Bound::AbsBelow => v.abs() < self.max,
-                Bound::Positive => v > 0.0 && v <= self.max,
+                Bound::Between(min) => v >= min && v <= self.max,
+                Bound::ZeroOrAbsBetween(min) => v == 0.0 || (v.abs() >= min && v.abs() <= self.max),
             };
         if ok {
             return Ok(v);
@@ -135,7 +137,10 @@ impl Range {
         let allowed = match self.bound {
             Bound::Abs => format!("|value| ≤ {:e} {}", self.max, self.unit),
             Bound::AbsBelow => format!("|value| < π {}", self.unit),
-            Bound::Positive => format!("0 < value ≤ {:e} {}", self.max, self.unit),
+            Bound::Between(min) => format!("{min:e} ≤ value ≤ {:e} {}", self.max, self.unit),
+            Bound::ZeroOrAbsBetween(min) => {
+                format!("0, or {min:e} ≤ |value| ≤ {:e} {}", self.max, self.unit)
+            }
         };
         Err(Error::field(
             path,
@@ -153,80 +158,47 @@ impl Range {
 }
 
 fn show(v: f64) -> String {
-    if v.is_nan() {
-        "NaN".into()
-    } else {
-        format!("{v}")
-    }
+    crate::error::shown(v)
 }
 
-impl RawScenario {
-    /// Checks every field against the module table; the error names the first
-    /// offending field by its JSON path.
-    pub fn validate(self) -> Result<Scenario, Error> {
-        let m = self.misalignment;
-        let misalignment = Misalignment {
-            xy: ANGLE.check("misalignment.xy", m.xy)?,
-            xz: ANGLE.check("misalignment.xz", m.xz)?,
-            yx: ANGLE.check("misalignment.yx", m.yx)?,
-            yz: ANGLE.check("misalignment.yz", m.yz)?,
-            zx: ANGLE.check("misalignment.zx", m.zx)?,
-            zy: ANGLE.check("misalignment.zy", m.zy)?,
-        };
-        let duration = match self.duration {
-            Some(t) => DURATION.check("duration", t)?,
-            None => {
-                return Err(Error::field(
-                    "duration",
-                    "is required; allowed: 0 < value ≤ 1e8 s".to_string(),
-                ))
-            }
-        };
-        Ok(Scenario {
-            bias: BIAS.check3("bias", self.bias)?,
-            scale_factor: SCALE.check3("scale_factor", self.scale_factor)?,
-            misalignment,
-            angle_error: ANGLE_ERROR.check("angle_error", self.angle_error)?,
-            omega: OMEGA.check("omega", self.omega)?,
-            duration,
-            specific_force: FORCE.check3("specific_force", self.specific_force)?,
-            model: self.model,
-        })
-    }
+/// Checks a document's scenario fields against the module table; the
+/// error names the first offending field by its JSON path.
+pub(crate) fn validate<S, R>(raw: &Document<S, R>) -> Result<Scenario, Error> {
+    let m = raw.misalignment;
+    let misalignment = Misalignment {
+        xy: ANGLE.check("misalignment.xy", m.xy)?,
+        xz: ANGLE.check("misalignment.xz", m.xz)?,
+        yx: ANGLE.check("misalignment.yx", m.yx)?,
+        yz: ANGLE.check("misalignment.yz", m.yz)?,
+        zx: ANGLE.check("misalignment.zx", m.zx)?,
+        zy: ANGLE.check("misalignment.zy", m.zy)?,
+    };
+    let duration = match raw.duration {
+        Some(t) => DURATION.check("duration", t)?,
+        None => {
+            return Err(Error::field(
+                "duration",
+                "is required; allowed: 1e-6 ≤ value ≤ 1e8 s".to_string(),
+            ))
+        }
+    };
+    Ok(Scenario {
+        bias: BIAS.check3("bias", raw.bias)?,
+        scale_factor: SCALE.check3("scale_factor", raw.scale_factor)?,
+        misalignment,
+        angle_error: ANGLE_ERROR.check("angle_error", raw.angle_error)?,
+        omega: OMEGA.check("omega", raw.omega)?,
+        duration,
+        specific_force: FORCE.check3("specific_force", raw.specific_force)?,
+        model: raw.model,
+    })
 }
 
 impl Scenario {
-    /// Parses and validates a scenario JSON document.
+    /// Parses and validates a scenario JSON document (the open-loop
+    /// model's: no `ins`, no member; `crate::input` reads the rest).
     pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        crate::error::parse_json::<RawScenario>(text)?.validate()
-    }
-
-    /// Validates a scenario already read as JSON (the facade's input).
-    pub fn from_value(value: serde_json::Value) -> Result<Scenario, Error> {
-        crate::error::from_value::<RawScenario>(value, "")?.validate()
-    }
-
-    /// Splits a scenario document that carries one more object, `member`
-    /// (`simulation`, `requirement`): the scenario validated, and the member's
-    /// JSON for its own parser; `hint` says what the member should look like.
-    pub(crate) fn with_member(
-        value: serde_json::Value,
-        member: &str,
-        hint: &str,
-    ) -> Result<(Scenario, serde_json::Value), Error> {
-        let serde_json::Value::Object(mut fields) = value else {
-            return Err(Error::field(
-                "(root)",
-                format!("expected an object with the scenario's fields and `{member}`"),
-            ));
-        };
-        let extra = fields
-            .remove(member)
-            .ok_or_else(|| Error::field(member, format!("is required: {hint}")))?;
-        let scenario =
-            crate::error::from_value::<RawScenario>(serde_json::Value::Object(fields), "")?
-                .validate()?;
-        Ok((scenario, extra))
+        crate::input::scenario(text)
     }
 
     /// The same scenario on a platform that does not turn (docs/open-loop.md §2).

@@ -86,19 +86,19 @@ fn invalid_input_exits_2_with_one_line_naming_the_field() {
     let cases = [
         (
             r#"{"duration": -1}"#,
-            "rotmod: duration: -1 is out of range; allowed: 0 < value ≤ 1e8 s\n",
+            "rotmod: duration: -1 is out of range; allowed: 1e-6 ≤ value ≤ 1e8 s\n",
         ),
         (
             r#"{"duration": 1, "bias": [0, 1e9, 0]}"#,
-            "rotmod: bias[1]: 1000000000 is out of range; allowed: |value| ≤ 1e3 m/s²\n",
+            "rotmod: bias[1]: 1e9 is out of range; allowed: |value| ≤ 1e3 m/s²\n",
         ),
         (
             r#"{"omega": 1}"#,
-            "rotmod: duration: is required; allowed: 0 < value ≤ 1e8 s\n",
+            "rotmod: duration: is required; allowed: 1e-6 ≤ value ≤ 1e8 s\n",
         ),
         (
             "{\"duration\": 1,\n \"omega\": }",
-            "rotmod: line 2, column 11: malformed JSON: expected value\n",
+            "rotmod: line 2, column 11: malformed JSON in omega: expected value\n",
         ),
     ];
     for (input, message) in cases {
@@ -232,7 +232,10 @@ fn simulate_rejects_bad_settings_with_exit_2() {
             r#"{"duration": -1, "simulation": {"sample_rate": 10, "rotation": {"kind": "fixed"}}}"#,
             "rotmod: duration: -1 is out of range",
         ),
-        ("[1, 2]", "rotmod: (root): expected an object"),
+        (
+            "[1, 2]",
+            "rotmod: (root): must be an object ({\"duration\": …}), not a list",
+        ),
     ] {
         rotmod()
             .arg("simulate")
@@ -341,7 +344,7 @@ fn size_and_sweep_refuse_bad_input_naming_the_field() {
             ],
             TABLE2,
             // Each subcommand has its own formats: clap refuses the others.
-            "error: invalid value 'text' for '--format",
+            "rotmod: invalid value 'text' for '--format",
         ),
         (
             vec!["sweep", "--omega", "0.1:1:2000", "--duration", "1:2:1000"],
@@ -901,5 +904,125 @@ fn sweep_prints_the_same_numbers_whatever_the_thread_count() {
     assert!(String::from_utf8_lossy(&one).lines().count() > 11);
     for n in ["2", "3", "64"] {
         assert!(stdout_of(&args(n), &text) == one, "{n} threads");
+    }
+}
+
+/// One strict parser for every command: an object at the root, nothing
+/// after it, no key twice; a wrong value names its field; every message
+/// is one printable line.
+#[test]
+fn every_command_parses_strictly_with_one_line_messages() {
+    let sim = r#""simulation": {"sample_rate": 1, "rotation": {"kind": "fixed"}}"#;
+    let req = r#""requirement": {"position": 1000}"#;
+    let commands: [(&[&str], String); 4] = [
+        (&["predict"], String::new()),
+        (
+            &["sweep", "--omega", "0.1:1:3", "--duration", "10:20:2"],
+            String::new(),
+        ),
+        (&["simulate"], format!(", {sim}")),
+        (&["size"], format!(", {req}")),
+    ];
+    for (args, member) in &commands {
+        let cases = [
+            (
+                format!(r#"{{"duration": 10{member}}} x"#),
+                "rotmod: line 1, column ",
+            ),
+            (
+                format!(r#"{{"duration": 10{member}}}{{}}"#),
+                "rotmod: line 1, column ",
+            ),
+            (
+                "[[0.1,0,0],[0,0,0],{},0,0.63,5400]".to_string(),
+                "rotmod: (root): must be an object ({\"duration\": …}), not a list",
+            ),
+            (
+                format!(r#"{{"duration": 10, "duration": 20{member}}}"#),
+                "rotmod: duration: appears twice; allowed: each field once",
+            ),
+            (
+                format!(r#"{{"duration": 10, "misalignment": {{"xy": 0, "xy": 1}}{member}}}"#),
+                "rotmod: misalignment.xy: appears twice",
+            ),
+            (
+                format!(r#"{{"duration": 10, "model": 1{member}}}"#),
+                "rotmod: model: must be text, not the number 1",
+            ),
+            (
+                format!(r#"{{"duration": 10, "bias": [0, 0, 0, 0]{member}}}"#),
+                "rotmod: bias: has more values than it takes",
+            ),
+            (
+                format!(r#"{{"duration": 10, "omega": 1e400{member}}}"#),
+                "rotmod: omega: the number is out of range",
+            ),
+            (
+                format!(r#"{{"duration": 10, "a\nb\u001b\u0000": 1{member}}}"#),
+                "rotmod: a\\u{a}b\\u{1b}\\u{0}: not a known field here",
+            ),
+        ];
+        for (input, start) in cases {
+            let out = rotmod()
+                .args(*args)
+                .write_stdin(input.clone())
+                .output()
+                .unwrap();
+            let err = String::from_utf8(out.stderr).unwrap();
+            assert_eq!(out.status.code(), Some(2), "{args:?} {input}: {err}");
+            assert!(err.starts_with(start), "{args:?} {input}: {err}");
+            assert_eq!(err.lines().count(), 1, "{args:?} {input}: {err}");
+            assert!(!err.trim_end().chars().any(char::is_control), "{err:?}");
+        }
+        // A 50 kB key is cut; a 2 MB input is refused by its size.
+        let long = format!(r#"{{"duration": 10, "{}": 1{member}}}"#, "k".repeat(50_000));
+        let out = rotmod().args(*args).write_stdin(long).output().unwrap();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(
+            err.len() < 700 && err.contains("…: not a known field"),
+            "{err}"
+        );
+        let huge = format!(
+            r#"{{"duration": 10, "bias": [{}0]}}"#,
+            "0, ".repeat(700_000)
+        );
+        rotmod()
+            .args(*args)
+            .write_stdin(huge)
+            .assert()
+            .code(2)
+            .stderr(
+                "rotmod: (root): the input is over 1000000 bytes; allowed: at most 1000000 bytes\n",
+            );
+    }
+    // A member another command takes is refused by name.
+    rotmod()
+        .arg("predict")
+        .write_stdin(format!(r#"{{"duration": 10, {sim}}}"#))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::starts_with(
+            "rotmod: simulation: not a known field here; `simulation` belongs to `rotmod simulate`",
+        ));
+    // Arguments: a negative axis is the axis's own error, clap's on one line.
+    for (args, start) in [
+        (
+            vec!["sweep", "--omega", "-1:1:3", "--duration", "1:2:2"],
+            "rotmod: --omega: -1:1 is out of range",
+        ),
+        (
+            vec!["sweep"],
+            "rotmod: the following required arguments were not provided: --omega",
+        ),
+        (
+            vec!["simulate", "--threads", "0"],
+            "rotmod: invalid value '0' for '--threads <N>'",
+        ),
+    ] {
+        let out = rotmod().args(&args).write_stdin("{}").output().unwrap();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.starts_with(start), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
     }
 }

@@ -41,15 +41,15 @@ fn full_scenario_round_trips_its_fields() {
 fn messages_name_the_field_the_value_and_the_range() {
     assert_eq!(
         err(r#"{}"#),
-        "duration: is required; allowed: 0 < value ≤ 1e8 s"
+        "duration: is required; allowed: 1e-6 ≤ value ≤ 1e8 s"
     );
     assert_eq!(
         err(r#"{"duration": 0}"#),
-        "duration: 0 is out of range; allowed: 0 < value ≤ 1e8 s"
+        "duration: 0 is out of range; allowed: 1e-6 ≤ value ≤ 1e8 s"
     );
     assert_eq!(
         err(r#"{"duration": -5}"#),
-        "duration: -5 is out of range; allowed: 0 < value ≤ 1e8 s"
+        "duration: -5 is out of range; allowed: 1e-6 ≤ value ≤ 1e8 s"
     );
     assert_eq!(
         err(r#"{"duration": 1, "angle_error": 3.2}"#),
@@ -65,7 +65,7 @@ fn messages_name_the_field_the_value_and_the_range() {
     );
     assert_eq!(
         err(r#"{"duration": 1, "omega": 1e5}"#),
-        "omega: 100000 is out of range; allowed: |value| ≤ 1e4 rad/s"
+        "omega: 100000 is out of range; allowed: 0, or 1e-100 ≤ |value| ≤ 1e4 rad/s"
     );
 }
 
@@ -93,7 +93,7 @@ fn type_errors_name_the_path() {
     // null is no number: for the one required field that reads as absent.
     assert_eq!(
         err(r#"{"duration": null}"#),
-        "duration: is required; allowed: 0 < value ≤ 1e8 s"
+        "duration: is required; allowed: 1e-6 ≤ value ≤ 1e8 s"
     );
     let e = err(r#"{"duration": 1, "omega": null}"#);
     assert!(e.starts_with("omega: not a number (empty)"), "{e}");
@@ -108,11 +108,12 @@ fn malformed_json_names_line_and_column() {
     }
     assert!(
         e.to_string()
-            .starts_with("line 3, column 12: malformed JSON: expected value"),
+            .starts_with("line 3, column 12: malformed JSON in omega: expected value"),
         "{e}"
     );
     assert!(err("").starts_with("line 1, column 0: malformed JSON: EOF"));
-    assert!(err(r#"{"duration": 1e400}"#).contains("number out of range"));
+    assert!(err(r#"{"duration": 1e400}"#)
+        .starts_with("duration: the number is out of range; allowed: a finite number"));
 }
 
 fn arb_json() -> impl Strategy<Value = Value> {

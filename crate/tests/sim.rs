@@ -13,6 +13,7 @@ use rotmod::sim::scheme::Scheme;
 use rotmod::sim::sinks::Discard;
 use rotmod::sim::{self, Control, Simulation};
 use rotmod::{predict, Model, Nav, Scenario};
+use serde_json::json;
 use std::f64::consts::PI;
 
 use common::settings;
@@ -562,7 +563,7 @@ fn bad_settings_are_refused_before_any_work() {
         (
             Simulation { rotation: Scheme::Reversing { rate: -1.0, turns: 1.0, acceleration: None }, ..base.clone() },
             s.clone(),
-            "simulation.rotation.rate: -1 is out of range; allowed: a finite rate (rad/s) > 0",
+            "simulation.rotation.rate: -1 is out of range; allowed: 1e-6 ≤ value ≤ 1e4 rad/s",
         ),
         (
             Simulation { noise: Noise { bias_instability: [1e-4, 0.0, 0.0], ..Default::default() }, ..base.clone() },
@@ -572,6 +573,67 @@ fn bad_settings_are_refused_before_any_work() {
     ];
     for (sim, scn, want) in cases {
         assert_eq!(sim.plan(&scn).unwrap_err().to_string(), want);
+    }
+}
+
+/// Schemes that would make unbounded work (a segment walk of 1e16 steps,
+/// months of dwells) or non-finite motion are refused by `plan`, by name,
+/// before any work; each refusal is immediate.
+#[test]
+fn schemes_that_would_not_end_are_refused_before_any_work() {
+    let scheme = |v: serde_json::Value| -> Scheme { serde_json::from_value(v).unwrap() };
+    let plan = |duration: f64, rotation: Scheme| {
+        let s = Scenario {
+            duration,
+            ..Scenario::table2()
+        };
+        let sim = Simulation {
+            sample_rate: 1.0,
+            rotation,
+            noise: Noise::default(),
+            tilt: [0.0; 2],
+            seed: 0,
+            runs: 1,
+            points: 100,
+            compare: vec![],
+        };
+        let started = std::time::Instant::now();
+        let e = sim.plan(&s).unwrap_err().to_string();
+        (e, started.elapsed())
+    };
+    let cases = [
+        (10.0, json!({"kind": "reversing", "rate": 1e4, "turns": 1e-12}),
+            "simulation.rotation.turns: 1e-12 is out of range; allowed: 1e-6 ≤ value ≤ 1e4 turns"),
+        (10.0, json!({"kind": "reversing", "rate": 1e300, "turns": 1}),
+            "simulation.rotation.rate: 1e300 is out of range; allowed: 1e-6 ≤ value ≤ 1e4 rad/s"),
+        (10.0, json!({"kind": "reversing", "rate": 1, "turns": 1e-300}),
+            "simulation.rotation.turns: 1e-300 is out of range"),
+        (10.0, json!({"kind": "reversing", "rate": 1e4, "turns": 1e-6}),
+            "simulation.rotation: the scheme makes 1.592e10 moves and dwells over the mission's 10 s; allowed: at most 1e7"),
+        (1e8, json!({"kind": "indexed", "angles": [0, 3], "dwell": 1e-6, "transition": 1e-3}),
+            "simulation.rotation: the scheme makes 2.997e11 moves and dwells"),
+        (10.0, json!({"kind": "indexed", "angles": [0, 3], "dwell": 1, "transition": 1e-155}),
+            "simulation.rotation.transition: 1e-155 is out of range; allowed: 1e-6 ≤ value ≤ 1e6 s"),
+        (10.0, json!({"kind": "indexed", "angles": [0, 1000], "dwell": 1, "transition": 0.1}),
+            "simulation.rotation.transition: a move of 1000 rad in 0.1 s peaks at 20000 rad/s; allowed: at most 1e4 rad/s"),
+        (10.0, json!({"kind": "indexed", "angles": [0, 1000], "dwell": 1, "acceleration": 1e6}),
+            "simulation.rotation.acceleration: a move of 1000 rad in 0.0632"),
+        (10.0, json!({"kind": "continuous", "rate": 1, "acceleration": 1e300}),
+            "simulation.rotation.acceleration: 1e300 is out of range; allowed: 1e-6 ≤ value ≤ 1e6 rad/s²"),
+        (10.0, json!({"kind": "sequence", "steps": [{"angle": 100, "duration": 1e-3}]}),
+            "simulation.rotation.steps[0].duration: 100 rad in 0.001 s is 100000 rad/s; allowed: at most 1e4 rad/s"),
+        (10.0, json!({"kind": "sequence", "steps": [{"angle": 1, "rate": 5e-324}]}),
+            "simulation.rotation.steps[0].rate: 5e-324 is out of range"),
+        (10.0, json!({"kind": "sequence", "steps": [{"angle": 1, "rate": 1, "dwell": 1e-300}]}),
+            "simulation.rotation.steps[0].dwell: 1e-300 is out of range; allowed: 1e-6 ≤ value ≤ 1e6 s (or 0)"),
+    ];
+    for (duration, rotation, want) in cases {
+        let (e, took) = plan(duration, scheme(rotation.clone()));
+        assert!(e.starts_with(want), "{rotation}: {e}");
+        assert!(
+            took < std::time::Duration::from_secs(5),
+            "{rotation}: {took:?}"
+        );
     }
 }
 
@@ -641,7 +703,7 @@ fn scheme_comparison_reports_each_scheme_at_t() {
     };
     assert_eq!(
         bad.plan(&s).unwrap_err().to_string(),
-        "simulation.compare[0].rate: 1000000000 is out of range; allowed: |value| ≤ 1e4 rad/s"
+        "simulation.compare[0].rate: 1e9 is out of range; allowed: |value| ≤ 1e4 rad/s"
     );
 }
 

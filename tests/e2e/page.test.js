@@ -341,7 +341,7 @@ test('bad input gets the library\'s message inline, and never NaN', async () => 
   const keep = await value(page, 'rotating.position.z');
   await page.fill('#in-T', '-5');
   await page.waitForSelector('#in-T[aria-invalid="true"]');
-  assert.match(await page.textContent('#in-T-msg'), /^duration: -300 is out of range; allowed: 0 < value ≤ 1e8 s/);
+  assert.match(await page.textContent('#in-T-msg'), /^duration: -300 is out of range; allowed: 1e-6 ≤ value ≤ 1e8 s/);
   await page.fill('#in-bias-y', 'abc');
   await page.fill('#in-T', '90');
   await page.waitForSelector('#in-bias-y[aria-invalid="true"]');

@@ -66,7 +66,7 @@ fn chart_on_a_canvas_has_ink_in_its_plot_area() {
         let opts = js(&format!(
             r#"{{"quantity": "{quantity}", "zoom": {zoom}, "log": false, "scale": 1}}"#
         ));
-        let frame = wasm::draw_chart(c.clone(), js(TABLE2), opts).unwrap();
+        let frame = wasm::draw_chart(JsValue::from(c.clone()), js(TABLE2), opts).unwrap();
         assert!(
             num(&frame, "width") > 400.0 && num(&frame, "height") > 180.0,
             "plot area {quantity}: {}",
@@ -109,7 +109,7 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
         let opts = js(&format!(
             r#"{{"shown": "{shown}", "log": false, "scale": 1}}"#
         ));
-        let frame = wasm::draw_ins_chart(c.clone(), js(INS_INPUT), opts).unwrap();
+        let frame = wasm::draw_ins_chart(JsValue::from(c.clone()), js(INS_INPUT), opts).unwrap();
         assert_eq!((num(&frame, "start"), num(&frame, "end")), (0.0, 5400.0));
         let share = ink(&c, &frame);
         assert!(share > 0.01, "{shown}: only {share} of the plot area inked");
@@ -118,7 +118,9 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
     let svg = wasm::ins_chart_svg(js(INS_INPUT), opts, 1000, 500).unwrap();
     assert!(svg.contains("INS heading error") && svg.contains("t (min)"));
     let bad = js(r#"{"shown": "altitude"}"#);
-    let msg = message(wasm::draw_ins_chart(canvas(200, 100), js(INS_INPUT), bad).unwrap_err());
+    let msg = message(
+        wasm::draw_ins_chart(JsValue::from(canvas(200, 100)), js(INS_INPUT), bad).unwrap_err(),
+    );
     assert!(
         msg.starts_with("chart.shown: altitude is not one of: position, velocity, heading"),
         "{msg}"
@@ -131,11 +133,11 @@ fn ins_charts_ink_their_plot_area_and_export_as_svg() {
 fn a_time_window_is_drawn_or_refused() {
     let c = canvas(640, 320);
     let opts = js(r#"{"quantity": "velocity", "window": {"start": 600, "end": 660}}"#);
-    let frame = wasm::draw_chart(c.clone(), js(TABLE2), opts).unwrap();
+    let frame = wasm::draw_chart(JsValue::from(c.clone()), js(TABLE2), opts).unwrap();
     assert_eq!((num(&frame, "start"), num(&frame, "end")), (600.0, 660.0));
     assert!(ink(&c, &frame) > 0.01);
     let bad = js(r#"{"shown": "position", "window": {"start": 0, "end": 6000}}"#);
-    let msg = message(wasm::draw_ins_chart(c, js(INS_INPUT), bad).unwrap_err());
+    let msg = message(wasm::draw_ins_chart(JsValue::from(c), js(INS_INPUT), bad).unwrap_err());
     assert!(
         msg.starts_with(
             "chart.window: 0 to 6000 s is out of range; allowed: 0 ≤ start < end ≤ 5400 s"
@@ -148,11 +150,11 @@ fn a_time_window_is_drawn_or_refused() {
 fn log_scale_and_high_dpi_draw_too() {
     let c = canvas(1280, 640);
     let opts = js(r#"{"quantity": "position", "zoom": false, "log": true, "scale": 2}"#);
-    let frame = wasm::draw_chart(c.clone(), js(TABLE2), opts).unwrap();
+    let frame = wasm::draw_chart(JsValue::from(c.clone()), js(TABLE2), opts).unwrap();
     assert!(num(&frame, "width") > 900.0);
     assert!(ink(&c, &frame) > 0.005);
     let bad = js(r#"{"quantity": "position", "zoom": false, "log": false, "scale": 100}"#);
-    let msg = message(wasm::draw_chart(c, js(TABLE2), bad).unwrap_err());
+    let msg = message(wasm::draw_chart(JsValue::from(c), js(TABLE2), bad).unwrap_err());
     assert_eq!(
         msg,
         "chart.scale: 100 is out of range; allowed: 0.25 ≤ scale ≤ 8"
@@ -199,12 +201,16 @@ fn heat_map_from_a_precomputed_grid_is_the_one_computed_in_place() {
     assert_eq!(array("position"), native.sweep.position.concat());
     assert_eq!(array("velocity"), native.sweep.velocity.concat());
     // Anything else is refused, naming the part.
-    let err =
-        wasm::draw_sizing_heatmap(canvas(10, 10), input.clone(), 1.0, js(r#"{"omega": [1]}"#));
+    let err = wasm::draw_sizing_heatmap(
+        JsValue::from(canvas(10, 10)),
+        input.clone(),
+        1.0,
+        js(r#"{"omega": [1]}"#),
+    );
     assert!(err.is_err());
     let pixels = |g: JsValue| {
         let c = canvas(500, 300);
-        wasm::draw_sizing_heatmap(c.clone(), input.clone(), 1.0, g).unwrap();
+        wasm::draw_sizing_heatmap(JsValue::from(c.clone()), input.clone(), 1.0, g).unwrap();
         let ctx: CanvasRenderingContext2d =
             c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
         ctx.get_image_data(0.0, 0.0, 500.0, 300.0)

@@ -189,7 +189,7 @@ fn thrown(result: Result<impl Into<JsValue>, wasm_bindgen::JsError>) -> String {
 fn bad_input_throws_a_js_error_with_the_cli_message() {
     assert_eq!(
         thrown(wasm::predict(js(r#"{"duration": -1}"#))),
-        "duration: -1 is out of range; allowed: 0 < value ≤ 1e8 s"
+        "duration: -1 is out of range; allowed: 1e-6 ≤ value ≤ 1e8 s"
     );
     let e = thrown(wasm::predict(js(r#"{"duration": 1, "bias": [0, "x", 0]}"#)));
     assert!(e.starts_with("bias[1]: not a number"), "{e}");
@@ -216,7 +216,10 @@ fn bad_input_throws_a_js_error_with_the_cli_message() {
         "{e}"
     );
     let e = thrown(wasm::predict(JsValue::from_str("nope")));
-    assert_eq!(e, "(root): must be an object, not the text \"nope\"");
+    assert_eq!(
+        e,
+        "(root): must be an object ({\"duration\": …}), not the text \"nope\""
+    );
     assert_eq!(
         thrown(wasm::predict(JsValue::UNDEFINED)),
         "(root): the scenario must be a plain object of numbers"

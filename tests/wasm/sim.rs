@@ -70,8 +70,8 @@ fn seeded_runs_match_the_native_build() {
     }
     let stats = wasm::simulation_stats(
         js(INPUT),
-        Float64Array::from(values.as_slice()),
-        Float64Array::from(finals.as_slice()),
+        Float64Array::from(values.as_slice()).into(),
+        Float64Array::from(finals.as_slice()).into(),
     )
     .unwrap();
     let stats: Value =
@@ -110,6 +110,6 @@ fn one_run_reports_progress_and_bad_settings_throw() {
     let msg = String::from(err.dyn_into::<js_sys::Error>().unwrap().message());
     assert_eq!(
         msg,
-        "simulation.sample_rate: 10000000 is out of range; allowed: 1 ≤ value ≤ 1e4 Hz"
+        "simulation.sample_rate: 1e7 is out of range; allowed: 1 ≤ value ≤ 1e4 Hz"
     );
 }

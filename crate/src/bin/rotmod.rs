@@ -67,10 +67,10 @@ enum Command {
         #[arg(default_value = "-", value_name = "FILE|-")]
         file: String,
         /// Rates (rad/s): start:end:count, log-spaced (append :lin for linear).
-        #[arg(long, value_name = "A:B:N")]
+        #[arg(long, value_name = "A:B:N", allow_hyphen_values = true)]
         omega: String,
         /// Mission times (s): start:end:count, linear (append :log for log).
-        #[arg(long, value_name = "A:B:N")]
+        #[arg(long, value_name = "A:B:N", allow_hyphen_values = true)]
         duration: String,
         #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
         format: SweepFormat,
@@ -165,15 +165,36 @@ fn input(e: rotmod::Error) -> Failure {
     }
 }
 
+/// The input text, read up to one byte past the parser's cap (which then
+/// refuses it by its size, without holding a huge file).
 fn read_input(file: &str) -> Result<String, Failure> {
-    let mut text = String::new();
+    let cap = rotmod::input::MAX_INPUT_BYTES as u64 + 1;
+    let mut bytes = Vec::new();
     let read = if file == "-" {
-        std::io::stdin().read_to_string(&mut text).map(|_| ())
+        std::io::stdin().take(cap).read_to_end(&mut bytes)
     } else {
-        std::fs::read_to_string(file).map(|t| text = t)
+        std::fs::File::open(file).and_then(|f| f.take(cap).read_to_end(&mut bytes))
     };
-    read.map_err(|e| Failure::Input(format!("{file}: cannot read: {e}")))?;
-    Ok(text)
+    let cannot = |e: String| {
+        Failure::Input(format!(
+            "{}: cannot read: {e}",
+            rotmod::error::printable(file, 120)
+        ))
+    };
+    read.map_err(|e| cannot(e.to_string()))?;
+    if bytes.len() as u64 == cap {
+        return Err(Failure::Input(format!(
+            "(root): the input is over {} bytes; allowed: at most {} bytes",
+            cap - 1,
+            cap - 1
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        cannot(format!(
+            "not UTF-8 text (at byte {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })
 }
 
 fn json<T: serde::Serialize>(value: &T) -> String {
@@ -185,9 +206,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
     match cli.command {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
-            let (scenario, ins) =
-                rotmod::model::ins::split(rotmod::error::parse_json(&text).map_err(input)?)
-                    .map_err(input)?;
+            let (scenario, ins) = rotmod::input::predict(&text).map_err(input)?;
             let p = rotmod::model::predict::predict_with(&scenario, ins.as_ref());
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
@@ -252,9 +271,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let omega = Axis::omega("--omega", &omega).map_err(input)?;
             let duration = Axis::duration("--duration", &duration).map_err(input)?;
             let text = read_input(&file)?;
-            let (scenario, ins) =
-                rotmod::model::ins::split(rotmod::error::parse_json(&text).map_err(input)?)
-                    .map_err(input)?;
+            let (scenario, ins) = rotmod::input::predict(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
             let bar = Progress::new("sweep", stop);
             let sw = match &ins {
@@ -289,8 +306,48 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
     }
 }
 
+/// clap's error as one line (what it says before its usage, without
+/// "error: "), and where help is; help and the version print as they are.
+fn arguments() -> Result<Cli, ExitCode> {
+    use clap::error::ErrorKind;
+    Cli::try_parse().map_err(|e| {
+        if matches!(
+            e.kind(),
+            ErrorKind::DisplayHelp
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+        ) {
+            let _ = e.print();
+            return ExitCode::from(
+                if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                    2
+                } else {
+                    0
+                },
+            );
+        }
+        let text = e.render().to_string();
+        let said: Vec<&str> = text
+            .lines()
+            .map(str::trim)
+            .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+            .filter(|l| !l.is_empty())
+            .collect();
+        let said = said.join(" ");
+        let said = said.strip_prefix("error: ").unwrap_or(&said);
+        eprintln!(
+            "rotmod: {} (rotmod --help lists the arguments)",
+            rotmod::error::printable(said, 200)
+        );
+        ExitCode::from(2)
+    })
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match arguments() {
+        Ok(cli) => cli,
+        Err(code) => return code,
+    };
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     // The first Ctrl-C asks the work to stop; a second one ends at once.

@@ -22,11 +22,18 @@ use nalgebra::{Matrix3, Vector3};
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, Default, Hash, serde::Serialize, serde::Deserialize,
 )]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "lowercase", try_from = "String")]
 pub enum Axis {
     #[default]
     Y,
     X,
+}
+
+impl TryFrom<String> for Axis {
+    type Error = String;
+    fn try_from(name: String) -> Result<Axis, String> {
+        crate::error::named(&name, &[("y", Axis::Y), ("x", Axis::X)])
+    }
 }
 
 impl Axis {

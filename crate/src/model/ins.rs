@@ -62,7 +62,7 @@ pub fn small_angle_warning(name: &str, phi: f64) -> Option<String> {
 /// The `ins` object of a scenario, as it arrives.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawIns {
+pub(crate) struct RawIns {
     latitude: Option<f64>,
     #[serde(default)]
     heading: f64,
@@ -93,7 +93,7 @@ struct RawInitial {
 
 /// How the navigator starts (docs/ins.md §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "lowercase", try_from = "String")]
 pub enum Alignment {
     /// Zero initial errors.
     None,
@@ -101,6 +101,20 @@ pub enum Alignment {
     Static,
     /// Self-aligned while turning at the mission's rate.
     Rotating,
+}
+
+impl TryFrom<String> for Alignment {
+    type Error = String;
+    fn try_from(name: String) -> Result<Alignment, String> {
+        crate::error::named(
+            &name,
+            &[
+                ("none", Alignment::None),
+                ("static", Alignment::Static),
+                ("rotating", Alignment::Rotating),
+            ],
+        )
+    }
 }
 
 /// The initial errors, given or left by an alignment; written as the
@@ -171,7 +185,10 @@ fn check(path: &str, v: f64, ok: impl Fn(f64) -> bool, allowed: &str) -> Result<
     } else {
         Err(Error::field(
             path,
-            format!("{v} is out of range; allowed: {allowed}"),
+            format!(
+                "{} is out of range; allowed: {allowed}",
+                crate::error::shown(v)
+            ),
         ))
     }
 }
@@ -190,7 +207,7 @@ fn check3(path: &str, v: [f64; 3], max: f64, unit: &str) -> Result<Vector3<f64>,
 }
 
 impl RawIns {
-    fn validate(self, s: &Scenario) -> Result<Ins, Error> {
+    pub(crate) fn validate(self, s: &Scenario) -> Result<Ins, Error> {
         let latitude = match self.latitude {
             Some(l) => check("ins.latitude", l, |x| x.abs() <= 1.5, "|value| ≤ 1.5 rad")?,
             None => {
@@ -319,25 +336,11 @@ impl RawIns {
     }
 }
 
-/// A scenario document that may carry `ins`: the scenario, and the INS
-/// settings when present (checked against the scenario: level specific force).
+/// A scenario document that may carry `ins`, already read as JSON: the
+/// scenario, and the INS settings when present (checked against the
+/// scenario: level specific force). The same as `predict` reads its text.
 pub fn split(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error> {
-    let serde_json::Value::Object(mut fields) = value else {
-        return Scenario::from_value(value).map(|s| (s, None));
-    };
-    let raw = fields.remove("ins");
-    let s = Scenario::from_value(serde_json::Value::Object(fields))?;
-    let ins = match raw {
-        None => None,
-        Some(v) => Some(member(v, &s)?),
-    };
-    Ok((s, ins))
-}
-
-/// The `ins` member of a document (already taken out of it), checked
-/// against the scenario `s` beside it; errors name `ins.*`.
-pub fn member(raw: serde_json::Value, s: &Scenario) -> Result<Ins, Error> {
-    crate::error::from_value::<RawIns>(raw, "ins")?.validate(s)
+    crate::input::predict(&value.to_string())
 }
 
 /// State size and the forcing's: (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N, δr_E)

@@ -155,16 +155,23 @@ impl Simulation {
         if !(f.is_finite() && (1.0..=1e4).contains(&f)) {
             return Err(Error::field(
                 "simulation.sample_rate",
-                format!("{f} is out of range; allowed: 1 ≤ value ≤ 1e4 Hz"),
+                format!(
+                    "{} is out of range; allowed: 1 ≤ value ≤ 1e4 Hz",
+                    crate::error::shown(f)
+                ),
             ));
         }
         let profile = self.rotation.profile()?;
+        profile.check_segments("simulation.rotation", s.duration)?;
         self.noise.validate()?;
         for (i, e) in self.tilt.iter().enumerate() {
             if !(e.is_finite() && e.abs() <= 0.1) {
                 return Err(Error::field(
                     &format!("simulation.tilt[{i}]"),
-                    format!("{e} is out of range; allowed: |value| ≤ 0.1 rad"),
+                    format!(
+                        "{} is out of range; allowed: |value| ≤ 0.1 rad",
+                        crate::error::shown(*e)
+                    ),
                 ));
             }
         }
@@ -209,17 +216,21 @@ impl Simulation {
             ));
         }
         for (i, scheme) in self.compare.iter().enumerate() {
-            scheme.profile().map_err(|e| match e {
-                Error::Field { path, message } => Error::Field {
-                    path: path.replacen(
-                        "simulation.rotation",
-                        &format!("simulation.compare[{i}]"),
-                        1,
-                    ),
-                    message,
-                },
-                other => other,
-            })?;
+            let at = format!("simulation.compare[{i}]");
+            scheme
+                .profile()
+                .and_then(|p| p.check_segments(&at, s.duration))
+                .map_err(|e| match e {
+                    Error::Field { path, message } => Error::Field {
+                        path: path.replacen(
+                            "simulation.rotation",
+                            &format!("simulation.compare[{i}]"),
+                            1,
+                        ),
+                        message,
+                    },
+                    other => other,
+                })?;
         }
         if samples * (self.runs + self.compare.len()) as f64 > MAX_TOTAL_SAMPLES {
             return Err(Error::field(

@@ -87,7 +87,10 @@ impl Noise {
                 if !(x.is_finite() && (0.0..=max).contains(&x)) {
                     return Err(Error::field(
                         &format!("simulation.noise.{name}[{i}]"),
-                        format!("{x} is out of range; allowed: 0 ≤ value ≤ {max:e} {unit}"),
+                        format!(
+                            "{} is out of range; allowed: 0 ≤ value ≤ {max:e} {unit}",
+                            crate::error::shown(x)
+                        ),
                     ));
                 }
             }

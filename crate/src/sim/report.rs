@@ -349,68 +349,47 @@ fn simulate_main(
 }
 
 /// A scenario file with its `simulation` object (the scenario as for
-/// `predict`; its `omega` is not used, the rotation scheme sets the motion).
+/// `predict`; its `omega` is not used, the rotation scheme sets the
+/// motion), on the open-loop model: gyro noise and `ins` are refused.
 pub fn parse(text: &str) -> Result<(Scenario, Simulation), Error> {
-    from_value(crate::error::parse_json(text)?)
-}
-
-/// The same from a document already read as JSON (the open-loop model:
-/// gyro noise needs `ins`).
-pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Simulation), Error> {
-    let (scenario, sim) = with_simulation(value)?;
-    if !sim.noise.gyro.is_zero() {
-        return Err(Error::field(
-            "simulation.noise.gyro",
-            "gyro noise drives the INS model only; allowed: an `ins` object beside it, or no gyro noise"
-                .into(),
-        ));
+    match parse_with_ins(text)? {
+        (scenario, sim, None) => Ok((scenario, sim)),
+        (_, _, Some(_)) => Err(Error::field(
+            "ins",
+            "not a known field here; the INS model's simulation is `parse_with_ins`".into(),
+        )),
     }
-    Ok((scenario, sim))
-}
-
-fn with_simulation(value: serde_json::Value) -> Result<(Scenario, Simulation), Error> {
-    let (scenario, sim) = Scenario::with_member(
-        value,
-        "simulation",
-        "{\"sample_rate\": Hz, \"rotation\": {\"kind\": …}, …}",
-    )?;
-    let sim = crate::error::from_value::<Simulation>(sim, "simulation")?;
-    Ok((scenario, sim))
 }
 
 /// A simulation document that may hold `ins` (the INS model): the
 /// scenario, its simulation and the INS inputs. With `ins` the sampled
 /// run, Monte Carlo or scheme comparison is the INS model's, with the
 /// accelerometers' and gyros' noise; an axis tilt is not built for it
-/// yet, and asking for one is refused, not ignored.
+/// yet, and asking for one is refused, not ignored. Without `ins`, gyro
+/// noise is refused (it drives the INS model only).
 pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
-    from_value_with_ins(crate::error::parse_json(text)?)
+    let (scenario, sim, ins) = crate::input::simulate(text)?;
+    if ins.is_none() && !sim.noise.gyro.is_zero() {
+        return Err(Error::field(
+            "simulation.noise.gyro",
+            "gyro noise drives the INS model only; allowed: an `ins` object beside it, or no gyro noise"
+                .into(),
+        ));
+    }
+    if ins.is_some() && sim.tilt != [0.0; 2] {
+        return Err(Error::field(
+            "simulation.tilt",
+            "an axis tilt is not available with the INS model yet; allowed: none".into(),
+        ));
+    }
+    Ok((scenario, sim, ins))
 }
 
 /// [`parse_with_ins`] of a document already read as JSON.
 pub fn from_value_with_ins(
-    mut value: serde_json::Value,
+    value: serde_json::Value,
 ) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
-    let raw = value.as_object_mut().and_then(|m| m.remove("ins"));
-    let Some(raw) = raw else {
-        let (scenario, sim) = from_value(value)?;
-        return Ok((scenario, sim, None));
-    };
-    let (scenario, sim) = with_simulation(value)?;
-    let ins = crate::model::ins::member(raw, &scenario)?;
-    let refuse = |path: &str, what: &str| {
-        Err(Error::field(
-            path,
-            format!(
-                "{what} is not available with the INS model yet; allowed: {}",
-                "none"
-            ),
-        ))
-    };
-    if sim.tilt != [0.0; 2] {
-        return refuse("simulation.tilt", "an axis tilt");
-    }
-    Ok((scenario, sim, Some(ins)))
+    parse_with_ins(&value.to_string())
 }
 
 /// CSV of what `scn` and `sim` gave: the header block, then one run as

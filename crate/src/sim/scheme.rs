@@ -5,7 +5,7 @@
 //! constant-acceleration ramps. Rates in rad/s, angles in rad, times in s,
 //! accelerations in rad/s².
 
-use crate::error::Error;
+use crate::error::{shown, Error};
 use crate::model::gimbal::{Axis, Frame};
 
 /// A rotation scheme, described by data (JSON `{"kind": "continuous", "rate": 0.63}`).
@@ -111,6 +111,20 @@ pub struct Profile {
 
 /// The most angles an indexed scheme may list.
 pub const MAX_INDEXED_ANGLES: usize = 64;
+/// The fastest any scheme may turn (rad/s), at every instant of a move.
+pub const MAX_RATE: f64 = 1e4;
+/// The slowest a reversing leg or a sequence step may turn (rad/s).
+pub const MIN_RATE: f64 = 1e-6;
+/// Ramps' angular acceleration (rad/s²), from … to.
+pub const ACCELERATION: (f64, f64) = (1e-6, 1e6);
+/// A dwell's, a transition's or a step's duration (s), from … to.
+pub const TIME: (f64, f64) = (1e-6, 1e6);
+/// A reversing scheme's turns each way, from … to.
+pub const TURNS: (f64, f64) = (1e-6, 1e4);
+/// The most segments (moves, ramps, dwells) a scheme may make over a
+/// mission: each costs the simulator a restart of its angle recurrence,
+/// so this bounds that work as the sample caps bound the rest.
+pub const MAX_SEGMENTS: f64 = 1e7;
 /// The most steps a sequence may list.
 pub const MAX_SEQUENCE_STEPS: usize = 64;
 
@@ -119,15 +133,35 @@ fn sweep(s: &Segment) -> f64 {
     s.rate * s.duration + 0.5 * s.acceleration * s.duration * s.duration
 }
 
-fn positive(path: &str, v: f64, what: &str) -> Result<f64, Error> {
-    if v.is_finite() && v > 0.0 {
+/// `v` checked to lie in [lo, hi]; the error names `path`, the unit and
+/// the range.
+fn within(path: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64, Error> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
         Ok(v)
     } else {
         Err(Error::field(
             path,
-            format!("{v} is out of range; allowed: a finite {what} > 0"),
+            format!(
+                "{} is out of range; allowed: {lo:e} ≤ value ≤ {hi:e} {unit}",
+                shown(v)
+            ),
         ))
     }
+}
+
+/// A move of `angle` rad in `time` s, accelerating half the time, peaks
+/// at 2|angle|/time: refused past [`MAX_RATE`].
+fn move_rate(path: &str, angle: f64, time: f64) -> Result<(), Error> {
+    let peak = 2.0 * angle.abs() / time;
+    if peak <= MAX_RATE {
+        return Ok(());
+    }
+    Err(Error::field(
+        path,
+        format!(
+            "a move of {} rad in {} s peaks at {} rad/s; allowed: at most {MAX_RATE:e} rad/s (a longer time)", shown(angle), shown(time), shown(peak)
+        ),
+    ))
 }
 
 /// A move of `angle` rad in `time` s: accelerate half the time, decelerate the other half.
@@ -191,14 +225,8 @@ impl Scheme {
     pub fn profile(&self) -> Result<Profile, Error> {
         const P: &str = "simulation.rotation";
         let accel = |a: &Option<f64>| -> Result<Option<f64>, Error> {
-            a.map(|a| {
-                positive(
-                    &format!("{P}.acceleration"),
-                    a,
-                    "angular acceleration (rad/s²)",
-                )
-            })
-            .transpose()
+            a.map(|a| within(&format!("{P}.acceleration"), a, ACCELERATION, "rad/s²"))
+                .transpose()
         };
         let forever = |rate| Segment {
             frame: 0,
@@ -217,7 +245,10 @@ impl Scheme {
                 if !(rate.is_finite() && rate.abs() <= 1e4) {
                     return Err(Error::field(
                         &format!("{P}.rate"),
-                        format!("{rate} is out of range; allowed: |value| ≤ 1e4 rad/s"),
+                        format!(
+                            "{} is out of range; allowed: |value| ≤ 1e4 rad/s",
+                            shown(*rate)
+                        ),
                     ));
                 }
                 let prefix = match accel(acceleration)? {
@@ -241,8 +272,8 @@ impl Scheme {
                 turns,
                 acceleration,
             } => {
-                let rate = positive(&format!("{P}.rate"), *rate, "rate (rad/s)")?;
-                let turns = positive(&format!("{P}.turns"), *turns, "number of turns")?;
+                let rate = within(&format!("{P}.rate"), *rate, (MIN_RATE, MAX_RATE), "rad/s")?;
+                let turns = within(&format!("{P}.turns"), *turns, TURNS, "turns")?;
                 let a = accel(acceleration)?;
                 let angle = std::f64::consts::TAU * turns;
                 let mut cycle = Vec::new();
@@ -274,13 +305,13 @@ impl Scheme {
                     if !(a.is_finite() && a.abs() <= 1e3) {
                         return Err(Error::field(
                             &format!("{P}.angles[{i}]"),
-                            format!("{a} is out of range; allowed: |value| ≤ 1e3 rad"),
+                            format!("{} is out of range; allowed: |value| ≤ 1e3 rad", shown(*a)),
                         ));
                     }
                 }
-                let dwell = positive(&format!("{P}.dwell"), *dwell, "dwell time (s)")?;
+                let dwell = within(&format!("{P}.dwell"), *dwell, TIME, "s")?;
                 let (transition, a) = match (transition, accel(acceleration)?) {
-                    (Some(t), None) => (Some(positive(&format!("{P}.transition"), *t, "transition time (s)")?), None),
+                    (Some(t), None) => (Some(within(&format!("{P}.transition"), *t, TIME, "s")?), None),
                     (None, Some(a)) => (None, Some(a)),
                     _ => {
                         return Err(Error::field(P, "an indexed scheme needs exactly one of transition (s) or acceleration (rad/s²)".into()))
@@ -300,6 +331,12 @@ impl Scheme {
                         let time = transition.unwrap_or_else(|| {
                             2.0 * (step.abs() / a.expect("checked above")).sqrt()
                         });
+                        let which = if transition.is_some() {
+                            "transition"
+                        } else {
+                            "acceleration"
+                        };
+                        move_rate(&format!("{P}.{which}"), step, time)?;
                         bang_bang(step, time, &mut cycle);
                     }
                 }
@@ -336,14 +373,14 @@ fn sequence(steps: &[Step], accel: Option<f64>) -> Result<Profile, Error> {
         if !(step.angle.is_finite() && step.angle.abs() <= 1e3) {
             return Err(Error::field(
                 &at("angle"),
-                format!("{} is out of range; allowed: |value| ≤ 1e3 rad", step.angle),
+                format!(
+                    "{} is out of range; allowed: |value| ≤ 1e3 rad",
+                    shown(step.angle)
+                ),
             ));
         }
-        if !(step.dwell.is_finite() && (0.0..=1e6).contains(&step.dwell)) {
-            return Err(Error::field(
-                &at("dwell"),
-                format!("{} is out of range; allowed: 0 to 1e6 s", step.dwell),
-            ));
+        if step.dwell != 0.0 {
+            within(&at("dwell"), step.dwell, TIME, "s (or 0)")?;
         }
         let a = step.axis.index();
         let frame = Frame {
@@ -360,18 +397,24 @@ fn sequence(steps: &[Step], accel: Option<f64>) -> Result<Profile, Error> {
         let from = cycle.len();
         match (step.rate, step.duration) {
             (Some(rate), None) => {
-                if !(rate.is_finite() && rate > 0.0 && rate <= 1e4) {
-                    return Err(Error::field(
-                        &at("rate"),
-                        format!("{rate} is out of range; allowed: 0 < value ≤ 1e4 rad/s"),
-                    ));
-                }
+                within(&at("rate"), rate, (MIN_RATE, MAX_RATE), "rad/s")?;
                 if step.angle != 0.0 {
                     leg(step.angle, rate, accel, &mut cycle);
                 }
             }
             (None, Some(time)) => {
-                let time = positive(&at("duration"), time, "duration (s)")?;
+                let time = within(&at("duration"), time, TIME, "s")?;
+                if step.angle.abs() / time > MAX_RATE {
+                    return Err(Error::field(
+                        &at("duration"),
+                        format!(
+                            "{} rad in {} s is {} rad/s; allowed: at most {MAX_RATE:e} rad/s (a longer duration)",
+                            shown(step.angle),
+                            shown(time),
+                            shown(step.angle.abs() / time)
+                        ),
+                    ));
+                }
                 if step.angle != 0.0 {
                     cycle.push(Segment {
                         frame: 0,
@@ -500,6 +543,40 @@ impl Profile {
             start += seg.duration;
         }
         unreachable!("the cycle repeats without end")
+    }
+
+    /// How many segments the profile makes over [0, T] (at most: whole
+    /// cycles counted), without walking them.
+    pub fn segments_within(&self, duration: f64) -> f64 {
+        let mut t = 0.0;
+        for (i, seg) in self.prefix.iter().enumerate() {
+            t += seg.duration;
+            if t >= duration {
+                return (i + 1) as f64;
+            }
+        }
+        let period: f64 = self.cycle.iter().map(|s| s.duration).sum();
+        let cycles = if period.is_finite() {
+            ((duration - t) / period).ceil().max(1.0)
+        } else {
+            1.0
+        };
+        self.prefix.len() as f64 + cycles * self.cycle.len() as f64
+    }
+
+    /// Checks that the profile makes at most [`MAX_SEGMENTS`] segments
+    /// over [0, T]; the error names `path`.
+    pub fn check_segments(&self, path: &str, duration: f64) -> Result<(), Error> {
+        let n = self.segments_within(duration);
+        if n <= MAX_SEGMENTS {
+            return Ok(());
+        }
+        Err(Error::field(
+            path,
+            format!(
+                "the scheme makes {n:.3e} moves and dwells over the mission's {} s; allowed: at most {MAX_SEGMENTS:e} (longer dwells or moves, or a shorter mission)", shown(duration)
+            ),
+        ))
     }
 
     /// Whether every segment turns at a constant rate (no ramps).

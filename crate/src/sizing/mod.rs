@@ -77,7 +77,10 @@ impl Requirement {
         let check = |name: &str, v: Option<f64>, max: f64, unit: &str| match v {
             Some(x) if !(x.is_finite() && x > 0.0 && x <= max) => Err(Error::field(
                 &format!("requirement.{name}"),
-                format!("{x} is out of range; allowed: 0 < value ≤ {max:e} {unit}"),
+                format!(
+                    "{} is out of range; allowed: 0 < value ≤ {max:e} {unit}",
+                    crate::error::shown(x)
+                ),
             )),
             _ => Ok(()),
         };
@@ -118,34 +121,24 @@ impl Requirement {
 pub fn parse_with_ins(
     text: &str,
 ) -> Result<(Scenario, Requirement, Option<crate::model::ins::Ins>), Error> {
-    from_value_with_ins(crate::error::parse_json(text)?)
+    crate::input::size(text)
 }
 
 /// [`parse_with_ins`] of a document already read as JSON.
 pub fn from_value_with_ins(
-    mut value: serde_json::Value,
+    value: serde_json::Value,
 ) -> Result<(Scenario, Requirement, Option<crate::model::ins::Ins>), Error> {
-    let raw = value.as_object_mut().and_then(|m| m.remove("ins"));
-    let (scenario, req) = from_value(value)?;
-    let ins = raw
-        .map(|raw| crate::model::ins::member(raw, &scenario))
-        .transpose()?;
-    Ok((scenario, req, ins))
+    parse_with_ins(&value.to_string())
 }
 
-/// Parses a `size` document: a scenario plus its `"requirement"`.
+/// Parses a `size` document on the open-loop model: a scenario plus its
+/// `"requirement"`, no `ins`.
 pub fn parse(text: &str) -> Result<(Scenario, Requirement), Error> {
-    from_value(crate::error::parse_json(text)?)
-}
-
-/// The same from a document already read as JSON.
-pub fn from_value(value: serde_json::Value) -> Result<(Scenario, Requirement), Error> {
-    let (scenario, req) = Scenario::with_member(
-        value,
-        "requirement",
-        "{\"position\": m, \"velocity\": m/s} (either may be absent)",
-    )?;
-    let req = crate::error::from_value::<Requirement>(req, "requirement")?;
-    req.validate()?;
-    Ok((scenario, req))
+    match parse_with_ins(text)? {
+        (scenario, req, None) => Ok((scenario, req)),
+        (_, _, Some(_)) => Err(Error::field(
+            "ins",
+            "not a known field here; the INS model's sizing is `parse_with_ins`".into(),
+        )),
+    }
 }

@@ -43,64 +43,134 @@ fn js_error(e: Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
-/// The first number that is not finite, with its path (JSON cannot carry
-/// one: `JSON.stringify` writes it as `null`).
-fn non_finite(v: &JsValue, path: &str, depth: usize) -> Option<(String, f64)> {
+// Every JS operation on a caller's value goes through an import that
+// catches: an exception thrown through WASM frames (a throwing getter, a
+// Proxy trap) would skip their epilogues and leak the shadow stack, until
+// every later call traps.
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(catch, js_namespace = JSON, js_name = stringify)]
+    fn stringify(value: &JsValue) -> Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
+    fn is_array(value: &JsValue) -> Result<bool, JsValue>;
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
+    fn keys(value: &JsValue) -> Result<Array, JsValue>;
+    #[wasm_bindgen(catch, js_name = String)]
+    fn to_string(value: &JsValue) -> Result<js_sys::JsString, JsValue>;
+}
+
+/// What a thrown value says, as one short line (it may be anything: a
+/// string, an `Error`, an object whose `toString` throws again).
+fn thrown(e: &JsValue) -> String {
+    let text = Reflect::get(e, &"message".into())
+        .ok()
+        .and_then(|m| m.as_string())
+        .or_else(|| e.as_string())
+        .or_else(|| to_string(e).ok().map(String::from))
+        .unwrap_or_else(|| "an exception".into());
+    crate::error::printable(&text, 80)
+}
+
+/// The first place in `v` (depth ≤ 8) that cannot be read or holds a
+/// number JSON cannot carry (`JSON.stringify` writes NaN as `null`), with
+/// what is wrong there.
+fn bad_part(v: &JsValue, path: &str, depth: usize) -> Option<(String, String)> {
+    let here = || {
+        if path.is_empty() {
+            "(root)".to_string()
+        } else {
+            path.to_string()
+        }
+    };
     if let Some(n) = v.as_f64() {
-        return (!n.is_finite()).then(|| (path.to_string(), n));
+        return (!n.is_finite()).then(|| (here(), format!("{n} is not a finite number")));
     }
-    if depth == 0 {
+    if depth == 0 || !v.is_object() {
         return None;
     }
-    if Array::is_array(v) {
-        return Array::from(v)
-            .iter()
-            .enumerate()
-            .find_map(|(i, x)| non_finite(&x, &format!("{path}[{i}]"), depth - 1));
-    }
-    if v.is_object() {
-        return Object::entries(v.unchecked_ref()).iter().find_map(|entry| {
-            let pair = Array::from(&entry);
-            let key = pair.get(0).as_string().unwrap_or_default();
-            let sub = if path.is_empty() {
-                key
-            } else {
-                format!("{path}.{key}")
-            };
-            non_finite(&pair.get(1), &sub, depth - 1)
-        });
+    let unreadable = |e: JsValue| Some((here(), format!("cannot be read: {}", thrown(&e))));
+    let list = match is_array(v) {
+        Ok(list) => list,
+        Err(e) => return unreadable(e),
+    };
+    let names = match keys(v) {
+        Ok(k) => k,
+        Err(e) => return unreadable(e),
+    };
+    for key in names.iter() {
+        let name = key.as_string().unwrap_or_default();
+        let sub = match (list, path.is_empty()) {
+            (true, _) => format!("{path}[{name}]"),
+            (false, true) => name,
+            (false, false) => format!("{path}.{name}"),
+        };
+        match Reflect::get(v, &key) {
+            Ok(x) => {
+                if let Some(bad) = bad_part(&x, &sub, depth - 1) {
+                    return Some(bad);
+                }
+            }
+            Err(e) => return Some((sub, format!("cannot be read: {}", thrown(&e)))),
+        }
     }
     None
 }
 
-/// A JS value as JSON for the core's parsers. A `null` in the text may be
-/// a number JSON cannot carry: only then is the object walked, to name it.
-fn json_value(value: &JsValue, what: &str) -> Result<serde_json::Value, JsError> {
-    let text = JSON::stringify(value)
-        .ok()
-        .and_then(|t| t.as_string())
-        .ok_or_else(|| js_error(Error::field("(root)", what.to_string())))?;
+/// A JS value as JSON text for the core's parsers. A `null` in the text
+/// may be a number JSON cannot carry, and a failed `JSON.stringify` a
+/// getter or Proxy that throws: only then is the value walked, to name
+/// the part. Text past the parsers' cap is refused before it is copied.
+fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
+    json_text_within(value, what, crate::input::MAX_INPUT_BYTES)
+}
+
+/// The largest result handed back to be drawn, as JSON (bytes): a Monte
+/// Carlo's kept statistics at most, in text.
+const MAX_RESULT_BYTES: usize = 512_000_000;
+
+/// [`json_text`] with a cap of `max` bytes.
+fn json_text_within(value: &JsValue, what: &str, max: usize) -> Result<String, JsError> {
+    let walk = |fallback: Error| match bad_part(value, "", 8) {
+        Some((path, message)) => js_error(Error::field(&path, message)),
+        None => js_error(fallback),
+    };
+    let text = match stringify(value) {
+        Ok(t) => t,
+        Err(e) => {
+            return Err(walk(Error::field(
+                "(root)",
+                format!("cannot be read: {}", thrown(&e)),
+            )))
+        }
+    };
+    let Some(text) = text.dyn_ref::<js_sys::JsString>() else {
+        return Err(js_error(Error::field("(root)", what.to_string())));
+    };
+    // UTF-16 units: each is at most 3 bytes of UTF-8, at least one.
+    if text.length() as usize > max {
+        return Err(js_error(Error::field(
+            "(root)",
+            format!("the input is over {max} bytes as JSON; allowed: at most {max} bytes"),
+        )));
+    }
+    let text = String::from(text);
     if text.contains("null") {
-        if let Some((path, n)) = non_finite(value, "", 8) {
-            return Err(js_error(Error::field(
-                &path,
-                format!("{n} is not a finite number"),
-            )));
+        if let Some((path, message)) = bad_part(value, "", 8) {
+            return Err(js_error(Error::field(&path, message)));
         }
     }
-    // JSON.stringify's output is JSON: only its data can be wrong.
-    serde_json::from_str(&text).map_err(|e| js_error(Error::field("(root)", e.to_string())))
+    Ok(text)
 }
 
 fn scenario(value: &JsValue) -> Result<Scenario, JsError> {
-    let v = json_value(value, "the scenario must be a plain object of numbers")?;
-    Scenario::from_value(v).map_err(js_error)
+    let text = json_text(value, "the scenario must be a plain object of numbers")?;
+    crate::input::scenario(&text).map_err(js_error)
 }
 
 /// A scenario that may carry `ins` (as `rotmod predict` reads it).
 fn scenario_with_ins(value: &JsValue) -> Result<(Scenario, Option<Ins>), JsError> {
-    let v = json_value(value, "the scenario must be a plain object of numbers")?;
-    crate::model::ins::split(v).map_err(js_error)
+    let text = json_text(value, "the scenario must be a plain object of numbers")?;
+    crate::input::predict(&text).map_err(js_error)
 }
 
 /// A scenario that must carry `ins`: the INS charts and read-out.
@@ -118,8 +188,8 @@ fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
 /// `ins`, the INS settings (the INS model's simulation), its kept values
 /// checked at its width.
 fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Option<Ins>), JsError> {
-    let v = json_value(value, "the input must be a plain object")?;
-    let (s, sim, ins) = crate::sim::report::from_value_with_ins(v).map_err(js_error)?;
+    let text = json_text(value, "the input must be a plain object")?;
+    let (s, sim, ins) = crate::sim::report::parse_with_ins(&text).map_err(js_error)?;
     let plan = sim.plan(&s).map_err(js_error)?;
     if ins.is_some() {
         sim.check_stored(crate::model::ins::STATE as u64)
@@ -131,8 +201,8 @@ fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Opti
 /// A scenario with its `requirement`, and `ins` when it has one (the
 /// sizing then on the INS model).
 fn sizing_input(value: &JsValue) -> Result<(Scenario, Requirement, Option<Ins>), JsError> {
-    let v = json_value(value, "the input must be a plain object of numbers")?;
-    crate::sizing::from_value_with_ins(v).map_err(js_error)
+    let text = json_text(value, "the input must be a plain object of numbers")?;
+    crate::sizing::parse_with_ins(&text).map_err(js_error)
 }
 
 /// A sizing chart's input and options, read, then drawn (or written) by `f`.
@@ -148,18 +218,23 @@ fn sizing_chart<O: serde::de::DeserializeOwned, R>(
 
 /// A chart's options (or a result to draw) from JS; `what` names it in errors.
 fn from_js<T: serde::de::DeserializeOwned>(value: &JsValue, what: &str) -> Result<T, JsError> {
-    let v = json_value(value, &format!("{what} must be a plain object"))?;
-    crate::error::from_value(v, what).map_err(js_error)
+    let text = json_text(value, &format!("{what} must be a plain object"))?;
+    crate::error::parse_json_in(&text, what).map_err(js_error)
 }
 
-/// One of our own results back from JS, to draw it: read field by field
-/// (a result is large, numbers mostly, and read only for what the chart
-/// needs), not through JSON text.
+/// One of our own results back from JS, to draw it: through JSON text
+/// like every input (a caller may hand anything back), with room for the
+/// largest result a simulation makes.
 fn result_from_js<T: serde::de::DeserializeOwned>(
     value: JsValue,
     what: &str,
 ) -> Result<T, JsError> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(Error::field(what, e.to_string())))
+    let text = json_text_within(
+        &value,
+        &format!("{what} must be a plain object"),
+        MAX_RESULT_BYTES,
+    )?;
+    crate::error::parse_json_in(&text, what).map_err(js_error)
 }
 
 /// A result for JS: its JSON, parsed by the browser.
@@ -200,12 +275,34 @@ fn reporter(progress: &js_sys::Function) -> impl FnMut(f64, f64) -> Control + '_
     }
 }
 
-fn area(canvas: HtmlCanvasElement) -> Result<DrawingArea<Canvas, plotters::coord::Shift>, Error> {
+fn area(canvas: JsValue) -> Result<DrawingArea<Canvas, plotters::coord::Shift>, Error> {
     Ok(canvas_backend(canvas)?.into_drawing_area())
 }
 
-fn canvas_backend(canvas: HtmlCanvasElement) -> Result<Canvas, Error> {
+/// The caller's canvas, checked to be one (`instanceof` cannot throw
+/// through WASM: wasm-bindgen's check catches).
+fn canvas_backend(canvas: JsValue) -> Result<Canvas, Error> {
+    let canvas = canvas
+        .dyn_into::<HtmlCanvasElement>()
+        .map_err(|_| Error::field("canvas", "must be a <canvas> element".into()))?;
     Canvas::new(canvas).ok_or_else(|| Error::Draw("the canvas has no 2D context".into()))
+}
+
+/// A text argument (a sweep's axis), checked to be text.
+fn text_arg(value: &JsValue, name: &str) -> Result<String, JsError> {
+    value.as_string().ok_or_else(|| {
+        js_error(Error::field(
+            name,
+            "must be text (\"start:end:count\")".into(),
+        ))
+    })
+}
+
+/// A Float64Array argument, checked to be one.
+fn floats_arg(value: JsValue, name: &str) -> Result<Float64Array, JsError> {
+    value
+        .dyn_into::<Float64Array>()
+        .map_err(|_| js_error(Error::field(name, "must be a Float64Array".into())))
 }
 
 // --- the calculator ---------------------------------------------------------
@@ -258,9 +355,15 @@ pub fn presets() -> Result<JsValue, JsError> {
 /// `withPreset(scenario, id)`: the scenario with the preset's sensor errors
 /// and everything else as given.
 #[wasm_bindgen(js_name = withPreset)]
-pub fn with_preset(scenario_js: JsValue, id: &str) -> Result<JsValue, JsError> {
+pub fn with_preset(scenario_js: JsValue, id: JsValue) -> Result<JsValue, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    let p = crate::model::presets::find(id)
+    let id = id.as_string().ok_or_else(|| {
+        js_error(Error::field(
+            "preset",
+            "must be text (a preset's id)".into(),
+        ))
+    })?;
+    let p = crate::model::presets::find(&id)
         .ok_or_else(|| js_error(Error::field("preset", format!("{id:?} is not a preset"))))?;
     let mut out = serde_json::to_value(p.sensor_on(&s))
         .map_err(|e| JsError::new(&format!("internal: {e}")))?;
@@ -329,7 +432,7 @@ pub fn at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
 /// `{left, top, width, height, start, end}` (the window drawn, s).
 #[wasm_bindgen(js_name = drawChart)]
 pub fn draw_chart(
-    canvas: HtmlCanvasElement,
+    canvas: JsValue,
     scenario_js: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
@@ -364,7 +467,7 @@ pub fn ins_at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
 /// plot area `{left, top, width, height, start, end}` (the window drawn, s).
 #[wasm_bindgen(js_name = drawInsChart)]
 pub fn draw_ins_chart(
-    canvas: HtmlCanvasElement,
+    canvas: JsValue,
     scenario_js: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
@@ -487,10 +590,11 @@ pub fn simulate_runs(
 #[wasm_bindgen(js_name = simulationStats)]
 pub fn simulation_stats(
     input: JsValue,
-    values: Float64Array,
-    finals: Float64Array,
+    values: JsValue,
+    finals: JsValue,
 ) -> Result<JsValue, JsError> {
     let (s, sim, plan, ins) = simulation_input(&input)?;
+    let (values, finals) = (floats_arg(values, "values")?, floats_arg(finals, "finals")?);
     match ins {
         Some(i) => {
             let runs = crate::sim::inertial::runs::InsRuns::from_flat(
@@ -599,7 +703,7 @@ pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsV
 /// heading, axis: 0 north | 1 east, log, beside, scale, window}` with `ins`.
 #[wasm_bindgen(js_name = drawSimulation)]
 pub fn draw_simulation(
-    canvas: HtmlCanvasElement,
+    canvas: JsValue,
     input: JsValue,
     result: JsValue,
     options: JsValue,
@@ -649,11 +753,7 @@ pub fn simulation_svg(
 /// `drawSchemes(canvas, comparison, {labels, scale})`: the scheme
 /// comparison (`compareSchemes`' rows) as bars.
 #[wasm_bindgen(js_name = drawSchemes)]
-pub fn draw_schemes(
-    canvas: HtmlCanvasElement,
-    rows: JsValue,
-    options: JsValue,
-) -> Result<(), JsError> {
+pub fn draw_schemes(canvas: JsValue, rows: JsValue, options: JsValue) -> Result<(), JsError> {
     let rows: Vec<chart::schemes::SchemeBar> = result_from_js(rows, "comparison")?;
     let opts: chart::schemes::SchemesOptions = from_js(&options, "chart")?;
     chart::schemes::draw(&area(canvas).map_err(js_error)?, &rows, &opts).map_err(js_error)
@@ -678,8 +778,7 @@ pub fn schemes_svg(
 /// the answers of `rotmod size`.
 #[wasm_bindgen]
 pub fn size(input: JsValue) -> Result<JsValue, JsError> {
-    let v = json_value(&input, "the input must be a plain object of numbers")?;
-    let (s, req, ins) = crate::sizing::from_value_with_ins(v).map_err(js_error)?;
+    let (s, req, ins) = sizing_input(&input)?;
     match ins {
         Some(i) => to_js(&crate::sizing::inertial::size(&s, &i, &req)),
         None => to_js(&crate::sizing::size(&s, &req)),
@@ -688,13 +787,14 @@ pub fn size(input: JsValue) -> Result<JsValue, JsError> {
 
 fn sweep_of(
     scenario_js: &JsValue,
-    omega: &str,
-    duration: &str,
+    omega: &JsValue,
+    duration: &JsValue,
 ) -> Result<crate::sizing::sweep::Sweep, JsError> {
     use crate::sizing::sweep::{sweep, sweep_ins, Axis};
     let (s, ins) = scenario_with_ins(scenario_js)?;
-    let omega = Axis::omega("omega", omega).map_err(js_error)?;
-    let duration = Axis::duration("duration", duration).map_err(js_error)?;
+    let omega = Axis::omega("omega", &text_arg(omega, "omega")?).map_err(js_error)?;
+    let duration =
+        Axis::duration("duration", &text_arg(duration, "duration")?).map_err(js_error)?;
     match ins {
         Some(i) => sweep_ins(&s, &i, &omega, &duration),
         None => sweep(&s, &omega, &duration),
@@ -707,8 +807,8 @@ fn sweep_of(
 /// fixed: {velocity, position}}`, grids row-major by duration, every leaf a
 /// Float64Array.
 #[wasm_bindgen]
-pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValue, JsError> {
-    let sw = sweep_of(&scenario_js, omega, duration)?;
+pub fn sweep(scenario_js: JsValue, omega: JsValue, duration: JsValue) -> Result<JsValue, JsError> {
+    let sw = sweep_of(&scenario_js, &omega, &duration)?;
     let obj = Object::new();
     let arr = |v: &[f64]| Float64Array::from(v);
     set(&obj, "omega", &arr(&sw.omega))?;
@@ -729,9 +829,13 @@ pub fn sweep(scenario_js: JsValue, omega: &str, duration: &str) -> Result<JsValu
 /// `sweepCsv(scenario, "a:b:n", "a:b:n")`: the grid as `rotmod sweep
 /// --format csv` prints it.
 #[wasm_bindgen(js_name = sweepCsv)]
-pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<String, JsError> {
+pub fn sweep_csv(
+    scenario_js: JsValue,
+    omega: JsValue,
+    duration: JsValue,
+) -> Result<String, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    let sw = sweep_of(&scenario_js, omega, duration)?;
+    let sw = sweep_of(&scenario_js, &omega, &duration)?;
     Ok(match ins {
         Some(i) => crate::sizing::sweep::csv_ins(&sw, &s, &i),
         None => crate::sizing::sweep::csv(&sw, &s),
@@ -741,11 +845,7 @@ pub fn sweep_csv(scenario_js: JsValue, omega: &str, duration: &str) -> Result<St
 /// `drawSizingRate(canvas, {…scenario, requirement}, {marker, scale})`: the
 /// error at T against the rate, by source, with the budget and ω* (`marker`).
 #[wasm_bindgen(js_name = drawSizingRate)]
-pub fn draw_sizing_rate(
-    canvas: HtmlCanvasElement,
-    input: JsValue,
-    options: JsValue,
-) -> Result<(), JsError> {
+pub fn draw_sizing_rate(canvas: JsValue, input: JsValue, options: JsValue) -> Result<(), JsError> {
     sizing_chart(&input, &options, |s, req, opts, ins| {
         chart::sizing_rate::draw(&area(canvas)?, s, req, opts, ins)
     })
@@ -767,11 +867,7 @@ pub fn sizing_rate_svg(
 /// `drawSizingTime(canvas, {…scenario, requirement}, {marker, scale})`: the
 /// error against the mission time, with the budget and T* (`marker`).
 #[wasm_bindgen(js_name = drawSizingTime)]
-pub fn draw_sizing_time(
-    canvas: HtmlCanvasElement,
-    input: JsValue,
-    options: JsValue,
-) -> Result<(), JsError> {
+pub fn draw_sizing_time(canvas: JsValue, input: JsValue, options: JsValue) -> Result<(), JsError> {
     sizing_chart(&input, &options, |s, req, opts, ins| {
         chart::sizing_time::draw(&area(canvas)?, s, req, opts, ins)
     })
@@ -839,7 +935,7 @@ fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
     let (n, m) = (omega.len(), duration.len());
     let rows = |k: &str| -> Result<Vec<Vec<f64>>, JsError> {
         let a = array(k)?;
-        if a.len() != n * m || n == 0 {
+        if n.checked_mul(m) != Some(a.len()) || n == 0 {
             return Err(JsError::new(&format!(
                 "grid.{k}: {} values; allowed: {m} × {n}",
                 a.len()
@@ -889,7 +985,7 @@ fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
 /// here; returns its axes `{omega, duration}` as `rotmod sweep` takes them.
 #[wasm_bindgen(js_name = drawSizingHeatmap)]
 pub fn draw_sizing_heatmap(
-    canvas: HtmlCanvasElement,
+    canvas: JsValue,
     input: JsValue,
     scale: f64,
     grid: JsValue,
@@ -930,11 +1026,7 @@ pub fn sizing_heatmap_svg(input: JsValue, width: u32, height: u32) -> Result<Str
 /// `drawSensors(canvas, {…scenario, requirement}, {sensors, scale})`: the
 /// sensors (`"entered"` or preset ids) compared on the scenario's mission.
 #[wasm_bindgen(js_name = drawSensors)]
-pub fn draw_sensors(
-    canvas: HtmlCanvasElement,
-    input: JsValue,
-    options: JsValue,
-) -> Result<(), JsError> {
+pub fn draw_sensors(canvas: JsValue, input: JsValue, options: JsValue) -> Result<(), JsError> {
     sizing_chart(&input, &options, |s, req, opts, ins| {
         chart::sensors::draw(&area(canvas)?, s, req, opts, ins)
     })
