@@ -1093,3 +1093,31 @@ mod windows {
         assert!(out.contains(">\n3000\n</text>") && out.contains(">\n3060\n</text>"));
     }
 }
+
+/// The sizing panel's axes stay within the sweep's limits for every
+/// accepted mission time (a 6e7 s mission once asked for 1.2e8 s), and
+/// its time chart ends at the last time the library takes.
+#[test]
+fn sizing_axes_stay_within_the_library_limits_for_any_mission() {
+    use rotmod::chart::heatmap::{sizing_grid, SizingAxes};
+    use rotmod::chart::sizing_rate::MarkerOptions;
+    let req: rotmod::sizing::Requirement =
+        serde_json::from_value(serde_json::json!({"position": 1000})).unwrap();
+    for t in [1e-6, 1.0, 5400.0, 5e7, 6e7, 1e8] {
+        let s = rotmod::Scenario {
+            duration: t,
+            ..rotmod::Scenario::table2()
+        };
+        let axes = SizingAxes::of(&s, &req);
+        axes.sweep(&s, None)
+            .unwrap_or_else(|e| panic!("T = {t}: {e}"));
+        sizing_grid(&s, &req, None).unwrap_or_else(|e| panic!("T = {t}: {e}"));
+        let opts = MarkerOptions {
+            marker: Some(0.9 * t),
+            scale: 1.0,
+        };
+        let chart = rotmod::chart::sizing_time::spec(&s, &req, &opts, None);
+        let last = chart.lines[0].x.last().copied().unwrap();
+        assert!(last.is_finite() && last > 0.0, "T = {t}: {last}");
+    }
+}

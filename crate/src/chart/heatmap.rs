@@ -419,9 +419,11 @@ impl SizingAxes {
         let cap = req.max_rate;
         let w0 = (cap * 1e-4).max(1e-6);
         let t = s.duration;
+        // Past T, as far as the sweep goes (a 1e8 s mission ends there).
+        let end = (2.0 * t).min(crate::sizing::sweep::MAX_SWEEP_DURATION);
         SizingAxes {
             omega: format!("{w0}:{cap}:200"),
-            duration: format!("{}:{}:200", t / 10.0, 2.0 * t),
+            duration: format!("{}:{end}:200", t / 10.0),
         }
     }
 

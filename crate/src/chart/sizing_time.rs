@@ -23,7 +23,9 @@ const POINTS: usize = 600;
 
 /// What the chart draws: its lines or bars, title and axes (the tests read it).
 pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions, ins: Option<&Ins>) -> XyChart {
-    let t_end = (2.0 * s.duration).max(opts.marker.unwrap_or(0.0) * 1.2);
+    let t_end = (2.0 * s.duration)
+        .max(opts.marker.unwrap_or(0.0) * 1.2)
+        .min(crate::sizing::sweep::MAX_SWEEP_DURATION.max(s.duration));
     let (unit, name) = time_unit(t_end);
     let ts: Vec<f64> = (0..POINTS)
         .map(|i| {

@@ -59,6 +59,9 @@ pub fn small_angle_warning(name: &str, phi: f64) -> Option<String> {
     })
 }
 
+/// The smallest specific force up (m/s²) the INS model takes.
+pub const MIN_GRAVITY: f64 = 0.01;
+
 /// The `ins` object of a scenario, as it arrives.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -316,12 +319,14 @@ impl RawIns {
                 ));
             }
         }
-        if a.y <= 0.0 {
+        // Gravity sets the Schuler frequency √(g/R): a vanishing g would
+        // stretch its period past any number.
+        if a.y < MIN_GRAVITY {
             return Err(Error::field(
                 "specific_force[1]",
                 format!(
-                    "{} is out of range with `ins`; allowed: > 0 m/s² (g, up)",
-                    a.y
+                    "{} is out of range with `ins`; allowed: ≥ {MIN_GRAVITY} m/s² (g, up)",
+                    crate::error::shown(a.y)
                 ),
             ));
         }

@@ -1,0 +1,145 @@
+// The WASM facade against hostile callers (issue 14): every exported
+// function is called with values that throw when read (getters, Proxy
+// traps, revoked proxies, cycles, BigInts), with wrong types in every
+// argument and with numbers past its ranges. Each call must throw an
+// `Error` whose message is one printable line, or return; none may trap,
+// and after all of them a valid call still gives the numbers it gave
+// first. Runs on the built package (dist/pkg, `cargo xtask build`);
+// ROTMOD_FUZZ_CALLS sets the number of calls (`cargo xtask fuzz`).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+
+const pkg = new URL('../../dist/pkg/', import.meta.url);
+const rotmod = await import(new URL('rotmod.js', pkg));
+rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
+
+const CALLS = Number(process.env.ROTMOD_FUZZ_CALLS || 3000);
+
+const TABLE2 = {
+  bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0],
+};
+const SIM = {
+  ...TABLE2, duration: 60,
+  simulation: { sample_rate: 10, rotation: { kind: 'continuous', rate: 0.63 }, runs: 2, points: 8 },
+};
+const SIZE = { ...TABLE2, requirement: { position: 1000 } };
+
+// A seeded generator, so that a failure repeats.
+function generator(seed) {
+  let s = seed >>> 0;
+  return () => {
+    s = (s + 0x6d2b79f5) >>> 0;
+    let t = s;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+function throwing(what) {
+  return {
+    duration: 1,
+    get bias() { throw what; },
+  };
+}
+
+// Values that break a naive reader, built fresh for each call.
+const HOSTILE = [
+  () => throwing('boom'),
+  () => throwing(new Error('boom')),
+  () => throwing(Symbol('boom')),
+  () => throwing({ toString() { throw new Error('again'); } }),
+  () => ({ duration: 1, ins: { get latitude() { throw new RangeError('deep'); } } }),
+  () => new Proxy({}, { get() { throw new Error('trap'); } }),
+  () => new Proxy({}, { ownKeys() { throw new Error('keys'); } }),
+  () => new Proxy({}, { getPrototypeOf() { throw new Error('proto'); } }),
+  () => new Proxy([], { get() { throw new Error('array trap'); } }),
+  () => { const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy; },
+  () => { const o = { duration: 1 }; o.self = o; return o; },
+  () => ({ duration: 1n }),
+  () => ({ duration: NaN }),
+  () => ({ duration: 1, bias: [0, Infinity, 0] }),
+  () => Symbol('s'),
+  () => () => 1,
+  () => 42,
+  () => 'text',
+  () => null,
+  () => undefined,
+  () => [1, 2, 3],
+  () => ({ duration: 1, toJSON() { throw new Error('toJSON'); } }),
+  () => new Array(600000).fill(1),
+  () => 4294967295,
+  () => -1,
+  () => 1e300,
+  () => ({}),
+  () => new Float64Array(3),
+];
+
+const VALID = [() => structuredClone(TABLE2), () => structuredClone(SIM), () => structuredClone(SIZE)];
+
+// Every export that takes arguments, with how many.
+const FUNCTIONS = Object.entries(rotmod)
+  .filter(([name, f]) => typeof f === 'function' && !['default', 'initSync', 'start'].includes(name))
+  .map(([name, f]) => [name, f, Math.max(f.length, 1)]);
+
+function oneLine(message) {
+  return typeof message === 'string' && message.length > 0 && message.length < 700
+    && ![...message].some((c) => c.charCodeAt(0) < 0x20 || c.charCodeAt(0) === 0x7f);
+}
+
+test('thousands of hostile calls leave the instance working, each an Error of one line', () => {
+  const before = rotmod.predict(structuredClone(TABLE2));
+  const random = generator(14);
+  let threw = 0;
+  let returned = 0;
+  for (let n = 0; n < CALLS; n++) {
+    const [name, f, arity] = FUNCTIONS[Math.floor(random() * FUNCTIONS.length)];
+    const args = [];
+    for (let i = 0; i < arity; i++) {
+      const pool = random() < 0.6 ? HOSTILE : VALID;
+      args.push(pool[Math.floor(random() * pool.length)]());
+    }
+    let result;
+    try {
+      result = f(...args);
+      returned += 1;
+    } catch (e) {
+      threw += 1;
+      assert.ok(e instanceof Error, `${name}: threw ${typeof e} ${String(e?.toString?.() ?? '')}`);
+      assert.ok(!(e instanceof WebAssembly.RuntimeError), `${name}: trapped: ${e.message}`);
+      assert.ok(oneLine(e.message), `${name}: ${JSON.stringify(e.message)}`);
+    }
+    if (result && typeof result === 'object' && 'free' in result) result.free();
+  }
+  const after = rotmod.predict(structuredClone(TABLE2));
+  assert.deepEqual(after, before);
+  process.stderr.write(
+    `fuzz facade: ${CALLS} calls over ${FUNCTIONS.length} functions, ${threw} refused, ${returned} returned, 0 traps\n`,
+  );
+});
+
+test('a throwing getter is named by its path, not rethrown raw', () => {
+  assert.throws(() => rotmod.predict(throwing('boom')), (e) => e instanceof Error
+    && e.message === 'bias: cannot be read: boom');
+  assert.throws(() => rotmod.predict({ duration: 1, ins: { get latitude() { throw new RangeError('deep'); } } }),
+    (e) => e instanceof Error && e.message === 'ins.latitude: cannot be read: deep');
+  assert.throws(() => rotmod.predict(new Proxy({}, { ownKeys() { throw new Error('keys'); } })),
+    (e) => e instanceof Error && e.message === '(root): cannot be read: keys');
+});
+
+test('counts and axes of the wrong type or size are refused by name', () => {
+  assert.throws(() => rotmod.sweep(TABLE2, 5, '1:2:2'), /^Error: omega: must be text/);
+  assert.throws(() => rotmod.sweep(TABLE2, Symbol('x'), '1:2:2'), /^Error: omega: must be text/);
+  assert.throws(() => rotmod.sweep(TABLE2, '0.1:1:3', {}), /^Error: duration: must be text/);
+  const quiet = () => {};
+  assert.throws(() => rotmod.simulateRuns(SIM, 4294967295, 2, quiet), /^Error: runs: 4294967295\.\.4294967297 is out of range/);
+  assert.throws(() => rotmod.simulateRuns(SIM, 0, 4294967295, quiet), /^Error: runs: 0\.\.4294967295 is out of range/);
+  const big = structuredClone(SIM);
+  big.simulation.runs = 10000;
+  big.simulation.points = 71583;
+  assert.throws(() => rotmod.simulateRuns(big, 0, 1, quiet), /^Error: simulation\.points: 10000 runs × 71583 points keep/);
+  assert.throws(() => rotmod.simulationStats(SIM, [1, 2], new Float64Array(2)), /^Error: values: must be a Float64Array/);
+  assert.throws(() => rotmod.drawChart({}, TABLE2, {}), /^Error: canvas: must be a <canvas> element/);
+  assert.throws(() => rotmod.predict(new Array(600000).fill(1)), /^Error: \(root\): the input is over 1000000 bytes/);
+});
