@@ -665,6 +665,45 @@ fn bench() -> Result {
     Ok(())
 }
 
+/// The long fuzz run (issue 14): a million random inputs through the
+/// commands' parsers and computations natively (crate/tests/fuzz.rs, a
+/// quarter million a command), then 20 000 hostile calls on the built
+/// WASM package in Node (tests/web/facade.test.js); each prints its counts.
+fn fuzz() -> Result {
+    setup_wasm()?;
+    setup_node()?;
+    let mut native = cmd(
+        "cargo",
+        &[
+            "test",
+            "--package",
+            "rotmod",
+            "--release",
+            "--test",
+            "fuzz",
+            "--",
+            "--nocapture",
+            "--test-threads",
+            "4",
+        ],
+    );
+    native.env("ROTMOD_FUZZ_CASES", "250000");
+    run(native)?;
+    build()?;
+    let mut facade = cmd(
+        "node",
+        &[
+            "--experimental-detect-module",
+            "--test",
+            "tests/web/facade.test.js",
+        ],
+    );
+    facade
+        .env("NODE_NO_WARNINGS", "1")
+        .env("ROTMOD_FUZZ_CALLS", "20000");
+    run(facade)
+}
+
 fn main() -> ExitCode {
     let task = env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
@@ -676,7 +715,8 @@ fn main() -> ExitCode {
         "serve" => serve(),
         "test" => test(),
         "bench" => bench(),
-        _ => Err("usage: cargo xtask <setup|build|serve|test|bench>".to_string()),
+        "fuzz" => fuzz(),
+        _ => Err("usage: cargo xtask <setup|build|serve|test|bench|fuzz>".to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -310,6 +310,13 @@ impl Server {
     }
 }
 
+/// The headers a host of the page should send, as `cargo xtask serve`
+/// sends them (README, hosting): who may frame the page (a meta tag
+/// cannot say it), no type sniffing, no referrer to other sites.
+pub const SECURITY_HEADERS: &str = "Content-Security-Policy: frame-ancestors 'self'\r\n\
+     X-Content-Type-Options: nosniff\r\n\
+     Referrer-Policy: no-referrer\r\n";
+
 fn content_type(path: &Path) -> &'static str {
     match path.extension().and_then(|e| e.to_str()) {
         Some("html") => "text/html; charset=utf-8",
@@ -369,7 +376,7 @@ fn respond(root: &Path, mut stream: TcpStream) -> std::io::Result<()> {
         ),
     };
     let head = format!(
-        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
+        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n{SECURITY_HEADERS}Connection: close\r\n\r\n",
         body.len()
     );
     stream.write_all(head.as_bytes())?;
@@ -382,6 +389,35 @@ fn respond(root: &Path, mut stream: TcpStream) -> std::io::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_server_sends_the_types_and_the_security_headers() {
+        let dir = std::env::temp_dir().join(format!("rotmod-site-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("index.html"), "<p>hi</p>").unwrap();
+        std::fs::write(dir.join("m.wasm"), b"\0asm").unwrap();
+        let server = Server::bind(&dir, 0).unwrap();
+        let addr = server.addr();
+        std::thread::spawn(move || server.run_forever());
+        for (path, kind) in [
+            ("/", "text/html; charset=utf-8"),
+            ("/m.wasm", "application/wasm"),
+        ] {
+            let mut c = TcpStream::connect(addr).unwrap();
+            write!(c, "GET {path} HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut c, &mut text).unwrap();
+            let head = text.split("\r\n\r\n").next().unwrap();
+            assert!(
+                head.contains(&format!("Content-Type: {kind}\r\n")),
+                "{head}"
+            );
+            for line in SECURITY_HEADERS.split("\r\n").filter(|l| !l.is_empty()) {
+                assert!(head.contains(line), "{path}: {line} missing from {head}");
+            }
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     fn modules<'a>(files: &'a [(&'a str, &'a str)]) -> impl Fn(&str) -> Result<String> + 'a {
         move |id| {
