@@ -840,6 +840,11 @@ test('a long simulation shows progress and can be cancelled', async () => {
   await page.fill('#sim-rate', '1000');
   await page.fill('#sim-runs', '1000');
   await page.fill('#sim-points', '100');
+  // Over a minute of work: the first press says how long, the second starts.
+  await page.click('#sim-run');
+  assert.match(await page.textContent('#sim-status'), /^This takes about [\d.]+ (s|min) \([\d.e+]+ M steps\): press Run again to start\.$/);
+  assert.equal(await page.isDisabled('#sim-cancel'), true);
+  assert.equal(await page.isDisabled('#sim-run'), false);
   await page.click('#sim-run');
   await page.waitForFunction(() => document.getElementById('sim-progress').value > 0, null, { timeout: 60000 });
   assert.equal(await page.isDisabled('#sim-cancel'), false);

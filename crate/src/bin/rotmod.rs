@@ -157,6 +157,21 @@ impl Drop for Progress<'_> {
     }
 }
 
+/// How long `steps` integration steps take on `threads` threads, in words,
+/// at this CLI's measured speed on a slow two-core machine (README,
+/// Performance): before a run, so that a 1.5-hour job says so; the bar's
+/// own ETA takes over once it runs.
+fn estimate(steps: u64, ins: bool, threads: usize) -> String {
+    let per_thread = if ins { 5e6 } else { 1.5e7 };
+    let t = steps as f64 / (per_thread * threads.max(1) as f64);
+    match t {
+        t if t < 1.0 => "a second".to_string(),
+        t if t < 90.0 => format!("{t:.0} s"),
+        t if t < 5400.0 => format!("{:.1} min", t / 60.0),
+        t => format!("{:.1} h", t / 3600.0),
+    }
+}
+
 /// The library's error as the command's: a cancellation is Ctrl-C's.
 fn input(e: rotmod::Error) -> Failure {
     match e {
@@ -221,7 +236,20 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let text = read_input(&file)?;
             let (scenario, sim, ins) = rotmod::sim::report::parse_with_ins(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
-            let bar = Progress::new("simulate", stop);
+            let plan = sim.plan(&scenario).map_err(input)?;
+            let work = sim.work_of(&plan, ins.is_some());
+            let steps = work.run.saturating_add(if sim.compare.is_empty() {
+                0
+            } else {
+                work.compare
+            });
+            let bar = Progress::new(
+                &format!(
+                    "simulate (estimated {})",
+                    estimate(steps, ins.is_some(), threads)
+                ),
+                stop,
+            );
             let mut progress = |done, total| bar.report(done, total);
             if let Some(ins) = ins {
                 let out = rotmod::sim::inertial::report::simulate(

@@ -571,6 +571,8 @@ function showWarnings(list, warnings) {
 // own (a mid-range laptop's, from the README's benchmark); each finished
 // run replaces it with what it took here.
 const GUESSED_RATE = 2e7;
+// A job estimated longer than this (s) asks before it starts.
+const LONG_JOB_S = 60;
 
 // A duration in words: 'under a second', 'about 4 s', 'about 2.5 min'.
 const seconds = (t) => (t < 1 ? 'under a second' : t < 90 ? `about ${Math.round(t)} s` : `about ${(t / 60).toFixed(1)} min`);
@@ -786,11 +788,27 @@ export class SimulationPanel {
     $('sim-status').textContent = `Running… ${this.timing.during(f)}`;
   }
 
+  // A job estimated over a minute starts on the second press of its
+  // button with the same settings; the first says how long it would take.
+  confirmed(which, input, steps, workers) {
+    const t = this.timing.estimate(steps, workers);
+    const key = `${which} ${JSON.stringify(input)}`;
+    if (t <= LONG_JOB_S || this.asked === key) {
+      this.asked = null;
+      return true;
+    }
+    this.asked = key;
+    const button = which === 'run' ? 'Run' : 'Compare schemes';
+    $('sim-status').textContent = `This takes ${seconds(t)} (${(steps / 1e6).toPrecision(3)} M steps): press ${button} again to start.`;
+    return false;
+  }
+
   async run() {
     const input = this.inputOf();
+    const steps = this.work(input, 'run');
+    if (!this.confirmed('run', input, steps, this.workersFor(input))) return;
     this.busy(true);
     $('sim-progress').value = 0;
-    const steps = this.work(input, 'run');
     $('sim-status').textContent = steps ? `Running… ${seconds(this.timing.estimate(steps, this.workersFor(input)))}` : 'Running…';
     this.timing.start(steps);
     try {
@@ -831,10 +849,11 @@ export class SimulationPanel {
   async compare() {
     const schemes = this.schemes();
     const input = this.inputOf({ compare: schemes.map((s) => s.scheme) });
+    const steps = this.work(input, 'compare');
+    if (!this.confirmed('compare', input, steps, 1)) return;
     this.busy(true);
     const shown = !$('sim-compare-out').hidden;
     const previous = shown ? ' (the comparison below is the previous one)' : '';
-    const steps = this.work(input, 'compare');
     $('sim-status').textContent = `Comparing…${previous}`;
     const timing = new Timing();
     timing.rate = this.timing.rate;
