@@ -24,12 +24,26 @@ pub const MAX_CELLS: usize = 1_000_000;
 
 /// The largest rate (rad/s) and mission time (s) a sweep axis may reach.
 pub const MAX_SWEEP_RATE: f64 = 1e4;
+/// The smallest rate above 0 a sweep axis may hold (rad/s), the scenario's.
+pub const MIN_SWEEP_RATE: f64 = 1e-100;
 pub const MAX_SWEEP_DURATION: f64 = 1e8;
 
 impl Axis {
     /// A rotation-rate axis (log by default, up to `MAX_SWEEP_RATE`).
+    /// Its rates are 0 or at least the scenario's smallest |ω| (1e-100
+    /// rad/s), below which the closed forms' b/ω² overflow.
     pub fn omega(name: &str, text: &str) -> Result<Axis, Error> {
-        Axis::parse(name, text, true, MAX_SWEEP_RATE)
+        let axis = Axis::parse(name, text, true, MAX_SWEEP_RATE)?;
+        match axis.values.iter().find(|w| **w != 0.0 && **w < MIN_SWEEP_RATE) {
+            Some(w) => Err(Error::field(
+                name,
+                format!(
+                    "a rate of {} rad/s is out of range; allowed: 0, or {MIN_SWEEP_RATE:e} ≤ rate ≤ {MAX_SWEEP_RATE:e} rad/s",
+                    crate::error::shown(*w)
+                ),
+            )),
+            None => Ok(axis),
+        }
     }
 
     /// A mission-time axis (linear by default, up to `MAX_SWEEP_DURATION`).
@@ -39,7 +53,12 @@ impl Axis {
 
     /// Parses `a:b:n[:log|:lin]`; `name` (the flag) goes in the error.
     pub fn parse(name: &str, text: &str, default_log: bool, max: f64) -> Result<Axis, Error> {
-        let bad = |why: String| Error::field(name, format!("{text:?}: {why}"));
+        let bad = |why: String| {
+            Error::field(
+                name,
+                format!("\"{}\": {why}", crate::error::printable(text, 60)),
+            )
+        };
         let parts: Vec<&str> = text.split(':').collect();
         if !(3..=4).contains(&parts.len()) {
             return Err(bad("expected a:b:n or a:b:n:log or a:b:n:lin".into()));
@@ -74,7 +93,11 @@ impl Axis {
             let low = if log { "0 <" } else { "0 ≤" };
             return Err(Error::field(
                 name,
-                format!("{a}:{b} is out of range; allowed: {low} start < end ≤ {max:e} (or start:start:1)"),
+                format!(
+                    "{}:{} is out of range; allowed: {low} start < end ≤ {max:e} (or start:start:1)",
+                    crate::error::shown(a),
+                    crate::error::shown(b)
+                ),
             ));
         }
         if !(single || (2..=MAX_AXIS).contains(&n)) {
