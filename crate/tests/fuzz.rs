@@ -458,3 +458,82 @@ fn sweep_random_axes() {
     }
     report("sweep", &t);
 }
+
+/// A magnitude log-uniform over [lo, hi], either sign when `signed`.
+fn log_uniform(rng: &mut StdRng, lo: f64, hi: f64, signed: bool) -> f64 {
+    let v = 10f64.powf(rng.random_range(lo.log10()..=hi.log10()));
+    if signed && rng.random_bool(0.5) {
+        -v
+    } else {
+        v
+    }
+}
+
+/// Over the whole accepted range — every field at any decade its range
+/// allows, down to the smallest |ω| and T — every number `predict` and
+/// `size` promise is finite: nulls only where the README says.
+#[test]
+fn the_whole_accepted_range_gives_finite_answers() {
+    let mut rng = StdRng::seed_from_u64(5);
+    for _ in 0..cases() / 3 {
+        let r = &mut rng;
+        let mut three = |lo: f64, hi: f64| -> Vec<f64> {
+            (0..3)
+                .map(|_| {
+                    if r.random_bool(0.2) {
+                        0.0
+                    } else {
+                        log_uniform(r, lo, hi, true)
+                    }
+                })
+                .collect()
+        };
+        let (bias, scale, force) = (three(1e-12, 1e3), three(1e-12, 1.0), three(1e-6, 1e4));
+        let omega = if rng.random_bool(0.1) {
+            0.0
+        } else {
+            log_uniform(&mut rng, 1e-100, 1e4, true)
+        };
+        let duration = log_uniform(&mut rng, 1e-6, 1e8, false);
+        let m = log_uniform(&mut rng, 1e-12, 1.0, true);
+        let doc = json!({"bias": bias, "scale_factor": scale, "specific_force": force,
+            "misalignment": {"xy": m, "zx": -m, "yz": m}, "angle_error": log_uniform(&mut rng, 1e-12, 3.0, true),
+            "omega": omega, "duration": duration,
+            "model": if rng.random_bool(0.5) { "complete" } else { "paper17" }});
+        let text = doc.to_string();
+        let s = rotmod::input::scenario(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        if s.omega.abs() * s.duration > 1e6 {
+            continue;
+        }
+        let v = serde_json::to_value(rotmod::predict(&s)).unwrap();
+        let allowed: &[&str] = if s.omega == 0.0 {
+            &[
+                "period",
+                "rotating",
+                "mean_velocity",
+                "improvement",
+                "shares",
+                "dominant",
+            ]
+        } else {
+            &["improvement", "shares", "dominant"]
+        };
+        let mut bad = Vec::new();
+        nulls_outside(&v, allowed, "", &mut bad);
+        assert!(bad.is_empty(), "{text}: null at {bad:?}");
+        let mut sized = doc.clone();
+        sized["requirement"] = json!({"position": log_uniform(&mut rng, 1e-6, 1e12, false)});
+        let (s, req, _) = rotmod::input::size(&sized.to_string()).unwrap();
+        let v = serde_json::to_value(rotmod::sizing::size(&s, &req)).unwrap();
+        for side in ["fixed", "rotating"] {
+            let b = &v["bias"][side];
+            assert!(
+                b["limited_by"].is_null()
+                    || !b["magnitude"].is_null()
+                    || !b["unreachable"].is_null(),
+                "{sized}: bias.{side}: {b}"
+            );
+        }
+        assert!(!v["rate"]["floor"].is_null(), "{sized}: rate.floor is null");
+    }
+}
