@@ -385,13 +385,6 @@ pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>),
     Ok((scenario, sim, ins))
 }
 
-/// [`parse_with_ins`] of a document already read as JSON.
-pub fn from_value_with_ins(
-    value: serde_json::Value,
-) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
-    parse_with_ins(&value.to_string())
-}
-
 /// CSV of what `scn` and `sim` gave: the header block, then one run as
 /// `quantity,axis,t (s),value,unit` rows (each component has its own
 /// decimated times); Monte Carlo as one row per grid time with the mean,

@@ -124,13 +124,6 @@ pub fn parse_with_ins(
     crate::input::size(text)
 }
 
-/// [`parse_with_ins`] of a document already read as JSON.
-pub fn from_value_with_ins(
-    value: serde_json::Value,
-) -> Result<(Scenario, Requirement, Option<crate::model::ins::Ins>), Error> {
-    parse_with_ins(&value.to_string())
-}
-
 /// Parses a `size` document on the open-loop model: a scenario plus its
 /// `"requirement"`, no `ins`.
 pub fn parse(text: &str) -> Result<(Scenario, Requirement), Error> {
