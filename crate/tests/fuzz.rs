@@ -386,19 +386,19 @@ fn simulate_random_inputs() {
             },
         };
         let mut bad = Vec::new();
-        nulls_outside(
-            &v,
-            &[
-                "exact",
-                "analytic",
-                "limit",
-                "warning",
-                "warnings",
-                "closed_form",
-            ],
-            "",
-            &mut bad,
-        );
+        // Without noise a single run has no envelope and no band (README).
+        let mut allowed = vec![
+            "exact",
+            "analytic",
+            "limit",
+            "warning",
+            "warnings",
+            "closed_form",
+        ];
+        if sim.runs == 1 && !sim.noisy() {
+            allowed.extend(["band", "envelope", "envelope_t"]);
+        }
+        nulls_outside(&v, &allowed, "", &mut bad);
         assert!(bad.is_empty(), "{text}: null at {bad:?}");
         assert!(!csv.contains("NaN") && !csv.contains(",inf"), "{text}");
     }
