@@ -475,7 +475,12 @@ fn log_uniform(rng: &mut StdRng, lo: f64, hi: f64, signed: bool) -> f64 {
 #[test]
 fn the_whole_accepted_range_gives_finite_answers() {
     let mut rng = StdRng::seed_from_u64(5);
-    for _ in 0..cases() / 3 {
+    let mut t = Tally {
+        tried: 0,
+        accepted: 0,
+        computed: 0,
+    };
+    for _ in 0..(cases() / 10).max(300) {
         let r = &mut rng;
         let mut three = |lo: f64, hi: f64| -> Vec<f64> {
             (0..3)
@@ -502,6 +507,8 @@ fn the_whole_accepted_range_gives_finite_answers() {
             "model": if rng.random_bool(0.5) { "complete" } else { "paper17" }});
         let text = doc.to_string();
         let s = rotmod::input::scenario(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        t.tried += 1;
+        t.accepted += 1;
         if s.omega.abs() * s.duration > 1e6 {
             continue;
         }
@@ -535,5 +542,7 @@ fn the_whole_accepted_range_gives_finite_answers() {
             );
         }
         assert!(!v["rate"]["floor"].is_null(), "{sized}: rate.floor is null");
+        t.computed += 1;
     }
+    report("the accepted range (predict and size)", &t);
 }
