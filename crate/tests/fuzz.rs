@@ -178,6 +178,19 @@ fn nulls_outside(v: &Value, allowed: &[&str], path: &str, out: &mut Vec<String>)
     }
 }
 
+/// A prediction's JSON holds nulls only where the README says: `period`,
+/// the paper's rotating formulas and `mean_velocity` at ω = 0,
+/// `improvement` at zero, `shares` when every source is 0.
+fn assert_prediction_finite(v: &Value, omega: f64, text: &str) {
+    let mut allowed = vec!["improvement", "shares", "dominant"];
+    if omega == 0.0 {
+        allowed.extend(["period", "rotating", "mean_velocity"]);
+    }
+    let mut bad = Vec::new();
+    nulls_outside(v, &allowed, "", &mut bad);
+    assert!(bad.is_empty(), "{text}: null at {bad:?}");
+}
+
 struct Tally {
     tried: usize,
     accepted: usize,
@@ -232,21 +245,7 @@ fn predict_random_inputs() {
         t.computed += 1;
         let p = rotmod::model::predict::predict_with(&s, ins.as_ref());
         let v = serde_json::to_value(&p).unwrap();
-        let mut bad = Vec::new();
-        let allowed: &[&str] = if s.omega == 0.0 {
-            &[
-                "period",
-                "rotating",
-                "mean_velocity",
-                "improvement",
-                "shares",
-                "dominant",
-            ]
-        } else {
-            &["improvement", "shares", "dominant"]
-        };
-        nulls_outside(&v, allowed, "", &mut bad);
-        assert!(bad.is_empty(), "{text}: null at {bad:?}");
+        assert_prediction_finite(&v, s.omega, &text);
         let csv = rotmod::model::predict::csv(&p, &s, ins.as_ref());
         assert!(
             !csv.contains("NaN") && !csv.contains("inf"),
@@ -513,21 +512,7 @@ fn the_whole_accepted_range_gives_finite_answers() {
             continue;
         }
         let v = serde_json::to_value(rotmod::predict(&s)).unwrap();
-        let allowed: &[&str] = if s.omega == 0.0 {
-            &[
-                "period",
-                "rotating",
-                "mean_velocity",
-                "improvement",
-                "shares",
-                "dominant",
-            ]
-        } else {
-            &["improvement", "shares", "dominant"]
-        };
-        let mut bad = Vec::new();
-        nulls_outside(&v, allowed, "", &mut bad);
-        assert!(bad.is_empty(), "{text}: null at {bad:?}");
+        assert_prediction_finite(&v, s.omega, &text);
         let mut sized = doc.clone();
         sized["requirement"] = json!({"position": log_uniform(&mut rng, 1e-6, 1e12, false)});
         let (s, req, _) = rotmod::input::size(&sized.to_string()).unwrap();
