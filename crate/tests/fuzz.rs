@@ -191,10 +191,20 @@ fn assert_prediction_finite(v: &Value, omega: f64, text: &str) {
     assert!(bad.is_empty(), "{text}: null at {bad:?}");
 }
 
+#[derive(Default)]
 struct Tally {
     tried: usize,
     accepted: usize,
     computed: usize,
+}
+
+impl Tally {
+    /// One of `bases`, mutated: the next input tried.
+    fn next(&mut self, rng: &mut StdRng, bases: &[Value]) -> String {
+        self.tried += 1;
+        let base = &bases[rng.random_range(0..bases.len())];
+        mutate(rng, base)
+    }
 }
 
 fn report(command: &str, t: &Tally) {
@@ -224,15 +234,9 @@ fn with_ins(mut v: Value) -> Value {
 fn predict_random_inputs() {
     let mut rng = StdRng::seed_from_u64(1);
     let bases = [table2(), with_ins(table2()), json!({"duration": 60})];
-    let mut t = Tally {
-        tried: 0,
-        accepted: 0,
-        computed: 0,
-    };
+    let mut t = Tally::default();
     for _ in 0..cases() {
-        let base = &bases[rng.random_range(0..bases.len())];
-        let text = mutate(&mut rng, base);
-        t.tried += 1;
+        let text = t.next(&mut rng, &bases);
         let Ok((s, ins)) = rotmod::input::predict(&text) else {
             continue;
         };
@@ -265,15 +269,9 @@ fn size_random_inputs() {
     b["requirement"] = json!({"position": 1000});
     b["duration"] = json!(600);
     let bases = [a, b];
-    let mut t = Tally {
-        tried: 0,
-        accepted: 0,
-        computed: 0,
-    };
+    let mut t = Tally::default();
     for _ in 0..cases() {
-        let base = &bases[rng.random_range(0..bases.len())];
-        let text = mutate(&mut rng, base);
-        t.tried += 1;
+        let text = t.next(&mut rng, &bases);
         let Ok((s, req, ins)) = rotmod::input::size(&text) else {
             continue;
         };
@@ -348,15 +346,9 @@ fn simulate_random_inputs() {
             json!({"arw": [1e-6, 0, 0], "rate_random_walk": [0, 0, 1e-8]});
         bases.push(i);
     }
-    let mut t = Tally {
-        tried: 0,
-        accepted: 0,
-        computed: 0,
-    };
+    let mut t = Tally::default();
     for _ in 0..cases() {
-        let base = &bases[rng.random_range(0..bases.len())];
-        let text = mutate(&mut rng, base);
-        t.tried += 1;
+        let text = t.next(&mut rng, &bases);
         let Ok((s, sim, ins)) = rotmod::sim::report::parse_with_ins(&text) else {
             continue;
         };
@@ -407,11 +399,7 @@ fn simulate_random_inputs() {
 #[test]
 fn sweep_random_axes() {
     let mut rng = StdRng::seed_from_u64(4);
-    let mut t = Tally {
-        tried: 0,
-        accepted: 0,
-        computed: 0,
-    };
+    let mut t = Tally::default();
     let s = rotmod::Scenario::table2();
     let piece = |rng: &mut StdRng| -> String {
         match rng.random_range(0..4) {
@@ -474,11 +462,7 @@ fn log_uniform(rng: &mut StdRng, lo: f64, hi: f64, signed: bool) -> f64 {
 #[test]
 fn the_whole_accepted_range_gives_finite_answers() {
     let mut rng = StdRng::seed_from_u64(5);
-    let mut t = Tally {
-        tried: 0,
-        accepted: 0,
-        computed: 0,
-    };
+    let mut t = Tally::default();
     for _ in 0..(cases() / 10).max(300) {
         let r = &mut rng;
         let mut three = |lo: f64, hi: f64| -> Vec<f64> {
