@@ -134,12 +134,17 @@ const MAX_FINE_STEPS: usize = 4_000_000;
 /// breaks; `None` if `end` is reached. `excess(p)` is error ÷ budget − 1
 /// (> 0 breaks); `bound(p)` the same for an upper bound that varies
 /// smoothly in p. Where the bound is below the budget at both ends and the
-/// middle of a stride (0.2 % of |p|), the stride is safe; elsewhere the walk
-/// steps by `fine` (a sixteenth of the fastest ripple) and evaluates the
-/// error itself. The crossing is then bisected to rounding.
+/// middle of a stride (0.2 % of |p|), the stride is safe. Elsewhere the
+/// walk evaluates the error itself: `reach(p)`, called right after
+/// `excess(p)` at a point that meets the budget, is the farthest point
+/// toward `end` that is proven to meet it too (p when nothing is known);
+/// the walk jumps there when that is more than `fine` (a sixteenth of the
+/// fastest ripple) and steps by `fine` otherwise. The crossing is then
+/// bisected to rounding.
 pub fn first_crossing<T: Copy>(
     excess: &dyn Fn(f64) -> (f64, T),
     bound: &dyn Fn(f64) -> f64,
+    reach: &dyn Fn(f64) -> f64,
     start: f64,
     end: f64,
     fine: f64,
@@ -165,6 +170,13 @@ pub fn first_crossing<T: Copy>(
             }
         }
         let here_v = here.unwrap_or_else(|| excess(p).0);
+        let far = clamp(reach(p));
+        if (far - p) * dir > fine {
+            p = far;
+            here = None;
+            behind = None;
+            continue;
+        }
         let step = if fine_steps < MAX_FINE_STEPS {
             fine
         } else {

@@ -241,11 +241,6 @@ fn predict_random_inputs() {
             continue;
         };
         t.accepted += 1;
-        // The peak search grows with the turns: the large ones are the
-        // slow path the benchmarks time, not the fuzz.
-        if s.omega.abs() * s.duration > 1e6 || (ins.is_some() && s.duration > 1e6) {
-            continue;
-        }
         t.computed += 1;
         let p = rotmod::model::predict::predict_with(&s, ins.as_ref());
         let v = serde_json::to_value(&p).unwrap();
@@ -492,9 +487,6 @@ fn the_whole_accepted_range_gives_finite_answers() {
         let s = rotmod::input::scenario(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
         t.tried += 1;
         t.accepted += 1;
-        if s.omega.abs() * s.duration > 1e6 {
-            continue;
-        }
         let v = serde_json::to_value(rotmod::predict(&s)).unwrap();
         assert_prediction_finite(&v, s.omega, &text);
         let mut sized = doc.clone();

@@ -467,3 +467,57 @@ fn bad_requirements_and_axes_name_the_field() {
         assert!(err.starts_with(want), "{text}: {err}");
     }
 }
+
+/// The rate search strides on V(t; ω) = V(ωt; 1)/ω and S(t; ω) = S(ωt; 1)/ω²
+/// (the errors depend on the turned angle only): the closed forms at two
+/// rates, same angle, differ by exactly those factors, for both models.
+#[test]
+fn errors_at_one_rate_are_the_errors_at_another_rescaled() {
+    let mut rng = common::rng(23);
+    for _ in 0..200 {
+        let s = common::random_scenario(&mut rng);
+        let sense = s.omega.signum();
+        let w = s.omega.abs();
+        for frac in [0.013, 0.31, 0.77, 1.0] {
+            let t = frac * s.duration;
+            let at = by_source_with(&s, s.omega, t).total();
+            let one = by_source_with(&s, sense, w * t).total();
+            let scale = [
+                (at.velocity, one.velocity / w),
+                (at.position, one.position / (w * w)),
+            ];
+            for (got, want) in scale {
+                let tol = 1e-9 * want.norm().max(got.norm()) + 1e-300;
+                assert!(
+                    (got - want).norm() <= tol,
+                    "{:?}: {got} vs {want} at ω {w}, t {t}",
+                    s.model
+                );
+            }
+        }
+    }
+}
+
+/// Found by fuzzing: T = 10⁷ s, where the ripple bound stays above the
+/// budget from ω ≈ 0.0115 down to the answer (its residual and drift
+/// partly cancel) — fine steps alone took 40 s there. The answer is still
+/// the boundary: the budget holds at ω* and breaks just below it, and the
+/// library's mission peaks (checked against a brute-force scan above)
+/// meet it at 300 rates from ω* to the cap.
+#[test]
+fn a_rate_far_below_where_the_ripple_bound_gives_out_is_still_tight() {
+    let text = r#"{"angle_error":0.043612587693436296,"bias":[-1.236228537047456e-11,102.08361577889686,1.394853547590823e-12],"duration":10004588.724920163,"misalignment":{"xy":0.024150781466264152,"yz":0.024150781466264152,"zx":-0.024150781466264152},"model":"paper17","omega":-1.378034563040193e-16,"requirement":{"position":2648361075.6902933},"scale_factor":[-1.7827801487045254e-8,3.032708130434223e-8,-1.2547105135779079e-6],"specific_force":[0.0,85.58593358631748,-0.0014372391595705012]}"#;
+    let (s, req, _) = rotmod::input::size(text).unwrap();
+    let w = size::size(&s, &req).rate.omega.expect("reachable");
+    assert!(w < 0.0 && w.abs() < 0.0115, "ω* = {w}");
+    let t = s.duration;
+    assert!((ratio(&s, &req, w, t) - 1.0).abs() < 1e-6, "at ω* = {w}");
+    assert!(ratio(&s, &req, w * (1.0 - 1e-6), t) > 1.0, "just below ω*");
+    let budget = req.position.unwrap();
+    let (lo, hi) = (w.abs(), req.max_rate);
+    for i in 1..=300 {
+        let x = lo * (hi / lo).powf(i as f64 / 300.0);
+        let p = size::answers::mission_peaks(&s, -x, t).position;
+        assert!(p <= budget * (1.0 + 1e-9), "ω = −{x}: {p} > {budget}");
+    }
+}

@@ -269,14 +269,49 @@ impl RippleBound {
         }
     }
 
-    /// Upper bounds of ‖V_h‖, ‖S_h‖ at rate w > 0 over the whole of [0, t].
+    /// Upper bounds of ‖V_h‖, ‖S_h‖ at rate w > 0 over the whole of [0, t]:
+    /// the smooth part of S, a·τ² + b·τ with a = r/2 and b = d/w, at its
+    /// largest norm over τ ∈ [0, t] (where d/dτ of τ²·‖aτ + b‖² =
+    /// 2τ(2Aτ² + 3Bτ + C) vanishes, A = a·a, B = a·b, C = b·b, or at t), plus
+    /// the ripple's bound.
     fn mission_bound(&self, w: f64, t: f64) -> Nav {
         let v = self.r * t + self.mv / w;
-        let s = 0.5 * self.r * t * t + horizontal(&self.dd) * t / w + self.ms / (w * w);
+        let (a, b) = (self.r_vec * 0.5, self.dd / w);
+        let dot = |x: &Vector3<f64>, y: &Vector3<f64>| x.x * y.x + x.z * y.z;
+        let (aa, ab, bb) = (dot(&a, &a), dot(&a, &b), dot(&b, &b));
+        let smooth = |tau: f64| horizontal(&(a * (tau * tau) + b * tau));
+        let mut top = smooth(t);
+        let disc = 9.0 * ab * ab - 8.0 * aa * bb;
+        if aa > 0.0 && disc >= 0.0 {
+            for sign in [-1.0, 1.0] {
+                let tau = (-3.0 * ab + sign * disc.sqrt()) / (4.0 * aa);
+                if tau > 0.0 && tau < t {
+                    top = top.max(smooth(tau));
+                }
+            }
+        }
+        let s = top + self.ms / (w * w);
         Nav {
             velocity: Vector3::new(v, 0.0, 0.0),
             position: Vector3::new(s, 0.0, 0.0),
         }
+    }
+
+    /// How long errors `at` a time that meets the budget are sure to keep
+    /// meeting it (s). The ripple of V at w = 1 is a trigonometric
+    /// polynomial of degree 2 bounded by mv, so by Bernstein's inequality
+    /// its slope is at most 2·mv, and at any rate ‖δA_h‖ ≤ L = r + 2·mv:
+    /// ‖V_h‖ grows by at most L·Δ in Δ, and ‖S_h‖ by at most
+    /// Δ·(‖V_h‖ + L·Δ).
+    fn time_to_budget(&self, req: &Requirement, at: &Nav) -> f64 {
+        let l = self.r + 2.0 * self.mv;
+        let v = horizontal(&at.velocity);
+        let by_v = req.velocity.map_or(f64::INFINITY, |b| (b - v) / l);
+        let by_s = req.position.map_or(f64::INFINITY, |b| {
+            let gap = b - horizontal(&at.position);
+            2.0 * gap / (v + (v * v + 4.0 * l * gap).sqrt())
+        });
+        by_v.min(by_s).max(0.0)
     }
 
     /// Upper bounds of ‖V_h‖, ‖S_h‖ at rate w > 0 and time t.
@@ -294,7 +329,16 @@ fn rate_answer(s: &Scenario, req: &Requirement) -> RateAnswer {
     let t = s.duration;
     let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
     let wanted = (req.velocity.is_some(), req.position.is_some());
-    let peaks = |w: f64| peaks_for(s, sense * w, t, wanted);
+    // The last rate's peaks: `reach` asks for the point `excess` just took.
+    let last = std::cell::Cell::new(None::<(f64, Horizontal)>);
+    let peaks = |w: f64| match last.get() {
+        Some((at, h)) if at == w => h,
+        _ => {
+            let h = peaks_for(s, sense * w, t, wanted);
+            last.set(Some((w, h)));
+            h
+        }
+    };
     let excess = |w: f64| {
         let (r, q) = req.ratio_of(&peaks(w));
         (r - 1.0, q)
@@ -328,9 +372,20 @@ fn rate_answer(s: &Scenario, req: &Requirement) -> RateAnswer {
             f64::INFINITY
         }
     };
+    // Slower than a rate w that meets the budget: the errors depend on the
+    // angle turned only, V(t; w) = V(wt; 1)/w and S(t; w) = S(wt; 1)/w²,
+    // so a peak over [0, T] at w' < w is a peak over a shorter stretch of
+    // the same curves, scaled: peak_V(w') ≤ peak_V(w)·w/w' and
+    // peak_S(w') ≤ peak_S(w)·(w/w')². Every w' ≥ w·max(ρ_V, √ρ_S) meets
+    // it too (ρ: peak ÷ budget at w).
+    let reach = |w: f64| {
+        let h = peaks(w);
+        let rho = |e: f64, b: Option<f64>| b.map_or(0.0, |b| e / b);
+        w * rho(h.velocity, req.velocity).max(rho(h.position, req.position).sqrt())
+    };
     // The fastest ripple in ω is the 2ω terms' cos 2ωT: period π/T.
     let fine = std::f64::consts::PI / (16.0 * t);
-    match first_crossing(&excess, &bound, cap, 0.0, fine) {
+    match first_crossing(&excess, &bound, &reach, cap, 0.0, fine) {
         Some((w, q)) => {
             answer.omega = Some(sense * w);
             answer.limited_by = Some(q);
@@ -367,9 +422,12 @@ fn time_answer(s: &Scenario, req: &Requirement, omega: f64) -> TimeAnswer {
         let w = omega.abs();
         let shape = RippleBound::of(s, omega.signum());
         let bound = |t: f64| req.ratio(&shape.bound(w, t)).0 - 1.0;
+        let reach = |t: f64| {
+            t + shape.time_to_budget(req, &closed_form::by_source_with(s, omega, t).total())
+        };
         // A sixteenth of a turn resolves the ω and 2ω ripples.
         let fine = std::f64::consts::PI / (8.0 * w);
-        first_crossing(&excess, &bound, 0.0, req.max_duration, fine)
+        first_crossing(&excess, &bound, &reach, 0.0, req.max_duration, fine)
     };
     TimeAnswer {
         duration: found.map(|f| f.0),

@@ -27,9 +27,11 @@
 //!   budget (the first crossing), fixed and rotating.
 //!
 //! Every boundary is found by a walk that strides where a smooth upper
-//! bound of the error is under the budget and steps by a sixteenth of the
-//! fastest ripple elsewhere (see `RippleBound`), then bisects to the crossing:
-//! the answers are on the boundary, not safe over-estimates.
+//! bound of the error is under the budget (see `RippleBound`), elsewhere
+//! jumps as far as the error's scaling in ω (the rate) or its slope (the
+//! time) proves safe, steps by a sixteenth of the fastest ripple only where
+//! neither reaches that far, then bisects to the crossing: the answers are
+//! on the boundary, not safe over-estimates (docs/open-loop.md §10).
 //!
 //! [`answers`] gives them; [`sweep`] the errors over grids of rates and
 //! times that the charts draw. This module holds the requirement.
