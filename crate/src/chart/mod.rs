@@ -11,7 +11,8 @@
 //! (the (ω, T) map with the budget contour), [`sensors`] (sensors compared),
 //! [`ins`] (the INS model's position, velocity or heading over time).
 //! Their building blocks: [`frame`] and its [`window`] in time, [`lines`],
-//! [`bars`], [`xy`], [`legend`]; [`svg`] the backend of every export.
+//! [`bars`], [`xy`], [`legend`]; [`measured`] the backends that size
+//! their own text.
 //! Values arrive in SI.
 
 pub mod axes;
@@ -23,13 +24,13 @@ pub mod ins;
 pub mod ins_simulation;
 pub mod legend;
 pub mod lines;
+pub mod measured;
 pub mod palette;
 pub mod schemes;
 pub mod sensors;
 pub mod simulation;
 pub mod sizing_rate;
 pub mod sizing_time;
-pub mod svg;
 pub mod window;
 pub mod xy;
 
@@ -65,7 +66,7 @@ pub(crate) fn check_scale(scale: f64) -> Result<(), Error> {
 pub fn to_svg(
     width: u32,
     height: u32,
-    paint: impl FnOnce(&DrawingArea<svg::Svg, Shift>) -> Result<(), Error>,
+    paint: impl FnOnce(&DrawingArea<measured::Svg, Shift>) -> Result<(), Error>,
 ) -> Result<String, Error> {
     if !(100..=8000).contains(&width) || !(100..=8000).contains(&height) {
         return Err(Error::field(
@@ -75,7 +76,7 @@ pub fn to_svg(
     }
     let mut out = String::new();
     {
-        let root = svg::Svg::with_string(&mut out, (width, height)).into_drawing_area();
+        let root = measured::Svg::with_string(&mut out, (width, height)).into_drawing_area();
         paint(&root)?;
     }
     Ok(true_font_sizes(&out))
