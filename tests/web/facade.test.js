@@ -80,7 +80,8 @@ const VALID = [() => structuredClone(TABLE2), () => structuredClone(SIM), () => 
 
 // Every export that takes arguments, with how many.
 const FUNCTIONS = Object.entries(rotmod)
-  .filter(([name, f]) => typeof f === 'function' && !['default', 'initSync', 'start'].includes(name))
+  // warmUp takes nothing to be hostile with (its own test is below).
+  .filter(([name, f]) => typeof f === 'function' && !['default', 'initSync', 'start', 'warmUp'].includes(name))
   .map(([name, f]) => [name, f, Math.max(f.length, 1)]);
 
 function oneLine(message) {
@@ -142,4 +143,16 @@ test('counts and axes of the wrong type or size are refused by name', () => {
   assert.throws(() => rotmod.simulationStats(SIM, [1, 2], new Float64Array(2)), /^Error: values: must be a Float64Array/);
   assert.throws(() => rotmod.drawChart({}, TABLE2, {}), /^Error: canvas: must be a <canvas> element/);
   assert.throws(() => rotmod.predict(new Array(600000).fill(1)), /^Error: \(root\): the input is over 1000000 bytes/);
+});
+
+test('warmUp runs and changes no later result', () => {
+  const runs = (input) => rotmod.simulateRuns(structuredClone(input), 0, 2, () => {});
+  const before = runs(SIM);
+  const t0 = performance.now();
+  assert.equal(rotmod.warmUp(), undefined);
+  const ms = performance.now() - t0;
+  assert.ok(ms < 10000, `warmUp took ${ms} ms`);
+  const after = runs(SIM);
+  assert.deepEqual([...after.values], [...before.values]);
+  assert.deepEqual([...after.finals], [...before.finals]);
 });

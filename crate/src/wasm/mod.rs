@@ -522,6 +522,52 @@ pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValu
     }
 }
 
+/// A short Monte Carlo on each navigation model, for a worker to run once
+/// after it starts. V8 runs WebAssembly first as baseline code and swaps in
+/// its optimised code only at a function's next call, and a job is one
+/// call: a worker's first `simulateRuns` ran whole in baseline code (1000
+/// INS runs of the README's benchmark in the page: 52 s, against 35 s once
+/// warmed). These calls take the hot paths through the swap beforehand.
+const WARM_UP: [&str; 2] = [
+    r#"{"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 30, "specific_force": [0, 9.80665, 0],
+        "simulation": {"sample_rate": 100, "rotation": {"kind": "continuous", "rate": 0.63},
+          "runs": 8, "points": 10, "seed": 1,
+          "noise": {"vrw": [1e-3, 1e-3, 1e-3], "bias_instability": [1e-4, 1e-4, 1e-4],
+                    "correlation_time": [50, 50, 50]}}}"#,
+    r#"{"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 30, "specific_force": [0, 9.80665, 0], "ins": {"latitude": 0.87},
+        "simulation": {"sample_rate": 100, "rotation": {"kind": "continuous", "rate": 0.63},
+          "runs": 8, "points": 10, "seed": 1,
+          "noise": {"vrw": [1e-3, 1e-3, 1e-3], "bias_instability": [1e-4, 1e-4, 1e-4],
+                    "correlation_time": [50, 50, 50],
+                    "gyro": {"arw": [1e-5, 1e-5, 1e-5], "bias_instability": [1e-6, 1e-6, 1e-6],
+                             "correlation_time": [50, 50, 50]}}}}"#,
+];
+
+/// `warmUp()`: runs the `WARM_UP` Monte Carlos three times each (about
+/// 40 ms in Node), so that a worker's first job runs optimised code.
+#[wasm_bindgen(js_name = warmUp)]
+pub fn warm_up() -> Result<(), JsError> {
+    let mut quiet = |_: f64, _: f64| crate::sim::Control::Continue;
+    for _ in 0..3 {
+        for text in WARM_UP {
+            let (s, sim, ins) = crate::input::simulate(text).map_err(js_error)?;
+            let plan = sim.plan(&s).map_err(js_error)?;
+            match ins {
+                Some(i) => {
+                    let setup = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
+                    crate::sim::inertial::runs::runs(&setup, 0, sim.runs, &mut quiet)
+                        .map_err(js_error)?;
+                }
+                None => {
+                    crate::sim::montecarlo::runs(&s, &sim, &plan, 0, sim.runs, &mut quiet)
+                        .map_err(js_error)?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// `insSchemeExact(input)`: with `ins`, the scheme's errors at T without
 /// noise, exact (`{attitude, velocity, position}`), or null when it ramps.
 #[wasm_bindgen(js_name = insSchemeExact)]
