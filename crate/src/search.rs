@@ -170,7 +170,11 @@ pub fn first_crossing<T: Copy>(
             }
         }
         let here_v = here.unwrap_or_else(|| excess(p).0);
-        let far = clamp(reach(p));
+        // A NaN proves nothing (an infinite reach is a budget nothing moves).
+        let far = match reach(p) {
+            x if x.is_nan() => p,
+            x => clamp(x),
+        };
         if (far - p) * dir > fine {
             p = far;
             here = None;
