@@ -13,6 +13,16 @@ const PROGRESS_MS = 100;
 // The library's calls on one scenario a worker makes for the calculator.
 const CALLS = ['predict', 'predictionCsv', 'curvesCsv'];
 
+// The simulation's jobs, which a worker runs warmed up: V8 swaps in a
+// function's optimised WebAssembly only at its next call, and a job is one
+// call, so a worker's first Monte Carlo ran whole in baseline code (1000
+// INS runs in the page: 71 s, 36 s warmed). The library's `warmUp` (a few
+// tens of ms) goes through the hot paths first, before the first of these
+// only: sizing and the calculator's calls, short and right after the page
+// loads, do without it and leave the page's main thread its cores.
+const SIMULATIONS = ['one', 'runs', 'compare'];
+let warmed = false;
+
 export function handle(rotmod, data, post) {
   const { id, kind, input } = data;
   // The library reports every 65 536 samples, a few hundred times a
@@ -27,6 +37,14 @@ export function handle(rotmod, data, post) {
     post({ id, type: 'progress', done, total });
   };
   try {
+    if (!warmed && SIMULATIONS.includes(kind)) {
+      warmed = true;
+      try {
+        rotmod.warmUp();
+      } catch {
+        // Only speed depends on it; the job itself says what is wrong.
+      }
+    }
     if (kind === 'one') {
       post({ id, type: 'done', out: rotmod.simulateOne(input, progress) });
     } else if (kind === 'runs') {

@@ -59,14 +59,11 @@ export function newWorker() {
 ";
 
 /// The single file's worker, after the wasm-bindgen glue and jobs.js: the
-/// first message brings the compiled WASM (then the library's `warmUp`, as
-/// web/js/sim-worker.js), every later one is a job.
+/// first message brings the compiled WASM, every later one is a job.
 const STANDALONE_WORKER: &str = "let ready = null;
 self.onmessage = async (event) => {
   if (event.data && event.data.wasm) {
-    ready = wasm_bindgen({ module_or_path: event.data.wasm }).then(() => {
-      try { wasm_bindgen.warmUp(); } catch { /* only speed depends on it */ }
-    });
+    ready = wasm_bindgen({ module_or_path: event.data.wasm });
     return;
   }
   await ready;
