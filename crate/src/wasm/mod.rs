@@ -522,6 +522,32 @@ pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValu
     }
 }
 
+/// Runs `first..first + count` on the scenario's navigation model, as
+/// flat values and finals (what `simulateRuns` hands the page).
+fn runs_flat(
+    s: &Scenario,
+    sim: &Simulation,
+    plan: &Plan,
+    ins: Option<&Ins>,
+    first: usize,
+    count: usize,
+    progress: crate::sim::OnProgress,
+) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    Ok(match ins {
+        Some(i) => {
+            let setup = crate::sim::inertial::Setup::new(s, i, sim, plan);
+            let runs = crate::sim::inertial::runs::runs(&setup, first, count, progress)?;
+            let finals = runs.flat_finals();
+            (runs.values, finals)
+        }
+        None => {
+            let runs = crate::sim::montecarlo::runs(s, sim, plan, first, count, progress)?;
+            let finals = runs.flat_finals();
+            (runs.values, finals)
+        }
+    })
+}
+
 /// A short Monte Carlo on each navigation model, for a worker to run once
 /// after it starts. V8 runs WebAssembly first as baseline code and swaps in
 /// its optimised code only at a function's next call, and a job is one
@@ -552,17 +578,7 @@ pub fn warm_up() -> Result<(), JsError> {
         for text in WARM_UP {
             let (s, sim, ins) = crate::input::simulate(text).map_err(js_error)?;
             let plan = sim.plan(&s).map_err(js_error)?;
-            match ins {
-                Some(i) => {
-                    let setup = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
-                    crate::sim::inertial::runs::runs(&setup, 0, sim.runs, &mut quiet)
-                        .map_err(js_error)?;
-                }
-                None => {
-                    crate::sim::montecarlo::runs(&s, &sim, &plan, 0, sim.runs, &mut quiet)
-                        .map_err(js_error)?;
-                }
-            }
+            runs_flat(&s, &sim, &plan, ins.as_ref(), 0, sim.runs, &mut quiet).map_err(js_error)?;
         }
     }
     Ok(())
@@ -609,21 +625,8 @@ pub fn simulate_runs(
     sim.check_share(first, count).map_err(js_error)?;
     let (first, count) = (first as usize, count as usize);
     let mut report = reporter(&progress);
-    let (values, finals) = match ins {
-        Some(i) => {
-            let setup = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
-            let runs = crate::sim::inertial::runs::runs(&setup, first, count, &mut report)
-                .map_err(js_error)?;
-            let finals = runs.flat_finals();
-            (runs.values, finals)
-        }
-        None => {
-            let runs = crate::sim::montecarlo::runs(&s, &sim, &plan, first, count, &mut report)
-                .map_err(js_error)?;
-            let finals = runs.flat_finals();
-            (runs.values, finals)
-        }
-    };
+    let (values, finals) =
+        runs_flat(&s, &sim, &plan, ins.as_ref(), first, count, &mut report).map_err(js_error)?;
     let obj = Object::new();
     set(&obj, "values", &Float64Array::from(values.as_slice()))?;
     set(&obj, "finals", &Float64Array::from(finals.as_slice()))?;
