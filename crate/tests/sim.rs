@@ -540,6 +540,59 @@ fn same_seed_same_numbers_other_seed_other_numbers() {
     assert_ne!(a, c);
 }
 
+/// Monte Carlo runs advanced in lockstep give each run the numbers a lone
+/// noise-only run of its seed gives, to the bit: on an upright single-axis
+/// scheme and on the dual-axis eight-position sequence (a gimbal frame),
+/// with every noise term and with the white noise alone.
+#[test]
+fn lockstep_runs_are_the_lone_runs() {
+    use rotmod::sim::lanes::noise_lanes;
+    use rotmod::sim::sinks::Grid;
+    let all = Noise {
+        vrw: [1e-3, 2e-3, 5e-4],
+        bias_instability: [2e-4, 3e-4, 1e-4],
+        correlation_time: [100.0, 30.0, 300.0],
+        bias_random_walk: [1e-6; 3],
+        ..Default::default()
+    };
+    let white = Noise {
+        vrw: [1e-3, 0.0, 2e-3],
+        ..Default::default()
+    };
+    let eight = sim::scheme::presets(0.63)
+        .into_iter()
+        .find(|p| p.id == "eight")
+        .unwrap()
+        .scheme;
+    let reversing = Scheme::Reversing {
+        rate: 0.63,
+        turns: 1.5,
+        acceleration: Some(2.0),
+    };
+    for (scheme, noise) in [(reversing.clone(), all), (eight, all), (reversing, white)] {
+        let (s, mut sim) = noisy(scheme, noise);
+        sim.points = 17;
+        sim.tilt = [1e-4, -2e-4];
+        let s = Scenario {
+            duration: 60.0,
+            ..s
+        };
+        let plan = sim.plan(&s).unwrap();
+        let quiet = s.noise_only();
+        let seeds = [3u64, 99, 7, 12345];
+        let mut grids = std::array::from_fn(|_| Grid::new(plan.steps, sim.points));
+        let together =
+            noise_lanes::<4>(&quiet, &sim, &plan, seeds, &mut grids, &mut |_| false).unwrap();
+        for (l, seed) in seeds.into_iter().enumerate() {
+            let mut alone = Grid::new(plan.steps, sim.points);
+            let end = sim::run(&quiet, &sim, &plan, seed, &mut alone, &mut |_| false).unwrap();
+            assert_eq!(end, together[l], "run {l} at T");
+            assert_eq!(alone.values, grids[l].values, "run {l} on the grid");
+            assert!(end.position.amax() > 0.0);
+        }
+    }
+}
+
 #[test]
 fn bad_settings_are_refused_before_any_work() {
     let s = Scenario::table2();

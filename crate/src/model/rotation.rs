@@ -202,6 +202,34 @@ impl Integrand {
         }
     }
 
+    /// `to_instrument` of L vectors laid out component-major, lanes
+    /// innermost (`v[i][l]`: component i of lane l), each lane's numbers
+    /// those of `to_instrument` to the bit; the upright frame's in loops
+    /// over the lanes that the compiler can pair.
+    #[inline(always)]
+    pub fn to_instrument_lanes<const L: usize>(
+        &self,
+        rot: (f64, f64),
+        v: &[[f64; L]; 3],
+    ) -> [[f64; L]; 3] {
+        let (c, s) = rot;
+        if self.gimbal.is_none() {
+            return [
+                std::array::from_fn(|l| c * v[0][l] - s * v[2][l]),
+                v[1],
+                std::array::from_fn(|l| s * v[0][l] + c * v[2][l]),
+            ];
+        }
+        let mut out = [[0.0; L]; 3];
+        for l in 0..L {
+            let x = self.to_instrument(rot, Vector3::new(v[0][l], v[1][l], v[2][l]));
+            for i in 0..3 {
+                out[i][l] = x[i];
+            }
+        }
+        out
+    }
+
     /// `to_instrument` at `rot` as a matrix: Ĉᵀ, platform → instrument.
     pub fn turn_matrix(&self, rot: (f64, f64)) -> Matrix3<f64> {
         Matrix3::from_columns(&[

@@ -6,6 +6,7 @@
 //! - [`angles`]: the platform angle at the samples (a complex recurrence);
 //! - [`noise`]: seeded noise processes per platform axis;
 //! - [`integrator`]: one run, trapezoidal twice, into a [`sinks::Sink`];
+//!   [`lanes`]: a Monte Carlo's noise runs, several in lockstep;
 //! - [`sinks`]: min/max decimation, grid values;
 //! - [`envelope`]: the noise's 1σ by covariance propagation;
 //! - [`montecarlo`]: runs and their statistics; [`parallel`]: runs or
@@ -19,6 +20,7 @@ pub mod angles;
 pub mod envelope;
 pub mod inertial;
 pub mod integrator;
+pub mod lanes;
 pub mod montecarlo;
 pub mod noise;
 pub mod parallel;

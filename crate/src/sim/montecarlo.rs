@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::envelope::envelope;
 use super::integrator::run;
+use super::lanes::{noise_lanes, LANES};
 use super::sinks::{Both, Curve, Decimated, Decimator, Grid};
 use super::{parallel, run_seed, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
@@ -134,7 +135,7 @@ pub fn all_runs(
     threads: usize,
     progress: OnProgress,
 ) -> Result<Runs, Error> {
-    let parts = parallel::split(sim.runs, threads, 1, progress, |first, count, p| {
+    let parts = parallel::split(sim.runs, threads, LANES, progress, |first, count, p| {
         runs(scn, sim, plan, first, count, p)
     })?;
     Ok(Runs::concat(parts))
@@ -168,26 +169,40 @@ pub fn runs(
     let noise_scn = scn.noise_only();
     let mut values = Vec::with_capacity(count * sim.points * 6);
     let mut finals = Vec::with_capacity(count);
-    for r in 0..count {
-        let mut g = Grid::new(plan.steps, sim.points);
-        let done = (r + 1) as f64 * steps;
-        let end = run(
-            &noise_scn,
-            sim,
-            plan,
-            run_seed(sim.seed, first + r),
-            &mut g,
-            &mut |k| progress(done + k as f64, total) == Control::Cancel,
-        )
-        .ok_or(Error::Cancelled)?;
-        for (noise, base) in g.values.iter().zip(&det.values) {
-            values.extend(noise.iter().zip(base).map(|(n, b)| n + b));
+    let mut keep = |grids: &[Grid], ends: &[Nav]| {
+        for (g, end) in grids.iter().zip(ends) {
+            for (noise, base) in g.values.iter().zip(&det.values) {
+                values.extend(noise.iter().zip(base).map(|(n, b)| n + b));
+            }
+            finals.push(Nav {
+                velocity: end.velocity + det_end.velocity,
+                position: end.position + det_end.position,
+            });
         }
-        finals.push(Nav {
-            velocity: end.velocity + det_end.velocity,
-            position: end.position + det_end.position,
-        });
-        if progress(done + steps, total) == Control::Cancel {
+    };
+    // LANES runs a loop while that many are left, then one by one: a run's
+    // numbers are the same either way (`lanes`).
+    let mut r = 0;
+    while r < count {
+        let done = (r + 1) as f64 * steps;
+        let n = if count - r >= LANES { LANES } else { 1 };
+        // k samples of n lanes: n·k run-samples done.
+        let mut cancel = |k: u64| progress(done + (n as u64 * k) as f64, total) == Control::Cancel;
+        let seed = |l: usize| run_seed(sim.seed, first + r + l);
+        if n == LANES {
+            let mut grids = std::array::from_fn(|_| Grid::new(plan.steps, sim.points));
+            let seeds = std::array::from_fn(seed);
+            let ends = noise_lanes::<LANES>(&noise_scn, sim, plan, seeds, &mut grids, &mut cancel)
+                .ok_or(Error::Cancelled)?;
+            keep(&grids, &ends);
+        } else {
+            let mut grids = [Grid::new(plan.steps, sim.points)];
+            let ends = noise_lanes::<1>(&noise_scn, sim, plan, [seed(0)], &mut grids, &mut cancel)
+                .ok_or(Error::Cancelled)?;
+            keep(&grids, &ends);
+        }
+        r += n;
+        if progress(r as f64 * steps + steps, total) == Control::Cancel {
             return Err(Error::Cancelled);
         }
     }
