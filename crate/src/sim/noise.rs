@@ -459,26 +459,98 @@ impl Normals {
 /// 4m + 2l + 1 from stream l's m-th draw (low half, then high half).
 fn draw(lanes: &mut [Rng; LANES], out: &mut [f64]) {
     let t = tables();
-    let one = |bits: u32, rng: &mut Rng| match from_bits(t, bits, rng) {
-        Some(x) => x,
-        None => normal_from(t, rng),
-    };
+    // The streams by value: a call that borrowed them, however rare, would
+    // keep their state in memory through the loop, and each draw's chain
+    // through a store and a load; the redraws take a stream and give it back.
+    let mut rngs = lanes.clone();
     let mut chunks = out.chunks_exact_mut(2 * LANES);
     for chunk in &mut chunks {
-        let bits: [u64; LANES] = std::array::from_fn(|l| lanes[l].next_u64());
+        let bits: [u64; LANES] = std::array::from_fn(|l| rngs[l].next_u64());
         for l in 0..LANES {
-            chunk[2 * l] = one(bits[l] as u32, &mut lanes[l]);
-            chunk[2 * l + 1] = one((bits[l] >> 32) as u32, &mut lanes[l]);
+            for half in 0..2 {
+                let b = (bits[l] >> (32 * half)) as u32;
+                chunk[2 * l + half] = match fast(t, b) {
+                    Some(x) => x,
+                    None => {
+                        let (x, rng) = redraw(t, b, rngs[l].clone());
+                        rngs[l] = rng;
+                        x
+                    }
+                };
+            }
         }
     }
     for (i, x) in chunks.into_remainder().iter_mut().enumerate() {
-        *x = normal_from(t, &mut lanes[i % LANES]);
+        *x = normal_from(t, &mut rngs[i % LANES]);
     }
+    *lanes = rngs;
+}
+
+/// The ziggurat's fast path on 32 bits (`from_bits` without its slow
+/// part): `None` where the wedge, the tail or a redraw must decide.
+#[inline(always)]
+fn fast(t: &Tables, bits: u32) -> Option<f64> {
+    let j = (bits as i32) >> 8;
+    let i = (bits & 0xFF) as usize;
+    (j.unsigned_abs() < t.k[i]).then(|| j as f64 * t.w[i])
+}
+
+/// What `from_bits` gives for `bits` past the fast path, drawing again
+/// from `rng` where it rejects; the stream handed back.
+#[cold]
+#[inline(never)]
+fn redraw(t: &Tables, bits: u32, mut rng: Rng) -> (f64, Rng) {
+    let j = (bits as i32) >> 8;
+    let i = (bits & 0xFF) as usize;
+    let x = match slow(t, j, i, &mut rng) {
+        Some(x) => x,
+        None => normal_from(t, &mut rng),
+    };
+    (x, rng)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The block fill gives the numbers of its definition: stream l's m-th
+    /// draw feeds entries 4m + 2l (low half) and 4m + 2l + 1 (high half),
+    /// each through `from_bits`, which redraws from the same stream where
+    /// it rejects. Over 10⁶ normals (some 10⁴ redraws, wedges and tails
+    /// among them) and an odd-length remainder.
+    #[test]
+    fn block_fill_is_the_definition() {
+        let t = tables();
+        for seed in [1u64, 42, 0xDEAD_BEEF] {
+            let mut base = rng(seed);
+            let mut lanes: [Rng; LANES] = std::array::from_fn(|_| rng(base.next_u64()));
+            let mut want_lanes = lanes.clone();
+            let mut got = vec![0.0; 1_000_003];
+            draw(&mut lanes, &mut got);
+            let mut want = Vec::with_capacity(got.len());
+            let whole = got.len() / (2 * LANES) * (2 * LANES);
+            while want.len() < whole {
+                let bits: [u64; LANES] = std::array::from_fn(|l| want_lanes[l].next_u64());
+                for (l, rng) in want_lanes.iter_mut().enumerate() {
+                    for half in [bits[l] as u32, (bits[l] >> 32) as u32] {
+                        let x = from_bits(t, half, rng).unwrap_or_else(|| normal_from(t, rng));
+                        want.push(x);
+                    }
+                }
+            }
+            for i in whole..got.len() {
+                want.push(normal_from(t, &mut want_lanes[(i - whole) % LANES]));
+            }
+            assert!(got
+                .iter()
+                .zip(&want)
+                .all(|(a, b)| a.to_bits() == b.to_bits()));
+            // The streams end where the definition's do.
+            for l in 0..LANES {
+                assert_eq!(lanes[l].next_u64(), want_lanes[l].next_u64());
+            }
+        }
+    }
 
     /// The squeeze answers as exp does wherever it answers, on a grid of
     /// every layer's wedge, points near the curve included; and it answers
