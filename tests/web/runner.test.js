@@ -30,7 +30,8 @@ class FakeWorker {
   }
 
   postMessage(m) {
-    this.log.jobs.push(m);
+    // With the simulations under way when it was posted, where a test asks.
+    this.log.jobs.push({ ...m, busy: this.log.pool ? this.log.pool.busy : 0 });
     setTimeout(() => {
       if (this.ended) return;
       this.onmessage({ data: { id: m.id, type: 'progress', done: 1, total: 2 } });
@@ -99,4 +100,35 @@ test('a cancel ends that runner\'s workers only; the others serve on', async () 
   // The next job takes the other runner's worker, given back idle.
   await a.compute('predict', {});
   assert.deepEqual([log.started, log.ended], [2, 1]);
+});
+
+test('a simulation stops background jobs, which run again after it, never beside it', async () => {
+  const { p, log } = pool(2, 30);
+  log.pool = p;
+  const sizer = new Runner(p, { background: true });
+  const sim = new Runner(p);
+  const sizing = sizer.size(['x', 'y']);
+  await new Promise((r) => setTimeout(r, 5));
+  const { stats } = await sim.run({ simulation: { runs: 4 } }, () => {});
+  assert.deepEqual([...stats.values], [0, 1, 2, 3]);
+  // The sizing job's two workers were ended when the simulation began…
+  assert.equal(log.ended, 2);
+  // …and no sizing job was posted while it ran, where the simulation's were.
+  assert.ok(log.jobs.filter((j) => j.kind === 'size').every((j) => j.busy === 0));
+  assert.ok(log.jobs.filter((j) => j.kind !== 'size').every((j) => j.busy === 1));
+  // It runs again after, whole, and answers as if never stopped.
+  assert.deepEqual(await sizing, { answers: ['X', 'Y'], grid: 'cells of x' });
+  assert.equal(log.jobs.filter((j) => j.kind === 'size').length, 4);
+});
+
+test('a background job cancelled while waiting for a simulation never starts', async () => {
+  const { p, log } = pool(2, 30);
+  const sizer = new Runner(p, { background: true });
+  const running = new Runner(p).run({ simulation: { runs: 2 } }, () => {});
+  const sizing = sizer.size(['x']);
+  sizer.cancel();
+  await running;
+  const settled = await Promise.race([sizing.then(() => 'done'), new Promise((r) => setTimeout(() => r('pending'), 100))]);
+  assert.equal(settled, 'pending');
+  assert.equal(log.jobs.filter((j) => j.kind === 'size').length, 0);
 });

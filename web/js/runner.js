@@ -23,6 +23,9 @@ export function shares(total, n) {
   return out;
 }
 
+// A background job stopped for a simulation: it runs again after.
+const YIELDED = Symbol('yielded');
+
 export class Pool {
   // `newWorker()` starts a worker running jobs.js (with the page's one
   // compiled WebAssembly.Module); `size` workers at most stay idle.
@@ -30,6 +33,32 @@ export class Pool {
     this.newWorker = newWorker;
     this.idle = [];
     this.size = size;
+    // Simulations under way, which have the cores to themselves.
+    this.busy = 0;
+    // The stop functions of the background jobs under way.
+    this.yielding = new Set();
+    this.waiting = [];
+  }
+
+  // `work()` with every core: background jobs under way stop (to start
+  // again when no simulation runs) and none starts meanwhile. A sizing
+  // walk on the INS model takes seconds a preset; sharing the cores with
+  // a Monte Carlo started right after picking the model, it held one of
+  // two for most of them.
+  async first(work) {
+    this.busy += 1;
+    for (const stop of [...this.yielding]) stop();
+    try {
+      return await work();
+    } finally {
+      this.busy -= 1;
+      if (this.busy === 0) for (const go of this.waiting.splice(0)) go();
+    }
+  }
+
+  // Resolves when no simulation runs.
+  quiet() {
+    return this.busy === 0 ? Promise.resolve() : new Promise((go) => this.waiting.push(go));
   }
 
   // `n` workers, idle ones first.
@@ -69,10 +98,16 @@ function call(worker, message, onProgress) {
 const sum = (xs) => xs.reduce((a, b) => a + b, 0);
 
 export class Runner {
-  constructor(pool) {
+  // A `background` runner's jobs give way to simulations (`Pool.first`):
+  // stopped, they run again from the start once the cores are free.
+  constructor(pool, { background = false } = {}) {
     this.pool = pool;
-    // The workers of this runner's jobs under way.
+    this.background = background;
+    // The workers of this runner's jobs under way, and their stops.
     this.held = new Set();
+    this.stops = new Set();
+    // Counts cancels: a job waiting for the cores when one came never starts.
+    this.cancels = 0;
   }
 
   cores() {
@@ -82,18 +117,43 @@ export class Runner {
   cancel() {
     for (const w of this.held) w.terminate();
     this.held.clear();
+    // A cancelled job stays cancelled: no simulation restarts it.
+    for (const stop of this.stops) this.pool.yielding.delete(stop);
+    this.stops.clear();
+    this.cancels += 1;
   }
 
   // `work(workers)` on `n` workers of the pool, given back when it ends
   // (a cancelled job's are terminated instead).
   async on(n, work) {
-    const workers = this.pool.take(n);
-    for (const w of workers) this.held.add(w);
-    try {
-      return await work(workers);
-    } finally {
-      const mine = workers.filter((w) => this.held.delete(w));
-      if (mine.length === workers.length) this.pool.give(mine);
+    const cancels = this.cancels;
+    for (;;) {
+      if (this.background) await this.pool.quiet();
+      // Cancelled meanwhile: like a job whose workers were ended, it never settles.
+      if (this.cancels !== cancels) return new Promise(() => {});
+      const workers = this.pool.take(n);
+      for (const w of workers) this.held.add(w);
+      let stop = null;
+      const stopped = new Promise((_, reject) => {
+        stop = () => {
+          for (const w of workers) if (this.held.delete(w)) w.terminate();
+          reject(YIELDED);
+        };
+      });
+      if (this.background) {
+        this.pool.yielding.add(stop);
+        this.stops.add(stop);
+      }
+      try {
+        return await Promise.race([work(workers), stopped]);
+      } catch (e) {
+        if (e !== YIELDED) throw e;
+      } finally {
+        this.pool.yielding.delete(stop);
+        this.stops.delete(stop);
+        const mine = workers.filter((w) => this.held.delete(w));
+        if (mine.length === workers.length) this.pool.give(mine);
+      }
     }
   }
 
@@ -117,6 +177,10 @@ export class Runner {
   // the seed and r only, so the statistics are the same on any number of
   // workers.
   async run(input, onProgress) {
+    return this.pool.first(() => this.simulate(input, onProgress));
+  }
+
+  async simulate(input, onProgress) {
     const runs = input.simulation.runs;
     if (runs === 1) {
       return { single: await this.on(1, ([w]) => call(w, { kind: 'one', input }, (d, t) => onProgress(d / t))) };
@@ -161,6 +225,10 @@ export class Runner {
   // (one run or the Runs each), the schemes shared over the pool: a
   // scheme's row does not depend on the others.
   async compare(input, onProgress) {
+    return this.pool.first(() => this.compareOn(input, onProgress));
+  }
+
+  async compareOn(input, onProgress) {
     const sim = input.simulation;
     const schemes = [sim.rotation, ...sim.compare];
     const parts = shares(schemes.length, this.cores());

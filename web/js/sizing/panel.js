@@ -240,7 +240,8 @@ export class SizingPanel {
     this.presets = presets;
     this.svgs = svgs;
     this.durationText = durationText;
-    this.sizer = new Runner(pool);
+    // Sizing gives the cores to a simulation started meanwhile.
+    this.sizer = new Runner(pool, { background: true });
     this.token = 0;
     this.running = false;
     this.sized = null;
