@@ -46,7 +46,7 @@ fn benches(c: &mut Criterion) {
         let plan = sim.plan(&s).unwrap();
         g.bench_function(name, |b| {
             b.iter(|| {
-                rotmod::sim::report::single(black_box(&s), sim, &plan, &mut |_, _| {
+                rotmod::sim::report::single(black_box(&s), sim, &plan, 1, &mut |_, _| {
                     Control::Continue
                 })
             })

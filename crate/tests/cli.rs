@@ -732,8 +732,9 @@ fn noisy_runs(ins: bool, runs: usize) -> String {
     doc.to_string()
 }
 
-/// `--threads`: the runs (and the compared schemes) shared over 1, 2, 3 or
-/// 8 threads print the very same bytes; a thread count out of range is refused.
+/// `--threads`: the runs (and the compared schemes, and a long noiseless
+/// run's stretches) shared over 1, 2, 3 or 8 threads print the very same
+/// bytes; a thread count out of range is refused.
 #[test]
 fn simulate_prints_the_same_numbers_whatever_the_thread_count() {
     for ins in [false, true] {
@@ -761,6 +762,19 @@ fn simulate_prints_the_same_numbers_whatever_the_thread_count() {
         assert!(
             stdout_of(&["simulate", "--threads", "2"], &single)
                 == stdout_of(&["simulate", "--threads", "1"], &single)
+        );
+    }
+    // A long noiseless run (1.2 M samples) goes in stretches, one a thread.
+    let long = serde_json::json!({"bias": [0.023, 0, 0.013], "scale_factor": [3e-4, 0, 1e-4],
+        "omega": 0.63, "duration": 600, "specific_force": [0, 9.80665, 0],
+        "simulation": {"sample_rate": 2000, "points": 2000,
+                       "rotation": {"kind": "reversing", "rate": 0.63, "turns": 1.5, "acceleration": 2.0}}})
+    .to_string();
+    let one = stdout_of(&["simulate", "--threads", "1"], &long);
+    for n in ["2", "3"] {
+        assert!(
+            stdout_of(&["simulate", "--threads", n], &long) == one,
+            "{n} threads, one long run"
         );
     }
     rotmod()

@@ -593,6 +593,66 @@ fn lockstep_runs_are_the_lone_runs() {
     }
 }
 
+/// A noiseless run cut into stretches on several threads gives the one
+/// thread's numbers to the bit — decimated curves and V, S at T — on
+/// schemes whose angles resync at segment ends as well as every 256
+/// samples: continuous, reversing with acceleration, indexing with
+/// dwells, the dual-axis eight-position sequence; with 2 to 7 stretches,
+/// many buckets straddling the cuts and buckets shorter than a stretch.
+#[test]
+fn a_run_in_stretches_is_the_run_on_one_thread() {
+    use rotmod::sim::chunks;
+    use rotmod::sim::sinks::Decimator;
+    let s = Scenario {
+        scale_factor: Vector3::new(3e-4, -2e-4, 1e-4),
+        duration: 97.3,
+        ..Scenario::table2()
+    };
+    let eight = sim::scheme::presets(0.63)
+        .into_iter()
+        .find(|p| p.id == "eight")
+        .unwrap()
+        .scheme;
+    let schemes = [
+        continuous(&s),
+        Scheme::Reversing {
+            rate: 1.1,
+            turns: 1.25,
+            acceleration: Some(3.0),
+        },
+        Scheme::Indexed {
+            angles: vec![0.0, PI / 2.0, PI, 1.5 * PI],
+            dwell: 3.3,
+            transition: Some(0.9),
+            acceleration: None,
+        },
+        eight,
+    ];
+    for scheme in schemes {
+        for points in [7, 1000, 40_000] {
+            let sim = Simulation {
+                points,
+                tilt: [2e-4, -1e-4],
+                ..settings(211.0, scheme.clone())
+            };
+            let plan = sim.plan(&s).unwrap();
+            let mut dec = Decimator::new(plan.steps, points);
+            let end = sim::run(&s, &sim, &plan, 1, &mut dec, &mut |_| false).unwrap();
+            let whole = dec.finish();
+            for n in [2, 3, 7] {
+                for threads in [1, 2, 3] {
+                    let (curves, got) =
+                        chunks::run(&s, &sim, &plan, n, threads, &mut |_, _| Control::Continue)
+                            .unwrap();
+                    let what = format!("{scheme:?}, {points} points, {n} stretches");
+                    assert_eq!(got, end, "{what}: V, S at T");
+                    assert_eq!(curves, whole, "{what}: the curves");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn bad_settings_are_refused_before_any_work() {
     let s = Scenario::table2();
@@ -875,7 +935,7 @@ fn monte_carlo_curves_keep_the_oscillation() {
         ..sim.clone()
     };
     let plan = quiet.plan(&s).unwrap();
-    let one = report::single(&s, &quiet, &plan, &mut |_, _| Control::Continue).unwrap();
+    let one = report::single(&s, &quiet, &plan, 1, &mut |_, _| Control::Continue).unwrap();
     let path = &one.curves.velocity[0];
     assert_eq!(path.t, c.mean.velocity[0].t);
     for (a, b) in path.v.iter().zip(&c.mean.velocity[0].v) {
@@ -918,17 +978,17 @@ fn single_run_band_is_the_noiseless_path_plus_minus_sigma() {
         ..settings(20.0, continuous(&s))
     };
     let plan = noisy.plan(&s).unwrap();
-    let one = report::single(&s, &noisy, &plan, &mut |_, _| Control::Continue).unwrap();
+    let one = report::single(&s, &noisy, &plan, 1, &mut |_, _| Control::Continue).unwrap();
     let band = one.band.expect("noisy");
     let quiet = Simulation {
         noise: Noise::default(),
         ..noisy.clone()
     };
-    let path = report::single(&s, &quiet, &plan, &mut |_, _| Control::Continue)
+    let path = report::single(&s, &quiet, &plan, 1, &mut |_, _| Control::Continue)
         .unwrap()
         .curves;
     assert!(
-        report::single(&s, &quiet, &plan, &mut |_, _| Control::Continue)
+        report::single(&s, &quiet, &plan, 1, &mut |_, _| Control::Continue)
             .unwrap()
             .band
             .is_none()

@@ -448,7 +448,7 @@ fn cli_workloads() -> Vec<(&'static str, serde_json::Value, f64, usize, Vec<usiz
             ),
             10.8e6,
             3,
-            vec![every],
+            vec![1, every],
         ),
         ("1000 MC runs, 90 min, 100 Hz", mc, 5.4e8, 1, vec![1, every]),
         (

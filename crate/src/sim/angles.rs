@@ -150,20 +150,42 @@ impl<'a> Angles<'a> {
     /// θ_k, its step and chirp factors recomputed from the profile.
     #[inline(never)]
     fn resync(&mut self) {
-        let t = self.k as f64 * self.dt;
-        self.seek(t);
+        let t = self.span();
         let (tau, seg) = (t - self.seg_start, self.seg);
         self.z = cis(self.theta_at(t));
         let dt = self.dt;
         self.w = cis((seg.rate + seg.acceleration * tau) * dt + 0.5 * seg.acceleration * dt * dt);
         self.chirp = cis(seg.acceleration * dt * dt);
-        // Samples left before the segment ends (the next one past it is exact).
-        let left = ((self.seg_end() - t) / dt).floor();
+    }
+
+    /// A resync's bookkeeping: to sample k's segment, and how many samples
+    /// the recurrence runs before the next (the sample past a segment's
+    /// end is recomputed exactly). Returns t_k.
+    fn span(&mut self) -> f64 {
+        let t = self.k as f64 * self.dt;
+        self.seek(t);
+        let left = ((self.seg_end() - t) / self.dt).floor();
         self.exact_in = if left.is_finite() {
             (left as u64).clamp(1, RESYNC)
         } else {
             RESYNC
         };
+        t
+    }
+
+    /// The angles from the first sample k ≥ `at_least` at which a run from
+    /// sample 0 recomputes them exactly: from there on `next` gives what it
+    /// gives in that run, to the bit (the recomputation depends on k alone,
+    /// the recurrence on the recomputed values). Returns them and k.
+    pub(crate) fn from_resync(profile: &'a Profile, dt: f64, at_least: u64) -> (Angles<'a>, u64) {
+        let mut a = Angles::new(profile, dt);
+        while a.k < at_least {
+            a.span();
+            a.k += a.exact_in;
+            a.exact_in = 0;
+        }
+        let k = a.k;
+        (a, k)
     }
 }
 

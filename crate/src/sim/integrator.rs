@@ -47,6 +47,39 @@ pub fn run_split<S: Sink, Q: Sink>(
     quiet: &mut Q,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
+    let start = Start {
+        k: 0,
+        state: Nav::default(),
+    };
+    run_from(scn, sim, plan, seed, start, plan.steps, sink, quiet, cancel)
+}
+
+/// Where a stretch of a run starts: sample k and V, S there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Start {
+    pub k: u64,
+    pub state: Nav,
+}
+
+/// Samples `start.k..=end` of a noiseless run (`sim.noise` zero), from the
+/// state at `start.k`, which must be a sample where the angles are
+/// recomputed exactly ([`Angles::from_resync`]); sample `start.k` itself
+/// goes to the sinks only when it is 0 (otherwise it ended the stretch
+/// before). The numbers are those of the whole run over the same samples,
+/// to the bit: the angles are, and so is every operation after them.
+/// Returns V, S at `end`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn run_from<S: Sink, Q: Sink>(
+    scn: &Scenario,
+    sim: &Simulation,
+    plan: &Plan,
+    seed: u64,
+    start: Start,
+    end: u64,
+    sink: &mut S,
+    quiet: &mut Q,
+    cancel: &mut dyn FnMut(u64) -> bool,
+) -> Option<Nav> {
     let frames: Vec<Integrand> = plan
         .profile
         .frames()
@@ -55,12 +88,15 @@ pub fn run_split<S: Sink, Q: Sink>(
         .collect();
     let harmonics: Vec<_> = frames.iter().map(Integrand::harmonics).collect();
     let dt = plan.dt;
-    let mut angles = Angles::new(&plan.profile, dt);
+    let (mut angles, k0) = Angles::from_resync(&plan.profile, dt, start.k);
+    debug_assert!(k0 == start.k, "a stretch starts where the angles resync");
+    // A noisy stretch would restart its streams.
+    debug_assert!(k0 == 0 || sim.noise.is_zero());
     let mut rng = noise::rng(seed);
     let mut proc = Processes::new(&sim.noise, dt, &mut rng);
     let (has_bias, has_white) = (proc.has_bias(), proc.has_white());
     let mut normals = noise::Normals::new(proc.slots(), &mut rng);
-    let (mut v, mut s) = (Vector3::zeros(), Vector3::zeros());
+    let (mut v, mut s) = (start.state.velocity, start.state.position);
     let (c0, s0) = angles.next();
     let mut f = angles.frame();
     let mut b = Vector3::from(proc.bias());
@@ -75,10 +111,12 @@ pub fn run_split<S: Sink, Q: Sink>(
     let mut dq = harmonics[f].at(c0, s0);
     let mut d = dq + noise_bias(f, rot, b);
     let (mut vq, mut sq) = (v, s);
-    sink.sample(0, 0.0, &six(&v, &s));
-    quiet.sample(0, 0.0, &six(&vq, &sq));
+    if k0 == 0 {
+        sink.sample(0, 0.0, &six(&v, &s));
+        quiet.sample(0, 0.0, &six(&vq, &sq));
+    }
     let half = 0.5 * dt;
-    for k in 1..=plan.steps {
+    for k in k0 + 1..=end {
         if k & 0xFFFF == 0 && cancel(k) {
             return None;
         }

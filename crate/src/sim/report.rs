@@ -6,6 +6,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use super::chunks;
 use super::envelope::envelope;
 use super::integrator::{run, run_split};
 use super::montecarlo::{all_runs, along, grid_times, mean_std, quantile, summarise, Band, Stats};
@@ -178,22 +179,29 @@ pub fn single(
     scn: &Scenario,
     sim: &Simulation,
     plan: &Plan,
+    threads: usize,
     progress: OnProgress,
 ) -> Result<Single, Error> {
     let total = plan.steps as f64;
     let mut dec = Decimator::new(plan.steps, sim.points);
-    let mut cancel = |k: u64| progress(k as f64, total) == Control::Cancel;
-    // A noisy run also integrates its noiseless path, in the same loop, for
-    // the band.
-    let (end, path) = if sim.noise.is_zero() {
-        let end = run(scn, sim, plan, sim.seed, &mut dec, &mut cancel);
-        (end, None)
+    // A long noiseless run goes in stretches over the threads (the same
+    // numbers); a noisy one also integrates its noiseless path, in the
+    // same loop, for the band.
+    let stretches = chunks::stretches(sim, plan, threads);
+    let (curves, end, path) = if stretches > 1 {
+        let (curves, end) = chunks::run(scn, sim, plan, stretches, threads, progress)?;
+        (curves, end, None)
     } else {
-        let mut path = Decimator::new(plan.steps, sim.points);
-        let end = run_split(scn, sim, plan, sim.seed, &mut dec, &mut path, &mut cancel);
-        (end, Some(path.finish()))
+        let mut cancel = |k: u64| progress(k as f64, total) == Control::Cancel;
+        let (end, path) = if sim.noise.is_zero() {
+            (run(scn, sim, plan, sim.seed, &mut dec, &mut cancel), None)
+        } else {
+            let mut path = Decimator::new(plan.steps, sim.points);
+            let end = run_split(scn, sim, plan, sim.seed, &mut dec, &mut path, &mut cancel);
+            (end, Some(path.finish()))
+        };
+        (dec.finish(), end.ok_or(Error::Cancelled)?, path)
     };
-    let end = end.ok_or(Error::Cancelled)?;
     let (envelope_t, envelope, band) = match path {
         None => (vec![], Series::from_rows(&[]), None),
         Some(path) => {
@@ -207,7 +215,7 @@ pub fn single(
         }
     };
     Ok(Single {
-        curves: dec.finish(),
+        curves,
         envelope_t,
         envelope,
         band,
@@ -340,7 +348,7 @@ fn simulate_main(
 ) -> Result<Output, Error> {
     let plan = sim.plan(scn)?;
     if sim.runs == 1 {
-        return single(scn, sim, &plan, progress).map(|one| Output::Single(Box::new(one)));
+        return single(scn, sim, &plan, threads, progress).map(|one| Output::Single(Box::new(one)));
     }
     let all = all_runs(scn, sim, &plan, threads, progress)?;
     Ok(Output::MonteCarlo(Box::new(summarise(
