@@ -407,3 +407,31 @@ fn lockstep_runs_are_the_lone_runs() {
         assert!(end[0].amax() > 0.0);
     }
 }
+
+/// A noisy run on two threads gives the one thread's numbers to the bit:
+/// its noiseless path for the band is a second pass, run beside it.
+#[test]
+fn a_noisy_run_on_two_threads_is_the_run_on_one() {
+    use rotmod::sim::inertial::single;
+    let (s, i) = mission();
+    let mut sim = common::settings(
+        50.0,
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
+    );
+    sim.noise = Noise {
+        vrw: [1e-3; 3],
+        gyro: rotmod::sim::noise::GyroNoise {
+            arw: [1e-5; 3],
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let plan = sim.plan(&s).unwrap();
+    let one = single(&s, &i, &sim, &plan, 1, &mut |_, _| Control::Continue).unwrap();
+    assert!(one.band.is_some());
+    let two = single(&s, &i, &sim, &plan, 2, &mut |_, _| Control::Continue).unwrap();
+    assert_eq!(two, one);
+}

@@ -516,7 +516,7 @@ pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValu
     let mut report = reporter(&progress);
     match ins {
         Some(i) => to_js(
-            &crate::sim::inertial::single(&s, &i, &sim, &plan, &mut report).map_err(js_error)?,
+            &crate::sim::inertial::single(&s, &i, &sim, &plan, 1, &mut report).map_err(js_error)?,
         ),
         None => {
             to_js(&crate::sim::report::single(&s, &sim, &plan, 1, &mut report).map_err(js_error)?)

@@ -37,7 +37,7 @@ use super::angles::Angles;
 use super::montecarlo::{grid_times, shifted};
 use super::noise::{self, Normals, Processes};
 use super::sinks::{Curve, Decimator, Discard, Sink};
-use super::{Control, OnProgress, Plan, Simulation};
+use super::{parallel, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::ins::{Dynamics, Ins, InsSeries, NavForcing, Sampled, State, STATE};
 use crate::model::rotation::{Integrand, UPRIGHT};
@@ -382,24 +382,45 @@ pub fn run(
 }
 
 /// One run for the report: [`run`], and with noise the noiseless path
-/// (a second pass) and the envelope's band about it.
+/// (a second pass) and the envelope's band about it. On several threads
+/// the two passes run side by side: the same numbers. (A long noiseless
+/// run is not cut into stretches as the open-loop one is: the INS step
+/// costs so much more than its decimation that the prefix each stretch
+/// runs first costs about what the stretch saves — measured, 0.31 s on
+/// one thread and 0.31–0.42 s on two for 7.2 M samples.)
 pub fn single(
     scn: &Scenario,
     ins: &Ins,
     sim: &Simulation,
     plan: &Plan,
+    threads: usize,
     progress: OnProgress,
 ) -> Result<InsSingle, Error> {
     let setup = Setup::new(scn, ins, sim, plan);
     let noisy = setup.noisy();
-    let steps = plan.steps as f64;
-    let total = if noisy { 2.0 * steps } else { steps };
-    let mut dec = Decimator::<STATE>::new(plan.steps, sim.points);
-    let x = setup
-        .run(sim.seed, true, &mut dec, &mut |k| {
-            progress(k as f64, total) == Control::Cancel
-        })
-        .ok_or(Error::Cancelled)?;
+    // The run, and with noise its noiseless path: two passes.
+    let passes = if noisy { 2 } else { 1 };
+    let mut out = parallel::split(passes, threads, 1, progress, |first, count, p| {
+        // This share's passes, one after another, in its progress.
+        let steps = plan.steps as f64;
+        let total = count as f64 * steps;
+        (first..first + count)
+            .map(|pass| {
+                let done = (pass - first) as f64 * steps;
+                let mut dec = Decimator::<STATE>::new(plan.steps, sim.points);
+                let x = setup
+                    .run(sim.seed, pass == 0, &mut dec, &mut |k| {
+                        p(done + k as f64, total) == Control::Cancel
+                    })
+                    .ok_or(Error::Cancelled)?;
+                Ok((dec, x))
+            })
+            .collect::<Result<Vec<_>, Error>>()
+    })?
+    .into_iter()
+    .flatten();
+    let (dec, x) = out.next().expect("the run's pass");
+    let path = out.next().map(|(path, _)| path);
     let curves = InsCurves::from_array(dec.curves());
     let mut one = InsSingle {
         r#final: InsFinal::of(&x),
@@ -409,13 +430,7 @@ pub fn single(
         envelope: None,
         band: None,
     };
-    if noisy {
-        let mut path = Decimator::<STATE>::new(plan.steps, sim.points);
-        setup
-            .run(sim.seed, false, &mut path, &mut |k| {
-                progress(steps + k as f64, total) == Control::Cancel
-            })
-            .ok_or(Error::Cancelled)?;
+    if let Some(path) = path {
         let path = path.curves();
         let n = sim.points.min(1000);
         let t = grid_times(plan, n, scn.duration);

@@ -155,7 +155,7 @@ pub fn simulate(
     let plan = sim.plan(scn)?;
     sim.check_stored(STATE as u64)?;
     let result = if sim.runs == 1 {
-        InsOutput::Single(Box::new(single(scn, ins, sim, &plan, progress)?))
+        InsOutput::Single(Box::new(single(scn, ins, sim, &plan, threads, progress)?))
     } else {
         let setup = Setup::new(scn, ins, sim, &plan);
         let all = all_runs(&setup, threads, progress)?;
