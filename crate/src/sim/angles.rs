@@ -180,8 +180,22 @@ impl<'a> Angles<'a> {
     pub(crate) fn from_resync(profile: &'a Profile, dt: f64, at_least: u64) -> (Angles<'a>, u64) {
         let mut a = Angles::new(profile, dt);
         while a.k < at_least {
-            a.span();
-            a.k += a.exact_in;
+            let t = a.span();
+            let mut step = a.exact_in;
+            if step == RESYNC {
+                // Far from the segment's end the resyncs are RESYNC apart:
+                // m strides at once where each lands 256 + 2 samples or more
+                // before the end (rounding moves `left` by one at most).
+                let left = (a.seg_end() - t) / dt;
+                let fit = if left.is_finite() {
+                    ((left - 2.0) / RESYNC as f64 - 1.0).floor().max(1.0)
+                } else {
+                    f64::INFINITY
+                };
+                let want = (at_least - a.k).div_ceil(RESYNC) as f64;
+                step = RESYNC * want.min(fit) as u64;
+            }
+            a.k += step;
             a.exact_in = 0;
         }
         let k = a.k;
@@ -194,4 +208,63 @@ impl<'a> Angles<'a> {
 pub fn platform_angles(profile: &Profile, dt: f64, count: usize) -> Vec<(f64, f64)> {
     let mut a = Angles::new(profile, dt);
     (0..count).map(|_| a.next()).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::scheme::Scheme;
+    use crate::sim::Simulation;
+
+    /// `from_resync`'s strides land where resyncing one by one does: on
+    /// long segments (its jumps), short ones and an endless one.
+    #[test]
+    fn strides_land_on_the_resync_points() {
+        let s = crate::Scenario {
+            duration: 20_000.0,
+            ..crate::Scenario::table2()
+        };
+        let schemes = [
+            Scheme::Reversing {
+                rate: 0.01,
+                turns: 3.0,
+                acceleration: Some(0.001),
+            },
+            Scheme::Reversing {
+                rate: 2.0,
+                turns: 0.3,
+                acceleration: None,
+            },
+            Scheme::Continuous {
+                rate: 0.63,
+                acceleration: None,
+            },
+        ];
+        for rotation in schemes {
+            let sim = Simulation {
+                sample_rate: 37.0,
+                rotation,
+                noise: Default::default(),
+                tilt: [0.0; 2],
+                seed: 1,
+                runs: 1,
+                points: 10,
+                compare: vec![],
+            };
+            let plan = sim.plan(&s).unwrap();
+            // Every resync point, one by one.
+            let mut a = Angles::new(&plan.profile, plan.dt);
+            let mut points = vec![];
+            while a.k <= plan.steps {
+                points.push(a.k);
+                a.span();
+                a.k += a.exact_in;
+            }
+            for at_least in (0..plan.steps).step_by(4099).chain([1, 255, 256, 257]) {
+                let want = points[points.partition_point(|&k| k < at_least)];
+                let (_, got) = Angles::from_resync(&plan.profile, plan.dt, at_least);
+                assert_eq!(got, want, "{:?} from {at_least}", sim.rotation);
+            }
+        }
+    }
 }
