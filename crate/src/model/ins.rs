@@ -491,6 +491,25 @@ impl Dynamics {
         ])
     }
 
+    /// `to_navigation` of L lanes' triad errors laid out component-major,
+    /// lanes innermost (`acc[i][l]`), each lane's numbers those of
+    /// `to_navigation` to the bit: the forcing's rows, lanes innermost.
+    #[inline(always)]
+    pub fn to_navigation_lanes<const L: usize>(
+        &self,
+        acc: &[[f64; L]; 3],
+        gyro: &[[f64; L]; 3],
+    ) -> [[f64; L]; 5] {
+        let (sp, cp) = self.heading;
+        [
+            std::array::from_fn(|l| cp * acc[0][l] - sp * acc[2][l]),
+            std::array::from_fn(|l| sp * acc[0][l] + cp * acc[2][l]),
+            std::array::from_fn(|l| cp * gyro[0][l] - sp * gyro[2][l]),
+            std::array::from_fn(|l| sp * gyro[0][l] + cp * gyro[2][l]),
+            std::array::from_fn(|l| -gyro[1][l]),
+        ]
+    }
+
     /// The initial state (SI) the scenario's `initial` gives, for a mission
     /// turning at `rate` (the rotating alignment averages over a turn).
     pub fn initial(&self, s: &Scenario, rate: f64) -> State {

@@ -60,6 +60,18 @@ fn scaled(u: &NavForcing, inv_v: f64) -> [f64; FORCED] {
     [-u[2], -u[3], -u[4], u[0] * inv_v, u[1] * inv_v]
 }
 
+/// `scaled` of L lanes (rows, lanes innermost).
+#[inline(always)]
+fn scaled_lanes<const L: usize>(u: &[[f64; L]; 5], inv_v: f64) -> [[f64; L]; FORCED] {
+    [
+        u[2].map(|x| -x),
+        u[3].map(|x| -x),
+        u[4].map(|x| -x),
+        u[0].map(|x| x * inv_v),
+        u[1].map(|x| x * inv_v),
+    ]
+}
+
 impl Setup<'_> {
     /// The noise responses of L runs from zero, seeds `seeds` (a lone
     /// run's streams each), each sampled into its `grids`; x(T) of each,
@@ -107,19 +119,21 @@ impl Setup<'_> {
             let f_next = angles.frame();
             let rot_next = self.measured(f_next, cs);
             // Each lane's white increments (at the step's start) and its
-            // biases' forcing at the step's end.
-            let mut white = [[0.0f64; L]; FORCED];
-            let mut b_next = [[0.0f64; L]; FORCED];
+            // biases' forcing at the step's end, turned lane by lane in
+            // loops over the lanes.
+            let mut errors = [[[0.0f64; L]; 3]; 4];
             for (l, lane) in lanes.iter_mut().enumerate() {
                 let (wa, ba) = lane.acc.step(lane.acc_normals.take());
                 let (wg, bg) = lane.gyro.step(lane.gyro_normals.take());
-                let w = scaled(&self.to_nav(f, rot, wa, wg), inv_v);
-                let bn = scaled(&self.to_nav(f_next, rot_next, ba, bg), inv_v);
-                for i in 0..FORCED {
-                    white[i][l] = w[i];
-                    b_next[i][l] = bn[i];
+                for (e, x) in errors.iter_mut().zip([wa, wg, ba, bg]) {
+                    for i in 0..3 {
+                        e[i][l] = x[i];
+                    }
                 }
             }
+            let [wa, wg, ba, bg] = &errors;
+            let white = scaled_lanes(&self.to_nav_lanes(f, rot, wa, wg), inv_v);
+            let b_next = scaled_lanes(&self.to_nav_lanes(f_next, rot_next, ba, bg), inv_v);
             (f, rot) = (f_next, rot_next);
             // z = y + h·b, then y = Φ·z + h·b_next + w, lane by lane in the
             // innermost loops.

@@ -211,6 +211,23 @@ impl<'a> Setup<'a> {
         )
     }
 
+    /// `to_nav` of L lanes (component-major, lanes innermost), each lane's
+    /// numbers those of `to_nav`.
+    #[inline(always)]
+    fn to_nav_lanes<const L: usize>(
+        &self,
+        f: usize,
+        rot: (f64, f64),
+        a: &[[f64; L]; 3],
+        g: &[[f64; L]; 3],
+    ) -> [[f64; L]; 5] {
+        let frame = &self.frames[f];
+        self.dynamics.to_navigation_lanes(
+            &frame.to_instrument_lanes(rot, a),
+            &frame.to_instrument_lanes(rot, g),
+        )
+    }
+
     /// The measured angle on frame `f` of the turning axis at (cos, sin).
     #[inline(always)]
     pub(crate) fn measured(&self, f: usize, (c, s): (f64, f64)) -> (f64, f64) {
