@@ -403,9 +403,10 @@ const LANES: usize = 2;
 /// 4m + 2l and 4m + 2l + 1 of a block's normals come from stream l's m-th
 /// draw; the streams are seeded from the caller's generator.
 pub struct Normals {
-    drawn: Vec<f64>,
     steps: Vec<[f64; SLOTS]>,
-    active: Vec<usize>,
+    /// Where the block's m-th normal goes in `steps` (flattened): its
+    /// step's active slots in order; empty when every slot is drawn.
+    places: Vec<u32>,
     pos: usize,
     lanes: [Rng; LANES],
 }
@@ -415,14 +416,16 @@ impl Normals {
     /// streams' seeds taken from `rng`.
     pub fn new(slots: [bool; SLOTS], rng: &mut Rng) -> Normals {
         let active: Vec<usize> = (0..SLOTS).filter(|&i| slots[i]).collect();
+        let places = if active.len() == SLOTS {
+            vec![]
+        } else {
+            (0..BLOCK_STEPS)
+                .flat_map(|k| active.iter().map(move |&slot| (k * SLOTS + slot) as u32))
+                .collect()
+        };
         Normals {
-            drawn: if active.len() == SLOTS {
-                vec![]
-            } else {
-                vec![0.0; active.len() * BLOCK_STEPS]
-            },
             steps: vec![[0.0; SLOTS]; BLOCK_STEPS],
-            active,
+            places,
             pos: BLOCK_STEPS,
             lanes: std::array::from_fn(|_| Rng::seed_from_u64(rng.next_u64())),
         }
@@ -439,37 +442,37 @@ impl Normals {
     }
 
     fn fill(&mut self) {
-        let n = self.active.len();
-        if n == SLOTS {
+        let out = self.steps.as_flattened_mut();
+        if self.places.is_empty() {
             // Every slot drawn: the draws are the steps, in place.
-            draw(&mut self.lanes, self.steps.as_flattened_mut());
+            let n = out.len();
+            draw(&mut self.lanes, out, n, |m| m);
         } else {
-            draw(&mut self.lanes, &mut self.drawn);
-            for (step, drawn) in self.steps.iter_mut().zip(self.drawn.chunks_exact(n.max(1))) {
-                for (&slot, &x) in self.active.iter().zip(drawn) {
-                    step[slot] = x;
-                }
-            }
+            // Straight to the active slots (the inactive stay 0).
+            let places = &self.places;
+            draw(&mut self.lanes, out, places.len(), |m| places[m] as usize);
         }
         self.pos = 0;
     }
 }
 
-/// Fills `out` with normals, two from each draw: entries 4m + 2l and
-/// 4m + 2l + 1 from stream l's m-th draw (low half, then high half).
-fn draw(lanes: &mut [Rng; LANES], out: &mut [f64]) {
+/// `count` normals into `out`, the m-th at `place(m)`, two from each
+/// draw: normals 4j + 2l and 4j + 2l + 1 from stream l's j-th draw (low
+/// half, then high half).
+#[inline(always)]
+fn draw(lanes: &mut [Rng; LANES], out: &mut [f64], count: usize, place: impl Fn(usize) -> usize) {
     let t = tables();
     // The streams by value: a call that borrowed them, however rare, would
     // keep their state in memory through the loop, and each draw's chain
     // through a store and a load; the redraws take a stream and give it back.
     let mut rngs = lanes.clone();
-    let mut chunks = out.chunks_exact_mut(2 * LANES);
-    for chunk in &mut chunks {
+    let whole = count / (2 * LANES) * (2 * LANES);
+    for m in (0..whole).step_by(2 * LANES) {
         let bits: [u64; LANES] = std::array::from_fn(|l| rngs[l].next_u64());
         for l in 0..LANES {
             for half in 0..2 {
                 let b = (bits[l] >> (32 * half)) as u32;
-                chunk[2 * l + half] = match fast(t, b) {
+                out[place(m + 2 * l + half)] = match fast(t, b) {
                     Some(x) => x,
                     None => {
                         let (x, rng) = redraw(t, b, rngs[l].clone());
@@ -480,8 +483,8 @@ fn draw(lanes: &mut [Rng; LANES], out: &mut [f64]) {
             }
         }
     }
-    for (i, x) in chunks.into_remainder().iter_mut().enumerate() {
-        *x = normal_from(t, &mut rngs[i % LANES]);
+    for (i, m) in (whole..count).enumerate() {
+        out[place(m)] = normal_from(t, &mut rngs[i % LANES]);
     }
     *lanes = rngs;
 }
@@ -526,7 +529,8 @@ mod tests {
             let mut lanes: [Rng; LANES] = std::array::from_fn(|_| rng(base.next_u64()));
             let mut want_lanes = lanes.clone();
             let mut got = vec![0.0; 1_000_003];
-            draw(&mut lanes, &mut got);
+            let n = got.len();
+            draw(&mut lanes, &mut got, n, |m| m);
             let mut want = Vec::with_capacity(got.len());
             let whole = got.len() / (2 * LANES) * (2 * LANES);
             while want.len() < whole {
@@ -548,6 +552,33 @@ mod tests {
             // The streams end where the definition's do.
             for l in 0..LANES {
                 assert_eq!(lanes[l].next_u64(), want_lanes[l].next_u64());
+            }
+        }
+    }
+
+    /// With some slots off, each step holds the stream's next normals in
+    /// its active slots, in slot order, and zeros elsewhere: the block's
+    /// normals are those of every slot drawn, placed.
+    #[test]
+    fn a_step_holds_the_next_normals_in_its_active_slots() {
+        let pattern = [true, false, true, true, false, false, true, true, false];
+        let n = pattern.iter().filter(|&&on| on).count();
+        let mut seeds = rng(9);
+        let mut z = Normals::new(pattern, &mut seeds);
+        let mut seeds = rng(9);
+        let mut lanes: [Rng; LANES] = std::array::from_fn(|_| rng(seeds.next_u64()));
+        let steps = 3 * BLOCK_STEPS + 7;
+        let mut want = vec![0.0; n * BLOCK_STEPS * 4];
+        for block in want.chunks_exact_mut(n * BLOCK_STEPS) {
+            let len = block.len();
+            draw(&mut lanes, block, len, |m| m);
+        }
+        let mut next = want.iter();
+        for k in 0..steps {
+            let step = *z.take();
+            for (slot, on) in pattern.into_iter().enumerate() {
+                let x = if on { *next.next().unwrap() } else { 0.0 };
+                assert_eq!(step[slot].to_bits(), x.to_bits(), "step {k}, slot {slot}");
             }
         }
     }
