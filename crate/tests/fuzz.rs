@@ -391,6 +391,52 @@ fn simulate_random_inputs() {
     report("simulate", &t);
 }
 
+/// The accepted noiseless open-loop inputs of `simulate_random_inputs`,
+/// run in 2 to 9 stretches on two threads: the one run's curves and V, S
+/// at T to the bit, whatever the profile (runs of a few samples, more
+/// stretches than resyncs, more points than samples).
+#[test]
+fn random_runs_in_stretches_are_the_run() {
+    use rotmod::sim::sinks::Decimator;
+    let mut rng = StdRng::seed_from_u64(6);
+    let mut bases = Vec::new();
+    for rotation in [
+        json!({"kind": "continuous", "rate": 0.63, "acceleration": 1}),
+        json!({"kind": "reversing", "rate": 1, "turns": 1}),
+        json!({"kind": "indexed", "angles": [0, PI], "dwell": 5, "transition": 1}),
+        json!({"kind": "sequence", "steps": [{"angle": PI, "rate": 1, "dwell": 2}, {"axis": "x", "angle": 2.0 * PI, "duration": 3}, {"angle": PI, "rate": 1}]}),
+    ] {
+        bases.push(json!({"bias": [0.01, 0, 0.02], "scale_factor": [1e-4, 0, 2e-4], "duration": 120,
+            "specific_force": [0, 9.8, 0], "simulation": {"sample_rate": 20, "rotation": rotation, "points": 8}}));
+    }
+    let mut t = Tally::default();
+    for _ in 0..cases() {
+        let text = t.next(&mut rng, &bases);
+        let Ok((s, mut sim, None)) = rotmod::sim::report::parse_with_ins(&text) else {
+            continue;
+        };
+        sim.noise = Default::default();
+        sim.runs = 1;
+        let Ok(plan) = sim.plan(&s) else { continue };
+        t.accepted += 1;
+        if plan.steps > 20_000 || sim.points > 20_000 {
+            continue;
+        }
+        t.computed += 1;
+        let mut dec = Decimator::new(plan.steps, sim.points);
+        let end = rotmod::sim::run(&s, &sim, &plan, 1, &mut dec, &mut |_| false).unwrap();
+        let whole = dec.finish();
+        let n = rng.random_range(2..10);
+        let (curves, got) = rotmod::sim::chunks::run(&s, &sim, &plan, n, 2, &mut |_, _| {
+            rotmod::sim::Control::Continue
+        })
+        .unwrap_or_else(|e| panic!("{text}: {e}"));
+        assert_eq!(got, end, "{text}: {n} stretches, V, S at T");
+        assert!(curves == whole, "{text}: {n} stretches, the curves");
+    }
+    report("stretches", &t);
+}
+
 #[test]
 fn sweep_random_axes() {
     let mut rng = StdRng::seed_from_u64(4);
