@@ -318,6 +318,16 @@ fn size_random_inputs() {
     report("size", &t);
 }
 
+/// One scheme of every kind, the simulation fuzz targets' seeds.
+fn schemes() -> [Value; 4] {
+    [
+        json!({"kind": "continuous", "rate": 0.63, "acceleration": 1}),
+        json!({"kind": "reversing", "rate": 1, "turns": 1}),
+        json!({"kind": "indexed", "angles": [0, PI], "dwell": 5, "transition": 1}),
+        json!({"kind": "sequence", "steps": [{"angle": PI, "rate": 1, "dwell": 2}, {"axis": "x", "angle": 2.0 * PI, "duration": 3}, {"angle": PI, "rate": 1}]}),
+    ]
+}
+
 #[test]
 fn simulate_random_inputs() {
     let mut rng = StdRng::seed_from_u64(3);
@@ -326,12 +336,7 @@ fn simulate_random_inputs() {
             "noise": {"vrw": [1e-3, 0, 0], "bias_instability": [0, 0, 1e-4], "correlation_time": [0, 0, 60]}})
     };
     let mut bases = Vec::new();
-    for rotation in [
-        json!({"kind": "continuous", "rate": 0.63, "acceleration": 1}),
-        json!({"kind": "reversing", "rate": 1, "turns": 1}),
-        json!({"kind": "indexed", "angles": [0, PI], "dwell": 5, "transition": 1}),
-        json!({"kind": "sequence", "steps": [{"angle": PI, "rate": 1, "dwell": 2}, {"axis": "x", "angle": 2.0 * PI, "duration": 3}, {"angle": PI, "rate": 1}]}),
-    ] {
+    for rotation in schemes() {
         let mut v =
             json!({"bias": [0.01, 0, 0.02], "duration": 120, "specific_force": [0, 9.8, 0]});
         v["simulation"] = sim(rotation);
@@ -400,12 +405,7 @@ fn random_runs_in_stretches_are_the_run() {
     use rotmod::sim::sinks::Decimator;
     let mut rng = StdRng::seed_from_u64(6);
     let mut bases = Vec::new();
-    for rotation in [
-        json!({"kind": "continuous", "rate": 0.63, "acceleration": 1}),
-        json!({"kind": "reversing", "rate": 1, "turns": 1}),
-        json!({"kind": "indexed", "angles": [0, PI], "dwell": 5, "transition": 1}),
-        json!({"kind": "sequence", "steps": [{"angle": PI, "rate": 1, "dwell": 2}, {"axis": "x", "angle": 2.0 * PI, "duration": 3}, {"angle": PI, "rate": 1}]}),
-    ] {
+    for rotation in schemes() {
         bases.push(json!({"bias": [0.01, 0, 0.02], "scale_factor": [1e-4, 0, 2e-4], "duration": 120,
             "specific_force": [0, 9.8, 0], "simulation": {"sample_rate": 20, "rotation": rotation, "points": 8}}));
     }

@@ -484,12 +484,7 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
         tables: Vec::new(),
         dt,
         out: Vec::with_capacity(points),
-        frames: plan
-            .profile
-            .frames()
-            .iter()
-            .map(|f| Integrand::framed(scn, sim.tilt, *f))
-            .collect(),
+        frames: plan.integrands(scn, sim),
     };
     walk(plan, points, &mut state);
     state.out

@@ -80,12 +80,7 @@ pub(crate) fn run_from<S: Sink, Q: Sink>(
     quiet: &mut Q,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
-    let frames: Vec<Integrand> = plan
-        .profile
-        .frames()
-        .iter()
-        .map(|f| Integrand::framed(scn, sim.tilt, *f))
-        .collect();
+    let frames = plan.integrands(scn, sim);
     let harmonics: Vec<_> = frames.iter().map(Integrand::harmonics).collect();
     let dt = plan.dt;
     let (mut angles, k0) = Angles::from_resync(&plan.profile, dt, start.k);

@@ -47,12 +47,7 @@ pub fn noise_lanes<const L: usize>(
     grids: &mut [Grid; L],
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<[Nav; L]> {
-    let frames: Vec<Integrand> = plan
-        .profile
-        .frames()
-        .iter()
-        .map(|f| Integrand::framed(scn, sim.tilt, *f))
-        .collect();
+    let frames = plan.integrands(scn, sim);
     let harmonics: Vec<_> = frames.iter().map(Integrand::harmonics).collect();
     let dt = plan.dt;
     let half = 0.5 * dt;

@@ -33,6 +33,7 @@ pub mod sinks;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
+use crate::model::rotation::Integrand;
 use crate::scenario::Scenario;
 use noise::Noise;
 use scheme::{Profile, Scheme};
@@ -101,6 +102,15 @@ pub struct Plan {
     pub profile: Profile,
     pub steps: u64,
     pub dt: f64,
+}
+
+impl Plan {
+    /// δA's integrand of `scn` on each of the profile's frames, with the
+    /// axis tilt of `sim` (`model::rotation`).
+    pub(crate) fn integrands(&self, scn: &Scenario, sim: &Simulation) -> Vec<Integrand> {
+        let framed = |f: &crate::model::gimbal::Frame| Integrand::framed(scn, sim.tilt, *f);
+        self.profile.frames().iter().map(framed).collect()
+    }
 }
 
 /// The integration steps a simulation takes, for an estimate of its time:
