@@ -104,30 +104,24 @@ fn stretch(
     progress: OnProgress,
 ) -> Result<(Decimator, Nav), Error> {
     let total = from as f64 * BARE + (to - from) as f64;
-    let origin = Start {
-        k: 0,
-        state: Nav::default(),
-    };
-    let state = if from == 0 {
-        Nav::default()
+    // The state at `from` (the run's start for the first stretch), and a
+    // decimator for the samples after it.
+    let (state, mut dec) = if from == 0 {
+        (Nav::default(), Decimator::new(plan.steps, sim.points))
     } else {
-        run_from(
+        let state = run_from(
             scn,
             sim,
             plan,
             sim.seed,
-            origin,
+            Start::default(),
             from,
             &mut Discard,
             &mut Discard,
             &mut |k| progress(k as f64 * BARE, total) == Control::Cancel,
         )
-        .ok_or(Error::Cancelled)?
-    };
-    let mut dec = if from == 0 {
-        Decimator::new(plan.steps, sim.points)
-    } else {
-        Decimator::from(plan.steps, sim.points, from + 1)
+        .ok_or(Error::Cancelled)?;
+        (state, Decimator::from(plan.steps, sim.points, from + 1))
     };
     let done = from as f64 * BARE;
     let end = run_from(

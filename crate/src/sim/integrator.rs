@@ -47,15 +47,22 @@ pub fn run_split<S: Sink, Q: Sink>(
     quiet: &mut Q,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
-    let start = Start {
-        k: 0,
-        state: Nav::default(),
-    };
-    run_from(scn, sim, plan, seed, start, plan.steps, sink, quiet, cancel)
+    run_from(
+        scn,
+        sim,
+        plan,
+        seed,
+        Start::default(),
+        plan.steps,
+        sink,
+        quiet,
+        cancel,
+    )
 }
 
-/// Where a stretch of a run starts: sample k and V, S there.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Where a stretch of a run starts: sample k and V, S there (by default
+/// the run's own start: 0, and zero).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Start {
     pub k: u64,
     pub state: Nav,
