@@ -653,6 +653,95 @@ fn a_run_in_stretches_is_the_run_on_one_thread() {
     }
 }
 
+/// A noiseless run goes a block of samples at a time (the angles of four
+/// windows side by side, δA, the sums, the decimator's extremes a block
+/// at a time); the numbers are those of the loop a sample at a time,
+/// which a run with a second sink takes: to the bit, for the schemes whose
+/// windows end at segment ends, decimations of every bucket size, the
+/// grid sink (fed sample by sample) and a scenario whose δA is zero.
+#[test]
+fn the_block_loop_is_the_sample_loop() {
+    use rotmod::sim::sinks::{Decimator, Grid};
+    let s = Scenario {
+        scale_factor: Vector3::new(3e-4, -2e-4, 1e-4),
+        duration: 97.3,
+        ..Scenario::table2()
+    };
+    let zero = Scenario {
+        bias: Vector3::zeros(),
+        scale_factor: Vector3::zeros(),
+        ..s.clone()
+    };
+    let eight = sim::scheme::presets(0.63)
+        .into_iter()
+        .find(|p| p.id == "eight")
+        .unwrap()
+        .scheme;
+    let schemes = [
+        continuous(&s),
+        Scheme::Reversing {
+            rate: 1.1,
+            turns: 1.25,
+            acceleration: Some(3.0),
+        },
+        Scheme::Indexed {
+            angles: vec![0.0, PI / 2.0, PI, 1.5 * PI],
+            dwell: 3.3,
+            transition: Some(0.9),
+            acceleration: None,
+        },
+        // Spinning up over the whole run: long windows with a chirp.
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: Some(0.005),
+        },
+        eight,
+    ];
+    for scn in [&s, &zero] {
+        for scheme in &schemes {
+            for (rate, points) in [(211.0, 7), (211.0, 1000), (37.0, 40_000), (1000.0, 500)] {
+                let sim = Simulation {
+                    points,
+                    tilt: [2e-4, -1e-4],
+                    ..settings(rate, scheme.clone())
+                };
+                let plan = sim.plan(scn).unwrap();
+                let what = format!("{scheme:?} at {rate} Hz, {points} points");
+                let (mut blocks, mut samples) = (
+                    Decimator::new(plan.steps, points),
+                    Decimator::new(plan.steps, points),
+                );
+                let end = sim::run(scn, &sim, &plan, 1, &mut blocks, &mut |_| false).unwrap();
+                let mut second = Decimator::new(plan.steps, points);
+                let want =
+                    sim::run_split(scn, &sim, &plan, 1, &mut samples, &mut second, &mut |_| {
+                        false
+                    })
+                    .unwrap();
+                assert_eq!(end, want, "{what}: V, S at T");
+                assert_eq!(blocks.finish(), samples.finish(), "{what}: the curves");
+                let (mut grid, mut grid_samples) =
+                    (Grid::new(plan.steps, 300), Grid::new(plan.steps, 300));
+                sim::run(scn, &sim, &plan, 1, &mut grid, &mut |_| false).unwrap();
+                // A second sink used takes the loop a sample at a time.
+                let mut second = Grid::new(plan.steps, 2);
+                sim::run_split(
+                    scn,
+                    &sim,
+                    &plan,
+                    1,
+                    &mut grid_samples,
+                    &mut second,
+                    &mut |_| false,
+                )
+                .unwrap();
+                assert_eq!(grid.values, grid_samples.values, "{what}: the grid");
+                assert_eq!(grid.t, grid_samples.t, "{what}: the grid's times");
+            }
+        }
+    }
+}
+
 #[test]
 fn bad_settings_are_refused_before_any_work() {
     let s = Scenario::table2();

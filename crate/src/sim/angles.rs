@@ -26,7 +26,36 @@ pub(crate) struct Angles<'a> {
     exact_in: u64,
 }
 
-const RESYNC: u64 = 256;
+pub(crate) const RESYNC: u64 = 256;
+
+/// The windows [`Angles::fill`] fills at most.
+pub(crate) const WINDOWS: usize = 4;
+
+/// Samples `at..at + len` of a buffer `Angles::fill` filled, all in the
+/// profile's frame `frame`.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Window {
+    pub at: usize,
+    pub len: usize,
+    pub frame: usize,
+}
+
+/// What `Angles::fill` filled: its first `count` windows.
+pub(crate) struct Windows {
+    window: [Window; WINDOWS],
+    count: usize,
+}
+
+impl Windows {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = &Window> {
+        self.window[..self.count].iter()
+    }
+
+    /// The samples filled.
+    pub(crate) fn len(&self) -> usize {
+        self.window[..self.count].iter().map(|w| w.len).sum()
+    }
+}
 
 pub(crate) fn mul(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
     (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
@@ -105,6 +134,67 @@ impl<'a> Angles<'a> {
         self.w = mul(self.w, self.chirp);
         self.exact_in -= 1;
         self.k += 1;
+        out
+    }
+
+    /// `next` for as many samples as fit in `c` and `s` (their lengths
+    /// equal) or up to the end of the [`WINDOWS`]-th window, a window
+    /// being the samples from one exact recomputation of the recurrence to
+    /// the next: fills them with cos θ, sin θ and returns the windows, in
+    /// order, each in one segment. The numbers are `next`'s; the windows'
+    /// recurrences, independent of each other, run side by side where
+    /// they are as long (a product's latency is most of a sample's cost).
+    pub(crate) fn fill(&mut self, c: &mut [f64], s: &mut [f64]) -> Windows {
+        let mut out = Windows {
+            window: [Window::default(); WINDOWS],
+            count: 0,
+        };
+        let mut starts = [((0.0, 0.0), (0.0, 0.0), (0.0, 0.0)); WINDOWS];
+        let mut at = 0;
+        while at < c.len() && out.count < WINDOWS {
+            if self.exact_in == 0 {
+                self.resync();
+            }
+            let len = (c.len() - at).min(self.exact_in as usize);
+            starts[out.count] = (self.z, self.w, self.chirp);
+            out.window[out.count] = Window {
+                at,
+                len,
+                frame: self.seg.frame,
+            };
+            out.count += 1;
+            self.exact_in -= len as u64;
+            self.k += len as u64;
+            at += len;
+        }
+        let ws = &out.window[..out.count];
+        let steady = starts[..out.count]
+            .iter()
+            .all(|&(_, w, chirp)| chirp == (1.0, 0.0) && w.0 != 0.0 && w.1 != 0.0);
+        if out.count == WINDOWS && steady && ws.iter().all(|w| w.len == ws[0].len) {
+            // No acceleration: w·1 is w to the bit (w·(1, 0) adds ±0 to
+            // w's nonzero parts) and needs no multiplying.
+            let n = ws[0].len;
+            let mut z: [_; WINDOWS] = std::array::from_fn(|i| starts[i].0);
+            let w: [_; WINDOWS] = std::array::from_fn(|i| starts[i].1);
+            for j in 0..n {
+                for i in 0..WINDOWS {
+                    (c[i * n + j], s[i * n + j]) = z[i];
+                    z[i] = mul(z[i], w[i]);
+                }
+            }
+            (self.z, self.w) = (z[WINDOWS - 1], w[WINDOWS - 1]);
+        } else {
+            for (win, &(mut z, mut w, chirp)) in ws.iter().zip(&starts) {
+                let span = win.at..win.at + win.len;
+                for (c, s) in c[span.clone()].iter_mut().zip(&mut s[span]) {
+                    (*c, *s) = z;
+                    z = mul(z, w);
+                    w = mul(w, chirp);
+                }
+                (self.z, self.w) = (z, w);
+            }
+        }
         out
     }
 

@@ -14,9 +14,9 @@
 
 use nalgebra::Vector3;
 
-use super::angles::Angles;
+use super::angles::{Angles, RESYNC, WINDOWS};
 use super::noise::{self, Processes};
-use super::sinks::{Discard, Sink};
+use super::sinks::{Clock, Discard, Sink};
 use super::{Plan, Simulation};
 use crate::model::nav::Nav;
 use crate::model::rotation::Integrand;
@@ -118,6 +118,19 @@ pub(crate) fn run_from<S: Sink, Q: Sink>(
         quiet.sample(0, 0.0, &six(&vq, &sq));
     }
     let half = 0.5 * dt;
+    if !has_bias && !has_white && !Q::USED {
+        let clock = Clock {
+            dt,
+            steps: plan.steps,
+            duration: scn.duration,
+        };
+        let state = Nav {
+            velocity: v,
+            position: s,
+        };
+        let start = Start { k: k0, state };
+        return blocks(&mut angles, &harmonics, dq, start, end, clock, sink, cancel);
+    }
     for k in k0 + 1..=end {
         if k & 0xFFFF == 0 && cancel(k) {
             return None;
@@ -168,4 +181,87 @@ pub(crate) fn run_from<S: Sink, Q: Sink>(
 #[inline(always)]
 fn six(v: &Vector3<f64>, s: &Vector3<f64>) -> [f64; 6] {
     [v.x, v.y, v.z, s.x, s.y, s.z]
+}
+
+/// Samples in a block: a window of the angles at most.
+const BLOCK: usize = RESYNC as usize;
+
+/// `run_from`'s loop for a run without noise or a second sink, a block of
+/// samples at a time: the angles, then δA at each (loops the compiler
+/// pairs), then the two trapezoid sums in sample order, then the sink.
+/// The numbers are the sample loop's: the same operations on the same
+/// values, less the noise terms' additions of +0, which change nothing
+/// here (V and S start at +0 and a sum is −0 only when both its terms
+/// are, so they never are −0, and ±0 added to them leaves them as they
+/// are). `d` is δA at sample `start.k`.
+#[allow(clippy::too_many_arguments)]
+fn blocks<S: Sink>(
+    angles: &mut Angles,
+    harmonics: &[crate::model::rotation::Harmonics],
+    mut d: Vector3<f64>,
+    start: Start,
+    end: u64,
+    clock: Clock,
+    sink: &mut S,
+    cancel: &mut dyn FnMut(u64) -> bool,
+) -> Option<Nav> {
+    let half = 0.5 * clock.dt;
+    let (mut v, mut s) = (start.state.velocity, start.state.position);
+    let mut k = start.k;
+    let (mut c, mut sn) = ([0.0; WINDOWS * BLOCK], [0.0; WINDOWS * BLOCK]);
+    let (mut da, mut inc) = ([[0.0; BLOCK]; 3], [[0.0; BLOCK]; 3]);
+    let mut out = [[0.0; BLOCK]; 6];
+    while k < end {
+        let m = c.len().min((end - k) as usize);
+        let windows = angles.fill(&mut c[..m], &mut sn[..m]);
+        let filled = windows.len() as u64;
+        // Cancellation is polled where the sample loop polls it.
+        let multiple = (k + filled) & !0xFFFF;
+        if multiple > k && cancel(multiple) {
+            return None;
+        }
+        for win in windows.iter() {
+            let (c, sn) = (&c[win.at..][..win.len], &sn[win.at..][..win.len]);
+            debug_assert!(win.len <= BLOCK);
+            let n = win.len.min(BLOCK);
+            let h = harmonics[win.frame].coefficients();
+            for (j, (&c, &s)) in c.iter().zip(sn).enumerate() {
+                let (c2, s2) = (c * c - s * s, 2.0 * c * s);
+                for (i, da) in da.iter_mut().enumerate() {
+                    da[j] = h[0][i] + h[1][i] * c + h[2][i] * s + h[3][i] * c2 + h[4][i] * s2;
+                }
+            }
+            // V's increments Δt·(δA_k + δA_{k+1})/2, then the sums in
+            // sample order, the three axes side by side (chains the
+            // processor overlaps).
+            for (i, (inc, da)) in inc.iter_mut().zip(&da).enumerate() {
+                inc[0] = (d[i] + da[0]) * half;
+                for j in 1..n {
+                    inc[j] = (da[j - 1] + da[j]) * half;
+                }
+                d[i] = da[n - 1];
+            }
+            let ([v0, v1, v2], [s0, s1, s2]) = (&mut v.data.0[0], &mut s.data.0[0]);
+            let [i0, i1, i2] = &inc;
+            let [o0, o1, o2, o3, o4, o5] = &mut out;
+            for j in 0..n {
+                let v_next = *v0 + i0[j];
+                *s0 += (*v0 + v_next) * half;
+                *v0 = v_next;
+                let v_next = *v1 + i1[j];
+                *s1 += (*v1 + v_next) * half;
+                *v1 = v_next;
+                let v_next = *v2 + i2[j];
+                *s2 += (*v2 + v_next) * half;
+                *v2 = v_next;
+                (o0[j], o1[j], o2[j], o3[j], o4[j], o5[j]) = (*v0, *v1, *v2, *s0, *s1, *s2);
+            }
+            sink.samples(k + 1, clock, std::array::from_fn(|i| &out[i][..n]));
+            k += n as u64;
+        }
+    }
+    Some(Nav {
+        velocity: v,
+        position: s,
+    })
 }

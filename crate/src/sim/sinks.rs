@@ -12,6 +12,36 @@ pub trait Sink<const W: usize = 6> {
     /// only feed it.
     const USED: bool = true;
     fn sample(&mut self, k: u64, t: f64, x: &[f64; W]);
+
+    /// Samples k0, k0 + 1, … at the times `clock` gives, component i's
+    /// values in `x[i]` (all as long): what as many `sample` calls in turn
+    /// do, which is what it does unless a sink has a faster way.
+    fn samples(&mut self, k0: u64, clock: Clock, x: [&[f64]; W]) {
+        let n = x.first().map_or(0, |x| x.len());
+        for (j, k) in (k0..).take(n).enumerate() {
+            self.sample(k, clock.at(k), &x.map(|x| x[j]));
+        }
+    }
+}
+
+/// The times of a run's samples: t_k = k·Δt, and T itself at the last
+/// (k·Δt may round off it).
+#[derive(Debug, Clone, Copy)]
+pub struct Clock {
+    pub dt: f64,
+    pub steps: u64,
+    pub duration: f64,
+}
+
+impl Clock {
+    #[inline(always)]
+    pub fn at(&self, k: u64) -> f64 {
+        if k == self.steps {
+            self.duration
+        } else {
+            k as f64 * self.dt
+        }
+    }
 }
 
 /// A curve as drawn: times (s) and values (SI).
@@ -68,6 +98,54 @@ impl MinMax {
         if x > self.hi {
             self.hi = x;
             self.t_hi = t;
+        }
+    }
+
+    /// `add` of every (t_k, x[j]) in turn, k = k0 + j, with the same
+    /// result (the first sample of the lowest value, the first of the
+    /// highest): the extremes found lane by lane, then their first
+    /// occurrences, whose times alone are needed.
+    pub fn add_all(&mut self, k0: u64, clock: Clock, x: &[f64]) {
+        const L: usize = 4;
+        let (mut lo, mut hi) = ([f64::INFINITY; L], [f64::NEG_INFINITY; L]);
+        let mut quads = x.chunks_exact(L);
+        for q in &mut quads {
+            for l in 0..L {
+                lo[l] = if q[l] < lo[l] { q[l] } else { lo[l] };
+                hi[l] = if q[l] > hi[l] { q[l] } else { hi[l] };
+            }
+        }
+        let (mut lo, mut hi) = (
+            lo.into_iter().fold(f64::INFINITY, f64::min),
+            hi.into_iter().fold(f64::NEG_INFINITY, f64::max),
+        );
+        for &v in quads.remainder() {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        // The first sample equal to an extreme is the one `add` keeps (none
+        // before it compares lower or higher, none after it strictly so); a
+        // value `add` would never take (±∞ here, NaN) the merge drops.
+        let first = |m: f64| {
+            // Four at a time, with no early exit inside a quad.
+            let skip = x
+                .chunks_exact(L)
+                .take_while(|q| !q.iter().fold(false, |any, &v| any | (v == m)))
+                .count()
+                * L;
+            x[skip..].iter().position(|&v| v == m).map(|j| skip + j)
+        };
+        let t = |j: usize| clock.at(k0 + j as u64);
+        // Only an extreme beyond the bucket's so far replaces it.
+        if lo < self.lo {
+            if let Some(j) = first(lo) {
+                (self.lo, self.t_lo) = (x[j], t(j));
+            }
+        }
+        if hi > self.hi {
+            if let Some(j) = first(hi) {
+                (self.hi, self.t_hi) = (x[j], t(j));
+            }
         }
     }
 
@@ -246,6 +324,25 @@ impl<const W: usize> Sink<W> for Decimator<W> {
             acc.add(t, x);
         }
     }
+
+    fn samples(&mut self, k0: u64, clock: Clock, x: [&[f64]; W]) {
+        let n = x.first().map_or(0, |x| x.len());
+        let mut j = 0;
+        while j < n {
+            let k = k0 + j as u64;
+            if k == 0 || k >= self.next_start {
+                self.sample(k, clock.at(k), &x.map(|x| x[j]));
+                j += 1;
+                continue;
+            }
+            // The samples of the block in this bucket.
+            let end = n.min(j + (self.next_start - k) as usize);
+            for (acc, x) in self.acc.iter_mut().zip(x) {
+                acc.add_all(k, clock, &x[j..end]);
+            }
+            j = end;
+        }
+    }
 }
 
 /// Values at `points` evenly spaced sample indices (including 0 and n).
@@ -309,4 +406,57 @@ pub struct Discard;
 impl<const W: usize> Sink<W> for Discard {
     const USED: bool = false;
     fn sample(&mut self, _: u64, _: f64, _: &[f64; W]) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    fn bits(m: &MinMax) -> [u64; 4] {
+        [m.lo, m.t_lo, m.hi, m.t_hi].map(f64::to_bits)
+    }
+
+    /// `add_all` leaves a bucket as `add` of each sample in turn does, to
+    /// the bit: on values drawn from a few (ties everywhere), both zeros,
+    /// ±∞ and NaN, lengths across the four-lane quads, from an empty
+    /// bucket and from one holding earlier samples.
+    #[test]
+    fn a_block_of_samples_is_the_samples_in_turn() {
+        let pool = [
+            -1.5,
+            -0.0,
+            0.0,
+            2.0,
+            2.0,
+            7.25,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let clock = Clock {
+            dt: 0.125,
+            steps: 40,
+            duration: 5.3,
+        };
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
+        for case in 0..20_000 {
+            let len = rng.random_range(0..23);
+            let k0 = rng.random_range(1..20);
+            let x: Vec<f64> = (0..len)
+                .map(|_| pool[rng.random_range(0..pool.len() - 3 * usize::from(case % 2 == 0))])
+                .collect();
+            let mut start = MinMax::EMPTY;
+            if case % 3 == 0 {
+                start.add(0.0, pool[rng.random_range(0..6)]);
+            }
+            let (mut one, mut all) = (start, start);
+            for (j, &v) in x.iter().enumerate() {
+                let k = k0 + j as u64;
+                one.add(clock.at(k), v);
+            }
+            all.add_all(k0, clock, &x);
+            assert_eq!(bits(&all), bits(&one), "{x:?} from {start:?}");
+        }
+    }
 }
