@@ -733,7 +733,7 @@ fn noisy_runs(ins: bool, runs: usize) -> String {
 }
 
 /// `--threads`: the runs (and the compared schemes, and a long noiseless
-/// run's stretches) shared over 1, 2, 3 or 8 threads print the very same
+/// run's two halves) shared over 1, 2, 3 or 8 threads print the very same
 /// bytes; a thread count out of range is refused.
 #[test]
 fn simulate_prints_the_same_numbers_whatever_the_thread_count() {
@@ -764,7 +764,7 @@ fn simulate_prints_the_same_numbers_whatever_the_thread_count() {
                 == stdout_of(&["simulate", "--threads", "1"], &single)
         );
     }
-    // A long noiseless run (1.2 M samples) goes in stretches, one a thread.
+    // A long noiseless run (1.2 M samples) goes on two threads from 2 on.
     let long = serde_json::json!({"bias": [0.023, 0, 0.013], "scale_factor": [3e-4, 0, 1e-4],
         "omega": 0.63, "duration": 600, "specific_force": [0, 9.80665, 0],
         "simulation": {"sample_rate": 2000, "points": 2000,

@@ -397,12 +397,13 @@ fn simulate_random_inputs() {
 }
 
 /// The accepted noiseless open-loop inputs of `simulate_random_inputs`,
-/// run in 2 to 9 stretches on two threads: the one run's curves and V, S
-/// at T to the bit, whatever the profile (runs of a few samples, more
-/// stretches than resyncs, more points than samples).
+/// run on two threads (one computing V's increments, the other summing
+/// them): the one-thread run's curves and V, S at T to the bit, whatever
+/// the profile (runs of a few samples, windows cut short by segment ends,
+/// more points than samples).
 #[test]
-fn random_runs_in_stretches_are_the_run() {
-    use rotmod::sim::sinks::Decimator;
+fn random_runs_on_two_threads_are_the_run() {
+    use rotmod::sim::sinks::{Decimator, Discard};
     let mut rng = StdRng::seed_from_u64(6);
     let mut bases = Vec::new();
     for rotation in schemes() {
@@ -425,16 +426,25 @@ fn random_runs_in_stretches_are_the_run() {
         t.computed += 1;
         let mut dec = Decimator::new(plan.steps, sim.points);
         let end = rotmod::sim::run(&s, &sim, &plan, 1, &mut dec, &mut |_| false).unwrap();
-        let whole = dec.finish();
-        let n = rng.random_range(2..10);
-        let (curves, got) = rotmod::sim::chunks::run(&s, &sim, &plan, n, 2, &mut |_, _| {
-            rotmod::sim::Control::Continue
-        })
-        .unwrap_or_else(|e| panic!("{text}: {e}"));
-        assert_eq!(got, end, "{text}: {n} stretches, V, S at T");
-        assert!(curves == whole, "{text}: {n} stretches, the curves");
+        let mut two = Decimator::new(plan.steps, sim.points);
+        let got = rotmod::sim::integrator::run_on(
+            &s,
+            &sim,
+            &plan,
+            1,
+            2,
+            &mut two,
+            &mut Discard,
+            &mut |_| false,
+        )
+        .unwrap_or_else(|| panic!("{text}: not cancelled"));
+        assert_eq!(got, end, "{text}: two threads, V, S at T");
+        assert!(
+            two.finish() == dec.finish(),
+            "{text}: two threads, the curves"
+        );
     }
-    report("stretches", &t);
+    report("two threads", &t);
 }
 
 #[test]

@@ -593,72 +593,13 @@ fn lockstep_runs_are_the_lone_runs() {
     }
 }
 
-/// A noiseless run cut into stretches on several threads gives the one
-/// thread's numbers to the bit — decimated curves and V, S at T — on
-/// schemes whose angles resync at segment ends as well as every 256
-/// samples: continuous, reversing with acceleration, indexing with
-/// dwells, the dual-axis eight-position sequence; with 2 to 7 stretches,
-/// many buckets straddling the cuts and buckets shorter than a stretch.
-#[test]
-fn a_run_in_stretches_is_the_run_on_one_thread() {
-    use rotmod::sim::chunks;
-    use rotmod::sim::sinks::Decimator;
-    let s = Scenario {
-        scale_factor: Vector3::new(3e-4, -2e-4, 1e-4),
-        duration: 97.3,
-        ..Scenario::table2()
-    };
-    let eight = sim::scheme::presets(0.63)
-        .into_iter()
-        .find(|p| p.id == "eight")
-        .unwrap()
-        .scheme;
-    let schemes = [
-        continuous(&s),
-        Scheme::Reversing {
-            rate: 1.1,
-            turns: 1.25,
-            acceleration: Some(3.0),
-        },
-        Scheme::Indexed {
-            angles: vec![0.0, PI / 2.0, PI, 1.5 * PI],
-            dwell: 3.3,
-            transition: Some(0.9),
-            acceleration: None,
-        },
-        eight,
-    ];
-    for scheme in schemes {
-        for points in [7, 1000, 40_000] {
-            let sim = Simulation {
-                points,
-                tilt: [2e-4, -1e-4],
-                ..settings(211.0, scheme.clone())
-            };
-            let plan = sim.plan(&s).unwrap();
-            let mut dec = Decimator::new(plan.steps, points);
-            let end = sim::run(&s, &sim, &plan, 1, &mut dec, &mut |_| false).unwrap();
-            let whole = dec.finish();
-            for n in [2, 3, 7] {
-                for threads in [1, 2, 3] {
-                    let (curves, got) =
-                        chunks::run(&s, &sim, &plan, n, threads, &mut |_, _| Control::Continue)
-                            .unwrap();
-                    let what = format!("{scheme:?}, {points} points, {n} stretches");
-                    assert_eq!(got, end, "{what}: V, S at T");
-                    assert_eq!(curves, whole, "{what}: the curves");
-                }
-            }
-        }
-    }
-}
-
 /// A noiseless run goes a block of samples at a time (the angles of four
 /// windows side by side, δA, the sums, the decimator's extremes a block
 /// at a time); the numbers are those of the loop a sample at a time,
 /// which a run with a second sink takes: to the bit, for the schemes whose
 /// windows end at segment ends, decimations of every bucket size, the
-/// grid sink (fed sample by sample) and a scenario whose δA is zero.
+/// grid sink (fed sample by sample) and a scenario whose δA is zero; and
+/// so are those of the run on two threads.
 #[test]
 fn the_block_loop_is_the_sample_loop() {
     use rotmod::sim::sinks::{Decimator, Grid};
@@ -719,7 +660,25 @@ fn the_block_loop_is_the_sample_loop() {
                     })
                     .unwrap();
                 assert_eq!(end, want, "{what}: V, S at T");
-                assert_eq!(blocks.finish(), samples.finish(), "{what}: the curves");
+                let blocks = blocks.finish();
+                assert_eq!(blocks, samples.finish(), "{what}: the curves");
+                // On two threads, one computing the increments, the other
+                // summing them (batches of 32 768 samples: the 1 kHz run's
+                // 97 300 cross them).
+                let mut two = Decimator::new(plan.steps, points);
+                let got = sim::integrator::run_on(
+                    scn,
+                    &sim,
+                    &plan,
+                    1,
+                    2,
+                    &mut two,
+                    &mut Discard,
+                    &mut |_| false,
+                )
+                .unwrap();
+                assert_eq!(got, end, "{what}: V, S at T on two threads");
+                assert_eq!(two.finish(), blocks, "{what}: the curves on two threads");
                 let (mut grid, mut grid_samples) =
                     (Grid::new(plan.steps, 300), Grid::new(plan.steps, 300));
                 sim::run(scn, &sim, &plan, 1, &mut grid, &mut |_| false).unwrap();
@@ -739,6 +698,27 @@ fn the_block_loop_is_the_sample_loop() {
                 assert_eq!(grid.t, grid_samples.t, "{what}: the grid's times");
             }
         }
+    }
+}
+
+/// A noiseless run on two threads stops when cancelled (the thread
+/// computing increments too: the test would not end otherwise), from the
+/// first poll on or later.
+#[test]
+fn a_run_on_two_threads_stops_when_cancelled() {
+    let s = Scenario::table2();
+    let sim = settings(1000.0, continuous(&s));
+    let plan = sim.plan(&s).unwrap();
+    for at in [1, 3, 40] {
+        let mut polls = 0;
+        let mut dec = rotmod::sim::sinks::Decimator::new(plan.steps, 100);
+        let got =
+            sim::integrator::run_on(&s, &sim, &plan, 1, 2, &mut dec, &mut Discard, &mut |_| {
+                polls += 1;
+                polls == at
+            });
+        assert_eq!(got, None, "cancelled at poll {at}");
+        assert_eq!(polls, at);
     }
 }
 

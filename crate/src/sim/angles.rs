@@ -137,11 +137,11 @@ impl<'a> Angles<'a> {
         out
     }
 
-    /// `next` for as many samples as fit in `c` and `s` (their lengths
-    /// equal) or up to the end of the [`WINDOWS`]-th window, a window
-    /// being the samples from one exact recomputation of the recurrence to
-    /// the next: fills them with cos θ, sin θ and returns the windows, in
-    /// order, each in one segment. The numbers are `next`'s; the windows'
+    /// `next` for up to [`WINDOWS`] windows, a window being the samples
+    /// from one exact recomputation of the recurrence to the next, as many
+    /// whole ones as fit in `c` and `s` (their lengths equal; the first
+    /// cut short if it does not fit): fills them with cos θ, sin θ and
+    /// returns the windows, in order, each in one segment. The numbers are `next`'s; the windows'
     /// recurrences, independent of each other, run side by side where
     /// they are as long (a product's latency is most of a sample's cost).
     pub(crate) fn fill(&mut self, c: &mut [f64], s: &mut [f64]) -> Windows {
@@ -151,11 +151,18 @@ impl<'a> Angles<'a> {
         };
         let mut starts = [((0.0, 0.0), (0.0, 0.0), (0.0, 0.0)); WINDOWS];
         let mut at = 0;
+        // A window recomputed but left for the next call.
+        let mut next = None;
         while at < c.len() && out.count < WINDOWS {
             if self.exact_in == 0 {
                 self.resync();
             }
             let len = (c.len() - at).min(self.exact_in as usize);
+            if out.count > 0 && len < self.exact_in as usize {
+                // A window cut short would put the later ones out of step.
+                next = Some((self.z, self.w, self.chirp));
+                break;
+            }
             starts[out.count] = (self.z, self.w, self.chirp);
             out.window[out.count] = Window {
                 at,
@@ -194,6 +201,9 @@ impl<'a> Angles<'a> {
                 }
                 (self.z, self.w) = (z, w);
             }
+        }
+        if let Some((z, w, chirp)) = next {
+            (self.z, self.w, self.chirp) = (z, w, chirp);
         }
         out
     }
@@ -262,35 +272,6 @@ impl<'a> Angles<'a> {
         };
         t
     }
-
-    /// The angles from the first sample k ≥ `at_least` at which a run from
-    /// sample 0 recomputes them exactly: from there on `next` gives what it
-    /// gives in that run, to the bit (the recomputation depends on k alone,
-    /// the recurrence on the recomputed values). Returns them and k.
-    pub(crate) fn from_resync(profile: &'a Profile, dt: f64, at_least: u64) -> (Angles<'a>, u64) {
-        let mut a = Angles::new(profile, dt);
-        while a.k < at_least {
-            let t = a.span();
-            let mut step = a.exact_in;
-            if step == RESYNC {
-                // Far from the segment's end the resyncs are RESYNC apart:
-                // m strides at once where each lands 256 + 2 samples or more
-                // before the end (rounding moves `left` by one at most).
-                let left = (a.seg_end() - t) / dt;
-                let fit = if left.is_finite() {
-                    ((left - 2.0) / RESYNC as f64 - 1.0).floor().max(1.0)
-                } else {
-                    f64::INFINITY
-                };
-                let want = (at_least - a.k).div_ceil(RESYNC) as f64;
-                step = RESYNC * want.min(fit) as u64;
-            }
-            a.k += step;
-            a.exact_in = 0;
-        }
-        let k = a.k;
-        (a, k)
-    }
 }
 
 /// (cos θ_k, sin θ_k) for k < count, as the simulator generates them (the
@@ -298,63 +279,4 @@ impl<'a> Angles<'a> {
 pub fn platform_angles(profile: &Profile, dt: f64, count: usize) -> Vec<(f64, f64)> {
     let mut a = Angles::new(profile, dt);
     (0..count).map(|_| a.next()).collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::sim::scheme::Scheme;
-    use crate::sim::Simulation;
-
-    /// `from_resync`'s strides land where resyncing one by one does: on
-    /// long segments (its jumps), short ones and an endless one.
-    #[test]
-    fn strides_land_on_the_resync_points() {
-        let s = crate::Scenario {
-            duration: 20_000.0,
-            ..crate::Scenario::table2()
-        };
-        let schemes = [
-            Scheme::Reversing {
-                rate: 0.01,
-                turns: 3.0,
-                acceleration: Some(0.001),
-            },
-            Scheme::Reversing {
-                rate: 2.0,
-                turns: 0.3,
-                acceleration: None,
-            },
-            Scheme::Continuous {
-                rate: 0.63,
-                acceleration: None,
-            },
-        ];
-        for rotation in schemes {
-            let sim = Simulation {
-                sample_rate: 37.0,
-                rotation,
-                noise: Default::default(),
-                tilt: [0.0; 2],
-                seed: 1,
-                runs: 1,
-                points: 10,
-                compare: vec![],
-            };
-            let plan = sim.plan(&s).unwrap();
-            // Every resync point, one by one.
-            let mut a = Angles::new(&plan.profile, plan.dt);
-            let mut points = vec![];
-            while a.k <= plan.steps {
-                points.push(a.k);
-                a.span();
-                a.k += a.exact_in;
-            }
-            for at_least in (0..plan.steps).step_by(4099).chain([1, 255, 256, 257]) {
-                let want = points[points.partition_point(|&k| k < at_least)];
-                let (_, got) = Angles::from_resync(&plan.profile, plan.dt, at_least);
-                assert_eq!(got, want, "{:?} from {at_least}", sim.rotation);
-            }
-        }
-    }
 }

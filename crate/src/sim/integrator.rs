@@ -16,10 +16,11 @@ use nalgebra::Vector3;
 
 use super::angles::{Angles, RESYNC, WINDOWS};
 use super::noise::{self, Processes};
+use super::pipeline;
 use super::sinks::{Clock, Discard, Sink};
 use super::{Plan, Simulation};
 use crate::model::nav::Nav;
-use crate::model::rotation::Integrand;
+use crate::model::rotation::{Harmonics, Integrand};
 use crate::scenario::Scenario;
 
 /// Runs one simulation, feeding every sample to `sink`; returns V(T), S(T).
@@ -47,42 +48,18 @@ pub fn run_split<S: Sink, Q: Sink>(
     quiet: &mut Q,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
-    run_from(
-        scn,
-        sim,
-        plan,
-        seed,
-        Start::default(),
-        plan.steps,
-        sink,
-        quiet,
-        cancel,
-    )
+    run_on(scn, sim, plan, seed, 1, sink, quiet, cancel)
 }
 
-/// Where a stretch of a run starts: sample k and V, S there (by default
-/// the run's own start: 0, and zero).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Start {
-    pub k: u64,
-    pub state: Nav,
-}
-
-/// Samples `start.k..=end` of a noiseless run (`sim.noise` zero), from the
-/// state at `start.k`, which must be a sample where the angles are
-/// recomputed exactly ([`Angles::from_resync`]); sample `start.k` itself
-/// goes to the sinks only when it is 0 (otherwise it ended the stretch
-/// before). The numbers are those of the whole run over the same samples,
-/// to the bit: the angles are, and so is every operation after them.
-/// Returns V, S at `end`.
+/// As `run_split`, with a noiseless run on two threads when `threads` > 1
+/// (the same numbers; worth it from [`pipeline::MIN_SAMPLES`] samples on).
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn run_from<S: Sink, Q: Sink>(
+pub fn run_on<S: Sink, Q: Sink>(
     scn: &Scenario,
     sim: &Simulation,
     plan: &Plan,
     seed: u64,
-    start: Start,
-    end: u64,
+    threads: usize,
     sink: &mut S,
     quiet: &mut Q,
     cancel: &mut dyn FnMut(u64) -> bool,
@@ -90,15 +67,12 @@ pub(crate) fn run_from<S: Sink, Q: Sink>(
     let frames = plan.integrands(scn, sim);
     let harmonics: Vec<_> = frames.iter().map(Integrand::harmonics).collect();
     let dt = plan.dt;
-    let (mut angles, k0) = Angles::from_resync(&plan.profile, dt, start.k);
-    debug_assert!(k0 == start.k, "a stretch starts where the angles resync");
-    // A noisy stretch would restart its streams.
-    debug_assert!(k0 == 0 || sim.noise.is_zero());
+    let mut angles = Angles::new(&plan.profile, dt);
     let mut rng = noise::rng(seed);
     let mut proc = Processes::new(&sim.noise, dt, &mut rng);
     let (has_bias, has_white) = (proc.has_bias(), proc.has_white());
     let mut normals = noise::Normals::new(proc.slots(), &mut rng);
-    let (mut v, mut s) = (start.state.velocity, start.state.position);
+    let (mut v, mut s) = (Vector3::zeros(), Vector3::zeros());
     let (c0, s0) = angles.next();
     let mut f = angles.frame();
     let mut b = Vector3::from(proc.bias());
@@ -113,10 +87,8 @@ pub(crate) fn run_from<S: Sink, Q: Sink>(
     let mut dq = harmonics[f].at(c0, s0);
     let mut d = dq + noise_bias(f, rot, b);
     let (mut vq, mut sq) = (v, s);
-    if k0 == 0 {
-        sink.sample(0, 0.0, &six(&v, &s));
-        quiet.sample(0, 0.0, &six(&vq, &sq));
-    }
+    sink.sample(0, 0.0, &six(&v, &s));
+    quiet.sample(0, 0.0, &six(&vq, &sq));
     let half = 0.5 * dt;
     if !has_bias && !has_white && !Q::USED {
         let clock = Clock {
@@ -124,14 +96,15 @@ pub(crate) fn run_from<S: Sink, Q: Sink>(
             steps: plan.steps,
             duration: scn.duration,
         };
-        let state = Nav {
-            velocity: v,
-            position: s,
+        let increments = Increments::new(angles, harmonics, dq, plan.steps);
+        let sums = Sums::new(clock);
+        return if threads > 1 && !cfg!(target_arch = "wasm32") {
+            pipeline::run(increments, sums, sink, cancel)
+        } else {
+            blocks(increments, sums, sink, cancel)
         };
-        let start = Start { k: k0, state };
-        return blocks(&mut angles, &harmonics, dq, start, end, clock, sink, cancel);
     }
-    for k in k0 + 1..=end {
+    for k in 1..=plan.steps {
         if k & 0xFFFF == 0 && cancel(k) {
             return None;
         }
@@ -186,82 +159,187 @@ fn six(v: &Vector3<f64>, s: &Vector3<f64>) -> [f64; 6] {
 /// Samples in a block: a window of the angles at most.
 const BLOCK: usize = RESYNC as usize;
 
-/// `run_from`'s loop for a run without noise or a second sink, a block of
-/// samples at a time: the angles, then δA at each (loops the compiler
-/// pairs), then the two trapezoid sums in sample order, then the sink.
-/// The numbers are the sample loop's: the same operations on the same
-/// values, less the noise terms' additions of +0, which change nothing
-/// here (V and S start at +0 and a sum is −0 only when both its terms
-/// are, so they never are −0, and ±0 added to them leaves them as they
-/// are). `d` is δA at sample `start.k`.
-#[allow(clippy::too_many_arguments)]
-fn blocks<S: Sink>(
-    angles: &mut Angles,
-    harmonics: &[crate::model::rotation::Harmonics],
-    mut d: Vector3<f64>,
-    start: Start,
-    end: u64,
+/// V's increments Δt·(δA_k + δA_{k+1})/2 of a noiseless run, a window of
+/// the angles at a time (the first half of its block loop, [`blocks`]):
+/// the angles of up to four windows side by side, then δA from its
+/// harmonics over each window (loops the compiler pairs), then the
+/// increments.
+pub(crate) struct Increments<'a> {
+    angles: Angles<'a>,
+    harmonics: Vec<Harmonics>,
+    /// δA at the last sample done, k.
+    d: Vector3<f64>,
+    k: u64,
+    steps: u64,
+    c: [f64; WINDOWS * BLOCK],
+    sn: [f64; WINDOWS * BLOCK],
+    da: [[f64; BLOCK]; 3],
+}
+
+impl<'a> Increments<'a> {
+    /// From sample 0, whose δA is `d`, to sample `steps`.
+    fn new(angles: Angles<'a>, harmonics: Vec<Harmonics>, d: Vector3<f64>, steps: u64) -> Self {
+        Increments {
+            angles,
+            harmonics,
+            d,
+            k: 0,
+            steps,
+            c: [0.0; WINDOWS * BLOCK],
+            sn: [0.0; WINDOWS * BLOCK],
+            da: [[0.0; BLOCK]; 3],
+        }
+    }
+
+    /// The increments of the samples after the last done, axis i's into
+    /// `inc[i]` (all as long), as many as fit up to the run's end: returns
+    /// how many (0 at the end).
+    pub(crate) fn fill(&mut self, inc: [&mut [f64]; 3], half: f64) -> usize {
+        let room = inc[0].len();
+        let [i0, i1, i2] = inc;
+        let mut n = 0;
+        while self.k < self.steps {
+            let left = (self.steps - self.k) as usize;
+            let m = (room - n).min(WINDOWS * BLOCK).min(left);
+            if m == 0 || (m < WINDOWS * BLOCK && m < left) {
+                // Room for less than four windows: the next call's.
+                break;
+            }
+            let windows = self.angles.fill(&mut self.c[..m], &mut self.sn[..m]);
+            for win in windows.iter() {
+                debug_assert!(win.len <= BLOCK);
+                let len = win.len.min(BLOCK);
+                let (c, sn) = (&self.c[win.at..][..len], &self.sn[win.at..][..len]);
+                let h = self.harmonics[win.frame].coefficients();
+                let da = &mut self.da;
+                for (j, (&c, &s)) in c.iter().zip(sn).enumerate() {
+                    let (c2, s2) = (c * c - s * s, 2.0 * c * s);
+                    for (i, da) in da.iter_mut().enumerate() {
+                        da[j] = h[0][i] + h[1][i] * c + h[2][i] * s + h[3][i] * c2 + h[4][i] * s2;
+                    }
+                }
+                let at = n + win.at;
+                for (i, inc) in [&mut *i0, &mut *i1, &mut *i2].into_iter().enumerate() {
+                    let (inc, da) = (&mut inc[at..at + len], &da[i][..len]);
+                    inc[0] = (self.d[i] + da[0]) * half;
+                    for j in 1..len {
+                        inc[j] = (da[j - 1] + da[j]) * half;
+                    }
+                    self.d[i] = da[len - 1];
+                }
+            }
+            let filled = windows.len();
+            n += filled;
+            self.k += filled as u64;
+        }
+        n
+    }
+}
+
+/// The trapezoid sums of a noiseless run in sample order (the second half
+/// of its block loop): `V_{k+1} = V_k + inc_k`,
+/// `S_{k+1} = S_k + Δt·(V_k + V_{k+1})/2`, the three axes' chains side by
+/// side, a block at a time into the sink.
+pub(crate) struct Sums {
+    v: [f64; 3],
+    s: [f64; 3],
+    /// The last sample summed.
+    k: u64,
     clock: Clock,
+    out: [[f64; BLOCK]; 6],
+}
+
+impl Sums {
+    /// From sample 0, V = S = 0.
+    fn new(clock: Clock) -> Sums {
+        Sums {
+            v: [0.0; 3],
+            s: [0.0; 3],
+            k: 0,
+            clock,
+            out: [[0.0; BLOCK]; 6],
+        }
+    }
+
+    /// The sampling interval Δt (s).
+    pub(crate) fn dt(&self) -> f64 {
+        self.clock.dt
+    }
+
+    /// Sums the samples after the last, axis i's increments in `inc[i]`
+    /// (all as long), feeding `sink`; false if `cancel` said stop (polled
+    /// where the sample loop polls it, at every 2^16th sample).
+    pub(crate) fn add<S: Sink>(
+        &mut self,
+        inc: [&[f64]; 3],
+        sink: &mut S,
+        cancel: &mut dyn FnMut(u64) -> bool,
+    ) -> bool {
+        let multiple = (self.k + inc[0].len() as u64) & !0xFFFF;
+        if multiple > self.k && cancel(multiple) {
+            return false;
+        }
+        let half = 0.5 * self.clock.dt;
+        // In registers through the loop, not through `self`.
+        let ([mut v0, mut v1, mut v2], [mut s0, mut s1, mut s2]) = (self.v, self.s);
+        let [o0, o1, o2, o3, o4, o5] = &mut self.out;
+        for ((i0, i1), i2) in inc[0]
+            .chunks(BLOCK)
+            .zip(inc[1].chunks(BLOCK))
+            .zip(inc[2].chunks(BLOCK))
+        {
+            let n = i0.len().min(i1.len()).min(i2.len()).min(BLOCK);
+            for j in 0..n {
+                let v_next = v0 + i0[j];
+                s0 += (v0 + v_next) * half;
+                v0 = v_next;
+                let v_next = v1 + i1[j];
+                s1 += (v1 + v_next) * half;
+                v1 = v_next;
+                let v_next = v2 + i2[j];
+                s2 += (v2 + v_next) * half;
+                v2 = v_next;
+                (o0[j], o1[j], o2[j], o3[j], o4[j], o5[j]) = (v0, v1, v2, s0, s1, s2);
+            }
+            let rows = [&o0[..n], &o1[..n], &o2[..n], &o3[..n], &o4[..n], &o5[..n]];
+            sink.samples(self.k + 1, self.clock, rows);
+            self.k += n as u64;
+        }
+        (self.v, self.s) = ([v0, v1, v2], [s0, s1, s2]);
+        true
+    }
+
+    /// V and S at the last sample summed.
+    pub(crate) fn nav(&self) -> Nav {
+        Nav {
+            velocity: self.v.into(),
+            position: self.s.into(),
+        }
+    }
+}
+
+/// `run_split`'s loop for a run without noise or a second sink, a block of
+/// samples at a time: [`Increments`], then [`Sums`]. The numbers are the
+/// sample loop's: the same operations on the same values, less the noise
+/// terms' additions of +0, which change nothing here (V and S start at +0
+/// and a sum is −0 only when both its terms are, so they never are −0,
+/// and ±0 added to them leaves them as they are).
+pub(crate) fn blocks<S: Sink>(
+    mut increments: Increments,
+    mut sums: Sums,
     sink: &mut S,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
-    let half = 0.5 * clock.dt;
-    let (mut v, mut s) = (start.state.velocity, start.state.position);
-    let mut k = start.k;
-    let (mut c, mut sn) = ([0.0; WINDOWS * BLOCK], [0.0; WINDOWS * BLOCK]);
-    let (mut da, mut inc) = ([[0.0; BLOCK]; 3], [[0.0; BLOCK]; 3]);
-    let mut out = [[0.0; BLOCK]; 6];
-    while k < end {
-        let m = c.len().min((end - k) as usize);
-        let windows = angles.fill(&mut c[..m], &mut sn[..m]);
-        let filled = windows.len() as u64;
-        // Cancellation is polled where the sample loop polls it.
-        let multiple = (k + filled) & !0xFFFF;
-        if multiple > k && cancel(multiple) {
+    let half = 0.5 * sums.dt();
+    let mut inc = [[0.0; WINDOWS * BLOCK]; 3];
+    loop {
+        let [i0, i1, i2] = &mut inc;
+        let n = increments.fill([i0, i1, i2], half);
+        if n == 0 {
+            return Some(sums.nav());
+        }
+        if !sums.add([&inc[0][..n], &inc[1][..n], &inc[2][..n]], sink, cancel) {
             return None;
         }
-        for win in windows.iter() {
-            let (c, sn) = (&c[win.at..][..win.len], &sn[win.at..][..win.len]);
-            debug_assert!(win.len <= BLOCK);
-            let n = win.len.min(BLOCK);
-            let h = harmonics[win.frame].coefficients();
-            for (j, (&c, &s)) in c.iter().zip(sn).enumerate() {
-                let (c2, s2) = (c * c - s * s, 2.0 * c * s);
-                for (i, da) in da.iter_mut().enumerate() {
-                    da[j] = h[0][i] + h[1][i] * c + h[2][i] * s + h[3][i] * c2 + h[4][i] * s2;
-                }
-            }
-            // V's increments Δt·(δA_k + δA_{k+1})/2, then the sums in
-            // sample order, the three axes side by side (chains the
-            // processor overlaps).
-            for (i, (inc, da)) in inc.iter_mut().zip(&da).enumerate() {
-                inc[0] = (d[i] + da[0]) * half;
-                for j in 1..n {
-                    inc[j] = (da[j - 1] + da[j]) * half;
-                }
-                d[i] = da[n - 1];
-            }
-            let ([v0, v1, v2], [s0, s1, s2]) = (&mut v.data.0[0], &mut s.data.0[0]);
-            let [i0, i1, i2] = &inc;
-            let [o0, o1, o2, o3, o4, o5] = &mut out;
-            for j in 0..n {
-                let v_next = *v0 + i0[j];
-                *s0 += (*v0 + v_next) * half;
-                *v0 = v_next;
-                let v_next = *v1 + i1[j];
-                *s1 += (*v1 + v_next) * half;
-                *v1 = v_next;
-                let v_next = *v2 + i2[j];
-                *s2 += (*v2 + v_next) * half;
-                *v2 = v_next;
-                (o0[j], o1[j], o2[j], o3[j], o4[j], o5[j]) = (*v0, *v1, *v2, *s0, *s1, *s2);
-            }
-            sink.samples(k + 1, clock, std::array::from_fn(|i| &out[i][..n]));
-            k += n as u64;
-        }
     }
-    Some(Nav {
-        velocity: v,
-        position: s,
-    })
 }

@@ -6,7 +6,7 @@
 //! - [`angles`]: the platform angle at the samples (a complex recurrence);
 //! - [`noise`]: seeded noise processes per platform axis;
 //! - [`integrator`]: one run, trapezoidal twice, into a [`sinks::Sink`];
-//!   [`chunks`]: a long noiseless one in stretches on several cores;
+//!   [`pipeline`]: a long noiseless one on two cores;
 //!   [`lanes`]: a Monte Carlo's noise runs, several in lockstep;
 //! - [`sinks`]: min/max decimation, grid values;
 //! - [`envelope`]: the noise's 1σ by covariance propagation;
@@ -18,7 +18,6 @@
 //! checked before any work starts. Units: SI.
 
 pub mod angles;
-pub mod chunks;
 pub mod envelope;
 pub mod inertial;
 pub mod integrator;
@@ -26,6 +25,7 @@ pub mod lanes;
 pub mod montecarlo;
 pub mod noise;
 pub mod parallel;
+pub mod pipeline;
 pub mod report;
 pub mod scheme;
 pub mod sinks;

@@ -6,10 +6,10 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::chunks;
 use super::envelope::envelope;
-use super::integrator::{run, run_split};
+use super::integrator::{run, run_on, run_split};
 use super::montecarlo::{all_runs, along, grid_times, mean_std, quantile, summarise, Band, Stats};
+use super::pipeline::MIN_SAMPLES;
 use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
 use super::{parallel, Control, OnProgress, Plan, Simulation};
@@ -184,24 +184,29 @@ pub fn single(
 ) -> Result<Single, Error> {
     let total = plan.steps as f64;
     let mut dec = Decimator::new(plan.steps, sim.points);
-    // A long noiseless run goes in stretches over the threads (the same
-    // numbers); a noisy one also integrates its noiseless path, in the
-    // same loop, for the band.
-    let stretches = chunks::stretches(sim, plan, threads);
-    let (curves, end, path) = if stretches > 1 {
-        let (curves, end) = chunks::run(scn, sim, plan, stretches, threads, progress)?;
-        (curves, end, None)
+    // A long noiseless run goes on two threads (the same numbers); a noisy
+    // one also integrates its noiseless path, in the same loop, for the
+    // band.
+    let mut cancel = |k: u64| progress(k as f64, total) == Control::Cancel;
+    let (end, path) = if sim.noise.is_zero() {
+        let threads = if plan.steps < MIN_SAMPLES { 1 } else { threads };
+        let end = run_on(
+            scn,
+            sim,
+            plan,
+            sim.seed,
+            threads,
+            &mut dec,
+            &mut Discard,
+            &mut cancel,
+        );
+        (end, None)
     } else {
-        let mut cancel = |k: u64| progress(k as f64, total) == Control::Cancel;
-        let (end, path) = if sim.noise.is_zero() {
-            (run(scn, sim, plan, sim.seed, &mut dec, &mut cancel), None)
-        } else {
-            let mut path = Decimator::new(plan.steps, sim.points);
-            let end = run_split(scn, sim, plan, sim.seed, &mut dec, &mut path, &mut cancel);
-            (end, Some(path.finish()))
-        };
-        (dec.finish(), end.ok_or(Error::Cancelled)?, path)
+        let mut path = Decimator::new(plan.steps, sim.points);
+        let end = run_split(scn, sim, plan, sim.seed, &mut dec, &mut path, &mut cancel);
+        (end, Some(path.finish()))
     };
+    let (curves, end) = (dec.finish(), end.ok_or(Error::Cancelled)?);
     let (envelope_t, envelope, band) = match path {
         None => (vec![], Series::from_rows(&[]), None),
         Some(path) => {

@@ -101,7 +101,7 @@ impl MinMax {
         }
     }
 
-    /// `add` of every (t_k, x[j]) in turn, k = k0 + j, with the same
+    /// `add` of every (t_k, x_j) in turn, k = k0 + j, with the same
     /// result (the first sample of the lowest value, the first of the
     /// highest): the extremes found lane by lane, then their first
     /// occurrences, whose times alone are needed.
@@ -149,18 +149,6 @@ impl MinMax {
         }
     }
 
-    /// Takes in the extremes of samples that came after this bucket's.
-    pub fn merge(&mut self, later: &MinMax) {
-        if later.lo < self.lo {
-            self.lo = later.lo;
-            self.t_lo = later.t_lo;
-        }
-        if later.hi > self.hi {
-            self.hi = later.hi;
-            self.t_hi = later.t_hi;
-        }
-    }
-
     /// Appends the bucket's extremes to `curve` in time order (one point
     /// where they are the same sample), and empties the bucket.
     pub fn flush_into(&mut self, curve: &mut Curve) {
@@ -191,12 +179,6 @@ pub struct Decimator<const W: usize = 6> {
     next_start: u64,
     acc: [MinMax; W],
     out: [Curve; W],
-    /// For a decimator of a later stretch of the run ([`Decimator::from`]):
-    /// the bucket its first sample fell in, which the stretch before
-    /// shares, and that bucket's extremes once the stretch has left it:
-    /// kept for [`Decimator::join`], not flushed.
-    head_bucket: Option<u64>,
-    head: Option<[MinMax; W]>,
 }
 
 impl<const W: usize> Decimator<W> {
@@ -214,62 +196,9 @@ impl<const W: usize> Decimator<W> {
             next_start: 0,
             acc: [MinMax::EMPTY; W],
             out: std::array::from_fn(|_| start()),
-            head_bucket: None,
-            head: None,
         };
         d.next_start = d.bucket_start(1);
         d
-    }
-
-    /// A decimator for the samples from `k` ≥ 1 on of a run of `steps`
-    /// (a later stretch of it): [`Decimator::join`] appends it to the
-    /// stretch before, as if one decimator had seen every sample.
-    pub fn from(steps: u64, points: usize, k: u64) -> Decimator<W> {
-        let mut d = Decimator::new(steps, points);
-        // The bucket b holding k: bucket_start(b) ≤ k < bucket_start(b + 1).
-        let mut b = ((k - 1) as u128 * d.buckets as u128 / steps.max(1) as u128) as u64;
-        while b > 0 && d.bucket_start(b) > k {
-            b -= 1;
-        }
-        while d.bucket_start(b + 1) <= k {
-            b += 1;
-        }
-        d.current = b;
-        d.next_start = d.bucket_start(b + 1);
-        d.head_bucket = Some(b);
-        d
-    }
-
-    /// This stretch's curves, then those of `later`, a [`Decimator::from`]
-    /// the sample after this one's last: the bucket they share gets the
-    /// extremes of both (the earlier where they tie, as `MinMax::add`
-    /// keeps the first), so the curves are those of one decimator fed
-    /// every sample in turn.
-    pub fn join(mut self, later: Decimator<W>) -> Decimator<W> {
-        assert!(self.head_bucket.is_none(), "joined from the run's start");
-        let b = later.head_bucket.expect("a later stretch's decimator");
-        let first = later.head.unwrap_or(later.acc);
-        if b == self.current {
-            for (acc, more) in self.acc.iter_mut().zip(&first) {
-                acc.merge(more);
-            }
-        } else {
-            self.flush();
-            self.acc = first;
-        }
-        if later.head.is_some() {
-            // `later` left its first bucket: that one ends here, its whole
-            // buckets follow (after its start placeholder), then its own.
-            self.flush();
-            for (curve, more) in self.out.iter_mut().zip(later.out) {
-                curve.t.extend_from_slice(&more.t[1..]);
-                curve.v.extend_from_slice(&more.v[1..]);
-            }
-            self.acc = later.acc;
-        }
-        self.current = later.current;
-        self.next_start = later.next_start;
-        self
     }
 
     /// Samples 1..=steps split evenly into the buckets.
@@ -278,10 +207,6 @@ impl<const W: usize> Decimator<W> {
     }
 
     fn flush(&mut self) {
-        if self.head_bucket == Some(self.current) && self.head.is_none() {
-            self.head = Some(std::mem::replace(&mut self.acc, [MinMax::EMPTY; W]));
-            return;
-        }
         for (acc, curve) in self.acc.iter_mut().zip(self.out.iter_mut()) {
             acc.flush_into(curve);
         }

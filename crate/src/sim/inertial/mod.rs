@@ -401,10 +401,10 @@ pub fn run(
 /// One run for the report: [`run`], and with noise the noiseless path
 /// (a second pass) and the envelope's band about it. On several threads
 /// the two passes run side by side: the same numbers. (A long noiseless
-/// run is not cut into stretches as the open-loop one is: the INS step
-/// costs so much more than its decimation that the prefix each stretch
-/// runs first costs about what the stretch saves — measured, 0.31 s on
-/// one thread and 0.31–0.42 s on two for 7.2 M samples.)
+/// run stays on one thread: cut into time stretches, each would first run
+/// the samples before it, which cost about what the stretch saves —
+/// measured, 0.31 s on one thread and 0.31–0.42 s on two for 7.2 M
+/// samples.)
 pub fn single(
     scn: &Scenario,
     ins: &Ins,
