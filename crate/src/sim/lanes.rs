@@ -17,9 +17,9 @@
 
 use nalgebra::Vector3;
 
-use super::angles::Angles;
+use super::angles::{Angles, RESYNC, WINDOWS};
 use super::noise::{self, Normals, Processes};
-use super::sinks::{Grid, Sink};
+use super::sinks::{Clock, Grid, Sink};
 use super::{Plan, Simulation};
 use crate::model::nav::Nav;
 use crate::model::rotation::Integrand;
@@ -32,13 +32,27 @@ use crate::scenario::Scenario;
 /// lane) still fits the vector registers.
 pub const LANES: usize = 4;
 
+/// Samples in a window of the angles at most.
+const BLOCK: usize = RESYNC as usize;
+
 /// A vector per lane: component i of lane l at `[i][l]`.
 type Lanes<const L: usize> = [[f64; L]; 3];
+
+/// Samples a sub-block: the lanes' increments for it (2 × 3 × L × 8 bytes
+/// a sample, 24 KB at four lanes) stay in the first-level cache.
+const SUB: usize = 128;
 
 /// The noise responses of L runs of `scn` (noise-only: its δA is zero),
 /// from seeds `seeds` (each as a lone run draws it), each sampled into its
 /// `grids`; V(T), S(T) of each, or `None` when `cancel` (polled every
 /// 2^16 samples) says stop.
+///
+/// A window of the angle recurrence at a time, in sub-blocks of [`SUB`]
+/// samples: the turns (shared), then the lanes' noise steps, turned to
+/// the instrument frame, into V's two increments, then the trapezoid sums;
+/// both passes sample by sample with the lanes innermost (paired by the
+/// compiler). Apart, each loop keeps its state in registers: in one, the
+/// four lanes' V, S, d and noise had spilled to the stack.
 pub fn noise_lanes<const L: usize>(
     scn: &Scenario,
     sim: &Simulation,
@@ -51,6 +65,11 @@ pub fn noise_lanes<const L: usize>(
     let harmonics: Vec<_> = frames.iter().map(Integrand::harmonics).collect();
     let dt = plan.dt;
     let half = 0.5 * dt;
+    let clock = Clock {
+        dt,
+        steps: plan.steps,
+        duration: scn.duration,
+    };
     let mut angles = Angles::new(&plan.profile, dt);
     let mut procs: [(Processes, Normals); L] = std::array::from_fn(|l| {
         let mut rng = noise::rng(seeds[l]);
@@ -59,73 +78,100 @@ pub fn noise_lanes<const L: usize>(
         (proc, normals)
     });
     let (has_bias, has_white) = (procs[0].0.has_bias(), procs[0].0.has_white());
-    let (c0, s0) = angles.next();
-    let mut f = angles.frame();
-    let mut rot = frames[f].measured(c0, s0);
-    let zero: Lanes<L> = [[0.0; L]; 3];
-    let mut bias = zero;
-    for (l, (proc, _)) in procs.iter().enumerate() {
-        for (i, b) in proc.bias().into_iter().enumerate() {
-            bias[i][l] = b;
-        }
-    }
-    // The lanes' d: δA (shared) plus the noise bias, instrument frame.
-    let with = |dq: Vector3<f64>, nb: &Lanes<L>| -> Lanes<L> {
-        std::array::from_fn(|i| std::array::from_fn(|l| dq[i] + nb[i][l]))
-    };
-    let turned = |f: usize, rot: (f64, f64), x: &Lanes<L>, on: bool| {
-        if on {
-            frames[f].to_instrument_lanes(rot, x)
+    let stepped = has_bias || has_white;
+    // δA (shared) plus the noise bias b turned by `rot` in frame f.
+    let d_at = |f: usize, rot: (f64, f64), dq: Vector3<f64>, b: [f64; 3]| -> [f64; 3] {
+        let nb = if has_bias {
+            frames[f].to_instrument(rot, Vector3::from(b))
         } else {
-            zero
-        }
+            Vector3::zeros()
+        };
+        std::array::from_fn(|i| dq[i] + nb[i])
     };
-    let mut d = with(harmonics[f].at(c0, s0), &turned(f, rot, &bias, has_bias));
-    let (mut v, mut s) = (zero, zero);
-    let record = |grids: &mut [Grid; L], k: u64, t: f64, v: &Lanes<L>, s: &Lanes<L>| {
+    let (c0, s0) = angles.next();
+    // The sample before the next one: its frame and turn.
+    let mut prev = (angles.frame(), frames[angles.frame()].measured(c0, s0));
+    let dq0 = harmonics[prev.0].at(c0, s0);
+    let d0: [[f64; 3]; L] = std::array::from_fn(|l| d_at(prev.0, prev.1, dq0, procs[l].0.bias()));
+    let mut d: Lanes<L> = std::array::from_fn(|i| std::array::from_fn(|l| d0[l][i]));
+    let (mut v, mut s) = ([[0.0; L]; 3], [[0.0; L]; 3]);
+    let record = |grids: &mut [Grid; L], k: u64, v: &Lanes<L>, s: &Lanes<L>| {
         for (l, g) in grids.iter_mut().enumerate() {
-            g.sample(
-                k,
-                t,
-                &[v[0][l], v[1][l], v[2][l], s[0][l], s[1][l], s[2][l]],
-            );
+            let x = [v[0][l], v[1][l], v[2][l], s[0][l], s[1][l], s[2][l]];
+            g.sample(k, clock.at(k), &x);
         }
     };
-    record(grids, 0, 0.0, &v, &s);
-    for k in 1..=plan.steps {
-        if k & 0xFFFF == 0 && cancel(k) {
+    record(grids, 0, &v, &s);
+    let (mut c, mut sn) = ([0.0; WINDOWS * BLOCK], [0.0; WINDOWS * BLOCK]);
+    let mut rot = [(0.0, 0.0); SUB];
+    let mut dq = [Vector3::zeros(); SUB];
+    // V's increments Δt·(d_k + d_{k+1})/2 and the white ΔV, per sample.
+    let mut inc = [[[0.0; L]; 3]; SUB];
+    let mut white = [[[0.0; L]; 3]; SUB];
+    let mut k = 0;
+    while k < plan.steps {
+        let m = c.len().min((plan.steps - k) as usize);
+        let windows = angles.fill(&mut c[..m], &mut sn[..m]);
+        let multiple = (k + windows.len() as u64) & !0xFFFF;
+        if multiple > k && cancel(multiple) {
             return None;
         }
-        let mut white = zero;
-        if has_bias || has_white {
-            for (l, (proc, normals)) in procs.iter_mut().enumerate() {
-                let (w, b) = proc.step(normals.take());
-                for i in 0..3 {
-                    white[i][l] = w[i];
-                    bias[i][l] = b[i];
+        for win in windows.iter() {
+            let f = win.frame;
+            for from in (win.at..win.at + win.len).step_by(SUB) {
+                let n = SUB.min(win.at + win.len - from);
+                for j in 0..n {
+                    let (cj, sj) = (c[from + j], sn[from + j]);
+                    rot[j] = frames[f].measured(cj, sj);
+                    dq[j] = harmonics[f].at(cj, sj);
+                }
+                for j in 0..n {
+                    let (mut w, mut b) = ([[0.0; L]; 3], [[0.0; L]; 3]);
+                    if stepped {
+                        for (l, (proc, normals)) in procs.iter_mut().enumerate() {
+                            let (wl, bl) = proc.step(normals.take());
+                            for i in 0..3 {
+                                w[i][l] = wl[i];
+                                b[i][l] = bl[i];
+                            }
+                        }
+                    }
+                    // The white ΔV turns with the sample before, the bias
+                    // with this one.
+                    let wt = if has_white {
+                        frames[prev.0].to_instrument_lanes(prev.1, &w)
+                    } else {
+                        [[0.0; L]; 3]
+                    };
+                    let nb = if has_bias {
+                        frames[f].to_instrument_lanes(rot[j], &b)
+                    } else {
+                        [[0.0; L]; 3]
+                    };
+                    for i in 0..3 {
+                        for l in 0..L {
+                            let d_next = dq[j][i] + nb[i][l];
+                            inc[j][i][l] = (d[i][l] + d_next) * half;
+                            white[j][i][l] = wt[i][l];
+                            d[i][l] = d_next;
+                        }
+                    }
+                    prev = (f, rot[j]);
+                }
+                for j in 0..n {
+                    for i in 0..3 {
+                        for l in 0..L {
+                            let v_next = v[i][l] + inc[j][i][l] + white[j][i][l];
+                            s[i][l] += (v[i][l] + v_next) * half;
+                            v[i][l] = v_next;
+                        }
+                    }
+                    k += 1;
+                    if grids[0].next_k == k {
+                        record(grids, k, &v, &s);
+                    }
                 }
             }
-        }
-        let white = turned(f, rot, &white, has_white);
-        let (c, sn) = angles.next();
-        f = angles.frame();
-        rot = frames[f].measured(c, sn);
-        let d_next = with(harmonics[f].at(c, sn), &turned(f, rot, &bias, has_bias));
-        for i in 0..3 {
-            for l in 0..L {
-                let v_next = v[i][l] + (d[i][l] + d_next[i][l]) * half + white[i][l];
-                s[i][l] += (v[i][l] + v_next) * half;
-                v[i][l] = v_next;
-            }
-        }
-        d = d_next;
-        if grids[0].next_k == k {
-            let t = if k == plan.steps {
-                scn.duration
-            } else {
-                k as f64 * dt
-            };
-            record(grids, k, t, &v, &s);
         }
     }
     Some(std::array::from_fn(|l| Nav {
