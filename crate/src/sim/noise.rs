@@ -249,10 +249,11 @@ fn squeeze(t: &Tables, i: usize, x: f64, y: f64) -> Option<bool> {
     let (a, b, fa, fb) = (t.x[i + 1], t.x[i], t.f[i + 1], t.f[i]);
     let chord = fa + (fb - fa) * (x - a) / (b - a);
     let (ta, tb) = (fa * (1.0 - a * (x - a)), fb * (1.0 - b * (x - b)));
+    // Comparisons, not f64::max and min, which are calls in WASM.
     let (below, above) = if a >= 1.0 {
-        (ta.max(tb), chord)
+        (if ta > tb { ta } else { tb }, chord)
     } else if b <= 1.0 {
-        (chord, ta.min(tb))
+        (chord, if ta < tb { ta } else { tb })
     } else {
         return None;
     };

@@ -107,21 +107,30 @@ impl MinMax {
     /// occurrences, whose times alone are needed.
     pub fn add_all(&mut self, k0: u64, clock: Clock, x: &[f64]) {
         const L: usize = 4;
-        let (mut lo, mut hi) = ([f64::INFINITY; L], [f64::NEG_INFINITY; L]);
+        let (mut lo_lanes, mut hi_lanes) = ([f64::INFINITY; L], [f64::NEG_INFINITY; L]);
         let mut quads = x.chunks_exact(L);
         for q in &mut quads {
             for l in 0..L {
-                lo[l] = if q[l] < lo[l] { q[l] } else { lo[l] };
-                hi[l] = if q[l] > hi[l] { q[l] } else { hi[l] };
+                lo_lanes[l] = if q[l] < lo_lanes[l] {
+                    q[l]
+                } else {
+                    lo_lanes[l]
+                };
+                hi_lanes[l] = if q[l] > hi_lanes[l] {
+                    q[l]
+                } else {
+                    hi_lanes[l]
+                };
             }
         }
-        let (mut lo, mut hi) = (
-            lo.into_iter().fold(f64::INFINITY, f64::min),
-            hi.into_iter().fold(f64::NEG_INFINITY, f64::max),
-        );
-        for &v in quads.remainder() {
-            lo = lo.min(v);
-            hi = hi.max(v);
+        // Comparisons, not f64::min and max: in WASM those are calls (its
+        // own min differs on NaN and the zeros' signs).
+        let (mut lo, mut hi) = (lo_lanes[0], hi_lanes[0]);
+        for &v in lo_lanes[1..].iter().chain(quads.remainder()) {
+            lo = if v < lo { v } else { lo };
+        }
+        for &v in hi_lanes[1..].iter().chain(quads.remainder()) {
+            hi = if v > hi { v } else { hi };
         }
         // The first sample equal to an extreme is the one `add` keeps (none
         // before it compares lower or higher, none after it strictly so); a
