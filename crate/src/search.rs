@@ -64,7 +64,8 @@ pub fn refine_max(f: &dyn Fn(f64) -> f64, ts: &[f64], ys: &[f64]) -> (f64, f64) 
         return (arg, 0.0);
     }
     let top = best;
-    let low = ys.iter().cloned().fold(top, f64::min);
+    // A comparison, not f64::min: that is a call in WASM.
+    let low = ys.iter().fold(top, |m, &y| if y < m { y } else { m });
     for i in 0..=n {
         let left = i == 0 || ys[i] >= ys[i - 1];
         let right = i == n || ys[i] >= ys[i + 1];
