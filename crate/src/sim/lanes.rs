@@ -47,7 +47,7 @@ const SUB: usize = 128;
 /// `grids`; V(T), S(T) of each, or `None` when `cancel` (polled every
 /// 2^16 samples) says stop.
 ///
-/// A window of the angle recurrence at a time, in sub-blocks of [`SUB`]
+/// A window of the angle recurrence at a time, in sub-blocks of `SUB` (128)
 /// samples: the turns (shared), then the lanes' noise steps, turned to
 /// the instrument frame, into V's two increments, then the trapezoid sums;
 /// both passes sample by sample with the lanes innermost (paired by the
