@@ -96,7 +96,7 @@ pub fn run_on<S: Sink, Q: Sink>(
             steps: plan.steps,
             duration: scn.duration,
         };
-        let increments = Increments::new(angles, harmonics, dq, plan.steps);
+        let increments = Increments::new(angles, harmonics, dq, plan.steps, dt);
         let sums = Sums::new(clock);
         return if threads > 1 && !cfg!(target_arch = "wasm32") {
             pipeline::run(increments, sums, sink, cancel)
@@ -171,20 +171,29 @@ pub(crate) struct Increments<'a> {
     d: Vector3<f64>,
     k: u64,
     steps: u64,
+    /// Δt/2 (s).
+    half: f64,
     c: [f64; WINDOWS * BLOCK],
     sn: [f64; WINDOWS * BLOCK],
     da: [[f64; BLOCK]; 3],
 }
 
 impl<'a> Increments<'a> {
-    /// From sample 0, whose δA is `d`, to sample `steps`.
-    fn new(angles: Angles<'a>, harmonics: Vec<Harmonics>, d: Vector3<f64>, steps: u64) -> Self {
+    /// From sample 0, whose δA is `d`, to sample `steps`, Δt apart.
+    fn new(
+        angles: Angles<'a>,
+        harmonics: Vec<Harmonics>,
+        d: Vector3<f64>,
+        steps: u64,
+        dt: f64,
+    ) -> Self {
         Increments {
             angles,
             harmonics,
             d,
             k: 0,
             steps,
+            half: 0.5 * dt,
             c: [0.0; WINDOWS * BLOCK],
             sn: [0.0; WINDOWS * BLOCK],
             da: [[0.0; BLOCK]; 3],
@@ -194,7 +203,8 @@ impl<'a> Increments<'a> {
     /// The increments of the samples after the last done, axis i's into
     /// `inc[i]` (all as long), as many as fit up to the run's end: returns
     /// how many (0 at the end).
-    pub(crate) fn fill(&mut self, inc: [&mut [f64]; 3], half: f64) -> usize {
+    pub(crate) fn fill(&mut self, inc: [&mut [f64]; 3]) -> usize {
+        let half = self.half;
         let room = inc[0].len();
         let [i0, i1, i2] = inc;
         let mut n = 0;
@@ -261,11 +271,6 @@ impl Sums {
         }
     }
 
-    /// The sampling interval Δt (s).
-    pub(crate) fn dt(&self) -> f64 {
-        self.clock.dt
-    }
-
     /// Sums the samples after the last, axis i's increments in `inc[i]`
     /// (all as long), feeding `sink`; false if `cancel` said stop (polled
     /// where the sample loop polls it, at every 2^16th sample).
@@ -330,11 +335,10 @@ pub(crate) fn blocks<S: Sink>(
     sink: &mut S,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
-    let half = 0.5 * sums.dt();
     let mut inc = [[0.0; WINDOWS * BLOCK]; 3];
     loop {
         let [i0, i1, i2] = &mut inc;
-        let n = increments.fill([i0, i1, i2], half);
+        let n = increments.fill([i0, i1, i2]);
         if n == 0 {
             return Some(sums.nav());
         }

@@ -47,7 +47,6 @@ pub(crate) fn run<S: Sink>(
     sink: &mut S,
     cancel: &mut dyn FnMut(u64) -> bool,
 ) -> Option<Nav> {
-    let half = 0.5 * sums.dt();
     std::thread::scope(|scope| {
         // Both ends are dropped when this closure returns (ended or
         // cancelled), before the scope waits for the thread, which then
@@ -63,7 +62,7 @@ pub(crate) fn run<S: Sink>(
         scope.spawn(move || {
             while let Ok(mut batch) = reuse.recv() {
                 let [i0, i1, i2] = &mut batch.inc;
-                batch.len = increments.fill([i0, i1, i2], half);
+                batch.len = increments.fill([i0, i1, i2]);
                 let last = batch.len == 0;
                 if full.send(batch).is_err() || last {
                     return;
