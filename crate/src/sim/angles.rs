@@ -141,9 +141,10 @@ impl<'a> Angles<'a> {
     /// from one exact recomputation of the recurrence to the next, as many
     /// whole ones as fit in `c` and `s` (their lengths equal; the first
     /// cut short if it does not fit): fills them with cos θ, sin θ and
-    /// returns the windows, in order, each in one segment. The numbers are `next`'s; the windows'
-    /// recurrences, independent of each other, run side by side where
-    /// they are as long (a product's latency is most of a sample's cost).
+    /// returns the windows, in order, each in one segment. The numbers are
+    /// `next`'s; the windows' recurrences, independent of each other, run
+    /// side by side where they are as long (a product's latency is most of
+    /// a sample's cost).
     pub(crate) fn fill(&mut self, c: &mut [f64], s: &mut [f64]) -> Windows {
         let mut out = Windows {
             window: [Window::default(); WINDOWS],
