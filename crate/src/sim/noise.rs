@@ -389,13 +389,18 @@ impl Processes {
 /// each of three axes.
 pub const SLOTS: usize = 9;
 
-/// Steps a block of normals covers (even: every lane gets whole chunks).
-const BLOCK_STEPS: usize = 256;
+/// Steps a block of normals covers: a multiple of four, so that a block
+/// is whole groups of draws (one from each stream) and the numbers are the
+/// same whatever the block; 64 keeps the INS lane loop's eight blocks
+/// (4.6 KB each) in the first-level cache, where 256 made them 147 KB.
+const BLOCK_STEPS: usize = 64;
 
 /// Independent generator streams a block interleaves: two overlap the
 /// chains; four ran no faster natively and 15 % slower in WASM (V8 spills
 /// the sixteen state words).
 const LANES: usize = 2;
+
+const _: () = assert!(BLOCK_STEPS % (2 * LANES) == 0);
 
 /// Standard normals drawn ahead in blocks from two interleaved streams:
 /// each Xoshiro step depends on the one before, so one stream is bound by
@@ -413,7 +418,7 @@ pub struct Normals {
 }
 
 impl Normals {
-    /// Blocks of 256 steps, drawing the `slots` that are true; the
+    /// Blocks of `BLOCK_STEPS` steps, drawing the `slots` that are true; the
     /// streams' seeds taken from `rng`.
     pub fn new(slots: [bool; SLOTS], rng: &mut Rng) -> Normals {
         let active: Vec<usize> = (0..SLOTS).filter(|&i| slots[i]).collect();
@@ -569,11 +574,11 @@ mod tests {
         let mut seeds = rng(9);
         let mut lanes: [Rng; LANES] = std::array::from_fn(|_| rng(seeds.next_u64()));
         let steps = 3 * BLOCK_STEPS + 7;
+        // One draw for all four blocks: the numbers do not depend on
+        // where the blocks end.
         let mut want = vec![0.0; n * BLOCK_STEPS * 4];
-        for block in want.chunks_exact_mut(n * BLOCK_STEPS) {
-            let len = block.len();
-            draw(&mut lanes, block, len, |m| m);
-        }
+        let len = want.len();
+        draw(&mut lanes, &mut want, len, |m| m);
         let mut next = want.iter();
         for k in 0..steps {
             let step = *z.take();
