@@ -13,6 +13,7 @@ use serde::Deserialize;
 use crate::error::Error;
 use crate::model::ins::{Ins, RawIns};
 use crate::scenario::{Misalignment, Model, Scenario};
+use crate::sim::scheme::Scheme;
 use crate::sim::Simulation;
 use crate::sizing::Requirement;
 
@@ -88,10 +89,23 @@ pub fn simulate(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error
 }
 
 /// What `size` reads: the scenario, its required `requirement` (checked),
-/// and `ins`.
-pub fn size(text: &str) -> Result<(Scenario, Requirement, Option<Ins>), Error> {
-    parse::<NotHere, Requirement>(text)?.size()
+/// `ins`, and the scheme sized (`simulation.rotation`, a preset resolved).
+pub fn size(text: &str) -> Result<Sizing, Error> {
+    parse::<SizeSimulation, Requirement>(text)?.size()
 }
+
+/// What `size` reads under `simulation`: the rotation scheme it sizes,
+/// alone (sample rates, runs and noise belong to `simulate`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SizeSimulation {
+    #[serde(deserialize_with = "crate::sim::scheme::read")]
+    pub rotation: Scheme,
+}
+
+/// A `size` document read: the scenario, requirement, INS settings and
+/// the scheme sized (`None`: continuous rotation at the scenario's ω).
+pub type Sizing = (Scenario, Requirement, Option<Ins>, Option<Scheme>);
 
 /// Reads `text` strictly (see the module's doc) into a [`Document`]
 /// whose members read as `S` and `R`.
@@ -170,9 +184,10 @@ impl Document<Simulation, NotHere> {
     }
 }
 
-impl Document<NotHere, Requirement> {
-    /// `size`: the scenario, its required `requirement` (checked), and `ins`.
-    fn size(self) -> Result<(Scenario, Requirement, Option<Ins>), Error> {
+impl Document<SizeSimulation, Requirement> {
+    /// `size`: the scenario, its required `requirement` (checked), `ins`
+    /// and the scheme.
+    fn size(self) -> Result<Sizing, Error> {
         let s = self.scenario()?;
         let req = self.requirement.ok_or_else(|| {
             Error::field(
@@ -182,7 +197,11 @@ impl Document<NotHere, Requirement> {
         })?;
         req.validate()?;
         let ins = self.ins.map(|i| i.validate(&s)).transpose()?;
-        Ok((s, req, ins))
+        let scheme = self
+            .simulation
+            .map(|m| m.rotation.resolve("simulation.rotation", s.omega))
+            .transpose()?;
+        Ok((s, req, ins, scheme))
     }
 }
 

@@ -10,8 +10,9 @@
 mod common;
 
 use common::nav::{as_scheme, close, cycle_of_indexed, cycle_of_steps, repeat, Piece, Reference};
+use rotmod::model::alignment;
 use rotmod::model::ins::{self, Dynamics, Ins, State};
-use rotmod::sim::inertial::{self, alignment, exact::exact};
+use rotmod::sim::inertial::{self, exact::exact};
 use rotmod::sim::scheme::Scheme;
 use rotmod::Scenario;
 use serde_json::{json, Value};

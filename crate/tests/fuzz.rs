@@ -263,11 +263,14 @@ fn size_random_inputs() {
     let mut b = with_ins(table2());
     b["requirement"] = json!({"position": 1000});
     b["duration"] = json!(600);
-    let bases = [a, b];
+    let mut c = b.clone();
+    c["simulation"] =
+        json!({"rotation": {"kind": "reversing", "rate": 0.63, "turns": 1, "acceleration": 2}});
+    let bases = [a, b, c];
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, req, ins)) = rotmod::input::size(&text) else {
+        let Ok((s, req, ins, scheme)) = rotmod::input::size(&text) else {
             continue;
         };
         t.accepted += 1;
@@ -276,7 +279,18 @@ fn size_random_inputs() {
         }
         t.computed += 1;
         let v = match &ins {
-            Some(i) => serde_json::to_value(rotmod::sizing::inertial::size(&s, i, &req)).unwrap(),
+            Some(i) => {
+                let go = &mut |_, _| rotmod::sim::Control::Continue;
+                match rotmod::sizing::inertial::size_with(&s, i, &req, scheme.as_ref(), go) {
+                    Ok(out) => serde_json::to_value(out).unwrap(),
+                    // A scheme with too many moves over the mission is
+                    // refused, naming it.
+                    Err(e) => {
+                        assert!(e.to_string().contains("simulation.rotation"), "{text}: {e}");
+                        continue;
+                    }
+                }
+            }
             None => serde_json::to_value(rotmod::sizing::size(&s, &req)).unwrap(),
         };
         // A magnitude is there whenever what limits it is, unless the
@@ -309,6 +323,7 @@ fn size_random_inputs() {
                 "floor",
                 "at_max_rate",
                 "time",
+                "rate",
             ],
             "",
             &mut bad,
@@ -547,7 +562,7 @@ fn the_whole_accepted_range_gives_finite_answers() {
         assert_prediction_finite(&v, s.omega, &text);
         let mut sized = doc.clone();
         sized["requirement"] = json!({"position": log_uniform(&mut rng, 1e-6, 1e12, false)});
-        let (s, req, _) = rotmod::input::size(&sized.to_string()).unwrap();
+        let (s, req, _, _) = rotmod::input::size(&sized.to_string()).unwrap();
         let v = serde_json::to_value(rotmod::sizing::size(&s, &req)).unwrap();
         for side in ["fixed", "rotating"] {
             let b = &v["bias"][side];

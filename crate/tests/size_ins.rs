@@ -126,7 +126,7 @@ fn the_longest_mission_is_where_the_error_first_reaches_the_budget() {
 fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
     let (s, i) = navigation_grade(0.63);
     let out = size(&s, &i, &budget());
-    let [lo, hi] = out.rate.band.unwrap();
+    let [lo, hi] = out.rate.as_ref().unwrap().band.unwrap();
     assert!(
         0.0 < lo && lo < hi && hi < std::f64::consts::TAU,
         "{lo} {hi}"
@@ -147,14 +147,23 @@ fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
     for w in [lo * 0.99, hi * 1.01] {
         assert!(!meets(w), "outside at {w}");
     }
-    assert_eq!(out.rate.limited_below, Some(InsSource::AccelerometerBias));
-    assert_eq!(out.rate.limited_above, Some(InsSource::GyroScaleFactor));
+    assert_eq!(
+        out.rate.as_ref().unwrap().limited_below,
+        Some(InsSource::AccelerometerBias)
+    );
+    assert_eq!(
+        out.rate.as_ref().unwrap().limited_above,
+        Some(InsSource::GyroScaleFactor)
+    );
     // Its lower end, 1.7e-3 rad/s, is within a factor of 3 of ω_s = √(g/R):
     // Schuler resonance, and the answer says so.
     let ws = (9.80665f64 / 6_371_000.0).sqrt();
-    assert!((out.rate.schuler_rate - ws).abs() < 1e-12 * ws);
-    assert!(out.rate.below_near_schuler && lo / ws < 3.0, "{lo}");
-    let best = out.rate.best;
+    assert!((out.rate.as_ref().unwrap().schuler_rate - ws).abs() < 1e-12 * ws);
+    assert!(
+        out.rate.as_ref().unwrap().below_near_schuler && lo / ws < 3.0,
+        "{lo}"
+    );
+    let best = out.rate.as_ref().unwrap().best;
     assert!(lo <= best.omega && best.omega <= hi, "{best:?}");
     let at_t = |w: f64| {
         ins::at(
@@ -290,7 +299,7 @@ fn sizing_reports_progress_and_can_be_cancelled() {
     let (s, i) = navigation_grade(0.01);
     let req = budget();
     let mut seen = Vec::new();
-    let out = size_with(&s, &i, &req, &mut |d, t| {
+    let out = size_with(&s, &i, &req, None, &mut |d, t| {
         seen.push((d, t));
         Control::Continue
     })
@@ -306,7 +315,7 @@ fn sizing_reports_progress_and_can_be_cancelled() {
         .all(|(k, &(d, t))| d == k as f64 && t == 10.0));
     for stop in [0, 4, 10] {
         let mut calls = 0;
-        let out = size_with(&s, &i, &req, &mut |_, _| {
+        let out = size_with(&s, &i, &req, None, &mut |_, _| {
             calls += 1;
             if calls > stop {
                 Control::Cancel
@@ -339,7 +348,7 @@ fn the_band_names_its_limits_on_the_peak_criterion() {
     let (acc, gyro, sf) = ([1.96e-3, 0.0, 1.96e-3], [2e-8, 0.0, 2e-8], 1e-5);
     let (s, i) = doc(acc, gyro, sf, 0.63);
     let out = size(&s, &i, &budget());
-    let [lo, hi] = out.rate.band.unwrap();
+    let [lo, hi] = out.rate.as_ref().unwrap().band.unwrap();
     let alone = |w: f64| {
         [
             (InsSource::AccelerometerBias, doc(acc, [0.0; 3], 0.0, w)),
@@ -349,15 +358,21 @@ fn the_band_names_its_limits_on_the_peak_criterion() {
         .map(|(src, (s, i))| (src, peak(&s, &i, true)))
     };
     for (w, named) in [
-        (lo * (1.0 - 1e-6), out.rate.limited_below),
-        (hi * (1.0 + 1e-6), out.rate.limited_above),
+        (lo * (1.0 - 1e-6), out.rate.as_ref().unwrap().limited_below),
+        (hi * (1.0 + 1e-6), out.rate.as_ref().unwrap().limited_above),
     ] {
         let peaks = alone(w);
         let top = peaks.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
         assert_eq!(Some(top.0), named, "at {w}: {peaks:?}");
     }
-    assert_eq!(out.rate.limited_below, Some(InsSource::AccelerometerBias));
-    assert_eq!(out.rate.limited_above, Some(InsSource::GyroScaleFactor));
+    assert_eq!(
+        out.rate.as_ref().unwrap().limited_below,
+        Some(InsSource::AccelerometerBias)
+    );
+    assert_eq!(
+        out.rate.as_ref().unwrap().limited_above,
+        Some(InsSource::GyroScaleFactor)
+    );
 }
 
 /// `size` says what it assumes, from the input and its answers, and
@@ -469,7 +484,7 @@ fn worst_signs_are_the_brute_force_over_every_sign_choice() {
     let fixed = max(&|p| p.fixed.horizontal);
     assert!((out.errors.fixed.position - fixed).abs() <= 1e-9 * fixed);
     // The band: every sign choice meets it inside, some breaks it outside.
-    let [lo, hi] = out.rate.band.unwrap();
+    let [lo, hi] = out.rate.as_ref().unwrap().band.unwrap();
     let worst_peak = |w: f64| {
         all(w, 7200.0, [0.0; 3])
             .iter()

@@ -55,11 +55,16 @@ enum Command {
         threads: Option<u16>,
     },
     /// Size it: the largest bias, the smallest rotation rate and the longest
-    /// mission time meeting a budget (a scenario plus its "requirement").
+    /// mission time meeting a budget (a scenario plus its "requirement"; on
+    /// the INS model, for the scheme of "simulation": {"rotation": …}).
     Size {
         /// Scenario file, or - for standard input.
         #[arg(default_value = "-", value_name = "FILE|-")]
         file: String,
+        /// Instead, every preset scheme against the budget (INS model): its
+        /// peaks, whether it meets it, its longest mission, its band of rates.
+        #[arg(long)]
+        schemes: bool,
     },
     /// Horizontal errors at T over a grid of rotation rates and mission times.
     Sweep {
@@ -287,16 +292,37 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                 SimulateFormat::Json => json(&out) + "\n",
             })
         }
-        Command::Size { file } => {
+        Command::Size { file, schemes } => {
             let text = read_input(&file)?;
-            let (scenario, req, ins) = rotmod::sizing::parse_with_ins(&text).map_err(input)?;
+            let (scenario, req, ins, scheme) =
+                rotmod::sizing::parse_with_ins(&text).map_err(input)?;
             Ok(match ins {
+                Some(i) if schemes => {
+                    let bar = Progress::new("schemes", stop);
+                    let mut progress = |done, total| bar.report(done, total);
+                    json(
+                        &rotmod::sizing::inertial::verdicts(&scenario, &i, &req, &mut progress)
+                            .map_err(input)?,
+                    )
+                }
+                None if schemes => {
+                    return Err(Failure::Input(
+                        "ins: --schemes compares the schemes on the INS model; add an `ins` object"
+                            .into(),
+                    ))
+                }
                 Some(i) => {
                     let bar = Progress::new("size", stop);
                     let mut progress = |done, total| bar.report(done, total);
                     json(
-                        &rotmod::sizing::inertial::size_with(&scenario, &i, &req, &mut progress)
-                            .map_err(input)?,
+                        &rotmod::sizing::inertial::size_with(
+                            &scenario,
+                            &i,
+                            &req,
+                            scheme.as_ref(),
+                            &mut progress,
+                        )
+                        .map_err(input)?,
                     )
                 }
                 None => json(&rotmod::sizing::size(&scenario, &req)),

@@ -41,6 +41,7 @@ use super::gimbal::Frame;
 use super::rotation::{Integrand, UPRIGHT};
 use crate::error::Error;
 use crate::scenario::{Misalignment, Model, Scenario};
+use crate::sim::scheme::Profile;
 
 /// The Earth's rotation rate (rad/s) and mean radius (m), the defaults.
 pub const EARTH_RATE: f64 = 7.292115e-5;
@@ -426,7 +427,7 @@ pub const FORCING: usize = 5;
 /// The harmonics z = (1, cos θ, sin θ, cos 2θ, sin 2θ).
 pub const HARMONICS: usize = 5;
 /// State and harmonics together.
-const AUGMENTED: usize = STATE + HARMONICS;
+pub(crate) const AUGMENTED: usize = STATE + HARMONICS;
 
 pub type State = SVector<f64, STATE>;
 type Forcing = SVector<f64, FORCING>;
@@ -656,7 +657,7 @@ impl Dynamics {
         }
     }
 
-    fn scale(&self) -> State {
+    pub(crate) fn scale(&self) -> State {
         let (v, r) = (self.v_unit, self.ins.radius);
         State::from([1.0, 1.0, 1.0, v, v, r, r])
     }
@@ -716,7 +717,12 @@ impl Dynamics {
     }
 
     /// (x/scale, z(θ0)).
-    fn augmented(&self, x0: &State, theta0: f64, scale: &State) -> SVector<f64, AUGMENTED> {
+    pub(crate) fn augmented(
+        &self,
+        x0: &State,
+        theta0: f64,
+        scale: &State,
+    ) -> SVector<f64, AUGMENTED> {
         let mut y = SVector::<f64, AUGMENTED>::zeros();
         y.fixed_rows_mut::<STATE>(0)
             .copy_from(&x0.component_div(scale));
@@ -742,7 +748,7 @@ impl Dynamics {
         self.system_in(s, rate, &Frame::UPRIGHT)
     }
 
-    fn system_in(
+    pub(crate) fn system_in(
         &self,
         s: &Scenario,
         rate: f64,
@@ -864,21 +870,6 @@ impl Sampled {
     }
 }
 
-/// The exact path one fixed step at a time ([`Dynamics::stepper`]).
-pub(crate) struct Stepper {
-    e: SMatrix<f64, AUGMENTED, AUGMENTED>,
-    scale: State,
-    y: SVector<f64, AUGMENTED>,
-}
-
-impl Stepper {
-    /// The state one step on (SI).
-    pub(crate) fn advance(&mut self) -> State {
-        self.y = self.e * self.y;
-        self.y.fixed_rows::<STATE>(0).component_mul(&self.scale)
-    }
-}
-
 /// The forcing's layout, for callers adding their own (noise).
 pub type NavForcing = Forcing;
 
@@ -888,7 +879,7 @@ pub type NavForcing = Forcing;
 /// e/(TAYLOR + 1)! ≈ 1e-26 of ‖y0‖₁ (the harmonics alone make ‖y0‖₁ ≥ 1);
 /// elsewhere (a gyro bias near its limit on a slow grid) one exponential
 /// per call.
-enum Local {
+pub(crate) enum Local {
     Taylor(Vec<SVector<f64, AUGMENTED>>),
     Exponential(SVector<f64, AUGMENTED>),
 }
@@ -896,7 +887,7 @@ enum Local {
 const TAYLOR: usize = 25;
 
 impl Local {
-    fn new(
+    pub(crate) fn new(
         m: &SMatrix<f64, AUGMENTED, AUGMENTED>,
         y0: &SVector<f64, AUGMENTED>,
         reach: f64,
@@ -914,7 +905,11 @@ impl Local {
         Local::Taylor(c)
     }
 
-    fn at(&self, m: &SMatrix<f64, AUGMENTED, AUGMENTED>, tau: f64) -> SVector<f64, AUGMENTED> {
+    pub(crate) fn at(
+        &self,
+        m: &SMatrix<f64, AUGMENTED, AUGMENTED>,
+        tau: f64,
+    ) -> SVector<f64, AUGMENTED> {
         match self {
             Local::Taylor(c) => c
                 .iter()
@@ -1059,16 +1054,16 @@ pub struct InsPrediction {
 /// Samples per rotation period (the forcing's fastest terms turn at 2ω:
 /// 32 samples a period of theirs) and per Schuler period in the peak
 /// search, and the most samples one search takes.
-const PER_TURN: f64 = 64.0;
-const PER_SCHULER: f64 = 256.0;
-const MAX_SAMPLES: usize = 4_000_000;
+pub(crate) const PER_TURN: f64 = 64.0;
+pub(crate) const PER_SCHULER: f64 = 256.0;
+pub(crate) const MAX_SAMPLES: usize = 4_000_000;
 /// Sampled peaks refined per series, and golden-section steps each.
-const REFINED: usize = 8;
-const PEAK_STEPS: usize = 40;
+pub(crate) const REFINED: usize = 8;
+pub(crate) const PEAK_STEPS: usize = 40;
 
 /// The 9 series whose peaks are wanted: the 7 state components, the
 /// horizontal norm ‖(δr_N, δr_E)‖ and the velocity's ‖(δv_N, δv_E)‖.
-fn series_of(x: &State, i: usize) -> f64 {
+pub(crate) fn series_of(x: &State, i: usize) -> f64 {
     match i {
         0..STATE => x[i].abs(),
         STATE => crate::math::hypot(x[5], x[6]),
@@ -1077,7 +1072,7 @@ fn series_of(x: &State, i: usize) -> f64 {
 }
 
 /// Peaks per series of `series_of`.
-const SERIES: usize = STATE + 2;
+pub(crate) const SERIES: usize = STATE + 2;
 
 impl Dynamics {
     /// The accelerometer scenario and gyro errors that carry one source
@@ -1125,41 +1120,73 @@ impl Dynamics {
     /// each source carries the attitude its own alignment leaves, and
     /// `initial` is only the initial errors the user gave.
     pub(crate) fn at_t(&self, s: &Scenario, rate: f64, src: Option<InsSource>) -> State {
-        let (acc, d, x0) = self.source(s, rate, src);
-        d.propagate(&acc, rate, 0.0, &x0, s.duration)
+        self.at_t_on(s, &Profile::turning(rate), src)
     }
 
-    /// One source alone (all for `None`): its scenario, dynamics and
-    /// initial state.
+    /// As [`Dynamics::at_t`] for a mission flying `profile`.
+    pub(crate) fn at_t_on(&self, s: &Scenario, profile: &Profile, src: Option<InsSource>) -> State {
+        let (acc, d, x0) = self.source(s, profile, src);
+        super::walk::at_end(&d, &acc, profile, &x0, s.duration)
+    }
+
+    /// One source alone (all for `None`) on a mission flying `profile`:
+    /// its scenario, dynamics and initial state.
     fn source(
         &self,
         s: &Scenario,
-        rate: f64,
+        profile: &Profile,
         src: Option<InsSource>,
     ) -> (Scenario, Dynamics, State) {
         let (acc, d, initial) = self.only(s, src);
         let x0 = match self.ins.initial {
             Initial::Given { .. } if !initial => State::zeros(),
-            Initial::Given { .. } => self.initial(s, rate),
-            Initial::Aligned(_) => d.initial_in(&acc, rate),
+            Initial::Given { .. } => self.ins.initial.given().expect("given").into(),
+            Initial::Aligned(_) => super::alignment::initial_as_given(&d, &acc, profile),
         };
         (acc, d, x0)
     }
 
     /// The peaks over [0, T] of the horizontal velocity and position
-    /// errors of one source alone (as [`Dynamics::horizontal_peaks`]).
-    pub(crate) fn source_peaks(
+    /// errors of one source alone on a mission flying `profile` (as
+    /// [`Dynamics::horizontal_peaks_on`]).
+    pub(crate) fn source_peaks_on(
         &self,
         s: &Scenario,
-        rate: f64,
+        profile: &Profile,
         src: InsSource,
     ) -> crate::model::nav::Horizontal {
-        let (acc, d, x0) = self.source(s, rate, Some(src));
-        let best = d.peak_series_from(&acc, rate, &x0);
+        let (acc, d, x0) = self.source(s, profile, Some(src));
+        let best = super::walk::peaks(&d, &acc, profile, &x0, s.duration);
         crate::model::nav::Horizontal {
             velocity: best[STATE + 1],
             position: best[STATE],
         }
+    }
+
+    /// The peaks over [0, T] of the horizontal velocity and position
+    /// errors on a mission flying `profile`, sampled and refined as
+    /// [`Dynamics::peaks`] does: what sizing judges.
+    pub(crate) fn horizontal_peaks_on(
+        &self,
+        s: &Scenario,
+        profile: &Profile,
+    ) -> crate::model::nav::Horizontal {
+        let full = Scenario {
+            model: Model::Complete,
+            ..s.clone()
+        };
+        let x0 = super::alignment::initial(self, s, profile);
+        let best = super::walk::peaks(self, &full, profile, &x0, s.duration);
+        crate::model::nav::Horizontal {
+            velocity: best[STATE + 1],
+            position: best[STATE],
+        }
+    }
+
+    /// The initial state for a mission flying `profile` (the complete
+    /// model's forcing), as [`Dynamics::initial`] for continuous rotation.
+    pub(crate) fn initial_on(&self, s: &Scenario, profile: &Profile) -> State {
+        super::alignment::initial(self, s, profile)
     }
 
     /// max |·| over [0, T] of each error and of the horizontal norm. The
@@ -1180,115 +1207,19 @@ impl Dynamics {
         }
     }
 
-    /// The peaks over [0, T] of the horizontal velocity and position
-    /// errors, as [`Dynamics::peaks`] finds them (what sizing judges).
-    pub(crate) fn horizontal_peaks(
-        &self,
-        s: &Scenario,
-        rate: f64,
-    ) -> crate::model::nav::Horizontal {
-        let best = self.peak_series(s, rate);
-        crate::model::nav::Horizontal {
-            velocity: best[STATE + 1],
-            position: best[STATE],
-        }
-    }
-
     /// max over [0, T] of each of `series_of` (see [`Dynamics::peaks`]).
     fn peak_series(&self, s: &Scenario, rate: f64) -> [f64; SERIES] {
-        self.peak_series_from(s, rate, &self.initial(s, rate))
-    }
-
-    /// [`Dynamics::peak_series`] from the initial state `x0`.
-    fn peak_series_from(&self, s: &Scenario, rate: f64, x0: &State) -> [f64; SERIES] {
         let full = Scenario {
             model: Model::Complete,
             ..s.clone()
         };
-        let t_end = s.duration;
-        let mut h = (self.schuler_period() / PER_SCHULER).min(t_end / 64.0);
-        if rate != 0.0 {
-            h = h.min(std::f64::consts::TAU / rate.abs() / PER_TURN);
-        }
-        let n = ((t_end / h).ceil() as usize).clamp(64, MAX_SAMPLES);
-        let dt = t_end / n as f64;
-        // How far below its true height a sampled peak can be: the fastest
-        // oscillation's samples straddle its top by at most half a step.
-        let fastest = if rate != 0.0 {
-            (std::f64::consts::PI / rate.abs()).min(self.schuler_period())
-        } else {
-            self.schuler_period()
-        };
-        let shortfall = 1.0 - crate::math::cos(std::f64::consts::PI * (dt / fastest).min(0.5));
-        let (m, scale) = self.system(&full, rate);
-        let e = (m * dt).exp();
-        let mut y = self.augmented(x0, 0.0, &scale);
-        let state = |y: &SVector<f64, AUGMENTED>| y.fixed_rows::<STATE>(0).component_mul(&scale);
-        let mut best = [0.0f64; SERIES];
-        // Per series, the highest sampled local peaks: (value, y one sample before).
-        let mut candidates: Vec<Vec<(f64, SVector<f64, AUGMENTED>)>> = vec![Vec::new(); SERIES];
-        let (mut before, mut here) = (y, state(&y));
-        for (i, b) in best.iter_mut().enumerate() {
-            *b = series_of(&here, i);
-        }
-        let mut prev = here;
-        for k in 1..=n {
-            let next_y = e * y;
-            let next = state(&next_y);
-            for i in 0..SERIES {
-                let (a, b, c) = (
-                    series_of(&prev, i),
-                    series_of(&here, i),
-                    series_of(&next, i),
-                );
-                best[i] = best[i].max(c);
-                if k >= 2 && b >= a && b >= c && b > 0.0 {
-                    let list = &mut candidates[i];
-                    if list.len() < REFINED {
-                        list.push((b, before));
-                    } else if let Some(low) = list
-                        .iter_mut()
-                        .min_by(|p, q| p.0.total_cmp(&q.0))
-                        .filter(|low| low.0 < b)
-                    {
-                        *low = (b, before);
-                    }
-                }
-            }
-            // `before` is the sample ahead of `here`: a peak at `here` lies
-            // between `before` and `next`.
-            before = y;
-            prev = here;
-            here = next;
-            y = next_y;
-        }
-        for (i, list) in candidates.iter().enumerate() {
-            // A peak sampled more than `shortfall` below the highest sample
-            // cannot be the maximum.
-            let sampled = best[i];
-            for (_, start) in list
-                .iter()
-                .filter(|(v, _)| *v >= (1.0 - shortfall) * sampled)
-            {
-                // The peak lies within two samples of `start`.
-                let local = Local::new(&m, start, 2.0 * dt);
-                let at = |tau: f64| series_of(&state(&local.at(&m, tau)), i);
-                let (_, top) = crate::search::golden_max(&at, 0.0, 2.0 * dt, PEAK_STEPS);
-                best[i] = best[i].max(top);
-            }
-        }
-        best
+        self.peak_series_from(&full, rate, &self.initial(s, rate))
     }
 
-    /// A walk along the exact path at `rate` from `x0` (θ = 0), `step` (s)
-    /// at a time.
-    pub(crate) fn stepper(&self, s: &Scenario, rate: f64, x0: &State, step: f64) -> Stepper {
-        let (e, scale) = self.propagator(s, rate, step);
-        Stepper {
-            y: self.augmented(x0, 0.0, &scale),
-            e,
-            scale,
-        }
+    /// [`Dynamics::peak_series`] from the initial state `x0`, on the
+    /// forcing of `s` as given (a source split out keeps its model).
+    fn peak_series_from(&self, s: &Scenario, rate: f64, x0: &State) -> [f64; SERIES] {
+        super::walk::peaks(self, s, &Profile::turning(rate), x0, s.duration)
     }
 
     /// The state at n + 1 evenly spaced times of [0, t_end] at `rate` from

@@ -5,6 +5,8 @@
 //! - [`gimbal`]: the two-axis gimbal's poses and segment frames;
 //! - [`closed_form`]: its exact V(T), S(T), by source;
 //! - [`ins`]: the INS error model (Schuler loop, Earth rate, gyros, alignment), exact;
+//! - [`alignment`]: the self-alignment a scheme's mission starts from;
+//! - [`walk`]: its exact path along a scheme, sampled on a grid of the segments;
 //! - [`paper`]: the paper's printed formulas, misprints and all;
 //! - [`predict`]: a whole prediction at T (fixed beside rotating, peaks,
 //!   breakdown, residual bias) and curves;
@@ -15,6 +17,7 @@
 //!
 //! The maths is in docs/open-loop.md; every quantity is SI.
 
+pub mod alignment;
 pub mod closed_form;
 pub mod gimbal;
 pub mod ins;
@@ -26,3 +29,4 @@ pub mod presets;
 pub mod rotation;
 pub mod rounding;
 pub mod table2;
+pub(crate) mod walk;

@@ -110,6 +110,47 @@ pub fn read_all<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<Scheme>, D
 }
 
 impl Scheme {
+    /// The scheme in words, its numbers SI (rad/s, s).
+    pub fn describe(&self) -> String {
+        match self {
+            Scheme::Fixed => "a fixed platform".into(),
+            Scheme::Continuous { rate, .. } => format!(
+                "continuous one-way rotation about the vertical at {} rad/s",
+                shown(*rate)
+            ),
+            Scheme::Reversing { rate, turns, .. } => format!(
+                "reversing rotation about the vertical, {} {} each way at {} rad/s",
+                shown(*turns),
+                if *turns == 1.0 { "turn" } else { "turns" },
+                shown(*rate)
+            ),
+            Scheme::Indexed {
+                angles,
+                dwell,
+                transition,
+                ..
+            } => format!(
+                "indexed about the vertical: {} positions, {} s dwells, {}",
+                angles.len(),
+                shown(*dwell),
+                match transition {
+                    Some(t) => format!("{} s moves", shown(*t)),
+                    None => "moves as fast as the acceleration allows".into(),
+                }
+            ),
+            Scheme::Sequence { steps, .. } => {
+                let about = |a: Axis| steps.iter().filter(|s| s.axis == a).count();
+                format!(
+                    "a sequence of {} turns, {} about the vertical (y) and {} about the level x",
+                    steps.len(),
+                    about(Axis::Y),
+                    about(Axis::X)
+                )
+            }
+            Scheme::Preset(id) => format!("the preset {}", crate::error::printable(id, 40)),
+        }
+    }
+
     /// The scheme itself, a named preset replaced by its scheme at the
     /// calculator's rate `omega`; errors name `path`.
     pub fn resolve(self, path: &str, omega: f64) -> Result<Scheme, Error> {
@@ -649,6 +690,38 @@ impl Profile {
         }
         let rate = self.cycle[0].rate;
         (rate != 0.0).then(|| std::f64::consts::TAU / rate.abs())
+    }
+
+    /// Continuous rotation at `rate` (rad/s) about the vertical from
+    /// θ = 0: one endless segment (what `Scheme::Continuous` makes,
+    /// unchecked, for the model's own use).
+    pub(crate) fn turning(rate: f64) -> Profile {
+        Profile {
+            start: [0.0, 0.0],
+            frames: vec![Frame::UPRIGHT],
+            prefix: vec![],
+            cycle: vec![Segment {
+                frame: 0,
+                duration: f64::INFINITY,
+                rate,
+                acceleration: 0.0,
+            }],
+        }
+    }
+
+    /// The rates its segments turn at (rad/s), once each: a ramp's at
+    /// both its ends.
+    pub fn rates(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = Vec::new();
+        for s in self.prefix.iter().chain(&self.cycle) {
+            let end = s.rate + s.acceleration * s.duration;
+            for r in [s.rate, end] {
+                if r.is_finite() && !out.contains(&r) {
+                    out.push(r);
+                }
+            }
+        }
+        out
     }
 
     /// Whether every segment turns at a constant rate (no ramps).

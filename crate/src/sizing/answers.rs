@@ -58,9 +58,14 @@ pub struct RateAnswer {
 /// The longest mission time meeting the budget throughout.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TimeAnswer {
-    /// T* (s); `None` when the budget holds up to `max_duration`.
+    /// T* (s); `None` when the budget holds up to `max_duration` (or up
+    /// to `searched_to`).
     pub duration: Option<f64>,
     pub limited_by: Option<Quantity>,
+    /// Where the search stopped short of `max_duration` (s): a scheme's
+    /// moves and dwells beyond it are more than the search walks.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub searched_to: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -432,6 +437,7 @@ fn time_answer(s: &Scenario, req: &Requirement, omega: f64) -> TimeAnswer {
     TimeAnswer {
         duration: found.map(|f| f.0),
         limited_by: found.map(|f| f.1),
+        searched_to: None,
     }
 }
 

@@ -35,7 +35,9 @@ use super::Requirement;
 use crate::error::Error;
 use crate::model::ins::{self, Dynamics, Ins, InsSource, State};
 use crate::model::nav::{Horizontal, Quantity};
+use crate::model::walk::{self, Walk};
 use crate::scenario::{Misalignment, Model, Scenario};
+use crate::sim::scheme::{Profile, Scheme, Step};
 use crate::sim::{Control, OnProgress};
 
 /// The errors that already break the budget with the bias at zero.
@@ -119,17 +121,21 @@ pub struct Assumptions {
 }
 
 impl Assumptions {
-    fn of(s: &Scenario, i: &Ins, rate: &InsRateAnswer, signs: Signs) -> Assumptions {
-        let upper = if rate.limited_above == Some(InsSource::GyroScaleFactor) {
+    fn of(i: &Ins, sized: &Sized, rate: Option<&InsRateAnswer>, signs: Signs) -> Assumptions {
+        let upper = if rate.is_some_and(|r| r.limited_above == Some(InsSource::GyroScaleFactor))
+            && matches!(sized.scheme, Scheme::Continuous { .. })
+        {
             ": the band's upper end is that scheme's rotation-axis gyro scale factor × rate, which a reversing or indexed scheme cancels"
         } else {
             ""
         };
+        let band = if rate.is_some() {
+            " (the rate band scans the same scheme's rate)"
+        } else {
+            " (no rate band: the scheme has no rate of its own to scan)"
+        };
         Assumptions {
-            scheme: format!(
-                "continuous one-way rotation about the vertical at {} rad/s (the rate band scans the same scheme's rate){upper}",
-                crate::error::shown(s.omega)
-            ),
+            scheme: format!("{}{band}{upper}", sized.scheme.describe()),
             noise: "none: the sensors' fixed errors only, no random walk or bias instability (the Monte Carlo adds noise)",
             vehicle: format!(
                 "stationary and level at latitude {} rad, heading {} rad",
@@ -171,7 +177,9 @@ pub struct InsSizing {
     pub bias: Pair<InsBiasAnswer>,
     /// The gyros' bias, all three axes.
     pub gyro_bias: Pair<InsBiasAnswer>,
-    pub rate: InsRateAnswer,
+    /// The band of the scheme's rates; `None` for a scheme without a
+    /// rate (fixed, indexed, timed moves).
+    pub rate: Option<InsRateAnswer>,
     pub duration: Pair<TimeAnswer>,
     pub assumptions: Assumptions,
     /// The prediction's warnings for the scenario as entered (small
@@ -200,9 +208,22 @@ fn horizontal(x: &State) -> Horizontal {
     }
 }
 
-/// The peaks over [0, T] at `rate`.
-fn peaks(s: &Scenario, i: &Ins, rate: f64) -> Horizontal {
-    Dynamics::new(s, i).horizontal_peaks(&full(s), rate)
+/// The peaks over [0, T] on `p`.
+fn peaks(s: &Scenario, i: &Ins, p: &Profile) -> Horizontal {
+    Dynamics::new(s, i).horizontal_peaks_on(s, p)
+}
+
+/// The states at t = 0 and every sub-step of at most T/n along `p`, from
+/// the initial errors (the same times for every scenario on `p`).
+fn path(s: &Scenario, i: &Ins, p: &Profile, n: usize) -> Vec<State> {
+    let d = Dynamics::new(s, i);
+    let x0 = d.initial_on(s, p);
+    walk::path(&d, &full(s), p, &x0, s.duration, s.duration / n as f64).1
+}
+
+/// The errors at T on `p`.
+fn at_t(s: &Scenario, i: &Ins, p: &Profile) -> State {
+    Dynamics::new(s, i).at_t_on(&full(s), p, None)
 }
 
 /// Which kind of bias an answer sizes.
@@ -265,17 +286,17 @@ fn direction(kind: Kind, angles: (f64, f64)) -> Vector3<f64> {
     }
 }
 
-fn bias_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64, kind: Kind) -> InsBiasAnswer {
+fn bias_answer(s: &Scenario, i: &Ins, req: &Requirement, p: &Profile, kind: Kind) -> InsBiasAnswer {
     let none = InsBiasAnswer::NONE;
     let (rs, ri) = kind.with(s, i, &Vector3::zeros());
-    let rest_peaks = peaks(&rs, &ri, rate);
-    if let Some(floor) = floor_answer(&rs, &ri, req, rate, rest_peaks) {
+    let rest_peaks = peaks(&rs, &ri, p);
+    if let Some(floor) = floor_answer(&rs, &ri, req, p, rest_peaks) {
         return floor;
     }
     let (ratio, _) = req.ratio_of(&rest_peaks);
     // The rest and each unit bias's response on the sampled times.
     let n = DIRECTION_SAMPLES;
-    let rest = ins::path(&rs, &ri, rate, n + 1);
+    let rest = path(&rs, &ri, p, n);
     let units: Vec<Vec<State>> = kind
         .axes()
         .iter()
@@ -283,7 +304,7 @@ fn bias_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64, kind: Kind) 
             let mut e = Vector3::zeros();
             e[a] = 1.0;
             let (us, ui) = kind.with(s, i, &e);
-            ins::path(&us, &ui, rate, n + 1)
+            path(&us, &ui, p, n)
                 .iter()
                 .zip(&rest)
                 .map(|(x, r)| x - r)
@@ -374,7 +395,7 @@ fn bias_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64, kind: Kind) 
     // sampled times are some of the mission's); regula falsi (Illinois).
     let excess = |beta: f64| {
         let (bs, bi) = kind.with(s, i, &(d * beta));
-        let (r, q) = req.ratio_of(&peaks(&bs, &bi, rate));
+        let (r, q) = req.ratio_of(&peaks(&bs, &bi, p));
         (r - 1.0, q)
     };
     let (mut lo, mut hi) = ((0.0, ratio - 1.0), (best.0, excess(best.0).0));
@@ -417,14 +438,14 @@ fn bias_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64, kind: Kind) 
     }
 }
 
-/// The source that alone comes closest to breaking the budget at `rate`,
+/// The source that alone comes closest to breaking the budget on `p`,
 /// on the answers' own criterion: the largest peak over [0, T] of its
 /// horizontal velocity or position error, as a share of the budget.
-fn dominant(s: &Scenario, i: &Ins, req: &Requirement, rate: f64) -> Option<InsSource> {
+fn dominant(s: &Scenario, i: &Ins, req: &Requirement, p: &Profile) -> Option<InsSource> {
     let d = Dynamics::new(s, i);
     let mut top = (None, 0.0);
     for src in InsSource::ALL {
-        let (r, _) = req.ratio_of(&d.source_peaks(&full(s), rate, src));
+        let (r, _) = req.ratio_of(&d.source_peaks_on(&full(s), p, src));
         if r > top.1 {
             top = (Some(src), r);
         }
@@ -432,46 +453,55 @@ fn dominant(s: &Scenario, i: &Ins, req: &Requirement, rate: f64) -> Option<InsSo
     top.0
 }
 
-/// The first time the budget breaks at `rate`, up to `max_duration`,
-/// on the exact path (at most 4·10⁶ steps: see [`walk_time`]).
-fn time_answer(s: &Scenario, i: &Ins, req: &Requirement, rate: f64) -> TimeAnswer {
-    walk_time(&[(s.clone(), *i)], req, rate, 4e6)
-}
-
 /// How the answers judge the errors: the peaks over [0, T] and the
-/// position error at T at a rate, as entered or in the worst case over
-/// the figures' signs.
-struct Judge<'a> {
-    peaks: Box<dyn Fn(f64) -> Horizontal + 'a>,
-    at_t: Box<dyn Fn(f64) -> Horizontal + 'a>,
+/// errors at T on a profile, as entered or in the worst case over the
+/// figures' signs (each figure alone, `figures`).
+enum Judge<'a> {
+    AsEntered(&'a Scenario, &'a Ins),
+    Worst(Vec<(Scenario, Ins)>),
 }
 
-impl<'a> Judge<'a> {
-    fn new(s: &'a Scenario, i: &'a Ins, signs: Signs) -> Judge<'a> {
+impl Judge<'_> {
+    fn new<'a>(s: &'a Scenario, i: &'a Ins, signs: Signs) -> Judge<'a> {
         match signs {
-            Signs::AsEntered => {
-                let d = Dynamics::new(s, i);
-                let f = full(s);
-                Judge {
-                    peaks: Box::new(move |w| peaks(s, i, w)),
-                    at_t: Box::new(move |w| horizontal(&d.at_t(&f, w, None))),
-                }
-            }
-            Signs::Worst => {
-                let figs = std::rc::Rc::new(figures(s, i));
-                let other = figs.clone();
-                Judge {
-                    peaks: Box::new(move |w| worst_peaks(&figs, w)),
-                    at_t: Box::new(move |w| worst_at_t(&other, w)),
-                }
-            }
+            Signs::AsEntered => Judge::AsEntered(s, i),
+            Signs::Worst => Judge::Worst(figures(s, i)),
+        }
+    }
+
+    fn peaks(&self, p: &Profile) -> Horizontal {
+        match self {
+            Judge::AsEntered(s, i) => peaks(s, i, p),
+            Judge::Worst(figs) => worst_peaks(figs, p),
+        }
+    }
+
+    fn at_t(&self, p: &Profile) -> Horizontal {
+        match self {
+            Judge::AsEntered(s, i) => horizontal(&at_t(s, i, p)),
+            Judge::Worst(figs) => worst_at_t(figs, p),
+        }
+    }
+
+    /// The figures walked for the longest mission.
+    fn figures(&self) -> Vec<(Scenario, Ins)> {
+        match self {
+            Judge::AsEntered(s, i) => vec![((*s).clone(), **i)],
+            Judge::Worst(figs) => figs.clone(),
         }
     }
 }
 
-fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement, judge: &Judge) -> InsRateAnswer {
-    let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
-    let cap = req.max_rate;
+/// The band of rates of `sized`'s scheme that meet the budget, `None`
+/// when the scheme has no rate to scan.
+fn rate_answer(
+    s: &Scenario,
+    i: &Ins,
+    req: &Requirement,
+    sized: &Sized,
+    judge: &Judge,
+) -> Option<InsRateAnswer> {
+    let cap = sized.rate_cap(s, req.max_rate)?;
     let count = PER_DECADE * DECADES;
     let rates: Vec<f64> = (0..=count)
         .map(|j| {
@@ -482,8 +512,13 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement, judge: &Judge) -> InsRa
             }
         })
         .collect();
-    let meets = |w: f64| req.ratio_of(&(judge.peaks)(sense * w)).0 <= 1.0;
-    let at_t = |w: f64| (judge.at_t)(sense * w).position;
+    let on = |w: f64| {
+        sized
+            .at_rate(w)
+            .expect("a scanned rate is within the scheme's range")
+    };
+    let meets = |w: f64| req.ratio_of(&judge.peaks(&on(w))).0 <= 1.0;
+    let at_t = |w: f64| judge.at_t(&on(w)).position;
     let ok: Vec<bool> = rates.iter().map(|&w| meets(w)).collect();
     // The widest run of meeting rates (in rad/s).
     let mut run: Option<(usize, usize)> = None;
@@ -516,21 +551,23 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement, judge: &Judge) -> InsRa
         }
         (good, bad)
     };
+    let fixed = Profile::turning(0.0);
+    let sense = sized.sense();
     // What limits an end is judged just outside it, where the budget breaks.
     let (band, below, above) = match run {
         None => (None, None, None),
         Some((a, b)) => {
             let (lo, below) = if a > 0 {
                 let (good, bad) = edge(rates[a], rates[a - 1]);
-                (good, dominant(s, i, req, sense * bad))
-            } else if req.ratio_of(&(judge.peaks)(0.0)).0 <= 1.0 {
+                (good, dominant(s, i, req, &on(bad)))
+            } else if req.ratio_of(&judge.peaks(&fixed)).0 <= 1.0 {
                 (0.0, None)
             } else {
                 (rates[0], None)
             };
             let (hi, above) = if b + 1 < rates.len() {
                 let (good, bad) = edge(rates[b], rates[b + 1]);
-                (good, dominant(s, i, req, sense * bad))
+                (good, dominant(s, i, req, &on(bad)))
             } else {
                 (cap, None)
             };
@@ -558,7 +595,7 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement, judge: &Judge) -> InsRa
         let r = lo.abs() / schuler_rate;
         below.is_some() && (1.0 / 3.0..=3.0).contains(&r)
     });
-    InsRateAnswer {
+    Some(InsRateAnswer {
         schuler_rate,
         below_near_schuler,
         band,
@@ -570,25 +607,30 @@ fn rate_answer(s: &Scenario, i: &Ins, req: &Requirement, judge: &Judge) -> InsRa
         limited_below: below,
         limited_above: above,
         scanned: rates.len(),
-    }
+    })
 }
 
 /// All the sizing answers on the INS model for a validated scenario,
-/// INS settings and requirement.
+/// INS settings and requirement, for continuous rotation at the
+/// scenario's ω.
 pub fn size(s: &Scenario, i: &Ins, req: &Requirement) -> InsSizing {
-    // Never cancelled: the callback always goes on.
-    size_with(s, i, req, &mut |_, _| Control::Continue).expect("never cancelled")
+    // Never cancelled, and continuous rotation is always sized.
+    size_with(s, i, req, None, &mut |_, _| Control::Continue).expect("never cancelled")
 }
 
-/// [`size`], telling `progress` the parts found of its ten (the peaks and
-/// errors, then each answer: a search over the mission) and ending with `Error::Cancelled` when it
-/// says stop.
+/// [`size`] for `scheme` (continuous rotation at the scenario's ω when
+/// `None`), telling `progress` the parts found of its ten (the peaks and
+/// errors, then each answer: a search over the mission) and ending with
+/// `Error::Cancelled` when it says stop. Refuses a scheme with more than
+/// [`MAX_SIZED_SEGMENTS`] moves and dwells over T.
 pub fn size_with(
     s: &Scenario,
     i: &Ins,
     req: &Requirement,
+    scheme: Option<&Scheme>,
     progress: OnProgress,
 ) -> Result<InsSizing, Error> {
+    let sized = Sized::new(s, scheme)?;
     const STEPS: f64 = 10.0;
     let mut done = 0.0;
     let mut step = || {
@@ -602,54 +644,61 @@ pub fn size_with(
     };
     let signs = req.signs.unwrap_or(Signs::Worst);
     let judge = Judge::new(s, i, signs);
+    let (fixed, rotating) = (Profile::turning(0.0), &sized.profile);
     step()?;
-    let peaks_fixed = (judge.peaks)(0.0);
+    let peaks_fixed = judge.peaks(&fixed);
     step()?;
     let peaks = Pair {
         fixed: peaks_fixed,
-        rotating: (judge.peaks)(s.omega),
+        rotating: judge.peaks(rotating),
     };
     step()?;
     let errors = Pair {
-        fixed: (judge.at_t)(0.0),
-        rotating: (judge.at_t)(s.omega),
+        fixed: judge.at_t(&fixed),
+        rotating: judge.at_t(rotating),
     };
-    let mut answer = |rate: f64, kind: Kind| {
+    let mut answer = |p: &Profile, kind: Kind| {
         step()?;
         Ok::<_, Error>(match signs {
-            Signs::AsEntered => bias_answer(s, i, req, rate, kind),
-            Signs::Worst => worst_bias_answer(s, i, req, rate, kind),
+            Signs::AsEntered => bias_answer(s, i, req, p, kind),
+            Signs::Worst => worst_bias_answer(s, i, req, p, kind),
         })
     };
     let bias = Pair {
-        fixed: answer(0.0, Kind::Accelerometer)?,
-        rotating: answer(s.omega, Kind::Accelerometer)?,
+        fixed: answer(&fixed, Kind::Accelerometer)?,
+        rotating: answer(rotating, Kind::Accelerometer)?,
     };
     let gyro_bias = Pair {
-        fixed: answer(0.0, Kind::Gyro)?,
-        rotating: answer(s.omega, Kind::Gyro)?,
+        fixed: answer(&fixed, Kind::Gyro)?,
+        rotating: answer(rotating, Kind::Gyro)?,
     };
     step()?;
-    let rate = rate_answer(s, i, req, &judge);
-    let figs = match signs {
-        Signs::Worst => figures(s, i),
-        Signs::AsEntered => vec![],
-    };
-    let time = |rate: f64| match signs {
-        Signs::AsEntered => time_answer(s, i, req, rate),
-        Signs::Worst => walk_time(&figs, req, rate, WORST_WALK),
+    let rate = rate_answer(s, i, req, &sized, &judge);
+    let figs = judge.figures();
+    let steps = match signs {
+        Signs::AsEntered => 4e6,
+        Signs::Worst => WORST_WALK,
     };
     step()?;
-    let fixed_time = time(0.0);
+    let fixed_time = walk_time(&figs, req, &fixed, steps);
     step()?;
     let duration = Pair {
         fixed: fixed_time,
-        rotating: time(s.omega),
+        rotating: walk_time(&figs, req, rotating, steps),
     };
     step()?;
-    let warnings = ins::predict(s, i).warnings;
+    let mut warnings = ins::predict(s, i).warnings;
+    if let Some(r) = &rate {
+        if r.max_rate < req.max_rate {
+            warnings.push(format!(
+                "the rate band is scanned up to {} rad/s, not the {} rad/s asked: faster, the scheme makes more than {MAX_SIZED_SEGMENTS} moves and dwells over the mission",
+                crate::error::shown(r.max_rate),
+                crate::error::shown(req.max_rate)
+            ));
+        }
+    }
     Ok(InsSizing {
-        assumptions: Assumptions::of(s, i, &rate, signs),
+        assumptions: Assumptions::of(i, &sized, rate.as_ref(), signs),
         warnings,
         model: "ins",
         requirement: *req,
@@ -665,6 +714,182 @@ pub fn size_with(
         rate,
         duration,
     })
+}
+
+/// One scheme against the budget (`rotmod size --schemes`, the page's
+/// scheme table): whether it meets it over [0, T] as the answers judge,
+/// its peaks, its longest mission and, for a scheme with a rate, the band
+/// of its rates that meet it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SchemeVerdict {
+    pub id: String,
+    pub label: String,
+    /// The scheme in words.
+    pub scheme: String,
+    pub meets: bool,
+    pub peaks: Horizontal,
+    pub duration: TimeAnswer,
+    /// `None` for a scheme without a rate of its own.
+    pub rate: Option<InsRateAnswer>,
+}
+
+/// [`SchemeVerdict`] of `scheme` (labelled `id`, `label`), on the
+/// requirement's signs.
+pub fn verdict(
+    s: &Scenario,
+    i: &Ins,
+    req: &Requirement,
+    scheme: &Scheme,
+    (id, label): (&str, &str),
+) -> Result<SchemeVerdict, Error> {
+    let sized = Sized::new(s, Some(scheme))?;
+    let signs = req.signs.unwrap_or(Signs::Worst);
+    let judge = Judge::new(s, i, signs);
+    let peaks = judge.peaks(&sized.profile);
+    let steps = match signs {
+        Signs::AsEntered => 4e6,
+        Signs::Worst => WORST_WALK,
+    };
+    Ok(SchemeVerdict {
+        id: id.to_string(),
+        label: label.to_string(),
+        scheme: sized.scheme.describe(),
+        meets: req.ratio_of(&peaks).0 <= 1.0,
+        peaks,
+        duration: walk_time(&judge.figures(), req, &sized.profile, steps),
+        rate: rate_answer(s, i, req, &sized, &judge),
+    })
+}
+
+/// [`verdict`] for every preset scheme at the scenario's ω (a preset
+/// the mission has too many moves for is left out), telling `progress`
+/// the schemes done.
+pub fn verdicts(
+    s: &Scenario,
+    i: &Ins,
+    req: &Requirement,
+    progress: OnProgress,
+) -> Result<Vec<SchemeVerdict>, Error> {
+    let presets = crate::sim::scheme::presets(s.omega);
+    let mut out = Vec::with_capacity(presets.len());
+    for (k, p) in presets.iter().enumerate() {
+        if progress(k as f64, presets.len() as f64) == Control::Cancel {
+            return Err(Error::Cancelled);
+        }
+        if let Ok(v) = verdict(s, i, req, &p.scheme, (p.id, p.label)) {
+            out.push(v);
+        }
+    }
+    Ok(out)
+}
+
+/// The most moves and dwells a sized scheme may make over T: every
+/// answer walks the mission some hundred times.
+pub const MAX_SIZED_SEGMENTS: f64 = 20_000.0;
+/// The most moves and dwells the longest-mission search walks.
+const MAX_TIME_SEGMENTS: u64 = 200_000;
+
+/// The rotating platform sized: its scheme, the profile it flies, and
+/// how the rate band varies it.
+#[derive(Debug, Clone)]
+pub struct Sized {
+    pub scheme: Scheme,
+    profile: Profile,
+}
+
+impl Sized {
+    /// `scheme` (continuous rotation at the scenario's ω when `None`),
+    /// checked: at most [`MAX_SIZED_SEGMENTS`] moves and dwells over T.
+    pub fn new(s: &Scenario, scheme: Option<&Scheme>) -> Result<Sized, Error> {
+        let scheme = scheme.cloned().unwrap_or(Scheme::Continuous {
+            rate: s.omega,
+            acceleration: None,
+        });
+        let profile = scheme.profile()?;
+        let n = profile.segments_within(s.duration);
+        if n > MAX_SIZED_SEGMENTS {
+            return Err(Error::field(
+                "simulation.rotation",
+                format!(
+                    "the scheme makes {n:.3e} moves and dwells over the mission's {} s; sizing allows at most {MAX_SIZED_SEGMENTS:e} (longer dwells or moves, or a shorter mission)",
+                    crate::error::shown(s.duration)
+                ),
+            ));
+        }
+        Ok(Sized { scheme, profile })
+    }
+
+    /// The scheme at rate |ω| = `w` (rad/s) in its own sense, when the
+    /// scheme has a rate to scan: continuous and reversing rotation, and
+    /// sequences whose turns all give a rate (scaled together, the
+    /// fastest to `w`). `None` for fixed, indexed and timed schemes.
+    fn at_rate(&self, w: f64) -> Option<Profile> {
+        let scheme = match &self.scheme {
+            Scheme::Continuous { rate, acceleration } => Scheme::Continuous {
+                rate: if *rate < 0.0 { -w } else { w },
+                acceleration: *acceleration,
+            },
+            Scheme::Reversing {
+                turns,
+                acceleration,
+                ..
+            } => Scheme::Reversing {
+                rate: w,
+                turns: *turns,
+                acceleration: *acceleration,
+            },
+            Scheme::Sequence {
+                steps,
+                acceleration,
+            } => {
+                let top = self.sequence_rate(steps)?;
+                Scheme::Sequence {
+                    steps: steps
+                        .iter()
+                        .map(|st| Step {
+                            rate: st.rate.map(|r| r * (w / top)),
+                            ..st.clone()
+                        })
+                        .collect(),
+                    acceleration: *acceleration,
+                }
+            }
+            _ => return None,
+        };
+        scheme.profile().ok()
+    }
+
+    /// The fastest turn of a sequence whose turns all give a rate.
+    fn sequence_rate(&self, steps: &[Step]) -> Option<f64> {
+        steps
+            .iter()
+            .map(|st| st.rate.map(f64::abs))
+            .try_fold(0.0f64, |m, r| r.map(|r| m.max(r)))
+            .filter(|&m| m > 0.0)
+    }
+
+    /// The sign the scanned rates take (the scheme's sense).
+    fn sense(&self) -> f64 {
+        match self.scheme {
+            Scheme::Continuous { rate, .. } if rate < 0.0 => -1.0,
+            _ => 1.0,
+        }
+    }
+
+    /// The highest rate the band scans: `max_rate`, lowered until the
+    /// scheme makes at most [`MAX_SIZED_SEGMENTS`] over T (`None`: the
+    /// scheme has no rate).
+    fn rate_cap(&self, s: &Scenario, max_rate: f64) -> Option<f64> {
+        let mut cap = max_rate;
+        for _ in 0..8 {
+            let n = self.at_rate(cap)?.segments_within(s.duration);
+            if n <= MAX_SIZED_SEGMENTS {
+                return Some(cap);
+            }
+            cap *= 0.99 * MAX_SIZED_SEGMENTS / n;
+        }
+        Some(cap)
+    }
 }
 
 /// Times over [0, T] at which the worst case over signs is judged.
@@ -759,16 +984,15 @@ fn figures(s: &Scenario, i: &Ins) -> Vec<(Scenario, Ins)> {
     out
 }
 
-/// Per time of n + 1 over [0, T] at `rate`: each figure's horizontal
-/// velocity and position error, as the generators of their sign sets.
+/// Per sampled time over [0, T] on `p` (t = 0 and every sub-step of at
+/// most T/n): each figure's horizontal velocity and position error, as
+/// the generators of their sign sets.
 type Spread = Vec<[Vec<Vector2<f64>>; 2]>;
 
-fn spread(figs: &[(Scenario, Ins)], rate: f64, n: usize) -> Spread {
-    let paths: Vec<Vec<State>> = figs
-        .iter()
-        .map(|(s, i)| ins::path(s, i, rate, n + 1))
-        .collect();
-    (0..=n)
+fn spread(figs: &[(Scenario, Ins)], p: &Profile, n: usize) -> Spread {
+    let paths: Vec<Vec<State>> = figs.iter().map(|(s, i)| path(s, i, p, n)).collect();
+    let times = paths.first().map_or(0, Vec::len);
+    (0..times)
         .map(|k| {
             let of = |c: usize| {
                 paths
@@ -789,8 +1013,8 @@ fn worst_of(gens: &[Vec<Vector2<f64>>; 2]) -> Horizontal {
 }
 
 /// The worst case over signs of the peaks over [0, T] (sampled).
-fn worst_peaks(figs: &[(Scenario, Ins)], rate: f64) -> Horizontal {
-    highest(spread(figs, rate, WORST_SAMPLES).iter().map(worst_of))
+fn worst_peaks(figs: &[(Scenario, Ins)], p: &Profile) -> Horizontal {
+    highest(spread(figs, p, WORST_SAMPLES).iter().map(worst_of))
 }
 
 /// The largest velocity and the largest position error of `errors`.
@@ -814,7 +1038,7 @@ fn floor_answer(
     rs: &Scenario,
     ri: &Ins,
     req: &Requirement,
-    rate: f64,
+    p: &Profile,
     rest: Horizontal,
 ) -> Option<InsBiasAnswer> {
     let (ratio, q) = req.ratio_of(&rest);
@@ -824,24 +1048,30 @@ fn floor_answer(
         unreachable: Some(InsFloor {
             errors: rest,
             quantity: q,
-            source: dominant(rs, ri, req, rate),
+            source: dominant(rs, ri, req, p),
         }),
         limited_by: Some(q),
     })
 }
 
 /// The worst case over signs at T.
-fn worst_at_t(figs: &[(Scenario, Ins)], rate: f64) -> Horizontal {
-    worst_of(spread(figs, rate, 1).last().expect("two times"))
+fn worst_at_t(figs: &[(Scenario, Ins)], p: &Profile) -> Horizontal {
+    let gens = [3, 5].map(|c| {
+        figs.iter()
+            .map(|(s, i)| {
+                let x = at_t(s, i, p);
+                Vector2::new(x[c], x[c + 1])
+            })
+            .collect()
+    });
+    worst_of(&gens)
 }
 
-/// The horizontal errors at T at `rate`, judged as the sizing answers
-/// judge them: as entered, or in the worst case over the figures' signs.
+/// The horizontal errors at T turning continuously at `rate`, judged as
+/// the sizing answers judge them: as entered, or in the worst case over
+/// the figures' signs.
 pub fn at_t_judged(s: &Scenario, i: &Ins, rate: f64, signs: Signs) -> Horizontal {
-    match signs {
-        Signs::AsEntered => horizontal(&Dynamics::new(s, i).at_t(&full(s), rate, None)),
-        Signs::Worst => worst_at_t(&figures(s, i), rate),
-    }
+    Judge::new(s, i, signs).at_t(&Profile::turning(rate))
 }
 
 /// The largest bias per axis, ±β on each sized axis with the other
@@ -854,15 +1084,15 @@ fn worst_bias_answer(
     s: &Scenario,
     i: &Ins,
     req: &Requirement,
-    rate: f64,
+    p: &Profile,
     kind: Kind,
 ) -> InsBiasAnswer {
     let none = InsBiasAnswer::NONE;
     let (rs, ri) = kind.with(s, i, &Vector3::zeros());
     let figs = figures(&rs, &ri);
-    let rest = spread(&figs, rate, WORST_SAMPLES);
+    let rest = spread(&figs, p, WORST_SAMPLES);
     let rest_peaks = highest(rest.iter().map(worst_of));
-    if let Some(floor) = floor_answer(&rs, &ri, req, rate, rest_peaks) {
+    if let Some(floor) = floor_answer(&rs, &ri, req, p, rest_peaks) {
         return floor;
     }
     let (s0, i0) = zeroed(s, i);
@@ -875,7 +1105,7 @@ fn worst_bias_answer(
             kind.with(&s0, &i0, &e)
         })
         .collect();
-    let unit = spread(&units, rate, WORST_SAMPLES);
+    let unit = spread(&units, p, WORST_SAMPLES);
     let budgets: Vec<(Quantity, f64, usize)> = [
         (Quantity::Velocity, req.velocity, 0),
         (Quantity::Position, req.position, 1),
@@ -914,41 +1144,48 @@ fn worst_bias_answer(
     }
 }
 
-/// The first time the budget breaks at `rate`, up to `max_duration`, for
+/// The first time the budget breaks on `p`, up to `max_duration`, for
 /// the worst signs of `figs` (one figure: the errors as they are): every
 /// figure walked on one grid of its exact path (a Schuler period in 256
-/// steps, a turn in 64, at most `max_steps` steps), the crossing bisected
-/// in its step from the states at its start.
-fn walk_time(figs: &[(Scenario, Ins)], req: &Requirement, rate: f64, max_steps: f64) -> TimeAnswer {
+/// steps, a turn of every turning segment in 64, at most `max_steps`
+/// steps where the segments allow, at most `MAX_TIME_SEGMENTS` segments),
+/// the crossing bisected in its step from the states at its start.
+fn walk_time(
+    figs: &[(Scenario, Ins)],
+    req: &Requirement,
+    p: &Profile,
+    max_steps: f64,
+) -> TimeAnswer {
     let never = TimeAnswer {
         duration: None,
         limited_by: None,
+        searched_to: None,
     };
     let Some((s0, i0)) = figs.first() else {
         return never;
     };
     let mut h = Dynamics::new(s0, i0).schuler_period() / 256.0;
-    if rate != 0.0 {
-        h = h.min(std::f64::consts::TAU / rate.abs() / 64.0);
+    for rate in p.rates() {
+        if rate != 0.0 {
+            h = h.min(std::f64::consts::TAU / rate.abs() / 64.0);
+        }
     }
     h = h.max(req.max_duration / max_steps);
-    let n = (req.max_duration / h).ceil() as usize;
-    let step = req.max_duration / n as f64;
-    let walks: Vec<(Dynamics, Scenario)> = figs
+    let walks: Vec<(Dynamics, Scenario, State)> = figs
         .iter()
         .map(|(s, i)| {
             let long = Scenario {
                 duration: req.max_duration,
                 ..s.clone()
             };
-            (Dynamics::new(&long, i), full(&long))
+            let d = Dynamics::new(&long, i);
+            let x0 = d.initial_on(&long, p);
+            (d, full(&long), x0)
         })
         .collect();
-    let mut xs: Vec<State> = walks.iter().map(|(d, f)| d.initial(f, rate)).collect();
-    let mut steppers: Vec<_> = walks
+    let mut walkers: Vec<Walk> = walks
         .iter()
-        .zip(&xs)
-        .map(|((d, f), x0)| d.stepper(f, rate, x0, step))
+        .map(|(d, f, x0)| Walk::new(d, f, p, x0, req.max_duration, h))
         .collect();
     let excess = |states: &[State]| {
         let gens = [3, 5].map(|c| {
@@ -960,23 +1197,34 @@ fn walk_time(figs: &[(Scenario, Ins)], req: &Requirement, rate: f64, max_steps: 
         let (r, q) = req.ratio_of(&worst_of(&gens));
         (r - 1.0, q)
     };
-    let mut t = 0.0;
-    for k in 1..=n {
-        let next: Vec<State> = steppers.iter_mut().map(|w| w.advance()).collect();
-        let tk = if k == n {
-            req.max_duration
-        } else {
-            k as f64 * step
+    loop {
+        let reached = walkers[0].time();
+        if walkers[0].segments_walked() >= MAX_TIME_SEGMENTS {
+            return TimeAnswer {
+                searched_to: Some(reached),
+                ..never
+            };
+        }
+        let next: Option<Vec<State>> = walkers
+            .iter_mut()
+            .map(|w| w.advance().map(|(_, x)| x))
+            .collect();
+        let Some(next) = next else {
+            return never;
         };
         if excess(&next).0 > 0.0 {
+            let taken: Vec<_> = walkers
+                .iter()
+                .map(|w| *w.taken().expect("a step was taken"))
+                .collect();
             let at = |tau: f64| -> Vec<State> {
-                walks
+                walkers
                     .iter()
-                    .zip(&xs)
-                    .map(|((d, f), x)| d.propagate(f, rate, rate * t, x, tau))
+                    .zip(&taken)
+                    .map(|(w, k)| w.within(k, tau))
                     .collect()
             };
-            let (mut good, mut bad) = (0.0, tk - t);
+            let (mut good, mut bad) = (0.0, taken[0].dt);
             for _ in 0..200 {
                 let mid = 0.5 * (good + bad);
                 if mid == good || mid == bad {
@@ -989,12 +1237,10 @@ fn walk_time(figs: &[(Scenario, Ins)], req: &Requirement, rate: f64, max_steps: 
                 }
             }
             return TimeAnswer {
-                duration: Some(t + good),
+                duration: Some(taken[0].t0 + good),
                 limited_by: Some(excess(&at(bad)).1),
+                searched_to: None,
             };
         }
-        xs = next;
-        t = tk;
     }
-    never
 }

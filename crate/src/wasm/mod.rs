@@ -200,7 +200,7 @@ fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Opti
 
 /// A scenario with its `requirement`, and `ins` when it has one (the
 /// sizing then on the INS model).
-fn sizing_input(value: &JsValue) -> Result<(Scenario, Requirement, Option<Ins>), JsError> {
+fn sizing_input(value: &JsValue) -> Result<crate::input::Sizing, JsError> {
     let text = json_text(value, "the input must be a plain object of numbers")?;
     crate::sizing::parse_with_ins(&text).map_err(js_error)
 }
@@ -211,7 +211,7 @@ fn sizing_chart<O: serde::de::DeserializeOwned, R>(
     options: &JsValue,
     f: impl FnOnce(&Scenario, &Requirement, &O, Option<&Ins>) -> Result<R, Error>,
 ) -> Result<R, JsError> {
-    let (s, req, ins) = sizing_input(input)?;
+    let (s, req, ins, _) = sizing_input(input)?;
     let opts: O = from_js(options, "chart")?;
     f(&s, &req, &opts, ins.as_ref()).map_err(js_error)
 }
@@ -836,9 +836,14 @@ pub fn schemes_svg(
 /// the answers of `rotmod size`.
 #[wasm_bindgen]
 pub fn size(input: JsValue) -> Result<JsValue, JsError> {
-    let (s, req, ins) = sizing_input(&input)?;
+    let (s, req, ins, scheme) = sizing_input(&input)?;
     match ins {
-        Some(i) => to_js(&crate::sizing::inertial::size(&s, &i, &req)),
+        Some(i) => to_js(
+            &crate::sizing::inertial::size_with(&s, &i, &req, scheme.as_ref(), &mut |_, _| {
+                crate::sim::Control::Continue
+            })
+            .map_err(js_error)?,
+        ),
         None => to_js(&crate::sizing::size(&s, &req)),
     }
 }
@@ -952,7 +957,7 @@ pub fn sizing_time_svg(
 /// passing them between threads is a copy, not a parse.
 #[wasm_bindgen(js_name = sizingGrid)]
 pub fn sizing_grid(input: JsValue) -> Result<JsValue, JsError> {
-    let (s, req, ins) = sizing_input(&input)?;
+    let (s, req, ins, _) = sizing_input(&input)?;
     let g = chart::heatmap::sizing_grid(&s, &req, ins.as_ref()).map_err(js_error)?;
     let obj = Object::new();
     let put = |k: &str, v: &JsValue| Reflect::set(&obj, &k.into(), v).map(|_| ());
@@ -1049,7 +1054,7 @@ pub fn draw_sizing_heatmap(
     grid: JsValue,
 ) -> Result<JsValue, JsError> {
     use wasm_bindgen::Clamped;
-    let (s, req, ins) = sizing_input(&input)?;
+    let (s, req, ins, _) = sizing_input(&input)?;
     let grid: chart::heatmap::SizingGrid = if grid.is_undefined() || grid.is_null() {
         chart::heatmap::sizing_grid(&s, &req, ins.as_ref()).map_err(js_error)?
     } else {
@@ -1077,7 +1082,7 @@ pub fn draw_sizing_heatmap(
 /// `sizingHeatmapSvg(input, width, height)`: the heat map as SVG.
 #[wasm_bindgen(js_name = sizingHeatmapSvg)]
 pub fn sizing_heatmap_svg(input: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let (s, req, ins) = sizing_input(&input)?;
+    let (s, req, ins, _) = sizing_input(&input)?;
     chart::heatmap::sizing_svg(&s, &req, ins.as_ref(), width, height).map_err(js_error)
 }
 

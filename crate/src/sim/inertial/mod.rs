@@ -23,7 +23,6 @@
 //! noiseless path among its runs, and how [`envelope`] propagates the
 //! noise's covariance. Units: SI (rad, m/s, m).
 
-pub mod alignment;
 pub mod envelope;
 pub mod exact;
 pub mod lanes;
@@ -257,7 +256,7 @@ impl<'a> Setup<'a> {
 
     /// The initial state of the noiseless path.
     fn initial(&self) -> State {
-        alignment::initial(&self.dynamics, &self.scenario, &self.plan.profile)
+        crate::model::alignment::initial(&self.dynamics, &self.scenario, &self.plan.profile)
     }
 
     /// Integrates one run into `sink` (from its first sample at t = 0):

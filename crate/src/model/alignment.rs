@@ -34,6 +34,12 @@ pub fn initial(d: &Dynamics, s: &Scenario, profile: &Profile) -> State {
     d.initial_with(|kind| seen(d, s, profile, kind))
 }
 
+/// As [`initial`] on the forcing of `s` as given (a source split out
+/// keeps its model, so each source carries its own alignment).
+pub fn initial_as_given(d: &Dynamics, s: &Scenario, profile: &Profile) -> State {
+    d.initial_with(|kind| seen(d, s, profile, kind))
+}
+
 /// What an alignment of `kind` sees before a mission flying `profile`.
 pub fn seen(d: &Dynamics, s: &Scenario, profile: &Profile, kind: Alignment) -> Seen {
     let frames = profile.frames();
