@@ -12,11 +12,13 @@
 //! at the end into equal steps.
 //!
 //! A ramp (constant acceleration α) has no such form: it is walked as
-//! pieces of equal time, each turning at its chord rate (the angle exact
-//! at every piece's ends), short enough that the angle strays from the
-//! ramp's by at most `RAMP_ANGLE` inside a piece (|α|·Δt²/8): second order
-//! in the piece, the forcing's error of that order of the ramp's own (the
-//! tests hold it to a Runge–Kutta integration of the true ramp). Units: SI.
+//! pieces of equal time Δt, each turning at its chord rate, short enough
+//! that the chord strays from the ramp's angle by at most `RAMP_ANGLE`
+//! (|α|·Δt²/8). The chord keeps the angle exact at every piece's ends, and
+//! with it the part of the forcing proportional to the rate, θ̇·H₁·z(θ) =
+//! H₁·dZ(θ)/dt, whose integral over a piece depends on those ends alone;
+//! the error is second order in the piece (the tests hold it to a
+//! Runge–Kutta integration of the true ramp). Units: SI.
 
 use std::collections::HashMap;
 

@@ -227,6 +227,24 @@ impl Reference {
     /// RK4 along the pieces, steps of at most 0.004 rad of turn and 2 s.
     pub fn integrate_pieces(&self, x0: State, pieces: &[Piece]) -> State {
         let mut x = x0;
+        self.walk_pieces(&mut x, pieces, &mut |_, _| {});
+        x
+    }
+
+    /// The largest horizontal position and velocity error over the RK4
+    /// nodes along the pieces (steps as [`Reference::integrate_pieces`]).
+    pub fn peaks_pieces(&self, x0: State, pieces: &[Piece]) -> (f64, f64) {
+        let mut x = x0;
+        let mut top = (x0[5].hypot(x0[6]), x0[3].hypot(x0[4]));
+        self.walk_pieces(&mut x, pieces, &mut |_, y| {
+            top = (top.0.max(y[5].hypot(y[6])), top.1.max(y[3].hypot(y[4])));
+        });
+        top
+    }
+
+    /// RK4 from `x` along the pieces, `node(t, x)` at every step's end.
+    pub fn walk_pieces(&self, x: &mut State, pieces: &[Piece], node: &mut dyn FnMut(f64, &State)) {
+        let mut start = 0.0;
         for p in pieces {
             let rate = p.rate[0].abs().max(p.rate[1].abs())
                 + 0.5 * (p.accel[0].abs().max(p.accel[1].abs())) * p.duration;
@@ -240,14 +258,15 @@ impl Reference {
                     let (pose, rates) = p.at(tau);
                     self.derivative(x, pose, rates)
                 };
-                let k1 = f(&x, t);
-                let k2 = f(&(x + k1 * (0.5 * h)), t + 0.5 * h);
-                let k3 = f(&(x + k2 * (0.5 * h)), t + 0.5 * h);
-                let k4 = f(&(x + k3 * h), t + h);
-                x += (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (h / 6.0);
+                let k1 = f(x, t);
+                let k2 = f(&(*x + k1 * (0.5 * h)), t + 0.5 * h);
+                let k3 = f(&(*x + k2 * (0.5 * h)), t + 0.5 * h);
+                let k4 = f(&(*x + k3 * h), t + h);
+                *x += (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (h / 6.0);
+                node(start + t + h, x);
             }
+            start += p.duration;
         }
-        x
     }
 
     /// RK4 along `steps` repeated to the scenario's duration.
