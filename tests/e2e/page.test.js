@@ -1157,10 +1157,44 @@ async function sizedAfter(page, before) {
   await page.waitForFunction((n) => Number(document.body.dataset.sized || 0) > n, before);
 }
 
-function cliSize(input) {
-  const out = execFileSync(join(ROOT, 'target/release/rotmod'), ['size', '-'], { input: JSON.stringify(input) });
+function cliSize(input, args = []) {
+  const out = execFileSync(join(ROOT, 'target/release/rotmod'), ['size', ...args, '-'], { input: JSON.stringify(input) });
   return JSON.parse(out.toString());
 }
+
+test('Size it for a scheme: the chosen scheme\'s answers and every scheme against the budget, the CLI\'s numbers', async () => {
+  const { page, log } = await open(BASE);
+  await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  assert.equal(await page.locator('#size-schemes').isVisible(), false, 'no scheme table on the open-loop model');
+  let n = await sized(page);
+  await page.check('#nav-ins');
+  await sizedAfter(page, n);
+  n = await sized(page);
+  await page.selectOption('#size-scheme', 'reversing');
+  await sizedAfter(page, n);
+  const sz = JSON.parse((await download(page, '#size-export')).toString());
+  const input = { ...sz.scenario, requirement: sz.requirement };
+  const want = cliSize({ ...input, simulation: { rotation: { preset: 'reversing' } } });
+  assert.ok(want.assumptions.scheme.startsWith('reversing'), want.assumptions.scheme);
+  assert.match(await page.textContent('#size-answers [data-key="assumes"]'), /Assumed: reversing rotation/);
+  near(Number(await page.getAttribute('#size-answers [data-key="rate"]', 'data-value')), Math.abs(want.rate.band[1]), 'reversing: the band\'s upper end', 1e-9);
+  near(Number(await page.getAttribute('#size-answers [data-key="time-rotating"]', 'data-value')), want.duration.rotating.duration, 'reversing: T*', 1e-9);
+  // Every preset scheme against the budget, as `rotmod size --schemes` gives it.
+  const all = cliSize(input, ['--schemes']);
+  for (const v of all) {
+    const cell = page.locator(`#size-schemes-table tr[data-key="${v.id}"] td`).first();
+    near(Number(await cell.getAttribute('data-value')), v.peaks.position, `${v.id}: the peak`, 1e-9);
+  }
+  const summary = await page.textContent('#size-schemes-summary');
+  const meets = all.filter((v) => v.meets).map((v) => v.label);
+  for (const label of meets) assert.ok(summary.split('Not within')[0].includes(label), `${label} meets: ${summary}`);
+  assert.match(await page.textContent('#size-status'), /charts draw continuous rotation/);
+  // The choice is in the link, and an old link without it sizes continuous rotation.
+  assert.match(page.url(), /sz_scheme=reversing/);
+  await page.locator('#sizing').screenshot({ path: join(ARTIFACTS, 'ins-sizing-schemes.png') });
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
 
 test('Size it on the INS model: the band of rates, the largest gyro bias and the charts, the CLI\'s numbers', async () => {
   const { page, log } = await open(BASE);

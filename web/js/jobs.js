@@ -3,7 +3,7 @@
 // initialised WASM build; `post(message, transfer)` answers.
 // Messages: {id, kind: 'one' | 'runs' | 'stats' | 'compare' | 'size' |
 // 'predict' | 'predictionCsv' | 'curvesCsv', input,
-// first, count, values, finals, inputs, grid};
+// first, count, values, finals, inputs, grid, schemes};
 // replies {id, type: 'progress', done, total} and {id, type: 'done' | 'error'}.
 // Cancelling is terminating the worker.
 
@@ -57,13 +57,22 @@ export function handle(rotmod, data, post) {
       // The answers for every input, and the heat-map cells of `grid`
       // when it is given: the main thread only paints them.
       const answers = data.inputs.map((x) => rotmod.size(x));
+      // Each scheme against the budget ({k, input}): one that cannot be
+      // sized (too many moves for the mission) says why in its row.
+      const schemes = (data.schemes ?? []).map(({ k, input: x }) => {
+        try {
+          return { k, out: rotmod.sizeScheme(x) };
+        } catch (e) {
+          return { k, error: e instanceof Error ? e.message : String(e) };
+        }
+      });
       let grid = null;
       try {
         if (data.grid) grid = rotmod.sizingGrid(data.grid);
       } catch {
         // The drawing call computes it again and says why it cannot.
       }
-      post({ id, type: 'done', out: { answers, grid } });
+      post({ id, type: 'done', out: { answers, grid, schemes } });
     } else if (CALLS.includes(kind)) {
       post({ id, type: 'done', out: rotmod[kind](input) });
     } else if (kind === 'stats') {

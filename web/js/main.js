@@ -59,7 +59,7 @@ async function start() {
     notice(`This link could not be read (${link.error}); showing the defaults.`, 'error');
   } else if (link.state) {
     state = link.state;
-    const sz = sizingFromLink(link.params, presets.map((p) => p.id));
+    const sz = sizingFromLink(link.params, presets.map((p) => p.id), engine.schemePresets(0.63).map((p) => p.id));
     if (sz.error) notice(`This link could not be read (${sz.error}); showing the default budget.`, 'error');
     else state.sizing = sz.sizing;
   }

@@ -209,16 +209,20 @@ export class Runner {
     return this.on(1, ([w]) => call(w, { kind, input }, () => {}));
   }
 
-  // The sizing answers for each input (a scenario with its requirement)
-  // and the first one's heat-map cells, shared over the pool: the cells
-  // on one worker, the inputs over the others.
-  async size(inputs) {
+  // The sizing answers for each input (a scenario with its requirement),
+  // the first one's heat-map cells and each of `schemes` against the
+  // budget (`sizeScheme`), shared over the pool: the cells on one worker,
+  // the inputs over the others, the schemes over all of them.
+  async size(inputs, schemes = []) {
     const parts = shares(inputs.length, this.cores() - 1);
-    const messages = [{ kind: 'size', inputs: [], grid: inputs[0] }];
+    const messages = [{ kind: 'size', inputs: [], grid: inputs[0], schemes: [] }];
     if (this.cores() === 1) messages[0].inputs = inputs;
-    else for (const s of parts) messages.push({ kind: 'size', inputs: inputs.slice(s.first, s.first + s.count) });
-    const out = await this.spread(messages, messages.map(() => 1), () => {});
-    return { answers: out.flatMap((o) => o.answers), grid: out[0].grid };
+    else for (const s of parts) messages.push({ kind: 'size', inputs: inputs.slice(s.first, s.first + s.count), schemes: [] });
+    schemes.forEach((input, k) => messages[k % messages.length].schemes.push({ k, input }));
+    const out = await this.spread(messages, messages.map((m) => m.inputs.length + m.schemes.length + 1), () => {});
+    const verdicts = new Array(schemes.length);
+    for (const o of out) for (const v of o.schemes) verdicts[v.k] = v;
+    return { answers: out.flatMap((o) => o.answers), grid: out[0].grid, schemes: verdicts };
   }
 
   // The editor's scheme and each of `simulation.compare` on the same noise

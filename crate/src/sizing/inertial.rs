@@ -722,8 +722,6 @@ pub fn size_with(
 /// of its rates that meet it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SchemeVerdict {
-    pub id: String,
-    pub label: String,
     /// The scheme in words.
     pub scheme: String,
     pub meets: bool,
@@ -733,14 +731,12 @@ pub struct SchemeVerdict {
     pub rate: Option<InsRateAnswer>,
 }
 
-/// [`SchemeVerdict`] of `scheme` (labelled `id`, `label`), on the
-/// requirement's signs.
+/// [`SchemeVerdict`] of `scheme`, on the requirement's signs.
 pub fn verdict(
     s: &Scenario,
     i: &Ins,
     req: &Requirement,
     scheme: &Scheme,
-    (id, label): (&str, &str),
 ) -> Result<SchemeVerdict, Error> {
     let sized = Sized::new(s, Some(scheme))?;
     let signs = req.signs.unwrap_or(Signs::Worst);
@@ -751,14 +747,21 @@ pub fn verdict(
         Signs::Worst => WORST_WALK,
     };
     Ok(SchemeVerdict {
-        id: id.to_string(),
-        label: label.to_string(),
         scheme: sized.scheme.describe(),
         meets: req.ratio_of(&peaks).0 <= 1.0,
         peaks,
         duration: walk_time(&judge.figures(), req, &sized.profile, steps),
         rate: rate_answer(s, i, req, &sized, &judge),
     })
+}
+
+/// A preset scheme's [`SchemeVerdict`], with its id and label.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PresetVerdict {
+    pub id: &'static str,
+    pub label: &'static str,
+    #[serde(flatten)]
+    pub verdict: SchemeVerdict,
 }
 
 /// [`verdict`] for every preset scheme at the scenario's ω (a preset
@@ -769,15 +772,19 @@ pub fn verdicts(
     i: &Ins,
     req: &Requirement,
     progress: OnProgress,
-) -> Result<Vec<SchemeVerdict>, Error> {
+) -> Result<Vec<PresetVerdict>, Error> {
     let presets = crate::sim::scheme::presets(s.omega);
     let mut out = Vec::with_capacity(presets.len());
     for (k, p) in presets.iter().enumerate() {
         if progress(k as f64, presets.len() as f64) == Control::Cancel {
             return Err(Error::Cancelled);
         }
-        if let Ok(v) = verdict(s, i, req, &p.scheme, (p.id, p.label)) {
-            out.push(v);
+        if let Ok(verdict) = verdict(s, i, req, &p.scheme) {
+            out.push(PresetVerdict {
+                id: p.id,
+                label: p.label,
+                verdict,
+            });
         }
     }
     Ok(out)

@@ -848,6 +848,21 @@ pub fn size(input: JsValue) -> Result<JsValue, JsError> {
     }
 }
 
+/// `sizeScheme({…scenario, ins, requirement, simulation: {rotation}})`:
+/// that scheme against the budget on the INS model, as `rotmod size
+/// --schemes` gives each preset: {scheme, meets, peaks, duration, rate}.
+#[wasm_bindgen(js_name = sizeScheme)]
+pub fn size_scheme(input: JsValue) -> Result<JsValue, JsError> {
+    let (s, req, ins, scheme) = sizing_input(&input)?;
+    let (Some(i), Some(scheme)) = (ins, scheme) else {
+        return Err(js_error(Error::field(
+            "simulation.rotation",
+            "is required here, with `ins`: the scheme compared on the INS model".into(),
+        )));
+    };
+    to_js(&crate::sizing::inertial::verdict(&s, &i, &req, &scheme).map_err(js_error)?)
+}
+
 fn sweep_of(
     scenario_js: &JsValue,
     omega: &JsValue,

@@ -16,13 +16,17 @@ const SOURCE_WORDS = {
 
 // The panel's settings, as kept in the permalink (typed text and unit ids).
 export function defaultSizing() {
-  return { p: '500', pu: 'm', v: '', vu: 'm/s', cap: '60', capu: 'rpm', cmp: [ENTERED, 'stim300', 'adis16488'], signs: 'worst' };
+  return { p: '500', pu: 'm', v: '', vu: 'm/s', cap: '60', capu: 'rpm', cmp: [ENTERED, 'stim300', 'adis16488'], signs: 'worst', scheme: CONTINUOUS };
 }
 
 // The comparison's id for the sensor in the form.
 export const ENTERED = 'entered';
 
-export const SIZING_KEYS = { p: 'sz_p', pu: 'sz_pu', v: 'sz_v', vu: 'sz_vu', cap: 'sz_cap', capu: 'sz_capu', cmp: 'sz_cmp', signs: 'sz_signs' };
+export const SIZING_KEYS = { p: 'sz_p', pu: 'sz_pu', v: 'sz_v', vu: 'sz_vu', cap: 'sz_cap', capu: 'sz_capu', cmp: 'sz_cmp', signs: 'sz_signs', scheme: 'sz_scheme' };
+
+// The scheme the INS sizing answers for by default: the library's own
+// (continuous rotation at the calculator's ω), sent as no scheme at all.
+const CONTINUOUS = 'continuous';
 
 // How the INS sizing takes the figures' signs (the library's `requirement.signs`).
 const SIGNS = { worst: 'the worst case (datasheet ± tolerances)', as_entered: 'as entered (a calibrated unit)' };
@@ -30,7 +34,7 @@ const SIGNS = { worst: 'the worst case (datasheet ± tolerances)', as_entered: '
 const UNIT_KIND = { pu: 'distance', vu: 'speed', capu: 'rate' };
 
 // Reads the sizing entries of a link strictly; absent entries keep the defaults.
-export function sizingFromLink(p, presetIds) {
+export function sizingFromLink(p, presetIds, schemeIds = []) {
   const s = defaultSizing();
   for (const [k, key] of Object.entries(SIZING_KEYS)) {
     const raw = p.get(key);
@@ -42,6 +46,9 @@ export function sizingFromLink(p, presetIds) {
     } else if (k === 'signs') {
       if (!(raw in SIGNS)) return { error: 'unknown sz_signs' };
       s.signs = raw;
+    } else if (k === 'scheme') {
+      if (!schemeIds.includes(raw)) return { error: 'unknown sz_scheme' };
+      s.scheme = raw;
     } else if (UNIT_KIND[k]) {
       const bad = unitError(key, UNIT_KIND[k], raw);
       if (bad) return { error: bad };
@@ -59,7 +66,7 @@ export function sizingToLink(s, params) {
   for (const [k, key] of Object.entries(SIZING_KEYS)) params.set(key, k === 'cmp' ? s.cmp.join(',') : s[k]);
 }
 
-export function buildSizePanel(root, presets, sizing) {
+export function buildSizePanel(root, presets, sizing, schemes) {
   root.append(numberField('size-p', 'Position budget over the mission', sizing.p, 'distance', sizing.pu, 'The largest horizontal position error allowed at any time in [0, T]; empty for none.'));
   root.append(numberField('size-v', 'Velocity budget over the mission', sizing.v, 'speed', sizing.vu, 'The largest horizontal velocity error allowed at any time in [0, T]; empty for none.'));
   root.append(numberField('size-cap', 'Highest rate considered', sizing.cap, 'rate', sizing.capu, 'The fastest your turntable can turn: the rate answers stay at or below it.'));
@@ -70,6 +77,13 @@ export function buildSizePanel(root, presets, sizing) {
   select.value = sizing.signs;
   cell.append(select, el('p', { class: 'help', id: 'size-signs-help' }, 'A datasheet’s ±5 °/h says nothing of the sign: the worst case judges every figure at its worse sign. The open-loop sizing takes them as entered.'));
   root.append(cell);
+  const sc = el('div', { class: 'cell', id: 'size-scheme-cell' });
+  sc.append(el('label', { for: 'size-scheme' }, 'Scheme sized (INS model)'));
+  const pick = el('select', { id: 'size-scheme', 'aria-describedby': 'size-scheme-help' });
+  for (const p of schemes) pick.append(el('option', { value: p.id }, p.label));
+  pick.value = sizing.scheme;
+  sc.append(pick, el('p', { class: 'help', id: 'size-scheme-help' }, 'The answers above are for this scheme; the table below sets every scheme against the budget. The open-loop sizing answers for continuous rotation.'));
+  root.append(sc);
   const box = $('size-compare');
   for (const p of [{ id: ENTERED, name: 'Your sensor, as entered above' }, ...presets]) {
     const id = `size-cmp-${p.id}`;
@@ -88,7 +102,13 @@ export function readSizing() {
     cap: $('size-cap').value.trim(), capu: $('size-cap-unit').value,
     cmp: [...document.querySelectorAll('#size-compare input:checked')].map((c) => c.value),
     signs: $('size-signs').value,
+    scheme: $('size-scheme').value,
   };
+}
+
+// The `simulation` member that names the scheme sized, none for the default.
+export function schemeMember(id) {
+  return id === CONTINUOUS ? {} : { simulation: { rotation: { preset: id } } };
 }
 
 // The requirement (SI) for the library; a typed non-number goes in as text
@@ -168,7 +188,9 @@ export function insAnswerLines(sz, tText) {
   out.push({ key: 'criterion', text: `On the INS model (Schuler loop, Earth rate, gyros): every answer holds the budget over the whole mission, from 0 to ${tText} (${sz.criterion}).` });
   out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); rotating ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
   const r = sz.rate;
-  if (r.band) {
+  if (r === null) {
+    out.push({ key: 'rate', value: null, text: 'Rotation rate: the scheme sized has no rate of its own to scan (its moves take fixed times); the table of schemes below gives each one\'s.' });
+  } else if (r.band) {
     const [lo, hi] = r.band.map(Math.abs);
     const from = lo === 0 ? 'any rate up to' : `between ${rateWords(lo)} and`;
     const resonance = r.below_near_schuler ? ` near the Schuler frequency ω_s = ${rateWords(r.schuler_rate)}, where turning resonates with the Schuler loop instead of modulating it` : '';
@@ -236,6 +258,53 @@ export function renderAnswers(list, lines) {
   }
 }
 
+// The rates of a scheme that meet the budget, in words ('' without a band).
+function bandWords(r) {
+  if (!r) return '';
+  if (!r.band) return `no rate up to ${rateWords(r.max_rate)}`;
+  const [lo, hi] = r.band.map(Math.abs);
+  const from = lo === 0 ? `up to ${rateWords(hi)}` : `${rateWords(lo)} to ${rateWords(hi)}`;
+  const why = r.limited_above ? ` (above: ${INS_SOURCE_WORDS[r.limited_above] ?? r.limited_above})` : '';
+  return `${from}${why}`;
+}
+
+// Each scheme against the budget: one sentence from the verdicts (which
+// meet it, and at which rates), then a row each. `rows` are
+// [{id, label, v | error}], in the presets' order.
+export function schemeLines(rows, budgetText, tText) {
+  const meets = rows.filter((r) => r.v?.meets);
+  const fails = rows.filter((r) => r.v && !r.v.meets);
+  const at = (r) => (r.v.rate?.band ? ` at ${bandWords(r.v.rate)}` : '');
+  const parts = [];
+  if (meets.length) parts.push(`Within ${budgetText} over ${tText} (INS model, at the calculator’s ω): ${meets.map((r) => `${r.label}${at(r)}`).join('; ')}.`);
+  if (fails.length) parts.push(`Not within it: ${fails.map((r) => `${r.label}${r.v.rate?.band ? ` (it would be at ${bandWords(r.v.rate)})` : ''}`).join('; ')}.`);
+  return parts.join(' ');
+}
+
+export function renderSchemes(table, rows) {
+  table.querySelectorAll('tr').forEach((r) => r.remove());
+  const head = el('tr');
+  for (const h of ['Scheme', '|S|ₕ peak', '|V|ₕ peak', 'Meets', 'Longest mission', 'Rates that meet it']) head.append(el('th', { scope: 'col' }, h));
+  table.append(head);
+  for (const r of rows) {
+    const tr = el('tr', { 'data-key': r.id });
+    tr.append(el('th', { scope: 'row' }, r.label));
+    if (!r.v) {
+      tr.append(el('td', { colspan: '5' }, r.error));
+      table.append(tr);
+      continue;
+    }
+    tr.append(el('td', { 'data-value': String(r.v.peaks.position) }, q('position', r.v.peaks.position)));
+    tr.append(el('td', { 'data-value': String(r.v.peaks.velocity) }, q('velocity', r.v.peaks.velocity)));
+    tr.append(el('td', {}, r.v.meets ? 'yes' : 'no'));
+    const d = r.v.duration;
+    const longest = d.duration !== null ? q('time', d.duration) : d.searched_to ? `beyond ${q('time', d.searched_to)} (searched so far)` : 'any, to the longest considered';
+    tr.append(el('td', { 'data-value': d.duration === null ? '' : String(d.duration) }, longest));
+    tr.append(el('td', {}, r.v.rate ? bandWords(r.v.rate) : 'no rate of its own'));
+    table.append(tr);
+  }
+}
+
 export function renderCompare(table, rows) {
   table.querySelectorAll('tr').forEach((r) => r.remove());
   const head = el('tr');
@@ -268,7 +337,8 @@ export class SizingPanel {
     this.sized = null;
     // The permalink's sizing entries: kept up to date in place.
     this.settings = sizing;
-    buildSizePanel($('size-panel'), presets, sizing);
+    this.schemes = engine.schemePresets(0.63);
+    buildSizePanel($('size-panel'), presets, sizing, this.schemes);
     $('size-panel').addEventListener('input', onChange);
     $('size-panel').addEventListener('change', onChange);
     $('size-compare').addEventListener('change', onChange);
@@ -289,8 +359,9 @@ export class SizingPanel {
     // A panel the embed view leaves out sizes nothing.
     if ($('sizing').hidden) return;
     Object.assign(this.settings, readSizing());
-    const req = requirementOf(this.settings, 'ins' in scenario);
-    const input = { ...scenario, requirement: req };
+    const ins = 'ins' in scenario;
+    const req = requirementOf(this.settings, ins);
+    const input = { ...scenario, requirement: req, ...(ins ? schemeMember(this.settings.scheme) : {}) };
     const status = $('size-status');
     const chosen = this.settings.cmp.slice(0, 4)
       .map((id) => (id === ENTERED ? { id, name: 'As entered' } : this.presets.find((p) => p.id === id))).filter(Boolean)
@@ -299,11 +370,12 @@ export class SizingPanel {
     const token = ++this.token;
     let results;
     try {
-      const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: req }))];
+      const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: req, ...(ins ? schemeMember(this.settings.scheme) : {}) }))];
+      const schemes = ins ? this.schemes.map((p) => ({ ...scenario, requirement: req, simulation: { rotation: { preset: p.id } } })) : [];
       if (this.running) this.sizer.cancel();
       this.running = true;
       status.textContent = 'Sizing…';
-      results = await this.sizer.size(inputs);
+      results = await this.sizer.size(inputs, schemes);
     } catch (e) {
       if (token === this.token) {
         this.running = false;
@@ -323,7 +395,20 @@ export class SizingPanel {
     let k = 0;
     const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
     renderCompare($('size-compare-table'), rows);
-    status.textContent = this.settings.cmp.length > 4 ? 'The comparison shows the first four presets.' : '';
+    $('size-schemes').hidden = !ins;
+    if (ins) {
+      const srows = this.schemes.map((p, k) => {
+        const v = results.schemes[k];
+        return { id: p.id, label: p.label, v: v?.out, error: v?.error };
+      });
+      const budget = req.position !== undefined ? `${this.settings.p} ${this.settings.pu}` : `${this.settings.v} ${this.settings.vu}`;
+      $('size-schemes-summary').textContent = schemeLines(srows, budget, this.durationText());
+      renderSchemes($('size-schemes-table'), srows);
+    }
+    const notes = [];
+    if (this.settings.cmp.length > 4) notes.push('The comparison shows the first four presets.');
+    if (ins && this.settings.scheme !== CONTINUOUS) notes.push('The charts draw continuous rotation; the answers are for the scheme chosen.');
+    status.textContent = notes.join(' ');
     const later = async () => {
       await afterFrame();
       return token === this.token;
