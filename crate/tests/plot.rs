@@ -1,6 +1,9 @@
 //! Charts: the SVG export carries the axis labels and one polyline per curve.
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
+
+mod common;
+
 use rotmod::chart::calculator::{svg, ChartOptions};
 use rotmod::{Quantity, Scenario};
 
@@ -395,13 +398,7 @@ mod named_charts {
     }
 
     fn budget(position: f64) -> Requirement {
-        Requirement {
-            position: Some(position),
-            velocity: None,
-            max_rate: std::f64::consts::TAU,
-            max_duration: 30.0 * 86400.0,
-            signs: None,
-        }
+        crate::common::position_budget(position, None)
     }
 
     fn at_t(s: &Scenario, omega: f64, t: f64) -> f64 {

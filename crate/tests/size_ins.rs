@@ -36,6 +36,12 @@ fn budget() -> Requirement {
     }
 }
 
+/// Too slow leaves the accelerometer bias, too fast the scale factor × rate.
+fn assert_limits(r: &rotmod::sizing::inertial::InsRateAnswer) {
+    assert_eq!(r.limited_below, Some(InsSource::AccelerometerBias));
+    assert_eq!(r.limited_above, Some(InsSource::GyroScaleFactor));
+}
+
 /// The prediction's peak of ‖(δr_N, δr_E)‖ over [0, T].
 fn peak(s: &Scenario, i: &Ins, rotating: bool) -> f64 {
     let p = ins::predict(s, i);
@@ -147,14 +153,7 @@ fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
     for w in [lo * 0.99, hi * 1.01] {
         assert!(!meets(w), "outside at {w}");
     }
-    assert_eq!(
-        out.rate.as_ref().unwrap().limited_below,
-        Some(InsSource::AccelerometerBias)
-    );
-    assert_eq!(
-        out.rate.as_ref().unwrap().limited_above,
-        Some(InsSource::GyroScaleFactor)
-    );
+    assert_limits(out.rate.as_ref().unwrap());
     // Its lower end, 1.7e-3 rad/s, is within a factor of 3 of ω_s = √(g/R):
     // Schuler resonance, and the answer says so.
     let ws = (9.80665f64 / 6_371_000.0).sqrt();
@@ -365,14 +364,7 @@ fn the_band_names_its_limits_on_the_peak_criterion() {
         let top = peaks.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
         assert_eq!(Some(top.0), named, "at {w}: {peaks:?}");
     }
-    assert_eq!(
-        out.rate.as_ref().unwrap().limited_below,
-        Some(InsSource::AccelerometerBias)
-    );
-    assert_eq!(
-        out.rate.as_ref().unwrap().limited_above,
-        Some(InsSource::GyroScaleFactor)
-    );
+    assert_limits(out.rate.as_ref().unwrap());
 }
 
 /// `size` says what it assumes, from the input and its answers, and

@@ -38,13 +38,7 @@ fn navigation_grade(extra: Value) -> (Scenario, Ins) {
 }
 
 fn budget(position: f64) -> Requirement {
-    Requirement {
-        position: Some(position),
-        velocity: None,
-        max_rate: std::f64::consts::TAU,
-        max_duration: 30.0 * 86400.0,
-        signs: Some(Signs::AsEntered),
-    }
+    common::position_budget(position, Some(Signs::AsEntered))
 }
 
 fn sized(s: &Scenario, i: &Ins, req: &Requirement, scheme: &Scheme) -> InsSizing {

@@ -234,3 +234,18 @@ pub fn gyro_matrix(g: &rotmod::model::ins::Gyro) -> nalgebra::Matrix3<f64> {
     let (s, m) = (g.scale_factor, g.misalignment);
     nalgebra::Matrix3::new(s.x, m.xy, m.xz, m.yx, s.y, m.yz, m.zx, m.zy, s.z)
 }
+
+/// A position budget (m) with the default caps (2π rad/s, 30 days) and
+/// `signs` as given.
+pub fn position_budget(
+    position: f64,
+    signs: Option<rotmod::sizing::signs::Signs>,
+) -> rotmod::sizing::Requirement {
+    rotmod::sizing::Requirement {
+        position: Some(position),
+        velocity: None,
+        max_rate: std::f64::consts::TAU,
+        max_duration: 30.0 * 86400.0,
+        signs,
+    }
+}
