@@ -1188,7 +1188,8 @@ test('Size it for a scheme: the chosen scheme\'s answers and every scheme agains
   const summary = await page.textContent('#size-schemes-summary');
   const meets = all.filter((v) => v.meets).map((v) => v.label);
   for (const label of meets) assert.ok(summary.split('Not within')[0].includes(label), `${label} meets: ${summary}`);
-  assert.match(await page.textContent('#size-status'), /charts draw continuous rotation/);
+  assert.match(await page.textContent('#size-status'), /rate chart and the heat map draw continuous rotation/);
+  assert.ok((await download(page, '#size-time-svg')).toString().includes('the scheme sized'), 'the time chart follows the scheme');
   // The choice is in the link, and an old link without it sizes continuous rotation.
   assert.match(page.url(), /sz_scheme=reversing/);
   await page.locator('#sizing').screenshot({ path: join(ARTIFACTS, 'ins-sizing-schemes.png') });

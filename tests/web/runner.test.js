@@ -38,7 +38,7 @@ class FakeWorker {
       const out = m.kind === 'runs'
         ? { values: Float64Array.from({ length: m.count }, (_, i) => m.first + i), finals: new Float64Array(0) }
         : m.kind === 'compare' ? [m.input.simulation.rotation, ...m.input.simulation.compare]
-          : m.kind === 'size' ? { answers: m.inputs.map((x) => x.toUpperCase()), grid: m.grid ? `cells of ${m.grid}` : null } : m;
+          : m.kind === 'size' ? { answers: m.inputs.map((x) => x.toUpperCase()), grid: m.grid ? `cells of ${m.grid}` : null, schemes: m.schemes.map(({ k, input }) => ({ k, out: `${input}!` })) } : m;
       this.onmessage({ data: { id: m.id, type: 'done', out } });
     }, this.log.delay);
   }
@@ -76,14 +76,17 @@ test('the comparison\'s schemes are shared out and their rows kept in order', as
   assert.deepEqual(rows, ['a', 'b', 'c', 'd', 'e']);
 });
 
-test('sizing: the heat map on one worker, the inputs over the others', async () => {
+test('sizing: the heat map on one worker, the inputs over the others, the schemes over all, in order', async () => {
   const { p, log } = pool(3);
-  const out = await new Runner(p).size(['x', 'y', 'z']);
+  const out = await new Runner(p).size(['x', 'y', 'z'], ['a', 'b', 'c', 'd']);
   const jobs = log.jobs.filter((j) => j.kind === 'size');
   assert.equal(jobs.length, 3);
   assert.equal(jobs[0].grid, 'x');
   assert.deepEqual(jobs.flatMap((j) => j.inputs), ['x', 'y', 'z']);
-  assert.deepEqual(out, { answers: ['X', 'Y', 'Z'], grid: 'cells of x' });
+  assert.ok(jobs.every((j) => j.schemes.length >= 1), 'every worker takes schemes');
+  assert.deepEqual(out.answers, ['X', 'Y', 'Z']);
+  assert.equal(out.grid, 'cells of x');
+  assert.deepEqual(out.schemes.map((v) => v.out), ['a!', 'b!', 'c!', 'd!']);
 });
 
 test('a cancel ends that runner\'s workers only; the others serve on', async () => {
@@ -117,7 +120,7 @@ test('a simulation stops background jobs, which run again after it, never beside
   assert.ok(log.jobs.filter((j) => j.kind === 'size').every((j) => j.busy === 0));
   assert.ok(log.jobs.filter((j) => j.kind !== 'size').every((j) => j.busy === 1));
   // It runs again after, whole, and answers as if never stopped.
-  assert.deepEqual(await sizing, { answers: ['X', 'Y'], grid: 'cells of x' });
+  assert.deepEqual(await sizing, { answers: ['X', 'Y'], grid: 'cells of x', schemes: [] });
   assert.equal(log.jobs.filter((j) => j.kind === 'size').length, 4);
 });
 

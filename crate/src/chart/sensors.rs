@@ -16,6 +16,7 @@ use crate::model::closed_form;
 use crate::model::nav::{Horizontal, Quantity};
 use crate::model::presets;
 use crate::scenario::Scenario;
+use crate::sim::scheme::Profile;
 use crate::sizing::signs::Signs;
 use crate::sizing::Requirement;
 
@@ -38,6 +39,21 @@ pub fn spec(
     opts: &SensorsOptions,
     ins: Option<&crate::model::ins::Ins>,
 ) -> Result<BarsChart, Error> {
+    spec_on(s, req, opts, ins, None)
+}
+
+/// [`spec`] with the rotating bars on the INS model flying `rotating`
+/// (continuous rotation at ω when `None`).
+pub fn spec_on(
+    s: &Scenario,
+    req: &Requirement,
+    opts: &SensorsOptions,
+    ins: Option<&crate::model::ins::Ins>,
+    rotating: Option<&Profile>,
+) -> Result<BarsChart, Error> {
+    let turning = Profile::turning(s.omega);
+    let rotating = rotating.unwrap_or(&turning);
+    let fixed = Profile::turning(0.0);
     if opts.sensors.len() * 2 > MAX_BARS {
         return Err(Error::field(
             "chart.sensors",
@@ -68,15 +84,15 @@ pub fn spec(
                 p.compared_name(ins.is_some()),
             )
         };
-        let at = |omega: f64| match &gyros {
-            Some(i) => crate::sizing::inertial::at_t_judged(&sensor, i, omega, signs),
+        let at = |omega: f64, p: &Profile| match &gyros {
+            Some(i) => crate::sizing::inertial::at_t_judged_on(&sensor, i, p, signs),
             None => {
                 Horizontal::of(&closed_form::by_source_with(&sensor, omega, s.duration).total())
             }
         };
         labels.push(name);
-        values.push(at(0.0).position);
-        values.push(at(s.omega).position);
+        values.push(at(0.0, &fixed).position);
+        values.push(at(s.omega, rotating).position);
     }
     Ok(BarsChart {
         title: if ins.is_some() && signs == Signs::Worst {
@@ -101,11 +117,12 @@ pub fn draw<DB: DrawingBackend>(
     req: &Requirement,
     opts: &SensorsOptions,
     ins: Option<&crate::model::ins::Ins>,
+    rotating: Option<&Profile>,
 ) -> Result<(), Error>
 where
     DB::ErrorType: 'static,
 {
-    draw_bars(root, &spec(s, req, opts, ins)?)
+    draw_bars(root, &spec_on(s, req, opts, ins, rotating)?)
 }
 
 pub fn svg(
@@ -113,9 +130,10 @@ pub fn svg(
     req: &Requirement,
     opts: &SensorsOptions,
     ins: Option<&crate::model::ins::Ins>,
+    rotating: Option<&Profile>,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = spec(s, req, opts, ins)?;
+    let c = spec_on(s, req, opts, ins, rotating)?;
     to_svg(width, height, |root| draw_bars(root, &c))
 }

@@ -16,6 +16,7 @@ use crate::model::closed_form;
 use crate::model::ins::Ins;
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
+use crate::sim::scheme::Profile;
 use crate::sizing::Requirement;
 
 /// Mission times on the chart.
@@ -23,6 +24,18 @@ const POINTS: usize = 600;
 
 /// What the chart draws: its lines or bars, title and axes (the tests read it).
 pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions, ins: Option<&Ins>) -> XyChart {
+    spec_on(s, req, opts, ins, None).expect("continuous rotation walks any mission")
+}
+
+/// [`spec`] with the rotating line on the INS model flying `rotating`
+/// (continuous rotation at ω when `None`), exact at each time.
+pub fn spec_on(
+    s: &Scenario,
+    req: &Requirement,
+    opts: &MarkerOptions,
+    ins: Option<&Ins>,
+    rotating: Option<&Profile>,
+) -> Result<XyChart, Error> {
     let t_end = (2.0 * s.duration)
         .max(opts.marker.unwrap_or(0.0) * 1.2)
         .min(crate::sizing::sweep::MAX_SWEEP_DURATION.max(s.duration));
@@ -51,17 +64,30 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions, ins: Option<&
         }
     };
     let x: Vec<f64> = ts.iter().map(|t| t / unit).collect();
-    XyChart {
+    let (label, along) = match (ins, rotating) {
+        (Some(i), Some(p)) => (
+            "rotating: the scheme sized".to_string(),
+            crate::sim::inertial::exact::exact(s, i, p, &ts)?
+                .iter()
+                .map(|x| crate::math::hypot(x[5], x[6]))
+                .collect(),
+        ),
+        _ => (
+            format!("rotating at {} rad/s", significant(s.omega.abs(), 3)),
+            at(s.omega),
+        ),
+    };
+    Ok(XyChart {
         title: "Position error against mission time".into(),
         x_desc: format!("T ({name})"),
         y_desc: "|S|ₕ (m)".into(),
         x_log: false,
         lines: vec![
             XyLine {
-                label: format!("rotating at {} rad/s", significant(s.omega.abs(), 3)),
+                label,
                 color: palette::hex(palette::ROTATING),
                 x: x.clone(),
-                y: at(s.omega),
+                y: along,
             },
             XyLine {
                 label: "fixed".into(),
@@ -77,7 +103,7 @@ pub fn spec(s: &Scenario, req: &Requirement, opts: &MarkerOptions, ins: Option<&
             .marker
             .map(|m| format!("T* = {} {name}", significant(m / unit, 3))),
         scale: opts.scale,
-    }
+    })
 }
 
 pub fn draw<DB: DrawingBackend>(
@@ -86,11 +112,12 @@ pub fn draw<DB: DrawingBackend>(
     req: &Requirement,
     opts: &MarkerOptions,
     ins: Option<&Ins>,
+    rotating: Option<&Profile>,
 ) -> Result<(), Error>
 where
     DB::ErrorType: 'static,
 {
-    draw_xy(root, &spec(s, req, opts, ins))
+    draw_xy(root, &spec_on(s, req, opts, ins, rotating)?)
 }
 
 pub fn svg(
@@ -98,9 +125,10 @@ pub fn svg(
     req: &Requirement,
     opts: &MarkerOptions,
     ins: Option<&Ins>,
+    rotating: Option<&Profile>,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    let c = spec(s, req, opts, ins);
+    let c = spec_on(s, req, opts, ins, rotating)?;
     to_svg(width, height, |root| draw_xy(root, &c))
 }

@@ -6,7 +6,7 @@
 //! - [`closed_form`]: its exact V(T), S(T), by source;
 //! - [`ins`]: the INS error model (Schuler loop, Earth rate, gyros, alignment), exact;
 //! - [`alignment`]: the self-alignment a scheme's mission starts from;
-//! - [`walk`]: its exact path along a scheme, sampled on a grid of the segments;
+//! - `walk`: its exact path along a scheme, sampled on a grid of the segments;
 //! - [`paper`]: the paper's printed formulas, misprints and all;
 //! - [`predict`]: a whole prediction at T (fixed beside rotating, peaks,
 //!   breakdown, residual bias) and curves;

@@ -826,6 +826,11 @@ impl Sized {
         Ok(Sized { scheme, profile })
     }
 
+    /// The profile the scheme flies.
+    pub fn profile(&self) -> &Profile {
+        &self.profile
+    }
+
     /// The scheme at rate |ω| = `w` (rad/s) in its own sense, when the
     /// scheme has a rate to scan: continuous and reversing rotation, and
     /// sequences whose turns all give a rate (scaled together, the
@@ -1078,7 +1083,12 @@ fn worst_at_t(figs: &[(Scenario, Ins)], p: &Profile) -> Horizontal {
 /// the sizing answers judge them: as entered, or in the worst case over
 /// the figures' signs.
 pub fn at_t_judged(s: &Scenario, i: &Ins, rate: f64, signs: Signs) -> Horizontal {
-    Judge::new(s, i, signs).at_t(&Profile::turning(rate))
+    at_t_judged_on(s, i, &Profile::turning(rate), signs)
+}
+
+/// [`at_t_judged`] on a mission flying `p`.
+pub fn at_t_judged_on(s: &Scenario, i: &Ins, p: &Profile, signs: Signs) -> Horizontal {
+    Judge::new(s, i, signs).at_t(p)
 }
 
 /// The largest bias per axis, ±β on each sized axis with the other

@@ -30,6 +30,7 @@ use crate::error::Error;
 use crate::model::ins::Ins;
 use crate::model::nav::Series;
 use crate::scenario::Scenario;
+use crate::sim::scheme::Profile;
 use crate::sim::{Control, Plan, Simulation};
 use crate::sizing::Requirement;
 use canvas::Canvas;
@@ -205,15 +206,30 @@ fn sizing_input(value: &JsValue) -> Result<crate::input::Sizing, JsError> {
     crate::sizing::parse_with_ins(&text).map_err(js_error)
 }
 
-/// A sizing chart's input and options, read, then drawn (or written) by `f`.
+/// A sizing chart's input and options, read, then drawn (or written) by
+/// `f`, with the profile of the scheme sized on the INS model (`None`:
+/// continuous rotation at ω).
 fn sizing_chart<O: serde::de::DeserializeOwned, R>(
     input: &JsValue,
     options: &JsValue,
-    f: impl FnOnce(&Scenario, &Requirement, &O, Option<&Ins>) -> Result<R, Error>,
+    f: impl FnOnce(&Scenario, &Requirement, &O, Option<&Ins>, Option<&Profile>) -> Result<R, Error>,
 ) -> Result<R, JsError> {
-    let (s, req, ins, _) = sizing_input(input)?;
+    let (s, req, ins, scheme) = sizing_input(input)?;
     let opts: O = from_js(options, "chart")?;
-    f(&s, &req, &opts, ins.as_ref()).map_err(js_error)
+    let sized = match (&ins, &scheme) {
+        (Some(_), Some(_)) => {
+            Some(crate::sizing::inertial::Sized::new(&s, scheme.as_ref()).map_err(js_error)?)
+        }
+        _ => None,
+    };
+    f(
+        &s,
+        &req,
+        &opts,
+        ins.as_ref(),
+        sized.as_ref().map(|z| z.profile()),
+    )
+    .map_err(js_error)
 }
 
 /// A chart's options (or a result to draw) from JS; `what` names it in errors.
@@ -924,7 +940,7 @@ pub fn sweep_csv(
 /// error at T against the rate, by source, with the budget and ω* (`marker`).
 #[wasm_bindgen(js_name = drawSizingRate)]
 pub fn draw_sizing_rate(canvas: JsValue, input: JsValue, options: JsValue) -> Result<(), JsError> {
-    sizing_chart(&input, &options, |s, req, opts, ins| {
+    sizing_chart(&input, &options, |s, req, opts, ins, _| {
         chart::sizing_rate::draw(&area(canvas)?, s, req, opts, ins)
     })
 }
@@ -937,7 +953,7 @@ pub fn sizing_rate_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    sizing_chart(&input, &options, |s, req, opts, ins| {
+    sizing_chart(&input, &options, |s, req, opts, ins, _| {
         chart::sizing_rate::svg(s, req, opts, ins, width, height)
     })
 }
@@ -946,8 +962,8 @@ pub fn sizing_rate_svg(
 /// error against the mission time, with the budget and T* (`marker`).
 #[wasm_bindgen(js_name = drawSizingTime)]
 pub fn draw_sizing_time(canvas: JsValue, input: JsValue, options: JsValue) -> Result<(), JsError> {
-    sizing_chart(&input, &options, |s, req, opts, ins| {
-        chart::sizing_time::draw(&area(canvas)?, s, req, opts, ins)
+    sizing_chart(&input, &options, |s, req, opts, ins, p| {
+        chart::sizing_time::draw(&area(canvas)?, s, req, opts, ins, p)
     })
 }
 
@@ -959,8 +975,8 @@ pub fn sizing_time_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    sizing_chart(&input, &options, |s, req, opts, ins| {
-        chart::sizing_time::svg(s, req, opts, ins, width, height)
+    sizing_chart(&input, &options, |s, req, opts, ins, p| {
+        chart::sizing_time::svg(s, req, opts, ins, p, width, height)
     })
 }
 
@@ -1105,8 +1121,8 @@ pub fn sizing_heatmap_svg(input: JsValue, width: u32, height: u32) -> Result<Str
 /// sensors (`"entered"` or preset ids) compared on the scenario's mission.
 #[wasm_bindgen(js_name = drawSensors)]
 pub fn draw_sensors(canvas: JsValue, input: JsValue, options: JsValue) -> Result<(), JsError> {
-    sizing_chart(&input, &options, |s, req, opts, ins| {
-        chart::sensors::draw(&area(canvas)?, s, req, opts, ins)
+    sizing_chart(&input, &options, |s, req, opts, ins, p| {
+        chart::sensors::draw(&area(canvas)?, s, req, opts, ins, p)
     })
 }
 
@@ -1118,7 +1134,7 @@ pub fn sensors_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    sizing_chart(&input, &options, |s, req, opts, ins| {
-        chart::sensors::svg(s, req, opts, ins, width, height)
+    sizing_chart(&input, &options, |s, req, opts, ins, p| {
+        chart::sensors::svg(s, req, opts, ins, p, width, height)
     })
 }

@@ -407,7 +407,7 @@ export class SizingPanel {
     }
     const notes = [];
     if (this.settings.cmp.length > 4) notes.push('The comparison shows the first four presets.');
-    if (ins && this.settings.scheme !== CONTINUOUS) notes.push('The charts draw continuous rotation; the answers are for the scheme chosen.');
+    if (ins && this.settings.scheme !== CONTINUOUS) notes.push('The rate chart and the heat map draw continuous rotation; the answers, the time chart and the sensor bars are for the scheme chosen.');
     status.textContent = notes.join(' ');
     const later = async () => {
       await afterFrame();
