@@ -1,4 +1,5 @@
-//! `cargo xtask <setup|build|serve|test|bench>`: the project's own set-up, build and test.
+//! `cargo xtask <setup|build|serve|test|bench|fuzz|corpus>`: the project's own
+//! set-up, build and test; `corpus` writes the CLI corpus's expected outcomes.
 //!
 //! Set-up is idempotent and downloads nothing but packages from the registries:
 //! the wasm32 target (rustup), the pinned wasm-bindgen-cli and wasm-pack
@@ -12,6 +13,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 mod site;
+
+#[path = "../../crate/tests/corpus/entry.rs"]
+mod entry;
 
 type Result<T = ()> = std::result::Result<T, String>;
 
@@ -704,6 +708,41 @@ fn fuzz() -> Result {
     run(facade)
 }
 
+/// Writes the CLI corpus's expected outcomes (`crate/tests/corpus/`) from
+/// the release build, and lists the entries whose outcome changed: a
+/// change that alters an output commits them with it.
+fn corpus() -> Result {
+    run(cmd("cargo", &["build", "--release", "--bin", "rotmod"]))?;
+    let dir = root().join("crate/tests/corpus");
+    let entries = entry::entries(&dir);
+    let got = entry::run_all(&root().join("target/release/rotmod"), &dir, &entries);
+    let expected = dir.join("expected");
+    std::fs::create_dir_all(&expected).map_err(|e| e.to_string())?;
+    let (mut changed, mut new) = (Vec::new(), 0);
+    for (e, o) in entries.iter().zip(&got) {
+        match entry::expected(&dir, &e.name) {
+            None => new += 1,
+            Some(was) if was != *o => changed.push(e.name.as_str()),
+            Some(_) => {}
+        }
+        for ext in ["out", "refusal"] {
+            let _ = std::fs::remove_file(expected.join(format!("{}.{ext}", e.name)));
+        }
+        let (file, bytes) = entry::file_of(&e.name, o);
+        std::fs::write(expected.join(file), bytes).map_err(|e| e.to_string())?;
+    }
+    println!(
+        "xtask: {} entries written, {new} new; changed: {}",
+        entries.len(),
+        if changed.is_empty() {
+            "none".to_string()
+        } else {
+            changed.join(", ")
+        }
+    );
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let task = env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
@@ -716,7 +755,8 @@ fn main() -> ExitCode {
         "test" => test(),
         "bench" => bench(),
         "fuzz" => fuzz(),
-        _ => Err("usage: cargo xtask <setup|build|serve|test|bench|fuzz>".to_string()),
+        "corpus" => corpus(),
+        _ => Err("usage: cargo xtask <setup|build|serve|test|bench|fuzz|corpus>".to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
