@@ -3,7 +3,7 @@
 //! an extreme or wrong value, a key dropped, added or written twice, the
 //! text cut or extended — then read by the command's parser; what is
 //! accepted is computed (when its work is small) and its output must hold
-//! only finite numbers, nulls only where the README documents them. No
+//! only finite numbers, nulls only where docs/cli.md documents them. No
 //! input may panic. `ROTMOD_FUZZ_CASES` sets the inputs per command
 //! (`cargo xtask fuzz` runs a million in all); the counts go to stderr.
 #![cfg(not(target_arch = "wasm32"))]
@@ -161,7 +161,7 @@ fn mutate(rng: &mut StdRng, base: &Value) -> String {
     text
 }
 
-/// The keys under which a null is documented (README: `period` and the
+/// The keys under which a null is documented (docs/cli.md: `period` and the
 /// paper's rotating formulas at ω = 0, `improvement` at zero, `shares`
 /// when all are 0; every `Option` of `size` and of the simulation's
 /// report). Any other null is a number that was not finite.
@@ -178,7 +178,7 @@ fn nulls_outside(v: &Value, allowed: &[&str], path: &str, out: &mut Vec<String>)
     }
 }
 
-/// A prediction's JSON holds nulls only where the README says: `period`,
+/// A prediction's JSON holds nulls only where docs/cli.md says: `period`,
 /// the paper's rotating formulas and `mean_velocity` at ω = 0,
 /// `improvement` at zero, `shares` when every source is 0.
 fn assert_prediction_finite(v: &Value, omega: f64, text: &str) {
@@ -392,7 +392,7 @@ fn simulate_random_inputs() {
             },
         };
         let mut bad = Vec::new();
-        // Without noise a single run has no envelope and no band (README).
+        // Without noise a single run has no envelope and no band (docs/cli.md).
         let mut allowed = vec![
             "exact",
             "analytic",
@@ -524,7 +524,7 @@ fn log_uniform(rng: &mut StdRng, lo: f64, hi: f64, signed: bool) -> f64 {
 
 /// Over the whole accepted range — every field at any decade its range
 /// allows, down to the smallest |ω| and T — every number `predict` and
-/// `size` promise is finite: nulls only where the README says.
+/// `size` promise is finite: nulls only where docs/cli.md says.
 #[test]
 fn the_whole_accepted_range_gives_finite_answers() {
     let mut rng = StdRng::seed_from_u64(5);

@@ -142,7 +142,7 @@ fn ins_read_out_and_csv_agree_with_the_native_prediction() {
         .ends_with(",ins fixed position north (m),ins fixed position east (m)"));
     assert_eq!(
         thrown(wasm::ins_at(js(TABLE2), 1.0)),
-        "ins: is required here; allowed: the INS settings object (see the README)"
+        "ins: is required here; allowed: the INS settings object (see docs/cli.md)"
     );
     assert!(thrown(wasm::ins_at(js(INS_INPUT), 6000.0)).starts_with("t: 6000 is out of range"));
 }

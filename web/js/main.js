@@ -17,7 +17,7 @@ import { useTimeUnits, useAngleUnits } from './units.js';
 const EMBED_PANELS = ['simulation', 'sizing', 'table2'];
 
 // Embedded: the calculator alone, plus the panels asked for; the page
-// tells its parent its height whenever it changes (README: Embedding).
+// tells its parent its height whenever it changes (docs/page.md: Embedding).
 function embed(params) {
   document.body.classList.add('embed');
   const asked = (params.get('panels') ?? '').split(',').map((p) => p.trim()).filter(Boolean);

@@ -176,8 +176,8 @@ impl Drop for Progress<'_> {
 }
 
 /// How long `steps` integration steps take on `threads` threads, in words,
-/// at this CLI's measured speed on a slow two-core machine (README,
-/// Performance): before a run, so that a 1.5-hour job says so; the bar's
+/// at this CLI's measured speed on a slow two-core machine (docs/performance.md):
+/// before a run, so that a 1.5-hour job says so; the bar's
 /// own ETA takes over once it runs.
 fn estimate(steps: u64, ins: bool, threads: usize) -> String {
     let per_thread = if ins { 5e6 } else { 1.5e7 };

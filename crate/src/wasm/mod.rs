@@ -180,7 +180,7 @@ fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
         (s, Some(i)) => Ok((s, i)),
         (_, None) => Err(js_error(Error::field(
             "ins",
-            "is required here; allowed: the INS settings object (see the README)".into(),
+            "is required here; allowed: the INS settings object (see docs/cli.md)".into(),
         ))),
     }
 }
@@ -577,7 +577,7 @@ fn runs_flat(
 /// after it starts. V8 runs WebAssembly first as baseline code and swaps in
 /// its optimised code only at a function's next call, and a job is one
 /// call: a worker's first `simulateRuns` ran whole in baseline code (1000
-/// INS runs of the README's benchmark in the page: 52 s, against 35 s once
+/// INS runs of docs/performance.md's benchmark in the page: 52 s, against 35 s once
 /// warmed). These calls take the hot paths through the swap beforehand.
 const WARM_UP: [&str; 2] = [
     r#"{"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 30, "specific_force": [0, 9.80665, 0],

@@ -85,7 +85,7 @@ export function simulationOf(ins = false) {
   };
 }
 
-// The scheme editor's format, under it (the README says the same).
+// The scheme editor's format, under it (docs/cli.md says the same).
 function schemeFormat() {
   const d = el('details', { class: 'help', id: 'sim-scheme-format' });
   d.append(el('summary', {}, 'The scheme format'));
@@ -585,7 +585,7 @@ function showWarnings(list, warnings) {
 }
 
 // Integration steps a second, per worker, before this page has measured its
-// own (a mid-range laptop's, from the README's benchmark); each finished
+// own (a mid-range laptop's, from docs/performance.md's benchmark); each finished
 // run replaces it with what it took here.
 const GUESSED_RATE = 2e7;
 // A job estimated longer than this (s) asks before it starts.
