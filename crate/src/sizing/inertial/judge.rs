@@ -1,0 +1,206 @@
+//! How the answers judge the errors on a profile: the peaks over [0, T]
+//! and the errors at T, as entered or in the worst case over the signs of
+//! every figure, each figure's response alone (`sizing/signs.rs`).
+
+use nalgebra::{Vector2, Vector3};
+
+use super::*;
+
+/// How the answers judge the errors: the peaks over [0, T] and the
+/// errors at T on a profile, as entered or in the worst case over the
+/// figures' signs (each figure alone, `figures`).
+pub(super) enum Judge<'a> {
+    AsEntered(&'a Scenario, &'a Ins),
+    Worst(Vec<(Scenario, Ins)>),
+}
+
+impl Judge<'_> {
+    pub(super) fn new<'a>(s: &'a Scenario, i: &'a Ins, signs: Signs) -> Judge<'a> {
+        match signs {
+            Signs::AsEntered => Judge::AsEntered(s, i),
+            Signs::Worst => Judge::Worst(figures(s, i)),
+        }
+    }
+
+    pub(super) fn peaks(&self, p: &Profile) -> Horizontal {
+        match self {
+            Judge::AsEntered(s, i) => peaks(s, i, p),
+            Judge::Worst(figs) => worst_peaks(figs, p),
+        }
+    }
+
+    pub(super) fn at_t(&self, p: &Profile) -> Horizontal {
+        match self {
+            Judge::AsEntered(s, i) => horizontal(&at_t(s, i, p)),
+            Judge::Worst(figs) => worst_at_t(figs, p),
+        }
+    }
+
+    /// The figures walked for the longest mission.
+    pub(super) fn figures(&self) -> Vec<(Scenario, Ins)> {
+        match self {
+            Judge::AsEntered(s, i) => vec![((*s).clone(), **i)],
+            Judge::Worst(figs) => figs.clone(),
+        }
+    }
+}
+
+/// The scenario and INS settings with every error figure at zero (the
+/// alignment kind kept, given initial errors zeroed).
+pub(super) fn zeroed(s: &Scenario, i: &Ins) -> (Scenario, Ins) {
+    let z = Vector3::zeros();
+    let s0 = Scenario {
+        bias: z,
+        scale_factor: z,
+        misalignment: Misalignment::default(),
+        angle_error: 0.0,
+        ..s.clone()
+    };
+    let mut i0 = *i;
+    i0.gyro = ins::Gyro {
+        bias: z,
+        scale_factor: z,
+        misalignment: Misalignment::default(),
+    };
+    if i0.initial.given().is_some() {
+        i0.initial = ins::Initial::from_given([0.0; ins::STATE]);
+    }
+    (s0, i0)
+}
+
+pub(super) type Slot = for<'a> fn(&'a mut Misalignment) -> &'a mut f64;
+
+pub(super) const SLOTS: [Slot; 6] = [
+    |m| &mut m.xy,
+    |m| &mut m.xz,
+    |m| &mut m.yx,
+    |m| &mut m.yz,
+    |m| &mut m.zx,
+    |m| &mut m.zy,
+];
+
+/// Each nonzero error figure alone, the others zero (`signs` module doc):
+/// the accelerometers' and gyros' biases, scale factors and
+/// non-orthogonalities per component, the angle-sensor error, and each
+/// given initial error; an alignment is each figure's own.
+pub(super) fn figures(s: &Scenario, i: &Ins) -> Vec<(Scenario, Ins)> {
+    let (s0, i0) = zeroed(s, i);
+    let mut out = Vec::new();
+    let mut push = |set: &dyn Fn(&mut Scenario, &mut Ins)| {
+        let (mut a, mut b) = (s0.clone(), i0);
+        set(&mut a, &mut b);
+        out.push((a, b));
+    };
+    let g = &i.gyro;
+    for k in 0..3 {
+        if s.bias[k] != 0.0 {
+            push(&|a, _| a.bias[k] = s.bias[k]);
+        }
+        if s.scale_factor[k] != 0.0 {
+            push(&|a, _| a.scale_factor[k] = s.scale_factor[k]);
+        }
+        if g.bias[k] != 0.0 {
+            push(&|_, b| b.gyro.bias[k] = g.bias[k]);
+        }
+        if g.scale_factor[k] != 0.0 {
+            push(&|_, b| b.gyro.scale_factor[k] = g.scale_factor[k]);
+        }
+    }
+    for slot in SLOTS {
+        let (mut m, mut gm) = (s.misalignment, g.misalignment);
+        let (v, gv) = (*slot(&mut m), *slot(&mut gm));
+        if v != 0.0 {
+            push(&|a, _| *slot(&mut a.misalignment) = v);
+        }
+        if gv != 0.0 {
+            push(&|_, b| *slot(&mut b.gyro.misalignment) = gv);
+        }
+    }
+    if s.angle_error != 0.0 {
+        push(&|a, _| a.angle_error = s.angle_error);
+    }
+    if let Some(given) = i.initial.given() {
+        for (k, v) in given.into_iter().enumerate() {
+            if v != 0.0 {
+                push(&|_, b| {
+                    let mut x = [0.0; ins::STATE];
+                    x[k] = v;
+                    b.initial = ins::Initial::from_given(x);
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Per sampled time over [0, T] on `p` (t = 0 and every sub-step of at
+/// most T/n): each figure's horizontal velocity and position error, as
+/// the generators of their sign sets.
+pub(super) type Spread = Vec<[Vec<Vector2<f64>>; 2]>;
+
+pub(super) fn spread(figs: &[(Scenario, Ins)], p: &Profile, n: usize) -> Spread {
+    let paths: Vec<Vec<State>> = figs.iter().map(|(s, i)| path(s, i, p, n)).collect();
+    let times = paths.first().map_or(0, Vec::len);
+    (0..times)
+        .map(|k| {
+            let of = |c: usize| {
+                paths
+                    .iter()
+                    .map(|p| Vector2::new(p[k][c], p[k][c + 1]))
+                    .collect()
+            };
+            [of(3), of(5)]
+        })
+        .collect()
+}
+
+pub(super) fn worst_of(gens: &[Vec<Vector2<f64>>; 2]) -> Horizontal {
+    Horizontal {
+        velocity: signs::worst_norm(&gens[0]),
+        position: signs::worst_norm(&gens[1]),
+    }
+}
+
+/// The worst case over signs of the peaks over [0, T] (sampled).
+pub(super) fn worst_peaks(figs: &[(Scenario, Ins)], p: &Profile) -> Horizontal {
+    highest(spread(figs, p, WORST_SAMPLES).iter().map(worst_of))
+}
+
+/// The largest velocity and the largest position error of `errors`.
+pub(super) fn highest(errors: impl Iterator<Item = Horizontal>) -> Horizontal {
+    errors.fold(
+        Horizontal {
+            velocity: 0.0,
+            position: 0.0,
+        },
+        |a, b| Horizontal {
+            velocity: a.velocity.max(b.velocity),
+            position: a.position.max(b.position),
+        },
+    )
+}
+
+/// The worst case over signs at T.
+pub(super) fn worst_at_t(figs: &[(Scenario, Ins)], p: &Profile) -> Horizontal {
+    let gens = [3, 5].map(|c| {
+        figs.iter()
+            .map(|(s, i)| {
+                let x = at_t(s, i, p);
+                Vector2::new(x[c], x[c + 1])
+            })
+            .collect()
+    });
+    worst_of(&gens)
+}
+
+/// The horizontal errors at T turning continuously at `rate`, judged as
+/// the sizing answers judge them: as entered, or in the worst case over
+/// the figures' signs.
+pub fn at_t_judged(s: &Scenario, i: &Ins, rate: f64, signs: Signs) -> Horizontal {
+    at_t_judged_on(s, i, &Profile::turning(rate), signs)
+}
+
+/// [`at_t_judged`] on a mission flying `p`.
+pub fn at_t_judged_on(s: &Scenario, i: &Ins, p: &Profile, signs: Signs) -> Horizontal {
+    Judge::new(s, i, signs).at_t(p)
+}
