@@ -83,15 +83,77 @@ pub fn predict(text: &str) -> Result<(Scenario, Option<Ins>), Error> {
     parse::<NotHere, NotHere>(text)?.predict()
 }
 
-/// What `simulate` reads: the scenario, its required `simulation`, and `ins`.
+/// What `simulate` reads: the scenario, its required `simulation`, and
+/// `ins` (the INS model). The scenario is as for `predict` (its `omega` is
+/// not used: the rotation scheme sets the motion). With `ins` an axis tilt
+/// is not built yet, and asking for one is refused, not ignored; without
+/// it gyro noise is refused (it drives the INS model only).
 pub fn simulate(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
-    parse::<Simulation, NotHere>(text)?.simulate()
+    let (scenario, sim, ins) = parse::<Simulation, NotHere>(text)?.simulate()?;
+    if ins.is_none() && !sim.noise.gyro.is_zero() {
+        return Err(Error::field(
+            "simulation.noise.gyro",
+            "gyro noise drives the INS model only; allowed: an `ins` object beside it, or no gyro noise"
+                .into(),
+        ));
+    }
+    if ins.is_some() && sim.tilt != [0.0; 2] {
+        return Err(Error::field(
+            "simulation.tilt",
+            "an axis tilt is not available with the INS model yet; allowed: none".into(),
+        ));
+    }
+    Ok((scenario, sim, ins))
+}
+
+/// [`simulate`] on the open-loop model: `ins` is refused.
+pub fn simulate_open_loop(text: &str) -> Result<(Scenario, Simulation), Error> {
+    match simulate(text)? {
+        (scenario, sim, None) => Ok((scenario, sim)),
+        (_, _, Some(_)) => Err(Error::field(
+            "ins",
+            "not a known field here; the INS model's simulation is `input::simulate`".into(),
+        )),
+    }
+}
+
+/// [`size`] on the open-loop model: a scenario plus its `requirement`, no `ins`.
+pub fn size_open_loop(text: &str) -> Result<(Scenario, Requirement), Error> {
+    match size(text)? {
+        (scenario, req, None, _) => Ok((scenario, req)),
+        (_, _, Some(_), _) => Err(Error::field(
+            "ins",
+            "not a known field here; the INS model's sizing is `input::size`".into(),
+        )),
+    }
+}
+
+/// A scenario document that may carry `ins`, already read as JSON: the
+/// scenario, and the INS settings when present, as [`predict`] reads its
+/// text.
+pub fn split(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error> {
+    predict(&value.to_string())
 }
 
 /// What `size` reads: the scenario, its required `requirement` (checked),
 /// `ins`, and the scheme sized (`simulation.rotation`, a preset resolved).
+/// The open-loop sizing answers for continuous rotation with the signs as
+/// entered: a scheme or worst-case signs without `ins` are refused.
 pub fn size(text: &str) -> Result<Sizing, Error> {
-    parse::<SizeSimulation, Requirement>(text)?.size()
+    let (s, req, ins, scheme) = parse::<SizeSimulation, Requirement>(text)?.size()?;
+    if ins.is_none() && scheme.is_some() {
+        return Err(Error::field(
+            "simulation.rotation",
+            "the open-loop sizing answers for continuous rotation at `omega`; allowed here: no `simulation`, or an `ins` object (the INS model sizes any scheme of constant-rate segments)".into(),
+        ));
+    }
+    if ins.is_none() && req.signs == Some(crate::sizing::signs::Signs::Worst) {
+        return Err(Error::field(
+            "requirement.signs",
+            "\"worst\" is judged on the INS model only for now; allowed here: \"as_entered\" (the open-loop sizing takes the signs as entered), or an `ins` object".into(),
+        ));
+    }
+    Ok((s, req, ins, scheme))
 }
 
 /// What `size` reads under `simulation`: the rotation scheme it sizes,
@@ -207,6 +269,15 @@ impl Document<SizeSimulation, Requirement> {
 
 impl<S, R> Document<S, R> {
     fn scenario(&self) -> Result<Scenario, Error> {
-        crate::scenario::validate(self)
+        crate::scenario::validate(&crate::scenario::Raw {
+            bias: self.bias,
+            scale_factor: self.scale_factor,
+            misalignment: self.misalignment,
+            angle_error: self.angle_error,
+            omega: self.omega,
+            duration: self.duration,
+            specific_force: self.specific_force,
+            model: self.model,
+        })
     }
 }

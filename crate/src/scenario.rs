@@ -22,7 +22,6 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::input::Document;
 
 /// Standard gravity (m/s²), for unit conversion at the edges and presets.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
@@ -161,9 +160,22 @@ fn show(v: f64) -> String {
     crate::error::shown(v)
 }
 
+/// A scenario's fields as read, before validation (absent ones 0, and no
+/// duration when none was given).
+pub(crate) struct Raw {
+    pub bias: [f64; 3],
+    pub scale_factor: [f64; 3],
+    pub misalignment: Misalignment,
+    pub angle_error: f64,
+    pub omega: f64,
+    pub duration: Option<f64>,
+    pub specific_force: [f64; 3],
+    pub model: Model,
+}
+
 /// Checks a document's scenario fields against the module table; the
 /// error names the first offending field by its JSON path.
-pub(crate) fn validate<S, R>(raw: &Document<S, R>) -> Result<Scenario, Error> {
+pub(crate) fn validate(raw: &Raw) -> Result<Scenario, Error> {
     let m = raw.misalignment;
     let misalignment = Misalignment {
         xy: ANGLE.check("misalignment.xy", m.xy)?,
@@ -195,12 +207,6 @@ pub(crate) fn validate<S, R>(raw: &Document<S, R>) -> Result<Scenario, Error> {
 }
 
 impl Scenario {
-    /// Parses and validates a scenario JSON document (the open-loop
-    /// model's: no `ins`, no member; `crate::input` reads the rest).
-    pub fn from_json(text: &str) -> Result<Scenario, Error> {
-        crate::input::scenario(text)
-    }
-
     /// The same scenario on a platform that does not turn (docs/open-loop.md §2).
     pub fn fixed(&self) -> Scenario {
         Scenario {

@@ -364,7 +364,7 @@ fn simulate_random_inputs() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, sim, ins)) = rotmod::sim::report::parse_with_ins(&text) else {
+        let Ok((s, sim, ins)) = rotmod::input::simulate(&text) else {
             continue;
         };
         let Ok(plan) = sim.plan(&s) else { continue };
@@ -428,7 +428,7 @@ fn random_runs_on_two_threads_are_the_run() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, mut sim, None)) = rotmod::sim::report::parse_with_ins(&text) else {
+        let Ok((s, mut sim, None)) = rotmod::input::simulate(&text) else {
             continue;
         };
         sim.noise = Default::default();

@@ -677,7 +677,7 @@ mod ins_charts {
             "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 0.88, "gyro": {"bias": [gyro_bias, 0, 0]}}
         });
-        let (s, i) = ins::split(doc).unwrap();
+        let (s, i) = rotmod::input::split(doc).unwrap();
         (s, i.unwrap())
     }
 

@@ -445,7 +445,7 @@ fn bad_requirements_and_axes_name_the_field() {
         ),
     ];
     for (text, want) in cases {
-        let err = size::parse(text).unwrap_err().to_string();
+        let err = rotmod::input::size_open_loop(text).unwrap_err().to_string();
         assert!(err.starts_with(want), "{text}: {err}");
     }
     for (text, want) in [

@@ -11,7 +11,7 @@ mod common;
 
 use common::nav::{cycle_of_indexed, cycle_of_steps, repeat, Piece, Reference, TestStep};
 use rotmod::model::gimbal::Axis;
-use rotmod::model::ins::{self, Ins, State};
+use rotmod::model::ins::{Ins, State};
 use rotmod::sim::inertial::exact::exact;
 use rotmod::sim::scheme::{presets, Scheme};
 use rotmod::sim::Control;
@@ -33,7 +33,7 @@ fn navigation_grade(extra: Value) -> (Scenario, Ins) {
     for (k, v) in extra.as_object().unwrap() {
         doc[k] = v.clone();
     }
-    let (s, i) = ins::split(doc).unwrap();
+    let (s, i) = rotmod::input::split(doc).unwrap();
     (s, i.unwrap())
 }
 
@@ -255,11 +255,9 @@ fn size_reads_the_scheme_and_refuses_what_it_cannot_size() {
         err.contains("simulation.sample_rate") && err.contains("not a known field"),
         "{err}"
     );
-    let err = rotmod::sizing::parse_with_ins(&doc(
-        json!({"simulation": {"rotation": {"kind": "fixed"}}}),
-    ))
-    .unwrap_err()
-    .to_string();
+    let err = rotmod::input::size(&doc(json!({"simulation": {"rotation": {"kind": "fixed"}}})))
+        .unwrap_err()
+        .to_string();
     assert!(
         err.contains("simulation.rotation") && err.contains("INS model"),
         "{err}"

@@ -252,7 +252,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             threads,
         } => {
             let text = read_input(&file)?;
-            let (scenario, sim, ins) = rotmod::sim::report::parse_with_ins(&text).map_err(input)?;
+            let (scenario, sim, ins) = rotmod::input::simulate(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
             let plan = sim.plan(&scenario).map_err(input)?;
             let work = sim.work_of(&plan, ins.is_some());
@@ -294,8 +294,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
         }
         Command::Size { file, schemes } => {
             let text = read_input(&file)?;
-            let (scenario, req, ins, scheme) =
-                rotmod::sizing::parse_with_ins(&text).map_err(input)?;
+            let (scenario, req, ins, scheme) = rotmod::input::size(&text).map_err(input)?;
             Ok(match ins {
                 Some(i) if schemes => {
                     let bar = Progress::new("schemes", stop);

@@ -413,13 +413,6 @@ impl RawIns {
     }
 }
 
-/// A scenario document that may carry `ins`, already read as JSON: the
-/// scenario, and the INS settings when present (checked against the
-/// scenario: level specific force). The same as `predict` reads its text.
-pub fn split(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error> {
-    crate::input::predict(&value.to_string())
-}
-
 /// State size and the forcing's: (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N, δr_E)
 /// and (δf_N, δf_E, δω_N, δω_E, δω_D).
 pub const STATE: usize = 7;

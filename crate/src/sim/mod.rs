@@ -39,7 +39,7 @@ use noise::Noise;
 use scheme::{Profile, Scheme};
 
 pub use integrator::{run, run_split};
-pub use report::{parse, simulate, Report};
+pub use report::{simulate, Report};
 
 /// What a long computation is told after each stretch of work: go on, or stop.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

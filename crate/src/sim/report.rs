@@ -14,7 +14,6 @@ use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
 use super::{parallel, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
-use crate::model::ins::Ins;
 use crate::model::nav::{Horizontal, Nav, Series};
 use crate::model::rotation::Integrand;
 use crate::model::rounding;
@@ -359,43 +358,6 @@ fn simulate_main(
     Ok(Output::MonteCarlo(Box::new(summarise(
         scn, sim, &plan, all,
     ))))
-}
-
-/// A scenario file with its `simulation` object (the scenario as for
-/// `predict`; its `omega` is not used, the rotation scheme sets the
-/// motion), on the open-loop model: gyro noise and `ins` are refused.
-pub fn parse(text: &str) -> Result<(Scenario, Simulation), Error> {
-    match parse_with_ins(text)? {
-        (scenario, sim, None) => Ok((scenario, sim)),
-        (_, _, Some(_)) => Err(Error::field(
-            "ins",
-            "not a known field here; the INS model's simulation is `parse_with_ins`".into(),
-        )),
-    }
-}
-
-/// A simulation document that may hold `ins` (the INS model): the
-/// scenario, its simulation and the INS inputs. With `ins` the sampled
-/// run, Monte Carlo or scheme comparison is the INS model's, with the
-/// accelerometers' and gyros' noise; an axis tilt is not built for it
-/// yet, and asking for one is refused, not ignored. Without `ins`, gyro
-/// noise is refused (it drives the INS model only).
-pub fn parse_with_ins(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
-    let (scenario, sim, ins) = crate::input::simulate(text)?;
-    if ins.is_none() && !sim.noise.gyro.is_zero() {
-        return Err(Error::field(
-            "simulation.noise.gyro",
-            "gyro noise drives the INS model only; allowed: an `ins` object beside it, or no gyro noise"
-                .into(),
-        ));
-    }
-    if ins.is_some() && sim.tilt != [0.0; 2] {
-        return Err(Error::field(
-            "simulation.tilt",
-            "an axis tilt is not available with the INS model yet; allowed: none".into(),
-        ));
-    }
-    Ok((scenario, sim, ins))
 }
 
 /// CSV of what `scn` and `sim` gave: the header block, then one run as

@@ -45,7 +45,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::model::nav::{Horizontal, Nav, Quantity};
-use crate::scenario::Scenario;
 
 pub use answers::{size, Sizing};
 
@@ -121,36 +120,5 @@ impl Requirement {
             (Some(v), None) => (v, Quantity::Velocity),
             (None, None) => (0.0, Quantity::Position),
         }
-    }
-}
-
-/// A `size` document that may hold `ins`: the scenario, its requirement
-/// and, with `ins`, the INS settings (the answers on the INS model).
-pub fn parse_with_ins(text: &str) -> Result<crate::input::Sizing, Error> {
-    let (s, req, ins, scheme) = crate::input::size(text)?;
-    if ins.is_none() && scheme.is_some() {
-        return Err(Error::field(
-            "simulation.rotation",
-            "the open-loop sizing answers for continuous rotation at `omega`; allowed here: no `simulation`, or an `ins` object (the INS model sizes any scheme of constant-rate segments)".into(),
-        ));
-    }
-    if ins.is_none() && req.signs == Some(signs::Signs::Worst) {
-        return Err(Error::field(
-            "requirement.signs",
-            "\"worst\" is judged on the INS model only for now; allowed here: \"as_entered\" (the open-loop sizing takes the signs as entered), or an `ins` object".into(),
-        ));
-    }
-    Ok((s, req, ins, scheme))
-}
-
-/// Parses a `size` document on the open-loop model: a scenario plus its
-/// `"requirement"`, no `ins`.
-pub fn parse(text: &str) -> Result<(Scenario, Requirement), Error> {
-    match parse_with_ins(text)? {
-        (scenario, req, None, _) => Ok((scenario, req)),
-        (_, _, Some(_), _) => Err(Error::field(
-            "ins",
-            "not a known field here; the INS model's sizing is `parse_with_ins`".into(),
-        )),
     }
 }

@@ -190,7 +190,7 @@ fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
 /// checked at its width.
 fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Option<Ins>), JsError> {
     let text = json_text(value, "the input must be a plain object")?;
-    let (s, sim, ins) = crate::sim::report::parse_with_ins(&text).map_err(js_error)?;
+    let (s, sim, ins) = crate::input::simulate(&text).map_err(js_error)?;
     let plan = sim.plan(&s).map_err(js_error)?;
     if ins.is_some() {
         sim.check_stored(crate::model::ins::STATE as u64)
@@ -203,7 +203,7 @@ fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Opti
 /// sizing then on the INS model).
 fn sizing_input(value: &JsValue) -> Result<crate::input::Sizing, JsError> {
     let text = json_text(value, "the input must be a plain object of numbers")?;
-    crate::sizing::parse_with_ins(&text).map_err(js_error)
+    crate::input::size(&text).map_err(js_error)
 }
 
 /// A sizing chart's input and options, read, then drawn (or written) by
