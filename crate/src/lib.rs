@@ -5,6 +5,7 @@
 //!
 //! - [`input`]: the input document and its one strict parser;
 //! - [`scenario`]: the scenario's fields and what is allowed;
+//! - [`earth`]: g₀, the Earth's rate and radius;
 //! - [`model`]: the navigation models, exact;
 //! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
 //! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
@@ -21,6 +22,7 @@
 //! ```
 
 pub mod chart;
+pub mod earth;
 pub mod error;
 pub mod export;
 pub mod input;
@@ -34,8 +36,9 @@ pub mod sizing;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
+pub use earth::STANDARD_GRAVITY;
 pub use error::Error;
 pub use model::closed_form::BySource;
 pub use model::nav::{Horizontal, Nav, Quantity, Series};
 pub use model::predict::{curves, predict, Curves, Prediction};
-pub use scenario::{Model, Scenario, STANDARD_GRAVITY};
+pub use scenario::{Model, Scenario};

@@ -23,8 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 
-/// Standard gravity (m/s²), for unit conversion at the edges and presets.
-pub const STANDARD_GRAVITY: f64 = 9.80665;
+use crate::earth::STANDARD_GRAVITY;
 
 /// Which δA(t) the closed forms integrate (docs/open-loop.md §2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

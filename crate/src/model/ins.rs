@@ -43,9 +43,7 @@ use crate::error::Error;
 use crate::scenario::{Misalignment, Model, Scenario};
 use crate::sim::scheme::Profile;
 
-/// The Earth's rotation rate (rad/s) and mean radius (m), the defaults.
-pub const EARTH_RATE: f64 = 7.292115e-5;
-pub const EARTH_RADIUS: f64 = 6_371_000.0;
+pub use crate::earth::{EARTH_RADIUS, EARTH_RATE};
 
 /// The largest attitude error (rad) the small-angle model is trusted at.
 pub const SMALL_ANGLE: f64 = 0.05;

@@ -18,7 +18,8 @@ use serde::Serialize;
 
 use nalgebra::Vector3;
 
-use crate::scenario::{Misalignment, Scenario, STANDARD_GRAVITY as G};
+use crate::earth::STANDARD_GRAVITY as G;
+use crate::scenario::{Misalignment, Scenario};
 
 const MG: f64 = 1e-3 * G;
 const UG: f64 = 1e-6 * G;
