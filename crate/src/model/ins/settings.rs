@@ -1,0 +1,326 @@
+//! The INS model's settings as the input gives them, and their checks:
+//! latitude, heading, the gyros' errors, how the navigator starts, the
+//! Earth's rate and radius (docs/ins.md §2–3). Units: SI.
+
+use super::*;
+
+/// The smallest specific force up (m/s²) the INS model takes.
+pub const MIN_GRAVITY: f64 = 0.01;
+
+/// The `ins` object of a scenario, as it arrives.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawIns {
+    latitude: Option<f64>,
+    #[serde(default)]
+    heading: f64,
+    #[serde(default)]
+    gyro: RawGyro,
+    #[serde(default)]
+    initial: RawInitial,
+    earth_rate: Option<f64>,
+    radius: Option<f64>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub(super) struct RawGyro {
+    bias: [f64; 3],
+    scale_factor: [f64; 3],
+    misalignment: Misalignment,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawInitial {
+    attitude: Option<[f64; 3]>,
+    velocity: Option<[f64; 2]>,
+    position: Option<[f64; 2]>,
+    alignment: Option<Alignment>,
+}
+
+/// How the navigator starts (docs/ins.md §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase", try_from = "String")]
+pub enum Alignment {
+    /// Zero initial errors.
+    None,
+    /// Self-aligned with the platform held at the scheme's first pose,
+    /// then the scheme starts.
+    Static,
+    /// Self-aligned while the scheme runs its first cycle (whole turns, or
+    /// every position: a multi-position alignment).
+    Rotating,
+}
+
+impl TryFrom<String> for Alignment {
+    type Error = String;
+    fn try_from(name: String) -> Result<Alignment, String> {
+        crate::error::named(
+            &name,
+            &[
+                ("none", Alignment::None),
+                ("static", Alignment::Static),
+                ("rotating", Alignment::Rotating),
+            ],
+        )
+    }
+}
+
+/// The initial errors, given or left by an alignment; written as the
+/// input reads them (`{"attitude", "velocity", "position"}` or
+/// `{"alignment": …}`), so an export's header block reads back.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Initial {
+    Given {
+        /// φ_N, φ_E, φ_D (rad).
+        attitude: Vector3<f64>,
+        /// δv_N, δv_E (m/s).
+        velocity: [f64; 2],
+        /// δr_N, δr_E (m).
+        position: [f64; 2],
+    },
+    Aligned(Alignment),
+}
+
+impl Initial {
+    /// The given errors in state order (φ_N, φ_E, φ_D, δv_N, δv_E, δr_N,
+    /// δr_E), or none for an alignment.
+    pub fn given(&self) -> Option<[f64; STATE]> {
+        match *self {
+            Initial::Given {
+                attitude,
+                velocity,
+                position,
+            } => Some([
+                attitude.x,
+                attitude.y,
+                attitude.z,
+                velocity[0],
+                velocity[1],
+                position[0],
+                position[1],
+            ]),
+            Initial::Aligned(_) => None,
+        }
+    }
+
+    /// Given errors from an array in state order.
+    pub fn from_given(x: [f64; STATE]) -> Initial {
+        Initial::Given {
+            attitude: Vector3::new(x[0], x[1], x[2]),
+            velocity: [x[3], x[4]],
+            position: [x[5], x[6]],
+        }
+    }
+}
+
+impl Serialize for Initial {
+    fn serialize<S: serde::Serializer>(&self, out: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = out.serialize_map(None)?;
+        match self {
+            Initial::Given {
+                attitude,
+                velocity,
+                position,
+            } => {
+                m.serialize_entry("attitude", attitude)?;
+                m.serialize_entry("velocity", velocity)?;
+                m.serialize_entry("position", position)?;
+            }
+            Initial::Aligned(a) => m.serialize_entry("alignment", a)?,
+        }
+        m.end()
+    }
+}
+
+/// The gyro triad's errors, platform frame (as the accelerometers').
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Gyro {
+    /// G0 (rad/s).
+    pub bias: Vector3<f64>,
+    /// G1's diagonal (—).
+    pub scale_factor: Vector3<f64>,
+    /// Gα (rad), axis i toward j.
+    pub misalignment: Misalignment,
+}
+
+/// The INS settings, validated (module doc for the symbols).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Ins {
+    /// L (rad), north positive.
+    pub latitude: f64,
+    /// ψ (rad), clockwise from north.
+    pub heading: f64,
+    pub gyro: Gyro,
+    pub initial: Initial,
+    /// Ω (rad/s).
+    pub earth_rate: f64,
+    /// R (m); 1e30 switches the Schuler loop off.
+    pub radius: f64,
+}
+
+pub(super) fn check(
+    path: &str,
+    v: f64,
+    ok: impl Fn(f64) -> bool,
+    allowed: &str,
+) -> Result<f64, Error> {
+    if v.is_finite() && ok(v) {
+        Ok(v)
+    } else {
+        Err(Error::field(
+            path,
+            format!(
+                "{} is out of range; allowed: {allowed}",
+                crate::error::shown(v)
+            ),
+        ))
+    }
+}
+
+pub(super) fn check3(path: &str, v: [f64; 3], max: f64, unit: &str) -> Result<Vector3<f64>, Error> {
+    let mut out = Vector3::zeros();
+    for i in 0..3 {
+        out[i] = check(
+            &format!("{path}[{i}]"),
+            v[i],
+            |x| x.abs() <= max,
+            &format!("|value| ≤ {max:e} {unit}"),
+        )?;
+    }
+    Ok(out)
+}
+
+impl RawIns {
+    pub(crate) fn validate(self, s: &Scenario) -> Result<Ins, Error> {
+        let latitude = match self.latitude {
+            Some(l) => check("ins.latitude", l, |x| x.abs() <= 1.5, "|value| ≤ 1.5 rad")?,
+            None => {
+                return Err(Error::field(
+                    "ins.latitude",
+                    "is required; allowed: |value| ≤ 1.5 rad".into(),
+                ))
+            }
+        };
+        let heading = check(
+            "ins.heading",
+            self.heading,
+            |x| x.abs() <= std::f64::consts::TAU,
+            "|value| ≤ 2π rad",
+        )?;
+        let m = self.gyro.misalignment;
+        let angle = |name: &str, v: f64| {
+            check(
+                &format!("ins.gyro.misalignment.{name}"),
+                v,
+                |x| x.abs() <= 1.0,
+                "|value| ≤ 1 rad",
+            )
+        };
+        let gyro = Gyro {
+            bias: check3("ins.gyro.bias", self.gyro.bias, 0.1, "rad/s")?,
+            scale_factor: check3(
+                "ins.gyro.scale_factor",
+                self.gyro.scale_factor,
+                1.0,
+                "(dimensionless)",
+            )?,
+            misalignment: Misalignment {
+                xy: angle("xy", m.xy)?,
+                xz: angle("xz", m.xz)?,
+                yx: angle("yx", m.yx)?,
+                yz: angle("yz", m.yz)?,
+                zx: angle("zx", m.zx)?,
+                zy: angle("zy", m.zy)?,
+            },
+        };
+        let earth_rate = check(
+            "ins.earth_rate",
+            self.earth_rate.unwrap_or(EARTH_RATE),
+            |x| (0.0..=1e-2).contains(&x),
+            "0 ≤ value ≤ 1e-2 rad/s",
+        )?;
+        let radius = check(
+            "ins.radius",
+            self.radius.unwrap_or(EARTH_RADIUS),
+            |x| (1e3..=1e30).contains(&x),
+            "1e3 ≤ value ≤ 1e30 m",
+        )?;
+        let r = self.initial;
+        let given = r.attitude.is_some() || r.velocity.is_some() || r.position.is_some();
+        let initial = match (r.alignment, given) {
+            (Some(_), true) => {
+                return Err(Error::field(
+                    "ins.initial",
+                    "either attitude, velocity and position, or an alignment; not both".into(),
+                ))
+            }
+            (Some(a), false) => Initial::Aligned(a),
+            (None, _) => {
+                let two =
+                    |path: &str, v: [f64; 2], max: f64, unit: &str| -> Result<[f64; 2], Error> {
+                        let w = check3(path, [v[0], v[1], 0.0], max, unit)?;
+                        Ok([w.x, w.y])
+                    };
+                Initial::Given {
+                    attitude: check3(
+                        "ins.initial.attitude",
+                        r.attitude.unwrap_or([0.0; 3]),
+                        0.5,
+                        "rad",
+                    )?,
+                    velocity: two(
+                        "ins.initial.velocity",
+                        r.velocity.unwrap_or([0.0; 2]),
+                        1e3,
+                        "m/s",
+                    )?,
+                    position: two(
+                        "ins.initial.position",
+                        r.position.unwrap_or([0.0; 2]),
+                        1e7,
+                        "m",
+                    )?,
+                }
+            }
+        };
+        if let Initial::Aligned(Alignment::Static | Alignment::Rotating) = initial {
+            if earth_rate == 0.0 {
+                return Err(Error::field(
+                    "ins.earth_rate",
+                    "0 is out of range for an alignment; allowed: > 0 rad/s (gyrocompassing needs the Earth rate)".into(),
+                ));
+            }
+        }
+        let a = s.specific_force;
+        for (i, v) in [(0, a.x), (2, a.z)] {
+            if v != 0.0 {
+                return Err(Error::field(
+                    &format!("specific_force[{i}]"),
+                    format!("{v} is out of range with `ins`; allowed: 0 (the INS model is level: A = (0, g, 0))"),
+                ));
+            }
+        }
+        // Gravity sets the Schuler frequency √(g/R): a vanishing g would
+        // stretch its period past any number.
+        if a.y < MIN_GRAVITY {
+            return Err(Error::field(
+                "specific_force[1]",
+                format!(
+                    "{} is out of range with `ins`; allowed: ≥ {MIN_GRAVITY} m/s² (g, up)",
+                    crate::error::shown(a.y)
+                ),
+            ));
+        }
+        Ok(Ins {
+            latitude,
+            heading,
+            gyro,
+            initial,
+            earth_rate,
+            radius,
+        })
+    }
+}
