@@ -649,7 +649,7 @@ test('embed mode and a 360 px screen', async () => {
   await page.close();
 });
 
-test('embedded: the calculator only, panels on request, and a height the README\'s snippet fits the frame to', async () => {
+test('embedded: the calculator only, panels on request, and a height the documented snippet fits the frame to', async () => {
   const { page, log } = await open(`${BASE}?embed=1`);
   for (const id of ['sizing', 'simulation', 'table2']) assert.equal(await page.locator(`#${id}`).isVisible(), false, `${id} hidden`);
   for (const id of ['inputs', 'results']) assert.equal(await page.locator(`#${id}`).isVisible(), true, `${id} shown`);
@@ -662,10 +662,10 @@ test('embedded: the calculator only, panels on request, and a height the README\
   const odd = await open(`${BASE}?embed=1&panels=maps`);
   assert.match(await odd.page.textContent('#notice'), /Unknown panel “maps”.*simulation, sizing, table2/);
   await odd.page.close();
-  // A host page with the README's snippet: the frame grows to the page's
+  // A host page with docs/page.md's snippet: the frame grows to the page's
   // height, so nothing is cut off, and follows it when the content grows.
-  const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
-  const snippet = readme.match(/```html\n(<iframe id="rotmod"[\s\S]*?)```/)[1].replace('https://your.host/rotmod/', BASE);
+  const doc = readFileSync(new URL('../../docs/page.md', import.meta.url), 'utf8');
+  const snippet = doc.match(/```html\n(<iframe id="rotmod"[\s\S]*?)```/)[1].replace('https://your.host/rotmod/', BASE);
   // Served as a page of its own on the same origin (the calculator's CSP
   // is not the host's), so the test can read the frame's own height.
   const host = await open(`${BASE}?embed=1`);
@@ -1170,8 +1170,11 @@ test('Size it for a scheme: the chosen scheme\'s answers and every scheme agains
   await page.check('#nav-ins');
   await sizedAfter(page, n);
   n = await sized(page);
+  const schemed = await page.evaluate(() => Number(document.body.dataset.schemed || 0));
   await page.selectOption('#size-scheme', 'reversing');
   await sizedAfter(page, n);
+  // The scheme table comes after the answers, from its own verdicts.
+  await page.waitForFunction((m) => Number(document.body.dataset.schemed || 0) > m, schemed);
   const sz = JSON.parse((await download(page, '#size-export')).toString());
   const input = { ...sz.scenario, requirement: sz.requirement };
   const want = cliSize({ ...input, simulation: { rotation: { preset: 'reversing' } } });

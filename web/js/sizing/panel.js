@@ -368,14 +368,14 @@ export class SizingPanel {
       // On the INS model a preset without gyro figures is compared on its accelerometers alone (the library's rule).
       .map((p) => ('ins' in scenario && p.fields && p.fields.gyro === null ? { ...p, name: `${p.name} — accelerometers only (no gyro figures)` } : p));
     const token = ++this.token;
+    const schemes = ins ? this.schemes.map((p) => ({ ...scenario, requirement: req, simulation: { rotation: { preset: p.id } } })) : [];
     let results;
     try {
       const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: req, ...(ins ? schemeMember(this.settings.scheme) : {}) }))];
-      const schemes = ins ? this.schemes.map((p) => ({ ...scenario, requirement: req, simulation: { rotation: { preset: p.id } } })) : [];
       if (this.running) this.sizer.cancel();
       this.running = true;
       status.textContent = 'Sizing…';
-      results = await this.sizer.size(inputs, schemes);
+      results = await this.sizer.size(inputs);
     } catch (e) {
       if (token === this.token) {
         this.running = false;
@@ -397,13 +397,8 @@ export class SizingPanel {
     renderCompare($('size-compare-table'), rows);
     $('size-schemes').hidden = !ins;
     if (ins) {
-      const srows = this.schemes.map((p, k) => {
-        const v = results.schemes[k];
-        return { id: p.id, label: p.label, v: v?.out, error: v?.error };
-      });
-      const budget = req.position !== undefined ? `${this.settings.p} ${this.settings.pu}` : `${this.settings.v} ${this.settings.vu}`;
-      $('size-schemes-summary').textContent = schemeLines(srows, budget, this.durationText());
-      renderSchemes($('size-schemes-table'), srows);
+      $('size-schemes-summary').textContent = 'Setting each scheme against the budget…';
+      renderSchemes($('size-schemes-table'), []);
     }
     const notes = [];
     if (this.settings.cmp.length > 4) notes.push('The comparison shows the first four presets.');
@@ -448,5 +443,32 @@ export class SizingPanel {
       status.textContent = errorText(err);
     }
     count('sized');
+    if (ins) await this.sizeSchemes(token, schemes, req);
+  }
+
+  // Every preset scheme against the budget, after the answers and charts
+  // (a verdict each, shared over the workers): the table and its sentence.
+  async sizeSchemes(token, schemes, req) {
+    let out;
+    try {
+      this.running = true;
+      out = await this.sizer.size([], schemes);
+    } catch (e) {
+      if (token === this.token) {
+        this.running = false;
+        $('size-schemes-summary').textContent = errorText(e);
+      }
+      return;
+    }
+    if (token !== this.token) return;
+    this.running = false;
+    const srows = this.schemes.map((p, k) => {
+      const v = out.schemes[k];
+      return { id: p.id, label: p.label, v: v?.out, error: v?.error };
+    });
+    const budget = req.position !== undefined ? `${this.settings.p} ${this.settings.pu}` : `${this.settings.v} ${this.settings.vu}`;
+    $('size-schemes-summary').textContent = schemeLines(srows, budget, this.durationText());
+    renderSchemes($('size-schemes-table'), srows);
+    count('schemed');
   }
 }
