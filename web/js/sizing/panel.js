@@ -361,7 +361,9 @@ export class SizingPanel {
     Object.assign(this.settings, readSizing());
     const ins = 'ins' in scenario;
     const req = requirementOf(this.settings, ins);
-    const input = { ...scenario, requirement: req, ...(ins ? schemeMember(this.settings.scheme) : {}) };
+    // The scheme sized goes with every sizing input on the INS model.
+    const member = ins ? schemeMember(this.settings.scheme) : {};
+    const input = { ...scenario, requirement: req, ...member };
     const status = $('size-status');
     const chosen = this.settings.cmp.slice(0, 4)
       .map((id) => (id === ENTERED ? { id, name: 'As entered' } : this.presets.find((p) => p.id === id))).filter(Boolean)
@@ -371,7 +373,7 @@ export class SizingPanel {
     const schemes = ins ? this.schemes.map((p) => ({ ...scenario, requirement: req, simulation: { rotation: { preset: p.id } } })) : [];
     let results;
     try {
-      const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: req, ...(ins ? schemeMember(this.settings.scheme) : {}) }))];
+      const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: req, ...member }))];
       if (this.running) this.sizer.cancel();
       this.running = true;
       status.textContent = 'Sizing…';

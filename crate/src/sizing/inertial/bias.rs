@@ -73,6 +73,18 @@ pub(super) fn direction(kind: Kind, angles: (f64, f64)) -> Vector3<f64> {
     }
 }
 
+/// The budgets given, each with its quantity and index (0 the velocity,
+/// 1 the position).
+fn budgets(req: &Requirement) -> Vec<(Quantity, f64, usize)> {
+    [
+        (Quantity::Velocity, req.velocity, 0),
+        (Quantity::Position, req.position, 1),
+    ]
+    .into_iter()
+    .filter_map(|(q, b, k)| b.map(|b| (q, b, k)))
+    .collect()
+}
+
 pub(super) fn bias_answer(
     s: &Scenario,
     i: &Ins,
@@ -104,13 +116,11 @@ pub(super) fn bias_answer(
                 .collect()
         })
         .collect();
-    let budgets: Vec<(Quantity, f64, usize)> = [
-        (Quantity::Velocity, req.velocity, 3),
-        (Quantity::Position, req.position, 5),
-    ]
-    .into_iter()
-    .filter_map(|(q, b, c)| b.map(|b| (q, b, c)))
-    .collect();
+    // The budgets given, on the state's velocity (3, 4) and position (5, 6).
+    let budgets: Vec<(Quantity, f64, usize)> = budgets(req)
+        .into_iter()
+        .map(|(q, b, k)| (q, b, 3 + 2 * k))
+        .collect();
     // The bound on β in direction û: the least over times and budgets.
     let bound = |d: &Vector3<f64>| {
         let mut best = (f64::INFINITY, Quantity::Position);
@@ -301,13 +311,7 @@ pub(super) fn worst_bias_answer(
         })
         .collect();
     let unit = spread(&units, p, WORST_SAMPLES);
-    let budgets: Vec<(Quantity, f64, usize)> = [
-        (Quantity::Velocity, req.velocity, 0),
-        (Quantity::Position, req.position, 1),
-    ]
-    .into_iter()
-    .filter_map(|(q, b, c)| b.map(|b| (q, b, c)))
-    .collect();
+    let budgets = budgets(req);
     let mut best: (f64, Vec<f64>, Quantity) = (f64::INFINITY, vec![], Quantity::Position);
     for (r, u) in rest.iter().zip(&unit) {
         for &(q, budget, c) in &budgets {
