@@ -189,7 +189,7 @@ export function insAnswerLines(sz, tText) {
   out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); rotating ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
   const r = sz.rate;
   if (r === null) {
-    out.push({ key: 'rate', value: null, text: 'Rotation rate: the scheme sized has no rate of its own to scan (its moves take fixed times); the table of schemes below gives each one\'s.' });
+    out.push({ key: 'rate', value: null, text: 'Rotation rate: no band, the scheme sized has no rate of its own to scan; the table of schemes below gives the band of each scheme that has one.' });
   } else if (r.band) {
     const [lo, hi] = r.band.map(Math.abs);
     const from = lo === 0 ? 'any rate up to' : `between ${rateWords(lo)} and`;
