@@ -74,9 +74,8 @@ fn benches(c: &mut Criterion) {
     let plan = mc.plan(&s).unwrap();
     g.bench_function("all_noise", |b| {
         b.iter(|| {
-            rotmod::sim::montecarlo::runs(black_box(&s), &mc, &plan, 0, 10, &mut |_, _| {
-                Control::Continue
-            })
+            let model = rotmod::sim::open_loop::OpenLoop::new(black_box(&s), &mc, &plan);
+            rotmod::sim::montecarlo::runs(&model, 0, 10, &mut |_, _| Control::Continue)
         })
     });
     g.finish();
@@ -95,7 +94,7 @@ fn benches(c: &mut Criterion) {
     g.bench_function("all_noise", |b| {
         b.iter(|| {
             let setup = rotmod::sim::inertial::Setup::new(black_box(&si), &ins, &mc, &plan);
-            rotmod::sim::inertial::runs::runs(&setup, 0, 10, &mut |_, _| Control::Continue)
+            rotmod::sim::montecarlo::runs(&setup, 0, 10, &mut |_, _| Control::Continue)
         })
     });
     g.finish();

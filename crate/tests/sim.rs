@@ -946,12 +946,10 @@ fn scheme_comparison_with_runs_spreads_like_the_noise() {
         ..sim.clone()
     };
     let plan = one.plan(&s).unwrap();
-    let all = montecarlo::runs(&s, &one, &plan, 0, 400, &mut |_, _| Control::Continue).unwrap();
-    let mut norms: Vec<f64> = all
-        .finals
-        .iter()
-        .map(|n| n.position.x.hypot(n.position.z))
-        .collect();
+    let model = rotmod::sim::open_loop::OpenLoop::new(&s, &one, &plan);
+    let all = montecarlo::runs(&model, 0, 400, &mut |_, _| Control::Continue).unwrap();
+    // Each run's final state is V then S, x, y, z.
+    let mut norms: Vec<f64> = all.finals.iter().map(|n| n[3].hypot(n[5])).collect();
     let mean = norms.iter().sum::<f64>() / 400.0;
     norms.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let spread = rows[0].spread.as_ref().unwrap();

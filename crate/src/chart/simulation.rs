@@ -17,7 +17,7 @@ use super::{palette, to_svg};
 use crate::error::Error;
 use crate::model::nav::Quantity;
 use crate::scenario::Scenario;
-use crate::sim::montecarlo::{Band, DecimatedStats};
+use crate::sim::montecarlo::{Band, StatsCurves};
 use crate::sim::scheme::Scheme;
 use crate::sim::sinks::{Curve, Decimated};
 use crate::sim::Simulation;
@@ -62,7 +62,7 @@ pub struct OneRun {
 /// Monte Carlo statistics as decimated curves.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct Runs {
-    pub curves: DecimatedStats,
+    pub curves: StatsCurves<Decimated>,
 }
 
 /// Points of the closed-form curves drawn beside a run.

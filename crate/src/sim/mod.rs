@@ -10,7 +10,9 @@
 //!   [`lanes`]: a Monte Carlo's noise runs, several in lockstep;
 //! - [`sinks`]: min/max decimation, grid values;
 //! - [`envelope`]: the noise's 1σ by covariance propagation;
-//! - [`montecarlo`]: runs and their statistics; [`parallel`]: runs or
+//! - [`sampler`]: what the simulation asks of a model, which
+//!   [`open_loop`] and [`inertial`] give;
+//! - [`montecarlo`]: runs of any model and their statistics; [`parallel`]: runs or
 //!   schemes shared over threads; [`report`]: one whole
 //!   simulation as `rotmod simulate` prints it, and the scheme comparison.
 //!
@@ -24,9 +26,11 @@ pub mod integrator;
 pub mod lanes;
 pub mod montecarlo;
 pub mod noise;
+pub mod open_loop;
 pub mod parallel;
 pub mod pipeline;
 pub mod report;
+pub mod sampler;
 pub mod scheme;
 pub mod sinks;
 

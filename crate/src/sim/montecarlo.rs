@@ -1,42 +1,52 @@
-//! Monte Carlo over seeded runs: mean, standard deviation and 5/95 % bands
-//! of V(t), S(t) at the output grid, the distribution at T, and the
-//! analytic 1σ envelope of the noise beside them (docs/open-loop.md §8).
-//! Run r uses `run_seed(seed, r)`, so any split of the runs among workers
-//! gives the same numbers. Units: SI.
+//! Monte Carlo over seeded runs of any model ([`Sampler`]): mean, standard
+//! deviation and 5 / 95 % bands of each error at the output grid, the
+//! distribution at T, and the analytic 1σ envelope of the noise beside them
+//! (docs/open-loop.md §8, docs/ins.md §7). Run r uses `run_seed(seed, r)`,
+//! so any split of the runs among workers gives the same numbers. Units: SI.
 
-use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::envelope::envelope;
-use super::integrator::run;
-use super::lanes::{noise_lanes, LANES};
+use super::lanes::LANES;
+use super::sampler::Sampler;
 use super::sinks::{Both, Curve, Decimated, Decimator, Grid};
 use super::{parallel, run_seed, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::nav::{Nav, Series};
-use crate::scenario::Scenario;
 
+/// The runs' mean and σ of each error at T.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Spread {
-    pub mean: Nav,
-    pub std: Nav,
+pub struct FinalSpread<F> {
+    pub mean: F,
+    pub std: F,
 }
 
+/// Monte Carlo statistics of a model whose errors at one time are `F`,
+/// over a list of times `S`, as curves `C` (`Sampler`'s names): per error
+/// at the grid times `t`, the runs' mean, σ, 5 % and 95 %, and the analytic
+/// 1σ of the noise alone; the spread at T and every run's errors at T; the
+/// same statistics as plot-faithful curves.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Stats {
+pub struct Stats<S, F, C> {
     pub t: Vec<f64>,
-    pub mean: Series,
-    pub std: Series,
-    pub p05: Series,
-    pub p95: Series,
+    pub mean: S,
+    pub std: S,
+    pub p05: S,
+    pub p95: S,
     /// The analytic 1σ of the noise alone, at the same times.
-    pub envelope: Series,
-    pub r#final: Spread,
-    /// V(T), S(T) of every run.
-    pub distribution: Vec<Nav>,
-    /// The same statistics as plot-faithful curves (see `DecimatedStats`).
-    pub curves: DecimatedStats,
+    pub envelope: S,
+    pub r#final: FinalSpread<F>,
+    /// The errors at T of every run.
+    pub distribution: Vec<F>,
+    /// The same statistics as plot-faithful curves (see [`StatsCurves`]).
+    pub curves: StatsCurves<C>,
+    /// Where the runs (their 5 to 95 %) leave the model's validity, for a
+    /// model that has a limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub warnings: Option<Vec<String>>,
 }
+
+/// The open-loop model's statistics.
+pub type OpenLoopStats = Stats<Series, Nav, Decimated>;
 
 /// A band about a path: two curves at the path's times.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,49 +63,50 @@ pub struct Band {
 /// statistic minus the noiseless path at the grid times), interpolated
 /// linearly to the path's times. The envelope curves are mean ± analytic 1σ.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-pub struct DecimatedStats {
-    pub mean: Decimated,
-    pub p05: Decimated,
-    pub p95: Decimated,
-    pub envelope_low: Decimated,
-    pub envelope_high: Decimated,
+pub struct StatsCurves<C> {
+    pub mean: C,
+    pub p05: C,
+    pub p95: C,
+    pub envelope_low: C,
+    pub envelope_high: C,
 }
 
 /// Monte Carlo runs on the output grid: `values` run-major, then grid
-/// point, then the six components (V x, y, z, S x, y, z); `finals` each
-/// run's V(T), S(T). Several shares of the runs (workers) concatenate in
-/// run order.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Runs {
+/// point, then the W components in state order; `finals` each run's state
+/// at T. Several shares of the runs (workers) concatenate in run order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Runs<const W: usize> {
     pub values: Vec<f64>,
-    pub finals: Vec<Nav>,
+    pub finals: Vec<[f64; W]>,
 }
 
-/// Numbers per run in `Runs::flat_finals`: V then S, x, y, z each.
-pub const FINAL_WIDTH: usize = 6;
+impl<const W: usize> Default for Runs<W> {
+    fn default() -> Runs<W> {
+        Runs {
+            values: vec![],
+            finals: vec![],
+        }
+    }
+}
 
-impl Runs {
-    /// The finals as one flat array, `FINAL_WIDTH` numbers a run.
+impl<const W: usize> Runs<W> {
+    /// The finals as one flat array, W numbers a run.
     pub fn flat_finals(&self) -> Vec<f64> {
-        self.finals
-            .iter()
-            .flat_map(|n| (0..FINAL_WIDTH).map(|c| n.component(c)))
-            .collect()
+        self.finals.concat()
     }
 
     /// The runs of `sim` back from `values` and `flat_finals`, checking
     /// that there are as many as it has runs and grid points.
-    pub fn from_flat(sim: &Simulation, values: Vec<f64>, finals: &[f64]) -> Result<Runs, Error> {
-        let want = (sim.runs as u64)
+    pub fn from_flat(sim: &Simulation, values: Vec<f64>, finals: &[f64]) -> Result<Runs<W>, Error> {
+        let runs = sim.runs as u64;
+        let want = runs
             .checked_mul(sim.points as u64)
-            .and_then(|n| n.checked_mul(FINAL_WIDTH as u64));
-        if want != Some(values.len() as u64)
-            || finals.len() as u64 != sim.runs as u64 * FINAL_WIDTH as u64
-        {
+            .and_then(|n| n.checked_mul(W as u64));
+        if want != Some(values.len() as u64) || finals.len() as u64 != runs * W as u64 {
             return Err(Error::field(
                 "runs",
                 format!(
-                    "{} values and {} finals for {} runs × {} points; allowed: exactly runs × points × 6 and runs × 6",
+                    "{} values and {} finals for {} runs × {} points; allowed: exactly runs × points × {W} and runs × {W}",
                     values.len(),
                     finals.len(),
                     sim.runs,
@@ -104,19 +115,14 @@ impl Runs {
             ));
         }
         let finals = finals
-            .chunks_exact(FINAL_WIDTH)
-            .map(|c| Nav {
-                velocity: Vector3::new(c[0], c[1], c[2]),
-                position: Vector3::new(c[3], c[4], c[5]),
-            })
+            .chunks_exact(W)
+            .map(|c| std::array::from_fn(|i| c[i]))
             .collect();
         Ok(Runs { values, finals })
     }
-}
 
-impl Runs {
     /// Shares of the runs, in run order, as one.
-    pub fn concat(parts: Vec<Runs>) -> Runs {
+    pub fn concat(parts: Vec<Runs<W>>) -> Runs<W> {
         let mut all = Runs::default();
         for p in parts {
             all.values.extend(p.values);
@@ -126,58 +132,49 @@ impl Runs {
     }
 }
 
-/// Every run of `sim`, shared over up to `threads` threads
-/// (`parallel::split`); the same numbers whatever the count.
-pub fn all_runs(
-    scn: &Scenario,
-    sim: &Simulation,
-    plan: &Plan,
+/// Every run of `model`'s simulation, shared over up to `threads` threads
+/// (`parallel::split`, in shares of whole lockstep groups); the same
+/// numbers whatever the count.
+pub fn all_runs<M: Sampler<W>, const W: usize>(
+    model: &M,
     threads: usize,
     progress: OnProgress,
-) -> Result<Runs, Error> {
-    let parts = parallel::split(sim.runs, threads, LANES, progress, |first, count, p| {
-        runs(scn, sim, plan, first, count, p)
+) -> Result<Runs<W>, Error> {
+    let runs_in_all = model.simulation().runs;
+    let parts = parallel::split(runs_in_all, threads, LANES, progress, |first, count, p| {
+        runs(model, first, count, p)
     })?;
     Ok(Runs::concat(parts))
 }
 
 /// Runs `first..first + count` (checked by `Simulation::check_share`),
-/// each sampled on the grid.
-pub fn runs(
-    scn: &Scenario,
-    sim: &Simulation,
-    plan: &Plan,
+/// each sampled on the grid. The model is linear in the noise: the
+/// noiseless path is integrated once and, per run, only the noise from
+/// zero; a run is their sum.
+pub fn runs<M: Sampler<W>, const W: usize>(
+    model: &M,
     first: usize,
     count: usize,
     progress: OnProgress,
-) -> Result<Runs, Error> {
+) -> Result<Runs<W>, Error> {
+    let (sim, plan) = (model.simulation(), model.plan());
     sim.check_share(first as u64, count as u64)?;
-    // The model is linear in the noise: integrate the noiseless path once
-    // and, per run, only the noise (`Scenario::noise_only`), which skips the
-    // deterministic δA; a run is their sum.
     let steps = plan.steps as f64;
     let total = steps * (count + 1) as f64;
-    let mut det = Grid::new(plan.steps, sim.points);
-    let quiet = Simulation {
-        noise: Default::default(),
-        ..sim.clone()
-    };
-    let det_end = run(scn, &quiet, plan, 0, &mut det, &mut |k| {
-        progress(k as f64, total) == Control::Cancel
-    })
-    .ok_or(Error::Cancelled)?;
-    let noise_scn = scn.noise_only();
-    let mut values = Vec::with_capacity(count * sim.points * 6);
+    let mut det = Grid::<W>::new(plan.steps, sim.points);
+    let det_end = model
+        .path(&mut det, &mut |k| {
+            progress(k as f64, total) == Control::Cancel
+        })
+        .ok_or(Error::Cancelled)?;
+    let mut values = Vec::with_capacity(count * sim.points * W);
     let mut finals = Vec::with_capacity(count);
-    let mut keep = |grids: &[Grid], ends: &[Nav]| {
+    let mut keep = |grids: &[Grid<W>], ends: &[[f64; W]]| {
         for (g, end) in grids.iter().zip(ends) {
             for (noise, base) in g.values.iter().zip(&det.values) {
                 values.extend(noise.iter().zip(base).map(|(n, b)| n + b));
             }
-            finals.push(Nav {
-                velocity: end.velocity + det_end.velocity,
-                position: end.position + det_end.position,
-            });
+            finals.push(std::array::from_fn(|c| end[c] + det_end[c]));
         }
     };
     // LANES runs a loop while that many are left, then one by one: a run's
@@ -190,14 +187,15 @@ pub fn runs(
         let mut cancel = |k: u64| progress(done + (n as u64 * k) as f64, total) == Control::Cancel;
         let seed = |l: usize| run_seed(sim.seed, first + r + l);
         if n == LANES {
-            let mut grids = std::array::from_fn(|_| Grid::new(plan.steps, sim.points));
-            let seeds = std::array::from_fn(seed);
-            let ends = noise_lanes::<LANES>(&noise_scn, sim, plan, seeds, &mut grids, &mut cancel)
+            let mut grids = std::array::from_fn(|_| Grid::<W>::new(plan.steps, sim.points));
+            let ends = model
+                .noise_lanes::<LANES>(std::array::from_fn(seed), &mut grids, &mut cancel)
                 .ok_or(Error::Cancelled)?;
             keep(&grids, &ends);
         } else {
-            let mut grids = [Grid::new(plan.steps, sim.points)];
-            let ends = noise_lanes::<1>(&noise_scn, sim, plan, [seed(0)], &mut grids, &mut cancel)
+            let mut grids = [Grid::<W>::new(plan.steps, sim.points)];
+            let ends = model
+                .noise_lanes::<1>([seed(0)], &mut grids, &mut cancel)
                 .ok_or(Error::Cancelled)?;
             keep(&grids, &ends);
         }
@@ -207,6 +205,59 @@ pub fn runs(
         }
     }
     Ok(Runs { values, finals })
+}
+
+/// The statistics of `runs`: the noiseless path once more (at the grid and
+/// decimated), the analytic envelope, the grid statistics (mean shifted by
+/// the first run, so that runs that agree have exactly their value and no
+/// spread; sample σ; 5 / 95 % quantiles between order statistics) and
+/// their plot-faithful curves.
+pub fn summarise<M: Sampler<W>, const W: usize>(
+    model: &M,
+    runs: Runs<W>,
+) -> Stats<M::Series, M::Final, M::Curves> {
+    let (sim, plan) = (model.simulation(), model.plan());
+    let Runs { values, finals } = runs;
+    let sigma = model.envelope(sim.points);
+    let t = grid_times(plan, sim.points, model.duration());
+    let (mut grid, mut dec) = (
+        Grid::<W>::new(plan.steps, sim.points),
+        Decimator::<W>::new(plan.steps, sim.points),
+    );
+    // Cannot be cancelled (the closure never asks), so it always ends.
+    let _ = model.path(&mut Both(&mut grid, &mut dec), &mut |_| false);
+    let path = dec.curves();
+    let cols = columns::<W>(&values, finals.len(), sim.points);
+    let (m, sd) = final_spread(&finals);
+    let curves = |stat: &[[f64; W]], k: f64| {
+        M::curves(std::array::from_fn(|c| {
+            shifted(&path[c], &t, &|j| {
+                stat[j][c] + k * sigma[j][c] - grid.values[j][c]
+            })
+        }))
+    };
+    let curves = StatsCurves {
+        mean: curves(&cols.mean, 0.0),
+        p05: curves(&cols.p05, 0.0),
+        p95: curves(&cols.p95, 0.0),
+        envelope_low: curves(&cols.mean, -1.0),
+        envelope_high: curves(&cols.mean, 1.0),
+    };
+    Stats {
+        warnings: model.warnings(&curves.p05, &curves.p95),
+        mean: M::series(&cols.mean),
+        std: M::series(&cols.std),
+        p05: M::series(&cols.p05),
+        p95: M::series(&cols.p95),
+        envelope: M::series(&sigma),
+        r#final: FinalSpread {
+            mean: M::final_of(&m),
+            std: M::final_of(&sd),
+        },
+        distribution: finals.iter().map(M::final_of).collect(),
+        curves,
+        t,
+    }
 }
 
 /// The mean and the sample standard deviation of `xs` (n ≥ 1; 0 for one),
@@ -247,35 +298,6 @@ pub fn grid_times(plan: &Plan, points: usize, duration: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The statistics of `runs`' output: runs the noiseless path once more (at
-/// the grid and decimated), propagates the analytic envelope, and builds the
-/// grid statistics and their plot-faithful curves.
-pub fn summarise(scn: &Scenario, sim: &Simulation, plan: &Plan, runs: Runs) -> Stats {
-    let Runs { values, finals } = runs;
-    let envelope = envelope(scn, sim, plan, sim.points);
-    let t = grid_times(plan, sim.points, scn.duration);
-    let quiet = Simulation {
-        noise: Default::default(),
-        ..sim.clone()
-    };
-    let (mut grid, mut dec) = (
-        Grid::new(plan.steps, sim.points),
-        Decimator::new(plan.steps, sim.points),
-    );
-    // Cannot be cancelled (the closure never asks), so it always ends.
-    let _ = run(
-        scn,
-        &quiet,
-        plan,
-        0,
-        &mut Both(&mut grid, &mut dec),
-        &mut |_| false,
-    );
-    let mut st = statistics(t, &values, finals, sim.points, &envelope);
-    st.curves = decimated_stats(&st, &grid.values, &dec.finish());
-    st
-}
-
 /// A decimated curve moved at each of its times by `offset(j)`, a slowly
 /// varying quantity known at the grid times `t` (≥ 2 of them), interpolated
 /// linearly in between.
@@ -313,23 +335,6 @@ pub(crate) fn along(
     Decimated {
         velocity: std::array::from_fn(curve),
         position: std::array::from_fn(|a| curve(3 + a)),
-    }
-}
-
-/// `DecimatedStats` from the grid statistics, the noiseless path at the grid and
-/// the decimated noiseless path.
-fn decimated_stats(st: &Stats, det: &[[f64; 6]], path: &Decimated) -> DecimatedStats {
-    let shifted = |stat: &Series, sigma: f64| {
-        along(path, &st.t, &|j, c| {
-            stat.column(c)[j] + sigma * st.envelope.column(c)[j] - det[j][c]
-        })
-    };
-    DecimatedStats {
-        mean: shifted(&st.mean, 0.0),
-        p05: shifted(&st.p05, 0.0),
-        p95: shifted(&st.p95, 0.0),
-        envelope_low: shifted(&st.mean, -1.0),
-        envelope_high: shifted(&st.mean, 1.0),
     }
 }
 
@@ -376,41 +381,4 @@ pub(crate) fn final_spread<const W: usize>(finals: &[[f64; W]]) -> ([f64; W], [f
         (mean[c], std[c]) = mean_std(&column);
     }
     (mean, std)
-}
-
-/// Mean (shifted by the first run, so that runs that agree have exactly
-/// their value and no spread), sample standard deviation and the 5 / 95 % quantiles (linear
-/// interpolation between order statistics) per grid point and component;
-/// the plot-faithful curves are left empty (`summarise` fills them).
-pub fn statistics(
-    t: Vec<f64>,
-    values: &[f64],
-    finals: Vec<Nav>,
-    points: usize,
-    envelope: &[[f64; 6]],
-) -> Stats {
-    let cols = columns::<6>(values, finals.len(), points);
-    let flat: Vec<[f64; 6]> = finals
-        .iter()
-        .map(|n| std::array::from_fn(|c| n.component(c)))
-        .collect();
-    let (m, sd) = final_spread(&flat);
-    let nav = |x: [f64; 6]| Nav {
-        velocity: Vector3::new(x[0], x[1], x[2]),
-        position: Vector3::new(x[3], x[4], x[5]),
-    };
-    Stats {
-        t,
-        mean: Series::from_rows(&cols.mean),
-        std: Series::from_rows(&cols.std),
-        p05: Series::from_rows(&cols.p05),
-        p95: Series::from_rows(&cols.p95),
-        envelope: Series::from_rows(envelope),
-        r#final: Spread {
-            mean: nav(m),
-            std: nav(sd),
-        },
-        distribution: finals,
-        curves: DecimatedStats::default(),
-    }
 }

@@ -8,8 +8,12 @@ use serde::{Deserialize, Serialize};
 
 use super::envelope::envelope;
 use super::integrator::{run, run_on, run_split};
-use super::montecarlo::{all_runs, along, grid_times, mean_std, quantile, summarise, Band, Stats};
+use super::montecarlo::{
+    all_runs, along, grid_times, mean_std, quantile, summarise, Band, OpenLoopStats,
+};
+use super::open_loop::OpenLoop;
 use super::pipeline::MIN_SAMPLES;
+use super::sampler::Sampler;
 use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
 use super::{parallel, Control, OnProgress, Plan, Simulation};
@@ -35,7 +39,7 @@ pub struct Single {
 #[serde(untagged)]
 pub enum Output {
     Single(Box<Single>),
-    MonteCarlo(Box<Stats>),
+    MonteCarlo(Box<OpenLoopStats>),
 }
 
 /// One compared scheme's errors at T, and their horizontal (x–z) norms.
@@ -269,15 +273,16 @@ fn compared(
         .ok_or(Error::Cancelled)?;
         (end, None)
     } else {
-        let all = all_runs(scn, &one, &plan, threads, share)?;
+        let all = all_runs(&OpenLoop::new(scn, &one, &plan), threads, share)?;
+        let finals: Vec<Nav> = all.finals.iter().map(OpenLoop::final_of).collect();
         let mean = |f: fn(&Nav) -> Vector3<f64>| {
-            all.finals.iter().map(f).sum::<Vector3<f64>>() / all.finals.len() as f64
+            finals.iter().map(f).sum::<Vector3<f64>>() / finals.len() as f64
         };
         let end = Nav {
             velocity: mean(|n| n.velocity),
             position: mean(|n| n.position),
         };
-        (end, Some(Spread::of(&all.finals)))
+        (end, Some(Spread::of(&finals)))
     };
     let (residual_bias, residual_from_moves) = residual(scn, sim, rotation)?;
     Ok(Compared {
@@ -354,10 +359,9 @@ fn simulate_main(
     if sim.runs == 1 {
         return single(scn, sim, &plan, threads, progress).map(|one| Output::Single(Box::new(one)));
     }
-    let all = all_runs(scn, sim, &plan, threads, progress)?;
-    Ok(Output::MonteCarlo(Box::new(summarise(
-        scn, sim, &plan, all,
-    ))))
+    let model = OpenLoop::new(scn, sim, &plan);
+    let all = all_runs(&model, threads, progress)?;
+    Ok(Output::MonteCarlo(Box::new(summarise(&model, all))))
 }
 
 /// CSV of what `scn` and `sim` gave: the header block, then one run as

@@ -558,18 +558,24 @@ fn runs_flat(
     count: usize,
     progress: crate::sim::OnProgress,
 ) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    use crate::sim::montecarlo::{runs, Runs};
+    fn flat<const W: usize>(r: Runs<W>) -> (Vec<f64>, Vec<f64>) {
+        let finals = r.flat_finals();
+        (r.values, finals)
+    }
     Ok(match ins {
-        Some(i) => {
-            let setup = crate::sim::inertial::Setup::new(s, i, sim, plan);
-            let runs = crate::sim::inertial::runs::runs(&setup, first, count, progress)?;
-            let finals = runs.flat_finals();
-            (runs.values, finals)
-        }
-        None => {
-            let runs = crate::sim::montecarlo::runs(s, sim, plan, first, count, progress)?;
-            let finals = runs.flat_finals();
-            (runs.values, finals)
-        }
+        Some(i) => flat(runs(
+            &crate::sim::inertial::Setup::new(s, i, sim, plan),
+            first,
+            count,
+            progress,
+        )?),
+        None => flat(runs(
+            &crate::sim::open_loop::OpenLoop::new(s, sim, plan),
+            first,
+            count,
+            progress,
+        )?),
     })
 }
 
@@ -669,22 +675,18 @@ pub fn simulation_stats(
 ) -> Result<JsValue, JsError> {
     let (s, sim, plan, ins) = simulation_input(&input)?;
     let (values, finals) = (floats_arg(values, "values")?, floats_arg(finals, "finals")?);
+    use crate::sim::montecarlo::{summarise, Runs};
+    let (values, finals) = (values.to_vec(), finals.to_vec());
     match ins {
         Some(i) => {
-            let runs = crate::sim::inertial::runs::InsRuns::from_flat(
-                &sim,
-                values.to_vec(),
-                &finals.to_vec(),
-            )
-            .map_err(js_error)?;
-            let setup = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
-            to_js(&crate::sim::inertial::runs::summarise(&setup, runs))
+            let runs = Runs::from_flat(&sim, values, &finals).map_err(js_error)?;
+            let model = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
+            to_js(&summarise(&model, runs))
         }
         None => {
-            let runs =
-                crate::sim::montecarlo::Runs::from_flat(&sim, values.to_vec(), &finals.to_vec())
-                    .map_err(js_error)?;
-            to_js(&crate::sim::montecarlo::summarise(&s, &sim, &plan, runs))
+            let runs = Runs::from_flat(&sim, values, &finals).map_err(js_error)?;
+            let model = crate::sim::open_loop::OpenLoop::new(&s, &sim, &plan);
+            to_js(&summarise(&model, runs))
         }
     }
 }

@@ -4,12 +4,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::runs::{all_runs, summarise, InsStats};
+use super::runs::InsStats;
 use super::{final_of, single, InsCurves, InsFinal, InsSingle, Setup};
 use crate::error::Error;
 use crate::model::ins::{Ins, InsSeries, STATE};
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
+use crate::sim::montecarlo::{all_runs, final_spread, summarise};
 use crate::sim::report::{Spread, Stat};
 use crate::sim::scheme::Scheme;
 use crate::sim::{parallel, Control, OnProgress, Simulation};
@@ -127,7 +128,7 @@ fn compared(
     } else {
         let all = all_runs(&setup, threads, share)?;
         let finals: Vec<InsFinal> = all.finals.iter().map(InsFinal::from_array).collect();
-        let (mean, _) = crate::sim::montecarlo::final_spread(&all.finals);
+        let (mean, _) = final_spread(&all.finals);
         let spread = Spread::of_norms(&finals.iter().map(norms).collect::<Vec<_>>());
         let heading = Stat::of(finals.iter().map(|f| f.attitude[2]).collect());
         let mean = InsFinal::from_array(&mean);

@@ -1,0 +1,241 @@
+//! A third navigation error model, written only here, through the shared
+//! Monte Carlo: what a model gives the simulation is `sim::sampler::Sampler`
+//! and nothing else. The model is small enough to know exactly: a
+//! first-order Gauss–Markov error x (correlation time τ, stationary σ)
+//! and its integral y by the trapezoid,
+//!
+//!   x_{k+1} = a·x_k + s·ξ_k,  a = e^{−Δt/τ},  s = σ·√(1 − a²)
+//!   y_{k+1} = y_k + Δt/2·(x_k + x_{k+1}),
+//!
+//! with x_0 = 1 as the fixed error (the noiseless path is x_k = a^k) and,
+//! in a noise run, x_0 ~ N(0, σ²). The test's own numbers — the path in
+//! closed form, the covariance P' = A·P·Aᵀ + B·Bᵀ of that recursion — are
+//! set against what the shared code computes from the runs.
+#![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::disallowed_methods)] // the test's own numbers use std's functions
+
+use rand::{rngs::StdRng, Rng, SeedableRng};
+use rand_distr::StandardNormal;
+use rotmod::sim::montecarlo::{all_runs, grid_times, runs, summarise};
+use rotmod::sim::sampler::Sampler;
+use rotmod::sim::scheme::Scheme;
+use rotmod::sim::sinks::{Curve, Grid, Sink};
+use rotmod::sim::{Control, Plan, Simulation};
+
+const TAU: f64 = 20.0;
+const SIGMA: f64 = 0.5;
+const DT: f64 = 0.05;
+const STEPS: u64 = 2000;
+
+struct Markov {
+    sim: Simulation,
+    plan: Plan,
+}
+
+impl Markov {
+    fn new(runs: usize, points: usize, seed: u64) -> Markov {
+        let sim = Simulation {
+            sample_rate: 1.0 / DT,
+            rotation: Scheme::Fixed,
+            noise: Default::default(),
+            tilt: [0.0; 2],
+            seed,
+            runs,
+            points,
+            compare: vec![],
+        };
+        let plan = Plan {
+            profile: Scheme::Fixed.profile().unwrap(),
+            steps: STEPS,
+            dt: DT,
+        };
+        Markov { sim, plan }
+    }
+
+    fn a() -> f64 {
+        (-DT / TAU).exp()
+    }
+
+    /// One run of the recursion from `x0` with the normals `xi` gives
+    /// (none: the noiseless path), into `sink`.
+    fn walk<S: Sink<2>>(&self, x0: f64, mut xi: impl FnMut() -> f64, sink: &mut S) -> [f64; 2] {
+        let (a, s) = (Self::a(), SIGMA * (1.0 - Self::a() * Self::a()).sqrt());
+        let (mut x, mut y) = (x0, 0.0);
+        sink.sample(0, 0.0, &[x, y]);
+        for k in 1..=STEPS {
+            let next = a * x + s * xi();
+            y += 0.5 * DT * (x + next);
+            x = next;
+            sink.sample(k, k as f64 * DT, &[x, y]);
+        }
+        [x, y]
+    }
+}
+
+impl Sampler<2> for Markov {
+    type Final = [f64; 2];
+    type Series = Vec<Vec<f64>>;
+    type Curves = Vec<Curve>;
+
+    fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    fn duration(&self) -> f64 {
+        STEPS as f64 * DT
+    }
+
+    fn path<S: Sink<2>>(&self, sink: &mut S, _: &mut dyn FnMut(u64) -> bool) -> Option<[f64; 2]> {
+        Some(self.walk(1.0, || 0.0, sink))
+    }
+
+    fn noise_lanes<const L: usize>(
+        &self,
+        seeds: [u64; L],
+        grids: &mut [Grid<2>; L],
+        _: &mut dyn FnMut(u64) -> bool,
+    ) -> Option<[[f64; 2]; L]> {
+        let mut ends = [[0.0; 2]; L];
+        for l in 0..L {
+            let mut rng = StdRng::seed_from_u64(seeds[l]);
+            let x0 = SIGMA * rng.sample::<f64, _>(StandardNormal);
+            ends[l] = self.walk(x0, || rng.sample(StandardNormal), &mut grids[l]);
+        }
+        Some(ends)
+    }
+
+    fn envelope(&self, points: usize) -> Vec<[f64; 2]> {
+        let a = Self::a();
+        let s2 = SIGMA * SIGMA * (1.0 - a * a);
+        let h = 0.5 * DT;
+        // P = [[pxx, pxy], [pxy, pyy]]; A = [[a, 0], [h(1 + a), 1]]; B = [1, h]·s.
+        let (mut pxx, mut pxy, mut pyy) = (SIGMA * SIGMA, 0.0, 0.0);
+        let mut grid = Grid::<2>::new(STEPS, points);
+        let mut record = |k: u64, pxx: f64, pyy: f64| {
+            grid.sample(k, k as f64 * DT, &[pxx.sqrt(), pyy.sqrt()]);
+        };
+        record(0, pxx, pyy);
+        for k in 1..=STEPS {
+            let c = h * (1.0 + a);
+            let nxx = a * a * pxx + s2;
+            let nxy = a * (c * pxx + pxy) + h * s2;
+            let nyy = c * c * pxx + 2.0 * c * pxy + pyy + h * h * s2;
+            (pxx, pxy, pyy) = (nxx, nxy, nyy);
+            record(k, pxx, pyy);
+        }
+        grid.values
+    }
+
+    fn final_of(x: &[f64; 2]) -> [f64; 2] {
+        *x
+    }
+
+    fn series(rows: &[[f64; 2]]) -> Vec<Vec<f64>> {
+        (0..2)
+            .map(|c| rows.iter().map(|r| r[c]).collect())
+            .collect()
+    }
+
+    fn curves(c: [Curve; 2]) -> Vec<Curve> {
+        c.into()
+    }
+
+    fn warnings(&self, _: &Vec<Curve>, _: &Vec<Curve>) -> Option<Vec<String>> {
+        None
+    }
+}
+
+/// The noiseless path at step k, in closed form: x = a^k and y its
+/// trapezoid sum, Δt/2·(1 + a)·(1 − a^k)/(1 − a).
+fn path_at(k: u64) -> [f64; 2] {
+    let a = Markov::a();
+    let ak = a.powi(k as i32);
+    [ak, 0.5 * DT * (1.0 + a) * (1.0 - ak) / (1.0 - a)]
+}
+
+fn go(_: f64, _: f64) -> Control {
+    Control::Continue
+}
+
+#[test]
+fn the_shared_monte_carlo_gives_the_third_models_mean_and_sigma() {
+    let n = 4000;
+    let model = Markov::new(n, 11, 7);
+    let st = summarise(&model, all_runs(&model, 2, &mut go).unwrap());
+    let t = grid_times(&model.plan, 11, model.duration());
+    assert_eq!(st.t, t);
+    let sigma = model.envelope(11);
+    for (j, &tj) in t.iter().enumerate() {
+        let want = path_at((tj / DT).round() as u64);
+        for c in 0..2 {
+            let (mean, sd, env) = (st.mean[c][j], st.std[c][j], sigma[j][c]);
+            // The mean within 4 standard errors of the path.
+            assert!(
+                (mean - want[c]).abs() <= 4.0 * env / (n as f64).sqrt() + 1e-12,
+                "mean {c} at {tj}: {mean} against {}",
+                want[c]
+            );
+            if env > 0.0 {
+                // σ's standard error is σ/√(2(n − 1)).
+                assert!(
+                    (sd / env - 1.0).abs() < 4.0 / (2.0 * n as f64).sqrt(),
+                    "σ {c} at {tj}: {sd} against {env}"
+                );
+                // Gaussian runs: the 5 and 95 % points at ∓1.645σ about the mean.
+                let z = 1.644_853_6;
+                for (p, sign) in [(st.p05[c][j], -1.0), (st.p95[c][j], 1.0)] {
+                    assert!((p - (mean + sign * z * env)).abs() < 0.1 * env);
+                }
+            } else {
+                assert_eq!(sd, 0.0);
+            }
+        }
+    }
+    // The spread at T is the last grid point's.
+    assert_eq!(st.distribution.len(), n);
+    assert_eq!(st.r#final.mean, [st.mean[0][10], st.mean[1][10]]);
+}
+
+#[test]
+fn the_third_models_runs_are_the_same_however_they_are_shared() {
+    let model = Markov::new(9, 5, 3);
+    let one = all_runs(&model, 1, &mut go).unwrap();
+    let three = all_runs(&model, 3, &mut go).unwrap();
+    assert_eq!(one, three);
+    // A worker's share is the same runs as the whole.
+    let tail = runs(&model, 4, 5, &mut go).unwrap();
+    assert_eq!(tail.finals, one.finals[4..]);
+    assert_eq!(tail.values, one.values[4 * 5 * 2..]);
+    // Each value is the path plus that run's noise: run 0's final is the
+    // path at T plus the noise-only run from its seed.
+    let seed = rotmod::sim::run_seed(3, 0);
+    let mut grids = [Grid::<2>::new(STEPS, 5)];
+    let noise = model
+        .noise_lanes::<1>([seed], &mut grids, &mut |_| false)
+        .unwrap()[0];
+    let path = path_at(STEPS);
+    for c in 0..2 {
+        assert!((one.finals[0][c] - (path[c] + noise[c])).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn a_cancelled_third_model_stops() {
+    // Progress is told after each lockstep group: cancelled at the first.
+    let model = Markov::new(64, 5, 1);
+    let mut calls = 0;
+    let out = all_runs(&model, 1, &mut |_, _| {
+        calls += 1;
+        if calls > 1 {
+            Control::Cancel
+        } else {
+            Control::Continue
+        }
+    });
+    assert!(matches!(out, Err(rotmod::Error::Cancelled)));
+    assert_eq!(calls, 2);
+}
