@@ -564,7 +564,7 @@ mod named_charts {
             scale: 1.0,
             window: None,
         };
-        let c = simulation::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
+        let c = simulation::open_loop::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
         assert_eq!(c.title, "Position error, 20 runs");
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
@@ -590,13 +590,13 @@ mod named_charts {
         // Another scheme: the closed form beside it is continuous rotation at
         // the calculator's ω, named so; one run shows its path and band.
         let (s, sim, out) = simulated(1, Scheme::Fixed);
-        let c = simulation::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
+        let c = simulation::open_loop::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
         assert_eq!(c.title, "Position error, one sample path");
         assert_eq!(c.lines[0].label, "continuous at 0.63 rad/s, closed form z");
         assert_eq!(c.lines[2].label, "sample path z");
         assert_eq!(c.lines[3].label, "±1σ (analytic, about the noiseless path)");
         let bad = simulation::SimulationOptions { axis: 3, ..opts };
-        assert!(simulation::spec(&s, &sim, &as_drawn(&out), &bad)
+        assert!(simulation::open_loop::spec(&s, &sim, &as_drawn(&out), &bad)
             .unwrap_err()
             .to_string()
             .starts_with("chart.axis: 3 is out of range"));
@@ -803,9 +803,9 @@ mod ins_charts {
     /// platform's (the INS chart's lines); the heading in an angle unit.
     #[test]
     fn the_ins_simulation_chart_draws_runs_beside_the_exact_response() {
-        use rotmod::chart::ins_simulation::{spec as sim_spec, svg as sim_svg};
-        use rotmod::chart::ins_simulation::{InsSimulated, InsSimulationOptions};
         use rotmod::chart::lines::Measure;
+        use rotmod::chart::simulation::ins::{spec as sim_spec, svg as sim_svg};
+        use rotmod::chart::simulation::ins::{InsSimulated, InsSimulationOptions};
         use rotmod::sim::inertial::report::{simulate, InsOutput};
         use rotmod::sim::scheme::Scheme;
         use rotmod::sim::Control;

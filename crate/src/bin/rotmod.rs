@@ -254,8 +254,9 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let text = read_input(&file)?;
             let (scenario, sim, ins) = rotmod::input::simulate(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
-            let plan = sim.plan(&scenario).map_err(input)?;
-            let work = sim.work_of(&plan, ins.is_some());
+            let on = rotmod::sim::navigation::On::of(ins.as_ref());
+            let plan = rotmod::sim::navigation::plan(&scenario, on, &sim).map_err(input)?;
+            let work = sim.work_of(&plan, on.is_ins());
             let steps = work.run.saturating_add(if sim.compare.is_empty() {
                 0
             } else {
@@ -264,31 +265,16 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let bar = Progress::new(
                 &format!(
                     "simulate (estimated {})",
-                    estimate(steps, ins.is_some(), threads)
+                    estimate(steps, on.is_ins(), threads)
                 ),
                 stop,
             );
             let mut progress = |done, total| bar.report(done, total);
-            if let Some(ins) = ins {
-                let out = rotmod::sim::inertial::report::simulate(
-                    &scenario,
-                    &ins,
-                    &sim,
-                    threads,
-                    &mut progress,
-                )
-                .map_err(input)?;
-                return Ok(match format {
-                    SimulateFormat::Csv => {
-                        rotmod::sim::inertial::report::csv(&out, &scenario, &sim, &ins)
-                    }
-                    SimulateFormat::Json => json(&out) + "\n",
-                });
-            }
             let out =
-                rotmod::sim::simulate(&scenario, &sim, threads, &mut progress).map_err(input)?;
+                rotmod::sim::navigation::simulate(&scenario, on, &sim, threads, &mut progress)
+                    .map_err(input)?;
             Ok(match format {
-                SimulateFormat::Csv => rotmod::sim::report::csv(&out, &scenario, &sim),
+                SimulateFormat::Csv => out.csv(&scenario, &sim),
                 SimulateFormat::Json => json(&out) + "\n",
             })
         }

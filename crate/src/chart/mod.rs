@@ -5,7 +5,7 @@
 //! set of [`axes`] units; a caller only says which chart and where.
 //!
 //! The charts: [`calculator`] (V, S over time, fixed and rotating),
-//! [`simulation`] (a run or Monte Carlo statistics beside the closed form),
+//! [`simulation`] (a run or Monte Carlo statistics beside the exact response, either model),
 //! [`schemes`] (the scheme comparison), [`sizing_rate`] and [`sizing_time`]
 //! (the error at T against the rate and the mission time), [`heatmap`]
 //! (the (ω, T) map with the budget contour), [`sensors`] (sensors compared),
@@ -21,7 +21,6 @@ pub mod calculator;
 pub mod frame;
 pub mod heatmap;
 pub mod ins;
-pub mod ins_simulation;
 pub mod legend;
 pub mod lines;
 pub mod measured;

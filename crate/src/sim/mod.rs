@@ -25,6 +25,7 @@ pub mod inertial;
 pub mod integrator;
 pub mod lanes;
 pub mod montecarlo;
+pub mod navigation;
 pub mod noise;
 pub mod open_loop;
 pub mod parallel;

@@ -48,11 +48,12 @@ pub struct Stats<S, F, C> {
 /// The open-loop model's statistics.
 pub type OpenLoopStats = Stats<Series, Nav, Decimated>;
 
-/// A band about a path: two curves at the path's times.
+/// A band about a path: two sets of curves `C` at the path's times (the
+/// noiseless path ∓ 1σ of the noise).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Band {
-    pub low: Decimated,
-    pub high: Decimated,
+pub struct Band<C = Decimated> {
+    pub low: C,
+    pub high: C,
 }
 
 /// Monte Carlo curves that keep the oscillation: at grid times alone the

@@ -330,6 +330,28 @@ pub fn comparison_table(rows: &[Compared]) -> String {
     text
 }
 
+/// The CSV header block with the input as `rotmod simulate` reads it.
+fn header(what: &str, scn: &Scenario, sim: &Simulation) -> String {
+    #[derive(Serialize)]
+    struct Input<'a> {
+        #[serde(flatten)]
+        scenario: &'a Scenario,
+        simulation: &'a Simulation,
+    }
+    crate::export::header(
+        what,
+        &Input {
+            scenario: scn,
+            simulation: sim,
+        },
+    )
+}
+
+/// The comparison alone as CSV: the header block, then [`comparison_table`].
+pub fn comparison_csv(rows: &[Compared], scn: &Scenario, sim: &Simulation) -> String {
+    header("simulate, the scheme comparison", scn, sim) + &comparison_table(rows)
+}
+
 /// The whole simulation, checked first: one decimated run or Monte Carlo
 /// statistics, and the scheme comparison when `compare` lists schemes;
 /// the runs and schemes shared over up to `threads` threads (the numbers
@@ -372,19 +394,7 @@ fn simulate_main(
 pub fn csv(report: &Report, scn: &Scenario, sim: &Simulation) -> String {
     let out = &report.result;
     use std::fmt::Write;
-    #[derive(Serialize)]
-    struct Input<'a> {
-        #[serde(flatten)]
-        scenario: &'a Scenario,
-        simulation: &'a Simulation,
-    }
-    let mut text = crate::export::header(
-        "simulate, sampled errors",
-        &Input {
-            scenario: scn,
-            simulation: sim,
-        },
-    );
+    let mut text = header("simulate, sampled errors", scn, sim);
     let unit = |q: &str| if q == "velocity" { "m/s" } else { "m" };
     let names = [
         ("velocity", 'x'),

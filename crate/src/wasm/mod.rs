@@ -30,6 +30,7 @@ use crate::error::Error;
 use crate::model::ins::Ins;
 use crate::model::nav::Series;
 use crate::scenario::Scenario;
+use crate::sim::navigation::{self, On};
 use crate::sim::scheme::Profile;
 use crate::sim::{Control, Plan, Simulation};
 use crate::sizing::Requirement;
@@ -191,11 +192,7 @@ fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
 fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Option<Ins>), JsError> {
     let text = json_text(value, "the input must be a plain object")?;
     let (s, sim, ins) = crate::input::simulate(&text).map_err(js_error)?;
-    let plan = sim.plan(&s).map_err(js_error)?;
-    if ins.is_some() {
-        sim.check_stored(crate::model::ins::STATE as u64)
-            .map_err(js_error)?;
-    }
+    let plan = navigation::plan(&s, On::of(ins.as_ref()), &sim).map_err(js_error)?;
     Ok((s, sim, plan, ins))
 }
 
@@ -251,6 +248,16 @@ fn result_from_js<T: serde::de::DeserializeOwned>(
         MAX_RESULT_BYTES,
     )?;
     crate::error::parse_json_in(&text, what).map_err(js_error)
+}
+
+/// One of our own results handed back, as JSON text for the core to read.
+fn result_text(value: JsValue) -> Result<String, JsError> {
+    json_text_within(&value, "result must be a plain object", MAX_RESULT_BYTES)
+}
+
+/// A chart's options, as JSON text for the core to read.
+fn options_text(value: &JsValue) -> Result<String, JsError> {
+    json_text(value, "chart must be a plain object")
 }
 
 /// A result for JS: its JSON, parsed by the browser.
@@ -536,47 +543,8 @@ pub fn simulation_work(input: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = simulateOne)]
 pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
     let (s, sim, plan, ins) = simulation_input(&input)?;
-    let mut report = reporter(&progress);
-    match ins {
-        Some(i) => to_js(
-            &crate::sim::inertial::single(&s, &i, &sim, &plan, 1, &mut report).map_err(js_error)?,
-        ),
-        None => {
-            to_js(&crate::sim::report::single(&s, &sim, &plan, 1, &mut report).map_err(js_error)?)
-        }
-    }
-}
-
-/// Runs `first..first + count` on the scenario's navigation model, as
-/// flat values and finals (what `simulateRuns` hands the page).
-fn runs_flat(
-    s: &Scenario,
-    sim: &Simulation,
-    plan: &Plan,
-    ins: Option<&Ins>,
-    first: usize,
-    count: usize,
-    progress: crate::sim::OnProgress,
-) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    use crate::sim::montecarlo::{runs, Runs};
-    fn flat<const W: usize>(r: Runs<W>) -> (Vec<f64>, Vec<f64>) {
-        let finals = r.flat_finals();
-        (r.values, finals)
-    }
-    Ok(match ins {
-        Some(i) => flat(runs(
-            &crate::sim::inertial::Setup::new(s, i, sim, plan),
-            first,
-            count,
-            progress,
-        )?),
-        None => flat(runs(
-            &crate::sim::open_loop::OpenLoop::new(s, sim, plan),
-            first,
-            count,
-            progress,
-        )?),
-    })
+    let on = On::of(ins.as_ref());
+    to_js(&navigation::single(&s, on, &sim, &plan, 1, &mut reporter(&progress)).map_err(js_error)?)
 }
 
 /// A short Monte Carlo on each navigation model, for a worker to run once
@@ -609,7 +577,9 @@ pub fn warm_up() -> Result<(), JsError> {
         for text in WARM_UP {
             let (s, sim, ins) = crate::input::simulate(text).map_err(js_error)?;
             let plan = sim.plan(&s).map_err(js_error)?;
-            runs_flat(&s, &sim, &plan, ins.as_ref(), 0, sim.runs, &mut quiet).map_err(js_error)?;
+            let on = On::of(ins.as_ref());
+            navigation::runs_flat(&s, on, &sim, &plan, 0, sim.runs, &mut quiet)
+                .map_err(js_error)?;
         }
     }
     Ok(())
@@ -656,8 +626,9 @@ pub fn simulate_runs(
     sim.check_share(first, count).map_err(js_error)?;
     let (first, count) = (first as usize, count as usize);
     let mut report = reporter(&progress);
+    let on = On::of(ins.as_ref());
     let (values, finals) =
-        runs_flat(&s, &sim, &plan, ins.as_ref(), first, count, &mut report).map_err(js_error)?;
+        navigation::runs_flat(&s, on, &sim, &plan, first, count, &mut report).map_err(js_error)?;
     let obj = Object::new();
     set(&obj, "values", &Float64Array::from(values.as_slice()))?;
     set(&obj, "finals", &Float64Array::from(finals.as_slice()))?;
@@ -675,20 +646,10 @@ pub fn simulation_stats(
 ) -> Result<JsValue, JsError> {
     let (s, sim, plan, ins) = simulation_input(&input)?;
     let (values, finals) = (floats_arg(values, "values")?, floats_arg(finals, "finals")?);
-    use crate::sim::montecarlo::{summarise, Runs};
-    let (values, finals) = (values.to_vec(), finals.to_vec());
-    match ins {
-        Some(i) => {
-            let runs = Runs::from_flat(&sim, values, &finals).map_err(js_error)?;
-            let model = crate::sim::inertial::Setup::new(&s, &i, &sim, &plan);
-            to_js(&summarise(&model, runs))
-        }
-        None => {
-            let runs = Runs::from_flat(&sim, values, &finals).map_err(js_error)?;
-            let model = crate::sim::open_loop::OpenLoop::new(&s, &sim, &plan);
-            to_js(&summarise(&model, runs))
-        }
-    }
+    let on = On::of(ins.as_ref());
+    let text = navigation::stats_json(&s, on, &sim, &plan, values.to_vec(), &finals.to_vec())
+        .map_err(js_error)?;
+    JSON::parse(&text).map_err(|_| JsError::new("internal: the result is not JSON"))
 }
 
 /// `simulationCsv(input, result, comparison?)`: `rotmod simulate --format
@@ -702,59 +663,26 @@ pub fn simulation_csv(
     comparison: JsValue,
 ) -> Result<String, JsError> {
     let (s, sim, _, ins) = simulation_input(&input)?;
-    let none = |v: &JsValue| v.is_null() || v.is_undefined();
-    if let Some(i) = ins {
-        use crate::sim::inertial::report as ins_report;
-        let rows: Option<Vec<ins_report::InsCompared>> = if none(&comparison) {
-            None
-        } else {
-            Some(result_from_js(comparison, "comparison")?)
-        };
-        if none(&result) {
-            let rows = rows.unwrap_or_default();
-            return Ok(ins_report::comparison_csv(&rows, &s, &sim, &i));
+    let given = |v: JsValue, what: &str| -> Result<Option<String>, JsError> {
+        if v.is_null() || v.is_undefined() {
+            return Ok(None);
         }
-        let result: ins_report::InsOutput = result_from_js(result, "result")?;
-        return Ok(ins_report::csv(
-            &ins_report::InsReport {
-                result,
-                comparison: rows,
-                exact: None,
-            },
-            &s,
-            &sim,
-            &i,
-        ));
-    }
-    let rows: Option<Vec<crate::sim::report::Compared>> =
-        if comparison.is_null() || comparison.is_undefined() {
-            None
-        } else {
-            Some(result_from_js(comparison, "comparison")?)
-        };
-    if result.is_null() || result.is_undefined() {
-        let mut input = serde_json::to_value(&s).unwrap_or_default();
-        if let Some(m) = input.as_object_mut() {
-            m.insert(
-                "simulation".into(),
-                serde_json::to_value(&sim).unwrap_or_default(),
-            );
-        }
-        let mut text = crate::export::header("simulate, the scheme comparison", &input);
-        text.push_str(&crate::sim::report::comparison_table(
-            rows.as_deref().unwrap_or(&[]),
-        ));
-        return Ok(text);
-    }
-    let result: crate::sim::report::Output = result_from_js(result, "result")?;
-    Ok(crate::sim::report::csv(
-        &crate::sim::report::Report {
-            result,
-            comparison: rows,
-        },
+        json_text_within(
+            &v,
+            &format!("{what} must be a plain object"),
+            MAX_RESULT_BYTES,
+        )
+        .map(Some)
+    };
+    let (result, comparison) = (given(result, "result")?, given(comparison, "comparison")?);
+    navigation::csv_of(
         &s,
+        On::of(ins.as_ref()),
         &sim,
-    ))
+        result.as_deref(),
+        comparison.as_deref(),
+    )
+    .map_err(js_error)
 }
 
 /// `compareSchemes(input, progress)`: `rotation` and each of
@@ -762,14 +690,8 @@ pub fn simulation_csv(
 #[wasm_bindgen(js_name = compareSchemes)]
 pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
     let (s, sim, _, ins) = simulation_input(&input)?;
-    let mut report = reporter(&progress);
-    match ins {
-        Some(i) => to_js(
-            &crate::sim::inertial::report::compare(&s, &i, &sim, 1, &mut report)
-                .map_err(js_error)?,
-        ),
-        None => to_js(&crate::sim::report::compare(&s, &sim, 1, &mut report).map_err(js_error)?),
-    }
+    let on = On::of(ins.as_ref());
+    to_js(&navigation::compare(&s, on, &sim, 1, &mut reporter(&progress)).map_err(js_error)?)
 }
 
 /// `drawSimulation(canvas, input, result, options)`: the simulation chart
@@ -786,19 +708,9 @@ pub fn draw_simulation(
 ) -> Result<JsValue, JsError> {
     let (s, sim, _, ins) = simulation_input(&input)?;
     let root = area(canvas).map_err(js_error)?;
-    let frame = match ins {
-        Some(i) => {
-            let result: chart::ins_simulation::InsSimulated = result_from_js(result, "result")?;
-            let opts: chart::ins_simulation::InsSimulationOptions = from_js(&options, "chart")?;
-            chart::ins_simulation::draw(&root, &s, &i, &sim, &result, &opts)
-        }
-        None => {
-            let result: chart::simulation::Simulated = result_from_js(result, "result")?;
-            let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
-            chart::simulation::draw(&root, &s, &sim, &result, &opts)
-        }
-    };
-    to_js(&frame.map_err(js_error)?)
+    let (result, options) = (result_text(result)?, options_text(&options)?);
+    let on = On::of(ins.as_ref());
+    to_js(&chart::simulation::draw(&root, &s, on, &sim, &result, &options).map_err(js_error)?)
 }
 
 /// `simulationSvg(input, result, options, width, height)`: the same as SVG text.
@@ -811,19 +723,9 @@ pub fn simulation_svg(
     height: u32,
 ) -> Result<String, JsError> {
     let (s, sim, _, ins) = simulation_input(&input)?;
-    match ins {
-        Some(i) => {
-            let result: chart::ins_simulation::InsSimulated = result_from_js(result, "result")?;
-            let opts: chart::ins_simulation::InsSimulationOptions = from_js(&options, "chart")?;
-            chart::ins_simulation::svg(&s, &i, &sim, &result, &opts, width, height)
-        }
-        None => {
-            let result: chart::simulation::Simulated = result_from_js(result, "result")?;
-            let opts: chart::simulation::SimulationOptions = from_js(&options, "chart")?;
-            chart::simulation::svg(&s, &sim, &result, &opts, width, height)
-        }
-    }
-    .map_err(js_error)
+    let (result, options) = (result_text(result)?, options_text(&options)?);
+    let on = On::of(ins.as_ref());
+    chart::simulation::svg(&s, on, &sim, &result, &options, width, height).map_err(js_error)
 }
 
 /// `drawSchemes(canvas, comparison, {labels, scale})`: the scheme

@@ -115,11 +115,7 @@ impl InsCurves {
 }
 
 /// The noiseless path ∓ 1σ of the noise, as curves.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct InsBand {
-    pub low: InsCurves,
-    pub high: InsCurves,
-}
+pub type InsBand = super::montecarlo::Band<InsCurves>;
 
 /// One sampled INS run: the errors at T and their curves; with noise, the
 /// noise's analytic 1σ at `envelope_t` and the band it makes about the

@@ -1,6 +1,6 @@
-//! The INS simulation chart: one error of a sampled INS run — north or
-//! east position or velocity, or the heading φ_D — as the open-loop
-//! simulation chart draws its runs (the sample path with its analytic ±1σ
+//! The INS model's simulation chart: one error of a sampled INS run — north or
+//! east position or velocity, or the heading φ_D — as `simulation` draws
+//! a run (the sample path with its analytic ±1σ
 //! band about the noiseless path, or the Monte Carlo mean with its 5/95 %
 //! area and mean ± analytic 1σ), beside the exact INS response: turning
 //! continuously at the scheme's rate when it does, and on request the
@@ -12,20 +12,18 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::Deserialize;
 
-use super::axes::significant;
-use super::frame::{columns, Frame};
-use super::ins::{InsChartOptions, Shown};
-use super::lines::{draw_lines, Line, LinesChart, Measure};
-use super::simulation::{reference_rate, run_lines, RunCurves};
-use super::window::Window;
-use super::{check_scale, palette, to_svg};
+use super::{reference_rate, run_lines, Simulated};
+use crate::chart::axes::significant;
+use crate::chart::frame::{columns, Frame};
+use crate::chart::ins::{InsChartOptions, Shown};
+use crate::chart::lines::{draw_lines, Line, LinesChart, Measure};
+use crate::chart::window::Window;
+use crate::chart::{check_scale, palette, to_svg};
 use crate::error::Error;
 use crate::model::ins::Ins;
 use crate::scenario::Scenario;
-use crate::sim::inertial::runs::InsStatsCurves;
-use crate::sim::inertial::{InsBand, InsCurves};
+use crate::sim::inertial::InsCurves;
 use crate::sim::scheme::Scheme;
-use crate::sim::sinks::Curve;
 use crate::sim::Simulation;
 
 /// Which error, and what beside the run.
@@ -42,33 +40,15 @@ pub struct InsSimulationOptions {
     /// another), exact, beside the run.
     #[serde(default)]
     pub beside: bool,
-    #[serde(default = "super::unit_scale")]
+    #[serde(default = "crate::chart::unit_scale")]
     pub scale: f64,
     #[serde(default)]
     pub window: Option<Window>,
 }
 
-/// What was simulated, as the facade's `simulateOne` (`{single: …}`) and
-/// `simulationStats` (`{stats: …}`) give it with `ins`; only what the
-/// chart draws is read.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum InsSimulated {
-    Single(Box<InsOneRun>),
-    Stats(Box<InsRunsCurves>),
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-pub struct InsOneRun {
-    pub curves: InsCurves,
-    #[serde(default)]
-    pub band: Option<InsBand>,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-pub struct InsRunsCurves {
-    pub curves: InsStatsCurves,
-}
+/// What was simulated with `ins` (`simulation::Simulated` of the INS
+/// model's curves).
+pub type InsSimulated = Simulated<InsCurves>;
 
 /// The state component shown and its name.
 fn component(opts: &InsSimulationOptions) -> Result<(usize, &'static str), Error> {
@@ -105,7 +85,7 @@ pub fn spec(
     let mut out = Vec::new();
     if continuous || opts.beside {
         let omega = reference_rate(s, sim);
-        let reference = super::ins::spec(
+        let reference = crate::chart::ins::spec(
             &Scenario { omega, ..s.clone() },
             i,
             &InsChartOptions {
@@ -148,23 +128,7 @@ pub fn spec(
             });
         }
     }
-    let pick = |d: &InsCurves| -> Curve { d.component(c).clone() };
-    let curves = match result {
-        InsSimulated::Single(one) => RunCurves::Single {
-            path: pick(&one.curves),
-            band: one.band.as_ref().map(|b| (pick(&b.low), pick(&b.high))),
-        },
-        InsSimulated::Stats(runs) => {
-            let c = &runs.curves;
-            RunCurves::Stats {
-                p05: pick(&c.p05),
-                p95: pick(&c.p95),
-                mean: pick(&c.mean),
-                low: pick(&c.envelope_low),
-                high: pick(&c.envelope_high),
-            }
-        }
-    };
+    let curves = result.component(|d| d.component(c));
     let color = palette::platform(true, 2 * opts.axis);
     let what = run_lines(curves, name, color, sim.runs, &mut out);
     let (title, quantity) = match opts.shown {
