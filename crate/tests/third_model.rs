@@ -93,6 +93,17 @@ impl Sampler<2> for Markov {
         Some(self.walk(1.0, || 0.0, sink))
     }
 
+    fn run<S: Sink<2>>(
+        &self,
+        seed: u64,
+        sink: &mut S,
+        _: &mut dyn FnMut(u64) -> bool,
+    ) -> Option<[f64; 2]> {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let x0 = 1.0 + SIGMA * rng.sample::<f64, _>(StandardNormal);
+        Some(self.walk(x0, || rng.sample(StandardNormal), sink))
+    }
+
     fn noise_lanes<const L: usize>(
         &self,
         seeds: [u64; L],

@@ -20,6 +20,7 @@
 //! checked before any work starts. Units: SI.
 
 pub mod angles;
+pub mod compare;
 pub mod envelope;
 pub mod inertial;
 pub mod integrator;

@@ -72,6 +72,15 @@ impl Sampler<6> for OpenLoop<'_> {
         run(self.scenario, &self.quiet, self.plan, 0, sink, cancel).map(|n| array(&n))
     }
 
+    fn run<S: Sink<6>>(
+        &self,
+        seed: u64,
+        sink: &mut S,
+        cancel: &mut dyn FnMut(u64) -> bool,
+    ) -> Option<[f64; 6]> {
+        run(self.scenario, self.sim, self.plan, seed, sink, cancel).map(|n| array(&n))
+    }
+
     fn noise_lanes<const L: usize>(
         &self,
         seeds: [u64; L],

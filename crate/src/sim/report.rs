@@ -6,17 +6,17 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use super::compare::{finals, Row};
+pub use super::compare::{Spread, Stat};
 use super::envelope::envelope;
-use super::integrator::{run, run_on, run_split};
-use super::montecarlo::{
-    all_runs, along, grid_times, mean_std, quantile, summarise, Band, OpenLoopStats,
-};
+use super::integrator::{run_on, run_split};
+use super::montecarlo::{all_runs, along, grid_times, summarise, Band, OpenLoopStats};
 use super::open_loop::OpenLoop;
 use super::pipeline::MIN_SAMPLES;
 use super::sampler::Sampler;
 use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
-use super::{parallel, Control, OnProgress, Plan, Simulation};
+use super::{Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::nav::{Horizontal, Nav, Series};
 use crate::model::rotation::Integrand;
@@ -62,60 +62,6 @@ pub struct Compared {
     /// mean (without noise every run is the same, and one is run).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spread: Option<Spread>,
-}
-
-/// The horizontal norms at T over a scheme's Monte Carlo runs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Spread {
-    pub runs: usize,
-    pub mean: Horizontal,
-    pub std: Horizontal,
-    pub p05: Horizontal,
-    pub p95: Horizontal,
-}
-
-/// A sample's mean, σ, 5 % and 95 %.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Stat {
-    pub mean: f64,
-    pub std: f64,
-    pub p05: f64,
-    pub p95: f64,
-}
-
-impl Stat {
-    /// Of `xs` (n ≥ 1): the mean and σ (`montecarlo::mean_std`) and the
-    /// 5 and 95 % points (`montecarlo::quantile`).
-    pub fn of(mut xs: Vec<f64>) -> Stat {
-        let (mean, std) = mean_std(&xs);
-        xs.sort_by(|a, b| a.total_cmp(b));
-        Stat {
-            mean,
-            std,
-            p05: quantile(&xs, 0.05),
-            p95: quantile(&xs, 0.95),
-        }
-    }
-}
-
-impl Spread {
-    fn of(finals: &[Nav]) -> Spread {
-        Spread::of_norms(&finals.iter().map(Horizontal::of).collect::<Vec<_>>())
-    }
-
-    /// The spread of each run's horizontal norms.
-    pub fn of_norms(norms: &[Horizontal]) -> Spread {
-        let v = Stat::of(norms.iter().map(|h| h.velocity).collect());
-        let s = Stat::of(norms.iter().map(|h| h.position).collect());
-        let h = |velocity, position| Horizontal { velocity, position };
-        Spread {
-            runs: norms.len(),
-            mean: h(v.mean, s.mean),
-            std: h(v.std, s.std),
-            p05: h(v.p05, s.p05),
-            p95: h(v.p95, s.p95),
-        }
-    }
 }
 
 /// The mean of δA over one cycle of `scheme` (all of it, and the moves'
@@ -231,50 +177,35 @@ pub fn single(
     })
 }
 
-/// `rotation` then each of `compare`, one run each with `seed`, or the
-/// `runs` given each (with noise); on up to `threads` threads (the schemes
-/// shared among them, or each scheme's runs).
+/// `rotation` then each of `compare` (`compare::compare`), each row with
+/// its residual bias.
 pub fn compare(
     scn: &Scenario,
     sim: &Simulation,
     threads: usize,
     progress: OnProgress,
 ) -> Result<Vec<Compared>, Error> {
-    // Without noise every run is the same: one is run, with no spread.
-    let single = sim.runs == 1 || sim.noise.is_zero();
-    let on = if single { threads } else { 1 };
-    parallel::map(&sim.schemes(), on, progress, |scheme, share| {
-        compared(scn, sim, scheme, single, threads, share)
+    let noisy = !sim.noise.is_zero();
+    super::compare::compare(scn, sim, noisy, threads, progress, |row, share| {
+        compared(scn, sim, &row, share)
     })
 }
 
-/// One scheme's row of the comparison (see [`compare`]).
+/// One scheme's row of the comparison: with runs, `final` is their mean.
 fn compared(
     scn: &Scenario,
     sim: &Simulation,
-    rotation: &Scheme,
-    single: bool,
-    threads: usize,
+    row: &Row,
     share: OnProgress,
 ) -> Result<Compared, Error> {
-    let one = Simulation {
-        rotation: rotation.clone(),
-        compare: vec![],
-        // Only the finals are kept: the smallest grid.
-        points: 4,
-        ..sim.clone()
-    };
-    let plan = one.plan(scn)?;
-    let (end, spread) = if single {
-        let steps = plan.steps as f64;
-        let end = run(scn, &one, &plan, sim.seed, &mut Discard, &mut |k| {
-            share(k as f64, steps) == Control::Cancel
-        })
-        .ok_or(Error::Cancelled)?;
-        (end, None)
+    let model = OpenLoop::new(scn, row.sim, row.plan);
+    let finals: Vec<Nav> = finals(&model, row, share)?
+        .iter()
+        .map(OpenLoop::final_of)
+        .collect();
+    let (end, spread) = if row.single {
+        (finals[0], None)
     } else {
-        let all = all_runs(&OpenLoop::new(scn, &one, &plan), threads, share)?;
-        let finals: Vec<Nav> = all.finals.iter().map(OpenLoop::final_of).collect();
         let mean = |f: fn(&Nav) -> Vector3<f64>| {
             finals.iter().map(f).sum::<Vector3<f64>>() / finals.len() as f64
         };
@@ -284,9 +215,9 @@ fn compared(
         };
         (end, Some(Spread::of(&finals)))
     };
-    let (residual_bias, residual_from_moves) = residual(scn, sim, rotation)?;
+    let (residual_bias, residual_from_moves) = residual(scn, sim, row.scheme)?;
     Ok(Compared {
-        rotation: rotation.clone(),
+        rotation: row.scheme.clone(),
         horizontal: Horizontal::of(&end),
         r#final: end,
         residual_bias,

@@ -7,7 +7,7 @@
 //! N, E, position N, E), advanced sample by sample under the scheme of a
 //! [`Plan`]. The model is linear in its noise: a run is the noiseless path
 //! plus the noise's response from zero, and the noise's covariance is
-//! propagated without sampling. A model gives those three things, and
+//! propagated without sampling. A model gives those (and a whole run), and
 //! names its state's components (its result types). Units: SI.
 
 use serde::de::DeserializeOwned;
@@ -37,6 +37,15 @@ pub trait Sampler<const W: usize>: Sync {
     /// samples) says stop.
     fn path<S: Sink<W>>(
         &self,
+        sink: &mut S,
+        cancel: &mut dyn FnMut(u64) -> bool,
+    ) -> Option<[f64; W]>;
+
+    /// One whole run with noise, the streams `seed` starts, into `sink`;
+    /// the state at T, or `None` when `cancel` says stop.
+    fn run<S: Sink<W>>(
+        &self,
+        seed: u64,
         sink: &mut S,
         cancel: &mut dyn FnMut(u64) -> bool,
     ) -> Option<[f64; W]>;

@@ -36,7 +36,7 @@ use nalgebra::Vector3;
 use super::angles::Angles;
 use super::montecarlo::{grid_times, shifted};
 use super::noise::{self, Normals, Processes};
-use super::sinks::{Curve, Decimator, Discard, Sink};
+use super::sinks::{Curve, Decimator, Sink};
 use super::{parallel, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::ins::{Dynamics, Ins, InsSeries, NavForcing, Sampled, State, STATE};
@@ -473,9 +473,4 @@ pub fn single(
         one.envelope_t = t;
     }
     Ok(one)
-}
-
-/// x(T) of one run with `seed` (final values only, for the comparison).
-pub fn final_of(setup: &Setup, seed: u64, cancel: &mut dyn FnMut(u64) -> bool) -> Option<State> {
-    setup.run(seed, true, &mut Discard, cancel)
 }

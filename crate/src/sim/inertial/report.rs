@@ -5,15 +5,15 @@
 use serde::{Deserialize, Serialize};
 
 use super::runs::InsStats;
-use super::{final_of, single, InsCurves, InsFinal, InsSingle, Setup};
+use super::{single, InsCurves, InsFinal, InsSingle, Setup};
 use crate::error::Error;
 use crate::model::ins::{Ins, InsSeries, STATE};
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
+use crate::sim::compare::{finals, Row, Spread, Stat};
 use crate::sim::montecarlo::{all_runs, final_spread, summarise};
-use crate::sim::report::{Spread, Stat};
 use crate::sim::scheme::Scheme;
-use crate::sim::{parallel, Control, OnProgress, Simulation};
+use crate::sim::{OnProgress, Simulation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -73,10 +73,7 @@ fn norms(x: &InsFinal) -> Horizontal {
     }
 }
 
-/// `rotation` then each of `compare` on the INS model, on the same sensor
-/// and noise seeds: one run each, or the `runs` given each (with noise);
-/// on up to `threads` threads (the schemes shared among them, or each
-/// scheme's runs).
+/// `rotation` then each of `compare` on the INS model (`compare::compare`).
 pub fn compare(
     scn: &Scenario,
     ins: &Ins,
@@ -84,40 +81,19 @@ pub fn compare(
     threads: usize,
     progress: OnProgress,
 ) -> Result<Vec<InsCompared>, Error> {
-    let single = sim.runs == 1 || !sim.noisy();
-    let on = if single { threads } else { 1 };
-    parallel::map(&sim.schemes(), on, progress, |scheme, share| {
-        compared(scn, ins, sim, scheme, single, threads, share)
+    crate::sim::compare::compare(scn, sim, sim.noisy(), threads, progress, |row, share| {
+        compared(scn, ins, &row, share)
     })
 }
 
-/// One scheme's row of the comparison (see [`compare`]).
-fn compared(
-    scn: &Scenario,
-    ins: &Ins,
-    sim: &Simulation,
-    rotation: &Scheme,
-    single: bool,
-    threads: usize,
-    share: OnProgress,
-) -> Result<InsCompared, Error> {
-    let one = Simulation {
-        rotation: rotation.clone(),
-        compare: vec![],
-        points: 4,
-        ..sim.clone()
-    };
-    let plan = one.plan(scn)?;
-    let setup = Setup::new(scn, ins, &one, &plan);
-    Ok(if single {
-        let steps = plan.steps as f64;
-        let x = final_of(&setup, sim.seed, &mut |k| {
-            share(k as f64, steps) == Control::Cancel
-        })
-        .ok_or(Error::Cancelled)?;
-        let f = InsFinal::of(&x);
+/// One scheme's row of the comparison (see [`InsCompared`]).
+fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<InsCompared, Error> {
+    let setup = Setup::new(scn, ins, row.sim, row.plan);
+    let all = finals(&setup, row, share)?;
+    Ok(if row.single {
+        let f = InsFinal::from_array(&all[0]);
         InsCompared {
-            rotation: rotation.clone(),
+            rotation: row.scheme.clone(),
             horizontal: norms(&f),
             heading: f.attitude[2],
             warnings: at_t_warnings(&f),
@@ -126,14 +102,13 @@ fn compared(
             heading_spread: None,
         }
     } else {
-        let all = all_runs(&setup, threads, share)?;
-        let finals: Vec<InsFinal> = all.finals.iter().map(InsFinal::from_array).collect();
-        let (mean, _) = final_spread(&all.finals);
+        let finals: Vec<InsFinal> = all.iter().map(InsFinal::from_array).collect();
+        let (mean, _) = final_spread(&all);
         let spread = Spread::of_norms(&finals.iter().map(norms).collect::<Vec<_>>());
         let heading = Stat::of(finals.iter().map(|f| f.attitude[2]).collect());
         let mean = InsFinal::from_array(&mean);
         InsCompared {
-            rotation: rotation.clone(),
+            rotation: row.scheme.clone(),
             warnings: at_t_warnings(&mean),
             r#final: mean,
             horizontal: spread.mean,

@@ -48,6 +48,15 @@ impl Sampler<STATE> for Setup<'_> {
         self.run(0, false, sink, cancel).map(Into::into)
     }
 
+    fn run<S: Sink<STATE>>(
+        &self,
+        seed: u64,
+        sink: &mut S,
+        cancel: &mut dyn FnMut(u64) -> bool,
+    ) -> Option<[f64; STATE]> {
+        Setup::run(self, seed, true, sink, cancel).map(Into::into)
+    }
+
     fn noise_lanes<const L: usize>(
         &self,
         seeds: [u64; L],
