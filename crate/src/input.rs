@@ -30,7 +30,7 @@ use serde::Deserialize;
 use crate::error::Error;
 use crate::model::ins::{Ins, RawIns};
 use crate::scenario::{Misalignment, Model, Scenario};
-use crate::sim::scheme::Scheme;
+use crate::scheme::Scheme;
 use crate::sim::Simulation;
 use crate::sizing::Requirement;
 
@@ -178,7 +178,7 @@ pub fn size(text: &str) -> Result<Sizing, Error> {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SizeSimulation {
-    #[serde(deserialize_with = "crate::sim::scheme::read")]
+    #[serde(deserialize_with = "crate::scheme::read")]
     pub rotation: Scheme,
 }
 

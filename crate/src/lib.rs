@@ -6,6 +6,7 @@
 //! - [`input`]: the input document and its one strict parser;
 //! - [`scenario`]: the scenario's fields and what is allowed;
 //! - [`earth`]: g₀, the Earth's rate and radius;
+//! - [`scheme`]: the rotation schemes as data, and the angle profile each makes;
 //! - [`model`]: the navigation models, exact;
 //! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
 //! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
@@ -29,6 +30,7 @@ pub mod input;
 pub mod math;
 pub mod model;
 pub mod scenario;
+pub mod scheme;
 pub mod search;
 pub mod sim;
 pub mod sizing;

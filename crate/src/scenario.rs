@@ -98,6 +98,21 @@ impl Scenario {
         }
     }
 
+    /// A read-out's time `t` (s): within [0, T], or an error naming `t`.
+    pub fn check_time(&self, t: f64) -> Result<f64, crate::error::Error> {
+        if t.is_finite() && (0.0..=self.duration).contains(&t) {
+            Ok(t)
+        } else {
+            Err(crate::error::Error::field(
+                "t",
+                format!(
+                    "{t} is out of range; allowed: 0 ≤ t ≤ duration ({} s)",
+                    self.duration
+                ),
+            ))
+        }
+    }
+
     /// The error matrix K = K1 + Kα (platform frame).
     pub fn error_matrix(&self) -> nalgebra::Matrix3<f64> {
         error_matrix(&self.scale_factor, &self.misalignment)

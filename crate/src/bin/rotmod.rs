@@ -350,14 +350,13 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
         Command::Schemes { rate } => {
             let ok = rate.is_finite()
                 && (rate == 0.0
-                    || (rotmod::sim::scheme::MIN_RATE..=rotmod::sim::scheme::MAX_RATE)
-                        .contains(&rate.abs()));
+                    || (rotmod::scheme::MIN_RATE..=rotmod::scheme::MAX_RATE).contains(&rate.abs()));
             if !ok {
                 return Err(Failure::Input(format!(
                     "--rate: {rate} is out of range; allowed: 0, or 1e-6 ≤ |value| ≤ 1e4 rad/s"
                 )));
             }
-            let list = rotmod::sim::scheme::listing(rate).map_err(input)?;
+            let list = rotmod::scheme::listing(rate).map_err(input)?;
             Ok(json(&list) + "\n")
         }
         Command::Table2 { format } => {

@@ -16,7 +16,7 @@ use crate::model::closed_form;
 use crate::model::nav::{Horizontal, Quantity};
 use crate::model::presets;
 use crate::scenario::Scenario;
-use crate::sim::scheme::Profile;
+use crate::scheme::Profile;
 use crate::sizing::signs::Signs;
 use crate::sizing::Requirement;
 

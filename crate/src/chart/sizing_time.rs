@@ -16,7 +16,7 @@ use crate::model::closed_form;
 use crate::model::ins::Ins;
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
-use crate::sim::scheme::Profile;
+use crate::scheme::Profile;
 use crate::sizing::Requirement;
 
 /// Mission times on the chart.

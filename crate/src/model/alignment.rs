@@ -22,7 +22,7 @@
 
 use crate::model::ins::{z_at, Alignment, Dynamics, NavForcing, Seen, State};
 use crate::scenario::{Model, Scenario};
-use crate::sim::scheme::{pieces, Profile};
+use crate::scheme::{pieces, Profile};
 
 /// The initial state `ins.initial` gives for a mission flying `profile`
 /// (the accelerometers' δA of the complete model, as every INS run's).

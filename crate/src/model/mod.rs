@@ -2,7 +2,7 @@
 //!
 //! - [`nav`]: the error vectors every model reports;
 //! - [`rotation`]: frames and the error integrand δA of the open-loop model;
-//! - [`gimbal`]: the two-axis gimbal's poses and segment frames;
+//! - [`gimbal`] (at home in `scheme`): the two-axis gimbal's poses and segment frames;
 //! - [`closed_form`]: its exact V(T), S(T), by source;
 //! - [`ins`]: the INS error model (Schuler loop, Earth rate, gyros, alignment), exact;
 //! - [`alignment`]: the self-alignment a scheme's mission starts from;
@@ -19,7 +19,6 @@
 
 pub mod alignment;
 pub mod closed_form;
-pub mod gimbal;
 pub mod ins;
 pub mod mission;
 pub mod nav;
@@ -30,3 +29,5 @@ pub mod rotation;
 pub mod rounding;
 pub mod table2;
 pub(crate) mod walk;
+
+pub use crate::scheme::gimbal;

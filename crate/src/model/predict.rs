@@ -363,24 +363,9 @@ pub fn curves(s: &Scenario, n: usize) -> Result<Curves, Error> {
     Ok(c)
 }
 
-/// A read-out's time `t` (s): within [0, T], or an error naming `t`.
-pub fn check_time(s: &Scenario, t: f64) -> Result<f64, Error> {
-    if t.is_finite() && (0.0..=s.duration).contains(&t) {
-        Ok(t)
-    } else {
-        Err(Error::field(
-            "t",
-            format!(
-                "{t} is out of range; allowed: 0 ≤ t ≤ duration ({} s)",
-                s.duration
-            ),
-        ))
-    }
-}
-
 /// V(t), S(t) at time t (s) on the turning platform, for 0 ≤ t ≤ T.
 pub fn at(s: &Scenario, t: f64) -> Result<Nav, Error> {
-    Ok(closed_form::at(s, check_time(s, t)?))
+    Ok(closed_form::at(s, s.check_time(t)?))
 }
 
 /// A prediction as CSV: the header block of `s` (and `ins`), then

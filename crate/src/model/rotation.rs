@@ -22,8 +22,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::gimbal::{cx, cy, Axis, Frame};
 use crate::scenario::{Model, Scenario};
+use crate::scheme::gimbal::{cx, cy, Axis, Frame};
 
 /// C(θ): instrument frame → platform frame, a turn by θ about y.
 pub fn c(theta: f64) -> Matrix3<f64> {

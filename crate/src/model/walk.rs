@@ -24,10 +24,10 @@ use std::collections::HashMap;
 
 use nalgebra::{SMatrix, SVector};
 
-use super::gimbal::Frame;
 use super::ins::{self, Dynamics, State, AUGMENTED, HARMONICS, STATE};
 use crate::scenario::Scenario;
-use crate::sim::scheme::{Profile, Segment};
+use crate::scheme::gimbal::Frame;
+use crate::scheme::{Profile, Segment};
 
 type Aug = SVector<f64, AUGMENTED>;
 type System = SMatrix<f64, AUGMENTED, AUGMENTED>;

@@ -5,7 +5,7 @@
 //! profile every 256 samples and at every segment boundary, so rounding
 //! never accumulates over more than 256 products. Angles in rad, times in s.
 
-use super::scheme::{Profile, Segment};
+use crate::scheme::{Profile, Segment};
 
 /// e^{iθ_k} for k = 0, 1, 2, … along a profile.
 #[derive(Clone)]

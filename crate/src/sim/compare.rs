@@ -8,12 +8,12 @@ use serde::{Deserialize, Serialize};
 
 use super::montecarlo::{all_runs, mean_std, quantile};
 use super::sampler::Sampler;
-use super::scheme::Scheme;
 use super::sinks::Discard;
 use super::{parallel, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::nav::{Horizontal, Nav};
 use crate::scenario::Scenario;
+use crate::scheme::Scheme;
 
 /// The horizontal norms at T over a scheme's Monte Carlo runs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -20,6 +20,7 @@
 //! checked before any work starts. Units: SI.
 
 pub mod angles;
+pub(crate) mod blocks;
 pub mod compare;
 pub mod envelope;
 pub mod inertial;
@@ -33,8 +34,10 @@ pub mod parallel;
 pub mod pipeline;
 pub mod report;
 pub mod sampler;
-pub mod scheme;
 pub mod sinks;
+
+/// The rotation schemes, at home in [`crate::scheme`] (the models use them too).
+pub use crate::scheme;
 
 use serde::{Deserialize, Serialize};
 
@@ -119,7 +122,7 @@ impl Plan {
     /// δA's integrand of `scn` on each of the profile's frames, with the
     /// axis tilt of `sim` (`model::rotation`).
     pub(crate) fn integrands(&self, scn: &Scenario, sim: &Simulation) -> Vec<Integrand> {
-        let framed = |f: &crate::model::gimbal::Frame| Integrand::framed(scn, sim.tilt, *f);
+        let framed = |f: &crate::scheme::gimbal::Frame| Integrand::framed(scn, sim.tilt, *f);
         self.profile.frames().iter().map(framed).collect()
     }
 }

@@ -13,7 +13,7 @@
 
 use std::sync::mpsc;
 
-use super::integrator::{Increments, Sums};
+use super::blocks::{Increments, Sums};
 use super::sinks::Sink;
 use crate::model::nav::Nav;
 

@@ -14,7 +14,6 @@ use super::montecarlo::{all_runs, along, grid_times, summarise, Band, OpenLoopSt
 use super::open_loop::OpenLoop;
 use super::pipeline::MIN_SAMPLES;
 use super::sampler::Sampler;
-use super::scheme::Scheme;
 use super::sinks::{Decimated, Decimator, Discard};
 use super::{Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
@@ -22,6 +21,7 @@ use crate::model::nav::{Horizontal, Nav, Series};
 use crate::model::rotation::Integrand;
 use crate::model::rounding;
 use crate::scenario::Scenario;
+use crate::scheme::Scheme;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Single {

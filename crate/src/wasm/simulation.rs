@@ -13,14 +13,14 @@ use crate::sim::navigation::{self, On};
 /// `[{id, label, source, scheme}]`.
 #[wasm_bindgen(js_name = schemePresets)]
 pub fn scheme_presets(omega: f64) -> Result<JsValue, JsError> {
-    to_js(&crate::sim::scheme::presets(omega))
+    to_js(&crate::scheme::presets(omega))
 }
 
 /// `retiredSchemes()`: presets no longer offered, `[{id, label, note,
 /// scheme}]`, so that an old link naming one opens its scheme as a custom one.
 #[wasm_bindgen(js_name = retiredSchemes)]
 pub fn retired_schemes() -> Result<JsValue, JsError> {
-    to_js(&crate::sim::scheme::retired_presets())
+    to_js(&crate::scheme::retired_presets())
 }
 
 /// `simulationWork(input)`: `{run, compare}`, the integration steps the run

@@ -22,8 +22,8 @@ use crate::chart::{check_scale, palette, to_svg};
 use crate::error::Error;
 use crate::model::ins::Ins;
 use crate::scenario::Scenario;
+use crate::scheme::Scheme;
 use crate::sim::inertial::InsCurves;
-use crate::sim::scheme::Scheme;
 use crate::sim::Simulation;
 
 /// Which error, and what beside the run.

@@ -18,9 +18,9 @@ use super::lines::Line;
 use super::palette;
 use crate::error::{parse_json_in, Error};
 use crate::scenario::Scenario;
+use crate::scheme::Scheme;
 use crate::sim::montecarlo::{Band, StatsCurves};
 use crate::sim::navigation::On;
-use crate::sim::scheme::Scheme;
 use crate::sim::sinks::{Curve, Decimated};
 use crate::sim::Simulation;
 

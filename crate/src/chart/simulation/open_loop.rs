@@ -17,7 +17,7 @@ use crate::chart::{palette, to_svg};
 use crate::error::Error;
 use crate::model::nav::Quantity;
 use crate::scenario::Scenario;
-use crate::sim::scheme::Scheme;
+use crate::scheme::Scheme;
 use crate::sim::sinks::Curve;
 use crate::sim::Simulation;
 

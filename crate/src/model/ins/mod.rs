@@ -37,11 +37,11 @@
 use nalgebra::{SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::gimbal::Frame;
 use super::rotation::{Integrand, UPRIGHT};
 use crate::error::Error;
 use crate::scenario::{Misalignment, Model, Scenario};
-use crate::sim::scheme::Profile;
+use crate::scheme::gimbal::Frame;
+use crate::scheme::Profile;
 
 pub use crate::earth::{EARTH_RADIUS, EARTH_RATE};
 
@@ -445,7 +445,7 @@ pub struct InsAt {
 
 /// The errors at time `t` (s), 0 ≤ t ≤ T, exact: the chart's read-out.
 pub fn at(s: &Scenario, ins: &Ins, t: f64) -> Result<InsAt, Error> {
-    let t = crate::model::predict::check_time(s, t)?;
+    let t = s.check_time(t)?;
     let d = Dynamics::new(s, ins);
     let full = Scenario {
         model: Model::Complete,

@@ -15,7 +15,7 @@ use crate::error::Error;
 use crate::model::ins::{Dynamics, Ins, State};
 use crate::model::walk::Walk;
 use crate::scenario::{Model, Scenario};
-use crate::sim::scheme::{Profile, Scheme};
+use crate::scheme::{Profile, Scheme};
 
 /// The most segments the chain walks: a 5400-s mission of 1-s steps
 /// forty times over, some 30 ms in the page (a matrix-vector product each).

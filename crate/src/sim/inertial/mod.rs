@@ -345,14 +345,16 @@ impl<'a> Setup<'a> {
     /// between samples (a dwell's end, a reversal) enters with the share of
     /// the step it holds, and the trapezoid stays second order.
     fn rate_halves(&self, t: f64) -> (NavForcing, NavForcing) {
-        use crate::model::gimbal::{cx, cy};
+        use crate::scheme::gimbal::{cx, cy};
         let (h, end) = (0.5 * self.plan.dt, self.scenario.duration);
         let pose = |t: f64| self.plan.profile.motion_at(t).pose;
         let (from, at, to) = ((t - h).max(0.0), t, (t + h).min(end));
         let (p0, p1, p2) = (pose(from), pose(at), pose(to));
         let [alpha, beta] = p1;
-        let c_hat_t = (cx(crate::model::gimbal::cis(beta))
-            * cy(crate::model::gimbal::cis(alpha + self.scenario.angle_error)))
+        let c_hat_t = (cx(crate::scheme::gimbal::cis(beta))
+            * cy(crate::scheme::gimbal::cis(
+                alpha + self.scenario.angle_error,
+            )))
         .transpose();
         let g = self.dynamics.gyro_matrix();
         let (sb, cb) = crate::math::sin_cos(beta);

@@ -10,9 +10,9 @@ use crate::error::Error;
 use crate::model::ins::{Ins, InsSeries, STATE};
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
+use crate::scheme::Scheme;
 use crate::sim::compare::{finals, Row, Spread, Stat};
 use crate::sim::montecarlo::{all_runs, final_spread, summarise};
-use crate::sim::scheme::Scheme;
 use crate::sim::{OnProgress, Simulation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

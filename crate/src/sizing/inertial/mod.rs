@@ -50,7 +50,7 @@ use crate::model::ins::{self, Dynamics, Ins, InsSource, State};
 use crate::model::nav::{Horizontal, Quantity};
 use crate::model::walk::{self, Walk};
 use crate::scenario::{Misalignment, Model, Scenario};
-use crate::sim::scheme::{Profile, Scheme, Step};
+use crate::scheme::{Profile, Scheme, Step};
 use crate::sim::{Control, OnProgress};
 
 /// The errors that already break the budget with the bias at zero.
@@ -395,7 +395,7 @@ pub fn verdicts(
     req: &Requirement,
     progress: OnProgress,
 ) -> Result<Vec<PresetVerdict>, Error> {
-    let presets = crate::sim::scheme::presets(s.omega);
+    let presets = crate::scheme::presets(s.omega);
     let mut out = Vec::with_capacity(presets.len());
     for (k, p) in presets.iter().enumerate() {
         if progress(k as f64, presets.len() as f64) == Control::Cancel {

@@ -4,7 +4,7 @@
 
 use super::build::{sweep, MAX_SEGMENTS};
 use crate::error::{shown, Error};
-use crate::model::gimbal::Frame;
+use crate::scheme::gimbal::Frame;
 
 /// A piece of the angle profile: θ(τ) = θ0 + ω0·τ + α·τ²/2 for 0 ≤ τ <
 /// duration, θ the angle of the axis its `frame` turns (an index into

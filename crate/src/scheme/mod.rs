@@ -1,11 +1,12 @@
 //! Rotation schemes as data, and the angle profile θ(t) each one makes
 //! (docs/open-loop.md §7): fixed, continuous, reversing and indexed about
 //! the vertical, and sequences of steps about either axis of a two-axis
-//! gimbal (`model::gimbal`), with instantaneous rate changes or
+//! gimbal ([`gimbal`]), with instantaneous rate changes or
 //! constant-acceleration ramps. Rates in rad/s, angles in rad, times in s,
 //! accelerations in rad/s².
 //!
 //! - this module: the schemes as data (what `simulation.rotation` reads);
+//! - [`gimbal`]: the two-axis gimbal's poses and segment frames;
 //! - `build`: the profile each scheme makes, every field checked;
 //! - `profile`: the profile and what it answers at any time;
 //! - `cycle`: one cycle's means and facts, by quadrature;
@@ -13,6 +14,7 @@
 
 mod build;
 mod cycle;
+pub mod gimbal;
 mod presets;
 mod profile;
 
@@ -29,7 +31,7 @@ pub use presets::{
 pub use profile::{Motion, Profile, Segment};
 
 use crate::error::{shown, Error};
-use crate::model::gimbal::Axis;
+use crate::scheme::gimbal::Axis;
 
 /// A rotation scheme, described by data (JSON `{"kind": "continuous", "rate": 0.63}`).
 /// Rates in rad/s, angles in rad, times in s, accelerations in rad/s².

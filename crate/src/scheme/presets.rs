@@ -4,7 +4,7 @@
 
 use super::{CycleFacts, Scheme, Step};
 use crate::error::Error;
-use crate::model::gimbal::Axis;
+use crate::scheme::gimbal::Axis;
 
 /// A preset as `rotmod schemes` lists it: the preset, its scheme as
 /// `simulation.rotation` takes it, and its cycle's facts.

@@ -5,7 +5,7 @@
 
 use super::{Profile, Scheme, Segment, Step};
 use crate::error::{shown, Error};
-use crate::model::gimbal::Frame;
+use crate::scheme::gimbal::Frame;
 
 /// The most angles an indexed scheme may list.
 pub const MAX_INDEXED_ANGLES: usize = 64;

@@ -161,7 +161,7 @@ impl Profile {
             net[frame.axis.index()] += sweep(&seg);
             for piece in pieces(&seg, theta, std::f64::consts::PI / 64.0) {
                 for node in piece {
-                    let ct = frame.c(crate::model::gimbal::cis(node.angle)).transpose();
+                    let ct = frame.c(crate::scheme::gimbal::cis(node.angle)).transpose();
                     let weight = node.weight;
                     mean += ct * (weight / period);
                     let own = axis * node.rate;
