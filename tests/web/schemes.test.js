@@ -4,7 +4,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { simFromLink, CUSTOM } from '../../web/js/simulation/panel.js';
+import { simFromLink } from '../../web/js/simulation/link.js';
+import { CUSTOM } from '../../web/js/simulation/settings.js';
 
 const pkg = new URL('../../dist/pkg/', import.meta.url);
 const rotmod = await import(new URL('rotmod.js', pkg));

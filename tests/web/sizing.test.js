@@ -5,7 +5,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { schemeLines, sizingFromLink, defaultSizing } from '../../web/js/sizing/panel.js';
+import { schemeLines } from '../../web/js/sizing/answers.js';
+import { sizingFromLink, defaultSizing } from '../../web/js/sizing/settings.js';
 
 const pkg = new URL('../../dist/pkg/', import.meta.url);
 const rotmod = await import(new URL('rotmod.js', pkg));

@@ -3,7 +3,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity } from '../../web/js/units.js';
 import { defaultState, fromLink, toLink, scenarioOf, insScenarioOf } from '../../web/js/state.js';
-import { simFromLink as readSim } from '../../web/js/simulation/panel.js';
+import { simFromLink as readSim } from '../../web/js/simulation/link.js';
 
 // The library's scheme presets' ids (`rotmod::sim::scheme::presets`).
 const SCHEME_IDS = ['continuous', 'reversing', 'two', 'two_balanced', 'four', 'fixed'];
@@ -196,7 +196,7 @@ test('the simulation settings in a link are read strictly', () => {
 });
 
 test('the sizing keeps how it takes the figures\' signs, and gives it to the INS model only', async () => {
-  const { sizingFromLink, requirementOf } = await import('../../web/js/sizing/panel.js');
+  const { sizingFromLink, requirementOf } = await import('../../web/js/sizing/settings.js');
   const read = (q) => sizingFromLink(new URLSearchParams(q), ['stim300', 'adis16488']);
   assert.equal(read('sz_p=500').sizing.signs, 'worst', 'older links: the worst case');
   assert.equal(read('sz_signs=as_entered').sizing.signs, 'as_entered');

@@ -5,8 +5,10 @@
 import { defaultState, fromLink, toLink } from './state.js';
 import { Calculator } from './calculator/panel.js';
 import { renderTable2 } from './calculator/results.js';
-import { SizingPanel, sizingFromLink, positionBudget } from './sizing/panel.js';
-import { SimulationPanel, applyNoisePreset, simFromLink, applySimSettings, simSettings } from './simulation/panel.js';
+import { SizingPanel } from './sizing/panel.js';
+import { sizingFromLink, positionBudget } from './sizing/settings.js';
+import { SimulationPanel } from './simulation/panel.js';
+import { applyNoisePreset, simFromLink, applySimSettings, simSettings } from './simulation/link.js';
 import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
 import { Pool } from './runner.js';

@@ -2,8 +2,8 @@
 // scenario in SI for the library, and the permalink (the URL hash).
 
 import { parseNumber, toSI, numberError, unitError } from './units.js';
-import { SIZING_KEYS, defaultSizing, sizingToLink } from './sizing/panel.js';
-import { SIM_KEYS, simToLink } from './simulation/panel.js';
+import { SIZING_KEYS, defaultSizing, sizingToLink } from './sizing/settings.js';
+import { SIM_KEYS, simToLink } from './simulation/link.js';
 
 // Every input: its key in the state and the link, kind of unit, and where it
 // goes in the library's scenario JSON (path), so an error path finds its field.
@@ -75,7 +75,7 @@ export function defaultState() {
     log: false,
     preset: 'paper-table2',
     sizing: defaultSizing(),
-    // The simulation panel's entries (simulation/panel.js), once the panel exists.
+    // The simulation panel's entries (simulation/link.js), once the panel exists.
     sim: null,
   };
 }

@@ -1,0 +1,151 @@
+// The simulation panel's settings: the noise figures in datasheet units
+// (per axis, the gyros' with the INS model), the scheme editor, and the
+// `simulation` object (SI) they make.
+
+import { $, el, numberField } from '../dom.js';
+import { GM_PEAK, IEEE_B_FLOOR, parseNumber, toSI } from '../units.js';
+
+// The scheme choice that leaves the editor's text as it is.
+export const CUSTOM = 'custom';
+
+export const NOISE_FIELDS = [
+  { id: 'sim-vrw', kind: 'density', unit: 'm/s/rth', label: 'Velocity random walk',
+    help: 'White accelerometer noise, the Allan deviation\'s −½ slope: 0.03 to 0.1 m/s/√h tactical MEMS, 60 µg/√Hz consumer.' },
+  { id: 'sim-bi', kind: 'acceleration', unit: 'ug', label: 'Bias instability',
+    help: 'The Allan deviation\'s floor, simulated as a Gauss–Markov bias: 15 to 100 µg for good MEMS.' },
+  { id: 'sim-bi-tau', kind: 'time', unit: 's', label: 'averaging time of the floor',
+    help: 'Where the Allan curve is lowest (sets the Gauss–Markov correlation time); 100 to 1000 s typically.' },
+  { id: 'sim-brw', kind: 'walk', unit: 'ug/rts', label: 'Bias random walk',
+    help: 'The Allan deviation\'s +½ slope: the bias wandering without bound; often not stated, 0 then.' },
+];
+
+// The gyros' noise, for the INS model (shown with it only).
+export const GYRO_FIELDS = [
+  { id: 'sim-arw', kind: 'arw', unit: 'deg/rth', label: 'Gyro angle random walk', value: '0',
+    help: 'White gyro noise, the Allan deviation\'s −½ slope: 0.15 °/√h for a STIM300, 0.002 to 0.01 °/√h navigation grade.' },
+  { id: 'sim-gbi', kind: 'drift', unit: 'deg/h', label: 'Gyro bias instability', value: '0',
+    help: 'The gyro Allan deviation\'s floor, simulated as a Gauss–Markov drift: 0.5 °/h for a STIM300, 0.01 °/h and below navigation grade.' },
+  { id: 'sim-gbi-tau', kind: 'time', unit: 's', label: 'averaging time of the gyro floor', value: '100',
+    help: 'Where the gyro Allan curve is lowest (sets the drift\'s correlation time); 100 to 1000 s typically.' },
+  { id: 'sim-rrw', kind: 'rrw', unit: 'deg/h/rth', label: 'Gyro rate random walk', value: '0',
+    help: 'The gyro Allan deviation\'s +½ slope: the drift wandering without bound; often not stated, 0 then.' },
+];
+
+function read(id, kind) {
+  const raw = $(id).value;
+  const n = parseNumber(raw);
+  if (!Number.isFinite(n)) return raw;
+  return kind ? toSI(kind, $(`${id}-unit`).value, n) : n;
+}
+
+// A datasheet bias-instability figure (field `id`, its averaging time in
+// `tauId`) as a Gauss–Markov process, per axis: σ = floor/0.6174 and
+// τ = τ_B/1.8926 (see GM_PEAK); the figure is the Allan floor itself, or
+// IEEE's B (floor ÷ 0.664) as the panel's choice says.
+function gaussMarkov(id, kind, tauId) {
+  const figure = read(id, kind);
+  const floor = typeof figure === 'number' && $('sim-bi-kind').value === 'ieee' ? figure * IEEE_B_FLOOR : figure;
+  const tauB = read(tauId, 'time');
+  const gm = typeof floor === 'number' && floor > 0;
+  const three = (v) => [v, v, v];
+  return {
+    bias_instability: gm ? three(floor / GM_PEAK.ratio) : typeof floor === 'number' ? three(0) : three(floor),
+    correlation_time: gm && typeof tauB === 'number' ? three(tauB / GM_PEAK.tau) : gm ? three(tauB) : three(1),
+  };
+}
+
+// The `simulation` object (SI) from the panel; datasheet floors become a
+// Gauss–Markov σ and correlation time (see GM_PEAK). With `ins` (the INS
+// model) it adds the gyros' noise and has no axis tilt.
+export function simulationOf(ins = false) {
+  const vrw = read('sim-vrw', 'density');
+  const brw = read('sim-brw', 'walk');
+  const acc = gaussMarkov('sim-bi', 'acceleration', 'sim-bi-tau');
+  let rotation;
+  try {
+    rotation = JSON.parse($('sim-scheme').value);
+  } catch {
+    rotation = $('sim-scheme').value;
+  }
+  const noise = { vrw: [vrw, vrw, vrw], ...acc, bias_random_walk: [brw, brw, brw] };
+  if (ins) {
+    const arw = read('sim-arw', 'arw');
+    const rrw = read('sim-rrw', 'rrw');
+    noise.gyro = { arw: [arw, arw, arw], ...gaussMarkov('sim-gbi', 'drift', 'sim-gbi-tau'), rate_random_walk: [rrw, rrw, rrw] };
+  }
+  return {
+    sample_rate: read('sim-rate'),
+    rotation,
+    noise,
+    tilt: ins ? [0, 0] : [read('sim-tilt-x', 'angle'), read('sim-tilt-z', 'angle')],
+    seed: read('sim-seed'),
+    runs: read('sim-runs'),
+    points: read('sim-points'),
+  };
+}
+
+// The scheme editor's format, under it (docs/cli.md says the same).
+function schemeFormat() {
+  const d = el('details', { class: 'help', id: 'sim-scheme-format' });
+  d.append(el('summary', {}, 'The scheme format'));
+  const ul = el('ul');
+  for (const [code, words] of [
+    ['{"kind": "fixed"}', 'the platform does not turn'],
+    ['{"kind": "continuous", "rate": 0.63}', 'turns at rate rad/s from t = 0'],
+    ['{"kind": "reversing", "rate": 0.63, "turns": 1}', 'turns (may be fractional) one way at rate, as many back, repeating'],
+    ['{"kind": "indexed", "angles": [0, 3.1416], "dwell": 30, "transition": 4}', 'dwells dwell s at each angle (rad, 2 to 64 of them) in turn, moving in transition s'],
+    ['{"kind": "sequence", "steps": [{"axis": "x", "angle": 3.1416, "duration": 4, "dwell": 30}, {"axis": "y", "angle": 3.1416, "rate": 0.8, "dwell": 30}]}', 'two axes: each step (1 to 64) turns y, the vertical, or x, the platform’s level x, by angle rad at rate rad/s or in duration s, then dwells dwell s; the steps repeat. With both axes, each must come back by whole turns once a cycle'],
+  ]) ul.append(el('li', {}, el('code', {}, code), `: ${words}.`));
+  d.append(ul);
+  d.append(el('p', {}, 'Any of them may add "acceleration" (rad/s²): the platform then ramps to its rate, and an indexed move takes as long as the acceleration allows when no transition is given. Rates up to 1e4 rad/s; angles in radians, times in seconds.'));
+  return d;
+}
+
+// `schemes`: the library's scheme presets ([{id, label}]).
+export function buildPanel(root, schemes) {
+  const grid = el('div', { class: 'sim-grid' });
+  const schemeCell = el('div', { class: 'cell wide' });
+  schemeCell.append(el('label', { for: 'sim-scheme-preset' }, 'Rotation scheme'));
+  const preset = el('select', { id: 'sim-scheme-preset' });
+  for (const s of schemes) preset.append(el('option', { value: s.id }, s.label));
+  preset.append(el('option', { value: CUSTOM }, 'Custom (as edited below)'));
+  schemeCell.append(preset);
+  // Why the scheme is a custom one, when an older link named a retired preset.
+  const note = el('p', { id: 'sim-scheme-note', class: 'help', role: 'status' });
+  note.hidden = true;
+  schemeCell.append(note);
+  schemeCell.append(el('label', { for: 'sim-scheme' }, 'Scheme as data (rad, s, rad/s; edit freely)'));
+  schemeCell.append(el('textarea', { id: 'sim-scheme', rows: '2', spellcheck: 'false', 'aria-describedby': 'sim-scheme-format' }));
+  schemeCell.append(schemeFormat());
+  grid.append(schemeCell);
+  grid.append(numberField('sim-rate', 'Sample rate (Hz)', '100', undefined, undefined, 'How often the errors are integrated: 100 Hz resolves a 10 s turn finely; the cost grows with it.'));
+  grid.append(numberField('sim-runs', 'Runs (1 = one sample path)', '200', undefined, undefined, 'Monte Carlo runs, each with its own noise; 100 to 1000 give the spread to a few per cent.'));
+  grid.append(numberField('sim-seed', 'Seed', '1', undefined, undefined, 'Starts the noise generator: the same seed gives the same runs.'));
+  grid.append(numberField('sim-points', 'Points per curve', '400', undefined, undefined, 'Times at which the runs are kept for their statistics; the curves keep the oscillation between them.'));
+  for (const f of NOISE_FIELDS) grid.append(numberField(f.id, f.label, f.id === 'sim-bi-tau' ? '100' : '0', f.kind, f.unit, f.help));
+  const kind = el('div', { class: 'cell' });
+  kind.append(el('label', { for: 'sim-bi-kind' }, 'The bias-instability figure is'));
+  const select = el('select', { id: 'sim-bi-kind' });
+  select.append(el('option', { value: 'floor' }, 'the Allan deviation floor'));
+  select.append(el('option', { value: 'ieee' }, 'IEEE 952 B (floor ÷ 0.664)'));
+  kind.append(select);
+  grid.append(kind);
+  for (const f of GYRO_FIELDS) {
+    const cell = numberField(f.id, f.label, f.value, f.kind, f.unit, f.help);
+    cell.dataset.model = 'ins';
+    grid.append(cell);
+  }
+  const tilt = 'How far the turntable\'s axis leans from the vertical: it leaks g·ε into the horizontal channels, which no rotation modulates; arcseconds. (The open-loop model only.)';
+  for (const [id, label] of [['sim-tilt-x', 'Axis tilt εx'], ['sim-tilt-z', 'Axis tilt εz']]) {
+    const cell = numberField(id, label, '0', 'angle', 'arcsec', tilt);
+    cell.dataset.model = 'open';
+    grid.append(cell);
+  }
+  root.append(grid);
+}
+
+// Shows the settings the navigation model uses: the gyros' noise with the
+// INS model, the axis tilt with the open loop's; `ins` says which.
+export function showModel(ins) {
+  for (const cell of document.querySelectorAll('#sim-panel [data-model]')) cell.hidden = cell.dataset.model !== (ins ? 'ins' : 'open');
+}

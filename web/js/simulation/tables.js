@@ -1,0 +1,306 @@
+// The simulation's results in tables and sentences: the run or Monte
+// Carlo beside the exact response, and the scheme comparison, for either
+// navigation model.
+
+import { el, clearTable } from '../dom.js';
+import { formatNumber, formatQuantity } from '../units.js';
+
+// Where a scheme's residual comes from, in one sentence; `r` is its
+// comparison row (the library's residual and the moves' part of it).
+function residualWords(r) {
+  const h = (v) => Math.hypot(v[0], v[2]);
+  const total = h(r.residual_bias);
+  const moves = h(r.residual_from_moves);
+  switch (r.rotation.kind) {
+    case 'fixed':
+      return 'A fixed platform modulates nothing: the whole bias stays.';
+    case 'continuous':
+      return r.rotation.rate === 0
+        ? 'At rate 0 nothing is modulated: the whole bias stays.'
+        : 'What no turn about the vertical modulates: scale factor and non-orthogonality on a horizontal specific force, and the angle sensor’s error.';
+    default: {
+      const share = total > 0 ? Math.min(100, (100 * moves) / total) : 0;
+      const what = {
+        indexed: 'each move sweeps the bias over the angles between two positions, and only a move over the opposite angles cancels it',
+        sequence: twoAxes(r.rotation)
+          ? 'each turn sweeps the bias over the angles it crosses; turning about x as well modulates the vertical axis too'
+          : 'each turn sweeps the bias over the angles it crosses, and only a turn over the opposite angles cancels it',
+      }[r.rotation.kind] ?? 'the platform lingers at each reversal angle and a leg of a fractional turn leaves its part unmodulated';
+      return `${formatNumber(share, 2)} % of it from the moves: ${what}.`;
+    }
+  }
+}
+
+// The comparison table: each scheme's horizontal |V|, |S| at T, and the
+// residual bias it leaves unmodulated, with where it comes from.
+export function renderCompareTable(table, rows, names) {
+  clearTable(table);
+  const runs = rows[0]?.spread?.runs;
+  const caption = table.querySelector('caption');
+  if (caption) {
+    caption.textContent = runs
+      ? `${runs} runs per scheme on the same noise seeds: the runs' mean of the horizontal norms at T, the 5 % to 95 % of |S|ₕ, and the residual bias each scheme leaves unmodulated`
+      : 'One run per scheme, the same noise: horizontal norms at T, and the residual bias each scheme leaves unmodulated';
+  }
+  const head = el('tr');
+  const heads = runs
+    ? ['Scheme', '|V|ₕ at T (mean)', '|S|ₕ at T (mean ± σ)', '|S|ₕ at T, 5 % to 95 %', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from']
+    : ['Scheme', '|V|ₕ at T', '|S|ₕ at T', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from'];
+  for (const h of heads) head.append(el('th', { scope: 'col' }, h));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  rows.forEach((r, i) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, names[i]));
+    const put = (key, quantity, si, extra = '') => {
+      const f = formatQuantity(quantity, si);
+      const td = el('td', { class: 'num' }, `${f.text} ${f.unit}${extra}`);
+      td.dataset.key = key;
+      td.dataset.value = String(si);
+      tr.append(td);
+    };
+    const sp = r.spread;
+    if (sp) {
+      put(`comparison.${i}.spread.mean.velocity`, 'velocity', sp.mean.velocity);
+      const sd = formatQuantity('position', sp.std.position, sp.mean.position);
+      put(`comparison.${i}.spread.mean.position`, 'position', sp.mean.position, ` ± ${sd.text} ${sd.unit}`);
+      const [a, b] = [sp.p05.position, sp.p95.position].map((v) => formatQuantity('position', v, sp.p95.position));
+      const td = el('td', { class: 'num', 'data-key': `comparison.${i}.spread.p95.position`, 'data-value': String(sp.p95.position) }, `${a.text} to ${b.text} ${b.unit}`);
+      tr.append(td);
+    } else {
+      for (const q of ['velocity', 'position']) put(`comparison.${i}.horizontal.${q}`, q, r.horizontal[q]);
+    }
+    put(`comparison.${i}.residual_bias`, 'acceleration', Math.hypot(r.residual_bias[0], r.residual_bias[2]));
+    tr.append(el('td', { 'data-key': `comparison.${i}.residual_words` }, residualWords(r)));
+    body.append(tr);
+  });
+  table.append(thead, body);
+}
+
+// A value with its display unit, scaled as `scale` would be ("1.2 km").
+function fmt(q, v, scale = v) {
+  const f = formatQuantity(q, v, scale);
+  return `${f.text} ${f.unit}`;
+}
+
+// A rate as the table and legends write it.
+export const rate = (w) => `${formatNumber(Math.abs(w), 3)} rad/s`;
+
+// A scheme in a few words, for the result table.
+export function schemeWords(r) {
+  if (r.kind === 'continuous') return `Continuous at ${rate(r.rate)}`;
+  if (r.kind === 'reversing') return `Reversing, ${r.turns} turn${r.turns === 1 ? '' : 's'} each way at ${rate(r.rate)}`;
+  if (r.kind === 'indexed') return `Indexed, ${r.angles.length} positions`;
+  if (r.kind === 'sequence') {
+    const n = r.steps.length;
+    return `${twoAxes(r) ? 'Dual-axis sequence' : 'Sequence about the vertical'}, ${n} step${n === 1 ? '' : 's'}`;
+  }
+  return 'Fixed platform';
+}
+
+// Whether a scheme turns about the level x axis too.
+const twoAxes = (r) => r.kind === 'sequence' && r.steps.some((s) => s.axis === 'x' && s.angle !== 0);
+
+// The result table: V(T), S(T) per horizontal axis (mean ± σ for Monte
+// Carlo) on the row named `name`, then the closed form at T beside it:
+// continuous rotation at `ref.omega` and the fixed platform
+// (`ref.prediction`, predict's object).
+export function renderSimTable(table, result, ref, name) {
+  clearTable(table);
+  const caption = table.querySelector('caption');
+  if (caption) caption.textContent = 'Errors at T: simulated, and the closed form (no noise, no tilt) beside it';
+  const head = el('tr');
+  for (const h of ['', 'V(T) x', 'V(T) z', 'S(T) x', 'S(T) z']) head.append(el('th', { scope: 'col' }, h));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  const cells = ['velocity', 'position'].flatMap((q) => [0, 2].map((i) => [q, i]));
+  const row = (title, fill) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, title));
+    for (const [q, i] of cells) {
+      const td = el('td', { class: 'num' });
+      fill(td, q, i, 'xyz'[i]);
+      tr.append(td);
+    }
+    body.append(tr);
+  };
+  row(name, (td, q, i, a) => {
+    if (result.single) {
+      const v = result.single.final[q][i];
+      td.textContent = fmt(q, v);
+      td.dataset.key = `simulation.final.${q}.${a}`;
+      td.dataset.value = String(v);
+    } else {
+      const m = result.stats.final.mean[q][i];
+      const s = result.stats.final.std[q][i];
+      td.textContent = `${fmt(q, m, Math.max(Math.abs(m), s))} ± ${fmt(q, s, Math.max(Math.abs(m), s))}`;
+      td.dataset.key = `simulation.final.mean.${q}.${a}`;
+      td.dataset.value = String(m);
+      td.dataset.std = String(s);
+    }
+  });
+  for (const [key, title] of [['rotating', `Continuous rotation at ${rate(ref.omega)}, closed form`], ['fixed', 'Fixed platform, closed form']]) {
+    row(title, (td, q, i, a) => {
+      const v = ref.prediction[key][q][i];
+      td.textContent = fmt(q, v);
+      td.dataset.key = `reference.${key}.${q}.${a}`;
+      td.dataset.value = String(v);
+    });
+  }
+  table.append(thead, body);
+}
+
+// The INS result table: the north and east position, the horizontal
+// position, the heading and the north and east velocity at T (mean ± σ
+// for Monte Carlo) on the row named `name`, then the exact INS response at
+// T beside it: the scheme's own when it turns at constant rates
+// (`ref.scheme`, insSchemeExact's object, or null), continuous rotation at
+// `ref.omega` and the fixed platform (`ref.at`, insAt's object).
+export function renderInsSimTable(table, result, ref, name) {
+  clearTable(table);
+  const caption = table.querySelector('caption');
+  if (caption) caption.textContent = 'Errors at T on the INS model: simulated, and its exact response (no noise) beside it';
+  const cells = [
+    ['position', 'north', 'δr N', (x) => x.position[0]],
+    ['position', 'east', 'δr E', (x) => x.position[1]],
+    ['position', 'horizontal', '|δr|ₕ', (x) => Math.hypot(x.position[0], x.position[1])],
+    ['angle', 'heading', 'heading φD', (x) => x.attitude[2]],
+    ['velocity', 'north', 'δv N', (x) => x.velocity[0]],
+    ['velocity', 'east', 'δv E', (x) => x.velocity[1]],
+  ];
+  const head = el('tr');
+  head.append(el('th', { scope: 'col' }, ''));
+  for (const [, , title] of cells) head.append(el('th', { scope: 'col' }, `${title} at T`));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  const row = (title, key, fill) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, title));
+    for (const [q, axis, , pick] of cells) {
+      const td = el('td', { class: 'num' });
+      td.dataset.key = `${key}.${q === 'angle' ? 'attitude' : q}.${axis}`;
+      fill(td, q, pick, axis);
+      tr.append(td);
+    }
+    body.append(tr);
+  };
+  if (result.single) {
+    row(name, 'simulation.final', (td, q, pick) => {
+      const v = pick(result.single.final);
+      td.textContent = fmt(q, v);
+      td.dataset.value = String(v);
+    });
+  } else {
+    const { mean, std } = result.stats.final;
+    // The horizontal norm's spread over the runs (not the norm of the mean).
+    const norms = result.stats.distribution.map((x) => Math.hypot(x.position[0], x.position[1]));
+    const nm = norms.reduce((a, b) => a + b, 0) / norms.length;
+    const nsd = Math.sqrt(norms.reduce((a, b) => a + (b - nm) ** 2, 0) / Math.max(1, norms.length - 1));
+    row(name, 'simulation.final.mean', (td, q, pick, axis) => {
+      const [m, sd] = axis === 'horizontal' ? [nm, nsd] : [pick(mean), pick(std)];
+      const scale = Math.max(Math.abs(m), sd);
+      td.textContent = `${fmt(q, m, scale)} ± ${fmt(q, sd, scale)}`;
+      td.dataset.value = String(m);
+      td.dataset.std = String(sd);
+    });
+  }
+  const exact = [['rotating', `Continuous rotation at ${rate(ref.omega)}, exact`, ref.at.rotating], ['fixed', 'Fixed platform, exact', ref.at.fixed]];
+  if (ref.scheme) exact.unshift(['scheme', 'This scheme, exact (no noise)', ref.scheme]);
+  for (const [key, title, x] of exact) {
+    row(title, `reference.${key}`, (td, q, pick) => {
+      const v = pick(x);
+      td.textContent = fmt(q, v);
+      td.dataset.value = String(v);
+    });
+  }
+  table.append(thead, body);
+}
+
+// Why a scheme's heading error is what it is on the INS model, in one
+// sentence (`r` its comparison row, `worst` the largest |heading| of all).
+function headingWords(r, worst) {
+  const big = Math.abs(r.heading) >= 0.5 * worst && worst > 0;
+  switch (r.rotation.kind) {
+    case 'continuous':
+      return big
+        ? 'Turning one way, the rotation-axis gyro\'s scale factor × the rate is a steady drift about the vertical: the heading runs away.'
+        : 'Turning one way; the rotation-axis gyro\'s scale factor × rate is small here.';
+    case 'fixed':
+      return 'At rest nothing is modulated: the gyros\' biases stay whole, and the vertical one drifts the heading.';
+    case 'sequence':
+      if (twoAxes(r.rotation)) return 'Turning about x as well turns the vertical gyro over: its bias is modulated too, and each turn meets its opposite, so the heading stays bounded.';
+      return 'Turning about the vertical alone: no turn modulates the vertical gyro\'s own bias.';
+    default:
+      return 'Turning back and forth, the scale factor × rate cancels over each cycle: the heading stays bounded; no turn about the vertical modulates the vertical gyro\'s own bias.';
+  }
+}
+
+// The INS comparison table: each scheme's horizontal position and heading
+// at T (the runs' mean ± σ with runs), with why its heading is so.
+export function renderInsCompareTable(table, rows, names) {
+  clearTable(table);
+  const runs = rows[0]?.spread?.runs;
+  const caption = table.querySelector('caption');
+  if (caption) {
+    caption.textContent = runs
+      ? `The INS model, ${runs} runs per scheme on the same noise seeds: the runs' mean of the horizontal position error and of the heading error at T, and their spread`
+      : 'The INS model, one run per scheme on the same noise: the horizontal position error and the heading error at T';
+  }
+  const head = el('tr');
+  const heads = ['Scheme', runs ? '|δr|ₕ at T (mean ± σ)' : '|δr|ₕ at T', ...(runs ? ['|δr|ₕ at T, 5 % to 95 %'] : []), runs ? 'Heading at T (mean ± σ)' : 'Heading at T', 'Why the heading is so'];
+  for (const h of heads) head.append(el('th', { scope: 'col' }, h));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  const worst = Math.max(...rows.map((r) => Math.abs(r.heading)));
+  rows.forEach((r, i) => {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, names[i]));
+    const cell = (key, value, content) => {
+      const td = el('td', { class: 'num' }, content);
+      td.dataset.key = key;
+      td.dataset.value = String(value);
+      tr.append(td);
+    };
+    const p = r.horizontal.position;
+    const sp = r.spread;
+    cell(`comparison.${i}.horizontal.position`, p, sp ? `${fmt('position', p)} ± ${fmt('position', sp.std.position, p)}` : fmt('position', p));
+    if (sp) cell(`comparison.${i}.spread.p95.position`, sp.p95.position, `${formatQuantity('position', sp.p05.position, sp.p95.position).text} to ${fmt('position', sp.p95.position)}`);
+    const h = r.heading;
+    const hs = r.heading_spread;
+    cell(`comparison.${i}.heading`, h, hs ? `${fmt('angle', h, Math.max(Math.abs(h), hs.std))} ± ${fmt('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : fmt('angle', h));
+    tr.append(el('td', { 'data-key': `comparison.${i}.heading_words` }, headingWords(r, worst)));
+    body.append(tr);
+  });
+  table.append(thead, body);
+}
+
+// The comparison in one sentence: the scheme with the least position
+// error at T, and the heading's part in it.
+export function compareSummary(rows, names) {
+  if (!rows.length) return '';
+  let best = 0;
+  rows.forEach((r, i) => {
+    if (r.horizontal.position < rows[best].horizontal.position) best = i;
+  });
+  const f = formatQuantity('position', rows[best].horizontal.position);
+  let out = `Least position error at T: ${names[best]}, ${f.text} ${f.unit}.`;
+  if ('heading' in rows[best]) {
+    let worst = 0;
+    rows.forEach((r, i) => {
+      if (Math.abs(r.heading) > Math.abs(rows[worst].heading)) worst = i;
+    });
+    const h = formatQuantity('angle', Math.abs(rows[worst].heading));
+    if (worst !== best) out += ` The largest heading error, ${h.text} ${h.unit}, is ${names[worst]}'s.`;
+  }
+  return out;
+}
+
+// The library's warnings as a list (hidden when there are none).
+export function showWarnings(list, warnings) {
+  list.replaceChildren(...warnings.map((w) => el('li', {}, w)));
+  list.hidden = warnings.length === 0;
+}
