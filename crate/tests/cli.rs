@@ -151,6 +151,18 @@ fn table2_prints_paper_and_exact_values() {
     assert!((rows[1]["max_rotating"].as_f64().unwrap() - 0.0784).abs() < 5e-5);
 }
 
+/// A golden file's JSON and the output's. With `UPDATE_GOLDEN` set the
+/// file is rewritten and the test fails, so that a run which rewrites
+/// never counts as a pass: review the diff, then run again without it.
+fn golden_and_now(path: &str, out: &[u8]) -> (Value, Value) {
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(path, out).unwrap();
+        panic!("rewrote {path}: review the change, then run again without UPDATE_GOLDEN");
+    }
+    let golden: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    (golden, serde_json::from_slice(out).unwrap())
+}
+
 /// The WASM test compares the facade with this file; it must be what the
 /// native build prints. `UPDATE_GOLDEN=1 cargo test` rewrites it.
 #[test]
@@ -160,11 +172,7 @@ fn native_golden_for_the_wasm_test_is_current() {
         "/../tests/wasm/table2_prediction.json"
     );
     let out = predict_table2();
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::write(path, &out).unwrap();
-    }
-    let golden: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let now: Value = serde_json::from_slice(&out).unwrap();
+    let (golden, now) = golden_and_now(path, &out);
     assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
 }
 
@@ -255,11 +263,7 @@ fn native_simulation_golden_for_the_wasm_test_is_current() {
     let input = std::fs::read_to_string(format!("{dir}sim_input.json")).unwrap();
     let out = stdout_of(&["simulate"], &input);
     let path = format!("{dir}sim_native.json");
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::write(&path, &out).unwrap();
-    }
-    let golden: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    let now: Value = serde_json::from_slice(&out).unwrap();
+    let (golden, now) = golden_and_now(&path, &out);
     assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
     assert_eq!(now["distribution"].as_array().unwrap().len(), 3);
 }
@@ -467,11 +471,7 @@ fn predict_with_ins_adds_the_ins_section() {
     let input = std::fs::read_to_string(format!("{dir}ins_input.json")).unwrap();
     let out = stdout_of(&["predict"], &input);
     let path = format!("{dir}ins_prediction.json");
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::write(&path, &out).unwrap();
-    }
-    let golden: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    let now: Value = serde_json::from_slice(&out).unwrap();
+    let (golden, now) = golden_and_now(&path, &out);
     assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
     let ins = &now["ins"];
     for key in [

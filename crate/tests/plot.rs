@@ -578,9 +578,20 @@ mod named_charts {
                 ""
             ]
         );
-        let exact = rotmod::curves(&s, 2001).unwrap();
-        assert_eq!(c.lines[0].v, exact.rotating.position[2]);
-        assert_eq!(c.lines[1].v, exact.fixed.position[2]);
+        // The closed-form lines are the exact S_z at their times: the
+        // test's own quadrature of δA (tests/common), turning and fixed.
+        for (line, scn) in [(&c.lines[0], s.clone()), (&c.lines[1], s.fixed())] {
+            let big = line.v.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(line.t.len() > 100);
+            for (&t, &v) in line.t.iter().zip(&line.v).step_by(37) {
+                let want = crate::common::quadrature(&scn, t).position.z;
+                assert!(
+                    (v - want).abs() <= 1e-9 * big,
+                    "{}: {v} against {want} at {t}",
+                    line.label
+                );
+            }
+        }
         // The band is one shaded area between the 5 % and 95 % curves.
         assert_eq!(c.lines[2].look, Look::Area);
         assert_eq!(c.lines[2].v, st.curves.p05.position[2].v);
@@ -866,9 +877,21 @@ mod ins_charts {
             &whole,
             400,
         );
-        // The INS chart's lines: fixed north, east, rotating north, east.
-        assert_eq!(c.lines[0].v, exact.lines[3].v);
-        assert_eq!(c.lines[1].v, exact.lines[1].v);
+        // The exact lines are the exact east position at their times
+        // (`ins::at`, the read-out's own propagation), turning and fixed.
+        for (k, line) in c.lines[..2].iter().enumerate() {
+            let big = line.v.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(line.t.len() > 100);
+            for (&t, &v) in line.t.iter().zip(&line.v).step_by(37) {
+                let at = ins::at(&s, &i, t).unwrap();
+                let want = if k == 0 { at.rotating } else { at.fixed }.position[1];
+                assert!(
+                    (v - want).abs() <= 1e-9 * big,
+                    "{}: {v} against {want} at {t}",
+                    line.label
+                );
+            }
+        }
         assert_eq!(c.lines[2].v, st.curves.p05.position[1].v);
         assert_eq!(c.lines[2].hi.as_ref(), Some(&st.curves.p95.position[1].v));
         assert_eq!(c.lines[3].v, st.curves.mean.position[1].v);

@@ -74,28 +74,37 @@ fn papers_rotating_velocities_are_the_period_mean_magnitudes() {
     assert!(p.max_abs.velocity.z / mean.z.abs() > 2.1);
 }
 
+/// The rows' paper columns are what the paper's formulas, evaluated here,
+/// give at the paper's printed digits (V and S in m/s and km: fixed to
+/// whole units; rotating to 0.01 m/s and 0.1 km); the exact columns are the
+/// prediction's; the turntable experiment on the fixed platform agrees
+/// with the exact values to within 2.5 %.
 #[test]
 fn table2_rows_hold_paper_exact_and_experiment() {
     let rows = rotmod::model::table2::rows();
-    let want = [
-        ("V_x", 124.0, 0.02, 125.0, 0.16, 124.2, -0.0277),
-        ("V_z", 70.0, 0.04, 70.0, 0.22, 70.2, 0.0778),
-        ("S_x", 335.0, 0.1, 342.0, 0.2, 335.34, -0.1113),
-        ("S_z", 190.0, 0.2, 188.0, 0.6, 189.54, 0.1972),
+    let p = predict(&Scenario::table2());
+    let exact = [
+        (p.fixed.velocity.x, p.rotating.velocity.x),
+        (p.fixed.velocity.z, p.rotating.velocity.z),
+        (p.fixed.position.x / 1e3, p.rotating.position.x / 1e3),
+        (p.fixed.position.z / 1e3, p.rotating.position.z / 1e3),
     ];
-    for (r, w) in rows.iter().zip(want) {
-        assert_eq!(r.quantity, w.0);
-        assert_eq!(
-            (
-                r.paper_fixed,
-                r.paper_rotating,
-                r.experiment_fixed,
-                r.experiment_rotating
-            ),
-            (w.1, w.2, w.3, w.4)
+    let names = ["V_x", "V_z", "S_x", "S_z"];
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r.quantity, names[i]);
+        rounds_to(r.printed_fixed, r.paper_fixed, 0);
+        let digits = if i < 2 { 2 } else { 1 };
+        rounds_to(r.printed_rotating.abs(), r.paper_rotating, digits);
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-15 * b.abs();
+        assert!(near(r.exact_fixed, exact[i].0) && near(r.exact_rotating, exact[i].1));
+        let off = (r.experiment_fixed - r.exact_fixed).abs() / r.exact_fixed;
+        assert!(
+            off < 0.025,
+            "{}: experiment {} against {}",
+            r.quantity,
+            r.experiment_fixed,
+            r.exact_fixed
         );
-        rounds_to(r.exact_fixed, w.5, 2);
-        rounds_to(r.exact_rotating, w.6, 4);
     }
     let text = rotmod::model::table2::render(&rows);
     for needle in ["124.2000", "-0.0277", "0.0784", "0.1972", "342", "0.6"] {

@@ -1,11 +1,11 @@
-//! Test helpers: an independent reference (quadrature of δA(t) built from the
-//! matrices) and seeded random scenarios.
+//! Test helpers: an independent reference (quadrature of δA(t), δA built
+//! here from the matrices of docs/open-loop.md) and seeded random scenarios.
 #![allow(dead_code)]
 #![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 pub mod nav;
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use rotmod::scenario::Misalignment;
@@ -61,6 +61,34 @@ impl Sum {
     }
 }
 
+/// A turn by θ about y, given as (cos θ, sin θ): the instrument frame → the
+/// platform frame (docs/open-loop.md §1).
+fn turn_y(c: f64, s: f64) -> Matrix3<f64> {
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+/// δA at the platform angle θ = (cos, sin), from the matrices of
+/// docs/open-loop.md §1–2 as written there, not from the library's
+/// integrand: K = K1 + Kα with m_ij at (i, j), C = C(θ), Ĉ = C(θ + Δφ),
+/// `δA = Ĉᵀ·(K·C·A + K0) + (ĈᵀC − I)·A` (the last term only in the
+/// complete model). Two turns about one axis compose, ĈᵀC = C(Δφ)ᵀ: the
+/// product taken so, the last term is exactly 0 without an angle error,
+/// where CᵀC − I in floating point would leave rounding that integrates
+/// coherently over a long mission.
+pub fn delta_a(s: &Scenario, cos: f64, sin: f64) -> Vector3<f64> {
+    let (m, f) = (&s.misalignment, &s.scale_factor);
+    let k = Matrix3::new(f.x, m.xy, m.xz, m.yx, f.y, m.yz, m.zx, m.zy, f.z);
+    let (sd, cd) = s.angle_error.sin_cos();
+    let c = turn_y(cos, sin);
+    let c_hat = turn_y(cos * cd - sin * sd, sin * cd + cos * sd);
+    let a = s.specific_force;
+    let mut d = c_hat.transpose() * (k * c * a + s.bias);
+    if s.model == Model::Complete {
+        d += (turn_y(cd, sd).transpose() - Matrix3::identity()) * a;
+    }
+    d
+}
+
 /// V(T) = ∫δA, S(T) = ∫(T − t)δA by composite 20-point Gauss–Legendre in the
 /// phase u = |ω|t, on panels [kπ, (k+1)π] (the last one partial): the 2ω
 /// terms turn by 2π in a panel, where the rule's error is far below 1e-20.
@@ -71,7 +99,7 @@ pub fn quadrature(s: &Scenario, t_end: f64) -> Nav {
     let gl = gauss_legendre(20);
     let (mut v, mut p) = (Sum::default(), Sum::default());
     let mut add = |(cos, sin): (f64, f64), t: f64, weight: f64| {
-        let d = rotmod::model::rotation::delta_a_at(s, cos, sin) * weight;
+        let d = delta_a(s, cos, sin) * weight;
         v.add(d);
         p.add(d * (t_end - t));
     };
