@@ -11,6 +11,7 @@
 //! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
 //! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
 //! - [`chart`]: every chart, by name, on any plotters backend;
+//! - [`units`]: the units read at the edges, and a datasheet figure's reading;
 //! - [`export`]: what every CSV export shares (its header block, units);
 //! - [`search`]: the one-dimensional searches the answers share;
 //! - `wasm` (WebAssembly only): the JavaScript facade and canvas backend.
@@ -34,6 +35,7 @@ pub mod scheme;
 pub mod search;
 pub mod sim;
 pub mod sizing;
+pub mod units;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -886,9 +886,10 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
   assert.match(await page.textContent('#sim-status'), /^Done in/);
   const input = JSON.parse((await download(page, '#sim-export')).toString());
   assert.ok(input.ins, 'the INS settings go with the run');
-  near(input.simulation.noise.gyro.arw[0], 0.15 * DEG / 60, 'ARW in rad/√s', 1e-12);
-  near(input.simulation.noise.gyro.bias_instability[0], (0.5 * DEG / 3600) / 0.6174, 'the gyro floor as a Gauss–Markov σ', 1e-12);
-  near(input.simulation.noise.gyro.correlation_time[0], 100 / 1.8926, 'its correlation time', 1e-12);
+  // The gyros' figures go to the library as the datasheet states them (it
+  // makes their processes: crate/tests/datasheet.rs).
+  const gyro = input.simulation.noise.datasheet.gyro;
+  assert.deepEqual([gyro.arw, gyro.bias_instability, gyro.bias_instability_tau], ['0.15 deg/rth', '0.5 deg/h', '100 s']);
   const want = cliSimulate(input);
   for (const [q, k, i] of [['position', 'north', 0], ['position', 'east', 1], ['attitude', 'heading', 2], ['velocity', 'north', 0]]) {
     const cell = page.locator(`#sim-table [data-key="simulation.final.mean.${q}.${k}"]`);
@@ -1094,9 +1095,11 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
   assert.equal(input.simulation.runs, 100);
   assert.equal(input.simulation.rotation.kind, 'indexed');
   assert.equal(input.simulation.rotation.angles.length, 4);
-  assert.ok(input.simulation.noise.vrw[0] > 0 && input.simulation.noise.bias_instability[0] > 0, 'the preset\'s datasheet noise');
-  // The STIM300's 0.05 mg floor, as a Gauss–Markov σ = floor / 0.6174.
-  near(input.simulation.noise.bias_instability[0], (0.05e-3 * 9.80665) / 0.6174, 'σ from the floor', 1e-9);
+  // The preset's datasheet noise, as the datasheet states it: the STIM300's 0.05 mg floor.
+  const sheet = input.simulation.noise.datasheet;
+  assert.equal(sheet.bias_instability, '0.05 mg');
+  assert.equal(sheet.bias_instability_is, 'floor');
+  assert.match(sheet.vrw, /^0\.0\d+ m\/s\/rth$/);
 
   const want = cliSimulate(input);
   // The curves and bands as CSV: `rotmod simulate --format csv`'s, header block and all.
@@ -1146,7 +1149,11 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
   await page.click('#sim-run');
   await page.waitForFunction((k) => Number(document.body.dataset.simulated) > k, runs, { timeout: 120000 });
   const asB = JSON.parse((await grab('#sim-export')).toString());
-  near(asB.simulation.noise.bias_instability[0], (0.664 * 0.05e-3 * 9.80665) / 0.6174, 'σ from B', 1e-9);
+  assert.equal(asB.simulation.noise.datasheet.bias_instability_is, 'ieee_b');
+  // … which the library reads as a floor of 0.664·B: a larger σ than the floor's.
+  const sigma = (doc) => JSON.parse(execFileSync(join(ROOT, 'target/release/rotmod'), ['simulate', '--format', 'csv', '-'], { input: JSON.stringify({ ...doc, simulation: { ...doc.simulation, runs: 1, points: 4 } }) })
+    .toString().split('\n').find((l) => l.startsWith('# input: ')).slice('# input: '.length)).simulation.noise.bias_instability[0];
+  near(sigma(asB) / sigma(input), 0.664, 'B against the floor', 1e-12);
   assert.deepEqual(log.errors, []);
   await page.close();
 });

@@ -205,3 +205,18 @@ test('the sizing keeps how it takes the figures\' signs, and gives it to the INS
   assert.equal(requirementOf(s, true).signs, 'as_entered');
   assert.equal(requirementOf(s, false).signs, undefined);
 });
+
+// The page's unit table is the library's: the same kinds, ids, labels and
+// factors (dist/pkg's `units()`, the one the datasheet figures are read with).
+test('the page converts with the library\'s unit table', async () => {
+  const { readFileSync } = await import('node:fs');
+  const pkg = new URL('../../dist/pkg/', import.meta.url);
+  const rotmod = await import(new URL('rotmod.js', pkg));
+  rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
+  const lib = rotmod.units();
+  assert.deepEqual(Object.keys(UNITS).sort(), Object.keys(lib).sort());
+  for (const [kind, list] of Object.entries(lib)) {
+    assert.deepEqual(UNITS[kind].map((u) => [u.id, u.label]), list.map((u) => [u.id, u.label]), kind);
+    UNITS[kind].forEach((u, i) => assert.ok(Math.abs(u.si - list[i].si) <= 1e-15 * list[i].si, `${kind} ${u.id}: ${u.si} against ${list[i].si}`));
+  }
+});

@@ -76,14 +76,6 @@ export const UNITS = {
   ],
 };
 
-// A first-order Gauss–Markov process's Allan deviation peaks at 0.6174·σ
-// when the averaging time is 1.8926·T_c: datasheet floor → process.
-export const GM_PEAK = { ratio: 0.6174, tau: 1.8926 };
-
-// A flicker (bias-instability) floor of the Allan deviation is 0.664·B,
-// B the IEEE 952 coefficient: B → floor.
-export const IEEE_B_FLOOR = 0.664;
-
 export function unitOf(kind, id) {
   const list = UNITS[kind];
   return list ? list.find((u) => u.id === id) : undefined;

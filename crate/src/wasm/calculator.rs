@@ -41,6 +41,15 @@ pub fn angle_units() -> Result<JsValue, JsError> {
     to_js(&chart::axes::ANGLE_UNITS)
 }
 
+/// `units()`: every kind's units, `{kind: [{id, label, si}]}`, the one
+/// table of conversions (the page's own is checked against it).
+#[wasm_bindgen]
+pub fn units() -> Result<JsValue, JsError> {
+    let table: std::collections::BTreeMap<&str, &[crate::units::Unit]> =
+        crate::units::KINDS.iter().copied().collect();
+    to_js(&table)
+}
+
 /// `table2()`: the rows of `rotmod table2 --format json`.
 #[wasm_bindgen]
 pub fn table2() -> Result<JsValue, JsError> {

@@ -3,7 +3,7 @@
 // `simulation` object (SI) they make.
 
 import { $, el, numberField } from '../dom.js';
-import { GM_PEAK, IEEE_B_FLOOR, parseNumber, toSI } from '../units.js';
+import { parseNumber, toSI } from '../units.js';
 
 // The scheme choice that leaves the editor's text as it is.
 export const CUSTOM = 'custom';
@@ -38,45 +38,42 @@ function read(id, kind) {
   return kind ? toSI(kind, $(`${id}-unit`).value, n) : n;
 }
 
-// A datasheet bias-instability figure (field `id`, its averaging time in
-// `tauId`) as a Gauss–Markov process, per axis: σ = floor/0.6174 and
-// τ = τ_B/1.8926 (see GM_PEAK); the figure is the Allan floor itself, or
-// IEEE's B (floor ÷ 0.664) as the panel's choice says.
-function gaussMarkov(id, kind, tauId) {
-  const figure = read(id, kind);
-  const floor = typeof figure === 'number' && $('sim-bi-kind').value === 'ieee' ? figure * IEEE_B_FLOOR : figure;
-  const tauB = read(tauId, 'time');
-  const gm = typeof floor === 'number' && floor > 0;
-  const three = (v) => [v, v, v];
-  return {
-    bias_instability: gm ? three(floor / GM_PEAK.ratio) : typeof floor === 'number' ? three(0) : three(floor),
-    correlation_time: gm && typeof tauB === 'number' ? three(tauB / GM_PEAK.tau) : gm ? three(tauB) : three(1),
-  };
-}
+// A noise field as the datasheet writes it: the typed figure and its
+// unit's id ("0.05 mg"), which the library reads (its `units` table).
+const figure = (id) => `${$(id).value.trim()} ${$(`${id}-unit`).value}`;
 
-// The `simulation` object (SI) from the panel; datasheet floors become a
-// Gauss–Markov σ and correlation time (see GM_PEAK). With `ins` (the INS
-// model) it adds the gyros' noise and has no axis tilt.
+// The `simulation` object from the panel: the noise as the datasheet
+// states it (the library makes the Gauss–Markov processes of the floors),
+// the rest in SI. With `ins` (the INS model) it adds the gyros' noise and
+// has no axis tilt.
 export function simulationOf(ins = false) {
-  const vrw = read('sim-vrw', 'density');
-  const brw = read('sim-brw', 'walk');
-  const acc = gaussMarkov('sim-bi', 'acceleration', 'sim-bi-tau');
+  const is = $('sim-bi-kind').value === 'ieee' ? 'ieee_b' : 'floor';
+  const datasheet = {
+    vrw: figure('sim-vrw'),
+    bias_instability: figure('sim-bi'),
+    bias_instability_tau: figure('sim-bi-tau'),
+    bias_instability_is: is,
+    bias_random_walk: figure('sim-brw'),
+  };
+  if (ins) {
+    datasheet.gyro = {
+      arw: figure('sim-arw'),
+      bias_instability: figure('sim-gbi'),
+      bias_instability_tau: figure('sim-gbi-tau'),
+      bias_instability_is: is,
+      rate_random_walk: figure('sim-rrw'),
+    };
+  }
   let rotation;
   try {
     rotation = JSON.parse($('sim-scheme').value);
   } catch {
     rotation = $('sim-scheme').value;
   }
-  const noise = { vrw: [vrw, vrw, vrw], ...acc, bias_random_walk: [brw, brw, brw] };
-  if (ins) {
-    const arw = read('sim-arw', 'arw');
-    const rrw = read('sim-rrw', 'rrw');
-    noise.gyro = { arw: [arw, arw, arw], ...gaussMarkov('sim-gbi', 'drift', 'sim-gbi-tau'), rate_random_walk: [rrw, rrw, rrw] };
-  }
   return {
     sample_rate: read('sim-rate'),
     rotation,
-    noise,
+    noise: { datasheet },
     tilt: ins ? [0, 0] : [read('sim-tilt-x', 'angle'), read('sim-tilt-z', 'angle')],
     seed: read('sim-seed'),
     runs: read('sim-runs'),

@@ -8,9 +8,10 @@
 //!   b ← e^{−Δt/τ}·b + σ·√(1 − e^{−2Δt/τ})·w, started in its stationary law;
 //! - bias random walk: b ← b + q·√Δt·w, q = `bias_random_walk` (m/s²/√s).
 //!
-//!
-//! The normals that drive them: [`normal`].
+//! The figures come in SI, or as a datasheet states them ([`datasheet`]).
+//! The normals that drive them: `normal`.
 
+pub mod datasheet;
 mod normal;
 
 pub use normal::{normal, rng, Normals, Rng, SLOTS};
@@ -19,9 +20,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 
-/// The noise figures, per platform axis (SI).
+/// The noise figures, per platform axis (SI), read from SI figures or
+/// from `datasheet`, never both.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(try_from = "NoiseInput")]
 pub struct Noise {
     pub vrw: [f64; 3],
     pub bias_instability: [f64; 3],
@@ -30,6 +32,44 @@ pub struct Noise {
     /// The gyros' noise, for the INS model (docs/ins.md).
     #[serde(skip_serializing_if = "GyroNoise::is_zero")]
     pub gyro: GyroNoise,
+}
+
+/// The `noise` object as written: the SI figures or a datasheet's.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NoiseInput {
+    vrw: Option<[f64; 3]>,
+    bias_instability: Option<[f64; 3]>,
+    correlation_time: Option<[f64; 3]>,
+    bias_random_walk: Option<[f64; 3]>,
+    gyro: Option<GyroNoise>,
+    datasheet: Option<datasheet::Datasheet>,
+}
+
+impl TryFrom<NoiseInput> for Noise {
+    type Error = String;
+
+    fn try_from(n: NoiseInput) -> Result<Noise, String> {
+        let si = n.vrw.is_some()
+            || n.bias_instability.is_some()
+            || n.correlation_time.is_some()
+            || n.bias_random_walk.is_some()
+            || n.gyro.is_some();
+        match n.datasheet {
+            Some(_) if si => Err(crate::error::at_path(
+                "datasheet",
+                "cannot stand beside SI figures; allowed: the noise as a datasheet states it, or in SI (vrw, bias_instability, …), not both",
+            )),
+            Some(d) => d.noise(),
+            None => Ok(Noise {
+                vrw: n.vrw.unwrap_or_default(),
+                bias_instability: n.bias_instability.unwrap_or_default(),
+                correlation_time: n.correlation_time.unwrap_or_default(),
+                bias_random_walk: n.bias_random_walk.unwrap_or_default(),
+                gyro: n.gyro.unwrap_or_default(),
+            }),
+        }
+    }
 }
 
 /// The gyros' noise per platform axis, the accelerometers' processes in
