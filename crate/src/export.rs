@@ -43,6 +43,37 @@ pub fn unit_of(key: &str) -> &'static str {
     }
 }
 
+/// One run's curves as `quantity,axis,t (s),value,unit` rows, a header
+/// line first: curve i, its times and values, is named `names[i]`
+/// (quantity, axis, unit); each curve has its own times.
+pub fn curve_rows<'a>(
+    names: &[(&str, &str, &str)],
+    curves: impl IntoIterator<Item = (&'a [f64], &'a [f64])>,
+) -> String {
+    use std::fmt::Write;
+    let mut text = String::from("quantity,axis,t (s),value,unit\n");
+    for ((q, a, unit), (t, v)) in names.iter().zip(curves) {
+        for (t, v) in t.iter().zip(v) {
+            let _ = writeln!(text, "{q},{a},{t},{v},{unit}");
+        }
+    }
+    text
+}
+
+/// [`statistics_table`] of components named (quantity, axis, unit): the
+/// columns' prefix is "quantity axis".
+pub fn named_statistics_table(
+    names: &[(&str, &str, &str)],
+    t: &[f64],
+    value: &dyn Fn(usize, usize, usize) -> f64,
+) -> String {
+    let names: Vec<(String, &str)> = names
+        .iter()
+        .map(|(q, a, unit)| (format!("{q} {a}"), *unit))
+        .collect();
+    statistics_table(&names, t, value)
+}
+
 /// The statistics' names in a Monte Carlo table, in column order.
 pub const STATISTICS: [&str; 5] = ["mean", "std", "p05", "p95", "envelope"];
 

@@ -77,6 +77,9 @@ impl Sampler<2> for Markov {
     type Series = Vec<Vec<f64>>;
     type Curves = Vec<Curve>;
 
+    const NAMES: [(&'static str, &'static str, &'static str); 2] =
+        [("bias", "x", "m/s²"), ("velocity", "x", "m/s")];
+
     fn simulation(&self) -> &Simulation {
         &self.sim
     }

@@ -52,6 +52,15 @@ impl Sampler<6> for OpenLoop<'_> {
     type Series = Series;
     type Curves = Decimated;
 
+    const NAMES: [(&'static str, &'static str, &'static str); 6] = [
+        ("velocity", "x", "m/s"),
+        ("velocity", "y", "m/s"),
+        ("velocity", "z", "m/s"),
+        ("position", "x", "m"),
+        ("position", "y", "m"),
+        ("position", "z", "m"),
+    ];
+
     fn simulation(&self) -> &Simulation {
         self.sim
     }

@@ -324,35 +324,21 @@ fn simulate_main(
 /// columns' names); then the comparison, when there is one.
 pub fn csv(report: &Report, scn: &Scenario, sim: &Simulation) -> String {
     let out = &report.result;
-    use std::fmt::Write;
     let mut text = header("simulate, sampled errors", scn, sim);
-    let unit = |q: &str| if q == "velocity" { "m/s" } else { "m" };
-    let names = [
-        ("velocity", 'x'),
-        ("velocity", 'y'),
-        ("velocity", 'z'),
-        ("position", 'x'),
-        ("position", 'y'),
-        ("position", 'z'),
-    ];
+    let names = <OpenLoop as Sampler<6>>::NAMES;
     match out {
         Output::Single(one) => {
-            text.push_str("quantity,axis,t (s),value,unit\n");
-            let curves = one.curves.velocity.iter().chain(one.curves.position.iter());
-            for ((q, a), c) in names.iter().zip(curves) {
-                for (t, v) in c.t.iter().zip(&c.v) {
-                    let _ = writeln!(text, "{q},{a},{t},{v},{}", unit(q));
-                }
-            }
+            let c = &one.curves;
+            let curves = c.velocity.iter().chain(c.position.iter());
+            text.push_str(&crate::export::curve_rows(
+                &names,
+                curves.map(|c| (c.t.as_slice(), c.v.as_slice())),
+            ));
         }
         Output::MonteCarlo(st) => {
-            let columns: Vec<(String, &str)> = names
-                .iter()
-                .map(|(q, a)| (format!("{q} {a}"), unit(q)))
-                .collect();
             let stats = [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope];
-            text.push_str(&crate::export::statistics_table(
-                &columns,
+            text.push_str(&crate::export::named_statistics_table(
+                &names,
                 &st.t,
                 &|c, k, j| stats[k].column(c)[j],
             ));

@@ -27,6 +27,10 @@ pub trait Sampler<const W: usize>: Sync {
     /// Each error as a decimated curve of its own times, named.
     type Curves: Clone + std::fmt::Debug + PartialEq + Default + Serialize + DeserializeOwned;
 
+    /// Each component's quantity, axis and SI unit, in state order (the
+    /// CSV's names).
+    const NAMES: [(&'static str, &'static str, &'static str); W];
+
     fn simulation(&self) -> &Simulation;
     fn plan(&self) -> &Plan;
     /// The mission's length T (s): the last sample's time.

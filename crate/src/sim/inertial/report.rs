@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::runs::InsStats;
-use super::{single, InsCurves, InsFinal, InsSingle, Setup};
+use super::{single, InsFinal, InsSingle, Setup};
 use crate::error::Error;
 use crate::model::ins::{Ins, InsSeries, STATE};
 use crate::model::nav::Horizontal;
@@ -13,6 +13,7 @@ use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 use crate::sim::compare::{finals, Row, Spread, Stat};
 use crate::sim::montecarlo::{all_runs, final_spread, summarise};
+use crate::sim::sampler::Sampler;
 use crate::sim::{OnProgress, Simulation};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -206,44 +207,25 @@ pub fn comparison_csv(rows: &[InsCompared], scn: &Scenario, sim: &Simulation, in
     header("simulate, the INS model's scheme comparison", scn, sim, ins) + &comparison_table(rows)
 }
 
-/// The errors' names in state order, with their units.
-const NAMES: [(&str, &str, &str); STATE] = [
-    ("attitude", "north", "rad"),
-    ("attitude", "east", "rad"),
-    ("attitude", "down", "rad"),
-    ("velocity", "north", "m/s"),
-    ("velocity", "east", "m/s"),
-    ("position", "north", "m"),
-    ("position", "east", "m"),
-];
-
 /// The INS simulation as CSV: the header block (the input, which reads
 /// back), then one run as `quantity,axis,t (s),value,unit` rows (each error
 /// has its own decimated times), or Monte Carlo as one row per grid time
 /// with each error's mean, σ, 5 %, 95 % and analytic σ (units in the
 /// columns' names).
 pub fn csv(report: &InsReport, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
-    use std::fmt::Write;
     let mut text = header("simulate, the INS model sampled", scn, sim, ins);
     match &report.result {
         InsOutput::Single(one) => {
-            text.push_str("quantity,axis,t (s),value,unit\n");
-            let c: &InsCurves = &one.curves;
-            for (i, (q, a, unit)) in NAMES.iter().enumerate() {
-                let curve = c.component(i);
-                for (t, v) in curve.t.iter().zip(&curve.v) {
-                    let _ = writeln!(text, "{q},{a},{t},{v},{unit}");
-                }
-            }
+            let curves = (0..STATE).map(|i| one.curves.component(i));
+            text.push_str(&crate::export::curve_rows(
+                &<Setup as Sampler<STATE>>::NAMES,
+                curves.map(|c| (c.t.as_slice(), c.v.as_slice())),
+            ));
         }
         InsOutput::MonteCarlo(st) => {
-            let names: Vec<(String, &str)> = NAMES
-                .iter()
-                .map(|(q, a, unit)| (format!("{q} {a}"), *unit))
-                .collect();
             let stats: [&InsSeries; 5] = [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope];
-            text.push_str(&crate::export::statistics_table(
-                &names,
+            text.push_str(&crate::export::named_statistics_table(
+                &<Setup as Sampler<STATE>>::NAMES,
                 &st.t,
                 &|c, k, j| stats[k].column(c)[j],
             ));

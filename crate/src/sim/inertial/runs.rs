@@ -28,6 +28,16 @@ impl Sampler<STATE> for Setup<'_> {
     type Series = InsSeries;
     type Curves = InsCurves;
 
+    const NAMES: [(&'static str, &'static str, &'static str); STATE] = [
+        ("attitude", "north", "rad"),
+        ("attitude", "east", "rad"),
+        ("attitude", "down", "rad"),
+        ("velocity", "north", "m/s"),
+        ("velocity", "east", "m/s"),
+        ("position", "north", "m"),
+        ("position", "east", "m"),
+    ];
+
     fn simulation(&self) -> &Simulation {
         self.sim
     }
