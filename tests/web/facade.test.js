@@ -156,3 +156,23 @@ test('warmUp runs and changes no later result', () => {
   assert.deepEqual([...after.values], [...before.values]);
   assert.deepEqual([...after.finals], [...before.finals]);
 });
+
+// A kept result draws as the one-shot call does, and refuses what it must:
+// the same SVG from the handle and from simulationSvg; hostile options and
+// inputs are Errors of one line; a freed handle refuses to draw.
+test('a SimulationChart handle draws what simulationSvg draws, and refuses by name', () => {
+  const one = { ...SIM, simulation: { ...SIM.simulation, runs: 1 } };
+  const single = rotmod.simulateOne(structuredClone(one), () => {});
+  const options = { quantity: 'position', axis: 0 };
+  const chart = new rotmod.SimulationChart(structuredClone(one), { single });
+  assert.equal(chart.svg(options, 600, 300), rotmod.simulationSvg(structuredClone(one), { single }, options, 600, 300));
+  // Redrawn with other options, without the result crossing again.
+  assert.equal(chart.svg({ ...options, axis: 2 }, 600, 300), rotmod.simulationSvg(structuredClone(one), { single }, { ...options, axis: 2 }, 600, 300));
+  for (const bad of HOSTILE) {
+    assert.throws(() => chart.svg(bad(), 600, 300), (e) => e instanceof Error && oneLine(e.message));
+    assert.throws(() => new rotmod.SimulationChart(structuredClone(one), bad()), (e) => e instanceof Error && oneLine(e.message));
+  }
+  assert.throws(() => chart.svg({ ...options, axis: 3 }, 600, 300), /^Error: chart\.axis: 3 is out of range/);
+  chart.free();
+  assert.throws(() => chart.svg(options, 600, 300), (e) => e instanceof Error);
+});

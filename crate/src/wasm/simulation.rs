@@ -189,11 +189,67 @@ pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsV
     to_js(&navigation::compare(&s, on, &sim, 1, &mut reporter(&progress)).map_err(js_error)?)
 }
 
-/// `drawSimulation(canvas, input, result, options)`: the simulation chart
-/// of `result` (`{single: simulateOne's}` or `{stats: simulationStats'}`)
-/// for the input that made it: options `{quantity, axis, log, beside,
-/// scale, window}` for the open-loop model, `{shown: position | velocity |
-/// heading, axis: 0 north | 1 east, log, beside, scale, window}` with `ins`.
+/// `new SimulationChart(input, result)`: a simulation's result kept in
+/// WASM for its charts, read and checked once — `result` is
+/// `{single: simulateOne's}` or `{stats: simulationStats'}` for the input
+/// that made it — so that each redraw (a zoom, a pan, a switch) crosses
+/// the boundary with its options alone. `free()` releases it.
+#[wasm_bindgen]
+pub struct SimulationChart {
+    scenario: Scenario,
+    sim: Simulation,
+    ins: Option<Ins>,
+    result: chart::simulation::AnySimulated,
+}
+
+#[wasm_bindgen]
+impl SimulationChart {
+    #[wasm_bindgen(constructor)]
+    pub fn new(input: JsValue, result: JsValue) -> Result<SimulationChart, JsError> {
+        let (scenario, sim, _, ins) = simulation_input(&input)?;
+        let result = result_text(result)?;
+        let result = chart::simulation::AnySimulated::read(On::of(ins.as_ref()), &result)
+            .map_err(js_error)?;
+        Ok(SimulationChart {
+            scenario,
+            sim,
+            ins,
+            result,
+        })
+    }
+
+    /// `draw(canvas, options)`: the chart on the canvas; where its plot
+    /// area landed. Options `{quantity, axis, log, beside, scale, window}`
+    /// for the open-loop model, `{shown: position | velocity | heading,
+    /// axis: 0 north | 1 east, log, beside, scale, window}` with `ins`.
+    pub fn draw(&self, canvas: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+        let root = area(canvas).map_err(js_error)?;
+        let options = options_text(&options)?;
+        let on = On::of(self.ins.as_ref());
+        let frame =
+            chart::simulation::draw(&root, &self.scenario, on, &self.sim, &self.result, &options);
+        to_js(&frame.map_err(js_error)?)
+    }
+
+    /// `svg(options, width, height)`: the same as SVG text.
+    pub fn svg(&self, options: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+        let options = options_text(&options)?;
+        let on = On::of(self.ins.as_ref());
+        chart::simulation::svg(
+            &self.scenario,
+            on,
+            &self.sim,
+            &self.result,
+            &options,
+            width,
+            height,
+        )
+        .map_err(js_error)
+    }
+}
+
+/// `drawSimulation(canvas, input, result, options)`: one
+/// [`SimulationChart`] drawn once (for a caller that keeps no handle).
 #[wasm_bindgen(js_name = drawSimulation)]
 pub fn draw_simulation(
     canvas: JsValue,
@@ -201,11 +257,7 @@ pub fn draw_simulation(
     result: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let (s, sim, _, ins) = simulation_input(&input)?;
-    let root = area(canvas).map_err(js_error)?;
-    let (result, options) = (result_text(result)?, options_text(&options)?);
-    let on = On::of(ins.as_ref());
-    to_js(&chart::simulation::draw(&root, &s, on, &sim, &result, &options).map_err(js_error)?)
+    SimulationChart::new(input, result)?.draw(canvas, options)
 }
 
 /// `simulationSvg(input, result, options, width, height)`: the same as SVG text.
@@ -217,10 +269,7 @@ pub fn simulation_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let (s, sim, _, ins) = simulation_input(&input)?;
-    let (result, options) = (result_text(result)?, options_text(&options)?);
-    let on = On::of(ins.as_ref());
-    chart::simulation::svg(&s, on, &sim, &result, &options, width, height).map_err(js_error)
+    SimulationChart::new(input, result)?.svg(options, width, height)
 }
 
 /// `drawSchemes(canvas, comparison, {labels, scale})`: the scheme

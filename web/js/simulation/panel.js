@@ -23,6 +23,7 @@ export class SimulationPanel {
     this.svgs = svgs;
     this.runner = new Runner(pool);
     this.result = null;
+    this.chart = null;
     this.input = null;
     this.drawing = 0;
     this.timing = new Timing();
@@ -165,8 +166,8 @@ export class SimulationPanel {
   drawOne(q) {
     const canvas = $(`sim-chart-${q}`);
     const zoom = this.zooms.get(q);
-    const { input, result } = this;
-    if (!result) return;
+    const { input, chart } = this;
+    if (!chart) return;
     const common = { axis: Number($('sim-axis').value), log: $('sim-log').checked, beside: $('sim-refs').checked, window: zoom.window };
     // The INS model's charts: position (north or east) and heading.
     const what = 'ins' in input ? { shown: q === 'position' ? 'position' : 'heading' } : { quantity: q };
@@ -174,9 +175,10 @@ export class SimulationPanel {
     const svgOptions = options(1);
     try {
       const dpr = fit(canvas);
-      zoom.drawnWith(this.engine.drawSimulation(canvas, input, result, options(dpr)), dpr, input.duration);
+      zoom.drawnWith(chart.draw(canvas, options(dpr)), dpr, input.duration);
       drawn(canvas);
-      this.svgs.set(canvas.id, { svg: () => this.engine.simulationSvg(input, result, svgOptions, 1000, 500), draw: (c, scale) => this.engine.drawSimulation(c, input, result, options(scale)) });
+      // The export asks the chart of the latest run (an older one is freed).
+      this.svgs.set(canvas.id, { svg: () => this.chart.svg(svgOptions, 1000, 500), draw: (c, scale) => this.chart.draw(c, options(scale)) });
     } catch (e) {
       $('sim-status').textContent = errorText(e);
     }
@@ -225,6 +227,9 @@ export class SimulationPanel {
       const elapsed = this.timing.done();
       this.estimate();
       [this.result, this.input] = [result, input];
+      // The result stays in WASM for its charts: each redraw sends its options alone.
+      this.chart?.free();
+      this.chart = new this.engine.SimulationChart(input, result);
       for (const z of this.zooms.values()) z.forget();
       // The closed form beside the run: at the scheme's rate when it turns
       // continuously, else at the calculator's ω; and the fixed platform.
