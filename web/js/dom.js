@@ -5,6 +5,9 @@
 
 import { UNITS, parseNumber, numberText, toSI, fromSI } from './units.js';
 
+// An element of the page by its id. Its type is the caller's: the page's
+// ids name inputs, selects, canvases and tables, each used as what it is.
+/** @param {string} id @returns {any} */
 export function $(id) {
   return document.getElementById(id);
 }

@@ -22,7 +22,7 @@ export function resultsJson(scenario, prediction) {
 // The PNG's width: 2× the chart's size on screen, or the width chosen in
 // the page's "PNG width" menu (`#png-width`, px).
 function pngWidth(canvas) {
-  const chosen = Number(document.getElementById('png-width')?.value);
+  const chosen = Number(/** @type {HTMLSelectElement | null} */ (document.getElementById('png-width'))?.value);
   const css = canvas.getBoundingClientRect().width || canvas.width;
   return chosen > 0 ? chosen : 2 * css;
 }
@@ -50,7 +50,7 @@ export function chartPng(canvas, draw) {
 // `exportOf(id)` gives a drawn chart's `{svg(), draw(canvas, scale)}` (null
 // if it has none); a chart not drawn yet exports nothing.
 export function chartExports(exportOf) {
-  for (const canvas of document.querySelectorAll('figure > canvas')) {
+  for (const canvas of /** @type {NodeListOf<HTMLCanvasElement>} */ (document.querySelectorAll('figure > canvas'))) {
     const { id } = canvas;
     const cap = document.createElement('figcaption');
     cap.className = 'export-chart';

@@ -217,7 +217,7 @@ export class Runner {
     const parts = shares(inputs.length, this.cores() - 1);
     const messages = [{ kind: 'size', inputs: [], grid: inputs[0], schemes: [] }];
     if (this.cores() === 1) messages[0].inputs = inputs;
-    else for (const s of parts) messages.push({ kind: 'size', inputs: inputs.slice(s.first, s.first + s.count), schemes: [] });
+    else for (const s of parts) messages.push({ kind: 'size', inputs: inputs.slice(s.first, s.first + s.count), grid: null, schemes: [] });
     schemes.forEach((input, k) => messages[k % messages.length].schemes.push({ k, input }));
     const out = await this.spread(messages, messages.map((m) => m.inputs.length + m.schemes.length + 1), () => {});
     const verdicts = new Array(schemes.length);

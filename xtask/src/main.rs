@@ -307,6 +307,16 @@ fn test() -> Result {
     run(wasm_tests(Browser::Chrome))?;
     run(wasm_tests(Browser::Firefox(&geckodriver)))?;
     build()?;
+    // The page's modules typed against the package's rotmod.d.ts (JSDoc,
+    // tsc --checkJs over dist/js, where they sit beside dist/pkg).
+    run(cmd(
+        "node",
+        &[
+            "tests/e2e/node_modules/typescript/bin/tsc",
+            "-p",
+            "tests/e2e/tsconfig.json",
+        ],
+    ))?;
     let mut units = cmd(
         "node",
         &["--experimental-detect-module", "--test", "tests/web/"],

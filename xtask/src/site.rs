@@ -111,7 +111,10 @@ fn imports(id: &str, source: &str) -> Result<Vec<(String, String)>> {
     for line in source.lines() {
         let t = line.trim_start();
         if !(t.starts_with("import ") || t.starts_with("import{") || t.starts_with("export {")) {
-            if t.contains("import(") {
+            // A JSDoc type may name a module (`typeof import('…')`): a
+            // comment, not code to bundle.
+            let comment = t.starts_with("//") || t.starts_with("/*") || t.starts_with('*');
+            if t.contains("import(") && !comment {
                 return Err(format!(
                     "{id}.js: dynamic import cannot be bundled: `{line}`"
                 ));

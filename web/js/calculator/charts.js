@@ -8,6 +8,7 @@
 // after the frame's rendering, so no task runs long and none pays for laying
 // out what the page changed before it.
 
+/** @typedef {typeof import('../../pkg/rotmod.js')} Engine */
 import { formatQuantity } from '../units.js';
 import { boxOf, fit, afterFrame, drawn } from '../dom.js';
 import { TimeZoom } from '../zoom.js';
@@ -46,6 +47,7 @@ const fmt = (q, v, scale) => {
 };
 
 export class Charts {
+  /** @param {Engine} engine the WASM build (rotmod.d.ts) */
   constructor(engine, readouts, slider, onError) {
     this.engine = engine;
     this.readout = readouts.open;

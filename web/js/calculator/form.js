@@ -4,7 +4,7 @@
 
 import { ALL_FIELDS, ALL_GROUPS, MODELS, NAVS, INITIALS } from '../state.js';
 import { UNITS, fromSI, numberText, toSI, parseNumber, formatNumber, unitOf } from '../units.js';
-import { el } from '../dom.js';
+import { $, el } from '../dom.js';
 
 const SECTIONS = [
   { title: 'Accelerometer errors', groups: [
@@ -154,26 +154,26 @@ export function buildForm(root, onChange) {
 
 // Shows the inputs the chosen model and start use.
 export function showModel(state) {
-  document.getElementById('ins-inputs').hidden = state.nav !== 'ins';
-  document.getElementById('ins-initial-errors').hidden = state.initial !== 'given';
+  $('ins-inputs').hidden = state.nav !== 'ins';
+  $('ins-initial-errors').hidden = state.initial !== 'given';
 }
 
 export function writeForm(state) {
-  for (const f of ALL_FIELDS) document.getElementById(inputId(f.key)).value = state.values[f.key];
-  for (const g of Object.keys(ALL_GROUPS)) document.getElementById(`unit-${g}`).value = state.units[g];
-  document.getElementById('in-model').value = state.model;
-  document.getElementById(`nav-${state.nav}`).checked = true;
-  document.getElementById('in-initial').value = state.initial;
+  for (const f of ALL_FIELDS) $(inputId(f.key)).value = state.values[f.key];
+  for (const g of Object.keys(ALL_GROUPS)) $(`unit-${g}`).value = state.units[g];
+  $('in-model').value = state.model;
+  $(`nav-${state.nav}`).checked = true;
+  $('in-initial').value = state.initial;
   showModel(state);
 }
 
 // Values and choices; the units live in the state and change only through
 // `convertGroup`, which needs the old unit to keep the physical value.
 export function readForm(state) {
-  for (const f of ALL_FIELDS) state.values[f.key] = document.getElementById(inputId(f.key)).value;
-  state.model = document.getElementById('in-model').value;
-  state.nav = document.getElementById('nav-ins').checked ? 'ins' : 'open';
-  state.initial = document.getElementById('in-initial').value;
+  for (const f of ALL_FIELDS) state.values[f.key] = $(inputId(f.key)).value;
+  state.model = $('in-model').value;
+  state.nav = $('nav-ins').checked ? 'ins' : 'open';
+  state.initial = $('in-initial').value;
 }
 
 // A unit change keeps the physical value: the typed numbers are converted.
@@ -189,9 +189,9 @@ export function convertGroup(state, group, newUnit) {
 
 export function clearErrors() {
   for (const f of ALL_FIELDS) {
-    const input = document.getElementById(inputId(f.key));
+    const input = $(inputId(f.key));
     input.removeAttribute('aria-invalid');
-    document.getElementById(`${inputId(f.key)}-msg`).textContent = '';
+    $(`${inputId(f.key)}-msg`).textContent = '';
   }
 }
 
@@ -201,7 +201,7 @@ export function showError(message, state) {
   const path = message.split(':', 1)[0];
   const f = byPath[path];
   if (!f) return false;
-  const input = document.getElementById(inputId(f.key));
+  const input = $(inputId(f.key));
   input.setAttribute('aria-invalid', 'true');
   const unit = unitOf(f.kind, state.units[f.group]);
   const typed = parseNumber(state.values[f.key]);
@@ -209,7 +209,7 @@ export function showError(message, state) {
   if (Number.isFinite(typed) && unit && unit.si !== 1) {
     text += ` (you entered ${formatNumber(typed)} ${unit.label} = ${formatNumber(typed * unit.si)} SI)`;
   }
-  document.getElementById(`${inputId(f.key)}-msg`).textContent = text;
+  $(`${inputId(f.key)}-msg`).textContent = text;
   return true;
 }
 

@@ -2,6 +2,7 @@
 // prediction in tables, its charts with the cursor read-out, and the
 // results' exports. An edit recomputes after a short pause.
 
+/** @typedef {typeof import('../../pkg/rotmod.js')} Engine */
 import { defaultState, scenarioOf, insScenarioOf, GROUPS } from '../state.js';
 import { buildForm, buildNavChoice, writeForm, readForm, convertGroup, clearErrors, showError, applyPreset, showModel } from './form.js';
 import { renderMain, renderSummary, renderBreakdown, renderIns, renderInsSummary, renderInsBreakdown } from './results.js';
@@ -16,6 +17,7 @@ export class Calculator {
   // `onComputed(scenario)` after every valid computation; `onPreset(preset)`
   // when a preset is chosen; `svgs` takes each chart's SVG export;
   // `pool` holds the workers the INS model's prediction runs in.
+  /** @param {Engine} engine the WASM build (rotmod.d.ts) */
   constructor(engine, presets, state, { onComputed, onPreset, svgs, pool }) {
     this.engine = engine;
     this.presets = presets;

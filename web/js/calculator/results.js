@@ -159,9 +159,9 @@ export function renderTable2(table, rows) {
   const h1 = document.createElement('tr');
   h1.append(textCell('', 'th'));
   const fx = textCell('Mode 1: fixed platform', 'th');
-  fx.colSpan = 3;
+  fx.setAttribute('colspan', '3');
   const rot = textCell('Mode 2: ω = 0.63 rad/s', 'th');
-  rot.colSpan = 5;
+  rot.setAttribute('colspan', '5');
   h1.append(fx, rot);
   const h2 = document.createElement('tr');
   for (const t of ['', 'paper', 'exact', 'experiment', 'paper', 'printed formula', 'exact at T', 'max on [0, T]', 'experiment']) h2.append(textCell(t, 'th'));

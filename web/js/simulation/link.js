@@ -5,7 +5,11 @@ import { $, setFieldUnit } from '../dom.js';
 import { UNITS, numberError, unitError } from '../units.js';
 import { CUSTOM, NOISE_FIELDS, GYRO_FIELDS } from './settings.js';
 
-// Each field as the link keeps it: the typed text, and its unit where it has one.
+// Each field as the link keeps it: the typed text, and its unit where it
+// has one (`kind`); a choice among presets, a scheme as JSON, or a field
+// older links lack (`optional`).
+/** @typedef {{id: string, key: string, kind?: string, choice?: boolean, json?: boolean, optional?: boolean}} LinkField */
+/** @type {LinkField[]} */
 const SIM_LINK = [
   { id: 'sim-scheme-preset', key: 'sim_preset', choice: true },
   { id: 'sim-scheme', key: 'sim_scheme', json: true },

@@ -4,6 +4,7 @@
 // main thread only converts units, posts messages and asks for charts by
 // name.
 
+/** @typedef {typeof import('../../pkg/rotmod.js')} Engine */
 import { $, el, fit, drawn, afterFrame, errorText, count } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
@@ -16,6 +17,7 @@ import { LONG_JOB_S, seconds, Timing } from './timing.js';
 // export. `scenarioOf()` gives the calculator's scenario (SI); `onSettings`
 // is called when a setting the permalink keeps has changed.
 export class SimulationPanel {
+  /** @param {Engine} engine the WASM build (rotmod.d.ts) */
   constructor(engine, pool, { scenarioOf, budgetOf, onSettings, svgs }) {
     this.engine = engine;
     this.scenarioOf = scenarioOf;

@@ -144,5 +144,5 @@ export function buildPanel(root, schemes) {
 // Shows the settings the navigation model uses: the gyros' noise with the
 // INS model, the axis tilt with the open loop's; `ins` says which.
 export function showModel(ins) {
-  for (const cell of document.querySelectorAll('#sim-panel [data-model]')) cell.hidden = cell.dataset.model !== (ins ? 'ins' : 'open');
+  for (const cell of /** @type {NodeListOf<HTMLElement>} */ (document.querySelectorAll('#sim-panel [data-model]'))) cell.hidden = cell.dataset.model !== (ins ? 'ins' : 'open');
 }

@@ -2,6 +2,7 @@
 // library's sizing answers in words (answers.js), its charts and the
 // sensor comparison.
 
+/** @typedef {typeof import('../../pkg/rotmod.js')} Engine */
 import { $, fit, drawn, afterFrame, errorText, count, notice } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
@@ -12,6 +13,7 @@ import { ENTERED, CONTINUOUS, buildSizePanel, readSizing, schemeMember, requirem
 // while for long missions; an edit while one runs cancels it), then the
 // charts, one a task, each after a frame.
 export class SizingPanel {
+  /** @param {Engine} engine the WASM build (rotmod.d.ts) */
   constructor(engine, presets, sizing, pool, { onChange, svgs, durationText }) {
     this.engine = engine;
     this.presets = presets;

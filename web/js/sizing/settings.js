@@ -90,7 +90,7 @@ export function readSizing() {
     p: $('size-p').value.trim(), pu: $('size-p-unit').value,
     v: $('size-v').value.trim(), vu: $('size-v-unit').value,
     cap: $('size-cap').value.trim(), capu: $('size-cap-unit').value,
-    cmp: [...document.querySelectorAll('#size-compare input:checked')].map((c) => c.value),
+    cmp: [.../** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('#size-compare input:checked'))].map((c) => c.value),
     signs: $('size-signs').value,
     scheme: $('size-scheme').value,
   };
