@@ -253,3 +253,50 @@ fn a_cancelled_third_model_stops() {
     assert!(matches!(out, Err(rotmod::Error::Cancelled)));
     assert_eq!(calls, 2);
 }
+
+/// The shared scheme comparison drives the third model as the other two:
+/// each listed scheme's simulation alone, one run each without noise or
+/// with one run, else its Monte Carlo on the same seeds.
+#[test]
+fn the_shared_comparison_runs_the_third_model() {
+    use rotmod::sim::compare::{compare, finals};
+    let scn = rotmod::Scenario {
+        duration: STEPS as f64 * DT,
+        ..rotmod::Scenario::table2()
+    };
+    let mut sim = Markov::new(6, 5, 9).sim;
+    sim.compare = vec![Scheme::Continuous {
+        rate: 0.63,
+        acceleration: None,
+    }];
+    let rows = |sim: &Simulation, noisy: bool| {
+        compare(&scn, sim, noisy, 2, &mut go, |row, share| {
+            assert_eq!((row.plan.steps, row.plan.dt), (STEPS, DT));
+            let model = Markov {
+                sim: row.sim.clone(),
+                plan: row.plan.clone(),
+            };
+            Ok((row.single, finals(&model, &row, share)?))
+        })
+        .unwrap()
+    };
+    // With noise and runs: each scheme's Monte Carlo, the runs all_runs gives.
+    let mc = rows(&sim, true);
+    assert_eq!(mc.len(), 2);
+    let whole = all_runs(&Markov::new(6, 4, 9), 1, &mut go).unwrap();
+    for (single, ends) in &mc {
+        assert!(!single);
+        assert_eq!(ends, &whole.finals);
+    }
+    // Without noise: one run each, the path at T (x0 = 1 and no noise).
+    let quiet = rows(&sim, false);
+    for (single, ends) in &quiet {
+        assert!(single);
+        assert_eq!(ends.len(), 1);
+    }
+    // One run with the seed: what `run` gives for it.
+    sim.runs = 1;
+    let one = rows(&sim, true);
+    let want = Markov::new(1, 4, 9).run(9, &mut rotmod::sim::sinks::Discard, &mut |_| false);
+    assert_eq!(one[0].1[0], want.unwrap());
+}
