@@ -41,7 +41,7 @@ fn benches(c: &mut Criterion) {
         "specific_force": [0.0, 9.80665, 0.0],
         "ins": {"latitude": 0.88, "gyro": {"bias": [2.4e-6, 0.0, 0.0]}}
     });
-    let (ins_s, ins) = rotmod::input::split(doc).unwrap();
+    let (ins_s, ins) = rotmod::input::split_ins(doc).unwrap();
     let ins = ins.unwrap();
     c.bench_function("ins_predict_table2", |b| {
         b.iter(|| rotmod::model::ins::predict(black_box(&ins_s), black_box(&ins)))

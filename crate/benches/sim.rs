@@ -124,7 +124,7 @@ fn ins_case() -> (rotmod::Scenario, rotmod::model::ins::Ins) {
         "ins": {"latitude": 0.8727, "gyro": {"bias": [2.4e-5, 2.4e-5, 2.4e-5], "scale_factor": [5e-4, 5e-4, 5e-4]},
                 "initial": {"alignment": "static"}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.unwrap())
 }
 

@@ -3,7 +3,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
 use rotmod::scenario::Misalignment;
-use rotmod::sizing::sweep::{self, Axis};
+use rotmod::sizing::sweep::{self, SweepAxis};
 use rotmod::sizing::{self as size, Requirement};
 use std::hint::black_box;
 
@@ -27,8 +27,8 @@ fn benches(c: &mut Criterion) {
     c.bench_function("size_stim300", |b| {
         b.iter(|| size::size(black_box(&s), &req))
     });
-    let w = Axis::parse("omega", "0.000628:6.283:200", true, 1e4).unwrap();
-    let t = Axis::parse("duration", "720:14400:200", false, 1e8).unwrap();
+    let w = SweepAxis::parse("omega", "0.000628:6.283:200", true, 1e4).unwrap();
+    let t = SweepAxis::parse("duration", "720:14400:200", false, 1e8).unwrap();
     c.bench_function("sweep_200x200", |b| {
         b.iter(|| sweep::sweep(black_box(&s), &w, &t))
     });

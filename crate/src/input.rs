@@ -90,13 +90,13 @@ impl<'de> Deserialize<'de> for NotHere {
 }
 
 /// The open-loop model's plain scenario: no `ins`, no member.
-pub fn scenario(text: &str) -> Result<Scenario, Error> {
+pub fn parse_scenario(text: &str) -> Result<Scenario, Error> {
     parse::<NotHere, NotHere>(text)?.plain()
 }
 
 /// What `predict` and `sweep` read: the scenario and, with `ins`, the INS
 /// settings (checked against the scenario: level specific force).
-pub fn predict(text: &str) -> Result<(Scenario, Option<Ins>), Error> {
+pub fn parse_predict(text: &str) -> Result<(Scenario, Option<Ins>), Error> {
     parse::<NotHere, NotHere>(text)?.predict()
 }
 
@@ -105,7 +105,7 @@ pub fn predict(text: &str) -> Result<(Scenario, Option<Ins>), Error> {
 /// not used: the rotation scheme sets the motion). With `ins` an axis tilt
 /// is not built yet, and asking for one is refused, not ignored; without
 /// it gyro noise is refused (it drives the INS model only).
-pub fn simulate(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
+pub fn parse_simulate(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error> {
     let (scenario, sim, ins) = parse::<Simulation, NotHere>(text)?.simulate()?;
     if ins.is_none() && !sim.noise.gyro.is_zero() {
         return Err(Error::field(
@@ -123,40 +123,41 @@ pub fn simulate(text: &str) -> Result<(Scenario, Simulation, Option<Ins>), Error
     Ok((scenario, sim, ins))
 }
 
-/// [`simulate`] on the open-loop model: `ins` is refused.
-pub fn simulate_open_loop(text: &str) -> Result<(Scenario, Simulation), Error> {
-    match simulate(text)? {
+/// [`parse_simulate`] for a caller of the open-loop model alone: `ins` is refused.
+pub fn parse_simulate_open_loop(text: &str) -> Result<(Scenario, Simulation), Error> {
+    match parse_simulate(text)? {
         (scenario, sim, None) => Ok((scenario, sim)),
         (_, _, Some(_)) => Err(Error::field(
             "ins",
-            "not a known field here; the INS model's simulation is `input::simulate`".into(),
+            "not a known field here: this reads the open-loop model's simulation; allowed: no `ins`".into(),
         )),
     }
 }
 
-/// [`size`] on the open-loop model: a scenario plus its `requirement`, no `ins`.
-pub fn size_open_loop(text: &str) -> Result<(Scenario, Requirement), Error> {
-    match size(text)? {
+/// [`parse_size`] for a caller of the open-loop model alone: a scenario plus its `requirement`, no `ins`.
+pub fn parse_size_open_loop(text: &str) -> Result<(Scenario, Requirement), Error> {
+    match parse_size(text)? {
         (scenario, req, None, _) => Ok((scenario, req)),
         (_, _, Some(_), _) => Err(Error::field(
             "ins",
-            "not a known field here; the INS model's sizing is `input::size`".into(),
+            "not a known field here: this reads the open-loop model's sizing; allowed: no `ins`"
+                .into(),
         )),
     }
 }
 
 /// A scenario document that may carry `ins`, already read as JSON: the
-/// scenario, and the INS settings when present, as [`predict`] reads its
+/// scenario, and the INS settings when present, as [`parse_predict`] reads its
 /// text.
-pub fn split(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error> {
-    predict(&value.to_string())
+pub fn split_ins(value: serde_json::Value) -> Result<(Scenario, Option<Ins>), Error> {
+    parse_predict(&value.to_string())
 }
 
 /// What `size` reads: the scenario, its required `requirement` (checked),
 /// `ins`, and the scheme sized (`simulation.rotation`, a preset resolved).
 /// The open-loop sizing answers for continuous rotation with the signs as
 /// entered: a scheme or worst-case signs without `ins` are refused.
-pub fn size(text: &str) -> Result<Sizing, Error> {
+pub fn parse_size(text: &str) -> Result<Sizing, Error> {
     let (s, req, ins, scheme) = parse::<SizeSimulation, Requirement>(text)?.size()?;
     if ins.is_none() && scheme.is_some() {
         return Err(Error::field(

@@ -107,7 +107,7 @@ fn a_turning_alignment_sits_at_the_centre_of_the_oscillation() {
         "ins": {"latitude": 0.88, "gyro": {"misalignment": {"xy": 1e-3}},
                 "initial": {"alignment": "rotating"}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let p = ins::predict(&s, &i);
     let at_t = p.rotating.horizontal;
@@ -148,7 +148,7 @@ fn a_static_alignment_hides_the_east_biases_and_turning_brings_them_back() {
             "bias": acc, "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 0.88, "gyro": {"bias": gyro}, "initial": {"alignment": alignment}}
         });
-        let (s, i) = rotmod::input::split(doc).unwrap();
+        let (s, i) = rotmod::input::split_ins(doc).unwrap();
         let p = ins::predict(&s, &i.unwrap());
         (p.fixed.horizontal, p.rotating.horizontal)
     };
@@ -175,7 +175,7 @@ fn a_static_alignment_hides_the_east_biases_and_turning_brings_them_back() {
         "bias": [0, 0, 1e-3], "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.88, "initial": {"alignment": "static"}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let b = ins::predict(&s, &i.unwrap()).by_source.fixed;
     assert!(b.accelerometer_bias.horizontal < 1e-9, "{b:?}");
     assert_eq!(b.initial.horizontal, 0.0);

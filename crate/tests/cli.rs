@@ -33,7 +33,7 @@ fn predict_table2() -> Vec<u8> {
 fn predict_prints_the_documented_json_shape() {
     let out = predict_table2();
     let v: Value = serde_json::from_slice(&out).unwrap();
-    let lib = rotmod::predict(&rotmod::input::scenario(TABLE2).unwrap());
+    let lib = rotmod::predict(&rotmod::input::parse_scenario(TABLE2).unwrap());
     assert_eq!(
         v["rotating"]["position"][2].as_f64().unwrap(),
         lib.rotating.position.z
@@ -185,7 +185,7 @@ fn simulate_prints_curves_and_final_values_close_to_the_closed_form() {
     let v: Value = serde_json::from_slice(&out).unwrap();
     let scenario = rotmod::Scenario {
         omega: 0.63,
-        ..rotmod::input::scenario(
+        ..rotmod::input::parse_scenario(
             r#"{"bias": [0.023, 0, 0.013], "duration": 600, "specific_force": [0, 9.80665, 0]}"#,
         )
         .unwrap()
@@ -313,7 +313,7 @@ fn sweep_prints_csv_and_json_grids() {
     assert_eq!(v["omega"].as_array().unwrap().len(), 5);
     assert_eq!(v["position"].as_array().unwrap().len(), 3);
     // The last row's last cell is the Table 2 scenario at (10 rad/s, 7200 s).
-    let mut s = rotmod::input::scenario(TABLE2).unwrap();
+    let mut s = rotmod::input::parse_scenario(TABLE2).unwrap();
     s.omega = 10.0;
     s.duration = 7200.0;
     let p = rotmod::predict(&s).rotating.position;
@@ -670,7 +670,7 @@ fn size_and_sweep_with_ins_answer_on_the_ins_model() {
             || v["gyro_bias"]["fixed"]["unreachable"].is_object()
     );
     let text = doc.to_string();
-    let (s, i) = rotmod::input::split(doc.clone()).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc.clone()).unwrap();
     let i = i.unwrap();
     for spacing in ["lin", "log"] {
         let axis = format!("600:7200:4:{spacing}");

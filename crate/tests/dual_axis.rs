@@ -142,7 +142,7 @@ fn two_axes_bound_what_the_vertical_axis_leaves() {
         "bias": [0, 0, 0], "omega": 0.63, "duration": 86400, "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.7, "gyro": {"bias": [0, 4.85e-8, 0]}, "initial": {"alignment": "none"}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let times: Vec<f64> = (1..=48).map(|k| k as f64 * 1800.0).collect();
     // (|φ_D|, horizontal position error) on the grid.
@@ -416,7 +416,7 @@ fn the_literatures_schemes_beat_rotmods_own() {
             "bias": [0, 0, 0], "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 40f64.to_radians(), "gyro": gyro}
         });
-        let (s, i) = rotmod::input::split(doc).unwrap();
+        let (s, i) = rotmod::input::split_ins(doc).unwrap();
         let sim = common::settings(50.0, scheme);
         let plan = sim.plan(&s).unwrap();
         let r = inertial::run(&s, &i.unwrap(), &sim, &plan, &mut |_| false).unwrap();

@@ -237,7 +237,7 @@ fn predict_random_inputs() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, ins)) = rotmod::input::predict(&text) else {
+        let Ok((s, ins)) = rotmod::input::parse_predict(&text) else {
             continue;
         };
         t.accepted += 1;
@@ -270,7 +270,7 @@ fn size_random_inputs() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, req, ins, scheme)) = rotmod::input::size(&text) else {
+        let Ok((s, req, ins, scheme)) = rotmod::input::parse_size(&text) else {
             continue;
         };
         t.accepted += 1;
@@ -364,7 +364,7 @@ fn simulate_random_inputs() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, sim, ins)) = rotmod::input::simulate(&text) else {
+        let Ok((s, sim, ins)) = rotmod::input::parse_simulate(&text) else {
             continue;
         };
         let Ok(plan) = sim.plan(&s) else { continue };
@@ -428,7 +428,7 @@ fn random_runs_on_two_threads_are_the_run() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, mut sim, None)) = rotmod::input::simulate(&text) else {
+        let Ok((s, mut sim, None)) = rotmod::input::parse_simulate(&text) else {
             continue;
         };
         sim.noise = Default::default();
@@ -496,8 +496,8 @@ fn sweep_random_axes() {
         let (a, b) = (axis(&mut rng), axis(&mut rng));
         t.tried += 1;
         let (Ok(omega), Ok(duration)) = (
-            rotmod::sizing::sweep::Axis::omega("--omega", &a),
-            rotmod::sizing::sweep::Axis::duration("--duration", &b),
+            rotmod::sizing::sweep::SweepAxis::omega("--omega", &a),
+            rotmod::sizing::sweep::SweepAxis::duration("--duration", &b),
         ) else {
             continue;
         };
@@ -555,14 +555,14 @@ fn the_whole_accepted_range_gives_finite_answers() {
             "omega": omega, "duration": duration,
             "model": if rng.random_bool(0.5) { "complete" } else { "paper17" }});
         let text = doc.to_string();
-        let s = rotmod::input::scenario(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let s = rotmod::input::parse_scenario(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
         t.tried += 1;
         t.accepted += 1;
         let v = serde_json::to_value(rotmod::predict(&s)).unwrap();
         assert_prediction_finite(&v, s.omega, &text);
         let mut sized = doc.clone();
         sized["requirement"] = json!({"position": log_uniform(&mut rng, 1e-6, 1e12, false)});
-        let (s, req, _, _) = rotmod::input::size(&sized.to_string()).unwrap();
+        let (s, req, _, _) = rotmod::input::parse_size(&sized.to_string()).unwrap();
         let v = serde_json::to_value(rotmod::sizing::size(&s, &req)).unwrap();
         for side in ["fixed", "rotating"] {
             let b = &v["bias"][side];

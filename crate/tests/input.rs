@@ -5,14 +5,14 @@ use rotmod::Error;
 use serde_json::{json, Value};
 
 fn err(text: &str) -> String {
-    rotmod::input::scenario(text)
+    rotmod::input::parse_scenario(text)
         .expect_err("must be rejected")
         .to_string()
 }
 
 #[test]
 fn minimal_scenario_needs_only_duration() {
-    let s = rotmod::input::scenario(r#"{"duration": 60}"#).unwrap();
+    let s = rotmod::input::parse_scenario(r#"{"duration": 60}"#).unwrap();
     assert_eq!(s.duration, 60.0);
     assert_eq!(s.omega, 0.0);
     assert_eq!(s.model, rotmod::Model::Complete);
@@ -28,7 +28,7 @@ fn full_scenario_round_trips_its_fields() {
         "model": "paper17"
     })
     .to_string();
-    let s = rotmod::input::scenario(&text).unwrap();
+    let s = rotmod::input::parse_scenario(&text).unwrap();
     assert_eq!(s.bias.z, 3e-3);
     assert_eq!(s.misalignment.zx, 5e-4);
     assert_eq!(s.error_matrix()[(2, 0)], 5e-4);
@@ -101,7 +101,7 @@ fn type_errors_name_the_path() {
 
 #[test]
 fn malformed_json_names_line_and_column() {
-    let e = rotmod::input::scenario("{\n  \"duration\": 5,\n  \"omega\": ,\n}").unwrap_err();
+    let e = rotmod::input::parse_scenario("{\n  \"duration\": 5,\n  \"omega\": ,\n}").unwrap_err();
     match &e {
         Error::Syntax { line, column, .. } => assert_eq!((*line, *column), (3, 12)),
         other => panic!("not a syntax error: {other:?}"),
@@ -154,7 +154,7 @@ proptest! {
 
     #[test]
     fn arbitrary_json_never_panics(v in arb_json()) {
-        if let Ok(s) = rotmod::input::scenario(&v.to_string()) {
+        if let Ok(s) = rotmod::input::parse_scenario(&v.to_string()) {
             // Whatever passes validation must predict finite numbers.
             let p = rotmod::predict(&s);
             prop_assert!(p.rotating.position.iter().all(|x| x.is_finite()));
@@ -163,7 +163,7 @@ proptest! {
 
     #[test]
     fn arbitrary_text_never_panics(text in "\\PC{0,80}") {
-        let _ = rotmod::input::scenario(&text);
+        let _ = rotmod::input::parse_scenario(&text);
     }
 
     /// In-range scenarios always predict finite values everywhere in the output.
@@ -175,7 +175,7 @@ proptest! {
         let v = json!({"bias": [b, b, -b], "scale_factor": [s, -s, s],
             "misalignment": {"xy": m, "xz": -m, "yx": m, "yz": m, "zx": -m, "zy": m},
             "angle_error": phi, "omega": w, "duration": t, "specific_force": [a, a, -a]});
-        let sc = rotmod::input::scenario(&v.to_string()).unwrap();
+        let sc = rotmod::input::parse_scenario(&v.to_string()).unwrap();
         let text = serde_json::to_string(&rotmod::predict(&sc)).unwrap();
         prop_assert!(!text.contains("null") || sc.omega == 0.0 || text.contains("\"improvement\""));
         let back: Value = serde_json::from_str(&text).unwrap();

@@ -32,7 +32,7 @@ fn level(bias: [f64; 3], omega: f64, duration: f64) -> Scenario {
 
 /// A scenario document with `ins`, parsed as `rotmod predict` parses it.
 fn parse(doc: Value) -> (Scenario, Ins) {
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.expect("the document has ins"))
 }
 
@@ -516,7 +516,7 @@ fn bad_ins_input_names_the_field() {
             "ins.typo: not a known field here",
         ),
     ] {
-        let err = rotmod::input::split(doc(&s, ins_doc))
+        let err = rotmod::input::split_ins(doc(&s, ins_doc))
             .unwrap_err()
             .to_string();
         assert!(err.starts_with(want), "{err}\nwanted {want}");
@@ -525,7 +525,7 @@ fn bad_ins_input_names_the_field() {
         specific_force: Vector3::new(0.1, G, 0.0),
         ..Scenario::table2()
     };
-    let err = rotmod::input::split(doc(&tilted, json!({"latitude": 0.5})))
+    let err = rotmod::input::split_ins(doc(&tilted, json!({"latitude": 0.5})))
         .unwrap_err()
         .to_string();
     assert!(
@@ -533,7 +533,7 @@ fn bad_ins_input_names_the_field() {
         "{err}"
     );
     // Without `ins` nothing changes: the same prediction as ever.
-    let (plain, none) = rotmod::input::split(serde_json::to_value(&s).unwrap()).unwrap();
+    let (plain, none) = rotmod::input::split_ins(serde_json::to_value(&s).unwrap()).unwrap();
     assert!(none.is_none());
     assert_eq!(rotmod::predict(&plain), rotmod::predict(&s));
 }
@@ -787,7 +787,7 @@ fn turning_near_the_schuler_frequency_resonates_and_says_so() {
             "bias": [1e-3, 0, 0], "omega": omega, "duration": 7200, "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 0.7}
         });
-        let (s, i) = rotmod::input::split(doc).unwrap();
+        let (s, i) = rotmod::input::split_ins(doc).unwrap();
         (s, i.unwrap())
     };
     let (s, i) = case(ws);

@@ -23,7 +23,7 @@ fn mission() -> (Scenario, Ins) {
         "bias": [1e-3, 0, 5e-4], "duration": 1200, "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.8727, "heading": 0.4, "gyro": {"bias": [1e-7, 2e-7, 1e-7]}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.unwrap())
 }
 

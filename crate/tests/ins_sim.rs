@@ -26,7 +26,7 @@ fn case(alignment: &str) -> (Scenario, Ins) {
             "initial": {"alignment": alignment}
         }
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.unwrap())
 }
 
@@ -128,7 +128,7 @@ fn continuous_rotation_turns_the_scale_factor_into_heading_drift_and_reversals_c
         "omega": 0.63, "duration": 3600, "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.8727, "gyro": {"scale_factor": [0, 1e-3, 0]}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let drift = 1e-3 * 0.63 * 3600.0;
     let heading = |scheme: Scheme| sampled(&s, &i, scheme, 20.0).r#final.attitude[2].abs();
@@ -166,7 +166,7 @@ fn gyro_angle_random_walk_spreads_the_heading_as_its_density() {
         "duration": 600, "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.8727}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let arw = 1e-4;
     let noisy = |seed: u64, gyro: bool, vrw: f64| {
@@ -215,7 +215,7 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
         "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.8727, "gyro": {"scale_factor": [0, 1e-3, 0]}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let pi = std::f64::consts::PI;
     let schemes = [
@@ -290,7 +290,7 @@ fn a_run_past_the_small_angle_model_says_so() {
         "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.8727, "gyro": {"scale_factor": [0, 5e-4, 0]}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let mut sim = common::settings(
         5.0,

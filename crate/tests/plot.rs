@@ -80,13 +80,13 @@ mod sizing_charts {
     use plotters::prelude::*;
     use rotmod::chart::heatmap::{contour, draw_heatmap, heatmap_svg, HeatOptions};
     use rotmod::chart::xy::{xy_svg, XyChart, XyLine};
-    use rotmod::sizing::sweep::{sweep, Axis};
+    use rotmod::sizing::sweep::{sweep, SweepAxis};
     use rotmod::Scenario;
 
     fn grid() -> rotmod::sizing::sweep::Sweep {
         let s = Scenario::table2();
-        let w = Axis::parse("omega", "0.01:10:40", true, 1e4).unwrap();
-        let t = Axis::parse("duration", "600:10800:30", false, 1e8).unwrap();
+        let w = SweepAxis::parse("omega", "0.01:10:40", true, 1e4).unwrap();
+        let t = SweepAxis::parse("duration", "600:10800:30", false, 1e8).unwrap();
         sweep(&s, &w, &t).unwrap()
     }
 
@@ -688,7 +688,7 @@ mod ins_charts {
             "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 0.88, "gyro": {"bias": [gyro_bias, 0, 0]}}
         });
-        let (s, i) = rotmod::input::split(doc).unwrap();
+        let (s, i) = rotmod::input::split_ins(doc).unwrap();
         (s, i.unwrap())
     }
 

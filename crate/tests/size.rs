@@ -11,7 +11,7 @@ use rotmod::model::closed_form::by_source_with;
 use rotmod::model::closed_form::Source;
 use rotmod::model::nav::horizontal;
 use rotmod::scenario::Misalignment;
-use rotmod::sizing::sweep::{self, Axis};
+use rotmod::sizing::sweep::{self, SweepAxis};
 use rotmod::sizing::{self as size, Requirement};
 use rotmod::Quantity;
 use rotmod::{Model, Scenario, STANDARD_GRAVITY};
@@ -370,10 +370,10 @@ fn tight_on_random_scenarios() {
 #[test]
 fn sweep_cells_are_the_closed_form() {
     let s = stim300();
-    let w = Axis::parse("--omega", "0.01:10:7", true, 1e4).unwrap();
+    let w = SweepAxis::parse("--omega", "0.01:10:7", true, 1e4).unwrap();
     assert!(w.log);
     assert!((w.values[3] - 0.01 * 1000f64.sqrt()).abs() < 1e-12);
-    let t = Axis::parse("--duration", "600:7200:4", false, 1e8).unwrap();
+    let t = SweepAxis::parse("--duration", "600:7200:4", false, 1e8).unwrap();
     assert_eq!(t.values, vec![600.0, 2800.0, 5000.0, 7200.0]);
     let sw = sweep::sweep(&s, &w, &t).unwrap();
     for (i, &d) in sw.duration.iter().enumerate() {
@@ -393,7 +393,7 @@ fn sweep_cells_are_the_closed_form() {
 fn rate_sweep_by_source_adds_up_and_shows_the_floor() {
     let mut s = stim300();
     s.specific_force = Vector3::new(0.05, STANDARD_GRAVITY, 0.0);
-    let w = Axis::parse("omega", "0.001:10:50", true, 1e4).unwrap();
+    let w = SweepAxis::parse("omega", "0.001:10:50", true, 1e4).unwrap();
     let sw = sweep::sources_over_rate(&s, &w);
     for (j, &o) in sw.omega.iter().enumerate() {
         let n = by_source_with(&s, o, s.duration);
@@ -445,7 +445,9 @@ fn bad_requirements_and_axes_name_the_field() {
         ),
     ];
     for (text, want) in cases {
-        let err = rotmod::input::size_open_loop(text).unwrap_err().to_string();
+        let err = rotmod::input::parse_size_open_loop(text)
+            .unwrap_err()
+            .to_string();
         assert!(err.starts_with(want), "{text}: {err}");
     }
     for (text, want) in [
@@ -462,7 +464,7 @@ fn bad_requirements_and_axes_name_the_field() {
         ("2:1:10", "--omega: 2:1 is out of range"),
         ("1:2e5:10", "--omega: 1:200000 is out of range"),
     ] {
-        let err = Axis::parse("--omega", text, true, 1e4)
+        let err = SweepAxis::parse("--omega", text, true, 1e4)
             .unwrap_err()
             .to_string();
         assert!(err.starts_with(want), "{text}: {err}");
@@ -508,7 +510,7 @@ fn errors_at_one_rate_are_the_errors_at_another_rescaled() {
 #[test]
 fn a_rate_far_below_where_the_ripple_bound_gives_out_is_still_tight() {
     let text = r#"{"angle_error":0.043612587693436296,"bias":[-1.236228537047456e-11,102.08361577889686,1.394853547590823e-12],"duration":10004588.724920163,"misalignment":{"xy":0.024150781466264152,"yz":0.024150781466264152,"zx":-0.024150781466264152},"model":"paper17","omega":-1.378034563040193e-16,"requirement":{"position":2648361075.6902933},"scale_factor":[-1.7827801487045254e-8,3.032708130434223e-8,-1.2547105135779079e-6],"specific_force":[0.0,85.58593358631748,-0.0014372391595705012]}"#;
-    let (s, req, _, _) = rotmod::input::size(text).unwrap();
+    let (s, req, _, _) = rotmod::input::parse_size(text).unwrap();
     let w = size::size(&s, &req).rate.omega.expect("reachable");
     assert!(w < 0.0 && w.abs() < 0.0115, "ω* = {w}");
     let t = s.duration;

@@ -22,7 +22,7 @@ fn navigation_grade(omega: f64) -> (Scenario, Ins) {
         "specific_force": [0, 9.80665, 0],
         "ins": {"latitude": 0.8727, "gyro": {"bias": [2e-8, 0, 2e-8], "scale_factor": [0, 1e-5, 0]}}
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.unwrap())
 }
 
@@ -337,7 +337,7 @@ fn sizing_reports_progress_and_can_be_cancelled() {
 #[test]
 fn the_band_names_its_limits_on_the_peak_criterion() {
     let doc = |acc: [f64; 3], gyro: [f64; 3], sf: f64, omega: f64| {
-        let (s, i) = rotmod::input::split(json!({
+        let (s, i) = rotmod::input::split_ins(json!({
             "bias": acc, "omega": omega, "duration": 7200, "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 0.8727, "gyro": {"bias": gyro, "scale_factor": [0, sf, 0]}}
         }))
@@ -377,7 +377,7 @@ fn sizing_says_what_it_assumes_and_warns_as_predict_does() {
     let stim = presets::find("stim300").unwrap().fields;
     let g = stim.gyro.as_ref().unwrap();
     let (m, a) = (&g.misalignment, &stim.misalignment);
-    let (s, i) = rotmod::input::split(json!({
+    let (s, i) = rotmod::input::split_ins(json!({
         "bias": stim.bias, "scale_factor": stim.scale_factor, "omega": 0.63, "duration": 7200,
         "specific_force": [0, 9.80665, 0],
         "misalignment": {"xy": a.xy, "xz": a.xz, "yx": a.yx, "yz": a.yz, "zx": a.zx, "zy": a.zy},
@@ -435,7 +435,7 @@ fn worst_signs_are_the_brute_force_over_every_sign_choice() {
         for (j, &(slot, value)) in figures.iter().enumerate() {
             v[slot] = if signs >> j & 1 == 1 { -value } else { value };
         }
-        let (s, i) = rotmod::input::split(json!({
+        let (s, i) = rotmod::input::split_ins(json!({
             "bias": [v[0], v[1], v[2]], "omega": omega, "duration": duration,
             "specific_force": [0, 9.80665, 0],
             "ins": {"latitude": 0.8727, "gyro": {

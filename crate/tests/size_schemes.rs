@@ -33,7 +33,7 @@ fn navigation_grade(extra: Value) -> (Scenario, Ins) {
     for (k, v) in extra.as_object().unwrap() {
         doc[k] = v.clone();
     }
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.unwrap())
 }
 
@@ -236,7 +236,7 @@ fn size_reads_the_scheme_and_refuses_what_it_cannot_size() {
         d.to_string()
     };
     let ins = json!({"latitude": 0.8727});
-    let (_, _, _, sch) = rotmod::input::size(&doc(
+    let (_, _, _, sch) = rotmod::input::parse_size(&doc(
         json!({"ins": ins, "simulation": {"rotation": {"preset": "dual8"}}}),
     ))
     .unwrap();
@@ -246,7 +246,7 @@ fn size_reads_the_scheme_and_refuses_what_it_cannot_size() {
         .unwrap()
         .scheme;
     assert_eq!(sch, Some(want));
-    let err = rotmod::input::size(&doc(
+    let err = rotmod::input::parse_size(&doc(
         json!({"ins": ins, "simulation": {"rotation": {"kind": "fixed"}, "sample_rate": 100}}),
     ))
     .unwrap_err()
@@ -255,9 +255,10 @@ fn size_reads_the_scheme_and_refuses_what_it_cannot_size() {
         err.contains("simulation.sample_rate") && err.contains("not a known field"),
         "{err}"
     );
-    let err = rotmod::input::size(&doc(json!({"simulation": {"rotation": {"kind": "fixed"}}})))
-        .unwrap_err()
-        .to_string();
+    let err =
+        rotmod::input::parse_size(&doc(json!({"simulation": {"rotation": {"kind": "fixed"}}})))
+            .unwrap_err()
+            .to_string();
     assert!(
         err.contains("simulation.rotation") && err.contains("INS model"),
         "{err}"

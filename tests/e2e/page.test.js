@@ -1160,8 +1160,10 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
 
 const sized = (page) => page.evaluate(() => Number(document.body.dataset.sized || 0));
 
+// A sizing job of a scheme on the INS model can take tens of seconds on a
+// loaded two-core machine: wait as the simulation's jobs do.
 async function sizedAfter(page, before) {
-  await page.waitForFunction((n) => Number(document.body.dataset.sized || 0) > n, before);
+  await page.waitForFunction((n) => Number(document.body.dataset.sized || 0) > n, before, { timeout: 120000 });
 }
 
 function cliSize(input, args = []) {
@@ -1181,7 +1183,7 @@ test('Size it for a scheme: the chosen scheme\'s answers and every scheme agains
   await page.selectOption('#size-scheme', 'reversing');
   await sizedAfter(page, n);
   // The scheme table comes after the answers, from its own verdicts.
-  await page.waitForFunction((m) => Number(document.body.dataset.schemed || 0) > m, schemed);
+  await page.waitForFunction((m) => Number(document.body.dataset.schemed || 0) > m, schemed, { timeout: 120000 });
   const sz = JSON.parse((await download(page, '#size-export')).toString());
   const input = { ...sz.scenario, requirement: sz.requirement };
   const want = cliSize({ ...input, simulation: { rotation: { preset: 'reversing' } } });

@@ -187,7 +187,7 @@ fn heat_map_from_a_precomputed_grid_is_the_one_computed_in_place() {
                    "requirement": {"position": 500, "max_rate": 6.283}}"#;
     let input = js(text);
     let grid = wasm::sizing_grid(input.clone()).unwrap();
-    let (s, req) = rotmod::input::size_open_loop(text).unwrap();
+    let (s, req) = rotmod::input::parse_size_open_loop(text).unwrap();
     let native = rotmod::chart::heatmap::sizing_grid(&s, &req, None).unwrap();
     let array = |k: &str| {
         Reflect::get(&grid, &k.into())

@@ -19,7 +19,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rotmod::model::table2;
 use rotmod::sim::Control;
-use rotmod::sizing::sweep::{self, Axis};
+use rotmod::sizing::sweep::{self, SweepAxis};
 
 #[derive(Parser)]
 #[command(
@@ -239,7 +239,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
     match cli.command {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
-            let (scenario, ins) = rotmod::input::predict(&text).map_err(input)?;
+            let (scenario, ins) = rotmod::input::parse_predict(&text).map_err(input)?;
             let p = rotmod::model::predict::predict_with(&scenario, ins.as_ref());
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
@@ -252,7 +252,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             threads,
         } => {
             let text = read_input(&file)?;
-            let (scenario, sim, ins) = rotmod::input::simulate(&text).map_err(input)?;
+            let (scenario, sim, ins) = rotmod::input::parse_simulate(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
             let on = rotmod::sim::navigation::On::of(ins.as_ref());
             let plan = rotmod::sim::navigation::plan(&scenario, on, &sim).map_err(input)?;
@@ -280,7 +280,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
         }
         Command::Size { file, schemes } => {
             let text = read_input(&file)?;
-            let (scenario, req, ins, scheme) = rotmod::input::size(&text).map_err(input)?;
+            let (scenario, req, ins, scheme) = rotmod::input::parse_size(&text).map_err(input)?;
             Ok(match ins {
                 Some(i) if schemes => {
                     let bar = Progress::new("schemes", stop);
@@ -320,10 +320,10 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             format,
             threads,
         } => {
-            let omega = Axis::omega("--omega", &omega).map_err(input)?;
-            let duration = Axis::duration("--duration", &duration).map_err(input)?;
+            let omega = SweepAxis::omega("--omega", &omega).map_err(input)?;
+            let duration = SweepAxis::duration("--duration", &duration).map_err(input)?;
             let text = read_input(&file)?;
-            let (scenario, ins) = rotmod::input::predict(&text).map_err(input)?;
+            let (scenario, ins) = rotmod::input::parse_predict(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
             let bar = Progress::new("sweep", stop);
             let sw = match &ins {

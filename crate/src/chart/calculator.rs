@@ -16,7 +16,7 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::axes::position_unit;
-use super::frame::{columns, per_column, render_time, Frame, Labels, Look, Styled};
+use super::frame::{columns, per_column, render_time, Labels, Look, PlotArea, Styled};
 use super::window::{Sample, Window};
 use super::{check_scale, palette, to_svg};
 use crate::error::Error;
@@ -129,7 +129,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &Scenario,
     opts: &ChartOptions,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {

@@ -19,7 +19,7 @@ use crate::error::Error;
 
 /// Where the plot area landed, so a caller can map a pointer to time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Frame {
+pub struct PlotArea {
     /// Plot area in backend pixels.
     pub left: i32,
     pub top: i32,
@@ -117,7 +117,7 @@ pub(crate) fn render_time<DB: DrawingBackend>(
     series: Vec<Styled>,
     log: bool,
     text: &Labels,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {
@@ -223,7 +223,7 @@ impl Plot<'_> {
         y: Y,
         traces: Vec<Trace>,
         y_span: Option<f64>,
-    ) -> Result<Frame, Error>
+    ) -> Result<PlotArea, Error>
     where
         DB: DrawingBackend,
         DB::ErrorType: 'static,
@@ -318,7 +318,7 @@ impl Plot<'_> {
         }
         let (xr, yr) = chart.plotting_area().get_pixel_range();
         root.present().map_err(draw_error)?;
-        Ok(Frame {
+        Ok(PlotArea {
             left: xr.start,
             top: yr.start,
             width: xr.end - xr.start,

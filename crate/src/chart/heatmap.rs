@@ -12,7 +12,7 @@ use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
 use crate::model::ins::Ins;
 use crate::scenario::Scenario;
-use crate::sizing::sweep::{sweep, sweep_ins, Axis, Sweep};
+use crate::sizing::sweep::{sweep, sweep_ins, Sweep, SweepAxis};
 use crate::sizing::Requirement;
 
 /// What the heat map shows.
@@ -430,8 +430,8 @@ impl SizingAxes {
     /// The sweep over these axes (the INS model's with `ins`), and whether
     /// its rates are log-spaced.
     pub fn sweep(&self, s: &Scenario, ins: Option<&Ins>) -> Result<(Sweep, bool), Error> {
-        let omega = Axis::omega("omega", &self.omega)?;
-        let duration = Axis::duration("duration", &self.duration)?;
+        let omega = SweepAxis::omega("omega", &self.omega)?;
+        let duration = SweepAxis::duration("duration", &self.duration)?;
         let sw = match ins {
             Some(i) => sweep_ins(s, i, &omega, &duration)?,
             None => sweep(s, &omega, &duration)?,

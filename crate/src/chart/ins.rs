@@ -16,7 +16,7 @@ use plotters::prelude::*;
 use serde::Deserialize;
 
 use super::axes::angle_unit;
-use super::frame::{columns, per_column, render_time, Frame, Labels, Look, Styled};
+use super::frame::{columns, per_column, render_time, Labels, Look, PlotArea, Styled};
 use super::lines::Line;
 use super::window::{curve_samples, Window};
 use super::{check_scale, palette, to_svg};
@@ -154,7 +154,7 @@ pub fn draw<DB: DrawingBackend>(
     s: &Scenario,
     i: &Ins,
     opts: &InsChartOptions,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {

@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::axes::{angle_unit, position_unit};
-use super::frame::{render_time, Frame, Labels, Look, Styled};
+use super::frame::{render_time, Labels, Look, PlotArea, Styled};
 use super::window::Window;
 use super::{check_scale, to_svg};
 use crate::error::Error;
@@ -123,7 +123,7 @@ pub(crate) fn parse_color(c: &str) -> Option<RGBColor> {
 pub fn draw_lines<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     chart: &LinesChart,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {

@@ -38,7 +38,7 @@ use plotters::prelude::*;
 
 use crate::error::Error;
 
-pub use frame::Frame;
+pub use frame::PlotArea;
 
 /// A backend's failure, as the error it is (not bad input).
 pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> Error {

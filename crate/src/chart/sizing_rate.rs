@@ -19,7 +19,7 @@ use crate::model::closed_form;
 use crate::model::ins::Ins;
 use crate::model::nav::Horizontal;
 use crate::scenario::Scenario;
-use crate::sizing::sweep::{sources_over_rate, Axis, MAX_SWEEP_RATE};
+use crate::sizing::sweep::{sources_over_rate, SweepAxis, MAX_SWEEP_RATE};
 use crate::sizing::Requirement;
 
 /// An answer to mark on the chart's x axis (ω* here, T* on the time chart), SI.
@@ -44,7 +44,7 @@ pub fn spec(
 ) -> Result<XyChart, Error> {
     let cap = req.max_rate;
     let w0 = (cap * 1e-4).max(1e-6);
-    let axis = Axis::new(
+    let axis = SweepAxis::new(
         "requirement.max_rate",
         w0,
         cap,
@@ -118,7 +118,7 @@ pub fn spec(
 /// source (the gyros' beside the accelerometers'), and the fixed platform's.
 type SourceLines = Vec<(Vec<f64>, &'static str, RGBColor)>;
 
-fn ins_sources(s: &Scenario, i: &Ins, axis: &Axis) -> (Vec<f64>, SourceLines, f64) {
+fn ins_sources(s: &Scenario, i: &Ins, axis: &SweepAxis) -> (Vec<f64>, SourceLines, f64) {
     use crate::model::ins::{Dynamics, InsNav, InsSource};
     let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
     let d = Dynamics::new(s, i);

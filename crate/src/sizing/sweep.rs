@@ -13,7 +13,7 @@ use crate::sim::{parallel, Control, OnProgress};
 /// A grid axis `a:b:n`, spaced logarithmically (`a:b:n:log`, the default
 /// for rates when a > 0) or linearly (`:lin`).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Axis {
+pub struct SweepAxis {
     pub values: Vec<f64>,
     pub log: bool,
 }
@@ -28,12 +28,12 @@ pub const MAX_SWEEP_RATE: f64 = 1e4;
 pub const MIN_SWEEP_RATE: f64 = 1e-100;
 pub const MAX_SWEEP_DURATION: f64 = 1e8;
 
-impl Axis {
+impl SweepAxis {
     /// A rotation-rate axis (log by default, up to `MAX_SWEEP_RATE`).
     /// Its rates are 0 or at least the scenario's smallest |ω| (1e-100
     /// rad/s), below which the closed forms' b/ω² overflow.
-    pub fn omega(name: &str, text: &str) -> Result<Axis, Error> {
-        let axis = Axis::parse(name, text, true, MAX_SWEEP_RATE)?;
+    pub fn omega(name: &str, text: &str) -> Result<SweepAxis, Error> {
+        let axis = SweepAxis::parse(name, text, true, MAX_SWEEP_RATE)?;
         match axis.values.iter().find(|w| **w != 0.0 && **w < MIN_SWEEP_RATE) {
             Some(w) => Err(Error::field(
                 name,
@@ -47,12 +47,12 @@ impl Axis {
     }
 
     /// A mission-time axis (linear by default, up to `MAX_SWEEP_DURATION`).
-    pub fn duration(name: &str, text: &str) -> Result<Axis, Error> {
-        Axis::parse(name, text, false, MAX_SWEEP_DURATION)
+    pub fn duration(name: &str, text: &str) -> Result<SweepAxis, Error> {
+        SweepAxis::parse(name, text, false, MAX_SWEEP_DURATION)
     }
 
     /// Parses `a:b:n[:log|:lin]`; `name` (the flag) goes in the error.
-    pub fn parse(name: &str, text: &str, default_log: bool, max: f64) -> Result<Axis, Error> {
+    pub fn parse(name: &str, text: &str, default_log: bool, max: f64) -> Result<SweepAxis, Error> {
         let bad = |why: String| {
             Error::field(
                 name,
@@ -81,12 +81,19 @@ impl Axis {
             Some("lin") => false,
             Some(other) => return Err(bad(format!("spacing {other:?}: allowed log or lin"))),
         };
-        Axis::new(name, a, b, n, log, max)
+        SweepAxis::new(name, a, b, n, log, max)
     }
 
     /// n values from a to b inclusive; checks 0 ≤ a < b ≤ max (0 < a for
     /// log), 2 ≤ n ≤ MAX_AXIS; or a single value `a:a:1`.
-    pub fn new(name: &str, a: f64, b: f64, n: usize, log: bool, max: f64) -> Result<Axis, Error> {
+    pub fn new(
+        name: &str,
+        a: f64,
+        b: f64,
+        n: usize,
+        log: bool,
+        max: f64,
+    ) -> Result<SweepAxis, Error> {
         let lo = if log { f64::MIN_POSITIVE } else { 0.0 };
         let single = n == 1 && a == b;
         if !(a >= lo && (a < b || single) && b <= max) {
@@ -109,7 +116,7 @@ impl Axis {
             ));
         }
         if single {
-            return Ok(Axis {
+            return Ok(SweepAxis {
                 values: vec![a],
                 log,
             });
@@ -126,7 +133,7 @@ impl Axis {
                 }
             })
             .collect();
-        Ok(Axis { values, log })
+        Ok(SweepAxis { values, log })
     }
 }
 
@@ -146,7 +153,7 @@ pub struct Sweep {
 }
 
 /// The sweep's rates in the scenario's sense, its cell count checked.
-fn rates(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Vec<f64>, Error> {
+fn rates(s: &Scenario, omega: &SweepAxis, duration: &SweepAxis) -> Result<Vec<f64>, Error> {
     let cells = omega.values.len() * duration.values.len();
     if cells > MAX_CELLS {
         return Err(Error::field(
@@ -158,9 +165,9 @@ fn rates(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Vec<f64>, Error>
     Ok(omega.values.iter().map(|w| sense * w).collect())
 }
 
-/// The sweep; the cell count is checked by the caller through `Axis`'s
+/// The sweep; the cell count is checked by the caller through `SweepAxis`'s
 /// limits (≤ MAX_AXIS² cells would be 4e6: `sweep` refuses above MAX_CELLS).
-pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error> {
+pub fn sweep(s: &Scenario, omega: &SweepAxis, duration: &SweepAxis) -> Result<Sweep, Error> {
     let omegas = rates(s, omega, duration)?;
     let mut velocity = Vec::with_capacity(duration.values.len());
     let mut position = Vec::with_capacity(duration.values.len());
@@ -198,8 +205,8 @@ pub fn sweep(s: &Scenario, omega: &Axis, duration: &Axis) -> Result<Sweep, Error
 pub fn sweep_ins(
     s: &Scenario,
     ins: &crate::model::ins::Ins,
-    omega: &Axis,
-    duration: &Axis,
+    omega: &SweepAxis,
+    duration: &SweepAxis,
 ) -> Result<Sweep, Error> {
     sweep_ins_on(s, ins, omega, duration, 1, &mut |_, _| Control::Continue)
 }
@@ -210,8 +217,8 @@ pub fn sweep_ins(
 pub fn sweep_ins_on(
     s: &Scenario,
     ins: &crate::model::ins::Ins,
-    omega: &Axis,
-    duration: &Axis,
+    omega: &SweepAxis,
+    duration: &SweepAxis,
     threads: usize,
     progress: OnProgress,
 ) -> Result<Sweep, Error> {
@@ -272,7 +279,7 @@ pub struct SourceSweep {
     pub position: SourceLines,
 }
 
-pub fn sources_over_rate(s: &Scenario, omega: &Axis) -> SourceSweep {
+pub fn sources_over_rate(s: &Scenario, omega: &SweepAxis) -> SourceSweep {
     let sense = if s.omega < 0.0 { -1.0 } else { 1.0 };
     let mut out = SourceSweep {
         omega: omega.values.iter().map(|w| sense * w).collect(),

@@ -172,13 +172,13 @@ fn json_text_within(value: &JsValue, what: &str, max: usize) -> Result<String, J
 
 fn scenario(value: &JsValue) -> Result<Scenario, JsError> {
     let text = json_text(value, "the scenario must be a plain object of numbers")?;
-    crate::input::scenario(&text).map_err(js_error)
+    crate::input::parse_scenario(&text).map_err(js_error)
 }
 
 /// A scenario that may carry `ins` (as `rotmod predict` reads it).
 fn scenario_with_ins(value: &JsValue) -> Result<(Scenario, Option<Ins>), JsError> {
     let text = json_text(value, "the scenario must be a plain object of numbers")?;
-    crate::input::predict(&text).map_err(js_error)
+    crate::input::parse_predict(&text).map_err(js_error)
 }
 
 /// A scenario that must carry `ins`: the INS charts and read-out.
@@ -197,7 +197,7 @@ fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
 /// checked at its width.
 fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Option<Ins>), JsError> {
     let text = json_text(value, "the input must be a plain object")?;
-    let (s, sim, ins) = crate::input::simulate(&text).map_err(js_error)?;
+    let (s, sim, ins) = crate::input::parse_simulate(&text).map_err(js_error)?;
     let plan = navigation::plan(&s, On::of(ins.as_ref()), &sim).map_err(js_error)?;
     Ok((s, sim, plan, ins))
 }
@@ -206,7 +206,7 @@ fn simulation_input(value: &JsValue) -> Result<(Scenario, Simulation, Plan, Opti
 /// sizing then on the INS model).
 fn sizing_input(value: &JsValue) -> Result<crate::input::Sizing, JsError> {
     let text = json_text(value, "the input must be a plain object of numbers")?;
-    crate::input::size(&text).map_err(js_error)
+    crate::input::parse_size(&text).map_err(js_error)
 }
 
 /// A sizing chart's input and options, read, then drawn (or written) by

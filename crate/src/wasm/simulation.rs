@@ -70,7 +70,7 @@ pub fn warm_up() -> Result<(), JsError> {
     let mut quiet = |_: f64, _: f64| crate::sim::Control::Continue;
     for _ in 0..3 {
         for text in WARM_UP {
-            let (s, sim, ins) = crate::input::simulate(text).map_err(js_error)?;
+            let (s, sim, ins) = crate::input::parse_simulate(text).map_err(js_error)?;
             let plan = sim.plan(&s).map_err(js_error)?;
             let on = On::of(ins.as_ref());
             navigation::runs_flat(&s, on, &sim, &plan, 0, sim.runs, &mut quiet)

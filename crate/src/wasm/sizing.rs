@@ -44,11 +44,11 @@ fn sweep_of(
     omega: &JsValue,
     duration: &JsValue,
 ) -> Result<crate::sizing::sweep::Sweep, JsError> {
-    use crate::sizing::sweep::{sweep, sweep_ins, Axis};
+    use crate::sizing::sweep::{sweep, sweep_ins, SweepAxis};
     let (s, ins) = scenario_with_ins(scenario_js)?;
-    let omega = Axis::omega("omega", &text_arg(omega, "omega")?).map_err(js_error)?;
+    let omega = SweepAxis::omega("omega", &text_arg(omega, "omega")?).map_err(js_error)?;
     let duration =
-        Axis::duration("duration", &text_arg(duration, "duration")?).map_err(js_error)?;
+        SweepAxis::duration("duration", &text_arg(duration, "duration")?).map_err(js_error)?;
     match ins {
         Some(i) => sweep_ins(&s, &i, &omega, &duration),
         None => sweep(&s, &omega, &duration),

@@ -152,7 +152,7 @@ pub fn every_source(duration: f64, initial: Value) -> (Scenario, Ins) {
             "initial": initial
         }
     });
-    let (s, i) = rotmod::input::split(doc).unwrap();
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
     (s, i.unwrap())
 }
 

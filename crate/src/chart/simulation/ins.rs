@@ -14,7 +14,7 @@ use serde::Deserialize;
 
 use super::{reference_rate, run_lines, Simulated};
 use crate::chart::axes::significant;
-use crate::chart::frame::{columns, Frame};
+use crate::chart::frame::{columns, PlotArea};
 use crate::chart::ins::{InsChartOptions, Shown};
 use crate::chart::lines::{draw_lines, Line, LinesChart, Measure};
 use crate::chart::window::Window;
@@ -155,7 +155,7 @@ pub fn draw<DB: DrawingBackend>(
     sim: &Simulation,
     result: &InsSimulated,
     opts: &InsSimulationOptions,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {

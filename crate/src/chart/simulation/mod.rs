@@ -13,7 +13,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::Deserialize;
 
-use super::frame::{Frame, Look};
+use super::frame::{Look, PlotArea};
 use super::lines::Line;
 use super::palette;
 use crate::error::{parse_json_in, Error};
@@ -33,7 +33,7 @@ pub use open_loop::SimulationOptions;
 #[serde(rename_all = "lowercase")]
 pub enum Simulated<C = Decimated> {
     Single(Box<OneRun<C>>),
-    Stats(Box<Runs<C>>),
+    Stats(Box<StatsDrawn<C>>),
 }
 
 /// A single run's decimated path and its band (with noise).
@@ -47,7 +47,7 @@ pub struct OneRun<C = Decimated> {
 
 /// Monte Carlo statistics as decimated curves.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-pub struct Runs<C = Decimated> {
+pub struct StatsDrawn<C = Decimated> {
     pub curves: StatsCurves<C>,
 }
 
@@ -200,7 +200,7 @@ pub fn draw<DB: DrawingBackend>(
     sim: &Simulation,
     result: &AnySimulated,
     options: &str,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {

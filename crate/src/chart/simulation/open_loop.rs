@@ -10,7 +10,7 @@ use serde::Deserialize;
 
 use super::{line, reference_rate, run_lines, Simulated};
 use crate::chart::axes::significant;
-use crate::chart::frame::{Frame, Look};
+use crate::chart::frame::{Look, PlotArea};
 use crate::chart::lines::{draw_lines, Line, LinesChart};
 use crate::chart::window::Window;
 use crate::chart::{palette, to_svg};
@@ -137,7 +137,7 @@ pub fn draw<DB: DrawingBackend>(
     sim: &Simulation,
     result: &Simulated,
     opts: &SimulationOptions,
-) -> Result<Frame, Error>
+) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {

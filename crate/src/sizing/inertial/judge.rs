@@ -136,9 +136,9 @@ pub(super) fn figures(s: &Scenario, i: &Ins) -> Vec<(Scenario, Ins)> {
 /// Per sampled time over [0, T] on `p` (t = 0 and every sub-step of at
 /// most T/n): each figure's horizontal velocity and position error, as
 /// the generators of their sign sets.
-pub(super) type Spread = Vec<[Vec<Vector2<f64>>; 2]>;
+pub(super) type Generators = Vec<[Vec<Vector2<f64>>; 2]>;
 
-pub(super) fn spread(figs: &[(Scenario, Ins)], p: &Profile, n: usize) -> Spread {
+pub(super) fn spread(figs: &[(Scenario, Ins)], p: &Profile, n: usize) -> Generators {
     let paths: Vec<Vec<State>> = figs.iter().map(|(s, i)| path(s, i, p, n)).collect();
     let times = paths.first().map_or(0, Vec::len);
     (0..times)
