@@ -78,7 +78,7 @@ export function errorText(e) {
 // Canvas border boxes as a ResizeObserver last reported them. Reading one
 // does not force a layout: getBoundingClientRect inside a drawing task,
 // after the results' tables changed, made that task lay out the whole page
-// (20–40 ms on a cold page, before the chart's own drawing).
+// before the chart's own drawing.
 const boxes = new WeakMap();
 const watcher = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver((entries) => {
   for (const e of entries) {

@@ -15,9 +15,9 @@ const CALLS = ['predict', 'predictionCsv', 'curvesCsv'];
 
 // The simulation's jobs, which a worker runs warmed up: V8 swaps in a
 // function's optimised WebAssembly only at its next call, and a job is one
-// call, so a worker's first Monte Carlo ran whole in baseline code (1000
-// INS runs in the page: 71 s, 36 s warmed). The library's `warmUp` (a few
-// tens of ms) goes through the hot paths first, before the first of these
+// call, so a worker's first Monte Carlo ran whole in baseline code, far
+// slower than warmed. The library's `warmUp` (short) goes through the hot
+// paths first, before the first of these
 // only: sizing and the calculator's calls, short and right after the page
 // loads, do without it and leave the page's main thread its cores.
 const SIMULATIONS = ['one', 'runs', 'compare'];

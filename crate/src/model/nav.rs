@@ -35,7 +35,7 @@ impl Nav {
 
 /// ‖(v_x, v_z)‖: the horizontal norm (the platform turns about y). A
 /// square root, not `hypot`: the peak searches over a mission take it
-/// millions of times, libm's hypot costs ~20 ns against ~2, and the
+/// millions of times, libm's hypot costs several times a square root, and the
 /// checked inputs keep every error far from where x² over- or underflows
 /// matters (|S| < 1e17 m).
 #[inline]

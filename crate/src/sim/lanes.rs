@@ -38,8 +38,8 @@ const BLOCK: usize = RESYNC as usize;
 /// A vector per lane: component i of lane l at `[i][l]`.
 type Lanes<const L: usize> = [[f64; L]; 3];
 
-/// Samples a sub-block: the lanes' increments for it (2 × 3 × L × 8 bytes
-/// a sample, 24 KB at four lanes) stay in the first-level cache.
+/// Samples a sub-block: the lanes' increments for it (2 × 3 × L numbers a
+/// sample) stay in the first-level cache.
 const SUB: usize = 128;
 
 /// The noise responses of L runs of `scn` (noise-only: its δA is zero),

@@ -22,11 +22,10 @@ use crate::model::nav::Nav;
 /// saves.
 pub const MIN_SAMPLES: u64 = 1 << 20;
 
-/// Samples a batch: a hand-over that finds the other thread asleep costs
-/// tens of µs on a virtual machine, so a batch is ~100 µs of work
-/// (measured, Table 2 at 2 kHz in process: batches of 4 096 samples 59 ms,
-/// 16 384 45–49 ms, 32 768 36–54 ms, against 68 ms on one thread); the
-/// four in flight (3 MB) stay in the third-level cache.
+/// Samples a batch: a hand-over that finds the other thread asleep is
+/// slow on a virtual machine, so a batch is long enough to hide it (the
+/// smaller batches tried were slower); the four in flight stay in the
+/// third-level cache.
 pub const BATCH: usize = 32_768;
 
 /// Batches in flight: one being filled, one being summed, two waiting.

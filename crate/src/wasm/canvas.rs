@@ -4,8 +4,8 @@
 //! measurement differs (`chart::measured`): plotters' web font code sizes a
 //! label by appending a `<span>` to the document and reading its offset box,
 //! which makes the browser lay out the whole page for every axis label
-//! (dozens a chart; the first after the page's tables changed took up to
-//! 70 ms on a cold page, on the main thread). Here a label's width is the 2D
+//! (dozens a chart; the first after the page's tables changed took long on
+//! a cold page, on the main thread). Here a label's width is the 2D
 //! context's `measureText(text).width` and its height the font's ascent +
 //! descent (`fontBoundingBoxAscent + fontBoundingBoxDescent`), the same line
 //! box the span had; both are rounded to whole pixels, as offset sizes are.

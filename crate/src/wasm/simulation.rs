@@ -45,9 +45,9 @@ pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValu
 /// A short Monte Carlo on each navigation model, for a worker to run once
 /// after it starts. V8 runs WebAssembly first as baseline code and swaps in
 /// its optimised code only at a function's next call, and a job is one
-/// call: a worker's first `simulateRuns` ran whole in baseline code (1000
-/// INS runs of docs/performance.md's benchmark in the page: 52 s, against 35 s once
-/// warmed). These calls take the hot paths through the swap beforehand.
+/// call: a worker's first `simulateRuns` ran whole in baseline code, far
+/// slower than once warmed. These calls take the hot paths through the
+/// swap beforehand.
 const WARM_UP: [&str; 2] = [
     r#"{"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 30, "specific_force": [0, 9.80665, 0],
         "simulation": {"sample_rate": 100, "rotation": {"kind": "continuous", "rate": 0.63},
@@ -63,8 +63,8 @@ const WARM_UP: [&str; 2] = [
                              "correlation_time": [50, 50, 50]}}}}"#,
 ];
 
-/// `warmUp()`: runs the `WARM_UP` Monte Carlos three times each (about
-/// 40 ms in Node), so that a worker's first job runs optimised code.
+/// `warmUp()`: runs the `WARM_UP` Monte Carlos three times each (short),
+/// so that a worker's first job runs optimised code.
 #[wasm_bindgen(js_name = warmUp)]
 pub fn warm_up() -> Result<(), JsError> {
     let mut quiet = |_: f64, _: f64| crate::sim::Control::Continue;

@@ -18,7 +18,7 @@ use crate::scenario::{Model, Scenario};
 use crate::scheme::{Profile, Scheme};
 
 /// The most segments the chain walks: a 5400-s mission of 1-s steps
-/// forty times over, some 30 ms in the page (a matrix-vector product each).
+/// forty times over (a matrix-vector product each).
 pub const MAX_SEGMENTS: u64 = 200_000;
 
 /// x at each of `times` (s, ascending, within [0, ∞)), from the initial

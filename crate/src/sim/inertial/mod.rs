@@ -408,9 +408,7 @@ pub fn run(
 /// (a second pass) and the envelope's band about it. On several threads
 /// the two passes run side by side: the same numbers. (A long noiseless
 /// run stays on one thread: cut into time stretches, each would first run
-/// the samples before it, which cost about what the stretch saves —
-/// measured, 0.31 s on one thread and 0.31–0.42 s on two for 7.2 M
-/// samples.)
+/// the samples before it, which cost about what the stretch saves.)
 pub fn single(
     scn: &Scenario,
     ins: &Ins,

@@ -155,13 +155,13 @@ pub const SLOTS: usize = 9;
 
 /// Steps a block of normals covers: a multiple of four, so that a block
 /// is whole groups of draws (one from each stream) and the numbers are the
-/// same whatever the block; 64 keeps the INS lane loop's eight blocks
-/// (4.6 KB each) in the first-level cache, where 256 made them 147 KB.
+/// same whatever the block; 64 keeps the INS lane loop's eight blocks in
+/// the first-level cache, where 256 did not.
 const BLOCK_STEPS: usize = 64;
 
 /// Independent generator streams a block interleaves: two overlap the
-/// chains; four ran no faster natively and 15 % slower in WASM (V8 spills
-/// the sixteen state words).
+/// chains; four ran no faster natively and slower in WASM (V8 spills the
+/// sixteen state words).
 const LANES: usize = 2;
 
 const _: () = assert!(BLOCK_STEPS % (2 * LANES) == 0);
