@@ -24,10 +24,10 @@
 //! Absent fields are 0 (`model` is `complete`); unknown fields are errors.
 //! A negative ω turns the platform the other way.
 
-use nalgebra::Vector3;
 use serde::Deserialize;
 
 use crate::error::Error;
+use crate::limits::{ANGLE, ANGLE_ERROR, BIAS, DURATION, FORCE, OMEGA, SCALE};
 use crate::model::ins::{Ins, RawIns};
 use crate::scenario::{Misalignment, Model, Scenario};
 use crate::scheme::Scheme;
@@ -291,76 +291,7 @@ impl<S, R> Document<S, R> {
     }
 }
 
-/// A field's allowed values: |v| ≤ max, |v| < max, min ≤ v ≤ max, or
-/// v = 0 or min ≤ |v| ≤ max. A smallest value keeps every number the
-/// closed forms give finite (ω = 1e-153 would overflow b/ω²; a 1e-300 s
-/// mission, its powers of T).
-#[derive(Clone, Copy)]
-enum Bound {
-    Abs,
-    AbsBelow,
-    Between(f64),
-    ZeroOrAbsBetween(f64),
-}
-
-struct Range {
-    bound: Bound,
-    max: f64,
-    unit: &'static str,
-}
-
-const fn range(bound: Bound, max: f64, unit: &'static str) -> Range {
-    Range { bound, max, unit }
-}
-
-const BIAS: Range = range(Bound::Abs, 1e3, "m/s²");
-const SCALE: Range = range(Bound::Abs, 1.0, "(dimensionless)");
-const ANGLE: Range = range(Bound::Abs, 1.0, "rad");
-const ANGLE_ERROR: Range = range(Bound::AbsBelow, std::f64::consts::PI, "rad");
-const OMEGA: Range = range(Bound::ZeroOrAbsBetween(1e-100), 1e4, "rad/s");
-const DURATION: Range = range(Bound::Between(1e-6), 1e8, "s");
-const FORCE: Range = range(Bound::Abs, 1e4, "m/s²");
-
-impl Range {
-    fn check(&self, path: &str, v: f64) -> Result<f64, Error> {
-        let ok = v.is_finite()
-            && match self.bound {
-                Bound::Abs => v.abs() <= self.max,
-                Bound::AbsBelow => v.abs() < self.max,
-                Bound::Between(min) => v >= min && v <= self.max,
-                Bound::ZeroOrAbsBetween(min) => v == 0.0 || (v.abs() >= min && v.abs() <= self.max),
-            };
-        if ok {
-            return Ok(v);
-        }
-        let allowed = match self.bound {
-            Bound::Abs => format!("|value| ≤ {:e} {}", self.max, self.unit),
-            Bound::AbsBelow => format!("|value| < π {}", self.unit),
-            Bound::Between(min) => format!("{min:e} ≤ value ≤ {:e} {}", self.max, self.unit),
-            Bound::ZeroOrAbsBetween(min) => {
-                format!("0, or {min:e} ≤ |value| ≤ {:e} {}", self.max, self.unit)
-            }
-        };
-        Err(Error::field(
-            path,
-            format!("{} is out of range; allowed: {allowed}", show(v)),
-        ))
-    }
-
-    fn check3(&self, path: &str, v: [f64; 3]) -> Result<Vector3<f64>, Error> {
-        let mut out = Vector3::zeros();
-        for (i, x) in v.into_iter().enumerate() {
-            out[i] = self.check(&format!("{path}[{i}]"), x)?;
-        }
-        Ok(out)
-    }
-}
-
-fn show(v: f64) -> String {
-    crate::error::shown(v)
-}
-
-/// Checks a document's scenario fields against the module's table; the
+/// Checks a document's scenario fields against `limits`' table; the
 /// error names the first offending field by its JSON path.
 fn validate<S, R>(raw: &Document<S, R>) -> Result<Scenario, Error> {
     let m = raw.misalignment;
@@ -374,12 +305,7 @@ fn validate<S, R>(raw: &Document<S, R>) -> Result<Scenario, Error> {
     };
     let duration = match raw.duration {
         Some(t) => DURATION.check("duration", t)?,
-        None => {
-            return Err(Error::field(
-                "duration",
-                "is required; allowed: 1e-6 ≤ value ≤ 1e8 s".to_string(),
-            ))
-        }
+        None => return Err(DURATION.required("duration")),
     };
     Ok(Scenario {
         bias: BIAS.check3("bias", raw.bias)?,

@@ -4,6 +4,7 @@
 //! every quantity is SI.
 //!
 //! - [`input`]: the input document and its one strict parser;
+//! - [`limits`]: what each number of the scenario may be, one table;
 //! - [`scenario`]: the scenario's fields and what is allowed;
 //! - [`earth`]: g₀, the Earth's rate and radius;
 //! - [`scheme`]: the rotation schemes as data, and the angle profile each makes;
@@ -28,6 +29,7 @@ pub mod earth;
 pub mod error;
 pub mod export;
 pub mod input;
+pub mod limits;
 pub mod math;
 pub mod model;
 pub mod scenario;

@@ -61,7 +61,7 @@ fn messages_name_the_field_the_value_and_the_range() {
     );
     assert_eq!(
         err(r#"{"duration": 1, "misalignment": {"zy": -2}}"#),
-        "misalignment.zy: -2 is out of range; allowed: |value| ≤ 1e0 rad"
+        "misalignment.zy: -2 is out of range; allowed: |value| ≤ 1 rad"
     );
     assert_eq!(
         err(r#"{"duration": 1, "omega": 1e5}"#),

@@ -501,7 +501,7 @@ fn bad_ins_input_names_the_field() {
         ),
         (
             json!({"latitude": 0.5, "gyro": {"bias": [0, 1, 0]}}),
-            "ins.gyro.bias[1]: 1 is out of range; allowed: |value| ≤ 1e-1 rad/s",
+            "ins.gyro.bias[1]: 1 is out of range; allowed: |value| ≤ 0.1 rad/s",
         ),
         (
             json!({"latitude": 0.5, "initial": {"alignment": "static", "velocity": [1, 0]}}),

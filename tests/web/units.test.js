@@ -220,3 +220,36 @@ test('the page converts with the library\'s unit table', async () => {
     UNITS[kind].forEach((u, i) => assert.ok(Math.abs(u.si - list[i].si) <= 1e-15 * list[i].si, `${kind} ${u.id}: ${u.si} against ${list[i].si}`));
   }
 });
+
+// Every field of the calculator is a number the library's table of limits
+// names (`limits()`), and the library refuses that field just past its
+// limit by the field's path, with the table's words: the page's fields and
+// the library's checks are the same list.
+test('every calculator field is in the library\'s table of limits, which its checks use', async () => {
+  const { readFileSync } = await import('node:fs');
+  const { ALL_FIELDS } = await import('../../web/js/state.js');
+  const pkg = new URL('../../dist/pkg/', import.meta.url);
+  const rotmod = await import(new URL('rotmod.js', pkg));
+  rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
+  const table = rotmod.limits();
+  const entry = (path) => table.find((l) => l.path === path.replace(/\[\d+\]$/, '[]') || l.path === path.replace(/\.[a-z]+$/, '.*'));
+  const base = { bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0] };
+  const set = (doc, path, v) => {
+    const keys = path.replace(/\[(\d+)\]/g, '.$1').split('.');
+    let o = doc;
+    keys.slice(0, -1).forEach((k, i) => {
+      o = o[k] ??= /^\d+$/.test(keys[i + 1]) ? [0, 0, 0] : {};
+    });
+    o[keys.at(-1)] = v;
+  };
+  for (const f of ALL_FIELDS) {
+    const limit = entry(f.path);
+    assert.ok(limit, `${f.path} is in the table`);
+    const doc = structuredClone(base);
+    if (f.path.startsWith('ins.')) doc.ins = { latitude: 0.8, ...(f.initial ? { initial: { attitude: [0, 0, 0], velocity: [0, 0], position: [0, 0] } } : {}) };
+    if (f.path.startsWith('specific_force') || f.path.startsWith('ins.')) doc.specific_force = [0, 9.80665, 0];
+    set(doc, f.path, limit.max * 1.5);
+    assert.throws(() => rotmod.predict(doc), (e) => e.message.startsWith(`${f.path}: `)
+      && e.message.endsWith(`is out of range; allowed: ${limit.allowed}`), `${f.path} past ${limit.max}`);
+  }
+});

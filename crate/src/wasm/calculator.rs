@@ -50,6 +50,15 @@ pub fn units() -> Result<JsValue, JsError> {
     to_js(&table)
 }
 
+/// `limits()`: what each number of the scenario and the INS settings may
+/// be, `[{path, bound: {kind, min?}, max, unit, allowed}]` (`[]` stands
+/// for each entry of an array, `*` for each name): the table every
+/// refusal's words come from.
+#[wasm_bindgen]
+pub fn limits() -> Result<JsValue, JsError> {
+    to_js(&crate::limits::schema())
+}
+
 /// `table2()`: the rows of `rotmod table2 --format json`.
 #[wasm_bindgen]
 pub fn table2() -> Result<JsValue, JsError> {

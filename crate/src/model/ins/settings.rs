@@ -3,6 +3,10 @@
 //! Earth's rate and radius (docs/ins.md §2–3). Units: SI.
 
 use super::*;
+use crate::limits::{
+    Range, ANGLE, EARTH_RATE as EARTH_RATE_RANGE, GYRO_BIAS, HEADING, INITIAL_ATTITUDE,
+    INITIAL_POSITION, INITIAL_VELOCITY, LATITUDE, RADIUS, SCALE,
+};
 
 /// The smallest specific force up (m/s²) the INS model takes.
 pub const MIN_GRAVITY: f64 = 0.01;
@@ -161,72 +165,18 @@ pub struct Ins {
     pub radius: f64,
 }
 
-pub(super) fn check(
-    path: &str,
-    v: f64,
-    ok: impl Fn(f64) -> bool,
-    allowed: &str,
-) -> Result<f64, Error> {
-    if v.is_finite() && ok(v) {
-        Ok(v)
-    } else {
-        Err(Error::field(
-            path,
-            format!(
-                "{} is out of range; allowed: {allowed}",
-                crate::error::shown(v)
-            ),
-        ))
-    }
-}
-
-pub(super) fn check3(path: &str, v: [f64; 3], max: f64, unit: &str) -> Result<Vector3<f64>, Error> {
-    let mut out = Vector3::zeros();
-    for i in 0..3 {
-        out[i] = check(
-            &format!("{path}[{i}]"),
-            v[i],
-            |x| x.abs() <= max,
-            &format!("|value| ≤ {max:e} {unit}"),
-        )?;
-    }
-    Ok(out)
-}
-
 impl RawIns {
     pub(crate) fn validate(self, s: &Scenario) -> Result<Ins, Error> {
         let latitude = match self.latitude {
-            Some(l) => check("ins.latitude", l, |x| x.abs() <= 1.5, "|value| ≤ 1.5 rad")?,
-            None => {
-                return Err(Error::field(
-                    "ins.latitude",
-                    "is required; allowed: |value| ≤ 1.5 rad".into(),
-                ))
-            }
+            Some(l) => LATITUDE.check("ins.latitude", l)?,
+            None => return Err(LATITUDE.required("ins.latitude")),
         };
-        let heading = check(
-            "ins.heading",
-            self.heading,
-            |x| x.abs() <= std::f64::consts::TAU,
-            "|value| ≤ 2π rad",
-        )?;
+        let heading = HEADING.check("ins.heading", self.heading)?;
         let m = self.gyro.misalignment;
-        let angle = |name: &str, v: f64| {
-            check(
-                &format!("ins.gyro.misalignment.{name}"),
-                v,
-                |x| x.abs() <= 1.0,
-                "|value| ≤ 1 rad",
-            )
-        };
+        let angle = |name: &str, v: f64| ANGLE.check(&format!("ins.gyro.misalignment.{name}"), v);
         let gyro = Gyro {
-            bias: check3("ins.gyro.bias", self.gyro.bias, 0.1, "rad/s")?,
-            scale_factor: check3(
-                "ins.gyro.scale_factor",
-                self.gyro.scale_factor,
-                1.0,
-                "(dimensionless)",
-            )?,
+            bias: GYRO_BIAS.check3("ins.gyro.bias", self.gyro.bias)?,
+            scale_factor: SCALE.check3("ins.gyro.scale_factor", self.gyro.scale_factor)?,
             misalignment: Misalignment {
                 xy: angle("xy", m.xy)?,
                 xz: angle("xz", m.xz)?,
@@ -236,18 +186,9 @@ impl RawIns {
                 zy: angle("zy", m.zy)?,
             },
         };
-        let earth_rate = check(
-            "ins.earth_rate",
-            self.earth_rate.unwrap_or(EARTH_RATE),
-            |x| (0.0..=1e-2).contains(&x),
-            "0 ≤ value ≤ 1e-2 rad/s",
-        )?;
-        let radius = check(
-            "ins.radius",
-            self.radius.unwrap_or(EARTH_RADIUS),
-            |x| (1e3..=1e30).contains(&x),
-            "1e3 ≤ value ≤ 1e30 m",
-        )?;
+        let earth_rate =
+            EARTH_RATE_RANGE.check("ins.earth_rate", self.earth_rate.unwrap_or(EARTH_RATE))?;
+        let radius = RADIUS.check("ins.radius", self.radius.unwrap_or(EARTH_RADIUS))?;
         let r = self.initial;
         let given = r.attitude.is_some() || r.velocity.is_some() || r.position.is_some();
         let initial = match (r.alignment, given) {
@@ -259,29 +200,22 @@ impl RawIns {
             }
             (Some(a), false) => Initial::Aligned(a),
             (None, _) => {
-                let two =
-                    |path: &str, v: [f64; 2], max: f64, unit: &str| -> Result<[f64; 2], Error> {
-                        let w = check3(path, [v[0], v[1], 0.0], max, unit)?;
-                        Ok([w.x, w.y])
-                    };
+                let two = |range: Range, path: &str, v: [f64; 2]| -> Result<[f64; 2], Error> {
+                    let w = range.check3(path, [v[0], v[1], 0.0])?;
+                    Ok([w.x, w.y])
+                };
                 Initial::Given {
-                    attitude: check3(
-                        "ins.initial.attitude",
-                        r.attitude.unwrap_or([0.0; 3]),
-                        0.5,
-                        "rad",
-                    )?,
+                    attitude: INITIAL_ATTITUDE
+                        .check3("ins.initial.attitude", r.attitude.unwrap_or([0.0; 3]))?,
                     velocity: two(
+                        INITIAL_VELOCITY,
                         "ins.initial.velocity",
                         r.velocity.unwrap_or([0.0; 2]),
-                        1e3,
-                        "m/s",
                     )?,
                     position: two(
+                        INITIAL_POSITION,
                         "ins.initial.position",
                         r.position.unwrap_or([0.0; 2]),
-                        1e7,
-                        "m",
                     )?,
                 }
             }

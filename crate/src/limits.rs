@@ -1,0 +1,190 @@
+//! What each number of the scenario and of the INS settings may be: one
+//! declarative table ([`SCHEMA`], by JSON path), from which every such
+//! error message comes, and which the facade hands the page (`limits()`),
+//! so its fields' allowed ranges are the library's. A smallest value keeps
+//! every number the closed forms give finite (ω = 1e-153 would overflow
+//! b/ω²; a 1e-300 s mission, its powers of T). Units: SI.
+
+use serde::Serialize;
+
+use crate::error::{shown, Error};
+
+/// The shape of a field's allowed values.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Bound {
+    /// |v| ≤ max.
+    Abs,
+    /// |v| < max.
+    AbsBelow,
+    /// min ≤ v ≤ max.
+    Between { min: f64 },
+    /// v = 0, or min ≤ |v| ≤ max.
+    ZeroOrAbsBetween { min: f64 },
+}
+
+/// A field's allowed values: its bound, its largest value and the SI unit
+/// it is in; `max_text` writes the largest value where a number would not
+/// (π, 2π).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Range {
+    pub bound: Bound,
+    pub max: f64,
+    pub unit: &'static str,
+    #[serde(skip)]
+    pub max_text: Option<&'static str>,
+}
+
+const fn range(bound: Bound, max: f64, unit: &'static str) -> Range {
+    Range {
+        bound,
+        max,
+        unit,
+        max_text: None,
+    }
+}
+
+const fn written(mut r: Range, max_text: &'static str) -> Range {
+    r.max_text = Some(max_text);
+    r
+}
+
+pub const BIAS: Range = range(Bound::Abs, 1e3, "m/s²");
+pub const SCALE: Range = range(Bound::Abs, 1.0, "(dimensionless)");
+pub const ANGLE: Range = range(Bound::Abs, 1.0, "rad");
+pub const ANGLE_ERROR: Range = written(range(Bound::AbsBelow, std::f64::consts::PI, "rad"), "π");
+pub const OMEGA: Range = range(Bound::ZeroOrAbsBetween { min: 1e-100 }, 1e4, "rad/s");
+pub const DURATION: Range = range(Bound::Between { min: 1e-6 }, 1e8, "s");
+pub const FORCE: Range = range(Bound::Abs, 1e4, "m/s²");
+pub const LATITUDE: Range = range(Bound::Abs, 1.5, "rad");
+pub const HEADING: Range = written(range(Bound::Abs, std::f64::consts::TAU, "rad"), "2π");
+pub const GYRO_BIAS: Range = range(Bound::Abs, 0.1, "rad/s");
+pub const EARTH_RATE: Range = range(Bound::Between { min: 0.0 }, 1e-2, "rad/s");
+pub const RADIUS: Range = range(Bound::Between { min: 1e3 }, 1e30, "m");
+pub const INITIAL_ATTITUDE: Range = range(Bound::Abs, 0.5, "rad");
+pub const INITIAL_VELOCITY: Range = range(Bound::Abs, 1e3, "m/s");
+pub const INITIAL_POSITION: Range = range(Bound::Abs, 1e7, "m");
+
+/// Every number of the scenario and the INS settings, by its JSON path
+/// (`[]`: each entry of an array), with what it may be.
+pub const SCHEMA: [(&str, Range); 22] = [
+    ("bias[]", BIAS),
+    ("scale_factor[]", SCALE),
+    ("misalignment.xy", ANGLE),
+    ("misalignment.xz", ANGLE),
+    ("misalignment.yx", ANGLE),
+    ("misalignment.yz", ANGLE),
+    ("misalignment.zx", ANGLE),
+    ("misalignment.zy", ANGLE),
+    ("angle_error", ANGLE_ERROR),
+    ("omega", OMEGA),
+    ("duration", DURATION),
+    ("specific_force[]", FORCE),
+    ("ins.latitude", LATITUDE),
+    ("ins.heading", HEADING),
+    ("ins.gyro.bias[]", GYRO_BIAS),
+    ("ins.gyro.scale_factor[]", SCALE),
+    ("ins.gyro.misalignment.*", ANGLE),
+    ("ins.initial.attitude[]", INITIAL_ATTITUDE),
+    ("ins.initial.velocity[]", INITIAL_VELOCITY),
+    ("ins.initial.position[]", INITIAL_POSITION),
+    ("ins.earth_rate", EARTH_RATE),
+    ("ins.radius", RADIUS),
+];
+
+impl Range {
+    /// Whether `v` is allowed.
+    pub fn allows(&self, v: f64) -> bool {
+        v.is_finite()
+            && match self.bound {
+                Bound::Abs => v.abs() <= self.max,
+                Bound::AbsBelow => v.abs() < self.max,
+                Bound::Between { min } => v >= min && v <= self.max,
+                Bound::ZeroOrAbsBetween { min } => {
+                    v == 0.0 || (v.abs() >= min && v.abs() <= self.max)
+                }
+            }
+    }
+
+    /// The allowed values in words, as every message writes them.
+    pub fn allowed(&self) -> String {
+        let max = self
+            .max_text
+            .map_or_else(|| number(self.max), str::to_string);
+        let unit = self.unit;
+        match self.bound {
+            Bound::Abs => format!("|value| ≤ {max} {unit}"),
+            Bound::AbsBelow => format!("|value| < {max} {unit}"),
+            Bound::Between { min } => format!("{} ≤ value ≤ {max} {unit}", shown_min(min)),
+            Bound::ZeroOrAbsBetween { min } => {
+                format!("0, or {min:e} ≤ |value| ≤ {max} {unit}")
+            }
+        }
+    }
+
+    /// `v` if allowed, else the error naming `path`, the value and the range.
+    pub fn check(&self, path: &str, v: f64) -> Result<f64, Error> {
+        if self.allows(v) {
+            return Ok(v);
+        }
+        Err(Error::field(
+            path,
+            format!("{} is out of range; allowed: {}", shown(v), self.allowed()),
+        ))
+    }
+
+    /// [`Range::check`] of each entry, `path[i]` naming entry i.
+    pub fn check3(&self, path: &str, v: [f64; 3]) -> Result<nalgebra::Vector3<f64>, Error> {
+        let mut out = nalgebra::Vector3::zeros();
+        for (i, x) in v.into_iter().enumerate() {
+            out[i] = self.check(&format!("{path}[{i}]"), x)?;
+        }
+        Ok(out)
+    }
+
+    /// The error for a required field left out.
+    pub fn required(&self, path: &str) -> Error {
+        Error::field(path, format!("is required; allowed: {}", self.allowed()))
+    }
+}
+
+/// A lower end as the messages write it: 0 plainly, others as [`number`].
+fn shown_min(min: f64) -> String {
+    if min == 0.0 {
+        "0".into()
+    } else {
+        number(min)
+    }
+}
+
+/// A limit's number: plainly from 0.1 to below 1000 (1.5, 0.5), in
+/// exponent form outside (1e3, 1e-2, 1e30).
+fn number(v: f64) -> String {
+    if (0.1..1e3).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// [`SCHEMA`] as the page reads it: each path with its bound, its ends,
+/// its SI unit and the words every message uses.
+#[derive(Debug, Clone, Serialize)]
+pub struct Limit {
+    pub path: &'static str,
+    #[serde(flatten)]
+    pub range: Range,
+    pub allowed: String,
+}
+
+/// Every limit of [`SCHEMA`], for the facade.
+pub fn schema() -> Vec<Limit> {
+    SCHEMA
+        .iter()
+        .map(|&(path, range)| Limit {
+            path,
+            range,
+            allowed: range.allowed(),
+        })
+        .collect()
+}
