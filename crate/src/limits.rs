@@ -1,4 +1,5 @@
-//! What each number of the scenario and of the INS settings may be: one
+//! What each number of the scenario, the INS settings and the simulation's
+//! rate, tilt and noise may be: one
 //! declarative table ([`SCHEMA`], by JSON path), from which every such
 //! error message comes, and which the facade hands the page (`limits()`),
 //! so its fields' allowed ranges are the library's. A smallest value keeps
@@ -64,10 +65,36 @@ pub const RADIUS: Range = range(Bound::Between { min: 1e3 }, 1e30, "m");
 pub const INITIAL_ATTITUDE: Range = range(Bound::Abs, 0.5, "rad");
 pub const INITIAL_VELOCITY: Range = range(Bound::Abs, 1e3, "m/s");
 pub const INITIAL_POSITION: Range = range(Bound::Abs, 1e7, "m");
+pub const SAMPLE_RATE: Range = range(Bound::Between { min: 1.0 }, 1e4, "Hz");
+pub const TILT: Range = range(Bound::Abs, 0.1, "rad");
+pub const VRW: Range = range(Bound::Between { min: 0.0 }, 10.0, "m/s/√s");
+pub const ACC_INSTABILITY: Range = range(Bound::Between { min: 0.0 }, 10.0, "m/s²");
+pub const ACC_WALK: Range = range(Bound::Between { min: 0.0 }, 1.0, "m/s²/√s");
+pub const ARW: Range = range(Bound::Between { min: 0.0 }, 1.0, "rad/√s");
+pub const GYRO_INSTABILITY: Range = range(Bound::Between { min: 0.0 }, 1.0, "rad/s");
+pub const RATE_WALK: Range = range(Bound::Between { min: 0.0 }, 1.0, "rad/s/√s");
+/// The slowest a reversing leg or a sequence step may turn (rad/s).
+pub const SCHEME_MIN_RATE: f64 = 1e-6;
+/// A reversing leg's or a sequence step's rate.
+pub const SCHEME_RATE: Range = range(
+    Bound::Between {
+        min: SCHEME_MIN_RATE,
+    },
+    1e4,
+    "rad/s",
+);
+/// A ramp's angular acceleration.
+pub const SCHEME_ACCELERATION: Range = range(Bound::Between { min: 1e-6 }, 1e6, "rad/s²");
+/// A dwell's, a transition's or a step's duration.
+pub const SCHEME_TIME: Range = range(Bound::Between { min: 1e-6 }, 1e6, "s");
+/// A sequence step's dwell, which may also be 0.
+pub const SCHEME_DWELL: Range = range(Bound::Between { min: 1e-6 }, 1e6, "s (or 0)");
+/// A reversing scheme's turns each way.
+pub const SCHEME_TURNS: Range = range(Bound::Between { min: 1e-6 }, 1e4, "turns");
 
 /// Every number of the scenario and the INS settings, by its JSON path
 /// (`[]`: each entry of an array), with what it may be.
-pub const SCHEMA: [(&str, Range); 22] = [
+pub const SCHEMA: [(&str, Range); 30] = [
     ("bias[]", BIAS),
     ("scale_factor[]", SCALE),
     ("misalignment.xy", ANGLE),
@@ -90,6 +117,14 @@ pub const SCHEMA: [(&str, Range); 22] = [
     ("ins.initial.position[]", INITIAL_POSITION),
     ("ins.earth_rate", EARTH_RATE),
     ("ins.radius", RADIUS),
+    ("simulation.sample_rate", SAMPLE_RATE),
+    ("simulation.tilt[]", TILT),
+    ("simulation.noise.vrw[]", VRW),
+    ("simulation.noise.bias_instability[]", ACC_INSTABILITY),
+    ("simulation.noise.bias_random_walk[]", ACC_WALK),
+    ("simulation.noise.gyro.arw[]", ARW),
+    ("simulation.noise.gyro.bias_instability[]", GYRO_INSTABILITY),
+    ("simulation.noise.gyro.rate_random_walk[]", RATE_WALK),
 ];
 
 impl Range {

@@ -183,3 +183,72 @@ proptest! {
         prop_assert!(back["max_abs"]["velocity"][2].as_f64().unwrap().is_finite());
     }
 }
+
+/// Every limit of `limits::SCHEMA` is what the parsers check: a value half
+/// again past it is refused at that path with the table's words, and the
+/// limit itself is taken.
+#[test]
+fn every_limit_in_the_table_is_the_one_checked() {
+    use serde_json::{json, Value};
+    let base = json!({"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 600,
+        "specific_force": [0, 9.80665, 0], "ins": {"latitude": 0.8},
+        "simulation": {"sample_rate": 10, "rotation": {"kind": "fixed"},
+                       "noise": {"correlation_time": [1, 1, 1],
+                                 "gyro": {"correlation_time": [1, 1, 1]}}}});
+    for (path, range) in rotmod::limits::SCHEMA {
+        let concrete = path.replace("[]", "[0]").replace(".*", ".xy");
+        let with = |v: f64| {
+            let mut doc = base.clone();
+            if concrete.starts_with("ins.initial") {
+                doc["ins"]["initial"] =
+                    json!({"attitude": [0, 0, 0], "velocity": [0, 0], "position": [0, 0]});
+            }
+            // The INS settings only where the field is theirs (the INS
+            // model is level and takes no tilt).
+            if !(concrete.starts_with("ins.") || concrete.starts_with("simulation.noise.gyro")) {
+                doc.as_object_mut().unwrap().remove("ins");
+            }
+            let mut at = &mut doc;
+            for part in concrete.split('.') {
+                at = match part.split_once('[') {
+                    Some((key, i)) => {
+                        if at[key].is_null() {
+                            at[key] = if key == "tilt" {
+                                json!([0, 0])
+                            } else {
+                                json!([0, 0, 0])
+                            };
+                        }
+                        &mut at[key][i.trim_end_matches(']').parse::<usize>().unwrap()]
+                    }
+                    None => &mut at[part],
+                };
+            }
+            *at = Value::from(v);
+            let text = doc.to_string();
+            if concrete.starts_with("simulation.") {
+                // The simulation's numbers are checked with its plan.
+                rotmod::input::parse_simulate(&text)
+                    .and_then(|(s, sim, _)| sim.plan(&s).map(|_| ()))
+            } else {
+                doc.as_object_mut().unwrap().remove("simulation");
+                rotmod::input::parse_predict(&doc.to_string()).map(|_| ())
+            }
+        };
+        let past = range.max * 1.5;
+        let e = with(past).expect_err(path).to_string();
+        assert!(e.starts_with(&format!("{concrete}: ")), "{path}: {e}");
+        assert!(
+            e.ends_with(&format!("allowed: {}", range.allowed())),
+            "{path}: {e}"
+        );
+        // The largest value is taken, except where the bound excludes it.
+        if !matches!(range.bound, rotmod::limits::Bound::AbsBelow) {
+            assert!(
+                with(range.max).is_ok(),
+                "{path} at its largest {}",
+                range.max
+            );
+        }
+    }
+}

@@ -5,20 +5,16 @@
 
 use super::{Profile, Scheme, Segment, Step};
 use crate::error::{shown, Error};
+use crate::limits;
 use crate::scheme::gimbal::Frame;
 
 /// The most angles an indexed scheme may list.
 pub const MAX_INDEXED_ANGLES: usize = 64;
-/// The fastest any scheme may turn (rad/s), at every instant of a move.
-pub const MAX_RATE: f64 = 1e4;
+/// The fastest any scheme may turn (rad/s), at every instant of a move
+/// (`limits::SCHEME_RATE`'s largest).
+pub const MAX_RATE: f64 = limits::SCHEME_RATE.max;
 /// The slowest a reversing leg or a sequence step may turn (rad/s).
-pub const MIN_RATE: f64 = 1e-6;
-/// Ramps' angular acceleration (rad/s²), from … to.
-pub const ACCELERATION: (f64, f64) = (1e-6, 1e6);
-/// A dwell's, a transition's or a step's duration (s), from … to.
-pub const TIME: (f64, f64) = (1e-6, 1e6);
-/// A reversing scheme's turns each way, from … to.
-pub const TURNS: (f64, f64) = (1e-6, 1e4);
+pub const MIN_RATE: f64 = limits::SCHEME_MIN_RATE;
 /// The most segments (moves, ramps, dwells) a scheme may make over a
 /// mission: each costs the simulator a restart of its angle recurrence,
 /// so this bounds that work as the sample caps bound the rest.
@@ -29,22 +25,6 @@ pub const MAX_SEQUENCE_STEPS: usize = 64;
 /// The angle swept by a segment (rad).
 pub(super) fn sweep(s: &Segment) -> f64 {
     s.rate * s.duration + 0.5 * s.acceleration * s.duration * s.duration
-}
-
-/// `v` checked to lie in [lo, hi]; the error names `path`, the unit and
-/// the range.
-fn within(path: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64, Error> {
-    if v.is_finite() && (lo..=hi).contains(&v) {
-        Ok(v)
-    } else {
-        Err(Error::field(
-            path,
-            format!(
-                "{} is out of range; allowed: {lo:e} ≤ value ≤ {hi:e} {unit}",
-                shown(v)
-            ),
-        ))
-    }
 }
 
 /// A move of `angle` rad in `time` s, accelerating half the time, peaks
@@ -123,7 +103,7 @@ impl Scheme {
     pub fn profile(&self) -> Result<Profile, Error> {
         const P: &str = "simulation.rotation";
         let accel = |a: &Option<f64>| -> Result<Option<f64>, Error> {
-            a.map(|a| within(&format!("{P}.acceleration"), a, ACCELERATION, "rad/s²"))
+            a.map(|a| limits::SCHEME_ACCELERATION.check(&format!("{P}.acceleration"), a))
                 .transpose()
         };
         let forever = |rate| Segment {
@@ -170,8 +150,8 @@ impl Scheme {
                 turns,
                 acceleration,
             } => {
-                let rate = within(&format!("{P}.rate"), *rate, (MIN_RATE, MAX_RATE), "rad/s")?;
-                let turns = within(&format!("{P}.turns"), *turns, TURNS, "turns")?;
+                let rate = limits::SCHEME_RATE.check(&format!("{P}.rate"), *rate)?;
+                let turns = limits::SCHEME_TURNS.check(&format!("{P}.turns"), *turns)?;
                 let a = accel(acceleration)?;
                 let angle = std::f64::consts::TAU * turns;
                 let mut cycle = Vec::new();
@@ -207,9 +187,9 @@ impl Scheme {
                         ));
                     }
                 }
-                let dwell = within(&format!("{P}.dwell"), *dwell, TIME, "s")?;
+                let dwell = limits::SCHEME_TIME.check(&format!("{P}.dwell"), *dwell)?;
                 let (transition, a) = match (transition, accel(acceleration)?) {
-                    (Some(t), None) => (Some(within(&format!("{P}.transition"), *t, TIME, "s")?), None),
+                    (Some(t), None) => (Some(limits::SCHEME_TIME.check(&format!("{P}.transition"), *t)?), None),
                     (None, Some(a)) => (None, Some(a)),
                     _ => {
                         return Err(Error::field(P, "an indexed scheme needs exactly one of transition (s) or acceleration (rad/s²)".into()))
@@ -285,7 +265,7 @@ fn sequence(steps: &[Step], accel: Option<f64>) -> Result<Profile, Error> {
             ));
         }
         if step.dwell != 0.0 {
-            within(&at("dwell"), step.dwell, TIME, "s (or 0)")?;
+            limits::SCHEME_DWELL.check(&at("dwell"), step.dwell)?;
         }
         let a = step.axis.index();
         let frame = Frame {
@@ -302,13 +282,13 @@ fn sequence(steps: &[Step], accel: Option<f64>) -> Result<Profile, Error> {
         let from = cycle.len();
         match (step.rate, step.duration) {
             (Some(rate), None) => {
-                within(&at("rate"), rate, (MIN_RATE, MAX_RATE), "rad/s")?;
+                limits::SCHEME_RATE.check(&at("rate"), rate)?;
                 if step.angle != 0.0 {
                     leg(step.angle, rate, accel, &mut cycle);
                 }
             }
             (None, Some(time)) => {
-                let time = within(&at("duration"), time, TIME, "s")?;
+                let time = limits::SCHEME_TIME.check(&at("duration"), time)?;
                 if step.angle.abs() / time > MAX_RATE {
                     return Err(Error::field(
                         &at("duration"),

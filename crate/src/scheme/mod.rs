@@ -18,10 +18,7 @@ pub mod gimbal;
 mod presets;
 mod profile;
 
-pub use build::{
-    ACCELERATION, MAX_INDEXED_ANGLES, MAX_RATE, MAX_SEGMENTS, MAX_SEQUENCE_STEPS, MIN_RATE, TIME,
-    TURNS,
-};
+pub use build::{MAX_INDEXED_ANGLES, MAX_RATE, MAX_SEGMENTS, MAX_SEQUENCE_STEPS, MIN_RATE};
 pub(crate) use cycle::pieces;
 pub use cycle::{CycleFacts, CycleMeans, Excursion, NetTurns};
 pub use presets::{

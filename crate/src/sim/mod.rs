@@ -196,30 +196,11 @@ impl Simulation {
     /// Checks every setting and the work it implies, before anything is
     /// allocated; errors name `simulation.*`.
     pub fn plan(&self, s: &Scenario) -> Result<Plan, Error> {
-        let f = self.sample_rate;
-        if !(f.is_finite() && (1.0..=1e4).contains(&f)) {
-            return Err(Error::field(
-                "simulation.sample_rate",
-                format!(
-                    "{} is out of range; allowed: 1 ≤ value ≤ 1e4 Hz",
-                    crate::error::shown(f)
-                ),
-            ));
-        }
+        let f = crate::limits::SAMPLE_RATE.check("simulation.sample_rate", self.sample_rate)?;
         let profile = self.rotation.profile()?;
         profile.check_segments("simulation.rotation", s.duration)?;
         self.noise.validate()?;
-        for (i, e) in self.tilt.iter().enumerate() {
-            if !(e.is_finite() && e.abs() <= 0.1) {
-                return Err(Error::field(
-                    &format!("simulation.tilt[{i}]"),
-                    format!(
-                        "{} is out of range; allowed: |value| ≤ 0.1 rad",
-                        crate::error::shown(*e)
-                    ),
-                ));
-            }
-        }
+        crate::limits::TILT.check3("simulation.tilt", [self.tilt[0], self.tilt[1], 0.0])?;
         if !(1..=MAX_RUNS).contains(&self.runs) {
             return Err(Error::field(
                 "simulation.runs",

@@ -20,6 +20,7 @@ use serde::Deserialize;
 
 use super::{GyroNoise, Noise};
 use crate::error::at_path;
+use crate::limits;
 
 /// A Gauss–Markov process's Allan deviation peaks at this ratio of its σ
 /// (to the four digits datasheet practice uses).
@@ -81,20 +82,21 @@ fn figure<'de, D: serde::Deserializer<'de>>(
     Ok(Figure(v))
 }
 
+/// A reader of figures of one unit kind, within the SI process's limit.
 macro_rules! reader {
-    ($name:ident, $kind:literal, $max:expr, $si:literal) => {
+    ($name:ident, $kind:literal, $limit:expr) => {
         fn $name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Figure, D::Error> {
-            figure(d, $kind, $max, $si)
+            figure(d, $kind, $limit.max, $limit.unit)
         }
     };
 }
 
-reader!(density, "density", 10.0, "m/s/√s");
-reader!(acceleration, "acceleration", 10.0, "m/s²");
-reader!(walk, "walk", 1.0, "m/s²/√s");
-reader!(arw, "arw", 1.0, "rad/√s");
-reader!(drift, "drift", 1.0, "rad/s");
-reader!(rrw, "rrw", 1.0, "rad/s/√s");
+reader!(density, "density", limits::VRW);
+reader!(acceleration, "acceleration", limits::ACC_INSTABILITY);
+reader!(walk, "walk", limits::ACC_WALK);
+reader!(arw, "arw", limits::ARW);
+reader!(drift, "drift", limits::GYRO_INSTABILITY);
+reader!(rrw, "rrw", limits::RATE_WALK);
 
 fn time<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Figure>, D::Error> {
     figure(d, "time", MAX_TAU_B, "s").map(Some)

@@ -115,32 +115,30 @@ impl Noise {
     }
 
     pub fn validate(&self) -> Result<(), Error> {
-        let check = |name: &str, v: [f64; 3], max: f64, unit: &str| -> Result<(), Error> {
-            for (i, x) in v.into_iter().enumerate() {
-                if !(x.is_finite() && (0.0..=max).contains(&x)) {
-                    return Err(Error::field(
-                        &format!("simulation.noise.{name}[{i}]"),
-                        format!(
-                            "{} is out of range; allowed: 0 ≤ value ≤ {max:e} {unit}",
-                            crate::error::shown(x)
-                        ),
-                    ));
-                }
-            }
-            Ok(())
+        use crate::limits::{
+            Range, ACC_INSTABILITY, ACC_WALK, ARW, GYRO_INSTABILITY, RATE_WALK, VRW,
         };
-        check("vrw", self.vrw, 10.0, "m/s/√s")?;
-        check("bias_instability", self.bias_instability, 10.0, "m/s²")?;
-        check("bias_random_walk", self.bias_random_walk, 1.0, "m/s²/√s")?;
+        let check = |name: &str, v: [f64; 3], range: Range| {
+            range
+                .check3(&format!("simulation.noise.{name}"), v)
+                .map(|_| ())
+        };
+        check("vrw", self.vrw, VRW)?;
+        check("bias_instability", self.bias_instability, ACC_INSTABILITY)?;
+        check("bias_random_walk", self.bias_random_walk, ACC_WALK)?;
         check_tau(
             "simulation.noise",
             self.bias_instability,
             self.correlation_time,
         )?;
         let g = &self.gyro;
-        check("gyro.arw", g.arw, 1.0, "rad/√s")?;
-        check("gyro.bias_instability", g.bias_instability, 1.0, "rad/s")?;
-        check("gyro.rate_random_walk", g.rate_random_walk, 1.0, "rad/s/√s")?;
+        check("gyro.arw", g.arw, ARW)?;
+        check(
+            "gyro.bias_instability",
+            g.bias_instability,
+            GYRO_INSTABILITY,
+        )?;
+        check("gyro.rate_random_walk", g.rate_random_walk, RATE_WALK)?;
         check_tau(
             "simulation.noise.gyro",
             g.bias_instability,
