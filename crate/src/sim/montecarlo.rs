@@ -45,6 +45,15 @@ pub struct Stats<S, F, C> {
     pub warnings: Option<Vec<String>>,
 }
 
+/// What a simulation gives, on any model: one run (`S`) or the Monte
+/// Carlo's statistics (`M`), as the JSON of either.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Output<S, M> {
+    Single(Box<S>),
+    MonteCarlo(Box<M>),
+}
+
 /// The open-loop model's statistics.
 pub type OpenLoopStats = Stats<Series, Nav, Decimated>;
 

@@ -35,12 +35,8 @@ pub struct Single {
     pub r#final: Nav,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum Output {
-    Single(Box<Single>),
-    MonteCarlo(Box<OpenLoopStats>),
-}
+/// One open-loop run or its Monte Carlo.
+pub type Output = super::montecarlo::Output<Single, OpenLoopStats>;
 
 /// One compared scheme's errors at T, and their horizontal (x–z) norms.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

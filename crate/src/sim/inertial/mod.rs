@@ -389,19 +389,27 @@ pub fn run(
     let setup = Setup::new(scn, ins, sim, plan);
     let mut dec = Decimator::<STATE>::new(plan.steps, sim.points);
     let x = setup.run(sim.seed, true, &mut dec, cancel)?;
-    let curves = InsCurves::from_array(dec.curves());
-    Some(InsSingle {
-        r#final: InsFinal::of(&x),
-        warnings: [
-            small_angle_warnings([&curves], "the run"),
-            resonance_warnings(plan, &setup.dynamics),
-        ]
-        .concat(),
-        curves,
-        envelope_t: vec![],
-        envelope: None,
-        band: None,
-    })
+    Some(InsSingle::of_run(&setup, dec, &x))
+}
+
+impl InsSingle {
+    /// One run's result from its decimated curves and its state at T,
+    /// without envelope or band; its warnings from the curves and the plan.
+    fn of_run(setup: &Setup, dec: Decimator<STATE>, x: &State) -> InsSingle {
+        let curves = InsCurves::from_array(dec.curves());
+        InsSingle {
+            r#final: InsFinal::of(x),
+            warnings: [
+                small_angle_warnings([&curves], "the run"),
+                resonance_warnings(setup.plan, &setup.dynamics),
+            ]
+            .concat(),
+            curves,
+            envelope_t: vec![],
+            envelope: None,
+            band: None,
+        }
+    }
 }
 
 /// One run for the report: [`run`], and with noise the noiseless path
@@ -442,19 +450,7 @@ pub fn single(
     .flatten();
     let (dec, x) = out.next().expect("the run's pass");
     let path = out.next().map(|(path, _)| path);
-    let curves = InsCurves::from_array(dec.curves());
-    let mut one = InsSingle {
-        r#final: InsFinal::of(&x),
-        warnings: [
-            small_angle_warnings([&curves], "the run"),
-            resonance_warnings(plan, &setup.dynamics),
-        ]
-        .concat(),
-        curves,
-        envelope_t: vec![],
-        envelope: None,
-        band: None,
-    };
+    let mut one = InsSingle::of_run(&setup, dec, &x);
     if let Some(path) = path {
         let path = path.curves();
         let n = sim.points.min(1000);

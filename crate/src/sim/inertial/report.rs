@@ -16,12 +16,8 @@ use crate::sim::montecarlo::{all_runs, final_spread, summarise};
 use crate::sim::sampler::Sampler;
 use crate::sim::{OnProgress, Simulation};
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum InsOutput {
-    Single(Box<InsSingle>),
-    MonteCarlo(Box<InsStats>),
-}
+/// One INS run or its Monte Carlo.
+pub type InsOutput = crate::sim::montecarlo::Output<InsSingle, InsStats>;
 
 /// What `rotmod simulate` prints with `ins`: the run or Monte Carlo and,
 /// when asked, the scheme comparison.
