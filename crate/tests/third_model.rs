@@ -1,6 +1,7 @@
 //! A third navigation error model, written only here, through the shared
-//! Monte Carlo: what a model gives the simulation is `sim::sampler::Sampler`
-//! and nothing else. The model is small enough to know exactly: a
+//! Monte Carlo, scheme comparison and sizing: what a model gives the
+//! simulation is `sim::sampler::Sampler`, and what it gives sizing is
+//! `sizing::linear::Sizable`, and nothing else. The model is small enough to know exactly: a
 //! first-order Gauss–Markov error x (correlation time τ, stationary σ)
 //! and its integral y by the trapezoid,
 //!
@@ -299,4 +300,214 @@ fn the_shared_comparison_runs_the_third_model() {
     let one = rows(&sim, true);
     let want = Markov::new(1, 4, 9).run(9, &mut rotmod::sim::sinks::Discard, &mut |_| false);
     assert_eq!(one[0].1[0], want.unwrap());
+}
+
+/// The third model sized: its error x, as the test's accelerometer error
+/// along north, and a bias b = (b_1, b_2) of the instrument's two
+/// horizontal axes on a platform turning at ω about the vertical, so the
+/// bias reaches the navigation frame as R(ωt)·b. Velocity and position
+/// are their integrals, in closed form:
+///
+///   v(t) = x0·τ(1 − e^{−t/τ})·n̂ + M(t)·b,  M = [[m1, −m2], [m2, m1]],
+///   m1 = sin ωt/ω, m2 = (1 − cos ωt)/ω;
+///   r(t) = x0·(τt − τ²(1 − e^{−t/τ}))·n̂ + N(t)·b,  N = [[n1, −n2], [n2, n1]],
+///   n1 = (1 − cos ωt)/ω², n2 = t/ω − sin ωt/ω².
+struct Turning {
+    omega: f64,
+    duration: f64,
+    x0: f64,
+}
+
+impl Turning {
+    fn at(&self, b: &[f64], t: f64) -> [nalgebra::Vector2<f64>; 2] {
+        let w = self.omega;
+        let decay = 1.0 - (-t / TAU).exp();
+        let (mv, mp) = (
+            self.x0 * TAU * decay,
+            self.x0 * (TAU * t - TAU * TAU * decay),
+        );
+        let (m1, m2, n1, n2) = if w == 0.0 {
+            (t, 0.0, 0.5 * t * t, 0.0)
+        } else {
+            let (s, c) = (w * t).sin_cos();
+            (
+                s / w,
+                (1.0 - c) / w,
+                (1.0 - c) / (w * w),
+                t / w - s / (w * w),
+            )
+        };
+        [
+            nalgebra::Vector2::new(mv + m1 * b[0] - m2 * b[1], m2 * b[0] + m1 * b[1]),
+            nalgebra::Vector2::new(mp + n1 * b[0] - n2 * b[1], n2 * b[0] + n1 * b[1]),
+        ]
+    }
+
+    /// The largest of ‖v‖ and ‖r‖ on `n + 1` even times of [0, T].
+    fn sampled_peaks(&self, b: &[f64], n: usize) -> Horizontal {
+        let mut top = Horizontal {
+            velocity: 0.0,
+            position: 0.0,
+        };
+        for k in 0..=n {
+            let [v, r] = self.at(b, self.duration * k as f64 / n as f64);
+            top.velocity = top.velocity.max(v.norm());
+            top.position = top.position.max(r.norm());
+        }
+        top
+    }
+}
+
+use rotmod::model::nav::Horizontal;
+use rotmod::sizing::linear::{band, crossing, largest_bias, Bias, End, Sizable};
+use rotmod::sizing::Requirement;
+
+impl Sizable for Turning {
+    fn dim(&self) -> usize {
+        2
+    }
+
+    fn sampled(&self, b: &[f64], n: usize) -> Vec<[nalgebra::Vector2<f64>; 2]> {
+        (0..=n)
+            .map(|k| self.at(b, self.duration * k as f64 / n as f64))
+            .collect()
+    }
+
+    /// The best of 4096 samples, each refined by golden section between
+    /// its neighbours.
+    fn peaks(&self, b: &[f64]) -> Horizontal {
+        let n: usize = 4096;
+        let h = self.duration / n as f64;
+        let refine = |c: usize| {
+            let f = |t: f64| self.at(b, t.clamp(0.0, self.duration))[c].norm();
+            let k = (0..=n)
+                .max_by(|&i, &j| f(i as f64 * h).total_cmp(&f(j as f64 * h)))
+                .unwrap();
+            let (lo, hi) = (k.saturating_sub(1) as f64 * h, (k + 1).min(n) as f64 * h);
+            rotmod::search::golden_max(&f, lo, hi, 80)
+                .1
+                .max(f(k as f64 * h))
+        };
+        Horizontal {
+            velocity: refine(0),
+            position: refine(1),
+        }
+    }
+}
+
+fn velocity_budget(b: f64) -> Requirement {
+    Requirement {
+        position: None,
+        velocity: Some(b),
+        max_rate: std::f64::consts::TAU,
+        max_duration: 86400.0,
+        signs: None,
+    }
+}
+
+/// Without the Markov part the velocity is M(t)·b, of norm
+/// 2‖b‖·|sin(ωt/2)|/ω whatever b's direction: the largest bias for a
+/// budget B over a mission of at least half a turn is B·ω/2 exactly.
+#[test]
+fn the_shared_bias_search_sizes_the_third_model() {
+    let m = Turning {
+        omega: 0.05,
+        duration: 600.0,
+        x0: 0.0,
+    };
+    let Bias::Largest {
+        magnitude, bias, ..
+    } = largest_bias(&m, &velocity_budget(2.0), 4000)
+    else {
+        panic!("a bias is sized");
+    };
+    assert!(
+        (magnitude / (2.0 * 0.05 / 2.0) - 1.0).abs() < 1e-9,
+        "{magnitude}"
+    );
+    assert!(((bias[0].hypot(bias[1])) / magnitude - 1.0).abs() < 1e-12);
+    // With the Markov error along north the worst direction matters: at
+    // the answer's magnitude no direction of 720 breaks the budget (on a
+    // finer grid than the search's), and the answer's own direction
+    // meets it to the sampling.
+    let m = Turning { x0: 1e-3, ..m };
+    let Bias::Largest {
+        magnitude, bias, ..
+    } = largest_bias(&m, &velocity_budget(2.0), 4000)
+    else {
+        panic!("a bias is sized");
+    };
+    let worst = (0..720)
+        .map(|j| {
+            let a = std::f64::consts::TAU * j as f64 / 720.0;
+            m.sampled_peaks(&[magnitude * a.cos(), magnitude * a.sin()], 20_000)
+                .velocity
+        })
+        .fold(0.0, f64::max);
+    assert!(worst <= 2.0 * (1.0 + 1e-6), "{worst}");
+    assert!(worst >= 2.0 * (1.0 - 1e-4), "{worst}");
+    let own = m.sampled_peaks(&bias, 200_000).velocity;
+    assert!((own / 2.0 - 1.0).abs() < 1e-6, "{own}");
+    // The Markov error alone over the budget: unreachable.
+    let m = Turning { x0: 1.0, ..m };
+    assert!(matches!(
+        largest_bias(&m, &velocity_budget(2.0), 4000),
+        Bias::Unreachable(_, rotmod::model::nav::Quantity::Velocity)
+    ));
+}
+
+/// With the bias b as given, the budget holds at ω iff 2‖b‖/ω ≤ B (half
+/// a turn within T): the band is [2‖b‖/B, cap], its lower end bisected.
+#[test]
+fn the_shared_rate_band_sizes_the_third_model() {
+    let (b, budget, duration) = ([0.03, -0.04], 1.0, 3600.0);
+    let at = |w: f64| Turning {
+        omega: w,
+        duration,
+        x0: 0.0,
+    };
+    let meets = |w: f64| at(w).peaks(&b).velocity <= budget;
+    let v_t = |w: f64| at(w).at(&b, duration)[0].norm();
+    let scan = band(1.0, meets, v_t);
+    let Some([End::Bisected { good, bad }, End::Scan(hi)]) = scan.ends else {
+        panic!(
+            "a band from a bisected lower end to the cap: {:?}",
+            scan.ends
+        );
+    };
+    let want = 2.0 * 0.05 / budget;
+    assert!(
+        (good / want - 1.0).abs() < 1e-8 && good >= want * (1.0 - 1e-8),
+        "{good}"
+    );
+    assert!(bad < good && (bad / want - 1.0).abs() < 1e-8);
+    assert_eq!(hi, 1.0);
+    // The least velocity at T: where sin(ωT/2) = 0, so nearly none.
+    let (w, v) = scan.best;
+    assert_eq!(v, v_t(w));
+    assert!(v < 1e-6 * 2.0 * 0.05 / w, "{v} at {w}");
+}
+
+/// On a platform turning slower than the budget allows, ‖v(t)‖ first
+/// reaches B at t* = (2/ω)·asin(B·ω/(2‖b‖)): the shared crossing finds
+/// it within the step of a sampled walk where the budget breaks.
+#[test]
+fn the_shared_crossing_gives_the_third_models_longest_mission() {
+    let (b, budget, w) = ([0.03, 0.04], 1.0, 0.02);
+    let m = Turning {
+        omega: w,
+        duration: 600.0,
+        x0: 0.0,
+    };
+    let n = 600;
+    let h = m.duration / n as f64;
+    let path = m.sampled(&b, n);
+    let k = path.iter().position(|[v, _]| v.norm() > budget).unwrap();
+    let (good, bad) = crossing(h, |tau| {
+        m.at(&b, (k - 1) as f64 * h + tau)[0].norm() > budget
+    });
+    let t = (k - 1) as f64 * h + good;
+    let want = 2.0 / w * (budget * w / (2.0 * 0.05)).asin();
+    assert!((t / want - 1.0).abs() < 1e-12, "{t} against {want}");
+    assert!(bad > good && bad - good <= 2.0 * f64::EPSILON * t);
 }

@@ -33,11 +33,14 @@
 //! neither reaches that far, then bisects to the crossing: the answers are
 //! on the boundary, not safe over-estimates (docs/open-loop.md §10).
 //!
-//! [`answers`] gives them; [`sweep`] the errors over grids of rates and
+//! [`answers`] gives them; [`linear`] holds the searches any linear model
+//! sizes with (the INS model's answers, [`inertial`], are those searches
+//! on its exact response); [`sweep`] the errors over grids of rates and
 //! times that the charts draw. This module holds the requirement.
 
 pub mod answers;
 pub mod inertial;
+pub mod linear;
 pub mod signs;
 pub mod sweep;
 
@@ -111,7 +114,7 @@ impl Requirement {
     }
 
     /// The same for horizontal errors already taken (a mission's peaks).
-    pub(crate) fn ratio_of(&self, h: &Horizontal) -> (f64, Quantity) {
+    pub fn ratio_of(&self, h: &Horizontal) -> (f64, Quantity) {
         let v = self.velocity.map(|b| h.velocity / b);
         let p = self.position.map(|b| h.position / b);
         match (v, p) {

@@ -8,6 +8,7 @@ use nalgebra::{Vector2, Vector3};
 
 use super::judge::{figures, highest, spread, worst_of, zeroed};
 use super::*;
+use crate::sizing::linear::{budgets, largest, largest_bias, Bias, Sizable};
 
 /// Samples over [0, T] for the direction searches (the answer itself is
 /// solved on the exact peaks).
@@ -44,47 +45,47 @@ impl Kind {
     }
 }
 
-/// The largest β ≥ 0 with ‖e + β·u‖ ≤ budget (‖e‖ ≤ budget): the larger
-/// root of ‖u‖²β² + 2(e·u)β + ‖e‖² − B² = 0; ∞ where u = 0.
-pub(super) fn largest(e: Vector2<f64>, u: Vector2<f64>, budget: f64) -> f64 {
-    let (a, b, c) = (
-        u.norm_squared(),
-        e.dot(&u),
-        e.norm_squared() - budget * budget,
-    );
-    if a == 0.0 {
-        return f64::INFINITY;
-    }
-    let disc = (b * b - a * c).max(0.0);
-    ((-b + disc.sqrt()) / a).max(0.0)
+/// One kind of bias of the INS model on one profile, as the shared
+/// searches see it: its sized components set, the rest as given.
+struct Kinded<'a> {
+    s: &'a Scenario,
+    i: &'a Ins,
+    p: &'a Profile,
+    kind: Kind,
 }
 
-/// The direction's components from its angles (one for a pair of axes, two
-/// for three).
-pub(super) fn direction(kind: Kind, angles: (f64, f64)) -> Vector3<f64> {
-    let (a, e) = angles;
-    match kind {
-        Kind::Accelerometer => Vector3::new(crate::math::cos(a), 0.0, crate::math::sin(a)),
-        Kind::Gyro => Vector3::new(
-            crate::math::cos(e) * crate::math::cos(a),
-            crate::math::sin(e),
-            crate::math::cos(e) * crate::math::sin(a),
-        ),
+impl Kinded<'_> {
+    /// (s, i) with the sized components `b` (in the order of `axes`).
+    fn with(&self, b: &[f64]) -> (Scenario, Ins) {
+        let mut full = Vector3::zeros();
+        for (&a, x) in self.kind.axes().iter().zip(b) {
+            full[a] = *x;
+        }
+        self.kind.with(self.s, self.i, &full)
     }
 }
 
-/// The budgets given, each with its quantity and index (0 the velocity,
-/// 1 the position).
-fn budgets(req: &Requirement) -> Vec<(Quantity, f64, usize)> {
-    [
-        (Quantity::Velocity, req.velocity, 0),
-        (Quantity::Position, req.position, 1),
-    ]
-    .into_iter()
-    .filter_map(|(q, b, k)| b.map(|b| (q, b, k)))
-    .collect()
+impl Sizable for Kinded<'_> {
+    fn dim(&self) -> usize {
+        self.kind.axes().len()
+    }
+
+    fn sampled(&self, b: &[f64], n: usize) -> Vec<[Vector2<f64>; 2]> {
+        let (s, i) = self.with(b);
+        path(&s, &i, self.p, n)
+            .iter()
+            .map(|x| [Vector2::new(x[3], x[4]), Vector2::new(x[5], x[6])])
+            .collect()
+    }
+
+    fn peaks(&self, b: &[f64]) -> Horizontal {
+        let (s, i) = self.with(b);
+        peaks(&s, &i, self.p)
+    }
 }
 
+/// The largest bias of `kind` on `p` with the signs as entered: the
+/// shared search ([`largest_bias`]) on the exact INS response.
 pub(super) fn bias_answer(
     s: &Scenario,
     i: &Ins,
@@ -92,152 +93,29 @@ pub(super) fn bias_answer(
     p: &Profile,
     kind: Kind,
 ) -> InsBiasAnswer {
-    let none = InsBiasAnswer::NONE;
-    let (rs, ri) = kind.with(s, i, &Vector3::zeros());
-    let rest_peaks = peaks(&rs, &ri, p);
-    if let Some(floor) = floor_answer(&rs, &ri, req, p, rest_peaks) {
-        return floor;
-    }
-    let (ratio, _) = req.ratio_of(&rest_peaks);
-    // The rest and each unit bias's response on the sampled times.
-    let n = DIRECTION_SAMPLES;
-    let rest = path(&rs, &ri, p, n);
-    let units: Vec<Vec<State>> = kind
-        .axes()
-        .iter()
-        .map(|&a| {
-            let mut e = Vector3::zeros();
-            e[a] = 1.0;
-            let (us, ui) = kind.with(s, i, &e);
-            path(&us, &ui, p, n)
-                .iter()
-                .zip(&rest)
-                .map(|(x, r)| x - r)
-                .collect()
-        })
-        .collect();
-    // The budgets given, on the state's velocity (3, 4) and position (5, 6).
-    let budgets: Vec<(Quantity, f64, usize)> = budgets(req)
-        .into_iter()
-        .map(|(q, b, k)| (q, b, 3 + 2 * k))
-        .collect();
-    // The bound on β in direction û: the least over times and budgets.
-    let bound = |d: &Vector3<f64>| {
-        let mut best = (f64::INFINITY, Quantity::Position);
-        for &(q, budget, c) in &budgets {
-            for (k, r) in rest.iter().enumerate() {
-                let pick = |x: &State| Vector2::new(x[c], x[c + 1]);
-                let mut u = Vector2::zeros();
-                for (j, &a) in kind.axes().iter().enumerate() {
-                    u += pick(&units[j][k]) * d[a];
-                }
-                let b = largest(pick(r), u, budget);
-                if b < best.0 {
-                    best = (b, q);
-                }
+    let m = Kinded { s, i, p, kind };
+    match largest_bias(&m, req, DIRECTION_SAMPLES) {
+        Bias::Unmoved => InsBiasAnswer::NONE,
+        Bias::Unreachable(errors, _) => {
+            let (rs, ri) = kind.with(s, i, &Vector3::zeros());
+            floor_answer(&rs, &ri, req, p, errors).expect("the rest breaks the budget")
+        }
+        Bias::Largest {
+            magnitude,
+            bias,
+            limited_by,
+        } => {
+            let (bs, bi) = m.with(&bias);
+            InsBiasAnswer {
+                magnitude: Some(magnitude),
+                bias: Some(match kind {
+                    Kind::Accelerometer => bs.bias,
+                    Kind::Gyro => bi.gyro.bias,
+                }),
+                limited_by: Some(limited_by),
+                unreachable: None,
             }
         }
-        best
-    };
-    // A grid of directions, then a local refinement of the best.
-    let (na, ne) = match kind {
-        Kind::Accelerometer => (72, 1),
-        Kind::Gyro => (36, 17),
-    };
-    let angle = |ia: f64, ie: f64| {
-        (
-            std::f64::consts::TAU * ia / na as f64,
-            if ne > 1 {
-                std::f64::consts::PI * (ie / (ne - 1) as f64 - 0.5)
-            } else {
-                0.0
-            },
-        )
-    };
-    let mut best = (f64::INFINITY, (0.0, 0.0));
-    for ia in 0..na {
-        for ie in 0..ne {
-            let a = angle(ia as f64, ie as f64);
-            let b = bound(&direction(kind, a)).0;
-            if b < best.0 {
-                best = (b, a);
-            }
-        }
-    }
-    if !best.0.is_finite() {
-        return none;
-    }
-    let mut step = (
-        std::f64::consts::TAU / na as f64,
-        std::f64::consts::PI / 16.0,
-    );
-    for _ in 0..30 {
-        let (a, e) = best.1;
-        let mut moved = false;
-        let tries: &[(f64, f64)] = match kind {
-            Kind::Accelerometer => &[(1.0, 0.0), (-1.0, 0.0)],
-            Kind::Gyro => &[(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)],
-        };
-        for &(da, de) in tries {
-            let at = (
-                a + da * step.0,
-                (e + de * step.1).clamp(-0.5 * std::f64::consts::PI, 0.5 * std::f64::consts::PI),
-            );
-            let b = bound(&direction(kind, at)).0;
-            if b < best.0 {
-                best = (b, at);
-                moved = true;
-            }
-        }
-        if !moved {
-            step = (0.5 * step.0, 0.5 * step.1);
-        }
-    }
-    let d = direction(kind, best.1);
-    // β along û on the exact peaks: f(0) ≤ 0 and f(β_sampled) ≥ 0 (the
-    // sampled times are some of the mission's); regula falsi (Illinois).
-    let excess = |beta: f64| {
-        let (bs, bi) = kind.with(s, i, &(d * beta));
-        let (r, q) = req.ratio_of(&peaks(&bs, &bi, p));
-        (r - 1.0, q)
-    };
-    let (mut lo, mut hi) = ((0.0, ratio - 1.0), (best.0, excess(best.0).0));
-    let mut limited = bound(&d).1;
-    for _ in 0..60 {
-        if hi.1 <= 0.0 || hi.0 - lo.0 <= 1e-15 * hi.0 {
-            break;
-        }
-        let x = hi.0 - hi.1 * (hi.0 - lo.0) / (hi.1 - lo.1);
-        let x = if x > lo.0 && x < hi.0 {
-            x
-        } else {
-            0.5 * (lo.0 + hi.0)
-        };
-        let (fx, q) = excess(x);
-        if fx.abs() <= 1e-13 {
-            lo = (x, fx);
-            limited = q;
-            break;
-        }
-        if fx > 0.0 {
-            hi = (x, fx);
-            lo.1 *= 0.5;
-        } else {
-            lo = (x, fx);
-            limited = q;
-            hi.1 *= 0.5;
-        }
-    }
-    let beta = if hi.1 <= 0.0 { hi.0 } else { lo.0 };
-    let (bs, bi) = kind.with(s, i, &(d * beta));
-    InsBiasAnswer {
-        magnitude: Some(beta),
-        bias: Some(match kind {
-            Kind::Accelerometer => bs.bias,
-            Kind::Gyro => bi.gyro.bias,
-        }),
-        limited_by: Some(limited),
-        unreachable: None,
     }
 }
 

@@ -6,6 +6,7 @@ use nalgebra::Vector2;
 
 use super::judge::worst_of;
 use super::*;
+use crate::sizing::linear::crossing;
 
 /// The first time the budget breaks on `p`, up to `max_duration`, for
 /// the worst signs of `figs` (one figure: the errors as they are): every
@@ -87,18 +88,7 @@ pub(super) fn walk_time(
                     .map(|(w, k)| w.within(k, tau))
                     .collect()
             };
-            let (mut good, mut bad) = (0.0, taken[0].dt);
-            for _ in 0..200 {
-                let mid = 0.5 * (good + bad);
-                if mid == good || mid == bad {
-                    break;
-                }
-                if excess(&at(mid)).0 > 0.0 {
-                    bad = mid;
-                } else {
-                    good = mid;
-                }
-            }
+            let (good, bad) = crossing(taken[0].dt, |tau| excess(&at(tau)).0 > 0.0);
             return TimeAnswer {
                 duration: Some(taken[0].t0 + good),
                 limited_by: Some(excess(&at(bad)).1),
