@@ -1,7 +1,7 @@
 //! What each number of the scenario, the INS settings and the simulation's
-//! rate, tilt and noise may be: one
-//! declarative table ([`SCHEMA`], by JSON path), from which every such
-//! error message comes, and which the facade hands the page (`limits()`),
+//! rate, tilt, noise, runs and points may be: one declarative table
+//! ([`SCHEMA`] and [`COUNTS`], by JSON path, each with its kind of
+//! quantity), from which every such error message comes, and which the facade hands the page (`limits()`),
 //! so its fields' allowed ranges are the library's. A smallest value keeps
 //! every number the closed forms give finite (ω = 1e-153 would overflow
 //! b/ω²; a 1e-300 s mission, its powers of T). Units: SI.
@@ -22,16 +22,21 @@ pub enum Bound {
     Between { min: f64 },
     /// v = 0, or min ≤ |v| ≤ max.
     ZeroOrAbsBetween { min: f64 },
+    /// A whole number n, min ≤ n ≤ max; the unit names what is counted.
+    Count { min: f64 },
 }
 
-/// A field's allowed values: its bound, its largest value and the SI unit
-/// it is in; `max_text` writes the largest value where a number would not
-/// (π, 2π).
+/// A field's allowed values: its bound, its largest value, the SI unit it
+/// is in and the kind of quantity it is (a kind of `crate::units`, whose
+/// units the page offers for it; none for a plain number or a count);
+/// `max_text` writes the largest value where a number would not (π, 2π).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Range {
     pub bound: Bound,
     pub max: f64,
     pub unit: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<&'static str>,
     #[serde(skip)]
     pub max_text: Option<&'static str>,
 }
@@ -41,8 +46,14 @@ const fn range(bound: Bound, max: f64, unit: &'static str) -> Range {
         bound,
         max,
         unit,
+        quantity: None,
         max_text: None,
     }
+}
+
+const fn of(mut r: Range, quantity: &'static str) -> Range {
+    r.quantity = Some(quantity);
+    r
 }
 
 const fn written(mut r: Range, max_text: &'static str) -> Range {
@@ -50,29 +61,44 @@ const fn written(mut r: Range, max_text: &'static str) -> Range {
     r
 }
 
-pub const BIAS: Range = range(Bound::Abs, 1e3, "m/s²");
-pub const SCALE: Range = range(Bound::Abs, 1.0, "(dimensionless)");
-pub const ANGLE: Range = range(Bound::Abs, 1.0, "rad");
-pub const ANGLE_ERROR: Range = written(range(Bound::AbsBelow, std::f64::consts::PI, "rad"), "π");
-pub const OMEGA: Range = range(Bound::ZeroOrAbsBetween { min: 1e-100 }, 1e4, "rad/s");
-pub const DURATION: Range = range(Bound::Between { min: 1e-6 }, 1e8, "s");
-pub const FORCE: Range = range(Bound::Abs, 1e4, "m/s²");
-pub const LATITUDE: Range = range(Bound::Abs, 1.5, "rad");
-pub const HEADING: Range = written(range(Bound::Abs, std::f64::consts::TAU, "rad"), "2π");
-pub const GYRO_BIAS: Range = range(Bound::Abs, 0.1, "rad/s");
-pub const EARTH_RATE: Range = range(Bound::Between { min: 0.0 }, 1e-2, "rad/s");
-pub const RADIUS: Range = range(Bound::Between { min: 1e3 }, 1e30, "m");
-pub const INITIAL_ATTITUDE: Range = range(Bound::Abs, 0.5, "rad");
-pub const INITIAL_VELOCITY: Range = range(Bound::Abs, 1e3, "m/s");
-pub const INITIAL_POSITION: Range = range(Bound::Abs, 1e7, "m");
+pub const BIAS: Range = of(range(Bound::Abs, 1e3, "m/s²"), "acceleration");
+pub const SCALE: Range = of(range(Bound::Abs, 1.0, "(dimensionless)"), "ratio");
+pub const ANGLE: Range = of(range(Bound::Abs, 1.0, "rad"), "angle");
+pub const ANGLE_ERROR: Range = of(
+    written(range(Bound::AbsBelow, std::f64::consts::PI, "rad"), "π"),
+    "angle",
+);
+pub const OMEGA: Range = of(
+    range(Bound::ZeroOrAbsBetween { min: 1e-100 }, 1e4, "rad/s"),
+    "rate",
+);
+pub const DURATION: Range = of(range(Bound::Between { min: 1e-6 }, 1e8, "s"), "time");
+pub const FORCE: Range = of(range(Bound::Abs, 1e4, "m/s²"), "acceleration");
+pub const LATITUDE: Range = of(range(Bound::Abs, 1.5, "rad"), "angle");
+pub const HEADING: Range = of(
+    written(range(Bound::Abs, std::f64::consts::TAU, "rad"), "2π"),
+    "angle",
+);
+pub const GYRO_BIAS: Range = of(range(Bound::Abs, 0.1, "rad/s"), "drift");
+pub const EARTH_RATE: Range = of(range(Bound::Between { min: 0.0 }, 1e-2, "rad/s"), "drift");
+pub const RADIUS: Range = of(range(Bound::Between { min: 1e3 }, 1e30, "m"), "distance");
+pub const INITIAL_ATTITUDE: Range = of(range(Bound::Abs, 0.5, "rad"), "angle");
+pub const INITIAL_VELOCITY: Range = of(range(Bound::Abs, 1e3, "m/s"), "speed");
+pub const INITIAL_POSITION: Range = of(range(Bound::Abs, 1e7, "m"), "distance");
 pub const SAMPLE_RATE: Range = range(Bound::Between { min: 1.0 }, 1e4, "Hz");
-pub const TILT: Range = range(Bound::Abs, 0.1, "rad");
-pub const VRW: Range = range(Bound::Between { min: 0.0 }, 10.0, "m/s/√s");
-pub const ACC_INSTABILITY: Range = range(Bound::Between { min: 0.0 }, 10.0, "m/s²");
-pub const ACC_WALK: Range = range(Bound::Between { min: 0.0 }, 1.0, "m/s²/√s");
-pub const ARW: Range = range(Bound::Between { min: 0.0 }, 1.0, "rad/√s");
-pub const GYRO_INSTABILITY: Range = range(Bound::Between { min: 0.0 }, 1.0, "rad/s");
-pub const RATE_WALK: Range = range(Bound::Between { min: 0.0 }, 1.0, "rad/s/√s");
+pub const TILT: Range = of(range(Bound::Abs, 0.1, "rad"), "angle");
+pub const VRW: Range = of(
+    range(Bound::Between { min: 0.0 }, 10.0, "m/s/√s"),
+    "density",
+);
+pub const ACC_INSTABILITY: Range = of(
+    range(Bound::Between { min: 0.0 }, 10.0, "m/s²"),
+    "acceleration",
+);
+pub const ACC_WALK: Range = of(range(Bound::Between { min: 0.0 }, 1.0, "m/s²/√s"), "walk");
+pub const ARW: Range = of(range(Bound::Between { min: 0.0 }, 1.0, "rad/√s"), "arw");
+pub const GYRO_INSTABILITY: Range = of(range(Bound::Between { min: 0.0 }, 1.0, "rad/s"), "drift");
+pub const RATE_WALK: Range = of(range(Bound::Between { min: 0.0 }, 1.0, "rad/s/√s"), "rrw");
 /// The slowest a reversing leg or a sequence step may turn (rad/s).
 pub const SCHEME_MIN_RATE: f64 = 1e-6;
 /// A reversing leg's or a sequence step's rate.
@@ -91,6 +117,19 @@ pub const SCHEME_TIME: Range = range(Bound::Between { min: 1e-6 }, 1e6, "s");
 pub const SCHEME_DWELL: Range = range(Bound::Between { min: 1e-6 }, 1e6, "s (or 0)");
 /// A reversing scheme's turns each way.
 pub const SCHEME_TURNS: Range = range(Bound::Between { min: 1e-6 }, 1e4, "turns");
+/// A simulation's Monte Carlo runs.
+pub const RUNS: Range = range(Bound::Count { min: 1.0 }, 100_000.0, "runs");
+/// A simulation's output grid.
+pub const POINTS: Range = range(Bound::Count { min: 4.0 }, 100_000.0, "points");
+/// A prediction's curve points (the page's charts).
+pub const CURVE_POINTS: Range = range(Bound::Count { min: 2.0 }, 1e6, "points");
+
+/// Every whole-number setting, by its path, with what it may be.
+pub const COUNTS: [(&str, Range); 3] = [
+    ("simulation.runs", RUNS),
+    ("simulation.points", POINTS),
+    ("points", CURVE_POINTS),
+];
 
 /// Every number of the scenario and the INS settings, by its JSON path
 /// (`[]`: each entry of an array), with what it may be.
@@ -138,6 +177,7 @@ impl Range {
                 Bound::ZeroOrAbsBetween { min } => {
                     v == 0.0 || (v.abs() >= min && v.abs() <= self.max)
                 }
+                Bound::Count { min } => v.fract() == 0.0 && v >= min && v <= self.max,
             }
     }
 
@@ -154,6 +194,7 @@ impl Range {
             Bound::ZeroOrAbsBetween { min } => {
                 format!("0, or {min:e} ≤ |value| ≤ {max} {unit}")
             }
+            Bound::Count { min } => format!("{min} ≤ {unit} ≤ {}", self.max),
         }
     }
 
@@ -165,6 +206,18 @@ impl Range {
         Err(Error::field(
             path,
             format!("{} is out of range; allowed: {}", shown(v), self.allowed()),
+        ))
+    }
+
+    /// A count `n` if allowed (a [`Bound::Count`]), else the error naming
+    /// `path`, the count and the range.
+    pub fn check_count(&self, path: &str, n: usize) -> Result<usize, Error> {
+        if self.allows(n as f64) {
+            return Ok(n);
+        }
+        Err(Error::field(
+            path,
+            format!("{n} is out of range; allowed: {}", self.allowed()),
         ))
     }
 
@@ -212,10 +265,11 @@ pub struct Limit {
     pub allowed: String,
 }
 
-/// Every limit of [`SCHEMA`], for the facade.
+/// Every limit of [`SCHEMA`] and [`COUNTS`], for the facade.
 pub fn schema() -> Vec<Limit> {
     SCHEMA
         .iter()
+        .chain(&COUNTS)
         .map(|&(path, range)| Limit {
             path,
             range,

@@ -252,3 +252,59 @@ fn every_limit_in_the_table_is_the_one_checked() {
         }
     }
 }
+
+/// Every count of `limits::COUNTS` is what the parsers check: one past its
+/// largest and one below its smallest are refused at that path with the
+/// table's words, and both ends are taken.
+#[test]
+fn every_count_in_the_table_is_the_one_checked() {
+    use serde_json::json;
+    for (path, range) in rotmod::limits::COUNTS {
+        let rotmod::limits::Bound::Count { min } = range.bound else {
+            panic!("{path} is a count");
+        };
+        let with = |n: f64| -> Result<(), rotmod::Error> {
+            if path == "points" {
+                return rotmod::model::predict::points(n).map(|_| ());
+            }
+            let key = path.trim_start_matches("simulation.");
+            let mut sim =
+                json!({"sample_rate": 1, "rotation": {"kind": "fixed"}, "runs": 2, "points": 4});
+            sim[key] = json!(n as u64);
+            let doc = json!({"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 10,
+                "specific_force": [0, 9.80665, 0], "simulation": sim});
+            rotmod::input::parse_simulate(&doc.to_string())
+                .and_then(|(s, sim, _)| sim.plan(&s).map(|_| ()))
+        };
+        for n in [min - 1.0, range.max + 1.0] {
+            let e = with(n).expect_err(path).to_string();
+            assert_eq!(
+                e,
+                format!("{path}: {n} is out of range; allowed: {}", range.allowed()),
+                "{path}"
+            );
+        }
+        for n in [min, range.max] {
+            assert!(with(n).is_ok(), "{path} at {n}");
+        }
+    }
+}
+
+/// Every kind of quantity the table names is one the unit table holds,
+/// its first unit SI: the page offers a field the units of its kind.
+#[test]
+fn every_quantity_in_the_table_has_its_units() {
+    for (path, range) in rotmod::limits::SCHEMA {
+        let q = range.quantity.unwrap_or_else(|| {
+            assert_eq!(
+                path, "simulation.sample_rate",
+                "{path} has a kind of quantity"
+            );
+            "none"
+        });
+        if path != "simulation.sample_rate" {
+            let units = rotmod::units::of(q).unwrap_or_else(|| panic!("{path}: {q}"));
+            assert_eq!(units[0].si, 1.0, "{path}: {q}'s first unit");
+        }
+    }
+}

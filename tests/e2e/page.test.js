@@ -304,6 +304,17 @@ test('every input has its one line of help; a long run says how long it will tak
     .map((i) => i.id));
   assert.deepEqual(missing, []);
   assert.match(await page.textContent('#help-bias'), /turn-on or repeatability bias/);
+  // Each group's help ends with the range the library refuses past, in its words.
+  for (const [group, field, past] of [['bias', 'bias', [2e3, 0, 0]], ['gb', 'ins', { latitude: 0.8, gyro: { bias: [1, 0, 0] } }]]) {
+    let said = '';
+    try {
+      execFileSync(join(ROOT, 'target/release/rotmod'), ['predict', '-'], { input: JSON.stringify({ ...TABLE2, [field]: past }), stdio: 'pipe' });
+    } catch (e) {
+      said = e.stderr.toString();
+    }
+    const allowed = said.match(/allowed: (.*)$/m)[1];
+    assert.ok((await page.textContent(`#help-${group}`)).endsWith(`The library takes ${allowed}.`), `${group}: ${allowed}`);
+  }
   assert.match(await page.textContent('#sim-scheme-format'), /"kind": "indexed"/);
   // Before a run: the estimate from the library's count of steps.
   await page.fill('#sim-runs', '300');

@@ -3,13 +3,11 @@
 // custom scheme with a note; without its scheme text, the retired scheme.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { library } from './library.js';
 import { simFromLink } from '../../web/js/simulation/link.js';
 import { CUSTOM } from '../../web/js/simulation/settings.js';
 
-const pkg = new URL('../../dist/pkg/', import.meta.url);
-const rotmod = await import(new URL('rotmod.js', pkg));
-rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
+const rotmod = await library();
 
 const entries = {
   sim_rate: '50', sim_runs: '1', sim_seed: '7', sim_points: '300',

@@ -4,13 +4,11 @@
 // words change when the numbers do; and the scheme's permalink entry.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { library } from './library.js';
 import { schemeLines } from '../../web/js/sizing/answers.js';
 import { sizingFromLink, defaultSizing } from '../../web/js/sizing/settings.js';
 
-const pkg = new URL('../../dist/pkg/', import.meta.url);
-const rotmod = await import(new URL('rotmod.js', pkg));
-rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
+const rotmod = await library();
 
 // 200 µg, 0.004 °/h and 10 ppm on the vertical gyro's scale factor, 30 min.
 const scenario = {

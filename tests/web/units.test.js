@@ -1,9 +1,14 @@
-// The page's unit table and permalink parser, in Node (no browser needed).
+// The page's unit table (the library's, bound as the page binds it) and
+// permalink parser, in Node (no browser needed).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity } from '../../web/js/units.js';
 import { defaultState, fromLink, toLink, scenarioOf, insScenarioOf } from '../../web/js/state.js';
 import { simFromLink as readSim } from '../../web/js/simulation/link.js';
+import { library } from './library.js';
+
+// The page's unit table and field kinds are the library's, bound as at boot.
+const rotmod = await library();
 
 // The library's scheme presets' ids (`rotmod::sim::scheme::presets`).
 const SCHEME_IDS = ['continuous', 'reversing', 'two', 'two_balanced', 'four', 'fixed'];
@@ -206,31 +211,12 @@ test('the sizing keeps how it takes the figures\' signs, and gives it to the INS
   assert.equal(requirementOf(s, false).signs, undefined);
 });
 
-// The page's unit table is the library's: the same kinds, ids, labels and
-// factors (dist/pkg's `units()`, the one the datasheet figures are read with).
-test('the page converts with the library\'s unit table', async () => {
-  const { readFileSync } = await import('node:fs');
-  const pkg = new URL('../../dist/pkg/', import.meta.url);
-  const rotmod = await import(new URL('rotmod.js', pkg));
-  rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
-  const lib = rotmod.units();
-  assert.deepEqual(Object.keys(UNITS).sort(), Object.keys(lib).sort());
-  for (const [kind, list] of Object.entries(lib)) {
-    assert.deepEqual(UNITS[kind].map((u) => [u.id, u.label]), list.map((u) => [u.id, u.label]), kind);
-    UNITS[kind].forEach((u, i) => assert.ok(Math.abs(u.si - list[i].si) <= 1e-15 * list[i].si, `${kind} ${u.id}: ${u.si} against ${list[i].si}`));
-  }
-});
-
 // Every field of the calculator is a number the library's table of limits
 // names (`limits()`), and the library refuses that field just past its
 // limit by the field's path, with the table's words: the page's fields and
 // the library's checks are the same list.
 test('every calculator field is in the library\'s table of limits, which its checks use', async () => {
-  const { readFileSync } = await import('node:fs');
   const { ALL_FIELDS } = await import('../../web/js/state.js');
-  const pkg = new URL('../../dist/pkg/', import.meta.url);
-  const rotmod = await import(new URL('rotmod.js', pkg));
-  rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
   const table = rotmod.limits();
   const entry = (path) => table.find((l) => l.path === path.replace(/\[\d+\]$/, '[]') || l.path === path.replace(/\.[a-z]+$/, '.*'));
   const base = { bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0] };

@@ -2,7 +2,7 @@
 // panels (calculator, sizing, simulation) and connect them. Every number
 // and chart comes from the WASM build; the panels convert units and words.
 
-import { defaultState, fromLink, toLink } from './state.js';
+import { defaultState, fromLink, toLink, useLibrary } from './state.js';
 import { Calculator } from './calculator/panel.js';
 import { renderTable2 } from './calculator/results.js';
 import { SizingPanel } from './sizing/panel.js';
@@ -13,7 +13,6 @@ import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
 import { Pool } from './runner.js';
 import { $, notice, errorText, scrollHints } from './dom.js';
-import { useTimeUnits, useAngleUnits } from './units.js';
 
 // The panels `?embed=1&panels=…` may add to the calculator.
 const EMBED_PANELS = ['simulation', 'sizing', 'table2'];
@@ -52,8 +51,12 @@ async function start() {
 
   // The page's workers, shared by its panels.
   const pool = new Pool(newWorker);
-  useTimeUnits(engine.timeUnits());
-  useAngleUnits(engine.angleUnits());
+  try {
+    useLibrary(engine);
+  } catch (e) {
+    notice(`The calculator could not start: ${errorText(e)}`, 'error');
+    return;
+  }
   const presets = engine.presets();
   let state = defaultState();
   const link = fromLink(window.location.hash);

@@ -1,20 +1,24 @@
 // The page's state: what the user typed (in their units), the defaults, the
 // scenario in SI for the library, and the permalink (the URL hash).
 
-import { parseNumber, toSI, numberError, unitError } from './units.js';
+import { parseNumber, toSI, numberError, unitError, useUnits, useTimeUnits, useAngleUnits } from './units.js';
 import { SIZING_KEYS, defaultSizing, sizingToLink } from './sizing/settings.js';
 import { SIM_KEYS, simToLink } from './simulation/link.js';
 
-// Every input: its key in the state and the link, kind of unit, and where it
-// goes in the library's scenario JSON (path), so an error path finds its field.
+// Every input: its key in the state and the link, its unit group, and where
+// it goes in the library's scenario JSON (path), so an error path finds its
+// field. Its kind of quantity and allowed range are the library's, bound at
+// boot (`useLimits`).
+/** @typedef {{key: string, group: string, path: string, label: string, initial?: boolean, kind?: string, allowed?: string}} Field */
+/** @type {Field[]} */
 export const FIELDS = [
-  ...['x', 'y', 'z'].map((a, i) => ({ key: `bias_${a}`, group: 'bias', kind: 'acceleration', path: `bias[${i}]`, label: `Bias ${a}` })),
-  ...['x', 'y', 'z'].map((a, i) => ({ key: `sf_${a}`, group: 'sf', kind: 'ratio', path: `scale_factor[${i}]`, label: `Scale factor ${a}` })),
-  ...['xy', 'xz', 'yx', 'yz', 'zx', 'zy'].map((p) => ({ key: `mis_${p}`, group: 'mis', kind: 'angle', path: `misalignment.${p}`, label: `Non-orthogonality ${p}` })),
-  { key: 'dphi', group: 'dphi', kind: 'angle', path: 'angle_error', label: 'Angle-sensor error Δφ' },
-  { key: 'omega', group: 'omega', kind: 'rate', path: 'omega', label: 'Rotation rate ω' },
-  { key: 'T', group: 'T', kind: 'time', path: 'duration', label: 'Duration T' },
-  ...['x', 'y', 'z'].map((a, i) => ({ key: `A_${a}`, group: 'A', kind: 'acceleration', path: `specific_force[${i}]`, label: `Specific force ${a}` })),
+  ...['x', 'y', 'z'].map((a, i) => ({ key: `bias_${a}`, group: 'bias', path: `bias[${i}]`, label: `Bias ${a}` })),
+  ...['x', 'y', 'z'].map((a, i) => ({ key: `sf_${a}`, group: 'sf', path: `scale_factor[${i}]`, label: `Scale factor ${a}` })),
+  ...['xy', 'xz', 'yx', 'yz', 'zx', 'zy'].map((p) => ({ key: `mis_${p}`, group: 'mis', path: `misalignment.${p}`, label: `Non-orthogonality ${p}` })),
+  { key: 'dphi', group: 'dphi', path: 'angle_error', label: 'Angle-sensor error Δφ' },
+  { key: 'omega', group: 'omega', path: 'omega', label: 'Rotation rate ω' },
+  { key: 'T', group: 'T', path: 'duration', label: 'Duration T' },
+  ...['x', 'y', 'z'].map((a, i) => ({ key: `A_${a}`, group: 'A', path: `specific_force[${i}]`, label: `Specific force ${a}` })),
 ];
 
 const MIS = ['xy', 'xz', 'yx', 'yz', 'zx', 'zy'];
@@ -22,26 +26,68 @@ const NED = [['n', 'north'], ['e', 'east'], ['d', 'down']];
 
 // The INS model's inputs (docs/ins.md), as FIELDS; `initial` ones are sent
 // only when the initial errors are given rather than left by an alignment.
+/** @type {Field[]} */
 export const INS_FIELDS = [
-  { key: 'lat', group: 'lat', kind: 'angle', path: 'ins.latitude', label: 'Latitude L' },
-  { key: 'heading', group: 'heading', kind: 'angle', path: 'ins.heading', label: 'Heading ψ' },
-  ...['x', 'y', 'z'].map((a, i) => ({ key: `gb_${a}`, group: 'gb', kind: 'drift', path: `ins.gyro.bias[${i}]`, label: `Gyro bias ${a}` })),
-  ...['x', 'y', 'z'].map((a, i) => ({ key: `gsf_${a}`, group: 'gsf', kind: 'ratio', path: `ins.gyro.scale_factor[${i}]`, label: `Gyro scale factor ${a}` })),
-  ...MIS.map((p) => ({ key: `gmis_${p}`, group: 'gmis', kind: 'angle', path: `ins.gyro.misalignment.${p}`, label: `Gyro non-orthogonality ${p}` })),
-  ...NED.map(([k, n], i) => ({ key: `att_${k}`, group: 'att', kind: 'angle', path: `ins.initial.attitude[${i}]`, label: `Initial attitude error ${n}`, initial: true })),
-  ...NED.slice(0, 2).map(([k, n], i) => ({ key: `vel_${k}`, group: 'vel', kind: 'speed', path: `ins.initial.velocity[${i}]`, label: `Initial velocity error ${n}`, initial: true })),
-  ...NED.slice(0, 2).map(([k, n], i) => ({ key: `pos_${k}`, group: 'pos', kind: 'distance', path: `ins.initial.position[${i}]`, label: `Initial position error ${n}`, initial: true })),
-  { key: 'earth', group: 'earth', kind: 'drift', path: 'ins.earth_rate', label: 'Earth rate Ω' },
-  { key: 'radius', group: 'radius', kind: 'distance', path: 'ins.radius', label: 'Earth radius R' },
+  { key: 'lat', group: 'lat', path: 'ins.latitude', label: 'Latitude L' },
+  { key: 'heading', group: 'heading', path: 'ins.heading', label: 'Heading ψ' },
+  ...['x', 'y', 'z'].map((a, i) => ({ key: `gb_${a}`, group: 'gb', path: `ins.gyro.bias[${i}]`, label: `Gyro bias ${a}` })),
+  ...['x', 'y', 'z'].map((a, i) => ({ key: `gsf_${a}`, group: 'gsf', path: `ins.gyro.scale_factor[${i}]`, label: `Gyro scale factor ${a}` })),
+  ...MIS.map((p) => ({ key: `gmis_${p}`, group: 'gmis', path: `ins.gyro.misalignment.${p}`, label: `Gyro non-orthogonality ${p}` })),
+  ...NED.map(([k, n], i) => ({ key: `att_${k}`, group: 'att', path: `ins.initial.attitude[${i}]`, label: `Initial attitude error ${n}`, initial: true })),
+  ...NED.slice(0, 2).map(([k, n], i) => ({ key: `vel_${k}`, group: 'vel', path: `ins.initial.velocity[${i}]`, label: `Initial velocity error ${n}`, initial: true })),
+  ...NED.slice(0, 2).map(([k, n], i) => ({ key: `pos_${k}`, group: 'pos', path: `ins.initial.position[${i}]`, label: `Initial position error ${n}`, initial: true })),
+  { key: 'earth', group: 'earth', path: 'ins.earth_rate', label: 'Earth rate Ω' },
+  { key: 'radius', group: 'radius', path: 'ins.radius', label: 'Earth radius R' },
 ];
 
 // Every input of both models.
 export const ALL_FIELDS = [...FIELDS, ...INS_FIELDS];
 
-// Unit selectors, one per group, with the kind they choose from.
-export const GROUPS = { bias: 'acceleration', sf: 'ratio', mis: 'angle', dphi: 'angle', omega: 'rate', T: 'time', A: 'acceleration' };
-export const INS_GROUPS = { lat: 'angle', heading: 'angle', gb: 'drift', gsf: 'ratio', gmis: 'angle', att: 'angle', vel: 'speed', pos: 'distance', earth: 'drift', radius: 'distance' };
-export const ALL_GROUPS = { ...GROUPS, ...INS_GROUPS };
+// Unit selectors, one per group, with the kind they choose from (their
+// fields', bound by `useLimits`).
+/** @type {Record<string, string>} */
+export const GROUPS = {};
+/** @type {Record<string, string>} */
+export const INS_GROUPS = {};
+/** @type {Record<string, string>} */
+export const ALL_GROUPS = {};
+
+// The library's entry of `path` in its table of limits (`limits()`): by the
+// path itself, an array's `[]` or a map's `.*`.
+function limitOf(table, path) {
+  return table.find((l) => l.path === path)
+    ?? table.find((l) => l.path === path.replace(/\[\d+\]$/, '[]'))
+    ?? table.find((l) => l.path === path.replace(/\.[a-z]+$/, '.*'));
+}
+
+// Binds every field to the library's table of limits: its kind of quantity
+// (the units it offers) and its allowed range in the library's words. A
+// field the table lacks is the page's defect, and stops the boot.
+export function useLimits(table) {
+  /** @type {[Field[], Record<string, string>][]} */
+  const lists = [[FIELDS, GROUPS], [INS_FIELDS, INS_GROUPS]];
+  for (const [fields, groups] of lists) {
+    for (const f of fields) {
+      const l = limitOf(table, f.path);
+      if (!l?.quantity) throw new Error(`the library's table of limits lacks ${f.path}`);
+      f.kind = l.quantity;
+      f.allowed = l.allowed;
+      if (groups[f.group] && groups[f.group] !== f.kind) throw new Error(`${f.path} is not of its group's kind`);
+      groups[f.group] = f.kind;
+      ALL_GROUPS[f.group] = f.kind;
+    }
+  }
+}
+
+// What the page takes from the library at boot: its unit table, its
+// display rules for times and attitude errors, and each field's kind and
+// allowed range.
+export function useLibrary(engine) {
+  useUnits(engine.units());
+  useTimeUnits(engine.timeUnits());
+  useAngleUnits(engine.angleUnits());
+  useLimits(engine.limits());
+}
 
 export const MODELS = ['complete', 'paper17'];
 

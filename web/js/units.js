@@ -1,80 +1,22 @@
 // Units at the page's edge: the one table of conversions to SI, and the
 // display formatting of results. The library works in SI only.
 
-const G0 = 9.80665;
+// kind → [{id, label, si}] where value_SI = value × si, the first SI
+// itself: the library's one table (`units()`), set at boot by `useUnits`.
+export const UNITS = {};
 
-// kind → [{id, label, si}] where value_SI = value × si. The first is SI itself.
-export const UNITS = {
-  acceleration: [
-    { id: 'm/s2', label: 'm/s²', si: 1 },
-    { id: 'mg', label: 'mg', si: 1e-3 * G0 },
-    { id: 'ug', label: 'µg', si: 1e-6 * G0 },
-    { id: 'g', label: 'g', si: G0 },
-  ],
-  ratio: [
-    { id: '1', label: '—', si: 1 },
-    { id: 'ppm', label: 'ppm', si: 1e-6 },
-    { id: '%', label: '%', si: 1e-2 },
-  ],
-  angle: [
-    { id: 'rad', label: 'rad', si: 1 },
-    { id: 'mrad', label: 'mrad', si: 1e-3 },
-    { id: 'deg', label: 'deg', si: Math.PI / 180 },
-    { id: 'arcsec', label: 'arcsec', si: Math.PI / 648000 },
-  ],
-  rate: [
-    { id: 'rad/s', label: 'rad/s', si: 1 },
-    { id: 'deg/s', label: '°/s', si: Math.PI / 180 },
-    { id: 'rpm', label: 'rpm', si: (2 * Math.PI) / 60 },
-  ],
-  // Gyro errors and the Earth rate: small angular rates.
-  drift: [
-    { id: 'rad/s', label: 'rad/s', si: 1 },
-    { id: 'deg/h', label: '°/h', si: Math.PI / 180 / 3600 },
-    { id: 'deg/s', label: '°/s', si: Math.PI / 180 },
-    { id: 'urad/s', label: 'µrad/s', si: 1e-6 },
-  ],
-  time: [
-    { id: 's', label: 's', si: 1 },
-    { id: 'min', label: 'min', si: 60 },
-    { id: 'h', label: 'h', si: 3600 },
-  ],
-  // Error budgets.
-  distance: [
-    { id: 'm', label: 'm', si: 1 },
-    { id: 'km', label: 'km', si: 1e3 },
-    { id: 'nmi', label: 'nmi', si: 1852 },
-  ],
-  speed: [
-    { id: 'm/s', label: 'm/s', si: 1 },
-    { id: 'km/h', label: 'km/h', si: 1 / 3.6 },
-    { id: 'kn', label: 'kn', si: 1852 / 3600 },
-  ],
-  // White-noise density (velocity random walk): m/s/√s = m/s²/√Hz.
-  density: [
-    { id: 'm/s/rts', label: 'm/s/√s', si: 1 },
-    { id: 'm/s/rth', label: 'm/s/√h', si: 1 / 60 },
-    { id: 'ug/rtHz', label: 'µg/√Hz', si: 1e-6 * G0 },
-    { id: 'ft/s/rth', label: 'ft/s/√h', si: 0.3048 / 60 },
-  ],
-  // Gyro angle random walk (white rate noise): rad/√s = rad/s/√Hz.
-  arw: [
-    { id: 'rad/rts', label: 'rad/√s', si: 1 },
-    { id: 'deg/rth', label: '°/√h', si: Math.PI / 180 / 60 },
-    { id: 'deg/s/rtHz', label: '°/s/√Hz', si: Math.PI / 180 },
-  ],
-  // Gyro rate random walk: density of the gyro bias's driving white noise.
-  rrw: [
-    { id: 'rad/s/rts', label: 'rad/s/√s', si: 1 },
-    { id: 'deg/h/rth', label: '°/h/√h', si: Math.PI / 180 / 3600 / 60 },
-  ],
-  // Bias random walk: density of the bias's driving white noise, m/s²/√s.
-  walk: [
-    { id: 'm/s2/rts', label: 'm/s²/√s', si: 1 },
-    { id: 'ug/rts', label: 'µg/√s', si: 1e-6 * G0 },
-    { id: 'm/s/h/rth', label: 'm/s/h/√h', si: 1 / 216000 },
-  ],
-};
+// Takes the library's unit table (`units()`), and with it the factors the
+// display of accelerations uses.
+export function useUnits(table) {
+  for (const k of Object.keys(UNITS)) delete UNITS[k];
+  for (const [kind, list] of Object.entries(table)) UNITS[kind] = list.map((u) => ({ id: u.id, label: u.label, si: u.si }));
+  const si = (id) => unitOf('acceleration', id).si;
+  DISPLAY.acceleration = [
+    { unit: 'µg', si: si('ug'), from: 0 },
+    { unit: 'mg', si: si('mg'), from: si('mg') },
+    { unit: 'm/s²', si: 1, from: 1 },
+  ];
+}
 
 export function unitOf(kind, id) {
   const list = UNITS[kind];
@@ -116,11 +58,8 @@ const DISPLAY = {
     { unit: 'm', si: 1, from: 0 },
     { unit: 'km', si: 1e3, from: 1e3 },
   ],
-  acceleration: [
-    { unit: 'µg', si: 1e-6 * G0, from: 0 },
-    { unit: 'mg', si: 1e-3 * G0, from: 1e-3 * G0 },
-    { unit: 'm/s²', si: 1, from: 1 },
-  ],
+  // µg, mg and m/s², from the library's table (`useUnits`).
+  acceleration: [],
   // Gyro drifts: °/h, and °/s from 1 °/s.
   drift: [
     { unit: '°/h', si: Math.PI / 180 / 3600, from: 0 },

@@ -312,7 +312,7 @@ fn max_abs(s: &Scenario, m: &Modulation) -> Nav {
 }
 
 /// The most points `curves` will compute (13 arrays of f64: ~100 MB at the cap).
-pub const MAX_CURVE_POINTS: usize = 1_000_000;
+pub const MAX_CURVE_POINTS: usize = crate::limits::CURVE_POINTS.max as usize;
 
 /// Curves at `n` evenly spaced times in [0, T], rotating and fixed.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
@@ -328,10 +328,13 @@ pub fn points(n: f64) -> Result<usize, Error> {
     if !(n.is_finite() && n.fract() == 0.0) {
         return Err(Error::field("points", format!("{n} is not a whole number")));
     }
-    if !(2.0..=MAX_CURVE_POINTS as f64).contains(&n) {
+    if !crate::limits::CURVE_POINTS.allows(n) {
         return Err(Error::field(
             "points",
-            format!("{n} is out of range; allowed: 2 ≤ points ≤ {MAX_CURVE_POINTS}"),
+            format!(
+                "{n} is out of range; allowed: {}",
+                crate::limits::CURVE_POINTS.allowed()
+            ),
         ));
     }
     Ok(n as usize)

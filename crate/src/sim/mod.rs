@@ -102,8 +102,8 @@ fn default_points() -> usize {
 pub const MAX_SAMPLES: f64 = 1e9;
 /// Samples over all runs at most.
 pub const MAX_TOTAL_SAMPLES: f64 = 1e11;
-pub const MAX_RUNS: usize = 100_000;
-pub const MAX_POINTS: usize = 100_000;
+pub const MAX_RUNS: usize = crate::limits::RUNS.max as usize;
+pub const MAX_POINTS: usize = crate::limits::POINTS.max as usize;
 /// Values kept for Monte Carlo statistics at most (runs × points × 6):
 /// 8 bytes each, 256 MB.
 pub const MAX_STORED: usize = 32_000_000;
@@ -201,24 +201,8 @@ impl Simulation {
         profile.check_segments("simulation.rotation", s.duration)?;
         self.noise.validate()?;
         crate::limits::TILT.check3("simulation.tilt", [self.tilt[0], self.tilt[1], 0.0])?;
-        if !(1..=MAX_RUNS).contains(&self.runs) {
-            return Err(Error::field(
-                "simulation.runs",
-                format!(
-                    "{} is out of range; allowed: 1 ≤ runs ≤ {MAX_RUNS}",
-                    self.runs
-                ),
-            ));
-        }
-        if !(4..=MAX_POINTS).contains(&self.points) {
-            return Err(Error::field(
-                "simulation.points",
-                format!(
-                    "{} is out of range; allowed: 4 ≤ points ≤ {MAX_POINTS}",
-                    self.points
-                ),
-            ));
-        }
+        crate::limits::RUNS.check_count("simulation.runs", self.runs)?;
+        crate::limits::POINTS.check_count("simulation.points", self.points)?;
         let samples = (s.duration * f).round().max(1.0);
         if samples > MAX_SAMPLES {
             return Err(Error::field(

@@ -112,7 +112,8 @@ function buildSection(section, onChange) {
       cells.append(el('div', { class: 'cell' }, label, input, msg));
     });
     row.append(cells);
-    if (HELP[g.group]) row.append(el('p', { class: 'help', id: helpId }, HELP[g.group]));
+    const allowed = `The library takes ${byKey[g.keys[0]].allowed}.`;
+    row.append(el('p', { class: 'help', id: helpId }, HELP[g.group] ? `${HELP[g.group]} ${allowed}` : allowed));
     fs.append(row);
   }
   return fs;
