@@ -1347,3 +1347,40 @@ test('an old link naming a retired scheme preset opens its sequence as a custom 
   await again.page.close();
   await page.close();
 });
+
+// Permalinks as earlier pages wrote them (tests/e2e/permalinks.json: each
+// written by that commit's own link writer, with the SI scenario that page
+// computed on) open as they did: the page's numbers are the CLI's on that
+// scenario, and the sizing and simulation entries they carry are in the panels.
+test('a committed set of old permalinks opens as before', async () => {
+  const { links } = JSON.parse(readFileSync(join(ROOT, 'tests/e2e/permalinks.json'), 'utf8'));
+  assert.ok(links.length >= 20);
+  for (const entry of links) {
+    const what = `${entry.written_by}: ${entry.what}`;
+    const { page, log } = await open(`${BASE}#${entry.link}`);
+    assert.equal(await page.locator('#notice.error:not([hidden])').count(), 0, `${what}: ${await page.textContent('#notice')}`);
+    const want = cli(entry.scenario);
+    if (entry.scenario.ins) {
+      await page.waitForFunction(() => Number(document.body.dataset.insComputed || 0) > 0, null, { timeout: 30000 });
+      await insCellsMatch(page, want, what);
+    }
+    const axes = { x: 0, y: 1, z: 2 };
+    for (const mode of ['fixed', 'rotating']) {
+      for (const q of ['velocity', 'position']) {
+        for (const [a, i] of Object.entries(axes)) near(await value(page, `${mode}.${q}.${a}`), want[mode][q][i], `${what} ${mode}.${q}.${a}`, 1e-9);
+      }
+    }
+    const params = new URLSearchParams(entry.link);
+    if (params.has('sz_p')) {
+      assert.equal(await page.inputValue('#size-p'), params.get('sz_p'), what);
+      assert.equal(await page.inputValue('#size-p-unit'), params.get('sz_pu'), what);
+    }
+    if (params.has('sim_runs')) {
+      for (const [id, key] of [['#sim-runs', 'sim_runs'], ['#sim-rate', 'sim_rate'], ['#sim-vrw', 'sim_vrw'], ['#sim-vrw-unit', 'sim_vrw_u'], ['#sim-scheme-preset', 'sim_preset']]) {
+        assert.equal(await page.inputValue(id), params.get(key), `${what}: ${key}`);
+      }
+    }
+    assert.deepEqual(log.errors, [], what);
+    await page.close();
+  }
+});
