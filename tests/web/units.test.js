@@ -3,9 +3,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity } from '../../web/js/units.js';
-import { defaultState, fromLink, toLink, scenarioOf, insScenarioOf } from '../../web/js/state.js';
+import { defaultState, fromLink, toLink, readLink, scenarioOf, insScenarioOf } from '../../web/js/state.js';
 import { simFromLink as readSim } from '../../web/js/simulation/link.js';
 import { library } from './library.js';
+import { defaultSizing } from '../../web/js/sizing/settings.js';
 
 // The page's unit table and field kinds are the library's, bound as at boot.
 const rotmod = await library();
@@ -238,4 +239,35 @@ test('every calculator field is in the library\'s table of limits, which its che
     assert.throws(() => rotmod.predict(doc), (e) => e.message.startsWith(`${f.path}: `)
       && e.message.endsWith(`is out of range; allowed: ${limit.allowed}`), `${f.path} past ${limit.max}`);
   }
+});
+
+// The page's one store read back whole from its link: calculator, sizing
+// and simulation entries, by the pure codec the page boots with.
+test('a whole state round-trips through its link; each unreadable part is named', () => {
+  const catalog = { presets: ['stim300', 'adis16488'], schemes: SCHEME_IDS, retired: [] };
+  const st = defaultState();
+  Object.assign(st, { nav: 'ins', initial: 'given', log: true, preset: '' });
+  Object.assign(st.values, { bias_x: '0.5', gb_y: '0.02', att_d: '300' });
+  st.units.bias = 'mg';
+  Object.assign(st.sizing, { p: '2', pu: 'km', signs: 'as_entered', cmp: ['entered', 'stim300'] });
+  st.sim = {
+    sim_preset: 'four', sim_scheme: '{"kind":"fixed"}', sim_rate: '50', sim_runs: '12', sim_seed: '3', sim_points: '100',
+    sim_vrw: '0.06', sim_vrw_u: 'm/s/rth', sim_bi: '50', sim_bi_u: 'ug', sim_bi_tau: '100', sim_bi_tau_u: 's',
+    sim_brw: '0', sim_brw_u: 'ug/rts', sim_tilt_x: '10', sim_tilt_x_u: 'arcsec', sim_tilt_z: '0', sim_tilt_z_u: 'arcsec',
+    sim_arw: '0.15', sim_arw_u: 'deg/rth', sim_gbi: '0.5', sim_gbi_u: 'deg/h', sim_gbi_tau: '100', sim_gbi_tau_u: 's',
+    sim_rrw: '0', sim_rrw_u: 'deg/h/rth', sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee',
+  };
+  const back = readLink(`#${toLink(st)}`, catalog);
+  assert.deepEqual(back.errors, []);
+  assert.deepEqual(back.state, st);
+  assert.equal(toLink(back.state), toLink(st));
+  // An empty link: the defaults, no error.
+  assert.deepEqual(readLink('', catalog), { state: null, errors: [], note: null });
+  // A bad sizing or simulation part keeps the rest and names what fell back.
+  const bad = readLink(`#${toLink(st).replace('sz_signs=as_entered', 'sz_signs=best').replace('sim_runs=12', 'sim_runs=many')}`, catalog);
+  assert.deepEqual(bad.errors, ['unknown sz_signs; showing the default budget', 'sim_runs is not a number; showing the default simulation settings']);
+  assert.equal(bad.state.values.bias_x, '0.5');
+  assert.deepEqual(bad.state.sizing, defaultSizing());
+  assert.equal(bad.state.sim, null);
+  assert.deepEqual(readLink('#v=7', catalog).errors, ['missing or unknown link version; showing the defaults']);
 });

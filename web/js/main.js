@@ -2,13 +2,13 @@
 // panels (calculator, sizing, simulation) and connect them. Every number
 // and chart comes from the WASM build; the panels convert units and words.
 
-import { defaultState, fromLink, toLink, useLibrary } from './state.js';
+import { defaultState, readLink, toLink, useLibrary } from './state.js';
 import { Calculator } from './calculator/panel.js';
 import { renderTable2 } from './calculator/results.js';
 import { SizingPanel } from './sizing/panel.js';
-import { sizingFromLink, positionBudget } from './sizing/settings.js';
+import { positionBudget } from './sizing/settings.js';
 import { SimulationPanel } from './simulation/panel.js';
-import { applyNoisePreset, simFromLink, applySimSettings, simSettings } from './simulation/link.js';
+import { applyNoisePreset, applySimSettings, simSettings } from './simulation/link.js';
 import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
 import { Pool } from './runner.js';
@@ -58,16 +58,14 @@ async function start() {
     return;
   }
   const presets = engine.presets();
-  let state = defaultState();
-  const link = fromLink(window.location.hash);
-  if (link.error) {
-    notice(`This link could not be read (${link.error}); showing the defaults.`, 'error');
-  } else if (link.state) {
-    state = link.state;
-    const sz = sizingFromLink(link.params, presets.map((p) => p.id), engine.schemePresets(0.63).map((p) => p.id));
-    if (sz.error) notice(`This link could not be read (${sz.error}); showing the default budget.`, 'error');
-    else state.sizing = sz.sizing;
-  }
+  // The page's one store: the link read whole (pure), or the defaults.
+  const link = readLink(window.location.hash, {
+    presets: presets.map((p) => p.id),
+    schemes: engine.schemePresets(0.63).map((p) => p.id),
+    retired: engine.retiredSchemes(),
+  });
+  if (link.errors.length) notice(`This link could not be read (${link.errors.join('; ')}).`, 'error');
+  const state = link.state ?? defaultState();
 
   // Each drawn chart's exports, `{svg(), draw(canvas, scale)}`, for its buttons.
   const svgs = new Map();
@@ -87,7 +85,6 @@ async function start() {
 
   let simulation = null;
   const writeLink = () => {
-    if (simulation) state.sim = simSettings();
     history.replaceState(null, '', `${window.location.pathname}${window.location.search}#${toLink(state)}`);
   };
   let sizing = null;
@@ -100,7 +97,10 @@ async function start() {
       simulation?.follow();
       writeLink();
     },
-    onPreset: (p) => applyNoisePreset(p.fields, p.units),
+    onPreset: (p) => {
+      applyNoisePreset(p.fields, p.units);
+      if (simulation) state.sim = simSettings();
+    },
   });
   sizing = new SizingPanel(engine, presets, state.sizing, pool, {
     svgs,
@@ -114,13 +114,14 @@ async function start() {
     clearTimeout(linkTimer);
     linkTimer = setTimeout(writeLink, 200);
   };
-  simulation = new SimulationPanel(engine, pool, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: writeLinkSoon });
-  if (link.params) {
-    const sim = simFromLink(link.params, engine.schemePresets(0.63).map((s) => s.id), engine.retiredSchemes());
-    if (sim.error) notice(`This link could not be read (${sim.error}); showing the default simulation settings.`, 'error');
-    else if (sim.sim) applySimSettings(sim.sim);
-    if (sim.note) simulation.schemeNote(sim.note);
-  }
+  simulation = new SimulationPanel(engine, pool, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: () => {
+    state.sim = simSettings();
+    writeLinkSoon();
+  } });
+  // The panel shows the store's settings, and from now on writes them there.
+  if (state.sim) applySimSettings(state.sim);
+  if (link.note) simulation.schemeNote(link.note);
+  state.sim = simSettings();
 
   $('copy-link').addEventListener('click', async () => {
     const url = window.location.href;

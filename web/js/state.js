@@ -2,8 +2,8 @@
 // scenario in SI for the library, and the permalink (the URL hash).
 
 import { parseNumber, toSI, numberError, unitError, useUnits, useTimeUnits, useAngleUnits } from './units.js';
-import { SIZING_KEYS, defaultSizing, sizingToLink } from './sizing/settings.js';
-import { SIM_KEYS, simToLink } from './simulation/link.js';
+import { SIZING_KEYS, defaultSizing, sizingToLink, sizingFromLink } from './sizing/settings.js';
+import { SIM_KEYS, simToLink, simFromLink } from './simulation/link.js';
 
 // Every input: its key in the state and the link, its unit group, and where
 // it goes in the library's scenario JSON (path), so an error path finds its
@@ -230,4 +230,26 @@ export function fromLink(hash) {
   }
   state.log = p.get('log') === '1';
   return { state, params: p };
+}
+
+// Reads a whole permalink into the page's one state: the calculator's
+// entries, the sizing budgets and the simulation settings, checked against
+// the library's catalogue (`presets`: the sensor presets' ids, `schemes`:
+// the scheme presets', `retired`: the schemes no longer offered). Pure: no
+// DOM. {state, errors, note}: state null for an empty link or an unreadable
+// calculator part (the defaults then); each error names what was left at
+// its default; note, what a retired scheme became.
+export function readLink(hash, catalog) {
+  const link = fromLink(hash);
+  if (link.error) return { state: null, errors: [`${link.error}; showing the defaults`], note: null };
+  if (!link.state) return { state: null, errors: [], note: null };
+  const { state, params } = link;
+  const errors = [];
+  const sz = sizingFromLink(params, catalog.presets, catalog.schemes);
+  if (sz.error) errors.push(`${sz.error}; showing the default budget`);
+  else state.sizing = sz.sizing;
+  const sim = simFromLink(params, catalog.schemes, catalog.retired);
+  if (sim.error) errors.push(`${sim.error}; showing the default simulation settings`);
+  else state.sim = sim.sim;
+  return { state, errors, note: sim.note ?? null };
 }
