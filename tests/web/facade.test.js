@@ -176,3 +176,23 @@ test('a SimulationChart handle draws what simulationSvg draws, and refuses by na
   chart.free();
   assert.throws(() => chart.svg(options, 600, 300), (e) => e instanceof Error);
 });
+
+// The heat map's cells kept once: the handle made from a worker's grid
+// (sizingGrid's) draws the SVG the one-shot call computes itself, and a
+// grid that is not sizingGrid's is refused by the part that is wrong.
+test('a SizingHeatmap handle from a worker\'s grid draws what sizingHeatmapSvg computes', () => {
+  const grid = rotmod.sizingGrid(structuredClone(SIZE));
+  const heat = new rotmod.SizingHeatmap(structuredClone(SIZE), grid);
+  const svg = heat.svg(1000, 500);
+  assert.equal(svg, rotmod.sizingHeatmapSvg(structuredClone(SIZE), 1000, 500));
+  assert.equal(new rotmod.SizingHeatmap(structuredClone(SIZE)).svg(1000, 500), svg);
+  // Another size, without the cells crossing again.
+  assert.match(heat.svg(600, 300), /^<svg[^>]* width="600" height="300"/);
+  // (No grid at all, null or undefined, is the one-shot's: computed here.)
+  for (const bad of HOSTILE.filter((b) => b() != null)) {
+    assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), bad()), (e) => e instanceof Error && oneLine(e.message));
+  }
+  assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), { ...grid, fixed: new Float64Array(3) }), /^Error: grid\.fixed: 3 values; allowed: 2 × \d+/);
+  heat.free();
+  assert.throws(() => heat.svg(1000, 500), (e) => e instanceof Error);
+});

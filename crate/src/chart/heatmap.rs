@@ -401,8 +401,18 @@ pub fn sizing_svg(
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
+    grid_svg(&sizing_grid(s, req, ins)?, req, width, height)
+}
+
+/// A grid `sizing_grid` computed, as SVG.
+pub fn grid_svg(
+    grid: &SizingGrid,
+    req: &Requirement,
+    width: u32,
+    height: u32,
+) -> Result<String, Error> {
     to_svg(width, height, |root| {
-        draw_sizing(root, s, req, ins, 1.0, None).map(|_| ())
+        draw_sizing_grid(root, grid, req, 1.0, None)
     })
 }
 

@@ -233,10 +233,62 @@ fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
     })
 }
 
-/// `drawSizingHeatmap(canvas, {…scenario, requirement}, scale, grid?)`: the
-/// (ω, T) heat map with the budget contour (the cells go onto the canvas
-/// as one image), from `grid` (`sizingGrid`'s) when given, else computed
-/// here; returns its axes `{omega, duration}` as `rotmod sweep` takes them.
+/// `new SizingHeatmap({…scenario, requirement}, grid?)`: the (ω, T) heat
+/// map's cells kept in WASM, read and checked once — from `grid`
+/// (`sizingGrid`'s, a worker's) when given, else computed here — so that
+/// each redraw and each export crosses the boundary with its size alone.
+/// `free()` releases it.
+#[wasm_bindgen]
+pub struct SizingHeatmap {
+    req: crate::sizing::Requirement,
+    grid: chart::heatmap::SizingGrid,
+}
+
+#[wasm_bindgen]
+impl SizingHeatmap {
+    #[wasm_bindgen(constructor)]
+    pub fn new(input: JsValue, grid: JsValue) -> Result<SizingHeatmap, JsError> {
+        let (s, req, ins, _) = sizing_input(&input)?;
+        let grid = if grid.is_undefined() || grid.is_null() {
+            chart::heatmap::sizing_grid(&s, &req, ins.as_ref()).map_err(js_error)?
+        } else {
+            grid_from_js(&grid)?
+        };
+        Ok(SizingHeatmap { req, grid })
+    }
+
+    /// `draw(canvas, scale)`: the map with the budget contour (the cells go
+    /// onto the canvas as one image); its axes `{omega, duration}` as
+    /// `rotmod sweep` takes them.
+    pub fn draw(&self, canvas: JsValue, scale: f64) -> Result<JsValue, JsError> {
+        use wasm_bindgen::Clamped;
+        let backend = canvas_backend(canvas).map_err(js_error)?;
+        let ctx = backend.context().clone();
+        let mut paint = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| -> Result<(), Error> {
+            let cannot = |_| Error::Draw("cannot paint the heat map's cells".to_string());
+            let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), w, h)
+                .map_err(cannot)?;
+            ctx.put_image_data(&img, x as f64, y as f64).map_err(cannot)
+        };
+        chart::heatmap::draw_sizing_grid(
+            &backend.into_drawing_area(),
+            &self.grid,
+            &self.req,
+            scale,
+            Some(&mut paint),
+        )
+        .map_err(js_error)?;
+        to_js(&self.grid.axes)
+    }
+
+    /// `svg(width, height)`: the same map as SVG, from the kept cells.
+    pub fn svg(&self, width: u32, height: u32) -> Result<String, JsError> {
+        chart::heatmap::grid_svg(&self.grid, &self.req, width, height).map_err(js_error)
+    }
+}
+
+/// `drawSizingHeatmap(canvas, {…scenario, requirement}, scale, grid?)`: one
+/// [`SizingHeatmap`] drawn once (for a caller that keeps no handle).
 #[wasm_bindgen(js_name = drawSizingHeatmap)]
 pub fn draw_sizing_heatmap(
     canvas: JsValue,
@@ -244,37 +296,13 @@ pub fn draw_sizing_heatmap(
     scale: f64,
     grid: JsValue,
 ) -> Result<JsValue, JsError> {
-    use wasm_bindgen::Clamped;
-    let (s, req, ins, _) = sizing_input(&input)?;
-    let grid: chart::heatmap::SizingGrid = if grid.is_undefined() || grid.is_null() {
-        chart::heatmap::sizing_grid(&s, &req, ins.as_ref()).map_err(js_error)?
-    } else {
-        grid_from_js(&grid)?
-    };
-    let backend = canvas_backend(canvas).map_err(js_error)?;
-    let ctx = backend.context().clone();
-    let mut paint = |x: i32, y: i32, w: u32, h: u32, rgba: &[u8]| -> Result<(), Error> {
-        let cannot = |_| Error::Draw("cannot paint the heat map's cells".to_string());
-        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(rgba), w, h)
-            .map_err(cannot)?;
-        ctx.put_image_data(&img, x as f64, y as f64).map_err(cannot)
-    };
-    chart::heatmap::draw_sizing_grid(
-        &backend.into_drawing_area(),
-        &grid,
-        &req,
-        scale,
-        Some(&mut paint),
-    )
-    .map_err(js_error)?;
-    to_js(&grid.axes)
+    SizingHeatmap::new(input, grid)?.draw(canvas, scale)
 }
 
 /// `sizingHeatmapSvg(input, width, height)`: the heat map as SVG.
 #[wasm_bindgen(js_name = sizingHeatmapSvg)]
 pub fn sizing_heatmap_svg(input: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let (s, req, ins, _) = sizing_input(&input)?;
-    chart::heatmap::sizing_svg(&s, &req, ins.as_ref(), width, height).map_err(js_error)
+    SizingHeatmap::new(input, JsValue::UNDEFINED)?.svg(width, height)
 }
 
 /// `drawSensors(canvas, {…scenario, requirement}, {sensors, scale})`: the

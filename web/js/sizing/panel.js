@@ -24,6 +24,8 @@ export class SizingPanel {
     this.token = 0;
     this.running = false;
     this.sized = null;
+    // The heat map's cells, kept in WASM (`SizingHeatmap`) for redraws.
+    this.heat = null;
     // The permalink's sizing entries: kept up to date in place.
     this.settings = sizing;
     this.schemes = engine.schemePresets(0.63);
@@ -115,14 +117,19 @@ export class SizingPanel {
       if (!await later()) return;
       const c3 = $('size-heat');
       const t0 = performance.now();
-      const axes = e.drawSizingHeatmap(c3, input, fit(c3), results.grid);
+      // The cells the worker computed, kept in WASM for redraws and exports.
+      this.svgs.delete('size-heat');
+      this.heat?.free();
+      const heat = new e.SizingHeatmap(input, results.grid);
+      this.heat = heat;
+      const axes = heat.draw(c3, fit(c3));
       c3.dataset.ms = String(performance.now() - t0);
       [c3.dataset.omega, c3.dataset.duration] = [axes.omega, axes.duration];
       drawn(c3);
       this.sized = { scenario, axes, export: { scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
       this.svgs.set('size-rate', { svg: () => e.sizingRateSvg(input, { ...rate, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingRate(c, input, { ...rate, scale }) });
       this.svgs.set('size-time', { svg: () => e.sizingTimeSvg(input, { ...time, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingTime(c, input, { ...time, scale }) });
-      this.svgs.set('size-heat', { svg: () => e.sizingHeatmapSvg(input, 1000, 500), draw: (c, scale) => e.drawSizingHeatmap(c, input, scale, results.grid) });
+      this.svgs.set('size-heat', { svg: () => heat.svg(1000, 500), draw: (c, scale) => heat.draw(c, scale) });
       if (rows.length > 0) {
         if (!await later()) return;
         const c4 = $('size-compare-chart');
