@@ -196,3 +196,37 @@ test('a SizingHeatmap handle from a worker\'s grid draws what sizingHeatmapSvg c
   heat.free();
   assert.throws(() => heat.svg(1000, 500), (e) => e instanceof Error);
 });
+
+// A prediction kept once: its charts, SVG and read-outs come from the
+// scenario as it was read, whatever becomes of the object passed in; an
+// INS chart or read-out without INS settings, and hostile options, are
+// refused by name; a freed handle refuses.
+test('a Prediction handle keeps its scenario and refuses by name', () => {
+  const scenario = structuredClone(TABLE2);
+  const p = new rotmod.Prediction(scenario);
+  const svg = p.svg({ quantity: 'position' }, 600, 300);
+  const at = p.at(600);
+  scenario.bias[0] = 1;
+  assert.equal(p.svg({ quantity: 'position' }, 600, 300), svg);
+  assert.deepEqual(p.at(600), at);
+  assert.deepEqual(at, rotmod.at(structuredClone(TABLE2), 600));
+  assert.deepEqual(p.result(), rotmod.predict(structuredClone(TABLE2)));
+  assert.throws(() => p.svg({ shown: 'heading' }, 600, 300), /^Error: ins: is required here/);
+  assert.throws(() => p.insAt(10), /^Error: ins: is required here/);
+  assert.throws(() => p.svg({ quantity: 'acceleration' }, 600, 300), /^Error: chart/);
+  // (An empty object is the default chart's options.)
+  const empty = (v) => {
+    try {
+      return !ArrayBuffer.isView(v) && JSON.stringify(v) === '{}';
+    } catch {
+      return false;
+    }
+  };
+  for (const bad of HOSTILE.filter((b) => !empty(b()))) assert.throws(() => p.svg(bad(), 600, 300), (e) => e instanceof Error && oneLine(e.message), String(bad));
+  const ins = new rotmod.Prediction({ ...structuredClone(TABLE2), ins: { latitude: 0.8 } });
+  assert.match(ins.svg({ shown: 'heading' }, 600, 300), /^<svg/);
+  assert.deepEqual(ins.insAt(60), rotmod.insAt({ ...structuredClone(TABLE2), ins: { latitude: 0.8 } }, 60));
+  p.free();
+  ins.free();
+  assert.throws(() => p.at(1), (e) => e instanceof Error);
+});

@@ -25,6 +25,7 @@ pub mod legend;
 pub mod lines;
 pub mod measured;
 pub mod palette;
+pub mod prediction;
 pub mod schemes;
 pub mod sensors;
 pub mod simulation;

@@ -6,6 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use super::*;
 use crate::chart;
+use crate::chart::prediction::PredictionChart;
 use crate::error::Error;
 
 /// `predict(scenario)`: the prediction object, as `rotmod predict` prints
@@ -139,25 +140,101 @@ pub fn curves_csv(scenario_js: JsValue) -> Result<String, JsError> {
     crate::model::predict::curves_csv(&s, ins.as_ref()).map_err(js_error)
 }
 
+/// `new Prediction(scenario)`: a scenario (with `ins`, the INS model's
+/// settings) read and checked once and kept in WASM, so that each redraw
+/// (a zoom, a pan, the cursor's read-out) crosses the boundary with its
+/// options alone. `free()` releases it.
+#[wasm_bindgen]
+pub struct Prediction {
+    scenario: Scenario,
+    ins: Option<Ins>,
+}
+
+#[wasm_bindgen]
+impl Prediction {
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario_js: JsValue) -> Result<Prediction, JsError> {
+        let (scenario, ins) = scenario_with_ins(&scenario_js)?;
+        Ok(Prediction { scenario, ins })
+    }
+
+    /// `result()`: what `predict` gives for the scenario.
+    pub fn result(&self) -> Result<JsValue, JsError> {
+        to_js(&crate::model::predict::predict_with(
+            &self.scenario,
+            self.ins.as_ref(),
+        ))
+    }
+
+    /// `draw(canvas, options)`: one of the calculator's charts — the open-loop
+    /// model's `{quantity, zoom, log, scale, window}` or, with `ins`, the INS
+    /// model's `{shown: "position" | "velocity" | "heading", log, scale,
+    /// window}`; returns the plot area `{left, top, width, height, start, end}`.
+    pub fn draw(&self, canvas: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+        self.draw_with(canvas, chart_of(&options, false)?)
+    }
+
+    /// `svg(options, width, height)`: the same chart as SVG text.
+    pub fn svg(&self, options: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+        self.svg_with(chart_of(&options, false)?, width, height)
+    }
+
+    /// `at(t)`: `{velocity, position}` at time t (s), rotating, exact.
+    pub fn at(&self, t: f64) -> Result<JsValue, JsError> {
+        to_js(&crate::model::predict::at(&self.scenario, t).map_err(js_error)?)
+    }
+
+    /// `insAt(t)`: `{rotating, fixed}` INS errors at time t (s), exact.
+    #[wasm_bindgen(js_name = insAt)]
+    pub fn ins_at(&self, t: f64) -> Result<JsValue, JsError> {
+        let ins = crate::model::ins::required(self.ins.as_ref()).map_err(js_error)?;
+        to_js(&crate::model::ins::at(&self.scenario, ins, t).map_err(js_error)?)
+    }
+}
+
+impl Prediction {
+    fn draw_with(&self, canvas: JsValue, chart: PredictionChart) -> Result<JsValue, JsError> {
+        let root = area(canvas).map_err(js_error)?;
+        to_js(
+            &chart::prediction::draw(&root, &self.scenario, self.ins.as_ref(), &chart)
+                .map_err(js_error)?,
+        )
+    }
+
+    fn svg_with(&self, chart: PredictionChart, width: u32, height: u32) -> Result<String, JsError> {
+        chart::prediction::svg(&self.scenario, self.ins.as_ref(), &chart, width, height)
+            .map_err(js_error)
+    }
+}
+
+/// A calculator chart's options from JS: an INS chart's where `ins`, else
+/// by their own fields ([`PredictionChart::read`]).
+fn chart_of(options: &JsValue, ins: bool) -> Result<PredictionChart, JsError> {
+    let text = options_text(options)?;
+    if ins {
+        crate::error::parse_json_in(&text, "chart")
+            .map(PredictionChart::Ins)
+            .map_err(js_error)
+    } else {
+        PredictionChart::read(&text).map_err(js_error)
+    }
+}
+
 /// `at(scenario, t)`: `{velocity, position}` at time t (s), rotating, exact.
 #[wasm_bindgen]
 pub fn at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
-    let s = scenario(&scenario_js)?;
-    to_js(&crate::model::predict::at(&s, t).map_err(js_error)?)
+    Prediction::new(scenario_js)?.at(t)
 }
 
-/// `drawChart(canvas, scenario, {quantity, zoom, log, scale})`: one of the
-/// calculator's charts at the canvas's pixel size; returns the plot area
-/// `{left, top, width, height, start, end}` (the window drawn, s).
+/// `drawChart(canvas, scenario, options)`: one [`Prediction`]'s chart
+/// drawn once (for a caller that keeps no handle); the plot area.
 #[wasm_bindgen(js_name = drawChart)]
 pub fn draw_chart(
     canvas: JsValue,
     scenario_js: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let s = scenario(&scenario_js)?;
-    let opts: chart::calculator::ChartOptions = from_js(&options, "chart")?;
-    to_js(&chart::calculator::draw(&area(canvas).map_err(js_error)?, &s, &opts).map_err(js_error)?)
+    Prediction::new(scenario_js)?.draw(canvas, options)
 }
 
 /// `chartSvg(scenario, options, width, height)`: the same chart as SVG text.
@@ -168,31 +245,25 @@ pub fn chart_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let s = scenario(&scenario_js)?;
-    let opts: chart::calculator::ChartOptions = from_js(&options, "chart")?;
-    chart::calculator::svg(&s, &opts, width, height).map_err(js_error)
+    Prediction::new(scenario_js)?.svg(options, width, height)
 }
 
 /// `insAt(scenario, t)`: `{rotating, fixed}` INS errors at time t (s), exact
 /// (`rotating.position` is [N, E], as in `predict`'s `ins`).
 #[wasm_bindgen(js_name = insAt)]
 pub fn ins_at(scenario_js: JsValue, t: f64) -> Result<JsValue, JsError> {
-    let (s, i) = scenario_and_ins(&scenario_js)?;
-    to_js(&crate::model::ins::at(&s, &i, t).map_err(js_error)?)
+    Prediction::new(scenario_js)?.ins_at(t)
 }
 
-/// `drawInsChart(canvas, scenario, {shown: "position" | "velocity" |
-/// "heading", log, scale})`: an INS chart, fixed vs rotating; returns the
-/// plot area `{left, top, width, height, start, end}` (the window drawn, s).
+/// `drawInsChart(canvas, scenario, {shown, log, scale, window})`: an INS
+/// chart, fixed vs rotating, drawn once; the plot area.
 #[wasm_bindgen(js_name = drawInsChart)]
 pub fn draw_ins_chart(
     canvas: JsValue,
     scenario_js: JsValue,
     options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let (s, i) = scenario_and_ins(&scenario_js)?;
-    let opts: chart::ins::InsChartOptions = from_js(&options, "chart")?;
-    to_js(&chart::ins::draw(&area(canvas).map_err(js_error)?, &s, &i, &opts).map_err(js_error)?)
+    Prediction::new(scenario_js)?.draw_with(canvas, chart_of(&options, true)?)
 }
 
 /// `insChartSvg(scenario, options, width, height)`: the same chart as SVG text.
@@ -203,7 +274,5 @@ pub fn ins_chart_svg(
     width: u32,
     height: u32,
 ) -> Result<String, JsError> {
-    let (s, i) = scenario_and_ins(&scenario_js)?;
-    let opts: chart::ins::InsChartOptions = from_js(&options, "chart")?;
-    chart::ins::svg(&s, &i, &opts, width, height).map_err(js_error)
+    Prediction::new(scenario_js)?.svg_with(chart_of(&options, true)?, width, height)
 }

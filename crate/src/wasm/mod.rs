@@ -170,26 +170,10 @@ fn json_text_within(value: &JsValue, what: &str, max: usize) -> Result<String, J
     Ok(text)
 }
 
-fn scenario(value: &JsValue) -> Result<Scenario, JsError> {
-    let text = json_text(value, "the scenario must be a plain object of numbers")?;
-    crate::input::parse_scenario(&text).map_err(js_error)
-}
-
 /// A scenario that may carry `ins` (as `rotmod predict` reads it).
 fn scenario_with_ins(value: &JsValue) -> Result<(Scenario, Option<Ins>), JsError> {
     let text = json_text(value, "the scenario must be a plain object of numbers")?;
     crate::input::parse_predict(&text).map_err(js_error)
-}
-
-/// A scenario that must carry `ins`: the INS charts and read-out.
-fn scenario_and_ins(value: &JsValue) -> Result<(Scenario, Ins), JsError> {
-    match scenario_with_ins(value)? {
-        (s, Some(i)) => Ok((s, i)),
-        (_, None) => Err(js_error(Error::field(
-            "ins",
-            "is required here; allowed: the INS settings object (see docs/cli.md)".into(),
-        ))),
-    }
 }
 
 /// A scenario with its `simulation`, checked, and the plan it makes; with

@@ -20,7 +20,7 @@ export const CHARTS = [
   { id: 'chart-position-zoom', quantity: 'position', zoom: true },
 ];
 
-// The INS model's charts (`drawInsChart`), on the scenario with its `ins`.
+// The INS model's charts, on the scenario with its `ins`.
 export const INS_CHARTS = [
   { id: 'chart-ins-position', shown: 'position', ins: true },
   { id: 'chart-ins-heading', shown: 'heading', ins: true },
@@ -57,6 +57,11 @@ export class Charts {
     this.scenario = null;
     // The INS model's input (scenario with `ins`), once computed; null without.
     this.ins = null;
+    // Each input kept in WASM (`Prediction`): a redraw sends its options alone.
+    /** @type {InstanceType<Engine['Prediction']> | null} */
+    this.prediction = null;
+    /** @type {InstanceType<Engine['Prediction']> | null} */
+    this.insPrediction = null;
     this.log = false;
     this.zooms = new Map();
     this.pending = 0;
@@ -76,6 +81,14 @@ export class Charts {
   update(scenario, log) {
     // Another mission length: each chart opens on its own window again.
     if (this.scenario && this.scenario.duration !== scenario.duration) for (const z of this.zooms.values()) z.forget();
+    this.prediction?.free();
+    this.prediction = null;
+    try {
+      this.prediction = new this.engine.Prediction(scenario);
+    } catch (e) {
+      this.scenario = null;
+      return this.onError(e);
+    }
     this.scenario = scenario;
     this.log = log;
     this.draw();
@@ -83,6 +96,14 @@ export class Charts {
 
   // The INS charts' input, as the INS prediction was computed on; null hides them.
   updateIns(input, log) {
+    this.insPrediction?.free();
+    this.insPrediction = null;
+    this.ins = null;
+    try {
+      if (input) this.insPrediction = new this.engine.Prediction(input);
+    } catch (e) {
+      return this.onError(e);
+    }
     this.ins = input;
     this.log = log;
     this.draw();
@@ -117,7 +138,7 @@ export class Charts {
     try {
       const opts = chartOptions(chart, this.log, dpr, zoom.window);
       const input = chart.ins ? this.ins : this.scenario;
-      const frame = chart.ins ? this.engine.drawInsChart(canvas, input, opts) : this.engine.drawChart(canvas, input, opts);
+      const frame = this.handleOf(chart).draw(canvas, opts);
       zoom.drawnWith(frame, dpr, input.duration);
       zoom.cursor(this.cursorAt ?? null);
       drawn(canvas);
@@ -140,8 +161,13 @@ export class Charts {
     const chart = [...CHARTS, ...INS_CHARTS].find((c) => c.id === id);
     if (!chart || !this.scenario) return null;
     const opts = chartOptions(chart, this.log, 1, this.zooms.get(id).window);
-    if (chart.ins) return this.ins ? this.engine.insChartSvg(this.ins, opts, 1000, 500) : null;
-    return this.engine.chartSvg(this.scenario, opts, 1000, 500);
+    const handle = this.handleOf(chart);
+    return handle ? handle.svg(opts, 1000, 500) : null;
+  }
+
+  // The kept input a chart draws from: the INS model's for its charts.
+  handleOf(chart) {
+    return chart.ins ? this.insPrediction : this.prediction;
   }
 
   // The chart `id` as shown, drawn onto `canvas` at `scale` (the PNG export).
@@ -149,8 +175,7 @@ export class Charts {
     const chart = [...CHARTS, ...INS_CHARTS].find((c) => c.id === id);
     if (!chart || !this.scenario || (chart.ins && !this.ins)) return;
     const opts = chartOptions(chart, this.log, scale, this.zooms.get(id).window);
-    if (chart.ins) this.engine.drawInsChart(canvas, this.ins, opts);
-    else this.engine.drawChart(canvas, this.scenario, opts);
+    this.handleOf(chart).draw(canvas, opts);
   }
 
   showAt(t) {
@@ -160,7 +185,7 @@ export class Charts {
     };
     let at;
     try {
-      at = this.engine.at(this.scenario, Math.min(Math.max(t, 0), this.scenario.duration));
+      at = this.prediction.at(Math.min(Math.max(t, 0), this.scenario.duration));
     } catch (e) {
       return this.onError(e);
     }
@@ -179,7 +204,7 @@ export class Charts {
   showInsAt(t) {
     let at;
     try {
-      at = this.engine.insAt(this.ins, Math.min(Math.max(t, 0), this.ins.duration));
+      at = this.insPrediction.insAt(Math.min(Math.max(t, 0), this.ins.duration));
     } catch (e) {
       return this.onError(e);
     }

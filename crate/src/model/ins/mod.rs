@@ -443,6 +443,17 @@ pub struct InsAt {
     pub fixed: InsNav,
 }
 
+/// The INS settings what is asked needs (an INS chart, its read-out), or
+/// the error naming `ins`.
+pub fn required(ins: Option<&Ins>) -> Result<&Ins, Error> {
+    ins.ok_or_else(|| {
+        Error::field(
+            "ins",
+            "is required here; allowed: the INS settings object (see docs/cli.md)".into(),
+        )
+    })
+}
+
 /// The errors at time `t` (s), 0 ≤ t ≤ T, exact: the chart's read-out.
 pub fn at(s: &Scenario, ins: &Ins, t: f64) -> Result<InsAt, Error> {
     let t = s.check_time(t)?;
