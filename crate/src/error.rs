@@ -20,6 +20,9 @@ pub enum Error {
     /// A chart could not be drawn on its backend (a canvas or SVG failure,
     /// not bad input): what the backend said.
     Draw(String),
+    /// What the library's own types promise failed (a result that would
+    /// not serialise): a defect to report, never the input's fault.
+    Internal(String),
 }
 
 impl Error {
@@ -314,6 +317,11 @@ impl fmt::Display for Error {
             Error::Draw(message) => write!(
                 f,
                 "cannot draw the chart: {}",
+                printable(message, MAX_MESSAGE)
+            ),
+            Error::Internal(message) => write!(
+                f,
+                "internal error (please report it): {}",
                 printable(message, MAX_MESSAGE)
             ),
         }

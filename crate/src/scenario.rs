@@ -22,6 +22,21 @@ pub enum Model {
     Paper17,
 }
 
+impl Model {
+    /// δA without the angle-sensor error's term (ĈᵀC − I)·A: eq. (17) is
+    /// exactly that, so splitting the sources turns the term off with it.
+    pub const WITHOUT_ANGLE_TERM: Model = Model::Paper17;
+
+    /// The model with the angle-sensor term kept (`on`) or left out.
+    pub fn angle_term(on: bool) -> Model {
+        if on {
+            Model::Complete
+        } else {
+            Model::WITHOUT_ANGLE_TERM
+        }
+    }
+}
+
 impl TryFrom<String> for Model {
     type Error = String;
     fn try_from(name: String) -> Result<Model, String> {

@@ -274,7 +274,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                 rotmod::sim::navigation::simulate(&scenario, on, &sim, threads, &mut progress)
                     .map_err(input)?;
             Ok(match format {
-                SimulateFormat::Csv => out.csv(&scenario, &sim),
+                SimulateFormat::Csv => out.csv(&scenario, on, &sim).map_err(input)?,
                 SimulateFormat::Json => json(&out) + "\n",
             })
         }

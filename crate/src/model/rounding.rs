@@ -48,7 +48,7 @@ fn alone(s: &Scenario, src: Source) -> Scenario {
         model: if src == Source::AngleError {
             s.model
         } else {
-            Model::Paper17
+            Model::WITHOUT_ANGLE_TERM
         },
         ..s.clone()
     }

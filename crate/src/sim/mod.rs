@@ -75,7 +75,7 @@ pub struct Simulation {
     pub tilt: [f64; 2],
     #[serde(default)]
     pub seed: u64,
-    #[serde(default = "one")]
+    #[serde(default = "one_run")]
     pub runs: usize,
     /// Points per output curve, 4 to 100 000.
     #[serde(default = "default_points")]
@@ -90,7 +90,7 @@ pub struct Simulation {
     pub compare: Vec<Scheme>,
 }
 
-fn one() -> usize {
+fn one_run() -> usize {
     1
 }
 

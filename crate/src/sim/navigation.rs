@@ -61,19 +61,18 @@ pub enum AnyCompared {
     Ins(Vec<InsCompared>),
 }
 
-/// What `rotmod simulate` prints (the model's own report) and, for its
-/// CSV, the INS settings it ran with.
+/// What `rotmod simulate` prints: the model's own report.
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnyReport {
     OpenLoop(report::Report),
-    Ins(Box<(InsReport, Ins)>),
+    Ins(Box<InsReport>),
 }
 
 impl Serialize for AnyReport {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         match self {
             AnyReport::OpenLoop(r) => r.serialize(s),
-            AnyReport::Ins(r) => r.0.serialize(s),
+            AnyReport::Ins(r) => r.serialize(s),
         }
     }
 }
@@ -156,7 +155,7 @@ pub fn stats_json(
             serde_json::to_string(&summarise(&Setup::new(scn, i, sim, plan), runs))
         }
     };
-    text.map_err(|e| Error::Draw(format!("internal: cannot write the statistics: {e}")))
+    text.map_err(|e| Error::Internal(format!("cannot write the statistics: {e}")))
 }
 
 /// `rotation` and each of `compare` on `on`: one run each, or each
@@ -184,19 +183,21 @@ pub fn simulate(
 ) -> Result<AnyReport, Error> {
     Ok(match on {
         On::OpenLoop => AnyReport::OpenLoop(report::simulate(scn, sim, threads, progress)?),
-        On::Ins(i) => AnyReport::Ins(Box::new((
-            ins_report::simulate(scn, i, sim, threads, progress)?,
-            *i,
-        ))),
+        On::Ins(i) => AnyReport::Ins(Box::new(ins_report::simulate(
+            scn, i, sim, threads, progress,
+        )?)),
     })
 }
 
 impl AnyReport {
-    /// `rotmod simulate --format csv`.
-    pub fn csv(&self, scn: &Scenario, sim: &Simulation) -> String {
-        match self {
-            AnyReport::OpenLoop(r) => report::csv(r, scn, sim),
-            AnyReport::Ins(r) => ins_report::csv(&r.0, scn, sim, &r.1),
+    /// `rotmod simulate --format csv` of the report `on` made.
+    pub fn csv(&self, scn: &Scenario, on: On, sim: &Simulation) -> Result<String, Error> {
+        match (self, on) {
+            (AnyReport::OpenLoop(r), On::OpenLoop) => Ok(report::csv(r, scn, sim)),
+            (AnyReport::Ins(r), On::Ins(i)) => Ok(ins_report::csv(r, scn, sim, i)),
+            _ => Err(Error::Internal(
+                "a report written as the other model's CSV".into(),
+            )),
         }
     }
 }

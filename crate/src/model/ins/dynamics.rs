@@ -109,11 +109,7 @@ impl Dynamics {
             scale_factor: g.scale_factor,
             misalignment: m,
             specific_force: self.earth_rate_instrument(),
-            model: if self.angle_error_on {
-                Model::Complete
-            } else {
-                Model::Paper17
-            },
+            model: Model::angle_term(self.angle_error_on),
             ..s.clone()
         }
     }
@@ -121,7 +117,7 @@ impl Dynamics {
     /// The forcing's harmonic coefficients, `FORCING × HARMONICS`, on a
     /// platform turning at `rate`. The accelerometers' δA is the complete
     /// model's (`predict` passes the scenario so; splitting out the sources
-    /// turns its angle term off with paper17).
+    /// turns its angle term off, `Model::WITHOUT_ANGLE_TERM`).
     pub fn forcing_harmonics(&self, s: &Scenario, rate: f64) -> SMatrix<f64, FORCING, HARMONICS> {
         self.forcing_harmonics_in(s, rate, &Frame::UPRIGHT)
     }

@@ -4,10 +4,17 @@
 
 use super::*;
 
+/// What carries one source alone: the accelerometers' scenario, the
+/// dynamics with the gyros' errors, and whether the initial errors do.
+pub(super) struct Alone {
+    accelerometers: Scenario,
+    dynamics: Dynamics,
+    initial: bool,
+}
+
 impl Dynamics {
-    /// The accelerometer scenario and gyro errors that carry one source
-    /// alone (all of them for `None`), and whether the initial errors do.
-    pub(super) fn only(&self, s: &Scenario, src: Option<InsSource>) -> (Scenario, Dynamics, bool) {
+    /// The errors that carry one source alone (all of them for `None`).
+    pub(super) fn alone(&self, s: &Scenario, src: Option<InsSource>) -> Alone {
         use InsSource::*;
         let on = |x: InsSource| src.is_none_or(|s| s == x);
         let zero3 = Vector3::zeros();
@@ -23,11 +30,7 @@ impl Dynamics {
             } else {
                 Misalignment::default()
             },
-            model: if on(AngleError) {
-                Model::Complete
-            } else {
-                Model::Paper17
-            },
+            model: Model::angle_term(on(AngleError)),
             ..s.clone()
         };
         let mut d = self.clone();
@@ -42,7 +45,11 @@ impl Dynamics {
             g.misalignment = Misalignment::default();
         }
         d.angle_error_on = on(AngleError);
-        (acc, d, on(Initial))
+        Alone {
+            accelerometers: acc,
+            dynamics: d,
+            initial: on(Initial),
+        }
     }
 
     /// x(T) at `rate` from θ = 0, from the scenario's initial errors, with
@@ -67,7 +74,11 @@ impl Dynamics {
         profile: &Profile,
         src: Option<InsSource>,
     ) -> (Scenario, Dynamics, State) {
-        let (acc, d, initial) = self.only(s, src);
+        let Alone {
+            accelerometers: acc,
+            dynamics: d,
+            initial,
+        } = self.alone(s, src);
         let x0 = match self.ins.initial {
             Initial::Given { .. } if !initial => State::zeros(),
             Initial::Given { .. } => self.ins.initial.given().expect("given").into(),
