@@ -124,6 +124,12 @@ pub const POINTS: Range = range(Bound::Count { min: 4.0 }, 100_000.0, "points");
 /// A prediction's curve points (the page's charts).
 pub const CURVE_POINTS: Range = range(Bound::Count { min: 2.0 }, 1e6, "points");
 
+/// The least horizontal Earth rate Ω·cos L (rad/s) an alignment may
+/// gyrocompass with: the heading it finds divides by it, so below it the
+/// numbers stop meaning anything (and at subnormal rates stop being
+/// finite); above it the small-angle warning covers a large heading error.
+pub const MIN_GYROCOMPASS_RATE: f64 = 1e-9;
+
 /// Every whole-number setting, by its path, with what it may be.
 pub const COUNTS: [(&str, Range); 3] = [
     ("simulation.runs", RUNS),

@@ -184,3 +184,92 @@ fn a_static_alignment_hides_the_east_biases_and_turning_brings_them_back() {
     let (north, _) = run([1e-3, 0.0, 0.0], [0.0; 3], "static");
     assert!(north > 100.0, "north {north}");
 }
+
+/// An alignment gyrocompasses with Ω·cos L: below 1e-9 rad/s (subnormal
+/// rates made every INS number null) it is refused by name before any
+/// work; just above, every command's numbers are finite.
+#[test]
+fn an_alignment_needs_an_earth_rate_it_can_gyrocompass_with() {
+    use assert_cmd::Command;
+    let input = |rate: f64, alignment: &str| {
+        json!({"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 1800,
+               "specific_force": [0, 9.80665, 0],
+               "ins": {"latitude": 1.5, "earth_rate": rate, "gyro": {"bias": [1e-9, 1e-9, 0]},
+                       "initial": {"alignment": alignment}}})
+    };
+    for rate in [1e-320, 1e-310, 1e-12, 1.41e-8] {
+        for alignment in ["static", "rotating"] {
+            let text = input(rate, alignment).to_string();
+            let e = rotmod::input::parse_predict(&text)
+                .expect_err("refused")
+                .to_string();
+            assert!(
+                e.starts_with("ins.earth_rate: ")
+                    && e.contains("allowed for an alignment: Ω·cos L ≥ 1e-9 rad/s"),
+                "{rate}: {e}"
+            );
+        }
+    }
+    // Given initial errors need no gyrocompass: a tiny rate is taken.
+    let given = json!({"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 1800,
+        "specific_force": [0, 9.80665, 0], "ins": {"latitude": 1.5, "earth_rate": 1e-320}});
+    assert!(rotmod::input::parse_predict(&given.to_string()).is_ok());
+    // Just above the limit: predict's, size's and simulate's numbers are all finite.
+    fn finite(v: &Value, at: &str) {
+        match v {
+            Value::Number(n) => assert!(n.as_f64().unwrap().is_finite(), "{at}"),
+            Value::Array(a) => a
+                .iter()
+                .enumerate()
+                .for_each(|(i, x)| finite(x, &format!("{at}[{i}]"))),
+            Value::Object(o) => o.iter().for_each(|(k, x)| finite(x, &format!("{at}.{k}"))),
+            _ => {}
+        }
+    }
+    let rate = 1e-9 / 1.5f64.cos() * (1.0 + 1e-9);
+    for alignment in ["static", "rotating"] {
+        let mut doc = input(rate, alignment);
+        let run = |args: &[&str], doc: &Value| {
+            let out = Command::cargo_bin("rotmod")
+                .unwrap()
+                .args(args)
+                .write_stdin(doc.to_string())
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            String::from_utf8(out.stdout).unwrap()
+        };
+        let predicted: Value = serde_json::from_str(&run(&["predict", "-"], &doc)).unwrap();
+        finite(&predicted, "predict");
+        assert!(
+            predicted["ins"]["rotating"]["attitude"][2].is_number(),
+            "{alignment}: a heading"
+        );
+        let csv = run(&["predict", "--format", "csv", "-"], &doc);
+        // Every row keyed by name, with a value (a null once made empty
+        // cells and keys `.0`, `.1`, `.2`).
+        for line in csv.lines().filter(|l| l.starts_with("ins.")) {
+            let cells: Vec<&str> = line.split(',').collect();
+            assert!(
+                cells.len() >= 2 && !cells[1].is_empty(),
+                "{alignment}: {line}"
+            );
+            assert!(
+                !cells[0].ends_with(".0") && !cells[0].ends_with(".2"),
+                "{alignment}: {line}"
+            );
+        }
+        doc["simulation"] =
+            json!({"sample_rate": 10, "rotation": {"kind": "continuous", "rate": 0.63}});
+        let simulated: Value = serde_json::from_str(&run(&["simulate", "-"], &doc)).unwrap();
+        finite(&simulated, "simulate");
+        doc.as_object_mut().unwrap().remove("simulation");
+        doc["requirement"] = json!({"position": 5000});
+        let sized: Value = serde_json::from_str(&run(&["size", "-"], &doc)).unwrap();
+        finite(&sized, "size");
+    }
+}

@@ -221,10 +221,23 @@ impl RawIns {
             }
         };
         if let Initial::Aligned(Alignment::Static | Alignment::Rotating) = initial {
+            let horizontal = earth_rate * crate::math::cos(latitude);
             if earth_rate == 0.0 {
                 return Err(Error::field(
                     "ins.earth_rate",
                     "0 is out of range for an alignment; allowed: > 0 rad/s (gyrocompassing needs the Earth rate)".into(),
+                ));
+            }
+            if horizontal < crate::limits::MIN_GYROCOMPASS_RATE {
+                return Err(Error::field(
+                    "ins.earth_rate",
+                    format!(
+                        "{} rad/s at latitude {} rad leaves Ω·cos L = {} rad/s to gyrocompass with; allowed for an alignment: Ω·cos L ≥ {:e} rad/s (the heading it finds divides by it)",
+                        crate::error::shown(earth_rate),
+                        crate::error::shown(latitude),
+                        crate::error::shown(horizontal),
+                        crate::limits::MIN_GYROCOMPASS_RATE
+                    ),
                 ));
             }
         }
