@@ -34,6 +34,16 @@ impl Error {
     }
 
     pub(crate) fn from_json(err: serde_path_to_error::Error<serde_json::Error>) -> Error {
+        match Error::from_json_raw(err) {
+            Error::Field { path, message } => Error::Field {
+                path: quoted_empty(&path),
+                message,
+            },
+            other => other,
+        }
+    }
+
+    fn from_json_raw(err: serde_path_to_error::Error<serde_json::Error>) -> Error {
         use serde_json::error::Category;
         let path = match err.path().to_string() {
             p if p == "." => None,
@@ -139,6 +149,15 @@ pub(crate) fn at_path(path: &str, message: &str) -> String {
     }
 }
 
+/// A path with each empty key written `""`, so it reads as a key: an
+/// empty key at the root is `""`, inside `rotation` it is `rotation.""`.
+fn quoted_empty(path: &str) -> String {
+    path.split('.')
+        .map(|k| if k.is_empty() { "\"\"" } else { k })
+        .collect::<Vec<_>>()
+        .join(".")
+}
+
 /// serde_json's message without the " at line L column C" it appends: a
 /// syntax error says its place once, up front; a field error by its path.
 fn without_place(text: &str) -> &str {
@@ -219,8 +238,14 @@ pub(crate) fn plain(message: &str) -> String {
     }
     if let Some(rest) = message.strip_prefix("unknown field ") {
         // The path already ends with the field's name: it is not repeated.
-        return match rest.split_once(", expected one of ") {
-            Some((_, list)) => format!("not a known field here; known: {}", names(list)),
+        return match rest
+            .split_once(", expected one of ")
+            .or_else(|| rest.split_once(", expected "))
+        {
+            Some((_, list)) => format!(
+                "not a known field here; known: {}",
+                names(&list.replace(" or ", ", "))
+            ),
             None if rest.contains(", there are no fields") => {
                 "not a known field here; this object takes none".to_string()
             }

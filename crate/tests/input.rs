@@ -308,3 +308,68 @@ fn every_quantity_in_the_table_has_its_units() {
         }
     }
 }
+
+/// A rotation scheme's refusals name the full path inside it — the step,
+/// the key, a key given twice where it stands — in `rotation` and in
+/// each of `compare`; the fixed platform takes no field but its kind; an
+/// empty key reads as `""`.
+#[test]
+fn a_schemes_refusals_name_the_full_path() {
+    let base = r#""bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 60, "specific_force": [0, 9.80665, 0]"#;
+    let refused = |sim: &str| {
+        let text = format!(r#"{{{base}, "simulation": {{"sample_rate": 10, {sim}}}}}"#);
+        rotmod::input::parse_simulate(&text)
+            .expect_err(sim)
+            .to_string()
+    };
+    let step = r#""axis": "y", "angle": 3.14, "rate": 1, "dwell": 1"#;
+    for (sim, want) in [
+        (
+            format!(r#""rotation": {{"kind": "sequence", "steps": [{{{step}, "bogus": 1}}]}}"#),
+            "simulation.rotation.steps[0].bogus: not a known field here; known: axis, angle, rate, duration, dwell",
+        ),
+        (
+            format!(r#""rotation": {{"kind": "sequence", "steps": [{{{step}}}, {{{step}, "dwell": 2}}]}}"#),
+            "simulation.rotation.steps[1].dwell: appears twice",
+        ),
+        (
+            r#""rotation": {"kind": "sequence", "steps": [{"axis": "q", "angle": 3.14, "rate": 1}]}"#.into(),
+            "simulation.rotation.steps[0].axis: q is not one of: y, x",
+        ),
+        (
+            r#""rotation": {"kind": "continuous", "rate": "1"}"#.into(),
+            "simulation.rotation.rate: not a number",
+        ),
+        (
+            r#""rotation": {"kind": "fixed"}, "compare": [{"kind": "reversing", "rate": 1, "turns": "2"}]"#.into(),
+            "simulation.compare[0].turns: not a number",
+        ),
+        (
+            r#""rotation": {"kind": "sequence", "steps": [{"axis": "y", "rate": 1}]}"#.into(),
+            "simulation.rotation.steps[0]: angle is missing",
+        ),
+        (
+            r#""rotation": {"kind": "fixed", "rate": 1, "bogus": true}"#.into(),
+            "simulation.rotation.bogus: not a known field here; known: kind",
+        ),
+        (
+            r#""rotation": {"kind": "fixed"}, "compare": [{"kind": "continuous", "rate": 1}, {"kind": "fixed", "rate": 1}]"#.into(),
+            "simulation.compare[1].rate: not a known field here; known: kind",
+        ),
+        (
+            r#""rotation": {"kind": "continuous", "rate": 1, "": 2}"#.into(),
+            r#"simulation.rotation."": not a known field here; known: rate, acceleration"#,
+        ),
+        (
+            r#""rotation": {"kind": "indexed", "angles": [0, "x"], "dwell": 1}"#.into(),
+            "simulation.rotation.angles[1]: not a number",
+        ),
+    ] {
+        let e = refused(&sim);
+        assert!(e.starts_with(want), "{sim}\n  gave {e}\n  want {want}");
+    }
+    let e = rotmod::input::parse_predict(&format!(r#"{{{base}, "": 1}}"#))
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with(r#""": not a known field here"#), "{e}");
+}

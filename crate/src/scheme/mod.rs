@@ -10,13 +10,15 @@
 //! - `build`: the profile each scheme makes, every field checked;
 //! - `profile`: the profile and what it answers at any time;
 //! - `cycle`: one cycle's means and facts, by quadrature;
-//! - `presets`: the ready-made schemes, with their sources.
+//! - `presets`: the ready-made schemes, with their sources;
+//! - `read`: a scheme read from JSON strictly, errors at their full path.
 
 mod build;
 mod cycle;
 pub mod gimbal;
 mod presets;
 mod profile;
+mod read;
 
 pub use build::{MAX_INDEXED_ANGLES, MAX_RATE, MAX_SEGMENTS, MAX_SEQUENCE_STEPS, MIN_RATE};
 pub(crate) use cycle::pieces;
@@ -34,8 +36,8 @@ use crate::scheme::gimbal::Axis;
 /// Rates in rad/s, angles in rad, times in s, accelerations in rad/s².
 /// `acceleration` (optional, > 0) replaces instantaneous rate changes by
 /// constant-acceleration ramps.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Scheme {
     /// The platform does not turn.
     Fixed,
@@ -100,7 +102,7 @@ pub fn read<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Scheme, D::Error> 
     use serde::Deserialize as _;
     // Read whole first, to tell a preset from a scheme; a scheme's own
     // error keeps its path inside the object.
-    let v = serde_json::Value::deserialize(d)?;
+    let v = read::Strict::deserialize(d)?.0;
     if let Some(id) = v.as_object().and_then(|o| o.get("preset")) {
         if v.as_object().is_some_and(|o| o.len() > 1) {
             return Err(D::Error::custom(
@@ -114,10 +116,7 @@ pub fn read<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Scheme, D::Error> 
             )),
         };
     }
-    serde_path_to_error::deserialize::<_, Scheme>(v).map_err(|e| {
-        let inner = e.path().to_string();
-        D::Error::custom(crate::error::at_path(&inner, &e.into_inner().to_string()))
-    })
+    read::scheme(v).map_err(D::Error::custom)
 }
 
 /// [`read`] for a list of schemes.
