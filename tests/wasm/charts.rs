@@ -225,3 +225,29 @@ fn heat_map_from_a_precomputed_grid_is_the_one_computed_in_place() {
         "cells painted"
     );
 }
+
+/// A context whose methods throw (patched by the page) ends the drawing as
+/// an error naming what it threw, every time, and leaves the instance
+/// whole: hundreds of such calls later a chart draws and a prediction is
+/// given as before (an exception through WASM frames once trapped the
+/// instance for good near the 500th).
+#[wasm_bindgen_test]
+fn a_throwing_canvas_context_is_a_drawing_error_and_the_instance_lives_on() {
+    let options = js(r#"{"quantity": "velocity"}"#);
+    for method in ["stroke", "fillText", "measureText", "fillRect"] {
+        let c = canvas(400, 200);
+        let ctx = c.get_context("2d").unwrap().unwrap();
+        let boom = js_sys::Function::new_no_args(&format!("throw new Error('patched {method}')"));
+        Reflect::set(&ctx, &method.into(), &boom).unwrap();
+        for _ in 0..200 {
+            let e = message(
+                wasm::draw_chart(c.clone().into(), js(TABLE2), options.clone()).unwrap_err(),
+            );
+            assert!(e.contains(&format!("patched {method}")), "{method}: {e}");
+        }
+    }
+    let c = canvas(400, 200);
+    let frame = wasm::draw_chart(c.clone().into(), js(TABLE2), options).unwrap();
+    assert!(ink(&c, &frame) > 0.001);
+    assert!(wasm::predict(js(TABLE2)).is_ok());
+}

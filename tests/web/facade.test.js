@@ -12,7 +12,7 @@ import { readFileSync } from 'node:fs';
 
 const pkg = new URL('../../dist/pkg/', import.meta.url);
 const rotmod = await import(new URL('rotmod.js', pkg));
-rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
+const wasm = rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pkg)) });
 
 const CALLS = Number(process.env.ROTMOD_FUZZ_CALLS || 3000);
 
@@ -142,7 +142,7 @@ test('counts and axes of the wrong type or size are refused by name', () => {
   assert.throws(() => rotmod.simulateRuns(big, 0, 1, quiet), /^Error: simulation\.points: 10000 runs × 71583 points keep/);
   assert.throws(() => rotmod.simulationStats(SIM, [1, 2], new Float64Array(2)), /^Error: values: must be a Float64Array/);
   assert.throws(() => rotmod.drawChart({}, TABLE2, {}), /^Error: canvas: must be a <canvas> element/);
-  assert.throws(() => rotmod.predict(new Array(600000).fill(1)), /^Error: \(root\): the input is over 1000000 bytes/);
+  assert.throws(() => rotmod.predict(new Array(600000).fill(1)), /^Error: \(root\): a list of 600000 values; allowed: at most 1000000 bytes/);
 });
 
 test('warmUp runs and changes no later result', () => {
@@ -192,7 +192,7 @@ test('a SizingHeatmap handle from a worker\'s grid draws what sizingHeatmapSvg c
   for (const bad of HOSTILE.filter((b) => b() != null)) {
     assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), bad()), (e) => e instanceof Error && oneLine(e.message));
   }
-  assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), { ...grid, fixed: new Float64Array(3) }), /^Error: grid\.fixed: 3 values; allowed: 2 × \d+/);
+  assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), { ...grid, fixed: new Float64Array(3) }), /^Error: grid\.fixed: 3 values; allowed: \d+ \(2 × durations\)/);
   heat.free();
   assert.throws(() => heat.svg(1000, 500), (e) => e instanceof Error);
 });
@@ -229,4 +229,44 @@ test('a Prediction handle keeps its scenario and refuses by name', () => {
   p.free();
   ins.free();
   assert.throws(() => p.at(1), (e) => e instanceof Error);
+});
+
+// Typed arrays are checked before any element is read: a detached one (its
+// buffer transferred to a worker), another element type, a wrong length or
+// a huge one is an Error naming the argument, at once and without growing
+// WASM memory; hundreds of such calls leave the instance whole (an
+// exception through WASM frames once trapped it for good).
+test('detached, foreign and huge typed arrays are refused by name, and the instance lives on', () => {
+  const detached = () => {
+    const a = new Float64Array(12);
+    structuredClone(a.buffer, { transfer: [a.buffer] });
+    return a;
+  };
+  const input = structuredClone(SIM);
+  const runs = rotmod.simulateRuns(structuredClone(SIM), 0, SIM.simulation.runs, () => {});
+  const grid = rotmod.sizingGrid(structuredClone(SIZE));
+  for (let i = 0; i < 400; i++) {
+    assert.throws(() => rotmod.simulationStats(input, detached(), runs.finals), /^Error: values: is detached/);
+    assert.throws(() => rotmod.simulationStats(input, runs.values, detached()), /^Error: finals: is detached/);
+    assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), { ...grid, omega: detached() }), /^Error: grid\.omega: is detached/);
+  }
+  assert.throws(() => rotmod.simulationStats(input, new Float32Array(runs.values.length), runs.finals), /^Error: values: must be a Float64Array/);
+  assert.throws(() => rotmod.simulationStats(input, runs.values.subarray(1), runs.finals), /^Error: runs: \d+ values and \d+ finals/);
+  // Huge: refused in constant time, WASM memory as it was.
+  const before = wasm.memory.buffer.byteLength;
+  const huge = new Float64Array(1e7);
+  let t0 = performance.now();
+  assert.throws(() => rotmod.simulationStats(input, huge, huge), /^Error: runs: 10000000 values and 10000000 finals/);
+  assert.throws(() => rotmod.predict(huge), /^Error: \(root\): must be a plain list or object, not a typed array/);
+  assert.throws(() => new rotmod.SimulationChart(structuredClone(SIM), huge), /^Error: \(root\): result must be a plain object, not a typed array/);
+  assert.throws(() => rotmod.predict({ ...TABLE2, bias: huge }), /^Error: bias: must be a plain list or object, not a typed array/);
+  assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), { ...grid, velocity: huge }), /^Error: grid\.velocity: 10000000 values; allowed: \d+/);
+  const took = performance.now() - t0;
+  assert.equal(wasm.memory.buffer.byteLength, before, 'no memory kept');
+  assert.ok(took < 2000, `refused in ${took} ms, not after reading them`);
+  // The instance is whole: the valid calls give what they gave.
+  const stats = rotmod.simulationStats(input, runs.values, runs.finals);
+  assert.deepEqual(rotmod.simulationStats(structuredClone(SIM), runs.values, runs.finals), stats);
+  assert.deepEqual(rotmod.predict(structuredClone(TABLE2)), rotmod.predict(structuredClone(TABLE2)));
+  assert.equal(new rotmod.SizingHeatmap(structuredClone(SIZE), grid).svg(300, 200), new rotmod.SizingHeatmap(structuredClone(SIZE)).svg(300, 200));
 });

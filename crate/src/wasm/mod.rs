@@ -17,6 +17,7 @@
 //! Charts are asked for by name with domain inputs (`drawSizingRate(canvas,
 //! input, options)`); what they show is decided in `crate::chart`.
 
+pub mod arrays;
 pub mod calculator;
 pub mod canvas;
 pub mod simulation;
@@ -129,7 +130,81 @@ fn bad_part(v: &JsValue, path: &str, depth: usize) -> Option<(String, String)> {
 /// getter or Proxy that throws: only then is the value walked, to name
 /// the part. Text past the parsers' cap is refused before it is copied.
 fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
-    json_text_within(value, what, crate::input::MAX_INPUT_BYTES)
+    let max = crate::input::MAX_INPUT_BYTES;
+    let mut budget = max / 2;
+    if let Some((path, message)) = oversized(value, "", 64, max, &mut budget) {
+        return Err(js_error(Error::field(&path, message)));
+    }
+    json_text_within(value, what, max)
+}
+
+/// The first place in an input `v` that could never fit `max` bytes of
+/// JSON or is a typed array (an input's lists are plain lists), found
+/// before `JSON.stringify` spends time on it: each list's length is read
+/// in constant time, and at most `budget` members are visited (an input
+/// that fits has fewer values than that).
+fn oversized(
+    v: &JsValue,
+    path: &str,
+    depth: usize,
+    max: usize,
+    budget: &mut usize,
+) -> Option<(String, String)> {
+    if !v.is_object() || v.is_function() {
+        return None;
+    }
+    let here = || {
+        if path.is_empty() {
+            "(root)".to_string()
+        } else {
+            path.to_string()
+        }
+    };
+    if arrays::is_typed(v) {
+        return Some((
+            here(),
+            "must be a plain list or object, not a typed array".into(),
+        ));
+    }
+    if depth == 0 {
+        return None;
+    }
+    let list = is_array(v).ok()?;
+    let names = if list {
+        let n = Reflect::get(v, &"length".into()).ok()?.as_f64()?;
+        if n > (max / 2) as f64 {
+            return Some((
+                here(),
+                format!("a list of {n} values; allowed: at most {max} bytes of input in all"),
+            ));
+        }
+        (0..n as u32)
+            .map(|i| JsValue::from(i.to_string()))
+            .collect::<Vec<_>>()
+    } else {
+        keys(v).ok()?.iter().collect()
+    };
+    for key in names {
+        if *budget == 0 {
+            return Some((
+                "(root)".into(),
+                format!("too many values; allowed: at most {max} bytes of input"),
+            ));
+        }
+        *budget -= 1;
+        let name = key.as_string().unwrap_or_default();
+        let sub = match (list, path.is_empty()) {
+            (true, _) => format!("{path}[{name}]"),
+            (false, true) => name,
+            (false, false) => format!("{path}.{name}"),
+        };
+        if let Ok(x) = Reflect::get(v, &key) {
+            if let Some(bad) = oversized(&x, &sub, depth - 1, max, budget) {
+                return Some(bad);
+            }
+        }
+    }
+    None
 }
 
 /// The largest result handed back to be drawn, as JSON (bytes): a Monte
@@ -138,6 +213,12 @@ const MAX_RESULT_BYTES: usize = 512_000_000;
 
 /// [`json_text`] with a cap of `max` bytes.
 fn json_text_within(value: &JsValue, what: &str, max: usize) -> Result<String, JsError> {
+    if arrays::is_typed(value) {
+        return Err(js_error(Error::field(
+            "(root)",
+            format!("{what}, not a typed array"),
+        )));
+    }
     let walk = |fallback: Error| match bad_part(value, "", 8) {
         Some((path, message)) => js_error(Error::field(&path, message)),
         None => js_error(fallback),
@@ -298,7 +379,10 @@ fn canvas_backend(canvas: JsValue) -> Result<Canvas, Error> {
     let canvas = canvas
         .dyn_into::<HtmlCanvasElement>()
         .map_err(|_| Error::field("canvas", "must be a <canvas> element".into()))?;
-    Canvas::new(canvas).ok_or_else(|| Error::Draw("the canvas has no 2D context".into()))
+    Canvas::new(&canvas).map_err(|e| match e {
+        canvas::NoCanvas::NoContext => Error::Draw("the canvas has no 2D context".into()),
+        canvas::NoCanvas::Threw(what) => Error::Draw(format!("the canvas threw: {what}")),
+    })
 }
 
 /// A text argument (a sweep's axis), checked to be text.
@@ -309,11 +393,4 @@ fn text_arg(value: &JsValue, name: &str) -> Result<String, JsError> {
             "must be text (\"start:end:count\")".into(),
         ))
     })
-}
-
-/// A Float64Array argument, checked to be one.
-fn floats_arg(value: JsValue, name: &str) -> Result<Float64Array, JsError> {
-    value
-        .dyn_into::<Float64Array>()
-        .map_err(|_| js_error(Error::field(name, "must be a Float64Array".into())))
 }

@@ -174,42 +174,50 @@ pub fn sizing_grid(input: JsValue) -> Result<JsValue, JsError> {
 /// A grid `sizingGrid` made, read back; any other value is refused with
 /// the part that is wrong named.
 fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
-    let array = |k: &str| -> Result<Vec<f64>, JsError> {
-        Reflect::get(v, &k.into())
-            .ok()
-            .and_then(|a| a.dyn_into::<Float64Array>().ok())
-            .map(|a| a.to_vec())
-            .ok_or_else(|| {
-                JsError::new(&format!(
-                    "grid.{k}: must be a Float64Array (from sizingGrid)"
-                ))
-            })
-    };
-    let (omega, duration) = (array("omega")?, array("duration")?);
-    let (n, m) = (omega.len(), duration.len());
-    let rows = |k: &str| -> Result<Vec<Vec<f64>>, JsError> {
-        let a = array(k)?;
-        if n.checked_mul(m) != Some(a.len()) || n == 0 {
-            return Err(JsError::new(&format!(
-                "grid.{k}: {} values; allowed: {m} × {n}",
-                a.len()
-            )));
-        }
-        Ok(a.chunks(n).map(|r| r.to_vec()).collect())
-    };
-    let (velocity, position) = (rows("velocity")?, rows("position")?);
-    let fixed = array("fixed")?;
-    if fixed.len() != 2 * m {
-        return Err(JsError::new(&format!(
-            "grid.fixed: {} values; allowed: 2 × {m}",
-            fixed.len()
+    use super::arrays::{between, exactly, floats};
+    if !v.is_object() {
+        return Err(js_error(Error::field(
+            "grid",
+            "must be sizingGrid's object".into(),
         )));
     }
-    let axes = Reflect::get(v, &"axes".into()).map_err(|_| JsError::new("grid.axes: missing"))?;
-    let here = array("here")?;
-    let here: [f64; 2] = here.try_into().map_err(|h: Vec<f64>| {
-        JsError::new(&format!("grid.here: {} values; allowed: 2 (ω, T)", h.len()))
-    })?;
+    let part = |k: &str| -> Result<JsValue, JsError> {
+        Reflect::get(v, &k.into()).map_err(|e| {
+            js_error(Error::field(
+                &format!("grid.{k}"),
+                format!("cannot be read: {}", super::thrown(&e)),
+            ))
+        })
+    };
+    let names =
+        ["omega", "duration", "velocity", "position", "fixed", "here"].map(|k| format!("grid.{k}"));
+    let values: Vec<JsValue> = ["omega", "duration", "velocity", "position", "fixed", "here"]
+        .iter()
+        .map(|k| part(k))
+        .collect::<Result<_, _>>()?;
+    let arrays: Vec<_> = values
+        .iter()
+        .zip(&names)
+        .map(|(a, n)| floats(a, n))
+        .collect::<Result<_, _>>()?;
+    let [omega, duration, velocity, position, fixed, here]: [_; 6] = arrays
+        .try_into()
+        .map_err(|_| JsError::new("internal: the grid's parts"))?;
+    let axis = crate::sizing::sweep::MAX_AXIS;
+    let omega = omega.read(between(1, axis))?;
+    let duration = duration.read(between(1, axis))?;
+    let (n, m) = (omega.len(), duration.len());
+    let rows = |a: super::arrays::Floats| -> Result<Vec<Vec<f64>>, JsError> {
+        Ok(a.read(exactly(n * m, "durations × rates"))?
+            .chunks(n)
+            .map(|r| r.to_vec())
+            .collect())
+    };
+    let (velocity, position) = (rows(velocity)?, rows(position)?);
+    let fixed = fixed.read(exactly(2 * m, "2 × durations"))?;
+    let here = here.read(exactly(2, "(ω, T)"))?;
+    let here = [here[0], here[1]];
+    let axes = part("axes")?;
     Ok(chart::heatmap::SizingGrid {
         axes: from_js(&axes, "grid.axes")?,
         log: Reflect::get(v, &"log".into())
