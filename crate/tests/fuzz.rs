@@ -364,8 +364,12 @@ fn simulate_random_inputs() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, sim, ins)) = rotmod::input::parse_simulate(&text) else {
-            continue;
+        let (s, sim, ins) = match rotmod::input::parse_simulate(&text) {
+            Ok(parsed) => parsed,
+            Err(e) => {
+                scheme_refusal_names_its_place(&e, &text);
+                continue;
+            }
         };
         let Ok(plan) = sim.plan(&s) else { continue };
         t.accepted += 1;
@@ -409,6 +413,31 @@ fn simulate_random_inputs() {
         assert!(!csv.contains("NaN") && !csv.contains(",inf"), "{text}");
     }
     report("simulate", &t);
+}
+
+/// A refusal inside a scheme names the place inside it: a field's wrong
+/// type, an unknown or repeated key, a value not among the allowed is
+/// never reported at the scheme object itself (`simulation.rotation`,
+/// `simulation.compare[i]`), only what is wrong with the object as a
+/// whole (not an object, no kind, a preset with more).
+fn scheme_refusal_names_its_place(e: &rotmod::Error, text: &str) {
+    let rotmod::Error::Field { path, message } = e else {
+        return;
+    };
+    let at_object = path == "simulation.rotation"
+        || (path.starts_with("simulation.compare[")
+            && path.ends_with(']')
+            && !path["simulation.compare[".len()..].contains('['));
+    let inner = [
+        "not a number",
+        "not a known field",
+        "appears twice",
+        "is not one of",
+    ];
+    assert!(
+        !(at_object && inner.iter().any(|w| message.contains(w))),
+        "{text}: {path}: {message}"
+    );
 }
 
 /// The accepted noiseless open-loop inputs of `simulate_random_inputs`,

@@ -16,6 +16,9 @@ const wasm = rotmod.initSync({ module: readFileSync(new URL('rotmod_bg.wasm', pk
 
 const CALLS = Number(process.env.ROTMOD_FUZZ_CALLS || 3000);
 
+// One huge array, shared by the hostile calls (made once: 80 MB).
+const HUGE = new Float64Array(1e7);
+
 const TABLE2 = {
   bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0],
 };
@@ -74,6 +77,13 @@ const HOSTILE = [
   () => 1e300,
   () => ({}),
   () => new Float64Array(3),
+  // Typed arrays as a page may hold them: detached (transferred to a
+  // worker), on a shared buffer, huge, of another element type.
+  () => { const a = new Float64Array(12); structuredClone(a.buffer, { transfer: [a.buffer] }); return a; },
+  () => new Float64Array(new SharedArrayBuffer(96)),
+  () => HUGE,
+  () => new Float32Array(12),
+  () => ({ omega: new Float64Array(1), duration: HUGE, velocity: HUGE, position: HUGE, fixed: HUGE, here: new Float64Array(2), axes: {} }),
 ];
 
 const VALID = [() => structuredClone(TABLE2), () => structuredClone(SIM), () => structuredClone(SIZE)];
