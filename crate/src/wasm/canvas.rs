@@ -126,6 +126,26 @@ impl CanvasBackend {
     fn fill_style(&self, c: BackendColor) -> Result<(), Failure> {
         caught(self.context.set_fill_style(&color(c)))
     }
+
+    /// A new path along `path`, `style` set first when it has a point;
+    /// whether it had one.
+    fn outline(
+        &self,
+        path: impl IntoIterator<Item = BackendCoord>,
+        style: impl FnOnce() -> Result<(), Failure>,
+    ) -> Result<bool, Failure> {
+        let mut path = path.into_iter();
+        caught(self.context.begin_path())?;
+        let Some(start) = path.next() else {
+            return Ok(false);
+        };
+        style()?;
+        caught(self.context.move_to(f64::from(start.0), f64::from(start.1)))?;
+        for next in path {
+            caught(self.context.line_to(f64::from(next.0), f64::from(next.1)))?;
+        }
+        Ok(true)
+    }
 }
 
 /// A horizontal or vertical line half a pixel over, to fill whole pixels.
@@ -217,15 +237,7 @@ impl DrawingBackend for CanvasBackend {
         if style.color().alpha == 0.0 {
             return Ok(());
         }
-        let mut path = path.into_iter();
-        caught(self.context.begin_path())?;
-        if let Some(start) = path.next() {
-            self.line_style(style)?;
-            caught(self.context.move_to(f64::from(start.0), f64::from(start.1)))?;
-            for next in path {
-                caught(self.context.line_to(f64::from(next.0), f64::from(next.1)))?;
-            }
-        }
+        self.outline(path, || self.line_style(style))?;
         caught(self.context.stroke())
     }
 
@@ -237,14 +249,7 @@ impl DrawingBackend for CanvasBackend {
         if style.color().alpha == 0.0 {
             return Ok(());
         }
-        let mut path = path.into_iter();
-        caught(self.context.begin_path())?;
-        if let Some(start) = path.next() {
-            self.fill_style(style.color())?;
-            caught(self.context.move_to(f64::from(start.0), f64::from(start.1)))?;
-            for next in path {
-                caught(self.context.line_to(f64::from(next.0), f64::from(next.1)))?;
-            }
+        if self.outline(path, || self.fill_style(style.color()))? {
             caught(self.context.close_path())?;
         }
         caught(self.context.fill())

@@ -132,7 +132,7 @@ fn bad_part(v: &JsValue, path: &str, depth: usize) -> Option<(String, String)> {
 fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
     let max = crate::input::MAX_INPUT_BYTES;
     let mut budget = max / 2;
-    if let Some((path, message)) = oversized(value, "", 64, max, &mut budget) {
+    if let Some((path, message)) = oversized(value, "", 64, max, true, &mut budget) {
         return Err(js_error(Error::field(&path, message)));
     }
     json_text_within(value, what, max)
@@ -142,12 +142,14 @@ fn json_text(value: &JsValue, what: &str) -> Result<String, JsError> {
 /// JSON or is a typed array (an input's lists are plain lists), found
 /// before `JSON.stringify` spends time on it: each list's length is read
 /// in constant time, and at most `budget` members are visited (an input
-/// that fits has fewer values than that).
+/// that fits has fewer values than that); a list's elements only where
+/// `elements` (a result's long lists of numbers are not walked).
 fn oversized(
     v: &JsValue,
     path: &str,
     depth: usize,
     max: usize,
+    elements: bool,
     budget: &mut usize,
 ) -> Option<(String, String)> {
     if !v.is_object() || v.is_function() {
@@ -178,6 +180,9 @@ fn oversized(
                 format!("a list of {n} values; allowed: at most {max} bytes of input in all"),
             ));
         }
+        if !elements {
+            return None;
+        }
         (0..n as u32)
             .map(|i| JsValue::from(i.to_string()))
             .collect::<Vec<_>>()
@@ -199,7 +204,7 @@ fn oversized(
             (false, false) => format!("{path}.{name}"),
         };
         if let Ok(x) = Reflect::get(v, &key) {
-            if let Some(bad) = oversized(&x, &sub, depth - 1, max, budget) {
+            if let Some(bad) = oversized(&x, &sub, depth - 1, max, elements, budget) {
                 return Some(bad);
             }
         }
@@ -218,6 +223,12 @@ fn json_text_within(value: &JsValue, what: &str, max: usize) -> Result<String, J
             "(root)",
             format!("{what}, not a typed array"),
         )));
+    }
+    // A result's objects (not its lists' elements) walked for a typed
+    // array, which JSON.stringify would spend seconds writing as an object.
+    let mut budget = 100_000;
+    if let Some((path, message)) = oversized(value, "", 16, max, false, &mut budget) {
+        return Err(js_error(Error::field(&path, message)));
     }
     let walk = |fallback: Error| match bad_part(value, "", 8) {
         Some((path, message)) => js_error(Error::field(&path, message)),
