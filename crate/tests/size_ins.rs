@@ -527,3 +527,40 @@ fn worst_signs_are_the_brute_force_over_every_sign_choice() {
         "the errors with the signs as entered"
     );
 }
+
+/// The rate scan's work, what `rotmod size` times before it starts: at
+/// each of the 97 scanned rates ω the exact peaks sample the mission every
+/// h = min(T_s/256, (2π/ω)/64, T/64) s, at least T/4e6 (docs/ins.md §8),
+/// T_s = 2π·√(R/g) the Schuler period; none with the worst case's sampled
+/// peaks, nor for a scheme without a rate.
+#[test]
+fn the_rate_scans_work_is_its_samples() {
+    use rotmod::sizing::inertial::scan_samples;
+    let text = r#"{"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 3600,
+        "specific_force": [0, 9.80665, 0],
+        "requirement": {"position": 1000, "max_rate": 10000, "signs": "as_entered"},
+        "ins": {"latitude": 0.8}}"#;
+    let (s, req, ins, _) = rotmod::input::parse_size(text).unwrap();
+    let i = ins.unwrap();
+    let schuler = 2.0 * std::f64::consts::PI * (6_371_000.0f64 / 9.80665).sqrt();
+    let t = 3600.0;
+    let want: f64 = (0..=96)
+        .map(|j| {
+            let w = if j == 96 {
+                1e4
+            } else {
+                1e4 * 10f64.powf(-4.0 + j as f64 / 24.0)
+            };
+            let h = (schuler / 256.0)
+                .min(2.0 * std::f64::consts::PI / w / 64.0)
+                .min(t / 64.0);
+            t / h.max(t / 4e6)
+        })
+        .sum();
+    let got = scan_samples(&s, &i, &req, None).unwrap();
+    assert!((got / want - 1.0).abs() < 1e-9, "{got} against {want}");
+    let worst = rotmod::sizing::Requirement { signs: None, ..req };
+    assert_eq!(scan_samples(&s, &i, &worst, None).unwrap(), 0.0);
+    let fixed = rotmod::sim::scheme::Scheme::Fixed;
+    assert_eq!(scan_samples(&s, &i, &req, Some(&fixed)).unwrap(), 0.0);
+}

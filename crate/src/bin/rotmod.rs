@@ -181,7 +181,16 @@ impl Drop for Progress<'_> {
 /// own ETA takes over once it runs.
 fn estimate(steps: u64, ins: bool, threads: usize) -> String {
     let per_thread = if ins { 5e6 } else { 1.5e7 };
-    let t = steps as f64 / (per_thread * threads.max(1) as f64);
+    words(steps as f64 / (per_thread * threads.max(1) as f64))
+}
+
+/// Seconds an exact-path sample of the INS sizing's rate scan takes, as
+/// `estimate`'s speeds were measured (the scan's work is
+/// `sizing::inertial::scan_samples`).
+const SIZING_SAMPLE_SECONDS: f64 = 1.6e-7;
+
+/// A duration `t` (s) in words, as the estimates say it.
+fn words(t: f64) -> String {
     match t {
         t if t < 1.0 => "a second".to_string(),
         t if t < 90.0 => format!("{t:.0} s"),
@@ -297,7 +306,22 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                     ))
                 }
                 Some(i) => {
-                    let bar = Progress::new("size", stop);
+                    let samples = rotmod::sizing::inertial::scan_samples(
+                        &scenario,
+                        &i,
+                        &req,
+                        scheme.as_ref(),
+                    )
+                    .map_err(input)?;
+                    let label = if samples * SIZING_SAMPLE_SECONDS >= 5.0 {
+                        format!(
+                            "size (estimated {})",
+                            words(samples * SIZING_SAMPLE_SECONDS)
+                        )
+                    } else {
+                        "size".to_string()
+                    };
+                    let bar = Progress::new(&label, stop);
                     let mut progress = |done, total| bar.report(done, total);
                     json(
                         &rotmod::sizing::inertial::size_with(

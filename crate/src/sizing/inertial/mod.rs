@@ -338,6 +338,41 @@ pub fn size_with(
     })
 }
 
+/// The exact-path samples the rate band's scan takes when the figures are
+/// taken as entered (each scanned rate's peaks over [0, T] on their grid,
+/// at most `MAX_SAMPLES` each), the part of [`size_with`] whose work
+/// grows with the rates scanned; 0 where no rate is scanned or the
+/// worst case's sampled peaks judge it. A caller times the answers by it
+/// before they start (`rotmod size` prints the estimate).
+pub fn scan_samples(
+    s: &Scenario,
+    i: &Ins,
+    req: &Requirement,
+    scheme: Option<&Scheme>,
+) -> Result<f64, Error> {
+    if req.signs.unwrap_or(Signs::Worst) == Signs::Worst {
+        return Ok(0.0);
+    }
+    let sized = Sized::new(s, scheme)?;
+    let Some(cap) = sized.rate_cap(s, req.max_rate) else {
+        return Ok(0.0);
+    };
+    let d = Dynamics::new(s, i);
+    let count = crate::sizing::linear::PER_DECADE * crate::sizing::linear::DECADES;
+    Ok((0..=count)
+        .filter_map(|j| {
+            let w = cap
+                * crate::math::powf(
+                    10f64,
+                    -(crate::sizing::linear::DECADES as f64)
+                        + j as f64 / crate::sizing::linear::PER_DECADE as f64,
+                );
+            sized.at_rate(w)
+        })
+        .map(|p| s.duration / walk::peak_grid(&d, &p, s.duration).0)
+        .sum())
+}
+
 /// One scheme against the budget (`rotmod size --schemes`, the page's
 /// scheme table): whether it meets it over [0, T] as the answers judge,
 /// its peaks, its longest mission and, for a scheme with a rate, the band
