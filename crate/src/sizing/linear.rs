@@ -270,11 +270,11 @@ pub struct Band {
     pub scanned: usize,
 }
 
-/// The band of rates in (0, `cap`] at all of which `meets` holds, and the
-/// rate of least `at_t` (see the module's comment).
-pub fn band(cap: f64, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) -> Band {
+/// The rates the band scans below `cap`: [`PER_DECADE`] a decade over
+/// [`DECADES`] decades, and the cap itself.
+pub fn scanned_rates(cap: f64) -> Vec<f64> {
     let count = PER_DECADE * DECADES;
-    let rates: Vec<f64> = (0..=count)
+    (0..=count)
         .map(|j| {
             if j == count {
                 cap
@@ -282,7 +282,13 @@ pub fn band(cap: f64, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) ->
                 cap * crate::math::powf(10f64, -(DECADES as f64) + j as f64 / PER_DECADE as f64)
             }
         })
-        .collect();
+        .collect()
+}
+
+/// The band of rates in (0, `cap`] at all of which `meets` holds, and the
+/// rate of least `at_t` (see the module's comment).
+pub fn band(cap: f64, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) -> Band {
+    let rates = scanned_rates(cap);
     let ok: Vec<bool> = rates.iter().map(|&w| meets(w)).collect();
     // The widest run of meeting rates (in rad/s).
     let mut run: Option<(usize, usize)> = None;

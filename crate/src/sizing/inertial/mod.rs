@@ -358,17 +358,9 @@ pub fn scan_samples(
         return Ok(0.0);
     };
     let d = Dynamics::new(s, i);
-    let count = crate::sizing::linear::PER_DECADE * crate::sizing::linear::DECADES;
-    Ok((0..=count)
-        .filter_map(|j| {
-            let w = cap
-                * crate::math::powf(
-                    10f64,
-                    -(crate::sizing::linear::DECADES as f64)
-                        + j as f64 / crate::sizing::linear::PER_DECADE as f64,
-                );
-            sized.at_rate(w)
-        })
+    Ok(crate::sizing::linear::scanned_rates(cap)
+        .into_iter()
+        .filter_map(|w| sized.at_rate(w))
         .map(|p| s.duration / walk::peak_grid(&d, &p, s.duration).0)
         .sum())
 }
