@@ -99,6 +99,31 @@ impl<const W: usize> Default for Runs<W> {
     }
 }
 
+/// Whether `values` and `finals` counts are a flat Monte Carlo output of
+/// `sim` at `width` values a grid point: runs × points × width and
+/// runs × width (checked before a caller copies them).
+pub fn check_flat(
+    sim: &Simulation,
+    width: usize,
+    values: usize,
+    finals: usize,
+) -> Result<(), Error> {
+    let runs = sim.runs as u64;
+    let want = runs
+        .checked_mul(sim.points as u64)
+        .and_then(|n| n.checked_mul(width as u64));
+    if want != Some(values as u64) || finals as u64 != runs * width as u64 {
+        return Err(Error::field(
+            "runs",
+            format!(
+                "{values} values and {finals} finals for {} runs × {} points; allowed: exactly runs × points × {width} and runs × {width}",
+                sim.runs, sim.points
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl<const W: usize> Runs<W> {
     /// The finals as one flat array, W numbers a run.
     pub fn flat_finals(&self) -> Vec<f64> {
@@ -108,22 +133,7 @@ impl<const W: usize> Runs<W> {
     /// The runs of `sim` back from `values` and `flat_finals`, checking
     /// that there are as many as it has runs and grid points.
     pub fn from_flat(sim: &Simulation, values: Vec<f64>, finals: &[f64]) -> Result<Runs<W>, Error> {
-        let runs = sim.runs as u64;
-        let want = runs
-            .checked_mul(sim.points as u64)
-            .and_then(|n| n.checked_mul(W as u64));
-        if want != Some(values.len() as u64) || finals.len() as u64 != runs * W as u64 {
-            return Err(Error::field(
-                "runs",
-                format!(
-                    "{} values and {} finals for {} runs × {} points; allowed: exactly runs × points × {W} and runs × {W}",
-                    values.len(),
-                    finals.len(),
-                    sim.runs,
-                    sim.points
-                ),
-            ));
-        }
+        check_flat(sim, W, values.len(), finals.len())?;
         let finals = finals
             .chunks_exact(W)
             .map(|c| std::array::from_fn(|i| c[i]))

@@ -80,17 +80,29 @@ fn thrown(e: &JsValue) -> String {
     crate::error::printable(&text, 80)
 }
 
+/// A path as a message names it: the root as `(root)`.
+fn shown_path(path: &str) -> String {
+    if path.is_empty() {
+        "(root)".to_string()
+    } else {
+        path.to_string()
+    }
+}
+
+/// The path of the member `name` of the list or object at `path`.
+fn member(path: &str, name: String, list: bool) -> String {
+    match (list, path.is_empty()) {
+        (true, _) => format!("{path}[{name}]"),
+        (false, true) => name,
+        (false, false) => format!("{path}.{name}"),
+    }
+}
+
 /// The first place in `v` (depth ≤ 8) that cannot be read or holds a
 /// number JSON cannot carry (`JSON.stringify` writes NaN as `null`), with
 /// what is wrong there.
 fn bad_part(v: &JsValue, path: &str, depth: usize) -> Option<(String, String)> {
-    let here = || {
-        if path.is_empty() {
-            "(root)".to_string()
-        } else {
-            path.to_string()
-        }
-    };
+    let here = || shown_path(path);
     if let Some(n) = v.as_f64() {
         return (!n.is_finite()).then(|| (here(), format!("{n} is not a finite number")));
     }
@@ -108,11 +120,7 @@ fn bad_part(v: &JsValue, path: &str, depth: usize) -> Option<(String, String)> {
     };
     for key in names.iter() {
         let name = key.as_string().unwrap_or_default();
-        let sub = match (list, path.is_empty()) {
-            (true, _) => format!("{path}[{name}]"),
-            (false, true) => name,
-            (false, false) => format!("{path}.{name}"),
-        };
+        let sub = member(path, name, list);
         match Reflect::get(v, &key) {
             Ok(x) => {
                 if let Some(bad) = bad_part(&x, &sub, depth - 1) {
@@ -155,13 +163,7 @@ fn oversized(
     if !v.is_object() || v.is_function() {
         return None;
     }
-    let here = || {
-        if path.is_empty() {
-            "(root)".to_string()
-        } else {
-            path.to_string()
-        }
-    };
+    let here = || shown_path(path);
     if arrays::is_typed(v) {
         return Some((
             here(),
@@ -198,11 +200,7 @@ fn oversized(
         }
         *budget -= 1;
         let name = key.as_string().unwrap_or_default();
-        let sub = match (list, path.is_empty()) {
-            (true, _) => format!("{path}[{name}]"),
-            (false, true) => name,
-            (false, false) => format!("{path}.{name}"),
-        };
+        let sub = member(path, name, list);
         if let Ok(x) = Reflect::get(v, &key) {
             if let Some(bad) = oversized(&x, &sub, depth - 1, max, elements, budget) {
                 return Some(bad);

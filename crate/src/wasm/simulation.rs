@@ -146,18 +146,8 @@ pub fn simulation_stats(
         arrays::floats(&values, "values")?,
         arrays::floats(&finals, "finals")?,
     );
-    let w = on.width();
-    let want = |per_run: usize| (sim.runs as u64).saturating_mul(per_run as u64);
-    let (nv, nf) = (want(sim.points * w), want(w));
-    if values.len as u64 != nv || finals.len as u64 != nf {
-        return Err(js_error(Error::field(
-            "runs",
-            format!(
-                "{} values and {} finals for {} runs × {} points; allowed: exactly runs × points × {w} and runs × {w}",
-                values.len, finals.len, sim.runs, sim.points
-            ),
-        )));
-    }
+    crate::sim::montecarlo::check_flat(&sim, on.width(), values.len, finals.len)
+        .map_err(js_error)?;
     let (values, finals) = (values.read(|_| Ok(()))?, finals.read(|_| Ok(()))?);
     let text = navigation::stats_json(&s, on, &sim, &plan, values, &finals).map_err(js_error)?;
     JSON::parse(&text).map_err(|_| JsError::new("internal: the result is not JSON"))
