@@ -242,10 +242,10 @@ fn predict_random_inputs() {
         };
         t.accepted += 1;
         t.computed += 1;
-        let p = rotmod::model::predict::predict_with(&s, ins.as_ref());
+        let p = rotmod::model::predicted::predict(&s, ins.as_ref());
         let v = serde_json::to_value(&p).unwrap();
         assert_prediction_finite(&v, s.omega, &text);
-        let csv = rotmod::model::predict::csv(&p, &s, ins.as_ref());
+        let csv = rotmod::model::predicted::csv(&p, &s, ins.as_ref());
         assert!(
             !csv.contains("NaN") && !csv.contains("inf"),
             "{text}: {csv}"

@@ -183,7 +183,7 @@ fn every_answer_judges_the_peak_not_the_value_at_t() {
     let peak = size::answers::mission_peaks(&s, s.omega, s.duration).velocity;
     let req = budget(None, Some(0.5 * peak));
     let sz = size::size(&s, &req);
-    assert_eq!(sz.criterion, size::answers::CRITERION);
+    assert_eq!(sz.criterion, size::CRITERION);
     assert!(
         sz.errors.rotating.velocity < 1e-9 * peak,
         "100 turns: V(T) ≈ 0"

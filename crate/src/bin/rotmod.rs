@@ -249,10 +249,10 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
             let (scenario, ins) = rotmod::input::parse_predict(&text).map_err(input)?;
-            let p = rotmod::model::predict::predict_with(&scenario, ins.as_ref());
+            let p = rotmod::model::predicted::predict(&scenario, ins.as_ref());
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
-                PredictFormat::Csv => rotmod::model::predict::csv(&p, &scenario, ins.as_ref()),
+                PredictFormat::Csv => rotmod::model::predicted::csv(&p, &scenario, ins.as_ref()),
             })
         }
         Command::Simulate {

@@ -24,6 +24,7 @@ pub mod mission;
 pub mod nav;
 pub mod paper;
 pub mod predict;
+pub mod predicted;
 pub mod presets;
 pub mod rotation;
 pub mod rounding;

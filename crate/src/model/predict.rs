@@ -21,7 +21,6 @@ use super::nav::{horizontal, Nav, Quantity, Series};
 use super::paper::{self, Corrections};
 use super::rounding;
 use crate::error::Error;
-use crate::export;
 use crate::scenario::Scenario;
 use crate::search::{refine_max, window_times};
 
@@ -79,9 +78,6 @@ pub struct Prediction {
     /// Whether T is a whole number of turns: where the modulated terms
     /// cancel, and the rotating errors they leave are zero.
     pub whole_turns: bool,
-    /// The INS model's answer (docs/ins.md), when the scenario has `ins`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub ins: Option<super::ins::InsPrediction>,
 }
 
 /// Each source's own horizontal position error at T (rotating) as a share
@@ -149,14 +145,6 @@ fn zero_keys(s: &Scenario, rot: &BySource, fix: &BySource) -> Vec<String> {
     out
 }
 
-/// The full prediction, with the INS model's beside it when given.
-pub fn predict_with(s: &Scenario, ins: Option<&super::ins::Ins>) -> Prediction {
-    Prediction {
-        ins: ins.map(|i| super::ins::predict(s, i)),
-        ..predict(s)
-    }
-}
-
 /// The full prediction for a validated scenario (the open-loop model).
 pub fn predict(s: &Scenario) -> Prediction {
     let t = s.duration;
@@ -200,7 +188,6 @@ pub fn predict(s: &Scenario) -> Prediction {
         shares: Shares::of(&rot),
         zero_to_rounding: zero_keys(s, &rot, &fix),
         whole_turns: rounding::whole_turns(s.omega, t),
-        ins: None,
     }
 }
 
@@ -371,121 +358,9 @@ pub fn at(s: &Scenario, t: f64) -> Result<Nav, Error> {
     Ok(closed_form::at(s, s.check_time(t)?))
 }
 
-/// A prediction as CSV: the header block of `s` (and `ins`), then
-/// `key,value,unit`, one line per number, keyed by its path in `rotmod
-/// predict`'s JSON with vectors' entries named by axis: `.x`, `.y`, `.z`
-/// in the instrument frame (`rotating.position.z`), `.north`, `.east`,
-/// `.down` under `ins` (`ins.rotating.position.north`); a `null` is an
-/// empty value; the unit is [`export::unit_of`]'s.
-pub fn csv(p: &Prediction, s: &Scenario, ins: Option<&super::ins::Ins>) -> String {
-    fn flatten(v: &serde_json::Value, key: &str, out: &mut String) {
-        use serde_json::Value;
-        let join = |k: &str| {
-            if key.is_empty() {
-                k.to_string()
-            } else {
-                format!("{key}.{k}")
-            }
-        };
-        let axes: &[&str] = if key == "ins" || key.starts_with("ins.") {
-            &["north", "east", "down"]
-        } else {
-            &["x", "y", "z"]
-        };
-        match v {
-            Value::Array(xs)
-                if (xs.len() == 3 || (xs.len() == 2 && axes[0] == "north"))
-                    && xs.iter().all(Value::is_number) =>
-            {
-                for (axis, x) in axes.iter().zip(xs) {
-                    let k = join(axis);
-                    out.push_str(&format!("{k},{x},{}\n", export::unit_of(&k)));
-                }
-            }
-            Value::Array(xs) => {
-                for (i, x) in xs.iter().enumerate() {
-                    flatten(x, &join(&i.to_string()), out);
-                }
-            }
-            Value::Object(m) => {
-                for (k, x) in m {
-                    flatten(x, &join(k), out);
-                }
-            }
-            Value::Null => out.push_str(&format!("{key},,{}\n", export::unit_of(key))),
-            Value::String(s) => out.push_str(&format!("{key},{s},\n")),
-            Value::Bool(b) => out.push_str(&format!("{key},{b},\n")),
-            other => out.push_str(&format!("{key},{other},{}\n", export::unit_of(key))),
-        }
-    }
-    let value = serde_json::to_value(p).expect("a prediction is plain data");
-    let mut out = export::header("predict, the errors at T", &Input { scenario: s, ins });
-    out.push_str("key,value,unit\n");
-    flatten(&value, "", &mut out);
-    out
-}
-
-/// A scenario and its INS inputs as an export's header states them.
-#[derive(Serialize)]
-struct Input<'a> {
-    #[serde(flatten)]
-    scenario: &'a Scenario,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    ins: Option<&'a super::ins::Ins>,
-}
-
 /// Points enough to resolve the oscillation in an export: 40 a turn,
 /// 2001 at least, 200 001 at most.
 pub fn export_points(s: &Scenario) -> usize {
     let turns = s.omega.abs() * s.duration / std::f64::consts::TAU;
     ((40.0 * turns).ceil() as usize + 1).clamp(2001, 200_001)
-}
-
-/// The curves of an export as CSV: the header block, then `t (s)`, V and
-/// S per axis rotating, then fixed (`rotating Vx (m/s)` … `fixed Sz (m)`),
-/// at `export_points` times; with `ins`, then the INS errors rotating and
-/// fixed (`ins rotating attitude north (rad)` … `ins fixed position east
-/// (m)`).
-pub fn curves_csv(s: &Scenario, ins: Option<&super::ins::Ins>) -> Result<String, Error> {
-    let n = export_points(s);
-    let c = curves(s, n)?;
-    let inertial = ins.map(|i| super::ins::curves(s, i, n));
-    let mut out = export::header("the curves over [0, T]", &Input { scenario: s, ins });
-    out.push_str("t (s)");
-    for mode in ["rotating", "fixed"] {
-        for (q, unit) in [("V", "m/s"), ("S", "m")] {
-            for a in ["x", "y", "z"] {
-                out.push_str(&format!(",{mode} {q}{a} ({unit})"));
-            }
-        }
-    }
-    let mut columns: Vec<&[f64]> = Vec::new();
-    if let Some(ic) = &inertial {
-        for (mode, series) in [("rotating", &ic.rotating), ("fixed", &ic.fixed)] {
-            for (q, list) in [
-                ("attitude", &series.attitude[..]),
-                ("velocity", &series.velocity[..]),
-                ("position", &series.position[..]),
-            ] {
-                for (axis, col) in ["north", "east", "down"].iter().zip(list) {
-                    out.push_str(&format!(",ins {mode} {q} {axis} ({})", export::unit_of(q)));
-                    columns.push(col);
-                }
-            }
-        }
-    }
-    out.push('\n');
-    for (i, t) in c.t.iter().enumerate() {
-        out.push_str(&t.to_string());
-        for series in [&c.rotating, &c.fixed] {
-            for col in 0..6 {
-                out.push_str(&format!(",{}", series.column(col)[i]));
-            }
-        }
-        for col in &columns {
-            out.push_str(&format!(",{}", col[i]));
-        }
-        out.push('\n');
-    }
-    Ok(out)
 }

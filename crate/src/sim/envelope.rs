@@ -6,8 +6,8 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector};
 
-use super::angles::Angles;
 use super::noise;
+use super::propagation::{walk, At, Block, Blocks, Propagation};
 use super::{Plan, Simulation};
 use crate::model::rotation::Integrand;
 use crate::scenario::Scenario;
@@ -167,13 +167,6 @@ impl<const N: usize> Channel<N> {
     }
 }
 
-/// The covariance map of m steps, `P ↦ Φ·P·Φᵀ + Q`.
-#[derive(Clone, Copy)]
-pub(crate) struct Block<const M: usize> {
-    pub phi: SMatrix<f64, M, M>,
-    pub q: SMatrix<f64, M, M>,
-}
-
 impl<const M: usize> Block<M> {
     /// One step in the platform frame of its start, then re-expressed in
     /// the frame of its end (`e` = R_kᵀ·R_{k+1}, the turn over the step);
@@ -217,170 +210,6 @@ impl<const M: usize> Block<M> {
             q += g * g.transpose();
         }
         Block { phi, q }
-    }
-
-    /// `self`, then `next`.
-    fn then(&self, next: &Block<M>) -> Block<M> {
-        Block {
-            phi: next.phi * self.phi,
-            q: next.phi * self.q * next.phi.transpose() + next.q,
-        }
-    }
-
-    pub fn apply(&self, p: &SMatrix<f64, M, M>) -> SMatrix<f64, M, M> {
-        self.phi * p * self.phi.transpose() + self.q
-    }
-}
-
-/// Steps of one constant turn per step: a time-invariant system, so m
-/// steps compose from the powers Φ^(2^j) by binary expansion, exactly (to
-/// rounding). A few composed blocks are kept, as the grid's intervals
-/// repeat two lengths.
-pub(crate) struct Blocks<const M: usize> {
-    powers: Vec<Block<M>>,
-    kept: Vec<(u64, Block<M>)>,
-    slot: usize,
-}
-
-const KEPT_BLOCKS: usize = 4;
-
-impl<const M: usize> Blocks<M> {
-    pub fn new(one: Block<M>) -> Blocks<M> {
-        Blocks {
-            powers: vec![one],
-            kept: Vec::with_capacity(KEPT_BLOCKS),
-            slot: 0,
-        }
-    }
-
-    pub fn block(&mut self, m: u64) -> Block<M> {
-        if let Some((_, b)) = self.kept.iter().find(|(n, _)| *n == m) {
-            return *b;
-        }
-        let bits = 64 - m.leading_zeros() as usize;
-        while self.powers.len() < bits {
-            let last = self.powers[self.powers.len() - 1];
-            self.powers.push(last.then(&last));
-        }
-        let mut out: Option<Block<M>> = None;
-        for (j, p) in self.powers.iter().enumerate().take(bits) {
-            if m >> j & 1 == 1 {
-                out = Some(out.map_or(*p, |o| o.then(p)));
-            }
-        }
-        let out = out.expect("m ≥ 1");
-        if self.kept.len() < KEPT_BLOCKS {
-            self.kept.push((m, out));
-        } else {
-            self.kept[self.slot] = (m, out);
-            self.slot = (self.slot + 1) % KEPT_BLOCKS;
-        }
-        out
-    }
-}
-
-/// The last sample k ≤ `steps` with k·Δt < `end` (as the simulator
-/// assigns samples to segments), or `steps` when the segment outlasts T.
-fn last_sample(end: f64, dt: f64, steps: u64) -> u64 {
-    if end.is_nan() || end / dt > steps as f64 {
-        return steps;
-    }
-    let mut last = ((end / dt).ceil() as u64).saturating_sub(1);
-    while last > 0 && last as f64 * dt >= end {
-        last -= 1;
-    }
-    while last < steps && ((last + 1) as f64 * dt) < end {
-        last += 1;
-    }
-    last
-}
-
-/// Where the platform is at a sample: the gimbal frame (an index into the
-/// profile's frames) and the angle θ of the axis it turns (rad).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct At {
-    pub frame: usize,
-    pub theta: f64,
-}
-
-/// A covariance carried through a run by [`walk`]: whole stretches of a
-/// constant-rate segment at once, other steps one by one, and read at the
-/// grid's samples.
-pub(crate) trait Propagation {
-    /// `m` ≥ 1 steps from `from`, each turning the frame's axis by `d` (rad).
-    fn steady(&mut self, from: At, d: f64, m: u64);
-    /// One step turning the platform from `from` to `to`.
-    fn step(&mut self, from: At, to: At);
-    /// Grid point j is sample k, the platform at `at` (called once per grid
-    /// point, in order; a sample may hold several when points > steps + 1).
-    fn record(&mut self, j: usize, k: u64, at: At);
-}
-
-/// Walks a run's samples segment by segment, not sample by sample: through
-/// a constant-rate segment (fixed, continuous, a dwell, a cruise) in
-/// `steady` stretches that end at grid points or at the segment's last
-/// sample; accelerating segments and the steps that straddle a segment
-/// boundary (by the exact turn across it) one `step` at a time. Grid point
-/// j is sample ⌊j·steps/(points − 1)⌋, as `sinks::Grid` takes them.
-pub(crate) fn walk(plan: &Plan, points: usize, p: &mut impl Propagation) {
-    let dt = plan.dt;
-    let grid_k = |j: usize| (j as u128 * plan.steps as u128 / (points as u128 - 1)) as u64;
-    let mut j = 0usize;
-    // Records every grid point at sample k; the next grid point's sample.
-    let mut record = |p: &mut dyn FnMut(usize, u64), k: u64| {
-        while j < points && grid_k(j) == k {
-            p(j, k);
-            j += 1;
-        }
-        if j < points {
-            grid_k(j)
-        } else {
-            u64::MAX
-        }
-    };
-    let mut angles = Angles::new(&plan.profile, dt);
-    let at = |angles: &Angles, t: f64| At {
-        frame: angles.seg.frame,
-        theta: angles.theta_at(t),
-    };
-    let mut k = 0u64;
-    let start = at(&angles, 0.0);
-    let mut next = record(&mut |j, k| p.record(j, k, start), 0);
-    while k < plan.steps {
-        let seg = angles.seg;
-        // The last sample in this segment (samples at t_k = k·Δt as the
-        // simulator counts them), and at most the last one.
-        let last = last_sample(angles.seg_end(), dt, plan.steps).max(k);
-        if seg.acceleration == 0.0 {
-            while k < last {
-                let stop = last.min(next);
-                p.steady(at(&angles, k as f64 * dt), seg.rate * dt, stop - k);
-                k = stop;
-                let here = at(&angles, k as f64 * dt);
-                next = record(&mut |j, k| p.record(j, k, here), k);
-            }
-        } else {
-            while k < last {
-                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-                let here = at(&angles, t1);
-                p.step(at(&angles, t0), here);
-                k += 1;
-                // (The next grid sample matters from the next segment on,
-                // which the boundary step below finds.)
-                record(&mut |j, k| p.record(j, k, here), k);
-            }
-        }
-        if k == plan.steps {
-            break;
-        }
-        // The step out of the segment, by the exact turn across the boundary.
-        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-        let from = at(&angles, t0);
-        angles.seek(t1);
-        let here = at(&angles, t1);
-        p.step(from, here);
-        k += 1;
-        next = record(&mut |j, k| p.record(j, k, here), k);
     }
 }
 

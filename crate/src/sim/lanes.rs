@@ -25,13 +25,6 @@ use crate::model::nav::Nav;
 use crate::model::rotation::Integrand;
 use crate::scenario::Scenario;
 
-/// How many runs share a loop. Callgrind, 8 runs of 10⁵ samples with
-/// every noise term (the generator's share fixed at 177 M instructions):
-/// 389 M instructions one by one, 345 M in twos, 329 M in fours, 319 M in
-/// eights; four, as the INS lanes, where the lanes' state (nine f64 a
-/// lane) still fits the vector registers.
-pub const LANES: usize = 4;
-
 /// Samples in a window of the angles at most.
 const BLOCK: usize = RESYNC as usize;
 

@@ -32,6 +32,7 @@ pub mod noise;
 pub mod open_loop;
 pub mod parallel;
 pub mod pipeline;
+pub(crate) mod propagation;
 pub mod report;
 pub mod sampler;
 pub mod sinks;

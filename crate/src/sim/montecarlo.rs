@@ -6,12 +6,16 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::lanes::LANES;
 use super::sampler::Sampler;
 use super::sinks::{Both, Curve, Decimated, Decimator, Grid};
 use super::{parallel, run_seed, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::model::nav::{Nav, Series};
+
+/// How many runs share a loop in lockstep (both models' lanes): as many as
+/// keep each lane's state in the vector registers; more cost more than
+/// they save (measured with Callgrind when it was chosen).
+pub const LANES: usize = 4;
 
 /// The runs' mean and σ of each error at T.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -5,7 +5,7 @@
 use nalgebra::Vector3;
 use serde::Serialize;
 
-use super::Requirement;
+use super::{Pair, Requirement, TimeAnswer, CRITERION};
 use crate::model::closed_form::{self, BySource, Source};
 use crate::model::mission::Mission;
 use crate::model::nav::{horizontal, Horizontal, Nav, Quantity};
@@ -53,25 +53,6 @@ pub struct RateAnswer {
     pub floor: Horizontal,
     /// Set when the floor itself breaks the budget: no rate will do.
     pub unreachable: Option<Floor>,
-}
-
-/// The longest mission time meeting the budget throughout.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct TimeAnswer {
-    /// T* (s); `None` when the budget holds up to `max_duration` (or up
-    /// to `searched_to`).
-    pub duration: Option<f64>,
-    pub limited_by: Option<Quantity>,
-    /// Where the search stopped short of `max_duration` (s): a scheme's
-    /// moves and dwells beyond it are more than the search walks.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub searched_to: Option<f64>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Pair<T> {
-    pub fixed: T,
-    pub rotating: T,
 }
 
 /// Everything `rotmod size` reports.
@@ -440,9 +421,6 @@ fn time_answer(s: &Scenario, req: &Requirement, omega: f64) -> TimeAnswer {
         searched_to: None,
     }
 }
-
-/// What every answer holds the budget to, as `size` reports it.
-pub const CRITERION: &str = "the budget held over the whole mission [0, T]";
 
 /// All the sizing answers for a validated scenario and requirement.
 pub fn size(s: &Scenario, req: &Requirement) -> Sizing {

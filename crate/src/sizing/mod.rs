@@ -125,3 +125,25 @@ impl Requirement {
         }
     }
 }
+
+/// The longest mission time meeting the budget throughout.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TimeAnswer {
+    /// T* (s); `None` when the budget holds up to `max_duration` (or up
+    /// to `searched_to`).
+    pub duration: Option<f64>,
+    pub limited_by: Option<Quantity>,
+    /// Where the search stopped short of `max_duration` (s): a scheme's
+    /// moves and dwells beyond it are more than the search walks.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub searched_to: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Pair<T> {
+    pub fixed: T,
+    pub rotating: T,
+}
+
+/// What every answer holds the budget to, as `size` reports it.
+pub const CRITERION: &str = "the budget held over the whole mission [0, T]";

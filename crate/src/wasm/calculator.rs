@@ -14,15 +14,15 @@ use crate::error::Error;
 #[wasm_bindgen]
 pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    to_js(&crate::model::predict::predict_with(&s, ins.as_ref()))
+    to_js(&crate::model::predicted::predict(&s, ins.as_ref()))
 }
 
 /// `predictionCsv(scenario)`: the prediction as `rotmod predict --format csv` prints it.
 #[wasm_bindgen(js_name = predictionCsv)]
 pub fn prediction_csv(scenario_js: JsValue) -> Result<String, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    Ok(crate::model::predict::csv(
-        &crate::model::predict::predict_with(&s, ins.as_ref()),
+    Ok(crate::model::predicted::csv(
+        &crate::model::predicted::predict(&s, ins.as_ref()),
         &s,
         ins.as_ref(),
     ))
@@ -137,7 +137,7 @@ pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
 #[wasm_bindgen(js_name = curvesCsv)]
 pub fn curves_csv(scenario_js: JsValue) -> Result<String, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    crate::model::predict::curves_csv(&s, ins.as_ref()).map_err(js_error)
+    crate::model::predicted::curves_csv(&s, ins.as_ref()).map_err(js_error)
 }
 
 /// `new Prediction(scenario)`: a scenario (with `ins`, the INS model's
@@ -160,7 +160,7 @@ impl Prediction {
 
     /// `result()`: what `predict` gives for the scenario.
     pub fn result(&self) -> Result<JsValue, JsError> {
-        to_js(&crate::model::predict::predict_with(
+        to_js(&crate::model::predicted::predict(
             &self.scenario,
             self.ins.as_ref(),
         ))

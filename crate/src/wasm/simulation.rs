@@ -205,7 +205,7 @@ pub struct SimulationChart {
     scenario: Scenario,
     sim: Simulation,
     ins: Option<Ins>,
-    result: chart::simulation::AnySimulated,
+    result: chart::simulation::any::AnySimulated,
 }
 
 #[wasm_bindgen]
@@ -214,7 +214,7 @@ impl SimulationChart {
     pub fn new(input: JsValue, result: JsValue) -> Result<SimulationChart, JsError> {
         let (scenario, sim, _, ins) = simulation_input(&input)?;
         let result = result_text(result)?;
-        let result = chart::simulation::AnySimulated::read(On::of(ins.as_ref()), &result)
+        let result = chart::simulation::any::AnySimulated::read(On::of(ins.as_ref()), &result)
             .map_err(js_error)?;
         Ok(SimulationChart {
             scenario,
@@ -232,8 +232,14 @@ impl SimulationChart {
         let root = area(canvas).map_err(js_error)?;
         let options = options_text(&options)?;
         let on = On::of(self.ins.as_ref());
-        let frame =
-            chart::simulation::draw(&root, &self.scenario, on, &self.sim, &self.result, &options);
+        let frame = chart::simulation::any::draw(
+            &root,
+            &self.scenario,
+            on,
+            &self.sim,
+            &self.result,
+            &options,
+        );
         to_js(&frame.map_err(js_error)?)
     }
 
@@ -241,7 +247,7 @@ impl SimulationChart {
     pub fn svg(&self, options: JsValue, width: u32, height: u32) -> Result<String, JsError> {
         let options = options_text(&options)?;
         let on = On::of(self.ins.as_ref());
-        chart::simulation::svg(
+        chart::simulation::any::svg(
             &self.scenario,
             on,
             &self.sim,

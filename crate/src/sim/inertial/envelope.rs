@@ -21,7 +21,7 @@
 //! on a two-axis gimbal — T = E·D and Q does not depend on the angle: one
 //! step depends on the frame and the turn Δθ alone, and a constant-rate
 //! stretch is time-invariant, composed by binary powers
-//! (`envelope::Blocks`); at rest it is so for any figures, at the
+//! (`propagation::Blocks`); at rest it is so for any figures, at the
 //! platform's pose. Otherwise a turning or accelerating platform's map
 //! goes sample by sample.
 
@@ -29,8 +29,8 @@ use nalgebra::{SMatrix, Vector3};
 
 use super::Setup;
 use crate::model::ins::STATE;
-use crate::sim::envelope::{walk, At, Block, Blocks, Propagation};
 use crate::sim::noise::Coefficients;
+use crate::sim::propagation::{walk, At, Block, Blocks, Propagation};
 
 /// y, G̃ (6), R̃ (6).
 const N: usize = STATE + 12;

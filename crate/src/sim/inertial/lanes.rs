@@ -20,10 +20,6 @@ use crate::sim::angles::Angles;
 use crate::sim::noise::{self, Normals, Processes};
 use crate::sim::sinks::{Grid, Sink};
 
-/// How many runs share a loop: enough for the compiler to fill the vector
-/// units and overlap the lanes' dependency chains.
-pub const LANES: usize = 4;
-
 /// The scaled forcing's rows that noise reaches: φ_N, φ_E, φ_D, δv_N, δv_E.
 const FORCED: usize = 5;
 

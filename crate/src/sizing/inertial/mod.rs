@@ -42,9 +42,9 @@ use rate::rate_answer;
 pub use sized::Sized;
 use time::walk_time;
 
-use super::answers::{Pair, TimeAnswer, CRITERION};
 use super::signs::{self, Signs};
 use super::Requirement;
+use super::{Pair, TimeAnswer, CRITERION};
 use crate::error::Error;
 use crate::model::ins::{self, Dynamics, Ins, InsSource, State};
 use crate::model::nav::{Horizontal, Quantity};
