@@ -15,14 +15,14 @@ fn scenario() -> rotmod::Scenario {
 fn benches(c: &mut Criterion) {
     let s = scenario();
     c.bench_function("closed_form_at_T", |b| {
-        b.iter(|| rotmod::model::closed_form::at(black_box(&s), black_box(s.duration)))
+        b.iter(|| rotmod::models::open_loop::closed_form::at(black_box(&s), black_box(s.duration)))
     });
     c.bench_function("rotating_and_fixed_by_source", |b| {
         b.iter(|| {
             let s = black_box(&s);
             (
-                rotmod::model::closed_form::by_source(s, s.duration),
-                rotmod::model::closed_form::by_source_with(s, 0.0, s.duration),
+                rotmod::models::open_loop::closed_form::by_source(s, s.duration),
+                rotmod::models::open_loop::closed_form::by_source_with(s, 0.0, s.duration),
             )
         })
     });
@@ -44,7 +44,7 @@ fn benches(c: &mut Criterion) {
     let (ins_s, ins) = rotmod::input::split_ins(doc).unwrap();
     let ins = ins.unwrap();
     c.bench_function("ins_predict_table2", |b| {
-        b.iter(|| rotmod::model::ins::predict(black_box(&ins_s), black_box(&ins)))
+        b.iter(|| rotmod::models::ins::predict(black_box(&ins_s), black_box(&ins)))
     });
     let mut g = c.benchmark_group("curves");
     g.throughput(Throughput::Elements(10_000));

@@ -1,7 +1,7 @@
 //! Simulation speed in samples per second: noiseless, and with every noise term.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use rotmod::scheme::Scheme;
 use rotmod::sim::noise::Noise;
-use rotmod::sim::scheme::Scheme;
 use rotmod::sim::Control;
 use rotmod::sim::Simulation;
 use std::hint::black_box;
@@ -46,9 +46,13 @@ fn benches(c: &mut Criterion) {
         let plan = sim.plan(&s).unwrap();
         g.bench_function(name, |b| {
             b.iter(|| {
-                rotmod::sim::report::single(black_box(&s), sim, &plan, 1, &mut |_, _| {
-                    Control::Continue
-                })
+                rotmod::models::open_loop::report::single(
+                    black_box(&s),
+                    sim,
+                    &plan,
+                    1,
+                    &mut |_, _| Control::Continue,
+                )
             })
         });
     }
@@ -58,7 +62,14 @@ fn benches(c: &mut Criterion) {
     g.bench_function("all_noise_without_envelope", |b| {
         b.iter(|| {
             let mut dec = rotmod::sim::sinks::Decimator::new(plan.steps, noisy.points);
-            rotmod::sim::run(black_box(&s), &noisy, &plan, 1, &mut dec, &mut |_| false)
+            rotmod::models::open_loop::integrator::run(
+                black_box(&s),
+                &noisy,
+                &plan,
+                1,
+                &mut dec,
+                &mut |_| false,
+            )
         })
     });
     g.finish();
@@ -74,7 +85,8 @@ fn benches(c: &mut Criterion) {
     let plan = mc.plan(&s).unwrap();
     g.bench_function("all_noise", |b| {
         b.iter(|| {
-            let model = rotmod::sim::open_loop::OpenLoop::new(black_box(&s), &mc, &plan);
+            let model =
+                rotmod::models::open_loop::sampled::OpenLoop::new(black_box(&s), &mc, &plan);
             rotmod::sim::montecarlo::runs(&model, 0, 10, &mut |_, _| Control::Continue)
         })
     });
@@ -93,7 +105,7 @@ fn benches(c: &mut Criterion) {
     let plan = mc.plan(&si).unwrap();
     g.bench_function("all_noise", |b| {
         b.iter(|| {
-            let setup = rotmod::sim::inertial::Setup::new(black_box(&si), &ins, &mc, &plan);
+            let setup = rotmod::models::ins::sim::Setup::new(black_box(&si), &ins, &mc, &plan);
             rotmod::sim::montecarlo::runs(&setup, 0, 10, &mut |_, _| Control::Continue)
         })
     });
@@ -117,7 +129,7 @@ fn benches(c: &mut Criterion) {
 
 /// The INS benchmarks' mission: the Table 2 biases with the STIM300's gyro
 /// errors at 50° N, 100 s (1 M samples at 10 kHz).
-fn ins_case() -> (rotmod::Scenario, rotmod::model::ins::Ins) {
+fn ins_case() -> (rotmod::Scenario, rotmod::models::ins::Ins) {
     let doc = serde_json::json!({
         "bias": [0.023, 0, 0.013], "scale_factor": [3e-4, 2e-4, -1e-4], "omega": 0.63,
         "duration": 100, "specific_force": [0, 9.80665, 0],

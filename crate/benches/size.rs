@@ -2,9 +2,10 @@
 //! the same workloads the WASM harness times (tests/bench/bench.js).
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
+use rotmod::models::open_loop::sizing as size;
+use rotmod::navigation::sweep::{self, SweepAxis};
 use rotmod::scenario::Misalignment;
-use rotmod::sizing::sweep::{self, SweepAxis};
-use rotmod::sizing::{self as size, Requirement};
+use rotmod::sizing::Requirement;
 use std::hint::black_box;
 
 fn benches(c: &mut Criterion) {

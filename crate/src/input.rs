@@ -28,7 +28,7 @@ use serde::Deserialize;
 
 use crate::error::Error;
 use crate::limits::{ANGLE, ANGLE_ERROR, BIAS, DURATION, FORCE, OMEGA, SCALE};
-use crate::model::ins::{Ins, RawIns};
+use crate::models::ins::{Ins, RawIns};
 use crate::scenario::{Misalignment, Model, Scenario};
 use crate::scheme::Scheme;
 use crate::sim::Simulation;

@@ -8,10 +8,18 @@
 //! - [`scenario`]: the scenario's fields and what is allowed;
 //! - [`earth`]: g₀, the Earth's rate and radius;
 //! - [`scheme`]: the rotation schemes as data, and the angle profile each makes;
-//! - [`model`]: the navigation models, exact;
-//! - [`sim`]: sampled simulation with noise, one run or Monte Carlo;
-//! - [`sizing`]: from an error budget to the sensor, the rate and the mission;
-//! - [`chart`]: every chart, by name, on any plotters backend;
+//! - [`nav`]: the error vectors every model reports; [`rotation`]: the
+//!   frames and the accelerometer errors δA on the turning platform;
+//! - [`models`]: the navigation models, each in its folder (the open-loop
+//!   model, the INS model), exact;
+//! - [`sim`]: sampled simulation with noise, one run or Monte Carlo, for
+//!   any model;
+//! - [`sizing`]: from an error budget to the sensor, the rate and the
+//!   mission, for any linear model;
+//! - [`chart`]: the blocks every chart is drawn from, on any plotters backend;
+//! - [`navigation`]: the model the input names, dispatched: prediction,
+//!   simulation, sweeps and the charts that cover either model;
+//! - [`presets`]: ready-made sensors and missions with their sources;
 //! - [`units`]: the units read at the edges, and a datasheet figure's reading;
 //! - [`export`]: what every CSV export shares (its header block, units);
 //! - [`search`]: the one-dimensional searches the answers share;
@@ -31,7 +39,11 @@ pub mod export;
 pub mod input;
 pub mod limits;
 pub mod math;
-pub mod model;
+pub mod models;
+pub mod nav;
+pub mod navigation;
+pub mod presets;
+pub mod rotation;
 pub mod scenario;
 pub mod scheme;
 pub mod search;
@@ -44,7 +56,7 @@ pub mod wasm;
 
 pub use earth::STANDARD_GRAVITY;
 pub use error::Error;
-pub use model::closed_form::BySource;
-pub use model::nav::{Horizontal, Nav, Quantity, Series};
-pub use model::predict::{curves, predict, Curves, Prediction};
+pub use models::open_loop::closed_form::BySource;
+pub use models::open_loop::predict::{curves, predict, Curves, Prediction};
+pub use nav::{Horizontal, Nav, Quantity, Series};
 pub use scenario::{Model, Scenario};

@@ -1,7 +1,7 @@
 //! One-dimensional searches shared by the prediction and the sizing answers:
 //! the maximum of a unimodal function (golden section), a crossing between
 //! two points (bisection to rounding), and the first crossing of a budget
-//! along a path that ripples (a stride-or-step walk; `sizing::answers`).
+//! along a path that ripples (a stride-or-step walk; `models::open_loop::sizing`).
 
 /// Golden-section steps for a peak that decides a crossing: the bracket
 /// shrinks by 0.618^60 ≈ 3e-13.

@@ -10,10 +10,10 @@
 mod common;
 
 use common::nav::{as_scheme, close, cycle_of_indexed, cycle_of_steps, repeat, Piece, Reference};
-use rotmod::model::alignment;
-use rotmod::model::ins::{self, Dynamics, Ins, State};
-use rotmod::sim::inertial::{self, exact::exact};
-use rotmod::sim::scheme::Scheme;
+use rotmod::models::ins::alignment;
+use rotmod::models::ins::sim::{self as inertial, exact::exact};
+use rotmod::models::ins::{self, Dynamics, Ins, State};
+use rotmod::scheme::Scheme;
 use rotmod::Scenario;
 use serde_json::{json, Value};
 use std::f64::consts::PI;

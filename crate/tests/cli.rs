@@ -190,7 +190,7 @@ fn simulate_prints_curves_and_final_values_close_to_the_closed_form() {
         )
         .unwrap()
     };
-    let exact = rotmod::model::closed_form::at(&scenario, 600.0);
+    let exact = rotmod::models::open_loop::closed_form::at(&scenario, 600.0);
     let got = v["final"]["position"][2].as_f64().unwrap();
     assert!(
         (got - exact.position.z).abs() <= 1e-3 * exact.position.z.abs(),
@@ -692,7 +692,7 @@ fn size_and_sweep_with_ins_answer_on_the_ins_model() {
                     duration: t,
                     ..s.clone()
                 };
-                let exact = rotmod::model::ins::at(&m, &i, t)
+                let exact = rotmod::models::ins::at(&m, &i, t)
                     .unwrap()
                     .rotating
                     .horizontal;

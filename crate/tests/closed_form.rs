@@ -4,7 +4,7 @@
 mod common;
 
 use common::{close, quadrature, random_scenario, rng};
-use rotmod::model::closed_form;
+use rotmod::models::open_loop::closed_form;
 
 /// ≥ 200 seeded scenarios, both models, ωT from 1e-8 to 1e5, T off whole
 /// periods. Tolerance 1e-9 norm-wise: the quadrature is good to ~1e-13 and

@@ -14,9 +14,9 @@ mod common;
 
 use common::nav::{as_scheme, close, cx, cy, Reference, TestStep};
 use nalgebra::{Matrix3, Vector3};
-use rotmod::model::ins::{Ins, State};
-use rotmod::sim::inertial::{self, exact::exact};
-use rotmod::sim::scheme::{presets, Scheme};
+use rotmod::models::ins::sim::{self as inertial, exact::exact};
+use rotmod::models::ins::{Ins, State};
+use rotmod::scheme::{presets, Scheme};
 use rotmod::Scenario;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
@@ -101,7 +101,7 @@ fn sampled_runs_converge_to_the_references_on_two_axes() {
     // Open loop: V(T) against the trapezoid of δA at 20 kHz with the matrices.
     let sim = common::settings(100.0, scheme);
     let plan = sim.plan(&s).unwrap();
-    let got = rotmod::sim::integrator::run(
+    let got = rotmod::models::open_loop::integrator::run(
         &s,
         &sim,
         &plan,
@@ -210,7 +210,7 @@ fn two_axes_bound_what_the_vertical_axis_leaves() {
     ] {
         let sim = common::settings(20.0, pick(id));
         let plan = sim.plan(&s).unwrap();
-        let v = rotmod::sim::integrator::run(
+        let v = rotmod::models::open_loop::integrator::run(
             &s,
             &sim,
             &plan,
@@ -394,7 +394,7 @@ fn presets_cancel_what_they_are_for() {
             "{id}: {e:?}"
         );
     }
-    let retired = rotmod::sim::scheme::retired_presets();
+    let retired = rotmod::scheme::retired_presets();
     let old = |id: &str| retired.iter().find(|p| p.id == id).unwrap().scheme.clone();
     let (_, mean, left, _) = moments(&steps_of(&old("eight")));
     assert!(mean < 1e-9 && left > 1.0, "the old eight: {mean}, {left}");
@@ -428,7 +428,7 @@ fn the_literatures_schemes_beat_rotmods_own() {
     let scale = json!({"scale_factor": [1e-4, 2e-4, 3e-4]});
     let all = presets(0.63);
     let pick = |id: &str| all.iter().find(|p| p.id == id).unwrap().scheme.clone();
-    let retired = rotmod::sim::scheme::retired_presets();
+    let retired = rotmod::scheme::retired_presets();
     for (gyro, eight, old) in [(lean, 105.0, 181e3), (scale, 169.0, 1.07e3)] {
         let lit = run(gyro.clone(), pick("dual8"));
         assert!((lit / eight - 1.0).abs() < 0.05, "{gyro}: dual8 {lit}");

@@ -242,10 +242,10 @@ fn predict_random_inputs() {
         };
         t.accepted += 1;
         t.computed += 1;
-        let p = rotmod::model::predicted::predict(&s, ins.as_ref());
+        let p = rotmod::navigation::predict::predict(&s, ins.as_ref());
         let v = serde_json::to_value(&p).unwrap();
         assert_prediction_finite(&v, s.omega, &text);
-        let csv = rotmod::model::predicted::csv(&p, &s, ins.as_ref());
+        let csv = rotmod::navigation::predict::csv(&p, &s, ins.as_ref());
         assert!(
             !csv.contains("NaN") && !csv.contains("inf"),
             "{text}: {csv}"
@@ -281,7 +281,7 @@ fn size_random_inputs() {
         let v = match &ins {
             Some(i) => {
                 let go = &mut |_, _| rotmod::sim::Control::Continue;
-                match rotmod::sizing::inertial::size_with(&s, i, &req, scheme.as_ref(), go) {
+                match rotmod::models::ins::sizing::size_with(&s, i, &req, scheme.as_ref(), go) {
                     Ok(out) => serde_json::to_value(out).unwrap(),
                     // A scheme with too many moves over the mission is
                     // refused, naming it.
@@ -291,7 +291,9 @@ fn size_random_inputs() {
                     }
                 }
             }
-            None => serde_json::to_value(rotmod::sizing::size(&s, &req)).unwrap(),
+            None => {
+                serde_json::to_value(rotmod::models::open_loop::sizing::size(&s, &req)).unwrap()
+            }
         };
         // A magnitude is there whenever what limits it is, unless the
         // budget is out of reach (another source already exceeds it).
@@ -380,17 +382,17 @@ fn simulate_random_inputs() {
         t.computed += 1;
         let quiet = &mut |_, _| rotmod::sim::Control::Continue;
         let (v, csv) = match &ins {
-            Some(i) => match rotmod::sim::inertial::report::simulate(&s, i, &sim, 1, quiet) {
+            Some(i) => match rotmod::models::ins::sim::report::simulate(&s, i, &sim, 1, quiet) {
                 Ok(out) => (
                     serde_json::to_value(&out).unwrap(),
-                    rotmod::sim::inertial::report::csv(&out, &s, &sim, i),
+                    rotmod::models::ins::sim::report::csv(&out, &s, &sim, i),
                 ),
                 Err(e) => panic!("{text}: accepted by plan, then {e}"),
             },
-            None => match rotmod::sim::simulate(&s, &sim, 1, quiet) {
+            None => match rotmod::models::open_loop::report::simulate(&s, &sim, 1, quiet) {
                 Ok(out) => (
                     serde_json::to_value(&out).unwrap(),
-                    rotmod::sim::report::csv(&out, &s, &sim),
+                    rotmod::models::open_loop::report::csv(&out, &s, &sim),
                 ),
                 Err(e) => panic!("{text}: accepted by plan, then {e}"),
             },
@@ -469,9 +471,13 @@ fn random_runs_on_two_threads_are_the_run() {
         }
         t.computed += 1;
         let mut dec = Decimator::new(plan.steps, sim.points);
-        let end = rotmod::sim::run(&s, &sim, &plan, 1, &mut dec, &mut |_| false).unwrap();
+        let end =
+            rotmod::models::open_loop::integrator::run(&s, &sim, &plan, 1, &mut dec, &mut |_| {
+                false
+            })
+            .unwrap();
         let mut two = Decimator::new(plan.steps, sim.points);
-        let got = rotmod::sim::integrator::run_on(
+        let got = rotmod::models::open_loop::integrator::run_on(
             &s,
             &sim,
             &plan,
@@ -525,17 +531,17 @@ fn sweep_random_axes() {
         let (a, b) = (axis(&mut rng), axis(&mut rng));
         t.tried += 1;
         let (Ok(omega), Ok(duration)) = (
-            rotmod::sizing::sweep::SweepAxis::omega("--omega", &a),
-            rotmod::sizing::sweep::SweepAxis::duration("--duration", &b),
+            rotmod::navigation::sweep::SweepAxis::omega("--omega", &a),
+            rotmod::navigation::sweep::SweepAxis::duration("--duration", &b),
         ) else {
             continue;
         };
         t.accepted += 1;
-        let Ok(sw) = rotmod::sizing::sweep::sweep(&s, &omega, &duration) else {
+        let Ok(sw) = rotmod::navigation::sweep::sweep(&s, &omega, &duration) else {
             continue;
         };
         t.computed += 1;
-        let csv = rotmod::sizing::sweep::csv(&sw, &s);
+        let csv = rotmod::navigation::sweep::csv(&sw, &s);
         assert!(!csv.contains("NaN") && !csv.contains(",inf"), "{a} {b}");
     }
     report("sweep", &t);
@@ -592,7 +598,7 @@ fn the_whole_accepted_range_gives_finite_answers() {
         let mut sized = doc.clone();
         sized["requirement"] = json!({"position": log_uniform(&mut rng, 1e-6, 1e12, false)});
         let (s, req, _, _) = rotmod::input::parse_size(&sized.to_string()).unwrap();
-        let v = serde_json::to_value(rotmod::sizing::size(&s, &req)).unwrap();
+        let v = serde_json::to_value(rotmod::models::open_loop::sizing::size(&s, &req)).unwrap();
         for side in ["fixed", "rotating"] {
             let b = &v["bias"][side];
             assert!(

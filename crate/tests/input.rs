@@ -265,7 +265,7 @@ fn every_count_in_the_table_is_the_one_checked() {
         };
         let with = |n: f64| -> Result<(), rotmod::Error> {
             if path == "points" {
-                return rotmod::model::predict::points(n).map(|_| ());
+                return rotmod::models::open_loop::predict::points(n).map(|_| ());
             }
             let key = path.trim_start_matches("simulation.");
             let mut sim =

@@ -9,8 +9,8 @@ mod common;
 use common::rng;
 use nalgebra::Vector3;
 use rand::Rng;
-use rotmod::model::ins::{self, Dynamics, Ins, InsPrediction, InsSource, State};
-use rotmod::model::rotation::c;
+use rotmod::models::ins::{self, Dynamics, Ins, InsPrediction, InsSource, State};
+use rotmod::rotation::c;
 use rotmod::scenario::Misalignment;
 use rotmod::{Model, Scenario};
 use serde_json::{json, Value};
@@ -735,7 +735,7 @@ type SVector7C = nalgebra::SVector<nalgebra::Complex<f64>, 7>;
 /// noise, never a constant error; and a preset's gyros drive the INS model.
 #[test]
 fn presets_carry_their_gyros_in_si_and_drive_the_ins_model() {
-    use rotmod::model::presets;
+    use rotmod::presets;
     let stim = presets::find("stim300").unwrap().fields;
     let g = stim.gyro.as_ref().unwrap();
     // 5 °/h = 5 · π/180 / 3600 rad/s; 0.15 °/√h = 0.15 · π/180 / 60 rad/√s.
@@ -804,14 +804,14 @@ fn turning_near_the_schuler_frequency_resonates_and_says_so() {
         p.warnings
     );
     let sim = rotmod::sim::Simulation {
-        rotation: rotmod::sim::scheme::Scheme::Continuous {
+        rotation: rotmod::scheme::Scheme::Continuous {
             rate: ws,
             acceleration: None,
         },
-        ..common::settings(10.0, rotmod::sim::scheme::Scheme::Fixed)
+        ..common::settings(10.0, rotmod::scheme::Scheme::Fixed)
     };
     let plan = sim.plan(&s).unwrap();
-    let run = rotmod::sim::inertial::run(&s, &i, &sim, &plan, &mut |_| false).unwrap();
+    let run = rotmod::models::ins::sim::run(&s, &i, &sim, &plan, &mut |_| false).unwrap();
     assert!(
         run.warnings.iter().any(|w| w.contains("Schuler period")),
         "{:?}",
@@ -824,7 +824,7 @@ fn turning_near_the_schuler_frequency_resonates_and_says_so() {
         ..sim.clone()
     };
     mc.noise.gyro.arw = [1e-6; 3];
-    let report = rotmod::sim::inertial::report::simulate(&s, &i, &mc, 1, &mut |_, _| {
+    let report = rotmod::models::ins::sim::report::simulate(&s, &i, &mc, 1, &mut |_, _| {
         rotmod::sim::Control::Continue
     })
     .unwrap();
@@ -852,7 +852,7 @@ fn turning_near_the_schuler_frequency_resonates_and_says_so() {
 /// figures brings its own.
 #[test]
 fn a_preset_without_gyro_figures_is_compared_on_its_accelerometers() {
-    use rotmod::model::presets;
+    use rotmod::presets;
     let (s, i) = parse(json!({
         "bias": [1e-4, 0, 1e-4], "omega": 0.63, "duration": 5400, "specific_force": [0, G, 0],
         "ins": {"latitude": 0.88, "gyro": {"bias": [1e-8, 2e-8, 3e-8], "scale_factor": [1e-6, 1e-6, 1e-6]}}

@@ -9,11 +9,11 @@
 
 mod common;
 
-use rotmod::model::ins::Ins;
-use rotmod::sim::inertial::report::{simulate, InsOutput};
-use rotmod::sim::inertial::runs::InsStats;
+use rotmod::models::ins::sim::report::{simulate, InsOutput};
+use rotmod::models::ins::sim::runs::InsStats;
+use rotmod::models::ins::Ins;
+use rotmod::scheme::Scheme;
 use rotmod::sim::noise::Noise;
-use rotmod::sim::scheme::Scheme;
 use rotmod::sim::Control;
 use rotmod::Scenario;
 use serde_json::json;
@@ -76,7 +76,7 @@ fn monte_carlo_spread_of_the_ins_errors_matches_covariance_propagation() {
             }),
         ),
     ];
-    let eight = rotmod::sim::scheme::presets(0.63)
+    let eight = rotmod::scheme::presets(0.63)
         .into_iter()
         .find(|p| p.id == "dual8")
         .unwrap()
@@ -196,7 +196,7 @@ fn a_noisy_single_run_has_its_band() {
 #[test]
 fn ins_envelope_equals_the_dense_covariance_propagation() {
     use nalgebra::{Matrix3, SMatrix, Vector3};
-    use rotmod::sim::inertial::{envelope::envelope, Setup};
+    use rotmod::models::ins::sim::{envelope::envelope, Setup};
     use rotmod::sim::montecarlo::grid_times;
     use std::f64::consts::PI;
     type M19 = SMatrix<f64, 19, 19>;
@@ -322,7 +322,7 @@ fn ins_envelope_equals_the_dense_covariance_propagation() {
             }
             let scale = setup
                 .model
-                .unscaled(&rotmod::model::ins::State::repeat(1.0));
+                .unscaled(&rotmod::models::ins::State::repeat(1.0));
             let sigma =
                 |p: &M19| -> [f64; 7] { std::array::from_fn(|j| p[(j, j)].sqrt() * scale[j]) };
             let mut want = vec![sigma(&p)];
@@ -368,10 +368,10 @@ fn ins_envelope_equals_the_dense_covariance_propagation() {
 /// the bit: the lanes share the angles and Φ, not their arithmetic.
 #[test]
 fn lockstep_runs_are_the_lone_runs() {
-    use rotmod::sim::inertial::Setup;
+    use rotmod::models::ins::sim::Setup;
     use rotmod::sim::sinks::Grid;
     let (s, i) = mission();
-    let eight = rotmod::sim::scheme::presets(0.63)
+    let eight = rotmod::scheme::presets(0.63)
         .into_iter()
         .find(|p| p.id == "dual8")
         .unwrap()
@@ -412,7 +412,7 @@ fn lockstep_runs_are_the_lone_runs() {
 /// its noiseless path for the band is a second pass, run beside it.
 #[test]
 fn a_noisy_run_on_two_threads_is_the_run_on_one() {
-    use rotmod::sim::inertial::single;
+    use rotmod::models::ins::sim::single;
     let (s, i) = mission();
     let mut sim = common::settings(
         50.0,

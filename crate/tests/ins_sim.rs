@@ -7,9 +7,9 @@
 
 mod common;
 
-use rotmod::model::ins::{self, Ins};
-use rotmod::sim::inertial::{self, InsSingle};
-use rotmod::sim::scheme::Scheme;
+use rotmod::models::ins::sim::{self as inertial, InsSingle};
+use rotmod::models::ins::{self, Ins};
+use rotmod::scheme::Scheme;
 use rotmod::Scenario;
 use serde_json::json;
 
@@ -208,7 +208,7 @@ fn gyro_angle_random_walk_spreads_the_heading_as_its_density() {
 /// with noise and runs each row carries its runs' spread.
 #[test]
 fn the_comparison_reports_position_and_heading_per_scheme() {
-    use rotmod::sim::inertial::report::compare;
+    use rotmod::models::ins::sim::report::compare;
     use rotmod::sim::Control;
     let doc = json!({
         "bias": [1e-3, 0, 1e-3], "omega": 0.63, "duration": 3600,
@@ -284,7 +284,7 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
 /// stays inside it and says nothing.
 #[test]
 fn a_run_past_the_small_angle_model_says_so() {
-    use rotmod::sim::inertial::report::{compare, simulate, InsOutput};
+    use rotmod::models::ins::sim::report::{compare, simulate, InsOutput};
     use rotmod::sim::Control;
     let doc = json!({
         "omega": 0.63, "duration": 5400, "specific_force": [0, 9.80665, 0],

@@ -6,8 +6,8 @@ mod common;
 
 use common::{random_scenario, rng};
 use nalgebra::Vector3;
-use rotmod::model::closed_form;
-use rotmod::model::paper::{self, Corrections};
+use rotmod::models::open_loop::closed_form;
+use rotmod::models::open_loop::paper::{self, Corrections};
 use rotmod::{Model, Nav, Scenario};
 
 /// A random scenario turned into the paper's setting: eq. (17)'s model and

@@ -4,7 +4,7 @@
 
 mod common;
 
-use rotmod::chart::calculator::{svg, ChartOptions};
+use rotmod::models::open_loop::chart::{svg, ChartOptions};
 use rotmod::{Quantity, Scenario};
 
 fn count(hay: &str, needle: &str) -> usize {
@@ -41,7 +41,7 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
         assert!(out.contains("font-size=\"12\""), "ticks at 12 px");
         assert!(out.contains(y), "value axis label {y}");
         // One polyline per curve, plus its legend sample; nothing else in its colour.
-        let drawn: Vec<_> = rotmod::chart::calculator::legend()
+        let drawn: Vec<_> = rotmod::models::open_loop::chart::legend()
             .into_iter()
             .filter(|(_, color)| count(&out, &format!("stroke=\"{color}\"")) > 0)
             .collect();
@@ -78,12 +78,12 @@ fn log_axis_ticks_read_as_numbers() {
 
 mod sizing_charts {
     use plotters::prelude::*;
-    use rotmod::chart::heatmap::{contour, draw_heatmap, heatmap_svg, HeatOptions};
     use rotmod::chart::xy::{xy_svg, XyChart, XyLine};
-    use rotmod::sizing::sweep::{sweep, SweepAxis};
+    use rotmod::navigation::chart::heatmap::{contour, draw_heatmap, heatmap_svg, HeatOptions};
+    use rotmod::navigation::sweep::{sweep, SweepAxis};
     use rotmod::Scenario;
 
-    fn grid() -> rotmod::sizing::sweep::Sweep {
+    fn grid() -> rotmod::navigation::sweep::Sweep {
         let s = Scenario::table2();
         let w = SweepAxis::parse("omega", "0.01:10:40", true, 1e4).unwrap();
         let t = SweepAxis::parse("duration", "600:10800:30", false, 1e8).unwrap();
@@ -381,13 +381,16 @@ mod line_charts {
 /// shows them.
 mod named_charts {
     use rotmod::chart::frame::Look;
-    use rotmod::chart::{palette, schemes, sensors, simulation, sizing_rate, sizing_time};
-    use rotmod::model::closed_form::by_source_with;
-    use rotmod::model::presets;
-    use rotmod::sim::report::{self, Output};
-    use rotmod::sim::scheme::Scheme;
+    use rotmod::models::open_loop::closed_form::by_source_with;
+    use rotmod::models::open_loop::report::{self, Output};
+    use rotmod::presets;
+    use rotmod::scheme::Scheme;
     use rotmod::sim::{Control, Simulation};
     use rotmod::sizing::Requirement;
+    use rotmod::{
+        chart::{palette, simulation},
+        navigation::chart::{schemes, sensors, sizing_rate, sizing_time},
+    };
     use rotmod::{Horizontal, Quantity, Scenario};
 
     fn stim300() -> Scenario {
@@ -531,9 +534,10 @@ mod named_charts {
             points: 200,
             compare: vec![],
         };
-        let out = rotmod::sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
-            .unwrap()
-            .result;
+        let out =
+            rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+                .unwrap()
+                .result;
         (s, sim, out)
     }
 
@@ -556,7 +560,7 @@ mod named_charts {
         let Output::MonteCarlo(st) = &out else {
             panic!("20 runs")
         };
-        let opts = simulation::SimulationOptions {
+        let opts = rotmod::models::open_loop::sim_chart::SimulationOptions {
             quantity: Quantity::Position,
             axis: 2,
             log: false,
@@ -564,7 +568,8 @@ mod named_charts {
             scale: 1.0,
             window: None,
         };
-        let c = simulation::open_loop::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
+        let c =
+            rotmod::models::open_loop::sim_chart::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
         assert_eq!(c.title, "Position error, 20 runs");
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
@@ -601,16 +606,19 @@ mod named_charts {
         // Another scheme: the closed form beside it is continuous rotation at
         // the calculator's ω, named so; one run shows its path and band.
         let (s, sim, out) = simulated(1, Scheme::Fixed);
-        let c = simulation::open_loop::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
+        let c =
+            rotmod::models::open_loop::sim_chart::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
         assert_eq!(c.title, "Position error, one sample path");
         assert_eq!(c.lines[0].label, "continuous at 0.63 rad/s, closed form z");
         assert_eq!(c.lines[2].label, "sample path z");
         assert_eq!(c.lines[3].label, "±1σ (analytic, about the noiseless path)");
-        let bad = simulation::SimulationOptions { axis: 3, ..opts };
-        assert!(simulation::open_loop::spec(&s, &sim, &as_drawn(&out), &bad)
-            .unwrap_err()
-            .to_string()
-            .starts_with("chart.axis: 3 is out of range"));
+        let bad = rotmod::models::open_loop::sim_chart::SimulationOptions { axis: 3, ..opts };
+        assert!(
+            rotmod::models::open_loop::sim_chart::spec(&s, &sim, &as_drawn(&out), &bad)
+                .unwrap_err()
+                .to_string()
+                .starts_with("chart.axis: 3 is out of range")
+        );
     }
 
     #[test]
@@ -676,10 +684,10 @@ mod named_charts {
 }
 
 mod ins_charts {
-    use rotmod::chart::ins::{spec, svg, InsChartOptions, Shown};
     use rotmod::chart::palette;
     use rotmod::chart::window::Window;
-    use rotmod::model::ins;
+    use rotmod::models::ins;
+    use rotmod::models::ins::chart::{spec, svg, InsChartOptions, Shown};
     use serde_json::json;
 
     fn table2_at_50_degrees(gyro_bias: f64) -> (rotmod::Scenario, ins::Ins) {
@@ -815,10 +823,10 @@ mod ins_charts {
     #[test]
     fn the_ins_simulation_chart_draws_runs_beside_the_exact_response() {
         use rotmod::chart::lines::Measure;
-        use rotmod::chart::simulation::ins::{spec as sim_spec, svg as sim_svg};
-        use rotmod::chart::simulation::ins::{InsSimulated, InsSimulationOptions};
-        use rotmod::sim::inertial::report::{simulate, InsOutput};
-        use rotmod::sim::scheme::Scheme;
+        use rotmod::models::ins::sim::report::{simulate, InsOutput};
+        use rotmod::models::ins::sim_chart::{spec as sim_spec, svg as sim_svg};
+        use rotmod::models::ins::sim_chart::{InsSimulated, InsSimulationOptions};
+        use rotmod::scheme::Scheme;
         use rotmod::sim::Control;
         let (s, i) = table2_at_50_degrees(1e-6);
         let mut sim = rotmod::sim::Simulation {
@@ -950,8 +958,8 @@ mod ins_charts {
 
 mod windows {
     use plotters::prelude::*;
-    use rotmod::chart::calculator::{draw, svg, ChartOptions};
     use rotmod::chart::window::{trace, Window};
+    use rotmod::models::open_loop::chart::{draw, svg, ChartOptions};
     use rotmod::{Quantity, Scenario};
 
     /// Dense samples: one (lo, hi) per column holding exactly the samples
@@ -1134,8 +1142,8 @@ mod windows {
 /// its time chart ends at the last time the library takes.
 #[test]
 fn sizing_axes_stay_within_the_library_limits_for_any_mission() {
-    use rotmod::chart::heatmap::{sizing_grid, SizingAxes};
-    use rotmod::chart::sizing_rate::MarkerOptions;
+    use rotmod::navigation::chart::heatmap::{sizing_grid, SizingAxes};
+    use rotmod::navigation::chart::sizing_rate::MarkerOptions;
     let req: rotmod::sizing::Requirement =
         serde_json::from_value(serde_json::json!({"position": 1000})).unwrap();
     for t in [1e-6, 1.0, 5400.0, 5e7, 6e7, 1e8] {
@@ -1151,7 +1159,7 @@ fn sizing_axes_stay_within_the_library_limits_for_any_mission() {
             marker: Some(0.9 * t),
             scale: 1.0,
         };
-        let chart = rotmod::chart::sizing_time::spec(&s, &req, &opts, None);
+        let chart = rotmod::navigation::chart::sizing_time::spec(&s, &req, &opts, None);
         let last = chart.lines[0].x.last().copied().unwrap();
         assert!(last.is_finite() && last > 0.0, "T = {t}: {last}");
     }

@@ -7,7 +7,7 @@ mod common;
 
 use common::{close, quadrature, random_scenario, rng};
 use nalgebra::Vector3;
-use rotmod::model::closed_form::{self, at};
+use rotmod::models::open_loop::closed_form::{self, at};
 use rotmod::scenario::Misalignment;
 use rotmod::{curves, predict, Model, Nav, Scenario};
 

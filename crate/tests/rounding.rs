@@ -1,4 +1,4 @@
-//! Zero to rounding (model::rounding): at whole turns the modulated terms
+//! Zero to rounding (models::open_loop::rounding): at whole turns the modulated terms
 //! cancel, and what the closed form leaves is rounding, reported as such
 //! — never as a result, nor as the divisor of an improvement factor.
 #![cfg(not(target_arch = "wasm32"))]
@@ -6,8 +6,8 @@ mod common;
 
 use common::quadrature;
 use nalgebra::Vector3;
-use rotmod::model::{presets, rounding};
 use rotmod::Scenario;
+use rotmod::{models::open_loop::rounding, presets};
 
 /// ADIS16488A, 1 h at 10 °/s: exactly 100 turns.
 fn adis_whole_turns(duration: f64) -> Scenario {

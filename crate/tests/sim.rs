@@ -5,11 +5,11 @@
 mod common;
 
 use nalgebra::Vector3;
-use rotmod::model::closed_form;
+use rotmod::models::open_loop::closed_form;
+use rotmod::models::open_loop::report::{self, Output};
+use rotmod::scheme::Scheme;
 use rotmod::sim::montecarlo;
 use rotmod::sim::noise::Noise;
-use rotmod::sim::report::{self, Output};
-use rotmod::sim::scheme::Scheme;
 use rotmod::sim::sinks::Discard;
 use rotmod::sim::{self, Control, Simulation};
 use rotmod::{predict, Model, Nav, Scenario};
@@ -20,7 +20,10 @@ use common::settings;
 
 fn run_final(s: &Scenario, sim: &Simulation) -> Nav {
     let plan = sim.plan(s).unwrap();
-    sim::run(s, sim, &plan, sim.seed, &mut Discard, &mut |_| false).unwrap()
+    rotmod::models::open_loop::integrator::run(s, sim, &plan, sim.seed, &mut Discard, &mut |_| {
+        false
+    })
+    .unwrap()
 }
 
 fn rel(got: &Vector3<f64>, want: &Vector3<f64>) -> f64 {
@@ -113,7 +116,7 @@ fn bias_only() -> Scenario {
 fn peak_velocity(s: &Scenario, sim: &Simulation) -> f64 {
     let plan = sim.plan(s).unwrap();
     let mut d = sim::sinks::Decimator::new(plan.steps, 2000);
-    sim::run(s, sim, &plan, 0, &mut d, &mut |_| false).unwrap();
+    rotmod::models::open_loop::integrator::run(s, sim, &plan, 0, &mut d, &mut |_| false).unwrap();
     let c = d.finish();
     [0, 2]
         .iter()
@@ -266,8 +269,8 @@ fn tilt_leaks_gravity_unmodulated() {
         ..Scenario::table2()
     };
     let tilt = [2e-5, -1e-5];
-    let leak = (rotmod::model::rotation::tilt_matrix(tilt) - nalgebra::Matrix3::identity())
-        * s.specific_force;
+    let leak =
+        (rotmod::rotation::tilt_matrix(tilt) - nalgebra::Matrix3::identity()) * s.specific_force;
     assert!(
         (leak.x.abs() - 9.80665 * 1e-5).abs() < 1e-9
             && (leak.z.abs() - 9.80665 * 2e-5).abs() < 1e-9
@@ -294,9 +297,10 @@ fn decimation_keeps_the_extremes() {
         points: 200,
         ..settings(100.0, continuous(&s))
     };
-    let Output::Single(out) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
-        .unwrap()
-        .result
+    let Output::Single(out) =
+        rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+            .unwrap()
+            .result
     else {
         panic!("one run")
     };
@@ -350,7 +354,7 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
         ..Default::default()
     };
     let mut sigma = Vec::new();
-    let eight = sim::scheme::presets(0.63)
+    let eight = rotmod::scheme::presets(0.63)
         .into_iter()
         .find(|p| p.id == "dual8")
         .unwrap()
@@ -366,7 +370,10 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
             eight.clone(),
         ] {
             let (s, sim) = noisy(rotation.clone(), noise);
-            let Output::MonteCarlo(st) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+            let Output::MonteCarlo(st) =
+                rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| {
+                    Control::Continue
+                })
                 .unwrap()
                 .result
             else {
@@ -456,7 +463,7 @@ fn envelope_equals_the_dense_covariance_propagation() {
         s.angle_error = 0.3;
         let sim = Simulation { points: 13, ..sim };
         let plan = sim.plan(&s).unwrap();
-        let got = sim::envelope::envelope(&s, &sim, &plan, sim.points);
+        let got = rotmod::models::open_loop::envelope::envelope(&s, &sim, &plan, sim.points);
         let c = rotmod::sim::noise::Coefficients::new(&noise, plan.dt);
         let (dt, h) = (plan.dt, 0.5 * plan.dt);
         // Platform → instrument at sample k, (C_x(β)·C_y(α + Δφ))ᵀ from the
@@ -465,7 +472,7 @@ fn envelope_equals_the_dense_covariance_propagation() {
             let [a, b] = plan.profile.motion_at(k as f64 * dt).pose;
             let (sb, cb) = b.sin_cos();
             let cx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cb, -sb, 0.0, sb, cb);
-            (cx * rotmod::model::rotation::c(a + s.angle_error)).transpose()
+            (cx * rotmod::rotation::c(a + s.angle_error)).transpose()
         };
         let diag = |v: [f64; 3]| Matrix3::from_diagonal(&Vector3::from(v));
         let mut p = M12::zeros();
@@ -546,7 +553,7 @@ fn same_seed_same_numbers_other_seed_other_numbers() {
 /// with every noise term and with the white noise alone.
 #[test]
 fn lockstep_runs_are_the_lone_runs() {
-    use rotmod::sim::lanes::noise_lanes;
+    use rotmod::models::open_loop::lanes::noise_lanes;
     use rotmod::sim::sinks::Grid;
     let all = Noise {
         vrw: [1e-3, 2e-3, 5e-4],
@@ -559,7 +566,7 @@ fn lockstep_runs_are_the_lone_runs() {
         vrw: [1e-3, 0.0, 2e-3],
         ..Default::default()
     };
-    let eight = sim::scheme::presets(0.63)
+    let eight = rotmod::scheme::presets(0.63)
         .into_iter()
         .find(|p| p.id == "dual8")
         .unwrap()
@@ -585,7 +592,15 @@ fn lockstep_runs_are_the_lone_runs() {
             noise_lanes::<4>(&quiet, &sim, &plan, seeds, &mut grids, &mut |_| false).unwrap();
         for (l, seed) in seeds.into_iter().enumerate() {
             let mut alone = Grid::new(plan.steps, sim.points);
-            let end = sim::run(&quiet, &sim, &plan, seed, &mut alone, &mut |_| false).unwrap();
+            let end = rotmod::models::open_loop::integrator::run(
+                &quiet,
+                &sim,
+                &plan,
+                seed,
+                &mut alone,
+                &mut |_| false,
+            )
+            .unwrap();
             assert_eq!(end, together[l], "run {l} at T");
             assert_eq!(alone.values, grids[l].values, "run {l} on the grid");
             assert!(end.position.amax() > 0.0);
@@ -613,7 +628,7 @@ fn the_block_loop_is_the_sample_loop() {
         scale_factor: Vector3::zeros(),
         ..s.clone()
     };
-    let eight = sim::scheme::presets(0.63)
+    let eight = rotmod::scheme::presets(0.63)
         .into_iter()
         .find(|p| p.id == "dual8")
         .unwrap()
@@ -652,13 +667,26 @@ fn the_block_loop_is_the_sample_loop() {
                     Decimator::new(plan.steps, points),
                     Decimator::new(plan.steps, points),
                 );
-                let end = sim::run(scn, &sim, &plan, 1, &mut blocks, &mut |_| false).unwrap();
+                let end = rotmod::models::open_loop::integrator::run(
+                    scn,
+                    &sim,
+                    &plan,
+                    1,
+                    &mut blocks,
+                    &mut |_| false,
+                )
+                .unwrap();
                 let mut second = Decimator::new(plan.steps, points);
-                let want =
-                    sim::run_split(scn, &sim, &plan, 1, &mut samples, &mut second, &mut |_| {
-                        false
-                    })
-                    .unwrap();
+                let want = rotmod::models::open_loop::integrator::run_split(
+                    scn,
+                    &sim,
+                    &plan,
+                    1,
+                    &mut samples,
+                    &mut second,
+                    &mut |_| false,
+                )
+                .unwrap();
                 assert_eq!(end, want, "{what}: V, S at T");
                 let blocks = blocks.finish();
                 assert_eq!(blocks, samples.finish(), "{what}: the curves");
@@ -666,7 +694,7 @@ fn the_block_loop_is_the_sample_loop() {
                 // summing them (batches of 32 768 samples: the 1 kHz run's
                 // 97 300 cross them).
                 let mut two = Decimator::new(plan.steps, points);
-                let got = sim::integrator::run_on(
+                let got = rotmod::models::open_loop::integrator::run_on(
                     scn,
                     &sim,
                     &plan,
@@ -681,10 +709,18 @@ fn the_block_loop_is_the_sample_loop() {
                 assert_eq!(two.finish(), blocks, "{what}: the curves on two threads");
                 let (mut grid, mut grid_samples) =
                     (Grid::new(plan.steps, 300), Grid::new(plan.steps, 300));
-                sim::run(scn, &sim, &plan, 1, &mut grid, &mut |_| false).unwrap();
+                rotmod::models::open_loop::integrator::run(
+                    scn,
+                    &sim,
+                    &plan,
+                    1,
+                    &mut grid,
+                    &mut |_| false,
+                )
+                .unwrap();
                 // A second sink used takes the loop a sample at a time.
                 let mut second = Grid::new(plan.steps, 2);
-                sim::run_split(
+                rotmod::models::open_loop::integrator::run_split(
                     scn,
                     &sim,
                     &plan,
@@ -712,11 +748,19 @@ fn a_run_on_two_threads_stops_when_cancelled() {
     for at in [1, 3, 40] {
         let mut polls = 0;
         let mut dec = rotmod::sim::sinks::Decimator::new(plan.steps, 100);
-        let got =
-            sim::integrator::run_on(&s, &sim, &plan, 1, 2, &mut dec, &mut Discard, &mut |_| {
+        let got = rotmod::models::open_loop::integrator::run_on(
+            &s,
+            &sim,
+            &plan,
+            1,
+            2,
+            &mut dec,
+            &mut Discard,
+            &mut |_| {
                 polls += 1;
                 polls == at
-            });
+            },
+        );
         assert_eq!(got, None, "cancelled at poll {at}");
         assert_eq!(polls, at);
     }
@@ -825,10 +869,11 @@ fn a_run_can_be_cancelled() {
     let sim = settings(1000.0, continuous(&s));
     let plan = sim.plan(&s).unwrap();
     let mut polls = 0;
-    let out = sim::run(&s, &sim, &plan, 0, &mut Discard, &mut |_| {
-        polls += 1;
-        polls == 3
-    });
+    let out =
+        rotmod::models::open_loop::integrator::run(&s, &sim, &plan, 0, &mut Discard, &mut |_| {
+            polls += 1;
+            polls == 3
+        });
     assert!(out.is_none());
     assert_eq!(polls, 3);
 }
@@ -854,7 +899,9 @@ fn scheme_comparison_reports_each_scheme_at_t() {
         ],
         ..settings(20.0, continuous(&s))
     };
-    let report = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue).unwrap();
+    let report =
+        rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+            .unwrap();
     let rows = report.comparison.expect("asked for");
     assert_eq!(rows.len(), 3);
     for row in &rows {
@@ -946,7 +993,7 @@ fn scheme_comparison_with_runs_spreads_like_the_noise() {
         ..sim.clone()
     };
     let plan = one.plan(&s).unwrap();
-    let model = rotmod::sim::open_loop::OpenLoop::new(&s, &one, &plan);
+    let model = rotmod::models::open_loop::sampled::OpenLoop::new(&s, &one, &plan);
     let all = montecarlo::runs(&model, 0, 400, &mut |_, _| Control::Continue).unwrap();
     // Each run's final state is V then S, x, y, z.
     let mut norms: Vec<f64> = all.finals.iter().map(|n| n[3].hypot(n[5])).collect();
@@ -977,9 +1024,10 @@ fn monte_carlo_curves_keep_the_oscillation() {
         points: 50,
         ..settings(20.0, continuous(&s))
     };
-    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
-        .unwrap()
-        .result
+    let Output::MonteCarlo(st) =
+        rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+            .unwrap()
+            .result
     else {
         panic!("runs")
     };
@@ -1094,16 +1142,18 @@ fn noiseless_runs_have_no_spread_at_all() {
     );
     s.bias = Vector3::new(3e-3, 1e-3, -2e-3);
     sim.runs = 7;
-    let Output::MonteCarlo(st) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
-        .unwrap()
-        .result
+    let Output::MonteCarlo(st) =
+        rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+            .unwrap()
+            .result
     else {
         panic!("runs")
     };
     sim.runs = 1;
-    let Output::Single(one) = sim::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
-        .unwrap()
-        .result
+    let Output::Single(one) =
+        rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
+            .unwrap()
+            .result
     else {
         panic!("one run")
     };
@@ -1231,7 +1281,7 @@ fn residual_bias_per_scheme_is_the_simulated_velocity_slope() {
 
 /// The mean harmonic of δA: what no turn about y modulates.
 fn unmodulated(s: &Scenario) -> Vector3<f64> {
-    rotmod::model::rotation::Integrand::new(s, [0.0; 2])
+    rotmod::rotation::Integrand::new(s, [0.0; 2])
         .harmonics()
         .mean()
 }

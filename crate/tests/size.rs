@@ -7,11 +7,11 @@
 mod common;
 
 use nalgebra::Vector3;
-use rotmod::model::closed_form::by_source_with;
-use rotmod::model::closed_form::Source;
-use rotmod::model::nav::horizontal;
+use rotmod::models::open_loop::closed_form::by_source_with;
+use rotmod::models::open_loop::closed_form::Source;
+use rotmod::nav::horizontal;
+use rotmod::navigation::sweep::{self, SweepAxis};
 use rotmod::scenario::Misalignment;
-use rotmod::sizing::sweep::{self, SweepAxis};
 use rotmod::sizing::{self as size, Requirement};
 use rotmod::Quantity;
 use rotmod::{Model, Scenario, STANDARD_GRAVITY};
@@ -98,7 +98,7 @@ fn ratio(s: &Scenario, req: &Requirement, omega: f64, t: f64) -> f64 {
 }
 
 fn check_rate(s: &Scenario, req: &Requirement) -> f64 {
-    let ans = size::size(s, req).rate;
+    let ans = rotmod::models::open_loop::sizing::size(s, req).rate;
     let w = ans.omega.expect("reachable");
     let t = s.duration;
     assert!(
@@ -143,7 +143,7 @@ fn mission_peaks_are_the_brute_force_scan() {
             s.duration = 2.5;
         }
         for omega in [0.0, s.omega] {
-            let got = size::answers::mission_peaks(&s, omega, s.duration);
+            let got = rotmod::models::open_loop::sizing::mission_peaks(&s, omega, s.duration);
             let h = |v: Vector3<f64>| v.x.hypot(v.z);
             let at = |x: f64| by_source_with(&s, omega, x).total();
             let v = scan(&|x| h(at(x).velocity), omega, s.duration);
@@ -165,7 +165,7 @@ fn stim300_500_m_in_2_h_needs_a_rate_that_is_tight() {
     let w = check_rate(&s, &req);
     // Bias and the y-column misalignment are modulated at ω: S ≈ ‖(b + m·g)‖·T/ω.
     assert!(w > 0.1 && w < 1.0, "ω* = {w}");
-    let sz = size::size(&s, &req);
+    let sz = rotmod::models::open_loop::sizing::size(&s, &req);
     assert!(!sz.meets.fixed && sz.meets.rotating);
     assert_eq!(sz.rate.limited_by, Some(Quantity::Position));
     assert!(sz.rate.floor.position < 1e-6, "nothing survives ω → ∞ here");
@@ -180,9 +180,9 @@ fn every_answer_judges_the_peak_not_the_value_at_t() {
     s.scale_factor = Vector3::zeros();
     s.omega = 10f64.to_radians();
     s.duration = 3600.0;
-    let peak = size::answers::mission_peaks(&s, s.omega, s.duration).velocity;
+    let peak = rotmod::models::open_loop::sizing::mission_peaks(&s, s.omega, s.duration).velocity;
     let req = budget(None, Some(0.5 * peak));
-    let sz = size::size(&s, &req);
+    let sz = rotmod::models::open_loop::sizing::size(&s, &req);
     assert_eq!(sz.criterion, size::CRITERION);
     assert!(
         sz.errors.rotating.velocity < 1e-9 * peak,
@@ -224,7 +224,7 @@ fn floor_above_the_budget_is_not_reachable_and_names_the_source() {
     s.misalignment = Misalignment::default();
     s.specific_force = Vector3::new(0.5, STANDARD_GRAVITY, 0.0);
     let req = budget(Some(500.0), None);
-    let ans = size::size(&s, &req).rate;
+    let ans = rotmod::models::open_loop::sizing::size(&s, &req).rate;
     assert_eq!(ans.omega, None);
     let floor = ans.unreachable.expect("not reachable");
     assert_eq!(floor.source, Source::ScaleFactor);
@@ -244,7 +244,10 @@ fn floor_above_the_budget_is_not_reachable_and_names_the_source() {
 fn rate_is_zero_when_even_a_fixed_platform_meets_the_budget() {
     let s = stim300();
     let req = budget(Some(1e7), None);
-    assert_eq!(size::size(&s, &req).rate.omega, Some(0.0));
+    assert_eq!(
+        rotmod::models::open_loop::sizing::size(&s, &req).rate.omega,
+        Some(0.0)
+    );
 }
 
 #[test]
@@ -257,7 +260,7 @@ fn largest_bias_is_tight_in_its_worst_direction_and_safe_in_every_other() {
         let mut s = stim300();
         s.omega = omega;
         s.angle_error = 1e-3;
-        let sz = size::size(&s, &req);
+        let sz = rotmod::models::open_loop::sizing::size(&s, &req);
         let ans = if omega == 0.0 {
             sz.bias.fixed
         } else {
@@ -288,7 +291,7 @@ fn largest_bias_is_tight_in_its_worst_direction_and_safe_in_every_other() {
 #[test]
 fn no_bias_meets_a_budget_the_other_errors_already_break() {
     let s = stim300();
-    let sz = size::size(&s, &budget(Some(500.0), None));
+    let sz = rotmod::models::open_loop::sizing::size(&s, &budget(Some(500.0), None));
     let f = sz
         .bias
         .fixed
@@ -321,7 +324,7 @@ fn check_time(s: &Scenario, req: &Requirement, omega: f64, t: f64) {
 fn longest_mission_time_is_the_first_crossing_fixed_and_rotating() {
     let s = stim300();
     let req = budget(Some(500.0), None);
-    let sz = size::size(&s, &req);
+    let sz = rotmod::models::open_loop::sizing::size(&s, &req);
     let fixed = sz.duration.fixed.duration.unwrap();
     // Fixed: S = c·t²/2 exactly, so T* = √(2B/‖c_h‖).
     let c = by_source_with(&s, 0.0, 1.0).total().velocity;
@@ -336,12 +339,22 @@ fn longest_mission_time_is_the_first_crossing_fixed_and_rotating() {
     b.scale_factor = Vector3::zeros();
     let amp = 0.75 * MG * 2f64.sqrt() * 2.0 / 0.63;
     let req = budget(None, Some(0.9 * amp));
-    let t = size::size(&b, &req).duration.rotating.duration.unwrap();
+    let t = rotmod::models::open_loop::sizing::size(&b, &req)
+        .duration
+        .rotating
+        .duration
+        .unwrap();
     assert!(t < 2.0 * PI / 0.63, "within the first turn: {t}");
     check_time(&b, &req, 0.63, t);
     // And none when the budget is above the ripple's reach.
     let req = budget(None, Some(1.01 * amp));
-    assert_eq!(size::size(&b, &req).duration.rotating.duration, None);
+    assert_eq!(
+        rotmod::models::open_loop::sizing::size(&b, &req)
+            .duration
+            .rotating
+            .duration,
+        None
+    );
 }
 
 #[test]
@@ -351,9 +364,9 @@ fn tight_on_random_scenarios() {
     for _ in 0..40 {
         let mut s = common::random_scenario(&mut rng);
         s.duration = s.duration.min(2e4);
-        let p = size::answers::mission_peaks(&s, s.omega, s.duration).position;
+        let p = rotmod::models::open_loop::sizing::mission_peaks(&s, s.omega, s.duration).position;
         let req = budget(Some(2.0 * p.max(1e-3)), None);
-        let sz = size::size(&s, &req);
+        let sz = rotmod::models::open_loop::sizing::size(&s, &req);
         if let Some(w) = sz.rate.omega {
             if w != 0.0 {
                 check_rate(&s, &req);
@@ -511,7 +524,10 @@ fn errors_at_one_rate_are_the_errors_at_another_rescaled() {
 fn a_rate_far_below_where_the_ripple_bound_gives_out_is_still_tight() {
     let text = r#"{"angle_error":0.043612587693436296,"bias":[-1.236228537047456e-11,102.08361577889686,1.394853547590823e-12],"duration":10004588.724920163,"misalignment":{"xy":0.024150781466264152,"yz":0.024150781466264152,"zx":-0.024150781466264152},"model":"paper17","omega":-1.378034563040193e-16,"requirement":{"position":2648361075.6902933},"scale_factor":[-1.7827801487045254e-8,3.032708130434223e-8,-1.2547105135779079e-6],"specific_force":[0.0,85.58593358631748,-0.0014372391595705012]}"#;
     let (s, req, _, _) = rotmod::input::parse_size(text).unwrap();
-    let w = size::size(&s, &req).rate.omega.expect("reachable");
+    let w = rotmod::models::open_loop::sizing::size(&s, &req)
+        .rate
+        .omega
+        .expect("reachable");
     assert!(w < 0.0 && w.abs() < 0.0115, "ω* = {w}");
     let t = s.duration;
     assert!((ratio(&s, &req, w, t) - 1.0).abs() < 1e-6, "at ω* = {w}");
@@ -520,7 +536,7 @@ fn a_rate_far_below_where_the_ripple_bound_gives_out_is_still_tight() {
     let (lo, hi) = (w.abs(), req.max_rate);
     for i in 1..=300 {
         let x = lo * (hi / lo).powf(i as f64 / 300.0);
-        let p = size::answers::mission_peaks(&s, -x, t).position;
+        let p = rotmod::models::open_loop::sizing::mission_peaks(&s, -x, t).position;
         assert!(p <= budget * (1.0 + 1e-9), "ω = −{x}: {p} > {budget}");
     }
 }

@@ -7,8 +7,8 @@
 #![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
 use nalgebra::Vector3;
-use rotmod::model::ins::{self, Ins, InsSource};
-use rotmod::sizing::inertial::size;
+use rotmod::models::ins::sizing::size;
+use rotmod::models::ins::{self, Ins, InsSource};
 use rotmod::sizing::Requirement;
 use rotmod::Scenario;
 use serde_json::json;
@@ -37,7 +37,7 @@ fn budget() -> Requirement {
 }
 
 /// Too slow leaves the accelerometer bias, too fast the scale factor × rate.
-fn assert_limits(r: &rotmod::sizing::inertial::InsRateAnswer) {
+fn assert_limits(r: &rotmod::models::ins::sizing::InsRateAnswer) {
     assert_eq!(r.limited_below, Some(InsSource::AccelerometerBias));
     assert_eq!(r.limited_above, Some(InsSource::GyroScaleFactor));
 }
@@ -195,7 +195,7 @@ fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
 /// exact error over T, and the sensor bars carry each preset's gyros.
 #[test]
 fn the_sizing_charts_draw_the_ins_model() {
-    use rotmod::chart::{sensors, sizing_rate, sizing_time};
+    use rotmod::navigation::chart::{sensors, sizing_rate, sizing_time};
     let (s, i) = navigation_grade(0.63);
     let req = budget();
     let marks = sizing_rate::MarkerOptions {
@@ -256,7 +256,7 @@ fn the_sizing_charts_draw_the_ins_model() {
         Some(&i),
     )
     .unwrap();
-    let stim = rotmod::model::presets::find("stim300").unwrap();
+    let stim = rotmod::presets::find("stim300").unwrap();
     let with = ins::at(&stim.sensor_on(&s), &stim.gyros_on(&i), s.duration).unwrap();
     assert!((bars.values[3] - with.rotating.horizontal).abs() <= 1e-9 * with.rotating.horizontal);
     assert!(
@@ -293,8 +293,8 @@ fn the_sizing_charts_draw_the_ins_model() {
 /// `size` gives, and a cancel at any report ends it with `Cancelled`.
 #[test]
 fn sizing_reports_progress_and_can_be_cancelled() {
+    use rotmod::models::ins::sizing::size_with;
     use rotmod::sim::Control;
-    use rotmod::sizing::inertial::size_with;
     let (s, i) = navigation_grade(0.01);
     let req = budget();
     let mut seen = Vec::new();
@@ -373,7 +373,7 @@ fn the_band_names_its_limits_on_the_peak_criterion() {
 /// `size` says so as `predict` does.
 #[test]
 fn sizing_says_what_it_assumes_and_warns_as_predict_does() {
-    use rotmod::model::presets;
+    use rotmod::presets;
     let stim = presets::find("stim300").unwrap().fields;
     let g = stim.gyro.as_ref().unwrap();
     let (m, a) = (&g.misalignment, &stim.misalignment);
@@ -535,7 +535,7 @@ fn worst_signs_are_the_brute_force_over_every_sign_choice() {
 /// peaks, nor for a scheme without a rate.
 #[test]
 fn the_rate_scans_work_is_its_samples() {
-    use rotmod::sizing::inertial::scan_samples;
+    use rotmod::models::ins::sizing::scan_samples;
     let text = r#"{"bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 3600,
         "specific_force": [0, 9.80665, 0],
         "requirement": {"position": 1000, "max_rate": 10000, "signs": "as_entered"},
@@ -561,6 +561,6 @@ fn the_rate_scans_work_is_its_samples() {
     assert!((got / want - 1.0).abs() < 1e-9, "{got} against {want}");
     let worst = rotmod::sizing::Requirement { signs: None, ..req };
     assert_eq!(scan_samples(&s, &i, &worst, None).unwrap(), 0.0);
-    let fixed = rotmod::sim::scheme::Scheme::Fixed;
+    let fixed = rotmod::scheme::Scheme::Fixed;
     assert_eq!(scan_samples(&s, &i, &req, Some(&fixed)).unwrap(), 0.0);
 }

@@ -10,12 +10,12 @@
 mod common;
 
 use common::nav::{cycle_of_indexed, cycle_of_steps, repeat, Piece, Reference, TestStep};
-use rotmod::model::gimbal::Axis;
-use rotmod::model::ins::{Ins, State};
-use rotmod::sim::inertial::exact::exact;
-use rotmod::sim::scheme::{presets, Scheme};
+use rotmod::models::ins::sim::exact::exact;
+use rotmod::models::ins::sizing::{size_with, InsSizing};
+use rotmod::models::ins::{Ins, State};
+use rotmod::scheme::gimbal::Axis;
+use rotmod::scheme::{presets, Scheme};
 use rotmod::sim::Control;
-use rotmod::sizing::inertial::{size_with, InsSizing};
 use rotmod::sizing::signs::Signs;
 use rotmod::sizing::Requirement;
 use rotmod::Scenario;

@@ -1,6 +1,6 @@
 //! The paper's Table 2 (docs/open-loop.md §5): every exact and every paper number.
 #![cfg(not(target_arch = "wasm32"))]
-use rotmod::model::paper::{self, Corrections};
+use rotmod::models::open_loop::paper::{self, Corrections};
 use rotmod::{predict, Scenario};
 
 /// |got − want| ≤ half a unit in the last printed digit.
@@ -81,7 +81,7 @@ fn papers_rotating_velocities_are_the_period_mean_magnitudes() {
 /// with the exact values to within 2.5 %.
 #[test]
 fn table2_rows_hold_paper_exact_and_experiment() {
-    let rows = rotmod::model::table2::rows();
+    let rows = rotmod::models::open_loop::table2::rows();
     let p = predict(&Scenario::table2());
     let exact = [
         (p.fixed.velocity.x, p.rotating.velocity.x),
@@ -106,7 +106,7 @@ fn table2_rows_hold_paper_exact_and_experiment() {
             r.exact_fixed
         );
     }
-    let text = rotmod::model::table2::render(&rows);
+    let text = rotmod::models::open_loop::table2::render(&rows);
     for needle in ["124.2000", "-0.0277", "0.0784", "0.1972", "342", "0.6"] {
         assert!(text.contains(needle), "table text lacks {needle}:\n{text}");
     }
@@ -116,8 +116,8 @@ fn table2_rows_hold_paper_exact_and_experiment() {
 /// line a row, every number the rows hold.
 #[test]
 fn table2_csv_carries_the_rows() {
-    let rows = rotmod::model::table2::rows();
-    let csv = rotmod::model::table2::csv(&rows);
+    let rows = rotmod::models::open_loop::table2::rows();
+    let csv = rotmod::models::open_loop::table2::csv(&rows);
     assert!(csv.starts_with("# rotmod "), "{csv}");
     let lines: Vec<&str> = csv.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(lines.len(), 1 + rows.len());

@@ -17,9 +17,9 @@
 
 use rand::{rngs::StdRng, Rng, SeedableRng};
 use rand_distr::StandardNormal;
+use rotmod::scheme::Scheme;
 use rotmod::sim::montecarlo::{all_runs, grid_times, runs, summarise};
 use rotmod::sim::sampler::Sampler;
-use rotmod::sim::scheme::Scheme;
 use rotmod::sim::sinks::{Curve, Grid, Sink};
 use rotmod::sim::{Control, Plan, Simulation};
 
@@ -358,7 +358,7 @@ impl Turning {
     }
 }
 
-use rotmod::model::nav::Horizontal;
+use rotmod::nav::Horizontal;
 use rotmod::sizing::linear::{band, crossing, largest_bias, Bias, End, Sizable};
 use rotmod::sizing::Requirement;
 
@@ -452,7 +452,7 @@ fn the_shared_bias_search_sizes_the_third_model() {
     let m = Turning { x0: 1.0, ..m };
     assert!(matches!(
         largest_bias(&m, &velocity_budget(2.0), 4000),
-        Bias::Unreachable(_, rotmod::model::nav::Quantity::Velocity)
+        Bias::Unreachable(_, rotmod::nav::Quantity::Velocity)
     ));
 }
 

@@ -167,7 +167,7 @@ fn svg_export_names_its_axes_and_draws_one_path_per_curve() {
     let svg = wasm::chart_svg(js(TABLE2), opts, 1000, 500).unwrap();
     assert!(svg.starts_with("<svg"));
     assert!(svg.contains("t (min)") && svg.contains("V (m/s)"));
-    for (label, color) in rotmod::chart::calculator::legend() {
+    for (label, color) in rotmod::models::open_loop::chart::legend() {
         assert!(svg.contains(label), "legend {label}");
         let paths = svg
             .split("<polyline")
@@ -188,7 +188,7 @@ fn heat_map_from_a_precomputed_grid_is_the_one_computed_in_place() {
     let input = js(text);
     let grid = wasm::sizing_grid(input.clone()).unwrap();
     let (s, req) = rotmod::input::parse_size_open_loop(text).unwrap();
-    let native = rotmod::chart::heatmap::sizing_grid(&s, &req, None).unwrap();
+    let native = rotmod::navigation::chart::heatmap::sizing_grid(&s, &req, None).unwrap();
     let array = |k: &str| {
         Reflect::get(&grid, &k.into())
             .unwrap()

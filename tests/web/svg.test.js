@@ -2,7 +2,7 @@
 // worker or an embedding without a page): each returns a whole document
 // with its axis text, the same on a second call — plotters' WASM font code
 // would measure each label through `window.document` and trap here
-// (crate/src/chart/svg.rs). Runs on the built package (dist/pkg).
+// (crate/src/chart/measured.rs). Runs on the built package (dist/pkg).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';

@@ -17,9 +17,9 @@ use std::sync::Arc;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rotmod::model::table2;
+use rotmod::models::open_loop::table2;
+use rotmod::navigation::sweep::{self, SweepAxis};
 use rotmod::sim::Control;
-use rotmod::sizing::sweep::{self, SweepAxis};
 
 #[derive(Parser)]
 #[command(
@@ -186,7 +186,7 @@ fn estimate(steps: u64, ins: bool, threads: usize) -> String {
 
 /// Seconds an exact-path sample of the INS sizing's rate scan takes, as
 /// `estimate`'s speeds were measured (the scan's work is
-/// `sizing::inertial::scan_samples`).
+/// `models::ins::sizing::scan_samples`).
 const SIZING_SAMPLE_SECONDS: f64 = 1.6e-7;
 
 /// A duration `t` (s) in words, as the estimates say it.
@@ -249,10 +249,10 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
             let (scenario, ins) = rotmod::input::parse_predict(&text).map_err(input)?;
-            let p = rotmod::model::predicted::predict(&scenario, ins.as_ref());
+            let p = rotmod::navigation::predict::predict(&scenario, ins.as_ref());
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
-                PredictFormat::Csv => rotmod::model::predicted::csv(&p, &scenario, ins.as_ref()),
+                PredictFormat::Csv => rotmod::navigation::predict::csv(&p, &scenario, ins.as_ref()),
             })
         }
         Command::Simulate {
@@ -263,8 +263,8 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
             let text = read_input(&file)?;
             let (scenario, sim, ins) = rotmod::input::parse_simulate(&text).map_err(input)?;
             let threads = threads.map_or_else(rotmod::sim::parallel::available, usize::from);
-            let on = rotmod::sim::navigation::On::of(ins.as_ref());
-            let plan = rotmod::sim::navigation::plan(&scenario, on, &sim).map_err(input)?;
+            let on = rotmod::navigation::simulation::On::of(ins.as_ref());
+            let plan = rotmod::navigation::simulation::plan(&scenario, on, &sim).map_err(input)?;
             let work = sim.work_of(&plan, on.is_ins());
             let steps = work.run.saturating_add(if sim.compare.is_empty() {
                 0
@@ -279,9 +279,14 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                 stop,
             );
             let mut progress = |done, total| bar.report(done, total);
-            let out =
-                rotmod::sim::navigation::simulate(&scenario, on, &sim, threads, &mut progress)
-                    .map_err(input)?;
+            let out = rotmod::navigation::simulation::simulate(
+                &scenario,
+                on,
+                &sim,
+                threads,
+                &mut progress,
+            )
+            .map_err(input)?;
             Ok(match format {
                 SimulateFormat::Csv => out.csv(&scenario, on, &sim).map_err(input)?,
                 SimulateFormat::Json => json(&out) + "\n",
@@ -295,7 +300,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                     let bar = Progress::new("schemes", stop);
                     let mut progress = |done, total| bar.report(done, total);
                     json(
-                        &rotmod::sizing::inertial::verdicts(&scenario, &i, &req, &mut progress)
+                        &rotmod::models::ins::sizing::verdicts(&scenario, &i, &req, &mut progress)
                             .map_err(input)?,
                     )
                 }
@@ -306,7 +311,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                     ))
                 }
                 Some(i) => {
-                    let samples = rotmod::sizing::inertial::scan_samples(
+                    let samples = rotmod::models::ins::sizing::scan_samples(
                         &scenario,
                         &i,
                         &req,
@@ -324,7 +329,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                     let bar = Progress::new(&label, stop);
                     let mut progress = |done, total| bar.report(done, total);
                     json(
-                        &rotmod::sizing::inertial::size_with(
+                        &rotmod::models::ins::sizing::size_with(
                             &scenario,
                             &i,
                             &req,
@@ -334,7 +339,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                         .map_err(input)?,
                     )
                 }
-                None => json(&rotmod::sizing::size(&scenario, &req)),
+                None => json(&rotmod::models::open_loop::sizing::size(&scenario, &req)),
             } + "\n")
         }
         Command::Sweep {

@@ -11,7 +11,7 @@ use super::axes::log_tick;
 use super::legend::{head, Key};
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
-use crate::model::nav::Quantity;
+use crate::nav::Quantity;
 
 /// Bars on a log scale, in labelled groups of one bar per series.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -11,7 +11,7 @@ use super::frame::{render_time, Labels, Look, PlotArea, Styled};
 use super::window::Window;
 use super::{check_scale, to_svg};
 use crate::error::Error;
-use crate::model::nav::Quantity;
+use crate::nav::Quantity;
 
 /// One line: times (s) and values (SI), a label, and a colour as
 /// `#RRGGBB`, drawn as its `look` says: a line (over its min–max band where

@@ -1,36 +1,23 @@
-//! Every chart rotmod draws, each by name in a module of its own, on any
-//! plotters backend (a canvas in the browser, SVG for export), from domain
-//! inputs: a scenario, a requirement, a simulation's result. Titles, axis
-//! text, units and colours are decided here, from one [`palette`] and one
-//! set of [`axes`] units; a caller only says which chart and where.
+//! What every chart rotmod draws is built from, on any plotters backend (a
+//! canvas in the browser, SVG for export): titles, axis text, units and
+//! colours are decided here, from one [`palette`] and one set of [`axes`]
+//! units. The building blocks: [`frame`] and its [`window`] in time,
+//! [`lines`], [`bars`], [`xy`], [`legend`]; [`measured`] the backends that
+//! size their own text; [`simulation`] what a simulation chart draws of a
+//! run on any model.
 //!
-//! The charts: [`calculator`] (V, S over time, fixed and rotating),
-//! [`simulation`] (a run or Monte Carlo statistics beside the exact response, either model),
-//! [`schemes`] (the scheme comparison), [`sizing_rate`] and [`sizing_time`]
-//! (the error at T against the rate and the mission time), [`heatmap`]
-//! (the (ω, T) map with the budget contour), [`sensors`] (sensors compared),
-//! [`ins`] (the INS model's position, velocity or heading over time).
-//! Their building blocks: [`frame`] and its [`window`] in time, [`lines`],
-//! [`bars`], [`xy`], [`legend`]; [`measured`] the backends that size
-//! their own text.
-//! Values arrive in SI.
+//! The charts themselves are each model's (`models::open_loop::chart`,
+//! `models::ins::chart`, their `sim_chart`) and, where one chart covers
+//! either model, `navigation::chart`. Values arrive in SI.
 
 pub mod axes;
 pub mod bars;
-pub mod calculator;
 pub mod frame;
-pub mod heatmap;
-pub mod ins;
 pub mod legend;
 pub mod lines;
 pub mod measured;
 pub mod palette;
-pub mod prediction;
-pub mod schemes;
-pub mod sensors;
 pub mod simulation;
-pub mod sizing_rate;
-pub mod sizing_time;
 pub mod window;
 pub mod xy;
 

@@ -11,7 +11,7 @@ use super::sampler::Sampler;
 use super::sinks::Discard;
 use super::{parallel, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
-use crate::model::nav::{Horizontal, Nav};
+use crate::nav::{Horizontal, Nav};
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
 

@@ -1,55 +1,39 @@
-//! Sampled simulation at sensor rate (docs/open-loop.md §7–8): the open-loop
-//! error model driven sample by sample under a rotation scheme, with sensor
-//! noise, one run or Monte Carlo, beside the analytic noise envelope.
+//! Sampled simulation at sensor rate, written once for every model: a
+//! model's error state driven sample by sample under a rotation scheme,
+//! with sensor noise, one run or Monte Carlo, beside its analytic noise
+//! envelope.
 //!
-//! - [`scheme`]: rotation schemes as data and their angle profiles;
+//! - [`sampler`]: what the simulation asks of a model (each model's
+//!   folder implements it: `models::open_loop::sampled`,
+//!   `models::ins::sim`);
 //! - [`angles`]: the platform angle at the samples (a complex recurrence);
 //! - [`noise`]: seeded noise processes per platform axis;
-//! - [`integrator`]: one run, trapezoidal twice, into a [`sinks::Sink`];
-//!   [`pipeline`]: a long noiseless one on two cores;
-//!   [`lanes`]: a Monte Carlo's noise runs, several in lockstep;
 //! - [`sinks`]: min/max decimation, grid values;
-//! - [`envelope`]: the noise's 1σ by covariance propagation;
-//! - [`sampler`]: what the simulation asks of a model, which
-//!   [`open_loop`] and [`inertial`] give;
-//! - [`montecarlo`]: runs of any model and their statistics; [`parallel`]: runs or
-//!   schemes shared over threads; [`report`]: one whole
-//!   simulation as `rotmod simulate` prints it, and the scheme comparison.
+//! - `propagation`: a linear system's covariance carried exactly through
+//!   a run, which each model's envelope steps;
+//! - [`montecarlo`]: runs of any model and their statistics; [`compare`]:
+//!   the scheme comparison; [`parallel`]: runs or schemes shared over
+//!   threads.
 //!
 //! This module holds the settings, their limits and the [`Plan`] they make,
 //! checked before any work starts. Units: SI.
 
 pub mod angles;
-pub(crate) mod blocks;
 pub mod compare;
-pub mod envelope;
-pub mod inertial;
-pub mod integrator;
-pub mod lanes;
 pub mod montecarlo;
-pub mod navigation;
 pub mod noise;
-pub mod open_loop;
 pub mod parallel;
-pub mod pipeline;
 pub(crate) mod propagation;
-pub mod report;
 pub mod sampler;
 pub mod sinks;
-
-/// The rotation schemes, at home in [`crate::scheme`] (the models use them too).
-pub use crate::scheme;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::model::rotation::Integrand;
+use crate::rotation::Integrand;
 use crate::scenario::Scenario;
+use crate::scheme::{Profile, Scheme};
 use noise::Noise;
-use scheme::{Profile, Scheme};
-
-pub use integrator::{run, run_split};
-pub use report::{simulate, Report};
 
 /// What a long computation is told after each stretch of work: go on, or stop.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,7 +51,7 @@ pub type OnProgress<'a> = &'a mut dyn FnMut(f64, f64) -> Control;
 pub struct Simulation {
     /// Samples per second, 1 Hz to 10 kHz.
     pub sample_rate: f64,
-    #[serde(deserialize_with = "scheme::read")]
+    #[serde(deserialize_with = "crate::scheme::read")]
     pub rotation: Scheme,
     #[serde(default)]
     pub noise: Noise,
@@ -86,7 +70,7 @@ pub struct Simulation {
     #[serde(
         default,
         skip_serializing_if = "Vec::is_empty",
-        deserialize_with = "scheme::read_all"
+        deserialize_with = "crate::scheme::read_all"
     )]
     pub compare: Vec<Scheme>,
 }
@@ -121,7 +105,7 @@ pub struct Plan {
 
 impl Plan {
     /// δA's integrand of `scn` on each of the profile's frames, with the
-    /// axis tilt of `sim` (`model::rotation`).
+    /// axis tilt of `sim` (`rotation`).
     pub(crate) fn integrands(&self, scn: &Scenario, sim: &Simulation) -> Vec<Integrand> {
         let framed = |f: &crate::scheme::gimbal::Frame| Integrand::framed(scn, sim.tilt, *f);
         self.profile.frames().iter().map(framed).collect()

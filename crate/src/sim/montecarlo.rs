@@ -10,7 +10,7 @@ use super::sampler::Sampler;
 use super::sinks::{Both, Curve, Decimated, Decimator, Grid};
 use super::{parallel, run_seed, Control, OnProgress, Plan, Simulation};
 use crate::error::Error;
-use crate::model::nav::{Nav, Series};
+use crate::nav::{Nav, Series};
 
 /// How many runs share a loop in lockstep (both models' lanes): as many as
 /// keep each lane's state in the vector registers; more cost more than

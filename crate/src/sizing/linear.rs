@@ -26,7 +26,7 @@
 use nalgebra::Vector2;
 
 use super::Requirement;
-use crate::model::nav::{Horizontal, Quantity};
+use crate::nav::{Horizontal, Quantity};
 
 /// What sizing needs of a linear error model on one platform motion and
 /// mission [0, T]: its horizontal errors with the sized bias set (every

@@ -1,55 +1,23 @@
-//! Sizing (docs/open-loop.md §10): from a horizontal error budget at T to the sensor bias, the
-//! rotation rate and the mission time that meet it, on the exact closed form.
+//! Sizing: from a horizontal error budget (SI: m/s, m) to the sensor
+//! errors, the rotation rate and the mission time that meet it, every
+//! answer judged on one criterion ([`CRITERION`]): the budget held at
+//! every t ∈ [0, T].
 //!
-//! "Meets" means the budget held over the whole mission [0, T]:
-//! ‖(V_x, V_z)(t)‖ ≤ velocity budget and ‖(S_x, S_z)(t)‖ ≤ position budget
-//! at every t ∈ [0, T], for whichever budgets are given (SI: m/s, m). Every
-//! answer uses that one criterion ([`answers::CRITERION`]), judged on the
-//! peaks of `model::mission`.
-//!
-//! - **Bias.** V and S are affine in K0, and the horizontal bias enters
-//!   through M(t) = [[C, −S], [S, C]] (docs/open-loop.md §3: a scaled
-//!   rotation), so a bias of magnitude β adds exactly β·‖M(t)‖ whatever its
-//!   direction, aligned with the other errors' E(t) in the worst direction.
-//!   The largest β with ‖E(t) + β·M(t)·b̂‖ ≤ B for every direction and every
-//!   t is min_t (B − ‖E(t)‖)/‖M(t)‖ (Dinkelbach's iteration on the mission
-//!   peak); the answer carries the worst-direction bias at the deciding
-//!   time, so feeding it back to `predict` puts the peak exactly on the
-//!   budget. b_y and everything else as given.
-//! - **Rate.** The smallest ω* such that every rate in [ω*, cap] meets the
-//!   budget (the errors ripple in ω, so "meets at ω" alone would not be a
-//!   sizing answer). Walked down from the cap; if the cap fails, the limit
-//!   ω → ∞ (terms at ω and 2ω average out; what stays is the unmodulated
-//!   floor: scale factor and non-orthogonality on a horizontal specific
-//!   force, the angle-sensor error term, growing with t so largest at T)
-//!   says whether any rate could, and names the source that dominates it.
-//! - **Mission time.** The largest T* such that every t ∈ [0, T*] meets the
-//!   budget (the first crossing), fixed and rotating.
-//!
-//! Every boundary is found by a walk that strides where a smooth upper
-//! bound of the error is under the budget (see `RippleBound`), elsewhere
-//! jumps as far as the error's scaling in ω (the rate) or its slope (the
-//! time) proves safe, steps by a sixteenth of the fastest ripple only where
-//! neither reaches that far, then bisects to the crossing: the answers are
-//! on the boundary, not safe over-estimates (docs/open-loop.md §10).
-//!
-//! [`answers`] gives them; [`linear`] holds the searches any linear model
-//! sizes with (the INS model's answers, [`inertial`], are those searches
-//! on its exact response); [`sweep`] the errors over grids of rates and
-//! times that the charts draw. This module holds the requirement.
+//! This module holds the requirement and the answer types every model
+//! shares; [`linear`] the searches any linear model sizes with (a model
+//! gives its sampled errors and exact peaks, [`linear::Sizable`]);
+//! [`signs`] the worst case over a datasheet's ± figures. Each model's
+//! answers are in its folder (`models::open_loop::sizing` on the closed
+//! form, `models::ins::sizing` on the exact INS response); the grids of
+//! rates and times the charts draw are `navigation::sweep`.
 
-pub mod answers;
-pub mod inertial;
 pub mod linear;
 pub mod signs;
-pub mod sweep;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::model::nav::{Horizontal, Nav, Quantity};
-
-pub use answers::{size, Sizing};
+use crate::nav::{Horizontal, Nav, Quantity};
 
 /// What must hold over [0, T]; either budget may be absent, not both.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -6,23 +6,23 @@ use wasm_bindgen::prelude::*;
 
 use super::*;
 use crate::chart;
-use crate::chart::prediction::PredictionChart;
 use crate::error::Error;
+use crate::navigation::chart::prediction::{self, PredictionChart};
 
 /// `predict(scenario)`: the prediction object, as `rotmod predict` prints
 /// it (with its `ins` section when the scenario has `ins`).
 #[wasm_bindgen]
 pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    to_js(&crate::model::predicted::predict(&s, ins.as_ref()))
+    to_js(&crate::navigation::predict::predict(&s, ins.as_ref()))
 }
 
 /// `predictionCsv(scenario)`: the prediction as `rotmod predict --format csv` prints it.
 #[wasm_bindgen(js_name = predictionCsv)]
 pub fn prediction_csv(scenario_js: JsValue) -> Result<String, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    Ok(crate::model::predicted::csv(
-        &crate::model::predicted::predict(&s, ins.as_ref()),
+    Ok(crate::navigation::predict::csv(
+        &crate::navigation::predict::predict(&s, ins.as_ref()),
         &s,
         ins.as_ref(),
     ))
@@ -63,13 +63,13 @@ pub fn limits() -> Result<JsValue, JsError> {
 /// `table2()`: the rows of `rotmod table2 --format json`.
 #[wasm_bindgen]
 pub fn table2() -> Result<JsValue, JsError> {
-    to_js(&crate::model::table2::rows())
+    to_js(&crate::models::open_loop::table2::rows())
 }
 
 /// `presets()`: every preset with its source and notes.
 #[wasm_bindgen]
 pub fn presets() -> Result<JsValue, JsError> {
-    to_js(&crate::model::presets::all())
+    to_js(&crate::presets::all())
 }
 
 /// `withPreset(scenario, id)`: the scenario with the preset's sensor errors
@@ -83,7 +83,7 @@ pub fn with_preset(scenario_js: JsValue, id: JsValue) -> Result<JsValue, JsError
             "must be text (a preset's id)".into(),
         ))
     })?;
-    let p = crate::model::presets::find(&id)
+    let p = crate::presets::find(&id)
         .ok_or_else(|| js_error(Error::field("preset", format!("{id:?} is not a preset"))))?;
     let mut out = serde_json::to_value(p.sensor_on(&s))
         .map_err(|e| JsError::new(&format!("internal: {e}")))?;
@@ -103,15 +103,15 @@ pub fn with_preset(scenario_js: JsValue, id: JsValue) -> Result<JsValue, JsError
 #[wasm_bindgen]
 pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    let n = crate::model::predict::points(n).map_err(js_error)?;
+    let n = crate::models::open_loop::predict::points(n).map_err(js_error)?;
     let c = crate::curves(&s, n).map_err(js_error)?;
     let obj = Object::new();
     set(&obj, "t", &Float64Array::from(c.t.as_slice()))?;
     set(&obj, "rotating", &series(&c.rotating)?)?;
     set(&obj, "fixed", &series(&c.fixed)?)?;
     if let Some(ins) = ins {
-        let ic = crate::model::ins::curves(&s, &ins, n);
-        let part = |p: &crate::model::ins::InsSeries| -> Result<JsValue, JsError> {
+        let ic = crate::models::ins::curves(&s, &ins, n);
+        let part = |p: &crate::models::ins::InsSeries| -> Result<JsValue, JsError> {
             let o = Object::new();
             let arrays = |xs: &[Vec<f64>]| {
                 let list = Array::new();
@@ -137,7 +137,7 @@ pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
 #[wasm_bindgen(js_name = curvesCsv)]
 pub fn curves_csv(scenario_js: JsValue) -> Result<String, JsError> {
     let (s, ins) = scenario_with_ins(&scenario_js)?;
-    crate::model::predicted::curves_csv(&s, ins.as_ref()).map_err(js_error)
+    crate::navigation::predict::curves_csv(&s, ins.as_ref()).map_err(js_error)
 }
 
 /// `new Prediction(scenario)`: a scenario (with `ins`, the INS model's
@@ -160,7 +160,7 @@ impl Prediction {
 
     /// `result()`: what `predict` gives for the scenario.
     pub fn result(&self) -> Result<JsValue, JsError> {
-        to_js(&crate::model::predicted::predict(
+        to_js(&crate::navigation::predict::predict(
             &self.scenario,
             self.ins.as_ref(),
         ))
@@ -181,14 +181,14 @@ impl Prediction {
 
     /// `at(t)`: `{velocity, position}` at time t (s), rotating, exact.
     pub fn at(&self, t: f64) -> Result<JsValue, JsError> {
-        to_js(&crate::model::predict::at(&self.scenario, t).map_err(js_error)?)
+        to_js(&crate::models::open_loop::predict::at(&self.scenario, t).map_err(js_error)?)
     }
 
     /// `insAt(t)`: `{rotating, fixed}` INS errors at time t (s), exact.
     #[wasm_bindgen(js_name = insAt)]
     pub fn ins_at(&self, t: f64) -> Result<JsValue, JsError> {
-        let ins = crate::model::ins::required(self.ins.as_ref()).map_err(js_error)?;
-        to_js(&crate::model::ins::at(&self.scenario, ins, t).map_err(js_error)?)
+        let ins = crate::models::ins::required(self.ins.as_ref()).map_err(js_error)?;
+        to_js(&crate::models::ins::at(&self.scenario, ins, t).map_err(js_error)?)
     }
 }
 
@@ -196,14 +196,13 @@ impl Prediction {
     fn draw_with(&self, canvas: JsValue, chart: PredictionChart) -> Result<JsValue, JsError> {
         let root = area(canvas).map_err(js_error)?;
         to_js(
-            &chart::prediction::draw(&root, &self.scenario, self.ins.as_ref(), &chart)
+            &prediction::draw(&root, &self.scenario, self.ins.as_ref(), &chart)
                 .map_err(js_error)?,
         )
     }
 
     fn svg_with(&self, chart: PredictionChart, width: u32, height: u32) -> Result<String, JsError> {
-        chart::prediction::svg(&self.scenario, self.ins.as_ref(), &chart, width, height)
-            .map_err(js_error)
+        prediction::svg(&self.scenario, self.ins.as_ref(), &chart, width, height).map_err(js_error)
     }
 }
 

@@ -34,11 +34,11 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use crate::error::Error;
-use crate::model::ins::Ins;
-use crate::model::nav::Series;
+use crate::models::ins::Ins;
+use crate::nav::Series;
+use crate::navigation::simulation::{self as navigation, On};
 use crate::scenario::Scenario;
 use crate::scheme::Profile;
-use crate::sim::navigation::{self, On};
 use crate::sim::{Control, Plan, Simulation};
 use crate::sizing::Requirement;
 use canvas::Canvas;
@@ -295,7 +295,7 @@ fn sizing_chart<O: serde::de::DeserializeOwned, R>(
     let opts: O = from_js(options, "chart")?;
     let sized = match (&ins, &scheme) {
         (Some(_), Some(_)) => {
-            Some(crate::sizing::inertial::Sized::new(&s, scheme.as_ref()).map_err(js_error)?)
+            Some(crate::models::ins::sizing::Sized::new(&s, scheme.as_ref()).map_err(js_error)?)
         }
         _ => None,
     };

@@ -5,9 +5,9 @@ use js_sys::{Float64Array, Object, JSON};
 use wasm_bindgen::prelude::*;
 
 use super::*;
-use crate::chart;
 use crate::error::Error;
-use crate::sim::navigation::{self, On};
+use crate::navigation::chart;
+use crate::navigation::simulation::{self, On};
 
 /// `schemePresets(omega)`: the ready-made rotation schemes at rate ω,
 /// `[{id, label, source, scheme}]`.
@@ -39,7 +39,7 @@ pub fn simulation_work(input: JsValue) -> Result<JsValue, JsError> {
 pub fn simulate_one(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
     let (s, sim, plan, ins) = simulation_input(&input)?;
     let on = On::of(ins.as_ref());
-    to_js(&navigation::single(&s, on, &sim, &plan, 1, &mut reporter(&progress)).map_err(js_error)?)
+    to_js(&simulation::single(&s, on, &sim, &plan, 1, &mut reporter(&progress)).map_err(js_error)?)
 }
 
 /// A short Monte Carlo on each navigation model, for a worker to run once
@@ -73,7 +73,7 @@ pub fn warm_up() -> Result<(), JsError> {
             let (s, sim, ins) = crate::input::parse_simulate(text).map_err(js_error)?;
             let plan = sim.plan(&s).map_err(js_error)?;
             let on = On::of(ins.as_ref());
-            navigation::runs_flat(&s, on, &sim, &plan, 0, sim.runs, &mut quiet)
+            simulation::runs_flat(&s, on, &sim, &plan, 0, sim.runs, &mut quiet)
                 .map_err(js_error)?;
         }
     }
@@ -88,7 +88,7 @@ pub fn ins_scheme_exact(input: JsValue) -> Result<JsValue, JsError> {
     let Some(i) = ins else {
         return Ok(JsValue::NULL);
     };
-    match crate::sim::inertial::exact::at_end(&s, &i, &sim.rotation).map_err(js_error)? {
+    match crate::models::ins::sim::exact::at_end(&s, &i, &sim.rotation).map_err(js_error)? {
         Some(x) => to_js(&x),
         None => Ok(JsValue::NULL),
     }
@@ -123,7 +123,7 @@ pub fn simulate_runs(
     let mut report = reporter(&progress);
     let on = On::of(ins.as_ref());
     let (values, finals) =
-        navigation::runs_flat(&s, on, &sim, &plan, first, count, &mut report).map_err(js_error)?;
+        simulation::runs_flat(&s, on, &sim, &plan, first, count, &mut report).map_err(js_error)?;
     let obj = Object::new();
     set(&obj, "values", &Float64Array::from(values.as_slice()))?;
     set(&obj, "finals", &Float64Array::from(finals.as_slice()))?;
@@ -149,7 +149,7 @@ pub fn simulation_stats(
     crate::sim::montecarlo::check_flat(&sim, on.width(), values.len, finals.len)
         .map_err(js_error)?;
     let (values, finals) = (values.read(|_| Ok(()))?, finals.read(|_| Ok(()))?);
-    let text = navigation::stats_json(&s, on, &sim, &plan, values, &finals).map_err(js_error)?;
+    let text = simulation::stats_json(&s, on, &sim, &plan, values, &finals).map_err(js_error)?;
     JSON::parse(&text).map_err(|_| JsError::new("internal: the result is not JSON"))
 }
 
@@ -176,7 +176,7 @@ pub fn simulation_csv(
         .map(Some)
     };
     let (result, comparison) = (given(result, "result")?, given(comparison, "comparison")?);
-    navigation::csv_of(
+    simulation::csv_of(
         &s,
         On::of(ins.as_ref()),
         &sim,
@@ -192,7 +192,7 @@ pub fn simulation_csv(
 pub fn compare_schemes(input: JsValue, progress: js_sys::Function) -> Result<JsValue, JsError> {
     let (s, sim, _, ins) = simulation_input(&input)?;
     let on = On::of(ins.as_ref());
-    to_js(&navigation::compare(&s, on, &sim, 1, &mut reporter(&progress)).map_err(js_error)?)
+    to_js(&simulation::compare(&s, on, &sim, 1, &mut reporter(&progress)).map_err(js_error)?)
 }
 
 /// `new SimulationChart(input, result)`: a simulation's result kept in
@@ -205,7 +205,7 @@ pub struct SimulationChart {
     scenario: Scenario,
     sim: Simulation,
     ins: Option<Ins>,
-    result: chart::simulation::any::AnySimulated,
+    result: chart::simulation::AnySimulated,
 }
 
 #[wasm_bindgen]
@@ -214,7 +214,7 @@ impl SimulationChart {
     pub fn new(input: JsValue, result: JsValue) -> Result<SimulationChart, JsError> {
         let (scenario, sim, _, ins) = simulation_input(&input)?;
         let result = result_text(result)?;
-        let result = chart::simulation::any::AnySimulated::read(On::of(ins.as_ref()), &result)
+        let result = chart::simulation::AnySimulated::read(On::of(ins.as_ref()), &result)
             .map_err(js_error)?;
         Ok(SimulationChart {
             scenario,
@@ -232,14 +232,8 @@ impl SimulationChart {
         let root = area(canvas).map_err(js_error)?;
         let options = options_text(&options)?;
         let on = On::of(self.ins.as_ref());
-        let frame = chart::simulation::any::draw(
-            &root,
-            &self.scenario,
-            on,
-            &self.sim,
-            &self.result,
-            &options,
-        );
+        let frame =
+            chart::simulation::draw(&root, &self.scenario, on, &self.sim, &self.result, &options);
         to_js(&frame.map_err(js_error)?)
     }
 
@@ -247,7 +241,7 @@ impl SimulationChart {
     pub fn svg(&self, options: JsValue, width: u32, height: u32) -> Result<String, JsError> {
         let options = options_text(&options)?;
         let on = On::of(self.ins.as_ref());
-        chart::simulation::any::svg(
+        chart::simulation::svg(
             &self.scenario,
             on,
             &self.sim,

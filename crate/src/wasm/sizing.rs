@@ -5,8 +5,8 @@ use plotters::prelude::IntoDrawingArea;
 use wasm_bindgen::prelude::*;
 
 use super::*;
-use crate::chart;
 use crate::error::Error;
+use crate::navigation::chart;
 
 /// `size({…scenario, requirement: {position, velocity, max_rate, max_duration}})`:
 /// the answers of `rotmod size`.
@@ -15,12 +15,12 @@ pub fn size(input: JsValue) -> Result<JsValue, JsError> {
     let (s, req, ins, scheme) = sizing_input(&input)?;
     match ins {
         Some(i) => to_js(
-            &crate::sizing::inertial::size_with(&s, &i, &req, scheme.as_ref(), &mut |_, _| {
+            &crate::models::ins::sizing::size_with(&s, &i, &req, scheme.as_ref(), &mut |_, _| {
                 crate::sim::Control::Continue
             })
             .map_err(js_error)?,
         ),
-        None => to_js(&crate::sizing::size(&s, &req)),
+        None => to_js(&crate::models::open_loop::sizing::size(&s, &req)),
     }
 }
 
@@ -36,15 +36,15 @@ pub fn size_scheme(input: JsValue) -> Result<JsValue, JsError> {
             "is required here, with `ins`: the scheme compared on the INS model".into(),
         )));
     };
-    to_js(&crate::sizing::inertial::verdict(&s, &i, &req, &scheme).map_err(js_error)?)
+    to_js(&crate::models::ins::sizing::verdict(&s, &i, &req, &scheme).map_err(js_error)?)
 }
 
 fn sweep_of(
     scenario_js: &JsValue,
     omega: &JsValue,
     duration: &JsValue,
-) -> Result<crate::sizing::sweep::Sweep, JsError> {
-    use crate::sizing::sweep::{sweep, sweep_ins, SweepAxis};
+) -> Result<crate::navigation::sweep::Sweep, JsError> {
+    use crate::navigation::sweep::{sweep, sweep_ins, SweepAxis};
     let (s, ins) = scenario_with_ins(scenario_js)?;
     let omega = SweepAxis::omega("omega", &text_arg(omega, "omega")?).map_err(js_error)?;
     let duration =
@@ -91,8 +91,8 @@ pub fn sweep_csv(
     let (s, ins) = scenario_with_ins(&scenario_js)?;
     let sw = sweep_of(&scenario_js, &omega, &duration)?;
     Ok(match ins {
-        Some(i) => crate::sizing::sweep::csv_ins(&sw, &s, &i),
-        None => crate::sizing::sweep::csv(&sw, &s),
+        Some(i) => crate::navigation::sweep::csv_ins(&sw, &s, &i),
+        None => crate::navigation::sweep::csv(&sw, &s),
     })
 }
 
@@ -203,7 +203,7 @@ fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
     let [omega, duration, velocity, position, fixed, here]: [_; 6] = arrays
         .try_into()
         .map_err(|_| JsError::new("internal: the grid's parts"))?;
-    let axis = crate::sizing::sweep::MAX_AXIS;
+    let axis = crate::navigation::sweep::MAX_AXIS;
     let omega = omega.read(between(1, axis))?;
     let duration = duration.read(between(1, axis))?;
     let (n, m) = (omega.len(), duration.len());
@@ -225,14 +225,14 @@ fn grid_from_js(v: &JsValue) -> Result<chart::heatmap::SizingGrid, JsError> {
             .and_then(|l| l.as_bool())
             .unwrap_or(false),
         here,
-        sweep: crate::sizing::sweep::Sweep {
+        sweep: crate::navigation::sweep::Sweep {
             omega,
             duration,
             velocity,
             position,
             fixed: fixed
                 .chunks(2)
-                .map(|p| crate::model::nav::Horizontal {
+                .map(|p| crate::nav::Horizontal {
                     velocity: p[0],
                     position: p[1],
                 })

@@ -227,7 +227,7 @@ pub fn rng(seed: u64) -> StdRng {
 }
 
 /// A noiseless single run of `rotation` at `rate` Hz, seed 1, 200 points.
-pub fn settings(rate: f64, rotation: rotmod::sim::scheme::Scheme) -> rotmod::sim::Simulation {
+pub fn settings(rate: f64, rotation: rotmod::scheme::Scheme) -> rotmod::sim::Simulation {
     rotmod::sim::Simulation {
         sample_rate: rate,
         rotation,
@@ -243,7 +243,7 @@ pub fn settings(rate: f64, rotation: rotmod::sim::scheme::Scheme) -> rotmod::sim
 /// A two-axis sequence that takes every path of the segment walk: turns
 /// about x and y by duration and by rate (ramped at 0.8 rad/s²), dwells,
 /// and a turn straight into the next.
-pub fn two_axis_sequence() -> rotmod::sim::scheme::Scheme {
+pub fn two_axis_sequence() -> rotmod::scheme::Scheme {
     use std::f64::consts::PI;
     serde_json::from_value(
         serde_json::json!({"kind": "sequence", "acceleration": 0.8, "steps": [
@@ -258,7 +258,7 @@ pub fn two_axis_sequence() -> rotmod::sim::scheme::Scheme {
 
 /// The gyros' G = G1 + Gα as the tests' references write it out: scale
 /// factors on the diagonal, m_ij at row i, column j (docs/ins.md §2).
-pub fn gyro_matrix(g: &rotmod::model::ins::Gyro) -> nalgebra::Matrix3<f64> {
+pub fn gyro_matrix(g: &rotmod::models::ins::Gyro) -> nalgebra::Matrix3<f64> {
     let (s, m) = (g.scale_factor, g.misalignment);
     nalgebra::Matrix3::new(s.x, m.xy, m.xz, m.yx, s.y, m.yz, m.zx, m.zy, s.z)
 }

@@ -5,8 +5,8 @@
 
 use super::gyro_matrix;
 use nalgebra::{Matrix3, Vector3};
-use rotmod::model::ins::{Ins, State};
-use rotmod::sim::scheme::Scheme;
+use rotmod::models::ins::{Ins, State};
+use rotmod::scheme::Scheme;
 use rotmod::Scenario;
 use serde_json::{json, Value};
 
