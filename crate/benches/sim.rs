@@ -26,6 +26,7 @@ fn benches(c: &mut Criterion) {
         // are paid per point.
         points: 1000,
         compare: vec![],
+        method: Default::default(),
     };
     let noisy = Simulation {
         noise: Noise {

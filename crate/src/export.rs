@@ -104,3 +104,38 @@ pub fn statistics_table(
     }
     text
 }
+
+/// `table` (a header line, then one line per grid time) with the exact
+/// horizontal accuracy at each time appended: CEP50, R95 and 2DRMS (m).
+pub fn with_accuracy(table: String, a: &crate::sim::accuracy::Accuracy) -> String {
+    use std::fmt::Write;
+    let mut out = String::with_capacity(table.len() + 64 * a.cep50.len());
+    for (i, line) in table.lines().enumerate() {
+        out.push_str(line);
+        if i == 0 {
+            out.push_str(",horizontal position cep50 (m),horizontal position r95 (m),horizontal position 2drms (m)");
+        } else {
+            let j = i - 1;
+            let _ = write!(out, ",{},{},{}", a.cep50[j], a.r95[j], a.two_drms[j]);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// A comparison row's accuracy columns: the header's, and the row's
+/// (exact CEP50 and R95 at T, then the runs' when there are runs).
+pub fn accuracy_header(runs: bool) -> &'static str {
+    if runs {
+        ",cep50 (m),r95 (m),runs cep50 (m),runs r95 (m)"
+    } else {
+        ",cep50 (m),r95 (m)"
+    }
+}
+
+pub fn accuracy_cells(a: &crate::sim::compare::RowAccuracy, runs: bool) -> String {
+    match (runs, a.runs) {
+        (true, Some(r)) => format!(",{},{},{},{}", a.exact.cep50, a.exact.r95, r.cep50, r.r95),
+        _ => format!(",{},{}", a.exact.cep50, a.exact.r95),
+    }
+}

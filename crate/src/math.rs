@@ -68,3 +68,16 @@ pub fn powf(x: f64, y: f64) -> f64 {
 pub fn hypot(x: f64, y: f64) -> f64 {
     libm::hypot(x, y)
 }
+
+/// The complementary error function, erfc x = 1 − erf x, accurate in the
+/// tails.
+#[inline]
+pub fn erfc(x: f64) -> f64 {
+    libm::erfc(x)
+}
+
+/// arcsin x (rad), x in [−1, 1].
+#[inline]
+pub fn asin(x: f64) -> f64 {
+    libm::asin(x)
+}

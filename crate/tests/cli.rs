@@ -266,6 +266,13 @@ fn native_simulation_golden_for_the_wasm_test_is_current() {
     let (golden, now) = golden_and_now(&path, &out);
     assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
     assert_eq!(now["distribution"].as_array().unwrap().len(), 3);
+    assert_eq!(now["method"], "grid");
+    // The same sample by sample.
+    let samples = input.replace("\"runs\": 3", "\"runs\": 3, \"method\": \"samples\"");
+    let out = stdout_of(&["simulate"], &samples);
+    let (golden, now) = golden_and_now(&format!("{dir}sim_native_samples.json"), &out);
+    assert_eq!(golden, now, "run UPDATE_GOLDEN=1 cargo test --test cli");
+    assert_eq!(now["method"], "samples");
 }
 
 const SIZE: &str = r#"{"bias": [0.0073549875, 0.0073549875, 0.0073549875],
@@ -633,7 +640,7 @@ fn simulate_with_ins_is_the_ins_model_sampled() {
     assert_eq!(v["final"], rows[0]["final"], "the scheme's row is its run");
     let csv = String::from_utf8(stdout_of(&["simulate", "--format", "csv"], &text)).unwrap();
     assert!(
-        csv.contains("\nscheme,velocity horizontal (m/s),position horizontal (m),heading (rad)\n")
+        csv.contains("\nscheme,velocity horizontal (m/s),position horizontal (m),heading (rad),cep50 (m),r95 (m)\n")
     );
     let mut tilt = doc.clone();
     tilt["simulation"]["tilt"] = serde_json::json!([1e-3, 0]);
@@ -791,8 +798,11 @@ fn simulate_prints_the_same_numbers_whatever_the_thread_count() {
 fn an_interrupt_stops_a_long_simulation_cleanly() {
     use std::io::Read;
     use std::process::Stdio;
-    // 100 runs × 10⁶ samples: far longer than the test waits.
-    let text = noisy_runs(true, 100).replace("\"duration\":600", "\"duration\":20000");
+    // 100 runs × 10⁶ samples each, sample by sample: far longer than the
+    // test waits.
+    let text = noisy_runs(true, 100)
+        .replace("\"duration\":600", "\"duration\":20000")
+        .replace("\"runs\":100", "\"runs\":100,\"method\":\"samples\"");
     let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("rotmod"))
         .args(["simulate", "--threads", "2"])
         .stdin(Stdio::piped())

@@ -533,6 +533,7 @@ mod named_charts {
             runs,
             points: 200,
             compare: vec![],
+            method: Default::default(),
         };
         let out =
             rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| Control::Continue)
@@ -636,6 +637,7 @@ mod named_charts {
                 rate: 0.63,
                 acceleration: None,
             }],
+            method: Default::default(),
         };
         let rows = report::compare(&s, &sim, 1, &mut |_, _| Control::Continue).unwrap();
         let bars: Vec<schemes::SchemeBar> = rows.iter().map(Into::into).collect();
@@ -841,6 +843,7 @@ mod ins_charts {
             runs: 10,
             points: 50,
             compare: vec![],
+            method: Default::default(),
         };
         sim.noise.gyro.arw = [1e-5; 3];
         let out = simulate(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();

@@ -11,7 +11,7 @@ use rotmod::scheme::Scheme;
 use rotmod::sim::montecarlo;
 use rotmod::sim::noise::Noise;
 use rotmod::sim::sinks::Discard;
-use rotmod::sim::{self, Control, Simulation};
+use rotmod::sim::{self, Control, Method, Simulation};
 use rotmod::{predict, Model, Nav, Scenario};
 use serde_json::json;
 use std::f64::consts::PI;
@@ -773,7 +773,9 @@ fn bad_settings_are_refused_before_any_work() {
     let cases: Vec<(Simulation, Scenario, &str)> = vec![
         (Simulation { sample_rate: 2e4, ..base.clone() }, s.clone(), "simulation.sample_rate: 20000 is out of range; allowed: 1 ≤ value ≤ 1e4 Hz"),
         (Simulation { sample_rate: 1e4, ..base.clone() }, Scenario { duration: 1e6, ..s.clone() }, "simulation.sample_rate: duration × sample_rate = 1e10 samples; allowed: at most 1e9 per run"),
-        (Simulation { runs: 100_000, points: 1000, ..base.clone() }, s.clone(), "simulation.points: 100000 runs × 1000 points keep 600000000 values; allowed: at most 32000000"),
+        (Simulation { runs: 100_000, points: 1000, method: Method::Samples, ..base.clone() }, s.clone(), "simulation.points: 100000 runs × 1000 points keep 600000000 values; allowed: at most 32000000"),
+        // The grid method keeps the chunks' sums, both 5 % tails and the finals.
+        (Simulation { runs: 100_000, points: 1000, ..base.clone() }, s.clone(), "simulation.points: 100000 runs × 1000 points keep 79368000 values; allowed: at most 32000000"),
         (Simulation { runs: 0, ..base.clone() }, s.clone(), "simulation.runs: 0 is out of range; allowed: 1 ≤ runs ≤ 100000"),
         (Simulation { tilt: [0.5, 0.0], ..base.clone() }, s.clone(), "simulation.tilt[0]: 0.5 is out of range; allowed: |value| ≤ 0.1 rad"),
         (
@@ -822,6 +824,7 @@ fn schemes_that_would_not_end_are_refused_before_any_work() {
             runs: 1,
             points: 100,
             compare: vec![],
+            method: Default::default(),
         };
         let started = std::time::Instant::now();
         let e = sim.plan(&s).unwrap_err().to_string();
@@ -989,14 +992,15 @@ fn scheme_comparison_with_runs_spreads_like_the_noise() {
     // The spread is of the runs' own finals, sorted and counted here.
     let one = Simulation {
         compare: vec![],
+        method: Default::default(),
         points: 4,
         ..sim.clone()
     };
     let plan = one.plan(&s).unwrap();
     let model = rotmod::models::open_loop::sampled::OpenLoop::new(&s, &one, &plan);
-    let all = montecarlo::runs(&model, 0, 400, &mut |_, _| Control::Continue).unwrap();
+    let finals = montecarlo::all_finals(&model, 1, &mut |_, _| Control::Continue).unwrap();
     // Each run's final state is V then S, x, y, z.
-    let mut norms: Vec<f64> = all.finals.iter().map(|n| n[3].hypot(n[5])).collect();
+    let mut norms: Vec<f64> = finals.iter().map(|n| n[3].hypot(n[5])).collect();
     let mean = norms.iter().sum::<f64>() / 400.0;
     norms.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let spread = rows[0].spread.as_ref().unwrap();

@@ -15,13 +15,16 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::disallowed_methods)] // the test's own numbers use std's functions
 
+use nalgebra::SMatrix;
 use rand::{rngs::StdRng, Rng, SeedableRng};
 use rand_distr::StandardNormal;
 use rotmod::scheme::Scheme;
+use rotmod::sim::grid::GridNoise;
 use rotmod::sim::montecarlo::{all_runs, grid_times, runs, summarise};
+use rotmod::sim::propagation::Block;
 use rotmod::sim::sampler::Sampler;
 use rotmod::sim::sinks::{Curve, Grid, Sink};
-use rotmod::sim::{Control, Plan, Simulation};
+use rotmod::sim::{Control, Method, Plan, Simulation};
 
 const TAU: f64 = 20.0;
 const SIGMA: f64 = 0.5;
@@ -44,6 +47,7 @@ impl Markov {
             runs,
             points,
             compare: vec![],
+            method: Default::default(),
         };
         let plan = Plan {
             profile: Scheme::Fixed.profile().unwrap(),
@@ -74,6 +78,8 @@ impl Markov {
 }
 
 impl Sampler<2> for Markov {
+    /// x and y as a two-component error.
+    const HORIZONTAL: [usize; 2] = [0, 1];
     type Final = [f64; 2];
     type Series = Vec<Vec<f64>>;
     type Curves = Vec<Curve>;
@@ -143,6 +149,31 @@ impl Sampler<2> for Markov {
             record(k, pxx, pyy);
         }
         grid.values
+    }
+
+    /// The test's own interval maps: A^m and Σ A^i·B·Bᵀ·A^iᵀ between the
+    /// grid's samples, step by step.
+    fn grid_noise(&self, points: usize) -> GridNoise<2> {
+        let a = Self::a();
+        let (s, h) = (SIGMA * (1.0 - a * a).sqrt(), 0.5 * DT);
+        let step = SMatrix::<f64, 2, 2>::new(a, 0.0, h * (1.0 + a), 1.0);
+        let b = SMatrix::<f64, 2, 1>::new(s, h * s);
+        let k = |j: usize| (j as u64 * STEPS) / (points as u64 - 1);
+        let maps: Vec<Block<2>> = (1..points)
+            .map(|j| {
+                let (mut phi, mut q) = (
+                    SMatrix::<f64, 2, 2>::identity(),
+                    SMatrix::<f64, 2, 2>::zeros(),
+                );
+                for _ in k(j - 1)..k(j) {
+                    phi = step * phi;
+                    q = step * q * step.transpose() + b * b.transpose();
+                }
+                Block { phi, q }
+            })
+            .collect();
+        let p0 = SMatrix::<f64, 2, 2>::new(SIGMA * SIGMA, 0.0, 0.0, 0.0);
+        GridNoise::new(&p0, &maps, &vec![SMatrix::<f64, 2, 2>::identity(); points])
     }
 
     fn final_of(x: &[f64; 2]) -> [f64; 2] {
@@ -281,13 +312,32 @@ fn the_shared_comparison_runs_the_third_model() {
         })
         .unwrap()
     };
-    // With noise and runs: each scheme's Monte Carlo, the runs all_runs gives.
+    // With noise and runs: each scheme's Monte Carlo, the runs all_runs
+    // gives sample by sample, or the grid method's (the noiseless path at
+    // T plus each run's noise drawn from the maps).
+    sim.method = Method::Samples;
     let mc = rows(&sim, true);
     assert_eq!(mc.len(), 2);
     let whole = all_runs(&Markov::new(6, 4, 9), 1, &mut go).unwrap();
     for (single, ends) in &mc {
         assert!(!single);
         assert_eq!(ends, &whole.finals);
+    }
+    sim.method = Method::Grid;
+    let grid = Markov::new(6, 4, 9);
+    let noise = grid.grid_noise(4);
+    let end = Markov::a().powi(STEPS as i32);
+    for (single, ends) in &rows(&sim, true) {
+        assert!(!single);
+        for (r, e) in ends.iter().enumerate() {
+            let n = noise.run(9, r)[3];
+            assert!(
+                (e[0] - (end + n[0])).abs() < 1e-12,
+                "run {r}: {} {}",
+                e[0],
+                end + n[0]
+            );
+        }
     }
     // Without noise: one run each, the path at T (x0 = 1 and no noise).
     let quiet = rows(&sim, false);

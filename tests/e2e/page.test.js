@@ -316,7 +316,9 @@ test('every input has its one line of help; a long run says how long it will tak
     assert.ok((await page.textContent(`#help-${group}`)).endsWith(`The library takes ${allowed}.`), `${group}: ${allowed}`);
   }
   assert.match(await page.textContent('#sim-scheme-format'), /"kind": "indexed"/);
-  // Before a run: the estimate from the library's count of steps.
+  // Before a run: the estimate from the library's count of steps (a
+  // Monte Carlo sample by sample, long enough to watch).
+  await page.selectOption('#sim-method', 'samples');
   await page.fill('#sim-runs', '300');
   // The estimate follows once typing pauses.
   await page.waitForFunction(() => document.getElementById('sim-estimate').dataset.run === String(90 * 60 * 100 * 301));
@@ -851,6 +853,7 @@ test('a long simulation shows progress and can be cancelled', async () => {
   await page.fill('#sim-rate', '1000');
   await page.fill('#sim-runs', '1000');
   await page.fill('#sim-points', '100');
+  await page.selectOption('#sim-method', 'samples');
   // Over a minute of work: the first press says how long, the second starts.
   await page.click('#sim-run');
   assert.match(await page.textContent('#sim-status'), /^This takes about [\d.]+ (s|min) \([\d.e+]+ M steps\): press Run again to start\.$/);
@@ -907,6 +910,16 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
     near(Number(await cell.getAttribute('data-value')), want.final.mean[q][i], `MC mean ${q} ${k}`, 1e-9);
     near(Number(await cell.getAttribute('data-std')), want.final.std[q][i], `MC σ ${q} ${k}`, 1e-9);
   }
+  // Drawn at the output times (the default), and said so; the horizontal
+  // accuracy at T, exact and from the runs, the CLI's.
+  assert.equal(input.simulation.method, 'grid');
+  assert.match(await page.textContent('#sim-table'), /20 runs drawn at the output times/);
+  assert.match(await page.textContent('#sim-accuracy-table caption'), /from the 20 runs \(drawn exactly at the output times\)/);
+  for (const key of ['at_t', 'runs_at_t']) {
+    for (const r of ['cep50', 'r95', 'two_drms']) {
+      near(Number(await page.getAttribute(`#sim-accuracy-table [data-key="accuracy.${key}.${r}"]`, 'data-value')), want.accuracy[key][r], `${key} ${r}`, 1e-9);
+    }
+  }
   // Beside it, the exact response at T (the CLI's prediction).
   const { simulation, ...scenario } = input;
   const exact = cli(scenario).ins;
@@ -928,8 +941,9 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
   for (const [i, row] of compared.entries()) {
     near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.heading"]`, 'data-value')), row.heading, `heading of scheme ${i}`, 1e-9);
     near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.horizontal.position"]`, 'data-value')), row.horizontal.position, `position of scheme ${i}`, 1e-9);
+    near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.accuracy.exact.cep50"]`, 'data-value')), row.accuracy.exact.cep50, `CEP50 of scheme ${i}`, 1e-9);
   }
-  assert.match(await page.textContent('#sim-compare-summary'), /^Least position error at T: .+\. The largest heading error, .+, is Your scheme \(editor\)'s\.$/);
+  assert.match(await page.textContent('#sim-compare-summary'), /^Least position error at T: .+\. CEP50 at T: .+ Your scheme \(editor\), .+\. The largest heading error, .+, is Your scheme \(editor\)'s\.$/);
   assert.match(await page.textContent('#sim-compare-table'), /scale factor × the rate is a steady drift about the vertical/);
   // The dual-axis presets are among them, said as such, and why.
   const table = await page.textContent('#sim-compare-table');
@@ -1005,12 +1019,14 @@ test('Monte Carlo and the comparison give the same bytes on 1, 2 and 4 workers a
   const json = cliOut(cmp, 'json', 1);
   assert.ok(cliOut(cmp, 'json', 3) === json, 'the CLI\'s comparison on 3 threads differs from 1 thread\'s');
   const rows = JSON.parse(json).comparison;
-  // Each row after its scheme's JSON: |v|ₕ, |r|ₕ, heading, runs, σ, 5 %, 95 % of |r|ₕ, σ of heading.
+  // Each row after its scheme's JSON: |v|ₕ, |r|ₕ, heading, runs, σ, 5 %, 95 % of |r|ₕ, σ of heading,
+  // then CEP50 and R95 at T, exact and from the runs.
   const body = seen[0].compared.split('\n').filter((l) => l && !l.startsWith('#')).slice(1);
   const lines = body.map((l) => l.slice(l.lastIndexOf('"') + 2).split(',').map(Number));
   assert.equal(lines.length, rows.length);
   for (const [i, r] of rows.entries()) {
-    const w = [r.horizontal.velocity, r.horizontal.position, r.heading, r.spread.runs, r.spread.std.position, r.spread.p05.position, r.spread.p95.position, r.heading_spread.std];
+    const a = r.accuracy;
+    const w = [r.horizontal.velocity, r.horizontal.position, r.heading, r.spread.runs, r.spread.std.position, r.spread.p05.position, r.spread.p95.position, r.heading_spread.std, a.exact.cep50, a.exact.r95, a.runs.cep50, a.runs.r95];
     assert.deepEqual(lines[i], w, `comparison row ${i}`);
   }
 });
@@ -1081,7 +1097,8 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   const table = (await download(page, '#sim-compare-csv')).toString().split('\n').filter((l) => l && !l.startsWith('#'));
   assert.ok(table[0].startsWith('scheme,velocity horizontal (m/s),position horizontal (m),runs,position mean of runs (m)'), table[0]);
   assert.equal(table.length, 11);
-  near(Number(table[1].split(',').at(-7)), mc[0].spread.mean.position, 'comparison CSV, mean of the runs');
+  near(Number(table[1].split(',').at(-11)), mc[0].spread.mean.position, 'comparison CSV, mean of the runs');
+  near(Number(table[1].split(',').at(-4)), mc[0].accuracy.exact.cep50, 'comparison CSV, exact CEP50');
   const bars = (await download(page, '#sim-compare-chart-svg')).toString();
   for (const text of ['5 % to 95 % of runs', 'budget', 'Four-position', 'Fixed']) assert.ok(bars.includes(text), `comparison chart lacks ${text}`);
   assert.deepEqual(log.errors, []);

@@ -261,7 +261,13 @@ test('detached, foreign and huge typed arrays are refused by name, and the insta
     assert.throws(() => new rotmod.SizingHeatmap(structuredClone(SIZE), { ...grid, omega: detached() }), /^Error: grid\.omega: is detached/);
   }
   assert.throws(() => rotmod.simulationStats(input, new Float32Array(runs.values.length), runs.finals), /^Error: values: must be a Float64Array/);
-  assert.throws(() => rotmod.simulationStats(input, runs.values.subarray(1), runs.finals), /^Error: runs: \d+ values and \d+ finals/);
+  // The grid method's share, cut short: its counts no longer agree.
+  assert.throws(() => rotmod.simulationStats(input, runs.values.subarray(1), runs.finals), /^Error: values: a share of \d+ runs at \d+ points/);
+  // Sample by sample, the values must be runs × points × width exactly.
+  const samples = structuredClone(SIM);
+  samples.simulation.method = 'samples';
+  const flat = rotmod.simulateRuns(structuredClone(samples), 0, SIM.simulation.runs, () => {});
+  assert.throws(() => rotmod.simulationStats(samples, flat.values.subarray(1), flat.finals), /^Error: runs: \d+ values and \d+ finals/);
   // Huge: refused in constant time, WASM memory as it was.
   const before = wasm.memory.buffer.byteLength;
   const huge = new Float64Array(1e7);

@@ -20,6 +20,25 @@ test('shares cover 0..total once, in order, as evenly as can be', () => {
   }
 });
 
+test('shares start on multiples of the grain and cover 0..total once', () => {
+  for (const total of [1, 63, 64, 65, 130, 1000, 10000]) {
+    for (const n of [1, 2, 3, 8]) {
+      const s = shares(total, n, 64);
+      assert.equal(s.length, Math.min(n, Math.ceil(total / 64)));
+      let next = 0;
+      for (const { first, count } of s) {
+        assert.equal(first, next);
+        assert.equal(first % 64, 0);
+        assert.ok(count > 0);
+        next = first + count;
+      }
+      assert.equal(next, total);
+    }
+  }
+  // A grain of one is the even split.
+  assert.deepEqual(shares(11, 3, 1), shares(11, 3));
+});
+
 // A worker that answers a job after `delay` ms: its share's runs back as
 // 'values' (one number a run, the run's index), or the message itself.
 class FakeWorker {

@@ -181,10 +181,13 @@ test('the simulation settings in a link are read strictly', () => {
   };
   const link = (over) => new URLSearchParams({ ...entries, ...over });
   // The charts' switches are optional: absent is off.
-  // So is the kind of bias-instability figure: absent is the Allan floor itself.
-  assert.deepEqual(simFromLink(link({})).sim, { ...entries, sim_refs: '0', sim_log: '0', sim_bi_kind: 'floor' });
-  assert.deepEqual(simFromLink(link({ sim_refs: '1', sim_bi_kind: 'ieee' })).sim, { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee' });
+  // So is the kind of bias-instability figure: absent is the Allan floor itself;
+  // and the Monte Carlo's method: absent (a link from before the grid
+  // method) is sample by sample, which gives that link's numbers.
+  assert.deepEqual(simFromLink(link({})).sim, { ...entries, sim_refs: '0', sim_log: '0', sim_bi_kind: 'floor', sim_method: 'samples' });
+  assert.deepEqual(simFromLink(link({ sim_refs: '1', sim_bi_kind: 'ieee', sim_method: 'grid' })).sim, { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee', sim_method: 'grid' });
   assert.match(simFromLink(link({ sim_bi_kind: 'allan' })).error, /unknown sim_bi_kind/);
+  assert.match(simFromLink(link({ sim_method: 'fast' })).error, /unknown sim_method/);
   assert.match(simFromLink(link({ sim_log: 'yes' })).error, /sim_log is neither 0 nor 1/);
   assert.equal(simFromLink(new URLSearchParams('v=1')).sim, null, 'older links have none');
   for (const over of [{ sim_runs: 'many' }, { sim_vrw_u: 'furlong' }, { sim_preset: 'spiral' }, { sim_scheme: '<script>' }, { sim_scheme: '[1,2]' }, { sim_scheme: 'x'.repeat(5000) }]) {
@@ -195,7 +198,7 @@ test('the simulation settings in a link are read strictly', () => {
   assert.match(simFromLink(partial).error, /missing sim_seed/);
   // And the whole link accepts them next to the calculator's entries.
   const st = defaultState();
-  st.sim = { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee' };
+  st.sim = { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee', sim_method: 'grid' };
   const back = fromLink(`#${toLink(st)}`);
   assert.equal(back.error, undefined);
   assert.deepEqual(simFromLink(back.params).sim, st.sim);
@@ -255,7 +258,7 @@ test('a whole state round-trips through its link; each unreadable part is named'
     sim_vrw: '0.06', sim_vrw_u: 'm/s/rth', sim_bi: '50', sim_bi_u: 'ug', sim_bi_tau: '100', sim_bi_tau_u: 's',
     sim_brw: '0', sim_brw_u: 'ug/rts', sim_tilt_x: '10', sim_tilt_x_u: 'arcsec', sim_tilt_z: '0', sim_tilt_z_u: 'arcsec',
     sim_arw: '0.15', sim_arw_u: 'deg/rth', sim_gbi: '0.5', sim_gbi_u: 'deg/h', sim_gbi_tau: '100', sim_gbi_tau_u: 's',
-    sim_rrw: '0', sim_rrw_u: 'deg/h/rth', sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee',
+    sim_rrw: '0', sim_rrw_u: 'deg/h/rth', sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee', sim_method: 'grid',
   };
   const back = readLink(`#${toLink(st)}`, catalog);
   assert.deepEqual(back.errors, []);

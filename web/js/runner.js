@@ -12,13 +12,17 @@ export function cores() {
   return Math.max(1, n > 2 ? n - 1 : n);
 }
 
-// Contiguous shares {first, count} of `0..total` among at most `n`.
-export function shares(total, n) {
-  const k = Math.max(1, Math.min(n, total));
+// Contiguous shares {first, count} of `0..total` among at most `n`, each
+// starting on a multiple of `grain` (the library's `runGrain()` for Monte
+// Carlo runs, so that any split gives the same numbers).
+export function shares(total, n, grain = 1) {
+  const groups = Math.ceil(total / grain);
+  const k = Math.max(1, Math.min(n, groups));
   const out = [];
   for (let i = 0; i < k; i++) {
-    const first = Math.floor((i * total) / k);
-    out.push({ first, count: Math.floor(((i + 1) * total) / k) - first });
+    const first = Math.min(total, Math.floor((i * groups) / k) * grain);
+    const end = Math.min(total, Math.floor(((i + 1) * groups) / k) * grain);
+    out.push({ first, count: end - first });
   }
   return out;
 }
@@ -100,9 +104,11 @@ const sum = (xs) => xs.reduce((a, b) => a + b, 0);
 export class Runner {
   // A `background` runner's jobs give way to simulations (`Pool.first`):
   // stopped, they run again from the start once the cores are free.
-  constructor(pool, { background = false } = {}) {
+  // `grain`: Monte Carlo shares start on multiples of it.
+  constructor(pool, { background = false, grain = 1 } = {}) {
     this.pool = pool;
     this.background = background;
+    this.grain = grain;
     // The workers of this runner's jobs under way, and their stops.
     this.held = new Set();
     this.stops = new Set();
@@ -185,7 +191,7 @@ export class Runner {
     if (runs === 1) {
       return { single: await this.on(1, ([w]) => call(w, { kind: 'one', input }, (d, t) => onProgress(d / t))) };
     }
-    const parts = shares(runs, this.cores());
+    const parts = shares(runs, this.cores(), this.grain);
     const byRun = (progress) => this.spread(parts.map((s) => ({ kind: 'runs', input, ...s })), parts.map((s) => s.count), progress);
     const done = await byRun(onProgress);
     const length = (k) => done.reduce((a, p) => a + p[k].length, 0);

@@ -13,8 +13,10 @@ use crate::models::ins::{Ins, STATE};
 use crate::models::open_loop::report::{self, Compared, Output, Single};
 use crate::models::open_loop::sampled::OpenLoop;
 use crate::scenario::Scenario;
-use crate::sim::montecarlo::{runs, summarise, Runs};
-use crate::sim::{OnProgress, Plan, Simulation};
+use crate::sim::montecarlo::{grid_share, runs, summarise, summarise_grid, Runs};
+use crate::sim::sampler::Sampler;
+use crate::sim::summary::Summary;
+use crate::sim::{Method, OnProgress, Plan, Simulation};
 
 /// The navigation model a simulation runs on.
 #[derive(Debug, Clone, Copy)]
@@ -104,8 +106,10 @@ pub fn single(
     })
 }
 
-/// Monte Carlo runs `first..first + count` on the output grid, flat: the
-/// values run-major × points × width, and the finals count × width.
+/// Monte Carlo runs `first..first + count`, flat: by `samples`, the
+/// values run-major × points × width on the output grid; by `grid`, the
+/// share's summary (`summary::Summary::to_flat`, `first` a whole number of
+/// `summary::CHUNK`s); and the finals count × width.
 pub fn runs_flat(
     scn: &Scenario,
     on: On,
@@ -115,24 +119,25 @@ pub fn runs_flat(
     count: usize,
     progress: OnProgress,
 ) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    fn flat<const W: usize>(r: Runs<W>) -> (Vec<f64>, Vec<f64>) {
-        let finals = r.flat_finals();
-        (r.values, finals)
+    fn flat<M: Sampler<W>, const W: usize>(
+        model: &M,
+        first: usize,
+        count: usize,
+        progress: OnProgress,
+    ) -> Result<(Vec<f64>, Vec<f64>), Error> {
+        Ok(match model.simulation().method {
+            Method::Samples => {
+                let r = runs(model, first, count, progress)?;
+                let finals = r.flat_finals();
+                (r.values, finals)
+            }
+            Method::Grid => grid_share(model, first, count, progress)?.to_flat(),
+        })
     }
-    Ok(match on {
-        On::OpenLoop => flat(runs(
-            &OpenLoop::new(scn, sim, plan),
-            first,
-            count,
-            progress,
-        )?),
-        On::Ins(i) => flat(runs(
-            &Setup::new(scn, i, sim, plan),
-            first,
-            count,
-            progress,
-        )?),
-    })
+    match on {
+        On::OpenLoop => flat(&OpenLoop::new(scn, sim, plan), first, count, progress),
+        On::Ins(i) => flat(&Setup::new(scn, i, sim, plan), first, count, progress),
+    }
 }
 
 /// The Monte Carlo statistics, as JSON, of every run's [`runs_flat`]
@@ -145,17 +150,27 @@ pub fn stats_json(
     values: Vec<f64>,
     finals: &[f64],
 ) -> Result<String, Error> {
-    let text = match on {
-        On::OpenLoop => {
-            let runs = Runs::from_flat(sim, values, finals)?;
-            serde_json::to_string(&summarise(&OpenLoop::new(scn, sim, plan), runs))
-        }
-        On::Ins(i) => {
-            let runs = Runs::from_flat(sim, values, finals)?;
-            serde_json::to_string(&summarise(&Setup::new(scn, i, sim, plan), runs))
-        }
-    };
-    text.map_err(|e| Error::Internal(format!("cannot write the statistics: {e}")))
+    fn stats<M: Sampler<W>, const W: usize>(
+        model: &M,
+        values: Vec<f64>,
+        finals: &[f64],
+    ) -> Result<String, Error> {
+        let sim = model.simulation();
+        let text = match sim.method {
+            Method::Samples => {
+                serde_json::to_string(&summarise(model, Runs::from_flat(sim, values, finals)?))
+            }
+            Method::Grid => {
+                let s = Summary::from_flat(sim.points, sim.runs, &values, finals)?;
+                serde_json::to_string(&summarise_grid(model, s))
+            }
+        };
+        text.map_err(|e| Error::Internal(format!("cannot write the statistics: {e}")))
+    }
+    match on {
+        On::OpenLoop => stats(&OpenLoop::new(scn, sim, plan), values, finals),
+        On::Ins(i) => stats(&Setup::new(scn, i, sim, plan), values, finals),
+    }
 }
 
 /// `rotation` and each of `compare` on `on`: one run each, or each

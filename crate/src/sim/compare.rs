@@ -6,7 +6,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::montecarlo::{all_runs, mean_std, quantile};
+use super::accuracy::Radii;
+use super::montecarlo::{all_finals, mean_std, quantile};
 use super::sampler::Sampler;
 use super::sinks::Discard;
 use super::{parallel, Control, OnProgress, Plan, Simulation};
@@ -134,6 +135,44 @@ pub fn finals<M: Sampler<W>, const W: usize>(
             .ok_or(Error::Cancelled)?;
         Ok(vec![end])
     } else {
-        Ok(all_runs(model, row.threads, share)?.finals)
+        all_finals(model, row.threads, share)
+    }
+}
+
+/// A compared scheme's horizontal position accuracy at T: exactly, from
+/// its noiseless path and its noise's covariance there, and from its runs
+/// when it has several.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RowAccuracy {
+    pub exact: Radii,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub runs: Option<Radii>,
+}
+
+/// [`RowAccuracy`] of `row`'s scheme on `model`, whose runs ended in
+/// `finals` (`noisy`: whether any noise reaches the model).
+pub fn accuracy<M: Sampler<W>, const W: usize>(
+    model: &M,
+    row: &Row,
+    finals: &[[f64; W]],
+    noisy: bool,
+) -> RowAccuracy {
+    let [a, b] = M::HORIZONTAL;
+    let (mu, sigma) = if noisy {
+        let end = model
+            .path(&mut Discard, &mut |_| false)
+            .expect("a path nobody cancels ends");
+        let p = model.grid_noise(2).covariance()[1];
+        (
+            [end[a], end[b]],
+            [[p[(a, a)], p[(a, b)]], [p[(b, a)], p[(b, b)]]],
+        )
+    } else {
+        ([finals[0][a], finals[0][b]], [[0.0; 2]; 2])
+    };
+    let at_t: Vec<[f64; 2]> = finals.iter().map(|f| [f[a], f[b]]).collect();
+    RowAccuracy {
+        exact: Radii::exact(mu, sigma),
+        runs: (!row.single).then(|| Radii::of_runs(&at_t)),
     }
 }

@@ -9,7 +9,7 @@
 //! - [`angles`]: the platform angle at the samples (a complex recurrence);
 //! - [`noise`]: seeded noise processes per platform axis;
 //! - [`sinks`]: min/max decimation, grid values;
-//! - `propagation`: a linear system's covariance carried exactly through
+//! - [`propagation`]: a linear system's covariance carried exactly through
 //!   a run, which each model's envelope steps;
 //! - [`montecarlo`]: runs of any model and their statistics; [`compare`]:
 //!   the scheme comparison; [`parallel`]: runs or schemes shared over
@@ -18,14 +18,17 @@
 //! This module holds the settings, their limits and the [`Plan`] they make,
 //! checked before any work starts. Units: SI.
 
+pub mod accuracy;
 pub mod angles;
 pub mod compare;
+pub mod grid;
 pub mod montecarlo;
 pub mod noise;
 pub mod parallel;
-pub(crate) mod propagation;
+pub mod propagation;
 pub mod sampler;
 pub mod sinks;
+pub mod summary;
 
 use serde::{Deserialize, Serialize};
 
@@ -44,6 +47,24 @@ pub enum Control {
 
 /// Called with (samples done, samples in all); its answer can cancel the work.
 pub type OnProgress<'a> = &'a mut dyn FnMut(f64, f64) -> Control;
+
+/// How a Monte Carlo samples its runs (docs/open-loop.md §8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Each run drawn exactly at the output grid from the noise's interval
+    /// maps (`grid`): the statistics at the output times.
+    #[default]
+    Grid,
+    /// Each run integrated sample by sample at the sensor rate.
+    Samples,
+}
+
+impl Method {
+    pub fn is_grid(&self) -> bool {
+        *self == Method::Grid
+    }
+}
 
 /// The `simulation` object of a scenario file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -73,6 +94,10 @@ pub struct Simulation {
         deserialize_with = "crate::scheme::read_all"
     )]
     pub compare: Vec<Scheme>,
+    /// How a Monte Carlo (runs > 1) samples its runs; one run is always a
+    /// sample path at the sensor rate.
+    #[serde(default, skip_serializing_if = "Method::is_grid")]
+    pub method: Method,
 }
 
 fn one_run() -> usize {
@@ -163,8 +188,15 @@ impl Simulation {
     /// single run integrates its noiseless path in a second pass.
     pub fn work_of(&self, plan: &Plan, ins: bool) -> Work {
         let noisy = self.noisy();
-        let monte_carlo = |runs_noisy: bool| {
-            if self.runs > 1 && runs_noisy {
+        // `points`: the run's grid, or a compared scheme's (its finals).
+        let monte_carlo = |runs_noisy: bool, points: u64| {
+            if self.runs > 1 && runs_noisy && self.method == Method::Grid {
+                // The noiseless path twice (the finals and the statistics)
+                // and each run's intervals, one counted as two steps.
+                plan.steps
+                    .saturating_mul(2)
+                    .saturating_add((self.runs as u64).saturating_mul(points).saturating_mul(2))
+            } else if self.runs > 1 && runs_noisy {
                 plan.steps.saturating_mul(self.runs as u64 + 1)
             } else if ins && noisy && self.runs == 1 {
                 plan.steps.saturating_mul(2)
@@ -173,8 +205,8 @@ impl Simulation {
             }
         };
         Work {
-            run: monte_carlo(true),
-            compare: monte_carlo(noisy).saturating_mul(self.compare.len() as u64 + 1),
+            run: monte_carlo(true, self.points as u64),
+            compare: monte_carlo(noisy, 4).saturating_mul(self.compare.len() as u64 + 1),
         }
     }
 
@@ -245,9 +277,12 @@ impl Simulation {
     /// Checks that a Monte Carlo's kept values, `width` a grid point (the
     /// open-loop model's 6, the INS model's 7), fit in `MAX_STORED`.
     pub fn check_stored(&self, width: u64) -> Result<(), Error> {
-        let kept = (self.runs as u64)
-            .saturating_mul(self.points as u64)
-            .saturating_mul(width);
+        let kept = match self.method {
+            Method::Samples => (self.runs as u64)
+                .saturating_mul(self.points as u64)
+                .saturating_mul(width),
+            Method::Grid => summary::kept(self.runs, self.points, width as usize),
+        };
         if self.runs > 1 && kept > MAX_STORED as u64 {
             return Err(Error::field(
                 "simulation.points",

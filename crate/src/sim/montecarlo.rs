@@ -6,9 +6,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::accuracy::Accuracy;
+use super::grid::GridNoise;
 use super::sampler::Sampler;
-use super::sinks::{Both, Curve, Decimated, Decimator, Grid};
-use super::{parallel, run_seed, Control, OnProgress, Plan, Simulation};
+use super::sinks::{Both, Curve, Decimated, Decimator, Discard, Grid};
+use super::summary::{Summary, CHUNK};
+use super::{parallel, run_seed, Control, Method, OnProgress, Plan, Simulation};
 use crate::error::Error;
 use crate::nav::{Nav, Series};
 
@@ -43,6 +46,10 @@ pub struct Stats<S, F, C> {
     pub distribution: Vec<F>,
     /// The same statistics as plot-faithful curves (see [`StatsCurves`]).
     pub curves: StatsCurves<C>,
+    /// How the runs were sampled.
+    pub method: Method,
+    /// The horizontal position error's CEP50, R95 and 2DRMS.
+    pub accuracy: Accuracy,
     /// Where the runs (their 5 to 95 %) leave the model's validity, for a
     /// model that has a limit.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -60,6 +67,10 @@ pub enum Output<S, M> {
 
 /// The open-loop model's statistics.
 pub type OpenLoopStats = Stats<Series, Nav, Decimated>;
+
+/// The statistics of the model `M` of width `W` (its names of them).
+pub type ModelStats<M, const W: usize> =
+    Stats<<M as Sampler<W>>::Series, <M as Sampler<W>>::Final, <M as Sampler<W>>::Curves>;
 
 /// A band about a path: two sets of curves `C` at the path's times (the
 /// noiseless path ∓ 1σ of the noise).
@@ -113,6 +124,21 @@ pub fn check_flat(
     finals: usize,
 ) -> Result<(), Error> {
     let runs = sim.runs as u64;
+    if sim.method == Method::Grid {
+        // The shares' summaries: their lengths depend on the split, which
+        // `Summary::from_flat` checks share by share; here only a bound.
+        let most = 2 * super::summary::kept(sim.runs, sim.points, width) + 64 * runs;
+        if values as u64 > most || finals as u64 != runs * width as u64 {
+            return Err(Error::field(
+                "runs",
+                format!(
+                    "{values} values and {finals} finals for {} runs × {} points; allowed: at most {most} and exactly runs × {width}",
+                    sim.runs, sim.points
+                ),
+            ));
+        }
+        return Ok(());
+    }
     let want = runs
         .checked_mul(sim.points as u64)
         .and_then(|n| n.checked_mul(width as u64));
@@ -231,6 +257,142 @@ pub fn runs<M: Sampler<W>, const W: usize>(
     Ok(Runs { values, finals })
 }
 
+/// The Monte Carlo of `model` by its simulation's method, its runs shared
+/// over up to `threads` threads: the statistics.
+pub fn monte_carlo<M: Sampler<W>, const W: usize>(
+    model: &M,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<ModelStats<M, W>, Error> {
+    match model.simulation().method {
+        Method::Samples => Ok(summarise(model, all_runs(model, threads, progress)?)),
+        Method::Grid => {
+            let g = model.grid_noise(model.simulation().points);
+            let shares = grid_runs(model, &g, threads, progress)?;
+            Ok(assemble_grid(model, &g, shares))
+        }
+    }
+}
+
+/// Every run's state at T by the simulation's method, in run order.
+pub fn all_finals<M: Sampler<W>, const W: usize>(
+    model: &M,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<Vec<[f64; W]>, Error> {
+    match model.simulation().method {
+        Method::Samples => Ok(all_runs(model, threads, progress)?.finals),
+        Method::Grid => {
+            let g = model.grid_noise(model.simulation().points);
+            let s = grid_runs(model, &g, threads, progress)?;
+            let end = model
+                .path(&mut Discard, &mut |_| false)
+                .expect("a path nobody cancels ends");
+            Ok(s.finals
+                .iter()
+                .map(|f| std::array::from_fn(|c| end[c] + f[c]))
+                .collect())
+        }
+    }
+}
+
+/// The grid method's runs `first..first + count` (`first` a whole number
+/// of [`CHUNK`]s), summarised: a worker's share.
+pub fn grid_share<M: Sampler<W>, const W: usize>(
+    model: &M,
+    first: usize,
+    count: usize,
+    progress: OnProgress,
+) -> Result<Summary<W>, Error> {
+    let sim = model.simulation();
+    sim.check_share(first as u64, count as u64)?;
+    model
+        .grid_noise(sim.points)
+        .share(sim.seed, first, count, sim.runs, progress)
+}
+
+/// Every run of the grid method on `g`, shared over up to `threads`
+/// threads on whole chunks, merged.
+fn grid_runs<M: Sampler<W>, const W: usize>(
+    model: &M,
+    g: &GridNoise<W>,
+    threads: usize,
+    progress: OnProgress,
+) -> Result<Summary<W>, Error> {
+    let sim = model.simulation();
+    let parts = parallel::split(sim.runs, threads, CHUNK, progress, |first, count, p| {
+        g.share(sim.seed, first, count, sim.runs, p)
+    })?;
+    Ok(Summary::merge(parts))
+}
+
+/// The statistics of the grid method's runs (every share merged, in run
+/// order): [`summarise`]'s, with the runs' noise added to the noiseless
+/// path and the envelope from the same maps.
+pub fn summarise_grid<M: Sampler<W>, const W: usize>(
+    model: &M,
+    summary: Summary<W>,
+) -> Stats<M::Series, M::Final, M::Curves> {
+    let g = model.grid_noise(model.simulation().points);
+    assemble_grid(model, &g, summary)
+}
+
+fn assemble_grid<M: Sampler<W>, const W: usize>(
+    model: &M,
+    g: &GridNoise<W>,
+    summary: Summary<W>,
+) -> Stats<M::Series, M::Final, M::Curves> {
+    let path = Path::of(model);
+    let [mean, std, p05, p95] = summary.noise_columns();
+    let add = |noise: Vec<[f64; W]>| -> Vec<[f64; W]> {
+        noise
+            .iter()
+            .zip(&path.grid.values)
+            .map(|(n, b)| std::array::from_fn(|c| n[c] + b[c]))
+            .collect()
+    };
+    let end = *path.grid.values.last().expect("two points at least");
+    let finals = summary
+        .finals
+        .iter()
+        .map(|f| std::array::from_fn(|c| end[c] + f[c]))
+        .collect();
+    let sigma = g
+        .covariance()
+        .iter()
+        .map(|p| std::array::from_fn(|c| p[(c, c)].max(0.0).sqrt()))
+        .collect();
+    let cols = Columns {
+        mean: add(mean),
+        std,
+        p05: add(p05),
+        p95: add(p95),
+    };
+    assemble(model, g, &path, cols, finals, sigma)
+}
+
+/// The noiseless path at the grid and decimated for plotting.
+struct Path<const W: usize> {
+    grid: Grid<W>,
+    curves: [Curve; W],
+}
+
+impl<const W: usize> Path<W> {
+    fn of<M: Sampler<W>>(model: &M) -> Path<W> {
+        let (sim, plan) = (model.simulation(), model.plan());
+        let (mut grid, mut dec) = (
+            Grid::<W>::new(plan.steps, sim.points),
+            Decimator::<W>::new(plan.steps, sim.points),
+        );
+        // Cannot be cancelled (the closure never asks), so it always ends.
+        let _ = model.path(&mut Both(&mut grid, &mut dec), &mut |_| false);
+        Path {
+            grid,
+            curves: dec.curves(),
+        }
+    }
+}
+
 /// The statistics of `runs`: the noiseless path once more (at the grid and
 /// decimated), the analytic envelope, the grid statistics (mean shifted by
 /// the first run, so that runs that agree have exactly their value and no
@@ -240,23 +402,31 @@ pub fn summarise<M: Sampler<W>, const W: usize>(
     model: &M,
     runs: Runs<W>,
 ) -> Stats<M::Series, M::Final, M::Curves> {
-    let (sim, plan) = (model.simulation(), model.plan());
+    let points = model.simulation().points;
     let Runs { values, finals } = runs;
-    let sigma = model.envelope(sim.points);
+    let sigma = model.envelope(points);
+    let path = Path::of(model);
+    let cols = columns::<W>(&values, finals.len(), points);
+    assemble(model, &model.grid_noise(points), &path, cols, finals, sigma)
+}
+
+/// The statistics from their columns at the grid, the runs' finals, the
+/// envelope, and the exact horizontal accuracy from `g`'s covariances.
+fn assemble<M: Sampler<W>, const W: usize>(
+    model: &M,
+    g: &GridNoise<W>,
+    path: &Path<W>,
+    cols: Columns<W>,
+    finals: Vec<[f64; W]>,
+    sigma: Vec<[f64; W]>,
+) -> Stats<M::Series, M::Final, M::Curves> {
+    let (sim, plan) = (model.simulation(), model.plan());
     let t = grid_times(plan, sim.points, model.duration());
-    let (mut grid, mut dec) = (
-        Grid::<W>::new(plan.steps, sim.points),
-        Decimator::<W>::new(plan.steps, sim.points),
-    );
-    // Cannot be cancelled (the closure never asks), so it always ends.
-    let _ = model.path(&mut Both(&mut grid, &mut dec), &mut |_| false);
-    let path = dec.curves();
-    let cols = columns::<W>(&values, finals.len(), sim.points);
     let (m, sd) = final_spread(&finals);
     let curves = |stat: &[[f64; W]], k: f64| {
         M::curves(std::array::from_fn(|c| {
-            shifted(&path[c], &t, &|j| {
-                stat[j][c] + k * sigma[j][c] - grid.values[j][c]
+            shifted(&path.curves[c], &t, &|j| {
+                stat[j][c] + k * sigma[j][c] - path.grid.values[j][c]
             })
         }))
     };
@@ -267,6 +437,14 @@ pub fn summarise<M: Sampler<W>, const W: usize>(
         envelope_low: curves(&cols.mean, -1.0),
         envelope_high: curves(&cols.mean, 1.0),
     };
+    let [a, b] = M::HORIZONTAL;
+    let mu: Vec<[f64; 2]> = path.grid.values.iter().map(|v| [v[a], v[b]]).collect();
+    let cov: Vec<[[f64; 2]; 2]> = g
+        .covariance()
+        .iter()
+        .map(|p| [[p[(a, a)], p[(a, b)]], [p[(b, a)], p[(b, b)]]])
+        .collect();
+    let at_t: Vec<[f64; 2]> = finals.iter().map(|f| [f[a], f[b]]).collect();
     Stats {
         warnings: model.warnings(&curves.p05, &curves.p95),
         mean: M::series(&cols.mean),
@@ -281,6 +459,8 @@ pub fn summarise<M: Sampler<W>, const W: usize>(
         distribution: finals.iter().map(M::final_of).collect(),
         curves,
         t,
+        method: sim.method,
+        accuracy: Accuracy::new(&mu, &cov, &at_t),
     }
 }
 

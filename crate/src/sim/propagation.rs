@@ -1,8 +1,8 @@
 //! A linear system's covariance carried through a run, exactly: the map
 //! of m steps `P ↦ Φ·P·Φᵀ + Q` ([`Block`]), m steps of a time-invariant
-//! step composed by binary powers ([`Blocks`]), and the walk over a run's
+//! step composed by binary powers (`Blocks`), and the walk over a run's
 //! samples that takes constant-rate stretches whole and reads the grid
-//! ([`walk`]). Each model's envelope supplies its own step; units are the
+//! (`walk`). Each model's envelope supplies its own step; units are the
 //! model's.
 
 use nalgebra::SMatrix;
@@ -12,14 +12,22 @@ use super::Plan;
 
 /// The covariance map of m steps, `P ↦ Φ·P·Φᵀ + Q`.
 #[derive(Clone, Copy)]
-pub(crate) struct Block<const M: usize> {
+pub struct Block<const M: usize> {
     pub phi: SMatrix<f64, M, M>,
     pub q: SMatrix<f64, M, M>,
 }
 
 impl<const M: usize> Block<M> {
+    /// No step: Φ = I, Q = 0.
+    pub fn identity() -> Block<M> {
+        Block {
+            phi: SMatrix::identity(),
+            q: SMatrix::zeros(),
+        }
+    }
+
     /// `self`, then `next`.
-    fn then(&self, next: &Block<M>) -> Block<M> {
+    pub fn then(&self, next: &Block<M>) -> Block<M> {
         Block {
             phi: next.phi * self.phi,
             q: next.phi * self.q * next.phi.transpose() + next.q,
@@ -181,4 +189,64 @@ pub(crate) fn walk(plan: &Plan, points: usize, p: &mut impl Propagation) {
         k += 1;
         next = record(&mut |j, k| p.record(j, k, here), k);
     }
+}
+
+/// A model's noise system as maps, step by step: what [`intervals`]
+/// composes between grid points. `steady` is `m` ≥ 1 steps from `from`,
+/// each turning the frame's axis by `d` (rad); `step` one step from `from`
+/// to `to`.
+pub(crate) trait Steps<const M: usize> {
+    fn steady(&mut self, from: At, d: f64, m: u64) -> Block<M>;
+    fn step(&mut self, from: At, to: At) -> Block<M>;
+}
+
+/// The maps a run's noise state goes through between the grid's points:
+/// entry j (j ≥ 1) takes grid point j − 1 to point j (the identity where
+/// two points share a sample); with where the platform is at each of the
+/// `points` points. The same walk as the envelope's, so the composed maps
+/// are those of the very steps the runs take.
+pub(crate) fn intervals<const M: usize>(
+    plan: &Plan,
+    points: usize,
+    steps: &mut impl Steps<M>,
+) -> (Vec<Block<M>>, Vec<At>) {
+    struct Compose<'a, S, const M: usize> {
+        steps: &'a mut S,
+        acc: Option<Block<M>>,
+        maps: Vec<Block<M>>,
+        at: Vec<At>,
+    }
+    impl<S: Steps<M>, const M: usize> Compose<'_, S, M> {
+        fn add(&mut self, b: Block<M>) {
+            self.acc = Some(match &self.acc {
+                Some(a) => a.then(&b),
+                None => b,
+            });
+        }
+    }
+    impl<S: Steps<M>, const M: usize> Propagation for Compose<'_, S, M> {
+        fn steady(&mut self, from: At, d: f64, m: u64) {
+            let b = self.steps.steady(from, d, m);
+            self.add(b);
+        }
+        fn step(&mut self, from: At, to: At) {
+            let b = self.steps.step(from, to);
+            self.add(b);
+        }
+        fn record(&mut self, j: usize, _: u64, at: At) {
+            if j > 0 {
+                let b = self.acc.take().unwrap_or_else(Block::identity);
+                self.maps.push(b);
+            }
+            self.at.push(at);
+        }
+    }
+    let mut c = Compose {
+        steps,
+        acc: None,
+        maps: Vec::with_capacity(points),
+        at: Vec::with_capacity(points),
+    };
+    walk(plan, points, &mut c);
+    (c.maps, c.at)
 }

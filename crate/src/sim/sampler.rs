@@ -13,6 +13,7 @@
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
+use super::grid::GridNoise;
 use super::sinks::{Curve, Grid, Sink};
 use super::{Plan, Simulation};
 
@@ -30,6 +31,9 @@ pub trait Sampler<const W: usize>: Sync {
     /// Each component's quantity, axis and SI unit, in state order (the
     /// CSV's names).
     const NAMES: [(&'static str, &'static str, &'static str); W];
+    /// The two components of the horizontal position error, in state
+    /// order (what CEP and R95 measure).
+    const HORIZONTAL: [usize; 2];
 
     fn simulation(&self) -> &Simulation;
     fn plan(&self) -> &Plan;
@@ -67,6 +71,11 @@ pub trait Sampler<const W: usize>: Sync {
     /// The noise's 1σ per component at `points` grid times
     /// (`montecarlo::grid_times`), without sampling.
     fn envelope(&self, points: usize) -> Vec<[f64; W]>;
+
+    /// The noise as a linear system on the grid of `points`: its interval
+    /// maps, ready for the grid method to sample, with the outputs'
+    /// covariance at each point (`grid::GridNoise`).
+    fn grid_noise(&self, points: usize) -> GridNoise<W>;
 
     fn final_of(x: &[f64; W]) -> Self::Final;
     fn series(rows: &[[f64; W]]) -> Self::Series;

@@ -71,6 +71,15 @@ pub fn warm_up() -> Result<(), JsError> {
     for _ in 0..3 {
         for text in WARM_UP {
             let (s, sim, ins) = crate::input::parse_simulate(text).map_err(js_error)?;
+            // Both methods' hot paths.
+            let samples = crate::sim::Simulation {
+                method: crate::sim::Method::Samples,
+                ..sim.clone()
+            };
+            let plan = samples.plan(&s).map_err(js_error)?;
+            let on = On::of(ins.as_ref());
+            simulation::runs_flat(&s, on, &samples, &plan, 0, sim.runs, &mut quiet)
+                .map_err(js_error)?;
             let plan = sim.plan(&s).map_err(js_error)?;
             let on = On::of(ins.as_ref());
             simulation::runs_flat(&s, on, &sim, &plan, 0, sim.runs, &mut quiet)
@@ -78,6 +87,13 @@ pub fn warm_up() -> Result<(), JsError> {
         }
     }
     Ok(())
+}
+
+/// `runGrain()`: the runs a share of a Monte Carlo starts on a multiple
+/// of (`summary::CHUNK`), so that any split gives the same numbers.
+#[wasm_bindgen(js_name = runGrain)]
+pub fn run_grain() -> f64 {
+    crate::sim::summary::CHUNK as f64
 }
 
 /// `insSchemeExact(input)`: with `ins`, the scheme's errors at T without

@@ -237,6 +237,7 @@ pub fn settings(rate: f64, rotation: rotmod::scheme::Scheme) -> rotmod::sim::Sim
         runs: 1,
         points: 200,
         compare: vec![],
+        method: Default::default(),
     }
 }
 

@@ -33,7 +33,11 @@ const SIM_SWITCHES = [
 // What the bias-instability figure is; optional (older links: the floor).
 const BI_KINDS = ['floor', 'ieee'];
 
-export const SIM_KEYS = [...SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key])), ...SIM_SWITCHES.map((f) => f.key), 'sim_bi_kind'];
+// How the Monte Carlo draws its runs; optional: links made before the
+// grid method ran sample by sample, and open so, to give their numbers.
+const METHODS = ['grid', 'samples'];
+
+export const SIM_KEYS = [...SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key])), ...SIM_SWITCHES.map((f) => f.key), 'sim_bi_kind', 'sim_method'];
 
 // The longest scheme text a link may carry.
 const MAX_SCHEME_TEXT = 4000;
@@ -47,6 +51,7 @@ export function simSettings() {
   }
   for (const f of SIM_SWITCHES) out[f.key] = $(f.id).checked ? '1' : '0';
   out.sim_bi_kind = $('sim-bi-kind').value;
+  out.sim_method = $('sim-method').value;
   return out;
 }
 
@@ -104,6 +109,9 @@ export function simFromLink(params, schemeIds, retired = []) {
   const kind = params.get('sim_bi_kind') ?? 'floor';
   if (!BI_KINDS.includes(kind)) return { error: 'unknown sim_bi_kind' };
   sim.sim_bi_kind = kind;
+  const method = params.get('sim_method') ?? 'samples';
+  if (!METHODS.includes(method)) return { error: 'unknown sim_method' };
+  sim.sim_method = method;
   return note === null ? { sim } : { sim, note };
 }
 
@@ -115,6 +123,7 @@ export function applySimSettings(sim) {
   }
   for (const f of SIM_SWITCHES) $(f.id).checked = sim[f.key] === '1';
   $('sim-bi-kind').value = sim.sim_bi_kind;
+  if (sim.sim_method) $('sim-method').value = sim.sim_method;
 }
 
 // Sets the noise fields from a preset's datasheet figures (SI → field units).

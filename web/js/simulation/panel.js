@@ -10,7 +10,7 @@ import { download } from '../export.js';
 import { Runner } from '../runner.js';
 import { TimeZoom } from '../zoom.js';
 import { buildPanel, showModel, simulationOf } from './settings.js';
-import { renderCompareTable, schemeWords, renderSimTable, renderInsSimTable, renderInsCompareTable, compareSummary, showWarnings } from './tables.js';
+import { renderAccuracyTable, renderCompareTable, schemeWords, renderSimTable, renderInsSimTable, renderInsCompareTable, compareSummary, showWarnings } from './tables.js';
 import { LONG_JOB_S, seconds, Timing } from './timing.js';
 
 // The panel's behaviour: Run, Compare schemes, Cancel, the charts and the
@@ -23,7 +23,7 @@ export class SimulationPanel {
     this.scenarioOf = scenarioOf;
     this.budgetOf = budgetOf;
     this.svgs = svgs;
-    this.runner = new Runner(pool);
+    this.runner = new Runner(pool, { grain: engine.runGrain() });
     this.result = null;
     this.chart = null;
     this.input = null;
@@ -239,7 +239,8 @@ export class SimulationPanel {
       const omega = sim.rotation.kind === 'continuous' ? sim.rotation.rate : scenario.omega;
       $('sim-progress').value = 1;
       $('sim-status').textContent = `Done in ${elapsed.toFixed(1)} s.`;
-      const runs = result.single ? 'one run' : `${sim.runs} runs (mean ± σ)`;
+      const how = sim.method === 'grid' ? 'drawn at the output times' : 'sample by sample';
+      const runs = result.single ? 'one run' : `${sim.runs} runs ${how} (mean ± σ)`;
       const name = `${schemeWords(sim.rotation)}, ${runs}`;
       if ('ins' in scenario) {
         // The exact INS response at T beside it (one matrix exponential each).
@@ -249,6 +250,8 @@ export class SimulationPanel {
         renderSimTable($('sim-table'), result, { omega, prediction: this.engine.predict({ ...scenario, omega }) }, name);
       }
       showWarnings($('sim-warnings'), (result.single ?? result.stats).warnings ?? []);
+      $('sim-accuracy').hidden = !result.stats;
+      if (result.stats) renderAccuracyTable($('sim-accuracy-table'), result.stats, sim.runs);
       $('sim-out').hidden = false;
       this.draw();
       count('simulated');

@@ -78,6 +78,7 @@ export function simulationOf(ins = false) {
     seed: read('sim-seed'),
     runs: read('sim-runs'),
     points: read('sim-points'),
+    method: $('sim-method').value,
   };
 }
 
@@ -117,6 +118,14 @@ export function buildPanel(root, schemes) {
   grid.append(schemeCell);
   grid.append(numberField('sim-rate', 'Sample rate (Hz)', '100', undefined, undefined, 'How often the errors are integrated: 100 Hz resolves a 10 s turn finely; the cost grows with it.'));
   grid.append(numberField('sim-runs', 'Runs (1 = one sample path)', '200', undefined, undefined, 'Monte Carlo runs, each with its own noise; 100 to 1000 give the spread to a few per cent.'));
+  const method = el('div', { class: 'cell' });
+  method.append(el('label', { for: 'sim-method' }, 'Monte Carlo runs drawn'));
+  const methods = el('select', { id: 'sim-method', 'aria-describedby': 'sim-method-help' });
+  methods.append(el('option', { value: 'grid' }, 'exactly at the output times'));
+  methods.append(el('option', { value: 'samples' }, 'sample by sample'));
+  method.append(methods);
+  method.append(el('p', { class: 'help', id: 'sim-method-help' }, 'The errors are linear in the noise, so each run can be drawn from the noise’s exact law between the output times: the same statistics there, far faster. Sample by sample integrates every run at the sensor rate (its peaks between the output times too).'));
+  grid.append(method);
   grid.append(numberField('sim-seed', 'Seed', '1', undefined, undefined, 'Starts the noise generator: the same seed gives the same runs.'));
   grid.append(numberField('sim-points', 'Points per curve', '400', undefined, undefined, 'Times at which the runs are kept for their statistics; the curves keep the oscillation between them.'));
   for (const f of NOISE_FIELDS) grid.append(numberField(f.id, f.label, f.id === 'sim-bi-tau' ? '100' : '0', f.kind, f.unit, f.help));

@@ -44,8 +44,8 @@ export function renderCompareTable(table, rows, names) {
   }
   const head = el('tr');
   const heads = runs
-    ? ['Scheme', '|V|ₕ at T (mean)', '|S|ₕ at T (mean ± σ)', '|S|ₕ at T, 5 % to 95 %', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from']
-    : ['Scheme', '|V|ₕ at T', '|S|ₕ at T', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from'];
+    ? ['Scheme', '|V|ₕ at T (mean)', '|S|ₕ at T (mean ± σ)', '|S|ₕ at T, 5 % to 95 %', 'CEP50 / R95 at T', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from']
+    : ['Scheme', '|V|ₕ at T', '|S|ₕ at T', 'CEP50 / R95 at T', 'Residual bias (cycle mean of δA, horizontal)', 'Where it comes from'];
   for (const h of heads) head.append(el('th', { scope: 'col' }, h));
   const thead = el('thead');
   thead.append(head);
@@ -71,6 +71,7 @@ export function renderCompareTable(table, rows, names) {
     } else {
       for (const q of ['velocity', 'position']) put(`comparison.${i}.horizontal.${q}`, q, r.horizontal[q]);
     }
+    tr.append(accuracyCell(r, i));
     put(`comparison.${i}.residual_bias`, 'acceleration', Math.hypot(r.residual_bias[0], r.residual_bias[2]));
     tr.append(el('td', { 'data-key': `comparison.${i}.residual_words` }, residualWords(r)));
     body.append(tr);
@@ -250,7 +251,7 @@ export function renderInsCompareTable(table, rows, names) {
       : 'The INS model, one run per scheme on the same noise: the horizontal position error and the heading error at T';
   }
   const head = el('tr');
-  const heads = ['Scheme', runs ? '|δr|ₕ at T (mean ± σ)' : '|δr|ₕ at T', ...(runs ? ['|δr|ₕ at T, 5 % to 95 %'] : []), runs ? 'Heading at T (mean ± σ)' : 'Heading at T', 'Why the heading is so'];
+  const heads = ['Scheme', runs ? '|δr|ₕ at T (mean ± σ)' : '|δr|ₕ at T', ...(runs ? ['|δr|ₕ at T, 5 % to 95 %'] : []), 'CEP50 / R95 at T', runs ? 'Heading at T (mean ± σ)' : 'Heading at T', 'Why the heading is so'];
   for (const h of heads) head.append(el('th', { scope: 'col' }, h));
   const thead = el('thead');
   thead.append(head);
@@ -269,6 +270,7 @@ export function renderInsCompareTable(table, rows, names) {
     const sp = r.spread;
     cell(`comparison.${i}.horizontal.position`, p, sp ? `${fmt('position', p)} ± ${fmt('position', sp.std.position, p)}` : fmt('position', p));
     if (sp) cell(`comparison.${i}.spread.p95.position`, sp.p95.position, `${formatQuantity('position', sp.p05.position, sp.p95.position).text} to ${fmt('position', sp.p95.position)}`);
+    tr.append(accuracyCell(r, i));
     const h = r.heading;
     const hs = r.heading_spread;
     cell(`comparison.${i}.heading`, h, hs ? `${fmt('angle', h, Math.max(Math.abs(h), hs.std))} ± ${fmt('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : fmt('angle', h));
@@ -288,6 +290,8 @@ export function compareSummary(rows, names) {
   });
   const f = formatQuantity('position', rows[best].horizontal.position);
   let out = `Least position error at T: ${names[best]}, ${f.text} ${f.unit}.`;
+  const scale = Math.max(...rows.map((r) => r.accuracy.exact.cep50));
+  out += ` CEP50 at T: ${rows.map((r, i) => `${fmt('position', r.accuracy.exact.cep50, scale)} ${names[i]}`).join(', ')}.`;
   if ('heading' in rows[best]) {
     let worst = 0;
     rows.forEach((r, i) => {
@@ -297,6 +301,51 @@ export function compareSummary(rows, names) {
     if (worst !== best) out += ` The largest heading error, ${h.text} ${h.unit}, is ${names[worst]}'s.`;
   }
   return out;
+}
+
+// The radii a horizontal accuracy is stated by, as the library names them.
+const RADII = [['cep50', 'CEP50'], ['r95', 'R95'], ['two_drms', '2DRMS']];
+
+// The Monte Carlo's horizontal position accuracy at T: CEP50, R95 and
+// 2DRMS exactly (from the noiseless path and the noise's covariance) and
+// from the runs' errors at T; `how` says how the runs were drawn.
+export function renderAccuracyTable(table, stats, runs) {
+  clearTable(table);
+  const how = stats.method === 'grid' ? 'drawn exactly at the output times' : 'integrated sample by sample';
+  const caption = table.querySelector('caption');
+  if (caption) caption.textContent = `Horizontal position error at T: the radius holding it with 50 % (CEP50) and 95 % (R95) probability, and 2DRMS; exact, and from the ${runs} runs (${how})`;
+  const head = el('tr');
+  for (const h of ['', ...RADII.map((r) => r[1])]) head.append(el('th', { scope: 'col' }, h));
+  const thead = el('thead');
+  thead.append(head);
+  const body = el('tbody');
+  const a = stats.accuracy;
+  const scale = Math.max(a.at_t.two_drms, a.runs_at_t.two_drms);
+  for (const [key, title] of [['at_t', 'Exact (noiseless path and covariance)'], ['runs_at_t', `From the ${runs} runs`]]) {
+    const tr = el('tr');
+    tr.append(el('th', { scope: 'row' }, title));
+    for (const [r] of RADII) {
+      const td = el('td', { class: 'num' }, fmt('position', a[key][r], scale));
+      td.dataset.key = `accuracy.${key}.${r}`;
+      td.dataset.value = String(a[key][r]);
+      tr.append(td);
+    }
+    body.append(tr);
+  }
+  table.append(thead, body);
+}
+
+// A comparison's accuracy cell: the exact CEP50 and R95 at T (the runs'
+// in brackets when there are runs).
+function accuracyCell(r, i) {
+  const a = r.accuracy;
+  const scale = a.exact.r95;
+  let text = `${fmt('position', a.exact.cep50, scale)} / ${fmt('position', a.exact.r95, scale)}`;
+  if (a.runs) text += ` (runs ${fmt('position', a.runs.cep50, scale)} / ${fmt('position', a.runs.r95, scale)})`;
+  const td = el('td', { class: 'num' }, text);
+  td.dataset.key = `comparison.${i}.accuracy.exact.cep50`;
+  td.dataset.value = String(a.exact.cep50);
+  return td;
 }
 
 // The library's warnings as a list (hidden when there are none).

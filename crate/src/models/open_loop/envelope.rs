@@ -8,8 +8,9 @@ use nalgebra::{Matrix3, SMatrix, SVector};
 
 use crate::rotation::Integrand;
 use crate::scenario::Scenario;
+use crate::sim::grid::GridNoise;
 use crate::sim::noise;
-use crate::sim::propagation::{walk, At, Block, Blocks, Propagation};
+use crate::sim::propagation::{intervals, walk, At, Block, Blocks, Propagation, Steps};
 use crate::sim::{Plan, Simulation};
 
 /// The covariance of one channel's noise state between steps: V and S (N
@@ -239,13 +240,14 @@ impl OpenLoop {
     }
 }
 
-impl Propagation for OpenLoop {
-    fn steady(&mut self, from: At, d: f64, m: u64) {
+impl OpenLoop {
+    /// The `m`-step maps of steps from `from` turning by `d`.
+    fn table(&mut self, from: At, d: f64) -> &mut Blocks<12> {
         // A step's turn in the platform frame depends on the frame and Δθ
         // alone (a turn about y at held β is C_x(β)·C_y(−Δθ)·C_x(β)ᵀ, about x
         // C_x(−Δθ)), not on θ.
         let key = (from.frame, d.to_bits());
-        let table = match self.tables.iter().position(|t| t.0 == key) {
+        let i = match self.tables.iter().position(|t| t.0 == key) {
             Some(i) => i,
             None => {
                 let to = At {
@@ -257,8 +259,24 @@ impl Propagation for OpenLoop {
                 self.tables.len() - 1
             }
         };
-        let p = self.tables[table]
-            .1
+        &mut self.tables[i].1
+    }
+}
+
+impl Steps<12> for OpenLoop {
+    fn steady(&mut self, from: At, d: f64, m: u64) -> Block<12> {
+        self.table(from, d).block(m)
+    }
+
+    fn step(&mut self, from: At, to: At) -> Block<12> {
+        Block::step(&self.turn(from, to), &self.drive, self.dt)
+    }
+}
+
+impl Propagation for OpenLoop {
+    fn steady(&mut self, from: At, d: f64, m: u64) {
+        let p = self
+            .table(from, d)
             .block(m)
             .apply(&self.channel.to_dense::<12>());
         self.channel = Channel::from_dense(&p);
@@ -299,10 +317,18 @@ impl Propagation for OpenLoop {
 /// segment boundary go sample by sample. At each grid point the blocks are
 /// turned back to the instrument frame by Ĉᵀ at that sample.
 pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) -> Vec<[f64; 6]> {
+    let mut state = start(scn, sim, plan, points);
+    walk(plan, points, &mut state);
+    state.out
+}
+
+/// The state both walks start from: the Gauss–Markov biases stationary,
+/// the rest zero.
+fn start(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) -> OpenLoop {
     let dt = plan.dt;
     let n = &sim.noise;
     let c = noise::Coefficients::new(n, dt);
-    let mut state = OpenLoop {
+    OpenLoop {
         channel: Channel::new(SVector::from(n.bias_instability)),
         drive: Drive {
             decay: SVector::from(c.decay),
@@ -314,7 +340,25 @@ pub fn envelope(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) ->
         dt,
         out: Vec::with_capacity(points),
         frames: plan.integrands(scn, sim),
-    };
-    walk(plan, points, &mut state);
-    state.out
+    }
+}
+
+/// The same system on the grid of `points` for the grid method: its
+/// interval maps, the initial covariance and, at each point, V and S
+/// turned from the platform frame of that sample to the instrument frame.
+pub fn grid_noise(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) -> GridNoise<6> {
+    let mut state = start(scn, sim, plan, points);
+    let p0 = state.channel.to_dense::<12>();
+    let (maps, at) = intervals(plan, points, &mut state);
+    let h: Vec<SMatrix<f64, 6, 12>> = at
+        .iter()
+        .map(|&a| {
+            let r = state.rot(a);
+            let mut h = SMatrix::<f64, 6, 12>::zeros();
+            h.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+            h.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+            h
+        })
+        .collect();
+    GridNoise::new(&p0, &maps, &h)
 }

@@ -16,9 +16,9 @@ use crate::nav::{Horizontal, Nav, Series};
 use crate::rotation::Integrand;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
-use crate::sim::compare::{finals, Row};
+use crate::sim::compare::{accuracy, finals, Row, RowAccuracy};
 pub use crate::sim::compare::{Spread, Stat};
-use crate::sim::montecarlo::{all_runs, along, grid_times, summarise, Band, OpenLoopStats};
+use crate::sim::montecarlo::{along, grid_times, monte_carlo, Band, OpenLoopStats};
 use crate::sim::sampler::Sampler;
 use crate::sim::sinks::{Decimated, Decimator, Discard};
 use crate::sim::{Control, OnProgress, Plan, Simulation};
@@ -58,6 +58,8 @@ pub struct Compared {
     /// mean (without noise every run is the same, and one is run).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spread: Option<Spread>,
+    /// CEP50, R95 and 2DRMS of the horizontal position at T.
+    pub accuracy: RowAccuracy,
 }
 
 /// The mean of δA over one cycle of `scheme` (all of it, and the moves'
@@ -195,10 +197,9 @@ fn compared(
     share: OnProgress,
 ) -> Result<Compared, Error> {
     let model = OpenLoop::new(scn, row.sim, row.plan);
-    let finals: Vec<Nav> = finals(&model, row, share)?
-        .iter()
-        .map(OpenLoop::final_of)
-        .collect();
+    let states = finals(&model, row, share)?;
+    let accuracy = accuracy(&model, row, &states, !row.sim.noise.is_zero());
+    let finals: Vec<Nav> = states.iter().map(OpenLoop::final_of).collect();
     let (end, spread) = if row.single {
         (finals[0], None)
     } else {
@@ -219,6 +220,7 @@ fn compared(
         residual_bias,
         residual_from_moves,
         spread,
+        accuracy,
     })
 }
 
@@ -234,7 +236,9 @@ pub fn comparison_table(rows: &[Compared]) -> String {
             ",runs,position mean of runs (m),position std (m),position p05 (m),position p95 (m)",
         );
     }
-    text.push_str(",residual bias x (m/s²),residual bias y (m/s²),residual bias z (m/s²)\n");
+    text.push_str(",residual bias x (m/s²),residual bias y (m/s²),residual bias z (m/s²)");
+    text.push_str(crate::export::accuracy_header(runs));
+    text.push('\n');
     for r in rows {
         let scheme = serde_json::to_string(&r.rotation)
             .unwrap_or_default()
@@ -252,7 +256,9 @@ pub fn comparison_table(rows: &[Compared]) -> String {
             );
         }
         let b = r.residual_bias;
-        let _ = writeln!(text, ",{},{},{}", b.x, b.y, b.z);
+        let _ = write!(text, ",{},{},{}", b.x, b.y, b.z);
+        text.push_str(&crate::export::accuracy_cells(&r.accuracy, runs));
+        text.push('\n');
     }
     text
 }
@@ -309,8 +315,9 @@ fn simulate_main(
         return single(scn, sim, &plan, threads, progress).map(|one| Output::Single(Box::new(one)));
     }
     let model = OpenLoop::new(scn, sim, &plan);
-    let all = all_runs(&model, threads, progress)?;
-    Ok(Output::MonteCarlo(Box::new(summarise(&model, all))))
+    Ok(Output::MonteCarlo(Box::new(monte_carlo(
+        &model, threads, progress,
+    )?)))
 }
 
 /// CSV of what `scn` and `sim` gave: the header block, then one run as
@@ -333,11 +340,10 @@ pub fn csv(report: &Report, scn: &Scenario, sim: &Simulation) -> String {
         }
         Output::MonteCarlo(st) => {
             let stats = [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope];
-            text.push_str(&crate::export::named_statistics_table(
-                &names,
-                &st.t,
-                &|c, k, j| stats[k].column(c)[j],
-            ));
+            let table = crate::export::named_statistics_table(&names, &st.t, &|c, k, j| {
+                stats[k].column(c)[j]
+            });
+            text.push_str(&crate::export::with_accuracy(table, &st.accuracy));
         }
     }
     if let Some(rows) = &report.comparison {

@@ -7,11 +7,12 @@
 
 use nalgebra::Vector3;
 
-use super::envelope::envelope;
+use super::envelope::{envelope, grid_noise};
 use super::integrator::run;
 use super::lanes::noise_lanes;
 use crate::nav::{Nav, Series};
 use crate::scenario::Scenario;
+use crate::sim::grid::GridNoise;
 use crate::sim::sampler::Sampler;
 use crate::sim::sinks::{Curve, Decimated, Grid, Sink};
 use crate::sim::{Plan, Simulation};
@@ -60,6 +61,7 @@ impl Sampler<6> for OpenLoop<'_> {
         ("position", "y", "m"),
         ("position", "z", "m"),
     ];
+    const HORIZONTAL: [usize; 2] = [3, 5];
 
     fn simulation(&self) -> &Simulation {
         self.sim
@@ -102,6 +104,10 @@ impl Sampler<6> for OpenLoop<'_> {
 
     fn envelope(&self, points: usize) -> Vec<[f64; 6]> {
         envelope(self.scenario, self.sim, self.plan, points)
+    }
+
+    fn grid_noise(&self, points: usize) -> GridNoise<6> {
+        grid_noise(self.scenario, self.sim, self.plan, points)
     }
 
     fn final_of(x: &[f64; 6]) -> Nav {

@@ -14,7 +14,7 @@
 pub mod datasheet;
 mod normal;
 
-pub use normal::{normal, rng, Normals, Rng, SLOTS};
+pub use normal::{normal, rng, Normals, Rng, Stream, SLOTS};
 
 use serde::{Deserialize, Serialize};
 

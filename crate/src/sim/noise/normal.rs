@@ -226,6 +226,29 @@ impl Normals {
     }
 }
 
+/// One run's normals in any count, from two interleaved streams seeded
+/// from `rng(seed)` (as `Normals` seeds its own): what the grid method
+/// draws a run's interval noise from.
+pub struct Stream {
+    lanes: [Rng; LANES],
+}
+
+impl Stream {
+    pub fn new(seed: u64) -> Stream {
+        let mut base = rng(seed);
+        Stream {
+            lanes: std::array::from_fn(|_| Rng::seed_from_u64(base.next_u64())),
+        }
+    }
+
+    /// Fills `out` with the stream's next normals, in order.
+    #[inline]
+    pub fn fill(&mut self, out: &mut [f64]) {
+        let n = out.len();
+        draw(&mut self.lanes, out, n, |m| m);
+    }
+}
+
 /// `count` normals into `out`, the m-th at `place(m)`, two from each
 /// draw: normals 4j + 2l and 4j + 2l + 1 from stream l's j-th draw (low
 /// half, then high half).

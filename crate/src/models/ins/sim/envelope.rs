@@ -29,8 +29,9 @@ use nalgebra::{SMatrix, Vector3};
 
 use super::Setup;
 use crate::models::ins::STATE;
+use crate::sim::grid::GridNoise;
 use crate::sim::noise::Coefficients;
-use crate::sim::propagation::{walk, At, Block, Blocks, Propagation};
+use crate::sim::propagation::{intervals, walk, At, Block, Blocks, Propagation, Steps};
 
 /// y, G̃ (6), R̃ (6).
 const N: usize = STATE + 12;
@@ -139,24 +140,13 @@ impl Ins<'_> {
     }
 }
 
-impl Propagation for Ins<'_> {
-    fn steady(&mut self, from: At, d: f64, m: u64) {
-        // Not isotropic: a turning platform's steps differ, one by one; a
-        // platform at rest repeats its own pose's step.
-        if !self.isotropic && d != 0.0 {
-            for i in 0..m {
-                let theta = from.theta + i as f64 * d;
-                let to = At {
-                    theta: theta + d,
-                    ..from
-                };
-                self.step(At { theta, ..from }, to);
-            }
-            return;
-        }
+impl Ins<'_> {
+    /// The table of `m`-step maps for steps from `from` turning by `d`, on
+    /// a platform whose steps repeat (isotropic, or at rest).
+    fn table(&mut self, from: At, d: f64) -> &mut Blocks<N> {
         let theta = if self.isotropic { 0.0 } else { from.theta };
         let key = (from.frame, d.to_bits(), theta.to_bits());
-        let table = match self.tables.iter().position(|(k, _)| *k == key) {
+        let i = match self.tables.iter().position(|(k, _)| *k == key) {
             Some(i) => i,
             None => {
                 let start = At { theta, ..from };
@@ -169,7 +159,49 @@ impl Propagation for Ins<'_> {
                 self.tables.len() - 1
             }
         };
-        self.p = self.tables[table].1.block(m).apply(&self.p);
+        &mut self.tables[i].1
+    }
+}
+
+impl Steps<N> for Ins<'_> {
+    fn steady(&mut self, from: At, d: f64, m: u64) -> Block<N> {
+        if !self.isotropic && d != 0.0 {
+            let mut acc = Block::identity();
+            for i in 0..m {
+                let theta = from.theta + i as f64 * d;
+                let to = At {
+                    theta: theta + d,
+                    ..from
+                };
+                acc = acc.then(&self.block(At { theta, ..from }, to));
+            }
+            return acc;
+        }
+        self.table(from, d).block(m)
+    }
+
+    fn step(&mut self, from: At, to: At) -> Block<N> {
+        self.block(from, to)
+    }
+}
+
+impl Propagation for Ins<'_> {
+    fn steady(&mut self, from: At, d: f64, m: u64) {
+        // Not isotropic: a turning platform's steps differ, one by one; a
+        // platform at rest repeats its own pose's step.
+        if !self.isotropic && d != 0.0 {
+            for i in 0..m {
+                let theta = from.theta + i as f64 * d;
+                let to = At {
+                    theta: theta + d,
+                    ..from
+                };
+                Propagation::step(self, At { theta, ..from }, to);
+            }
+            return;
+        }
+        let b = self.table(from, d).block(m);
+        self.p = b.apply(&self.p);
     }
 
     fn step(&mut self, from: At, to: At) {
@@ -183,11 +215,11 @@ impl Propagation for Ins<'_> {
     }
 }
 
-/// 1σ of the seven errors from the noise alone, at the `points` grid
-/// times (`montecarlo::grid_times`), by propagating the covariance of the
-/// discrete system the run integrates (module doc). The Gauss–Markov
-/// biases start stationary, the rest at zero.
-pub fn envelope(setup: &Setup, points: usize) -> Vec<[f64; STATE]> {
+/// The state both walks start from: the navigation forcing of the
+/// sensors, the figures, and the initial covariance (the Gauss–Markov
+/// biases stationary, turned to the instrument frame at the first
+/// sample; the rest zero).
+fn start<'a>(setup: &'a Setup, points: usize) -> Ins<'a> {
     let fig = Figures::new(setup);
     let d = &setup.dynamics;
     let mut k = SMatrix::<f64, STATE, 6>::zeros();
@@ -211,8 +243,6 @@ pub fn envelope(setup: &Setup, points: usize) -> Vec<[f64; STATE]> {
         out: Vec::with_capacity(points),
         fig,
     };
-    // The stationary Gauss–Markov covariance, turned to the instrument
-    // frame at the first sample.
     let first = crate::sim::angles::Angles::new(&setup.plan.profile, setup.plan.dt);
     let r0 = state.rot(At {
         frame: first.seg.frame,
@@ -223,6 +253,31 @@ pub fn envelope(setup: &Setup, points: usize) -> Vec<[f64; STATE]> {
         .p
         .fixed_view_mut::<6, 6>(STATE, STATE)
         .copy_from(&(r0 * Six::from_diagonal(&sigma2) * r0.transpose()));
+    state
+}
+
+/// 1σ of the seven errors from the noise alone, at the `points` grid
+/// times (`montecarlo::grid_times`), by propagating the covariance of the
+/// discrete system the run integrates (module doc).
+pub fn envelope(setup: &Setup, points: usize) -> Vec<[f64; STATE]> {
+    let mut state = start(setup, points);
     walk(setup.plan, points, &mut state);
     state.out
+}
+
+/// The same system on the grid of `points` for the grid method: its
+/// interval maps, the initial covariance and the output map (y unscaled
+/// to SI).
+pub fn grid_noise(setup: &Setup, points: usize) -> GridNoise<STATE> {
+    let mut state = start(setup, points);
+    let p0 = state.p;
+    let (maps, at) = intervals(setup.plan, points, &mut state);
+    let scale = setup
+        .model
+        .unscaled(&crate::models::ins::State::repeat(1.0));
+    let mut h = SMatrix::<f64, STATE, N>::zeros();
+    for i in 0..STATE {
+        h[(i, i)] = scale[i];
+    }
+    GridNoise::new(&p0, &maps, &vec![h; at.len()])
 }

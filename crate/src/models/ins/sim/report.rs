@@ -11,8 +11,8 @@ use crate::models::ins::{Ins, InsSeries, STATE};
 use crate::nav::Horizontal;
 use crate::scenario::Scenario;
 use crate::scheme::Scheme;
-use crate::sim::compare::{finals, Row, Spread, Stat};
-use crate::sim::montecarlo::{all_runs, final_spread, summarise};
+use crate::sim::compare::{accuracy, finals, Row, RowAccuracy, Spread, Stat};
+use crate::sim::montecarlo::{final_spread, monte_carlo};
 use crate::sim::sampler::Sampler;
 use crate::sim::{OnProgress, Simulation};
 
@@ -52,6 +52,8 @@ pub struct InsCompared {
     /// Where the scheme's errors at T leave the small-angle model.
     #[serde(default)]
     pub warnings: Vec<String>,
+    /// CEP50, R95 and 2DRMS of the horizontal position at T.
+    pub accuracy: RowAccuracy,
 }
 
 /// The warning for a scheme whose attitude error at T (`f`) exceeds the
@@ -87,6 +89,7 @@ pub fn compare(
 fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<InsCompared, Error> {
     let setup = Setup::new(scn, ins, row.sim, row.plan);
     let all = finals(&setup, row, share)?;
+    let accuracy = accuracy(&setup, row, &all, row.sim.noisy());
     Ok(if row.single {
         let f = InsFinal::from_array(&all[0]);
         InsCompared {
@@ -97,6 +100,7 @@ fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<I
             r#final: f,
             spread: None,
             heading_spread: None,
+            accuracy,
         }
     } else {
         let finals: Vec<InsFinal> = all.iter().map(InsFinal::from_array).collect();
@@ -112,6 +116,7 @@ fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<I
             heading: heading.mean,
             spread: Some(spread),
             heading_spread: Some(heading),
+            accuracy,
         }
     })
 }
@@ -131,8 +136,7 @@ pub fn simulate(
         InsOutput::Single(Box::new(single(scn, ins, sim, &plan, threads, progress)?))
     } else {
         let setup = Setup::new(scn, ins, sim, &plan);
-        let all = all_runs(&setup, threads, progress)?;
-        InsOutput::MonteCarlo(Box::new(summarise(&setup, all)))
+        InsOutput::MonteCarlo(Box::new(monte_carlo(&setup, threads, progress)?))
     };
     let comparison = if sim.compare.is_empty() {
         None
@@ -157,6 +161,7 @@ pub fn comparison_table(rows: &[InsCompared]) -> String {
     if runs {
         text.push_str(",runs,position std (m),position p05 (m),position p95 (m),heading std (rad)");
     }
+    text.push_str(crate::export::accuracy_header(runs));
     text.push('\n');
     for r in rows {
         let scheme = serde_json::to_string(&r.rotation)
@@ -174,6 +179,7 @@ pub fn comparison_table(rows: &[InsCompared]) -> String {
                 s.runs, s.std.position, s.p05.position, s.p95.position, h.std
             );
         }
+        text.push_str(&crate::export::accuracy_cells(&r.accuracy, runs));
         text.push('\n');
     }
     text
@@ -220,11 +226,12 @@ pub fn csv(report: &InsReport, scn: &Scenario, sim: &Simulation, ins: &Ins) -> S
         }
         InsOutput::MonteCarlo(st) => {
             let stats: [&InsSeries; 5] = [&st.mean, &st.std, &st.p05, &st.p95, &st.envelope];
-            text.push_str(&crate::export::named_statistics_table(
+            let table = crate::export::named_statistics_table(
                 &<Setup as Sampler<STATE>>::NAMES,
                 &st.t,
                 &|c, k, j| stats[k].column(c)[j],
-            ));
+            );
+            text.push_str(&crate::export::with_accuracy(table, &st.accuracy));
         }
     }
     if let Some(rows) = &report.comparison {

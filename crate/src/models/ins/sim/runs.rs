@@ -5,9 +5,10 @@
 //! envelope (`envelope`); the state's seven errors named as
 //! [`InsFinal`], [`InsSeries`], [`InsCurves`]. Units: SI (rad, m/s, m).
 
-use super::envelope::envelope;
+use super::envelope::{envelope, grid_noise};
 use super::{resonance_warnings, small_angle_warnings, InsCurves, InsFinal, Setup};
 use crate::models::ins::{InsSeries, STATE};
+use crate::sim::grid::GridNoise;
 use crate::sim::montecarlo::{Runs, Stats, StatsCurves};
 use crate::sim::sampler::Sampler;
 use crate::sim::sinks::{Curve, Grid, Sink};
@@ -37,6 +38,7 @@ impl Sampler<STATE> for Setup<'_> {
         ("position", "north", "m"),
         ("position", "east", "m"),
     ];
+    const HORIZONTAL: [usize; 2] = [5, 6];
 
     fn simulation(&self) -> &Simulation {
         self.sim
@@ -78,6 +80,10 @@ impl Sampler<STATE> for Setup<'_> {
 
     fn envelope(&self, points: usize) -> Vec<[f64; STATE]> {
         envelope(self, points)
+    }
+
+    fn grid_noise(&self, points: usize) -> GridNoise<STATE> {
+        grid_noise(self, points)
     }
 
     fn final_of(x: &[f64; STATE]) -> InsFinal {

@@ -1,0 +1,273 @@
+//! Horizontal accuracy as navigation specifies it: the radius that holds
+//! the horizontal position error with a given probability — CEP50 (50 %),
+//! R95 (95 %) — and 2DRMS = 2·√E‖e‖², for an error e = μ + Σ^½·ξ (μ the
+//! noiseless offset, Σ the 2 × 2 covariance of the noise, ξ standard
+//! normal), exactly, or from runs.
+//!
+//! Exactly: in Σ's eigenbasis e = (x₁, x₂) with x_i ~ N(m_i, s_i²)
+//! independent (s₁ ≥ s₂), and
+//! `P(‖e‖ ≤ r) = ∫ φ((r sin θ − m₂)/s₂)/s₂ · [Φ((r cos θ − m₁)/s₁) − Φ((−r cos θ − m₁)/s₁)] · r cos θ dθ`
+//! over θ ∈ [−π/2, π/2] (x₂ = r sin θ), integrated where φ is not
+//! negligible (±9 σ₂) by Gauss–Legendre on each side of x₂'s mean (the
+//! integrand is smooth there: θ takes the square root out of the strip's
+//! half-width √(r² − x₂²)); with s₂ = 0 it is the
+//! one-dimensional closed form, with Σ = 0 a step at ‖μ‖. The radius is
+//! the root of `P(‖e‖ ≤ r) = p` (Illinois' regula falsi), to a relative
+//! 1e-10. 2DRMS = 2·√(‖μ‖² + tr Σ). From runs: the 50 % and 95 %
+//! quantiles of the runs' ‖e‖ (as the Monte Carlo's quantiles
+//! interpolate) and 2·√(mean ‖e‖²). Units: those of e (m).
+
+use serde::{Deserialize, Serialize};
+
+use super::montecarlo::quantile;
+
+/// CEP50, R95 and 2DRMS of one horizontal position error (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Radii {
+    pub cep50: f64,
+    pub r95: f64,
+    pub two_drms: f64,
+}
+
+impl Radii {
+    /// Exactly, for the offset `mu` and the covariance `sigma` (symmetric,
+    /// positive semi-definite).
+    pub fn exact(mu: [f64; 2], sigma: [[f64; 2]; 2]) -> Radii {
+        Radii::exact_near(mu, sigma, None)
+    }
+
+    /// [`Radii::exact`], the search started about `near` (the radii of a
+    /// neighbouring time): the same radii, found sooner.
+    pub fn exact_near(mu: [f64; 2], sigma: [[f64; 2]; 2], near: Option<&Radii>) -> Radii {
+        let d = Disc::new(mu, sigma);
+        Radii {
+            cep50: d.radius(0.5, near.map(|r| r.cep50)),
+            r95: d.radius(0.95, near.map(|r| r.r95)),
+            two_drms: 2.0
+                * (mu[0] * mu[0] + mu[1] * mu[1] + sigma[0][0] + sigma[1][1])
+                    .max(0.0)
+                    .sqrt(),
+        }
+    }
+
+    /// From the runs' errors (≥ 1 of them).
+    pub fn of_runs(errors: &[[f64; 2]]) -> Radii {
+        let mut r: Vec<f64> = errors
+            .iter()
+            .map(|e| crate::math::hypot(e[0], e[1]))
+            .collect();
+        let mean_square = r.iter().map(|x| x * x).sum::<f64>() / r.len() as f64;
+        r.sort_by(f64::total_cmp);
+        Radii {
+            cep50: quantile(&r, 0.5),
+            r95: quantile(&r, 0.95),
+            two_drms: 2.0 * mean_square.sqrt(),
+        }
+    }
+}
+
+/// A Monte Carlo's horizontal position accuracy: exactly at each grid
+/// time, from the noiseless path and the noise's covariance there; at T
+/// exactly and from the runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Accuracy {
+    /// CEP50 at each grid time, exact (m).
+    pub cep50: Vec<f64>,
+    /// R95 at each grid time, exact (m).
+    pub r95: Vec<f64>,
+    /// 2DRMS at each grid time, exact (m).
+    pub two_drms: Vec<f64>,
+    /// At T, exact.
+    pub at_t: Radii,
+    /// At T, from the runs.
+    pub runs_at_t: Radii,
+}
+
+impl Accuracy {
+    /// From the noiseless offsets and the covariances at the grid times
+    /// (the last at T) and the runs' errors at T.
+    pub fn new(mu: &[[f64; 2]], sigma: &[[[f64; 2]; 2]], runs_at_t: &[[f64; 2]]) -> Accuracy {
+        let mut exact: Vec<Radii> = Vec::with_capacity(mu.len());
+        for (m, s) in mu.iter().zip(sigma) {
+            let r = Radii::exact_near(*m, *s, exact.last());
+            exact.push(r);
+        }
+        Accuracy {
+            cep50: exact.iter().map(|r| r.cep50).collect(),
+            r95: exact.iter().map(|r| r.r95).collect(),
+            two_drms: exact.iter().map(|r| r.two_drms).collect(),
+            at_t: *exact.last().expect("two grid points at least"),
+            runs_at_t: Radii::of_runs(runs_at_t),
+        }
+    }
+}
+
+/// The standard normal's cumulative distribution Φ.
+fn big_phi(x: f64) -> f64 {
+    0.5 * crate::math::erfc(-x * std::f64::consts::FRAC_1_SQRT_2)
+}
+
+/// e in Σ's eigenbasis (module doc).
+struct Disc {
+    m: [f64; 2],
+    s: [f64; 2],
+}
+
+impl Disc {
+    fn new(mu: [f64; 2], sigma: [[f64; 2]; 2]) -> Disc {
+        let (a, b, c) = (sigma[0][0], 0.5 * (sigma[0][1] + sigma[1][0]), sigma[1][1]);
+        let mean = 0.5 * (a + c);
+        let half = crate::math::hypot(0.5 * (a - c), b);
+        let (l1, l2) = ((mean + half).max(0.0), (mean - half).max(0.0));
+        // The eigenvector of l1: (b, l1 − a) or (l1 − c, b), whichever is longer.
+        let (u, v) = if (l1 - a).abs() + b.abs() >= (l1 - c).abs() + b.abs() {
+            (b, l1 - a)
+        } else {
+            (l1 - c, b)
+        };
+        let n = crate::math::hypot(u, v);
+        let (u1, u2) = if n > 0.0 {
+            ([u / n, v / n], [-v / n, u / n])
+        } else {
+            ([1.0, 0.0], [0.0, 1.0])
+        };
+        let dot = |w: [f64; 2]| w[0] * mu[0] + w[1] * mu[1];
+        Disc {
+            m: [dot(u1), dot(u2)],
+            s: [l1.sqrt(), l2.sqrt()],
+        }
+    }
+
+    /// P(‖e‖ ≤ r).
+    fn cdf(&self, r: f64) -> f64 {
+        let ([m1, m2], [s1, s2]) = (self.m, self.s);
+        if r <= 0.0 {
+            return 0.0;
+        }
+        if s1 == 0.0 {
+            return if crate::math::hypot(m1, m2) <= r {
+                1.0
+            } else {
+                0.0
+            };
+        }
+        let strip = |a: f64| big_phi((a - m1) / s1) - big_phi((-a - m1) / s1);
+        if s2 <= 1e-12 * s1 {
+            return if m2.abs() >= r {
+                0.0
+            } else {
+                strip((r * r - m2 * m2).sqrt())
+            };
+        }
+        // Where x₂'s density is not negligible, in θ.
+        let reach = 9.0 * s2;
+        let (lo, hi) = ((m2 - reach) / r, (m2 + reach) / r);
+        if lo >= 1.0 || hi <= -1.0 {
+            return 0.0;
+        }
+        let (t0, t1) = (
+            crate::math::asin(lo.max(-1.0)),
+            crate::math::asin(hi.min(1.0)),
+        );
+        let f = |t: f64| {
+            let (s, c) = crate::math::sin_cos(t);
+            let z = (r * s - m2) / s2;
+            crate::math::exp(-0.5 * z * z) / (s2 * (2.0 * std::f64::consts::PI).sqrt())
+                * strip(r * c)
+                * r
+                * c
+        };
+        // Each side of x₂'s mode on its own rule: the bump is smooth on
+        // either, and the window is ±9 σ₂ of it.
+        let mid = crate::math::asin((m2 / r).clamp(-1.0, 1.0)).clamp(t0, t1);
+        (gauss(&f, t0, mid) + gauss(&f, mid, t1)).clamp(0.0, 1.0)
+    }
+
+    /// The r with P(‖e‖ ≤ r) = p, bracketed about `guess` (a neighbouring
+    /// time's radius) when there is one.
+    fn radius(&self, p: f64, guess: Option<f64>) -> f64 {
+        let ([m1, m2], [s1, _]) = (self.m, self.s);
+        let norm = crate::math::hypot(m1, m2);
+        if s1 == 0.0 {
+            return norm;
+        }
+        let top = norm + 10.0 * s1;
+        let (mut a, mut b) = (0.0, top);
+        let (mut fa, mut fb) = (-p, self.cdf(top) - p);
+        if let Some(g) = guess.filter(|g| g.is_finite() && *g > 0.0 && *g < top) {
+            let (lo, hi) = (0.98 * g, (1.02 * g).min(top));
+            let (flo, fhi) = (self.cdf(lo) - p, self.cdf(hi) - p);
+            if flo <= 0.0 && fhi >= 0.0 {
+                (a, fa, b, fb) = (lo, flo, hi, fhi);
+            } else if flo > 0.0 {
+                (b, fb) = (lo, flo);
+            } else {
+                (a, fa) = (hi, fhi);
+            }
+        }
+        let mut side = 0;
+        for _ in 0..200 {
+            let r = (a * fb - b * fa) / (fb - fa);
+            let fr = self.cdf(r) - p;
+            if fr == 0.0 || (b - a).abs() <= 1e-10 * r.abs() {
+                return r;
+            }
+            if (fr > 0.0) == (fb > 0.0) {
+                (b, fb) = (r, fr);
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            } else {
+                (a, fa) = (r, fr);
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            }
+        }
+        0.5 * (a + b)
+    }
+}
+
+/// Nodes of the Gauss–Legendre rule on each half of the window.
+const NODES: usize = 32;
+
+/// The `NODES`-point Gauss–Legendre rule on [−1, 1]: nodes and weights,
+/// by Newton's iteration on the Legendre polynomial (computed once).
+fn legendre() -> &'static ([f64; NODES], [f64; NODES]) {
+    static RULE: std::sync::OnceLock<([f64; NODES], [f64; NODES])> = std::sync::OnceLock::new();
+    RULE.get_or_init(|| {
+        let n = NODES;
+        let (mut x, mut w) = ([0.0; NODES], [0.0; NODES]);
+        for i in 0..n {
+            let mut z =
+                crate::math::cos(std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5));
+            let mut dp = 1.0;
+            for _ in 0..100 {
+                // P_n(z) and P_n'(z) by the three-term recurrence.
+                let (mut p0, mut p1) = (1.0, z);
+                for k in 2..=n {
+                    let k = k as f64;
+                    (p0, p1) = (p1, ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k);
+                }
+                dp = n as f64 * (z * p1 - p0) / (z * z - 1.0);
+                let dz = p1 / dp;
+                z -= dz;
+                if dz.abs() < 1e-16 {
+                    break;
+                }
+            }
+            x[i] = z;
+            w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+        }
+        (x, w)
+    })
+}
+
+/// ∫ₐᵇ f by the Gauss–Legendre rule.
+fn gauss(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let (x, w) = legendre();
+    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+    h * x.iter().zip(w).map(|(x, w)| w * f(c + h * x)).sum::<f64>()
+}
