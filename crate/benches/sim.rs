@@ -111,6 +111,49 @@ fn benches(c: &mut Criterion) {
         })
     });
     g.finish();
+    // The grid method, a whole Monte Carlo on one thread: 1000 runs of
+    // 90 min at 100 Hz on 500 points, every noise term (tests/bench/bench.js
+    // times the same in WASM).
+    let mut g = c.benchmark_group("grid_1000_runs_90_min");
+    g.sample_size(10);
+    let long = |scn: &rotmod::Scenario| rotmod::Scenario {
+        duration: 5400.0,
+        ..scn.clone()
+    };
+    let grid = |noise: Noise| Simulation {
+        sample_rate: 100.0,
+        tilt: [0.0; 2],
+        runs: 1000,
+        points: 500,
+        noise,
+        ..base.clone()
+    };
+    let (open, open_sim) = (long(&s), grid(noisy.noise));
+    let open_plan = open_sim.plan(&open).unwrap();
+    g.bench_function("open_loop", |b| {
+        b.iter(|| {
+            let model = rotmod::models::open_loop::sampled::OpenLoop::new(
+                black_box(&open),
+                &open_sim,
+                &open_plan,
+            );
+            rotmod::sim::montecarlo::monte_carlo(&model, 1, &mut |_, _| Control::Continue)
+        })
+    });
+    let (si_long, ins_sim) = (long(&si), grid(ins_noise()));
+    let ins_plan = ins_sim.plan(&si_long).unwrap();
+    g.bench_function("ins", |b| {
+        b.iter(|| {
+            let setup = rotmod::models::ins::sim::Setup::new(
+                black_box(&si_long),
+                &ins,
+                &ins_sim,
+                &ins_plan,
+            );
+            rotmod::sim::montecarlo::monte_carlo(&setup, 1, &mut |_, _| Control::Continue)
+        })
+    });
+    g.finish();
     // The generator alone: 9 normals a step, as a sample's noise draws them.
     let mut g = c.benchmark_group("normals");
     g.throughput(Throughput::Elements(9 * 100_000));

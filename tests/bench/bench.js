@@ -43,11 +43,25 @@ async function main() {
     const input = { ...SCENARIO, simulation: sim };
     out[name] = samples / best(8, () => rotmod.simulateOne(input, quiet));
   }
-  const mc = { ...SCENARIO, simulation: { ...SIM, noise: NOISE, runs: 10 } };
+  // Sample by sample: the per-sample engine's speed.
+  const mc = { ...SCENARIO, simulation: { ...SIM, noise: NOISE, runs: 10, method: 'samples' } };
   out.monte_carlo = (10 * samples) / best(3, () => rotmod.simulateRuns(mc, 0, 10, quiet));
   // The INS model's Monte Carlo, every noise term (crate/benches/sim.rs, ins_10_runs_of_1M).
-  const ins = { ...INS_CASE, simulation: { ...SIM, tilt: [0, 0], noise: INS_NOISE, runs: 10 } };
+  const ins = { ...INS_CASE, simulation: { ...SIM, tilt: [0, 0], noise: INS_NOISE, runs: 10, method: 'samples' } };
   out.ins_monte_carlo = (10 * samples) / best(3, () => rotmod.simulateRuns(ins, 0, 10, quiet));
+  // The grid method, a whole Monte Carlo on one thread (its runs, then the
+  // statistics with the noiseless path, the envelope and the exact radii):
+  // 90 min at 100 Hz, 500 points, every noise term (crate/benches/sim.rs, grid).
+  const grid = (model, runs) => {
+    const input = { ...model, duration: 5400, simulation: { ...SIM, sample_rate: 100, tilt: [0, 0], points: 500, noise: model.ins ? INS_NOISE : NOISE, runs } };
+    return best(2, () => {
+      const share = rotmod.simulateRuns(input, 0, runs, quiet);
+      rotmod.simulationStats(input, share.values, share.finals);
+    });
+  };
+  out.grid_ins_1000 = grid(INS_CASE, 1000);
+  out.grid_ins_10000 = grid(INS_CASE, 10000);
+  out.grid_open_loop_1000 = grid(SCENARIO, 1000);
   // crate/benches/predict.rs: the paper's case, and every error source at once.
   const tableCase = { bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0] };
   const full = { ...SCENARIO, misalignment: { xz: 1e-4, yx: -2e-4 }, duration: 5400 };

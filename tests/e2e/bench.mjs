@@ -37,7 +37,7 @@ for (let r = 0; r < rounds; r++) {
 // STIM300 preset's noise, in the simulation workers, timed from Run to the
 // result; `cores` overrides what the page is told the machine has, `ins`
 // picks the INS model (the preset fills its gyros' noise too).
-async function pageRuns({ cores, ins } = {}) {
+async function pageRuns({ cores, ins, runs = 1000, method = 'grid' } = {}) {
   const site = await context.newPage();
   if (cores) await site.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
   await site.goto(process.env.ROTMOD_PAGE);
@@ -47,8 +47,10 @@ async function pageRuns({ cores, ins } = {}) {
     await site.check('#nav-ins');
     await site.waitForFunction(() => !document.getElementById('sim-arw').closest('[data-model]').hidden);
   }
-  await site.fill('#sim-runs', '1000');
+  await site.fill('#sim-runs', String(runs));
   await site.fill('#sim-rate', '100');
+  await site.fill('#sim-points', '500');
+  await site.selectOption('#sim-method', method);
   const before = await site.evaluate(() => Number(document.body.dataset.simulated || 0));
   const t0 = Date.now();
   await site.click('#sim-run');
@@ -62,7 +64,10 @@ if (process.env.ROTMOD_PAGE) {
   // the cores says what more would do); the INS model once, the longest.
   for (let r = 0; r < 2; r++) keep('page_mc_1000', await pageRuns());
   keep('page_mc_1000_one_worker', await pageRuns({ cores: 1 }));
-  keep('page_ins_mc_1000', await pageRuns({ ins: true }));
+  for (let r = 0; r < 2; r++) keep('page_ins_mc_1000', await pageRuns({ ins: true }));
+  keep('page_ins_mc_10000', await pageRuns({ ins: true, runs: 10000 }));
+  // The same 1000 INS runs sample by sample: the grid method's ratio.
+  keep('page_ins_mc_1000_samples', await pageRuns({ ins: true, method: 'samples' }));
 }
 const out = { ...best, worst, rounds };
 console.log(JSON.stringify(out));

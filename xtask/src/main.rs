@@ -453,6 +453,10 @@ fn cli_workloads() -> Vec<(&'static str, serde_json::Value, f64, usize, Vec<usiz
         serde_json::json!({"latitude": 0.8727, "gyro": {"bias": [2.4e-5, 2.4e-5, 2.4e-5]}});
     ins["simulation"]["noise"]["gyro"] = serde_json::json!({"arw": [4.36e-5, 4.36e-5, 4.36e-5],
         "bias_instability": [3.93e-6, 3.93e-6, 3.93e-6], "correlation_time": [52.84, 52.84, 52.84]});
+    let mut ins10k = ins.clone();
+    ins10k["simulation"]["runs"] = 10000.into();
+    let mut ins_samples = ins.clone();
+    ins_samples["simulation"]["method"] = "samples".into();
     let every = rotmod_threads();
     vec![
         (
@@ -464,10 +468,24 @@ fn cli_workloads() -> Vec<(&'static str, serde_json::Value, f64, usize, Vec<usiz
             3,
             vec![1, every],
         ),
-        ("1000 MC runs, 90 min, 100 Hz", mc, 5.4e8, 1, vec![1, every]),
+        ("1000 MC runs, 90 min, 100 Hz", mc, 5.4e8, 3, vec![1, every]),
         (
             "1000 INS MC runs, 90 min, 100 Hz",
-            ins,
+            ins.clone(),
+            5.4e8,
+            3,
+            vec![1, every],
+        ),
+        (
+            "10 000 INS MC runs, 90 min, 100 Hz",
+            ins10k,
+            5.4e9,
+            3,
+            vec![every],
+        ),
+        (
+            "the 1000 INS runs, by sample",
+            ins_samples,
             5.4e8,
             1,
             vec![every],
@@ -636,6 +654,35 @@ fn bench() -> Result {
             );
         }
     }
+    for (label, key, path) in [
+        (
+            "grid MC, 1000 open-loop runs",
+            "grid_open_loop_1000",
+            "grid_1000_runs_90_min/open_loop",
+        ),
+        (
+            "grid MC, 1000 INS runs",
+            "grid_ins_1000",
+            "grid_1000_runs_90_min/ins",
+        ),
+    ] {
+        if let (Some((nb, nw)), Some((wb, ww))) = (native(path), web(key)) {
+            println!(
+                "{label:<32} {:>20} {:>20} {:>6.2}",
+                format!("{:.3} ({:.3}) s", nb * 1e-9, nw * 1e-9),
+                format!("{wb:.3} ({ww:.3}) s"),
+                (nb * 1e-9) / wb
+            );
+        }
+    }
+    if let Some((b, w)) = web("grid_ins_10000") {
+        println!(
+            "{:<32} {:>20} {:>20}",
+            "grid MC, 10 000 INS runs",
+            "",
+            format!("{b:.2} ({w:.2}) s")
+        );
+    }
     if let Some((b, w)) = web("heatmap_200") {
         println!(
             "{:<32} {:>20} {:>20}",
@@ -660,13 +707,14 @@ fn bench() -> Result {
             format!("{b:.1} s")
         );
     }
-    if let Some((b, _)) = web("page_ins_mc_1000") {
-        println!(
-            "{:<32} {:>20} {:>20}",
-            "page: 1000 INS MC runs, 90 min",
-            "",
-            format!("{b:.1} s")
-        );
+    for (label, key) in [
+        ("page: 1000 INS MC runs, 90 min", "page_ins_mc_1000"),
+        ("page: 10 000 INS MC runs", "page_ins_mc_10000"),
+        ("page: 1000 INS runs, by sample", "page_ins_mc_1000_samples"),
+    ] {
+        if let Some((b, _)) = web(key) {
+            println!("{label:<32} {:>20} {:>20}", "", format!("{b:.2} s"));
+        }
     }
     println!("(ratio: WASM speed ÷ native speed, best against best)");
     println!(
