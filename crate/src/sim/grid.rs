@@ -236,11 +236,6 @@ impl<const W: usize> GridNoise<W> {
         &self.cov
     }
 
-    /// Normals a run draws in all.
-    fn normals(&self) -> usize {
-        self.start.1 + self.maps.iter().flatten().map(|m| m.rank).sum::<usize>()
-    }
-
     /// Runs `first..first + count` of `total` (`first` a whole number of
     /// [`CHUNK`]s), their noise at every point summarised; progress in
     /// run-intervals done of `count × points`.
@@ -285,18 +280,6 @@ impl<const W: usize> GridNoise<W> {
                 std::array::from_fn(|c| y[c])
             })
             .collect()
-    }
-
-    /// Work in multiply-adds a run costs, for an estimate.
-    pub fn work_per_run(&self) -> f64 {
-        let entries = |r: &Rows| r.val.len() as f64;
-        let maps: f64 = self
-            .maps
-            .iter()
-            .flatten()
-            .map(|m| entries(&m.phi) + entries(&m.l))
-            .sum();
-        maps + self.out.iter().map(entries).sum::<f64>() + self.normals() as f64
     }
 }
 
