@@ -81,3 +81,12 @@ pub fn erfc(x: f64) -> f64 {
 pub fn asin(x: f64) -> f64 {
     libm::asin(x)
 }
+
+/// x rounded to `digits` significant digits (0, ±∞ and NaN as they are).
+pub fn round_significant(x: f64, digits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let e = 10f64.powi(digits - 1 - log10(x.abs()).floor() as i32);
+    (x * e).round() / e
+}

@@ -473,3 +473,45 @@ fn the_report_carries_the_schemes_exact_response() {
         None
     );
 }
+
+/// The errors at T that sizing judges, which take the whole cycles of a
+/// scheme at once (one cycle's map raised to their number), against the
+/// chain walked segment by segment (held to Runge–Kutta above), over
+/// thousands of cycles: short steps of every kind, the literature's
+/// eight-position sequence, and the reversing preset at its fastest.
+#[test]
+fn whole_cycles_at_once_agree_with_the_chain_walked_through() {
+    use rotmod::models::ins::sizing::at_t_judged_on;
+    use rotmod::sizing::signs::Signs;
+    let short: Vec<TestStep> = MIXED
+        .iter()
+        .map(|&(axis, angle, turn, dwell)| (axis, angle, 0.1 * turn, 0.1 * dwell))
+        .collect();
+    let eight: Vec<TestStep> = LITERATURE_EIGHT
+        .iter()
+        .map(|&(axis, sign)| (axis, sign * PI, 2.0, 1.0))
+        .collect();
+    let given =
+        json!({"attitude": [1e-4, -2e-4, 3e-4], "velocity": [0.1, -0.2], "position": [10, -20]});
+    let reversing = presets(2.0 * PI)
+        .into_iter()
+        .find(|p| p.id == "reversing")
+        .unwrap()
+        .scheme;
+    for (name, scheme) in [
+        ("short steps", as_scheme(&short)),
+        ("eight", as_scheme(&eight)),
+        ("reversing", reversing),
+    ] {
+        let (s, i) = case(7200.0, given.clone());
+        let profile = scheme.profile().unwrap();
+        let walked = exact(&s, &i, &profile, &[s.duration]).unwrap()[0];
+        let got = at_t_judged_on(&s, &i, &profile, Signs::AsEntered);
+        for (g, w, what) in [
+            (got.velocity, walked[3].hypot(walked[4]), "velocity"),
+            (got.position, walked[5].hypot(walked[6]), "position"),
+        ] {
+            assert!((g - w).abs() <= 1e-9 * w, "{name}, {what}: {g} against {w}");
+        }
+    }
+}

@@ -52,7 +52,13 @@ impl Radii {
 
     /// The radius holding `mu + Σ^½·ξ` with probability `p` ∈ (0, 1), exactly.
     pub fn radius(mu: [f64; 2], sigma: [[f64; 2]; 2], p: f64) -> f64 {
-        Disc::new(mu, sigma).radius(p, None)
+        Radii::radius_near(mu, sigma, p, None)
+    }
+
+    /// [`Radii::radius`], the search started about `near` (a neighbouring
+    /// time's radius): the same radius, found sooner.
+    pub fn radius_near(mu: [f64; 2], sigma: [[f64; 2]; 2], p: f64, near: Option<f64>) -> f64 {
+        Disc::new(mu, sigma).radius(p, near)
     }
 
     /// P(‖mu + Σ^½·ξ‖ ≤ r), exactly: whether a radius `r` holds the error

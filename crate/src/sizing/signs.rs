@@ -7,7 +7,9 @@
 //! 2^K sign choices is the largest vertex of the zonotope Σ_k [−a_k, a_k]:
 //! `max_u Σ_k |u·a_k|` over unit u, reached on one of the 2M arcs between
 //! the directions perpendicular to the M nonzero a_k, where the signs are
-//! those of u·a_k. Exact, and O(M²) per time. Units: those of the a_k.
+//! those of u·a_k. Exact: the arcs' sign choices in O(M²) per time
+//! (`patterns`), their largest norm in O(M log M) (`worst_norm`). Units:
+//! those of the a_k.
 
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
@@ -61,20 +63,42 @@ pub fn patterns(gens: &[Vector2<f64>]) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// max over all signs of ‖Σ_k s_k·g_k‖ (one generator: its norm).
+/// max over all signs of ‖Σ_k s_k·g_k‖: the zonotope's vertices in
+/// order. With every generator turned into the half-plane of angles
+/// [0, π) (the sign set is symmetric) and sorted by angle, the vertices
+/// from Σ_k g_k on are the partial sums with the first j generators
+/// flipped, j = 0..M; the other half are their opposites. O(M log M).
 pub fn worst_norm(gens: &[Vector2<f64>]) -> f64 {
-    if let [g] = gens {
-        return crate::math::hypot(g.x, g.y);
+    const ON_STACK: usize = 48;
+    let mut stack = [(0.0, Vector2::zeros()); ON_STACK];
+    let mut heap = Vec::new();
+    let half: &mut [(f64, Vector2<f64>)] = if gens.len() <= ON_STACK {
+        &mut stack[..gens.len()]
+    } else {
+        heap.resize(gens.len(), (0.0, Vector2::zeros()));
+        &mut heap
+    };
+    // Each with 1 − x/(|x| + y), which grows with the angle over [0, π):
+    // a total order without an arctangent. Zero generators are left out.
+    let mut m = 0;
+    for g in gens.iter().filter(|g| g.x != 0.0 || g.y != 0.0) {
+        let g = if g.y < 0.0 || (g.y == 0.0 && g.x < 0.0) {
+            -g
+        } else {
+            *g
+        };
+        half[m] = (1.0 - g.x / (g.x.abs() + g.y), g);
+        m += 1;
     }
-    patterns(gens)
-        .iter()
-        .map(|s| {
-            gens.iter()
-                .zip(s)
-                .fold(Vector2::zeros(), |acc, (g, s)| acc + g * *s)
-                .norm()
-        })
-        .fold(0.0, |a: f64, b| if b > a { b } else { a })
+    let half = &mut half[..m];
+    half.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut vertex: Vector2<f64> = half.iter().map(|(_, g)| g).sum();
+    let mut best = vertex.norm_squared();
+    for (_, g) in half.iter() {
+        vertex -= 2.0 * g;
+        best = best.max(vertex.norm_squared());
+    }
+    best.sqrt()
 }
 
 #[cfg(test)]
@@ -117,5 +141,28 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Beyond the stack's room, against the largest sum over the arcs'
+    /// sign choices.
+    #[test]
+    fn many_generators_agree_with_the_arcs() {
+        let gens: Vec<Vector2<f64>> = (0..60)
+            .map(|k| {
+                let a = 0.37 * k as f64;
+                Vector2::new(crate::math::cos(a), crate::math::sin(a)) * (1.0 + (k % 7) as f64)
+            })
+            .collect();
+        let arcs = patterns(&gens)
+            .iter()
+            .map(|s| {
+                gens.iter()
+                    .zip(s)
+                    .fold(Vector2::zeros(), |acc, (g, s)| acc + g * *s)
+                    .norm()
+            })
+            .fold(0.0, f64::max);
+        let got = worst_norm(&gens);
+        assert!((got - arcs).abs() <= 1e-12 * arcs, "{got} vs {arcs}");
     }
 }

@@ -99,7 +99,14 @@ impl Dynamics {
         src: InsSource,
     ) -> crate::nav::Horizontal {
         let (acc, d, x0) = self.source(s, profile, Some(src));
-        let best = crate::models::ins::walk::peaks(&d, &acc, profile, &x0, s.duration);
+        let best = crate::models::ins::walk::peaks_of(
+            &d,
+            &acc,
+            profile,
+            &x0,
+            s.duration,
+            &crate::models::ins::walk::HORIZONTAL_SERIES,
+        );
         crate::nav::Horizontal {
             velocity: best[STATE + 1],
             position: best[STATE],
@@ -119,7 +126,14 @@ impl Dynamics {
             ..s.clone()
         };
         let x0 = crate::models::ins::alignment::initial(self, s, profile);
-        let best = crate::models::ins::walk::peaks(self, &full, profile, &x0, s.duration);
+        let best = crate::models::ins::walk::peaks_of(
+            self,
+            &full,
+            profile,
+            &x0,
+            s.duration,
+            &crate::models::ins::walk::HORIZONTAL_SERIES,
+        );
         crate::nav::Horizontal {
             velocity: best[STATE + 1],
             position: best[STATE],

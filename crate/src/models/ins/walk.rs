@@ -98,6 +98,9 @@ pub(crate) struct Walk<'a> {
     t: f64,
     taken: Option<Taken>,
     walked: u64,
+    /// The last state handed out inside the sub-step just taken, and its
+    /// time: where the next time inside it starts from.
+    cursor: Option<(Aug, f64)>,
 }
 
 impl<'a> Walk<'a> {
@@ -134,6 +137,7 @@ impl<'a> Walk<'a> {
             t: 0.0,
             taken: None,
             walked: 0,
+            cursor: None,
         }
     }
 
@@ -204,6 +208,7 @@ impl<'a> Walk<'a> {
             fresh,
         });
         self.y = next;
+        self.cursor = None;
         self.done += 1;
         self.t = if self.done == self.subs {
             self.seg.1
@@ -233,6 +238,25 @@ impl<'a> Walk<'a> {
     /// chord pieces).
     pub fn within(&self, taken: &Taken, tau: f64) -> State {
         self.unscaled(&self.within_scaled(taken, tau))
+    }
+
+    /// The state at `t` inside the sub-step just taken (from its start, or
+    /// from the time asked before within it, if earlier): exact, a plain
+    /// step's exponential kept by length, so evenly spaced times inside
+    /// one segment cost one exponential between them.
+    pub fn inside(&mut self, t: f64) -> State {
+        let taken = *self.taken.as_ref().expect("a step was taken");
+        let Advance::Plain { system } = taken.advance else {
+            return self.within(&taken, t - taken.t0);
+        };
+        let (from, t_from) = match self.cursor {
+            Some((y, tc)) if tc <= t => (y, tc),
+            _ => (taken.y0, taken.t0),
+        };
+        let exp = self.exp_of(system, t - t_from);
+        let y = self.exps[exp] * from;
+        self.cursor = Some((y, t));
+        self.unscaled(&y)
     }
 
     fn within_scaled(&self, taken: &Taken, tau: f64) -> Aug {
@@ -357,28 +381,55 @@ pub(crate) fn peaks(
     x0: &State,
     end: f64,
 ) -> [f64; ins::SERIES] {
+    peaks_of(d, s, profile, x0, end, &ALL_SERIES)
+}
+
+/// Every series of `ins::series_of`, by index.
+const ALL_SERIES: [usize; ins::SERIES] = {
+    let mut all = [0; ins::SERIES];
+    let mut i = 0;
+    while i < ins::SERIES {
+        all[i] = i;
+        i += 1;
+    }
+    all
+};
+
+/// The horizontal position and velocity norms' series.
+pub(crate) const HORIZONTAL_SERIES: [usize; 2] = [STATE, STATE + 1];
+
+/// [`peaks`] of the series `wanted` alone (the others 0).
+pub(crate) fn peaks_of(
+    d: &Dynamics,
+    s: &Scenario,
+    profile: &Profile,
+    x0: &State,
+    end: f64,
+    wanted: &[usize],
+) -> [f64; ins::SERIES] {
     use ins::{series_of, SERIES};
     let (h, fastest) = peak_grid(d, profile, end);
     let mut walk = Walk::new(d, s, profile, x0, end, h);
-    let mut best = [0.0f64; SERIES];
     // Per series, the highest sampled local peaks, with the two sub-steps
     // around each (into it and out of it).
     let mut candidates: Vec<Vec<(f64, Taken, Taken)>> = vec![Vec::new(); SERIES];
-    let mut here = *x0;
-    for (i, b) in best.iter_mut().enumerate() {
-        *b = series_of(&here, i);
-    }
+    let values = |x: &State| {
+        let mut v = [0.0; SERIES];
+        for &i in wanted {
+            v[i] = series_of(x, i);
+        }
+        v
+    };
+    let mut here = values(x0);
+    let mut best = here;
     let (mut prev, mut into) = (here, None::<Taken>);
     let mut widest = 0.0f64;
-    while let Some((_, next)) = walk.advance() {
+    while let Some((_, state)) = walk.advance() {
+        let next = values(&state);
         let out = *walk.taken().expect("a step was taken");
         widest = widest.max(out.dt);
-        for i in 0..SERIES {
-            let (a, b, c) = (
-                series_of(&prev, i),
-                series_of(&here, i),
-                series_of(&next, i),
-            );
+        for &i in wanted {
+            let (a, b, c) = (prev[i], here[i], next[i]);
             best[i] = best[i].max(c);
             let Some(into) = into else { continue };
             if b >= a && b >= c && b > 0.0 {
@@ -459,12 +510,97 @@ pub(crate) fn path(
     (t, x)
 }
 
-/// x(`end`) along `profile` from `x0`, one exponential a piece kind.
+/// x(`end`) along `profile` from `x0`, one step a segment. Past the
+/// prefix, a cycle's steps compose into one affine map of the augmented
+/// state (each step restarts the harmonics at its start angle, which
+/// repeats mod 2π every cycle): `y ↦ E·(P·y + z₀)`, P keeping the error
+/// rows. The whole cycles that fit before the last two are taken at once
+/// by raising that map to their number by squaring; the rest is walked.
 pub(crate) fn at_end(d: &Dynamics, s: &Scenario, profile: &Profile, x0: &State, end: f64) -> State {
     let mut walk = Walk::new(d, s, profile, x0, end, f64::INFINITY);
     let mut x = *x0;
+    let prefix = profile.prefix.len() as u64;
+    let cycle = profile.cycle.len();
+    let period: f64 = profile.cycle.iter().map(|g| g.duration).sum();
+    let mut map = Homogeneous::identity();
+    let mut jumped = !period.is_finite();
     while let Some((_, xk)) = walk.advance() {
         x = xk;
+        let into = walk.walked.saturating_sub(prefix);
+        if jumped || into == 0 {
+            continue;
+        }
+        map = walk.step_map() * map;
+        if into == cycle as u64 {
+            jumped = true;
+            let whole = ((end - walk.t) / period).floor() - 1.0;
+            if whole >= 1.0 {
+                walk.jump(cycle, period, whole as u64, &map);
+                x = walk.state();
+            }
+        }
     }
     x
+}
+
+/// An affine map of the augmented state, in homogeneous form.
+type Homogeneous = SMatrix<f64, { AUGMENTED + 1 }, { AUGMENTED + 1 }>;
+
+impl Walk<'_> {
+    /// The affine map of the sub-step just taken, in homogeneous form:
+    /// `y ↦ E·(P·y + z₀)` on a segment's first sub-step (the harmonics
+    /// restarted at `z₀`), `y ↦ E·y` after it.
+    fn step_map(&self) -> Homogeneous {
+        let taken = self.taken.as_ref().expect("a step was taken");
+        let e = match taken.advance {
+            Advance::Plain { .. } => match self.current {
+                Current::Plain { exp, .. } => &self.exps[exp],
+                Current::Ramp { .. } => unreachable!("a plain step of a plain segment"),
+            },
+            Advance::Ramp { ramp, group } => &self.ramps[ramp].groups[group].2,
+        };
+        let mut m = Homogeneous::identity();
+        if taken.fresh {
+            let mut kept = *e;
+            kept.columns_mut(STATE, HARMONICS).fill(0.0);
+            m.fixed_view_mut::<AUGMENTED, AUGMENTED>(0, 0)
+                .copy_from(&kept);
+            let mut z0 = Aug::zeros();
+            z0.fixed_rows_mut::<HARMONICS>(STATE)
+                .copy_from(&taken.y0.fixed_rows::<HARMONICS>(STATE));
+            m.fixed_view_mut::<AUGMENTED, 1>(0, AUGMENTED)
+                .copy_from(&(e * z0));
+        } else {
+            m.fixed_view_mut::<AUGMENTED, AUGMENTED>(0, 0).copy_from(e);
+        }
+        m
+    }
+
+    /// Past `count` more whole cycles of `len` segments and `period` s,
+    /// each mapping the augmented state by `cycle`, at a segment's end.
+    fn jump(&mut self, len: usize, period: f64, count: u64, cycle: &Homogeneous) {
+        let mut power = *cycle;
+        let mut total = Homogeneous::identity();
+        let mut left = count;
+        while left > 0 {
+            if left & 1 == 1 {
+                total = power * total;
+            }
+            left >>= 1;
+            if left > 0 {
+                power = power * power;
+            }
+        }
+        let y = total.fixed_view::<AUGMENTED, AUGMENTED>(0, 0) * self.y
+            + total.fixed_view::<AUGMENTED, 1>(0, AUGMENTED);
+        self.y = y;
+        let segments = count * len as u64;
+        for _ in 0..segments {
+            self.segments.next();
+        }
+        self.walked += segments;
+        self.t = self.seg.1 + count as f64 * period;
+        self.seg = (self.t, self.t);
+        self.taken = None;
+    }
 }

@@ -59,7 +59,7 @@ pub fn exact(
             }
         }
         out.push(match walk.taken() {
-            Some(k) if t < walk.time() => walk.within(k, t - k.t0),
+            Some(_) if t < walk.time() => walk.inside(t),
             _ => here,
         });
     }

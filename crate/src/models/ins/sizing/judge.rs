@@ -29,6 +29,23 @@ impl Judge<'_> {
         }
     }
 
+    /// Whether `req`'s budget holds over [0, T] on `p`: the peaks' ratio
+    /// at most 1, the worst case's walk stopped at the first sampled time
+    /// that breaks it.
+    pub(super) fn meets(&self, req: &Requirement, p: &Profile) -> bool {
+        match self {
+            Judge::AsEntered(..) => req.ratio_of(&self.peaks(p)).0 <= 1.0,
+            Judge::Worst(figs) => {
+                let mut holds = true;
+                along(figs, p, WORST_SAMPLES, |g| {
+                    holds = req.ratio_of(&worst_of(g)).0 <= 1.0;
+                    holds
+                });
+                holds
+            }
+        }
+    }
+
     pub(super) fn at_t(&self, p: &Profile) -> Horizontal {
         match self {
             Judge::AsEntered(s, i) => horizontal(&at_t(s, i, p)),
@@ -118,19 +135,59 @@ pub(super) fn figures(s: &Scenario, i: &Ins) -> Vec<(Scenario, Ins)> {
 pub(super) type Generators = Vec<[Vec<Vector2<f64>>; 2]>;
 
 pub(super) fn spread(figs: &[(Scenario, Ins)], p: &Profile, n: usize) -> Generators {
-    let paths: Vec<Vec<State>> = figs.iter().map(|(s, i)| path(s, i, p, n)).collect();
-    let times = paths.first().map_or(0, Vec::len);
-    (0..times)
-        .map(|k| {
-            let of = |c: usize| {
-                paths
-                    .iter()
-                    .map(|p| Vector2::new(p[k][c], p[k][c + 1]))
-                    .collect()
-            };
-            [of(3), of(5)]
-        })
-        .collect()
+    let mut out = Vec::new();
+    along(figs, p, n, |g| {
+        out.push(g.clone());
+        true
+    });
+    out
+}
+
+/// Walks every figure of `figs` along `p` side by side, handing `each`
+/// their generators (velocity, position) at t = 0 and at every sub-step
+/// of at most T/n, the same times for all, until `each` says stop
+/// (false). Nothing is walked without figures.
+pub(super) fn along(
+    figs: &[(Scenario, Ins)],
+    p: &Profile,
+    n: usize,
+    mut each: impl FnMut(&[Vec<Vector2<f64>>; 2]) -> bool,
+) {
+    let Some((first, _)) = figs.first() else {
+        return;
+    };
+    let (end, h) = (first.duration, first.duration / n as f64);
+    let dynamics: Vec<Dynamics> = figs.iter().map(|(s, i)| Dynamics::new(s, i)).collect();
+    let starts: Vec<State> = figs
+        .iter()
+        .zip(&dynamics)
+        .map(|((s, _), d)| d.initial_on(s, p))
+        .collect();
+    let forcing: Vec<Scenario> = figs.iter().map(|(s, _)| full(s)).collect();
+    let mut walks: Vec<Walk> = dynamics
+        .iter()
+        .zip(&forcing)
+        .zip(&starts)
+        .map(|((d, s), x0)| Walk::new(d, s, p, x0, end, h))
+        .collect();
+    let mut gens = [
+        Vec::with_capacity(figs.len()),
+        Vec::with_capacity(figs.len()),
+    ];
+    let push = |gens: &mut [Vec<Vector2<f64>>; 2], x: &State| {
+        gens[0].push(Vector2::new(x[3], x[4]));
+        gens[1].push(Vector2::new(x[5], x[6]));
+    };
+    for x in &starts {
+        push(&mut gens, x);
+    }
+    while each(&gens) {
+        gens.iter_mut().for_each(Vec::clear);
+        for w in &mut walks {
+            let Some((_, x)) = w.advance() else { return };
+            push(&mut gens, &x);
+        }
+    }
 }
 
 pub(super) fn worst_of(gens: &[Vec<Vector2<f64>>; 2]) -> Horizontal {
@@ -142,7 +199,12 @@ pub(super) fn worst_of(gens: &[Vec<Vector2<f64>>; 2]) -> Horizontal {
 
 /// The worst case over signs of the peaks over [0, T] (sampled).
 pub(super) fn worst_peaks(figs: &[(Scenario, Ins)], p: &Profile) -> Horizontal {
-    highest(spread(figs, p, WORST_SAMPLES).iter().map(worst_of))
+    let mut top = highest(std::iter::empty());
+    along(figs, p, WORST_SAMPLES, |g| {
+        top = highest([top, worst_of(g)].into_iter());
+        true
+    });
+    top
 }
 
 /// The largest velocity and the largest position error of `errors`.

@@ -21,7 +21,7 @@ pub(super) fn rate_answer(
             .at_rate(w)
             .expect("a scanned rate is within the scheme's range")
     };
-    let meets = |w: f64| req.ratio_of(&judge.peaks(&on(w))).0 <= 1.0;
+    let meets = |w: f64| judge.meets(req, &on(w));
     let scan = band(cap, meets, |w| judge.at_t(&on(w)).position);
     let fixed = Profile::turning(0.0);
     let sense = sized.sense();
@@ -31,7 +31,7 @@ pub(super) fn rate_answer(
         Some([lo, hi]) => {
             let (lo, below) = match lo {
                 End::Bisected { good, bad } => (good, dominant(s, i, req, &on(bad))),
-                End::Scan(_) if req.ratio_of(&judge.peaks(&fixed)).0 <= 1.0 => (0.0, None),
+                End::Scan(_) if judge.meets(req, &fixed) => (0.0, None),
                 End::Scan(slowest) => (slowest, None),
             };
             let (hi, above) = match hi {

@@ -304,9 +304,14 @@ struct Field {
 
 impl Field {
     fn new(times: Vec<f64>, cov: Vec<[Sig; 2]>, p: f64) -> Field {
+        let mut near = [None; 2];
         let alone = cov
             .iter()
-            .map(|c| c.map(|s| Radii::radius([0.0; 2], s, p)))
+            .map(|pair| {
+                let q = [0, 1].map(|c| Radii::radius_near([0.0; 2], pair[c], p, near[c]));
+                near = q.map(Some);
+                q
+            })
             .collect();
         Field {
             times,
@@ -342,9 +347,15 @@ impl Field {
                 }
                 let vc = &v[j][c];
                 for k in 0..vc.rest.len() {
-                    let mu = vc.at(k, beta);
-                    if mu.norm() + self.alone[j][c] > best {
-                        best = best.max(Radii::radius([mu.x, mu.y], self.cov[j][c], self.p));
+                    let m = vc.at(k, beta);
+                    let (mu, sigma) = ([m.x, m.y], self.cov[j][c]);
+                    // One integral tells whether its radius can beat the
+                    // best so far; the root only when it does.
+                    if m.norm() + self.alone[j][c] > best
+                        && (best == 0.0 || Radii::within(mu, sigma, best) < self.p)
+                    {
+                        let r = Radii::radius_near(mu, sigma, self.p, (best > 0.0).then_some(best));
+                        best = best.max(r);
                     }
                 }
             }
@@ -511,7 +522,9 @@ pub(super) fn statistic_answer(
             ratio: req.ratio_of(&e).0,
         })
         .collect();
-        list.sort_by(|a, b| b.ratio.total_cmp(&a.ratio));
+        // Shares equal but for rounding keep the order they are listed in.
+        let key = |v: &SourceValue| -crate::math::round_significant(v.ratio, 9);
+        list.sort_by(|a, b| key(a).total_cmp(&key(b)));
         out_sources.push(list);
         let mut hint = 0;
         out_duration.push(match field.first_break(&v, 0.0, &budgets, &mut hint) {
@@ -732,8 +745,14 @@ fn verdict(
     let shown = |h: &Horizontal| {
         let (_, q) = req.ratio_of(h);
         match q {
-            Quantity::Position => format!("{} m", crate::error::shown(round4(h.position))),
-            Quantity::Velocity => format!("{} m/s", crate::error::shown(round4(h.velocity))),
+            Quantity::Position => format!(
+                "{} m",
+                crate::error::shown(crate::math::round_significant(h.position, 4))
+            ),
+            Quantity::Velocity => format!(
+                "{} m/s",
+                crate::error::shown(crate::math::round_significant(h.velocity, 4))
+            ),
         }
     };
     let budget = match (req.position, req.velocity) {
@@ -798,13 +817,4 @@ fn verdict(
             best_floor.1
         )
     }
-}
-
-/// Four significant digits, for words.
-fn round4(x: f64) -> f64 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    let e = 10f64.powi(3 - crate::math::log10(x.abs()).floor() as i32);
-    (x * e).round() / e
 }
