@@ -59,7 +59,67 @@ async function pageRuns({ cores, ins, runs = 1000, method = 'grid' } = {}) {
   await site.close();
   return seconds;
 }
+// The page's comparison of every preset scheme, 1000 INS runs each with
+// the STIM300's noise (90 min at 100 Hz, 500 points), Compare to the table.
+async function pageCompare() {
+  const site = await context.newPage();
+  await site.goto(process.env.ROTMOD_PAGE);
+  await site.waitForSelector('body[data-ready="true"]');
+  await site.selectOption('#preset', 'stim300');
+  await site.check('#nav-ins');
+  await site.waitForFunction(() => !document.getElementById('sim-arw').closest('[data-model]').hidden);
+  await site.fill('#sim-runs', '1000');
+  await site.fill('#sim-rate', '100');
+  await site.fill('#sim-points', '500');
+  const t0 = Date.now();
+  await site.click('#sim-compare');
+  // A long estimate asks for a second press; the press is not timed.
+  if (/again to start/.test(await site.textContent('#sim-status'))) await site.click('#sim-compare');
+  await site.waitForFunction(() => /^Comparison done/.test(document.getElementById('sim-status').textContent), null, { timeout: 1200000 });
+  const seconds = (Date.now() - t0) / 1000;
+  await site.close();
+  return seconds;
+}
+// The page's sizing on the INS model: the STIM300, 1 km at its preset's
+// 2 h, the figures' worst signs, from the edit of the budget to the
+// answers and charts (`sized`) and to every preset scheme's verdict
+// (`schemed`); `stat` judges it on CEP50 with the preset's noise.
+async function pageSize({ stat } = {}) {
+  const site = await context.newPage();
+  await site.goto(process.env.ROTMOD_PAGE);
+  await site.waitForSelector('body[data-ready="true"]');
+  const count = (key) => site.evaluate((k) => Number(document.body.dataset[k] || 0), key);
+  const after = (key, n) => site.waitForFunction(([k, m]) => Number(document.body.dataset[k] || 0) > m, [key, n], { timeout: 600000 });
+  await site.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  for (const edit of [() => site.check('#nav-ins'), () => site.selectOption('#preset', 'stim300'), () => site.selectOption('#size-p-unit', 'km')]) {
+    const n = await count('sized');
+    await edit();
+    await after('sized', n);
+  }
+  if (stat) {
+    const n = await count('sized');
+    await site.selectOption('#size-stat', stat);
+    await after('sized', n);
+  }
+  await after('schemed', 0);
+  const [n, m] = [await count('sized'), await count('schemed')];
+  const t0 = Date.now();
+  await site.fill('#size-p', '1');
+  await after('sized', n);
+  const answers = (Date.now() - t0) / 1000;
+  await after('schemed', m);
+  const schemes = (Date.now() - t0) / 1000;
+  await site.close();
+  return { answers, schemes };
+}
 if (process.env.ROTMOD_PAGE) {
+  for (let r = 0; r < 2; r++) {
+    const sz = await pageSize();
+    keep('page_size_ins', sz.answers);
+    keep('page_size_ins_schemes', sz.schemes);
+    keep('page_size_ins_cep50', (await pageSize({ stat: 'cep50' })).answers);
+  }
+  keep('page_compare_ins_1000', await pageCompare());
   // Every core, twice; one worker once (the per-worker rate, which times
   // the cores says what more would do); the INS model once, the longest.
   for (let r = 0; r < 2; r++) keep('page_mc_1000', await pageRuns());

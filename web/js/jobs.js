@@ -69,13 +69,15 @@ export function handle(rotmod, data, post) {
           return { k, error: e instanceof Error ? e.message : String(e) };
         }
       });
+      // Each compared sensor ({k, input}) as the comparison shows it.
+      const compared = (data.compared ?? []).map(({ k, input: x }) => ({ k, out: rotmod.sizePeaks(x) }));
       let grid = null;
       try {
         if (data.grid) grid = rotmod.sizingGrid(data.grid);
       } catch {
         // The drawing call computes it again and says why it cannot.
       }
-      post({ id, type: 'done', out: { answers, grid, schemes } });
+      post({ id, type: 'done', out: { answers, grid, schemes, compared } });
     } else if (CALLS.includes(kind)) {
       post({ id, type: 'done', out: rotmod[kind](input) });
     } else if (kind === 'stats') {

@@ -229,19 +229,28 @@ export class Runner {
   }
 
   // The sizing answers for each input (a scenario with its requirement),
-  // the first one's heat-map cells and each of `schemes` against the
-  // budget (`sizeScheme`), shared over the pool: the cells on one worker,
-  // the inputs over the others, the schemes over all of them.
-  async size(inputs, schemes = []) {
-    const parts = shares(inputs.length, this.cores() - 1);
-    const messages = [{ kind: 'size', inputs: [], grid: inputs[0], schemes: [] }];
-    if (this.cores() === 1) messages[0].inputs = inputs;
-    else for (const s of parts) messages.push({ kind: 'size', inputs: inputs.slice(s.first, s.first + s.count), grid: null, schemes: [] });
-    schemes.forEach((input, k) => messages[k % messages.length].schemes.push({ k, input }));
-    const out = await this.spread(messages, messages.map((m) => m.inputs.length + m.schemes.length + 1), () => {});
-    const verdicts = new Array(schemes.length);
-    for (const o of out) for (const v of o.schemes) verdicts[v.k] = v;
-    return { answers: out.flatMap((o) => o.answers), grid: out[0].grid, schemes: verdicts };
+  // the first one's heat-map cells, each of `schemes` against the budget
+  // (`sizeScheme`) and each of `compared` as a comparison of sensors
+  // shows it (`sizePeaks`), shared over the pool: the inputs in order over
+  // all the workers, the cells (a small job) with the first share, the
+  // schemes and the compared sensors over all of them, the latter from the
+  // last worker back.
+  async size(inputs, schemes = [], compared = []) {
+    const n = this.cores();
+    const messages = Array.from({ length: n }, () => ({ kind: 'size', inputs: [], grid: null, schemes: [], compared: [] }));
+    if (inputs.length > 0) shares(inputs.length, n).forEach((s, i) => { messages[i].inputs = inputs.slice(s.first, s.first + s.count); });
+    messages[0].grid = inputs[0] ?? null;
+    schemes.forEach((input, k) => messages[k % n].schemes.push({ k, input }));
+    compared.forEach((input, k) => messages[n - 1 - (k % n)].compared.push({ k, input }));
+    const load = (m) => m.inputs.length + m.schemes.length + m.compared.length;
+    const busy = [messages[0], ...messages.slice(1).filter((m) => load(m) > 0)];
+    const out = await this.spread(busy, busy.map((m) => load(m) + 1), () => {});
+    const ordered = (key, length) => {
+      const all = new Array(length);
+      for (const o of out) for (const v of o[key] ?? []) all[v.k] = v;
+      return all;
+    };
+    return { answers: out.flatMap((o) => o.answers), grid: out[0].grid, schemes: ordered('schemes', schemes.length), compared: ordered('compared', compared.length).map((v) => v.out) };
   }
 
   // The editor's scheme and each of `simulation.compare` on the same noise

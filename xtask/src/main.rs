@@ -711,9 +711,17 @@ fn bench() -> Result {
         ("page: 1000 INS MC runs, 90 min", "page_ins_mc_1000"),
         ("page: 10 000 INS MC runs", "page_ins_mc_10000"),
         ("page: 1000 INS runs, by sample", "page_ins_mc_1000_samples"),
+        ("page: every scheme, 1000 INS runs", "page_compare_ins_1000"),
+        ("page: INS sizing, 1 km at 2 h", "page_size_ins"),
+        ("page: … and every preset scheme", "page_size_ins_schemes"),
+        ("page: INS sizing on CEP50", "page_size_ins_cep50"),
     ] {
-        if let Some((b, _)) = web(key) {
-            println!("{label:<32} {:>20} {:>20}", "", format!("{b:.2} s"));
+        if let Some((b, w)) = web(key) {
+            println!(
+                "{label:<32} {:>20} {:>20}",
+                "",
+                format!("{b:.2} ({w:.2}) s")
+            );
         }
     }
     println!("(ratio: WASM speed ÷ native speed, best against best)");

@@ -35,6 +35,28 @@ pub fn size(input: JsValue) -> Result<JsValue, JsError> {
     }
 }
 
+/// `sizePeaks({…scenario, requirement})`: what a comparison of sensors
+/// shows of `size` — the errors at T, their peaks and whether each
+/// platform meets the budget — without the answers' searches on the INS
+/// model (the whole sizing on the open-loop model, which is quick).
+#[wasm_bindgen(js_name = sizePeaks)]
+pub fn size_peaks(input: JsValue) -> Result<JsValue, JsError> {
+    let crate::input::Sizing {
+        scenario: s,
+        requirement: req,
+        ins,
+        scheme,
+        ..
+    } = sizing_input(&input)?;
+    match ins {
+        Some(i) => to_js(
+            &crate::models::ins::sizing::peaks_of(&s, &i, &req, scheme.as_ref())
+                .map_err(js_error)?,
+        ),
+        None => to_js(&crate::models::open_loop::sizing::size(&s, &req)),
+    }
+}
+
 /// `sizeScheme({…scenario, ins, requirement, simulation: {rotation}})`:
 /// that scheme against the budget on the INS model, as `rotmod size
 /// --schemes` gives each preset: {scheme, meets, peaks, duration, rate}.

@@ -74,11 +74,11 @@ export class SizingPanel {
     const schemes = ins ? this.schemes.map((p) => ({ ...scenario, requirement: peakReq, simulation: { rotation: { preset: p.id } } })) : [];
     let results;
     try {
-      const inputs = [input, ...chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: peakReq, ...member }))];
+      const compared = chosen.filter((p) => p.id !== ENTERED).map((p) => ({ ...this.engine.withPreset(scenario, p.id), requirement: peakReq, ...member }));
       if (this.running) this.sizer.cancel();
       this.running = true;
       status.textContent = 'Sizing…';
-      results = await this.sizer.size(inputs);
+      results = await this.sizer.size([input], [], compared);
     } catch (e) {
       if (token === this.token) {
         this.running = false;
@@ -90,7 +90,8 @@ export class SizingPanel {
     }
     if (token !== this.token) return;
     this.running = false;
-    const [sz, ...others] = results.answers;
+    const [sz] = results.answers;
+    const others = results.compared;
     $('size-hint').textContent = sz.model === 'ins'
       ? 'Horizontal budgets over the mission (norms of north and east) for the scenario above, on the INS model chosen in the calculator (its gyros and alignment). Leave a budget empty to ignore it.'
       : 'Horizontal budgets over the mission (norms of x and z) for the scenario above, on the open-loop model. Leave a budget empty to ignore it.';

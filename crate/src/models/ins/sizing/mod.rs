@@ -396,6 +396,46 @@ pub fn scan_samples(
         .sum())
 }
 
+/// The part of [`InsSizing`] a comparison of sensors shows: the errors
+/// at T, their peaks over [0, T] and whether each platform meets the
+/// budget, judged as the answers judge them.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InsPeaks {
+    pub model: &'static str,
+    pub errors: Pair<Horizontal>,
+    pub peaks: Pair<Horizontal>,
+    pub meets: Pair<bool>,
+}
+
+/// [`InsPeaks`] for `scheme` (continuous rotation at the scenario's ω when
+/// `None`): the first answers of [`size_with`] alone.
+pub fn peaks_of(
+    s: &Scenario,
+    i: &Ins,
+    req: &Requirement,
+    scheme: Option<&Scheme>,
+) -> Result<InsPeaks, Error> {
+    let sized = Sized::new(s, scheme)?;
+    let judge = Judge::new(s, i, req.signs.unwrap_or(Signs::Worst));
+    let (fixed, rotating) = (Profile::turning(0.0), sized.profile());
+    let peaks = Pair {
+        fixed: judge.peaks(&fixed),
+        rotating: judge.peaks(rotating),
+    };
+    Ok(InsPeaks {
+        model: "ins",
+        errors: Pair {
+            fixed: judge.at_t(&fixed),
+            rotating: judge.at_t(rotating),
+        },
+        meets: Pair {
+            fixed: req.ratio_of(&peaks.fixed).0 <= 1.0,
+            rotating: req.ratio_of(&peaks.rotating).0 <= 1.0,
+        },
+        peaks,
+    })
+}
+
 /// One scheme against the budget (`rotmod size --schemes`, the page's
 /// scheme table): whether it meets it over [0, T] as the answers judge,
 /// its peaks, its longest mission and, for a scheme with a rate, the band
