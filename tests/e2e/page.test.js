@@ -1101,6 +1101,19 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   near(Number(table[1].split(',').at(-4)), mc[0].accuracy.exact.cep50, 'comparison CSV, exact CEP50');
   const bars = (await download(page, '#sim-compare-chart-svg')).toString();
   for (const text of ['5 % to 95 % of runs', 'budget', 'Four-position', 'Fixed']) assert.ok(bars.includes(text), `comparison chart lacks ${text}`);
+  // Only the presets ticked run: reversing and four-position beside the
+  // editor's, each row what it was among all ten; the choice is in the link.
+  for (const box of await page.locator('#sim-compared input').all()) {
+    if (!['reversing', 'four'].includes(await box.getAttribute('value'))) await box.uncheck();
+  }
+  await page.click('#sim-compare');
+  await page.waitForFunction(() => /Comparison done|out of range|error/.test(document.getElementById('sim-status').textContent) && document.querySelectorAll('#sim-compare-table tbody tr').length === 3, null, { timeout: 120000 });
+  const two = cliSimulate({ ...TABLE2, simulation: { sample_rate: 20, rotation: schemes[0], runs: 20, points: 400, seed: 1, noise, tilt: [0, 0], compare: [{ preset: 'reversing' }, { preset: 'four' }] } }).comparison;
+  assert.equal(two.length, 3);
+  for (let i = 0; i < 3; i++) {
+    near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.spread.mean.position"]`, 'data-value')), two[i].spread.mean.position, `ticked scheme ${i}`);
+  }
+  assert.match(page.url(), /sim_cmp=reversing%2Cfour|sim_cmp=reversing,four/);
   assert.deepEqual(log.errors, []);
   await page.close();
 });
@@ -1263,6 +1276,33 @@ test('Size it on CEP50 with the simulation panel\'s noise: the STIM300 cannot re
   assert.match(await page.textContent('#size-answers [data-key="stat-floor"]'), /^Not reachable with this noise: the noise alone leaves [\d.]+ km \(rotating\), whatever the fixed errors\. The largest part: the gyros' angle random walk, alone [\d.]+ km\.$/);
   assert.match(page.url(), /sz_stat=cep50/);
   assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
+test('Size it with the figures as 1σ random constants: the HG9900 on CEP50, the CLI\'s numbers, in the link', async () => {
+  const { page, log } = await open(BASE);
+  await page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  for (const edit of [() => page.check('#nav-ins'), () => page.selectOption('#preset', 'hg9900'), () => page.selectOption('#size-signs', 'sigma')]) {
+    const n = await sized(page);
+    await edit();
+    await sizedAfter(page, n);
+  }
+  const sz = JSON.parse((await download(page, '#size-export')).toString());
+  // Every nonzero figure went in as its 1σ, and the budget on CEP50.
+  assert.equal(sz.requirement.statistic, 'cep50');
+  assert.ok(sz.scenario.bias.every((b) => b === 0 || b.sigma > 0), JSON.stringify(sz.scenario.bias));
+  assert.ok(sz.scenario.ins.gyro.bias.some((b) => b.sigma > 0), 'the gyro biases too');
+  const sim = sz.sizing.statistic.noise;
+  const want = cliSize({ ...sz.scenario, requirement: sz.requirement, ...(sim ? { simulation: { noise: sim.noise, sample_rate: sim.sample_rate, points: sim.points } } : {}) });
+  near(Number(await page.getAttribute('#size-answers [data-key="stat-now"]', 'data-value')), want.statistic.worst.rotating.position, 'CEP50 rotating', 1e-9);
+  assert.match(await page.textContent('#size-status'), /1σ random constants, judged on CEP50/);
+  assert.match(page.url(), /sz_signs=sigma/);
+  // The link opens with the same choice.
+  const again = await open(page.url());
+  await again.page.waitForFunction(() => Number(document.body.dataset.sized) >= 1);
+  assert.equal(await again.page.inputValue('#size-signs'), 'sigma');
+  assert.deepEqual(log.errors, []);
+  await again.page.close();
   await page.close();
 });
 

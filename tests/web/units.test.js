@@ -188,6 +188,14 @@ test('the simulation settings in a link are read strictly', () => {
   assert.deepEqual(simFromLink(link({ sim_refs: '1', sim_bi_kind: 'ieee', sim_method: 'grid' })).sim, { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee', sim_method: 'grid' });
   assert.match(simFromLink(link({ sim_bi_kind: 'allan' })).error, /unknown sim_bi_kind/);
   assert.match(simFromLink(link({ sim_method: 'fast' })).error, /unknown sim_method/);
+  // The presets compared: absent (older links) is every one; a retired
+  // preset's id is passed over, an unknown one refused.
+  const retired = [{ id: 'spiral', label: 'Spiral', note: 'retired', scheme: { kind: 'fixed' } }];
+  assert.equal(simFromLink(link({})).sim.sim_cmp, undefined);
+  assert.equal(simFromLink(link({ sim_cmp: 'reversing,four' })).sim.sim_cmp, 'reversing,four');
+  assert.equal(readSim(link({ sim_cmp: 'spiral,four' }), SCHEME_IDS, retired).sim.sim_cmp, 'four');
+  assert.equal(simFromLink(link({ sim_cmp: '' })).sim.sim_cmp, '');
+  assert.match(simFromLink(link({ sim_cmp: 'reversing,<b>' })).error, /unknown scheme in sim_cmp/);
   assert.match(simFromLink(link({ sim_log: 'yes' })).error, /sim_log is neither 0 nor 1/);
   assert.equal(simFromLink(new URLSearchParams('v=1')).sim, null, 'older links have none');
   for (const over of [{ sim_runs: 'many' }, { sim_vrw_u: 'furlong' }, { sim_preset: 'spiral' }, { sim_scheme: '<script>' }, { sim_scheme: '[1,2]' }, { sim_scheme: 'x'.repeat(5000) }]) {
@@ -198,7 +206,7 @@ test('the simulation settings in a link are read strictly', () => {
   assert.match(simFromLink(partial).error, /missing sim_seed/);
   // And the whole link accepts them next to the calculator's entries.
   const st = defaultState();
-  st.sim = { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee', sim_method: 'grid' };
+  st.sim = { ...entries, sim_refs: '1', sim_log: '0', sim_bi_kind: 'ieee', sim_method: 'grid', sim_cmp: 'reversing,four' };
   const back = fromLink(`#${toLink(st)}`);
   assert.equal(back.error, undefined);
   assert.deepEqual(simFromLink(back.params).sim, st.sim);

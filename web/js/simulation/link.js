@@ -3,7 +3,7 @@
 
 import { $, setFieldUnit } from '../dom.js';
 import { UNITS, numberError, unitError } from '../units.js';
-import { CUSTOM, NOISE_FIELDS, GYRO_FIELDS } from './settings.js';
+import { CUSTOM, NOISE_FIELDS, GYRO_FIELDS, comparedIds, setCompared } from './settings.js';
 
 // Each field as the link keeps it: the typed text, and its unit where it
 // has one (`kind`); a choice among presets, a scheme as JSON, or a field
@@ -37,7 +37,7 @@ const BI_KINDS = ['floor', 'ieee'];
 // grid method ran sample by sample, and open so, to give their numbers.
 const METHODS = ['grid', 'samples'];
 
-export const SIM_KEYS = [...SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key])), ...SIM_SWITCHES.map((f) => f.key), 'sim_bi_kind', 'sim_method'];
+export const SIM_KEYS = [...SIM_LINK.flatMap((f) => (f.kind ? [f.key, `${f.key}_u`] : [f.key])), ...SIM_SWITCHES.map((f) => f.key), 'sim_bi_kind', 'sim_method', 'sim_cmp'];
 
 // The longest scheme text a link may carry.
 const MAX_SCHEME_TEXT = 4000;
@@ -52,6 +52,7 @@ export function simSettings() {
   for (const f of SIM_SWITCHES) out[f.key] = $(f.id).checked ? '1' : '0';
   out.sim_bi_kind = $('sim-bi-kind').value;
   out.sim_method = $('sim-method').value;
+  out.sim_cmp = comparedIds().join(',');
   return out;
 }
 
@@ -112,6 +113,14 @@ export function simFromLink(params, schemeIds, retired = []) {
   const method = params.get('sim_method') ?? 'samples';
   if (!METHODS.includes(method)) return { error: 'unknown sim_method' };
   sim.sim_method = method;
+  // The presets compared; optional (older links compared them all). A
+  // retired preset's id is passed over: the comparison no longer has it.
+  const cmp = params.get('sim_cmp');
+  if (cmp !== null) {
+    const ids = cmp === '' ? [] : cmp.split(',');
+    if (ids.some((id) => !schemeIds.includes(id) && !retired.some((r) => r.id === id))) return { error: 'unknown scheme in sim_cmp' };
+    sim.sim_cmp = ids.filter((id) => schemeIds.includes(id)).join(',');
+  }
   return note === null ? { sim } : { sim, note };
 }
 
@@ -124,6 +133,7 @@ export function applySimSettings(sim) {
   for (const f of SIM_SWITCHES) $(f.id).checked = sim[f.key] === '1';
   $('sim-bi-kind').value = sim.sim_bi_kind;
   if (sim.sim_method) $('sim-method').value = sim.sim_method;
+  setCompared(sim.sim_cmp === undefined ? null : sim.sim_cmp.split(',').filter(Boolean));
 }
 
 // Sets the noise fields from a preset's datasheet figures (SI → field units).

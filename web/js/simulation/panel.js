@@ -9,7 +9,7 @@ import { $, el, fit, drawn, afterFrame, errorText, count } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
 import { TimeZoom } from '../zoom.js';
-import { buildPanel, showModel, simulationOf } from './settings.js';
+import { buildPanel, comparedIds, showModel, simulationOf } from './settings.js';
 import { renderAccuracyTable, renderCompareTable, schemeWords, renderSimTable, renderInsSimTable, renderInsCompareTable, compareSummary, showWarnings } from './tables.js';
 import { LONG_JOB_S, seconds, Timing } from './timing.js';
 
@@ -72,6 +72,12 @@ export class SimulationPanel {
   // The library's schemes at the calculator's ω (0.63 rad/s when it has none).
   schemes() {
     return this.engine.schemePresets(Number(this.scenarioOf().omega) || 0.63);
+  }
+
+  // The presets the comparison runs beside the editor's scheme.
+  comparedSchemes() {
+    const ids = new Set(comparedIds());
+    return this.schemes().filter((s) => ids.has(s.id));
   }
 
   // The editor gets the chosen preset at the calculator's ω now; `filled`
@@ -137,7 +143,7 @@ export class SimulationPanel {
   estimate() {
     const out = $('sim-estimate');
     try {
-      const input = this.inputOf({ compare: this.schemes().map((s) => s.scheme) });
+      const input = this.inputOf({ compare: this.comparedSchemes().map((s) => s.scheme) });
       const work = this.engine.simulationWork(input);
       const guess = this.timing.rate === null ? ' (a first guess)' : '';
       out.textContent = `Run: ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}; Compare schemes: ${seconds(this.timing.estimate(work.compare, 1))}.`;
@@ -262,11 +268,15 @@ export class SimulationPanel {
     }
   }
 
-  // Every preset scheme beside the editor's, on the same sensor and noise:
+  // The ticked preset schemes beside the editor's, on the same sensor and noise:
   // one run each, or the Runs given each (a Monte Carlo per scheme, its
   // spread shown). The comparison shown stays until a new one finishes.
   async compare() {
-    const schemes = this.schemes();
+    const schemes = this.comparedSchemes();
+    if (schemes.length === 0) {
+      $('sim-status').textContent = 'Tick at least one preset to compare beside your scheme.';
+      return;
+    }
     const input = this.inputOf({ compare: schemes.map((s) => s.scheme) });
     const steps = this.work(input, 'compare');
     if (!this.confirmed('compare', input, steps, 1)) return;

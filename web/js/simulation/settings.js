@@ -148,6 +148,26 @@ export function buildPanel(root, schemes) {
     grid.append(cell);
   }
   root.append(grid);
+  // The presets the comparison runs beside the editor's scheme: all by
+  // default; fewer take less time.
+  const compared = el('fieldset', { id: 'sim-compared' });
+  compared.append(el('legend', {}, 'Compare schemes: the presets run beside yours'));
+  for (const s of schemes) {
+    const box = el('input', { type: 'checkbox', id: `sim-cmp-${s.id}`, value: s.id });
+    /** @type {HTMLInputElement} */ (box).checked = true;
+    compared.append(el('label', { for: `sim-cmp-${s.id}` }, box, ` ${s.label}`));
+  }
+  root.append(compared);
+}
+
+// The ids of the presets the comparison runs, in the presets' order.
+export function comparedIds() {
+  return [.../** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('#sim-compared input:checked'))].map((c) => c.value);
+}
+
+// Checks the presets among `ids` (all of them for null) and no others.
+export function setCompared(ids) {
+  for (const c of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('#sim-compared input'))) c.checked = ids === null || ids.includes(c.value);
 }
 
 // Shows the settings the navigation model uses: the gyros' noise with the

@@ -7,7 +7,7 @@ import { $, fit, drawn, afterFrame, errorText, count, notice } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
 import { insAnswerLines, answerLines, renderAnswers, schemeLines, renderSchemes, renderCompare } from './answers.js';
-import { ENTERED, CONTINUOUS, buildSizePanel, readSizing, schemeMember, requirementOf, hasNoise } from './settings.js';
+import { ENTERED, CONTINUOUS, buildSizePanel, readSizing, schemeMember, requirementOf, hasNoise, asSigmas } from './settings.js';
 
 // The panel's behaviour: answers from a worker (a sizing walk can take a
 // while for long missions; an edit while one runs cancels it), then the
@@ -57,13 +57,18 @@ export class SizingPanel {
     // The scheme sized goes with every sizing input on the INS model.
     const member = ins ? schemeMember(this.settings.scheme) : {};
     // A statistic other than the peak sizes the entered sensor with the
-    // simulation panel's noise; the comparison and the schemes' table
-    // judge the fixed errors alone.
-    const sim = ins && this.settings.stat !== 'peak' && this.simulationOf ? this.simulationOf() : null;
+    // simulation panel's noise, and the figures as 1σ random constants
+    // when chosen (on CEP50 unless R95 is); the comparison and the
+    // schemes' table judge the fixed errors alone.
+    const sigma = ins && this.settings.signs === 'sigma';
+    const stat = sigma && this.settings.stat === 'peak' ? 'cep50' : this.settings.stat;
+    const sim = ins && stat !== 'peak' && this.simulationOf ? this.simulationOf() : null;
     const noisy = sim !== null && hasNoise(sim.noise.datasheet);
-    const req = noisy ? { ...peakReq, statistic: this.settings.stat } : peakReq;
-    const input = noisy
-      ? { ...scenario, requirement: req, simulation: { ...(member.simulation ?? {}), noise: sim.noise, sample_rate: sim.sample_rate } }
+    const judged = noisy || sigma;
+    const req = judged ? { ...peakReq, statistic: stat, ...(sigma ? { signs: 'as_entered' } : {}) } : peakReq;
+    const simulation = { ...(member.simulation ?? {}), ...(noisy ? { noise: sim.noise, sample_rate: sim.sample_rate } : {}) };
+    const input = judged
+      ? { ...(sigma ? asSigmas(scenario) : scenario), requirement: req, ...(Object.keys(simulation).length > 0 ? { simulation } : {}) }
       : { ...scenario, requirement: req, ...member };
     const status = $('size-status');
     const chosen = this.settings.cmp.slice(0, 4)
@@ -106,7 +111,8 @@ export class SizingPanel {
     }
     const notes = [];
     if (this.settings.cmp.length > 4) notes.push('The comparison shows the first four presets.');
-    if (ins && this.settings.stat !== 'peak' && !noisy) notes.push('The budget is judged on the fixed errors’ peak: enter noise figures in the simulation panel for CEP50 or R95.');
+    if (ins && this.settings.stat !== 'peak' && !judged) notes.push('The budget is judged on the fixed errors’ peak: enter noise figures in the simulation panel for CEP50 or R95.');
+    if (sigma) notes.push(`The figures are 1σ random constants, judged on ${stat === 'r95' ? 'R95' : 'CEP50'}; the comparison and the schemes’ table take them as ± tolerances.`);
     if (ins && this.settings.scheme !== CONTINUOUS) notes.push('The rate chart and the heat map draw continuous rotation; the answers, the time chart and the sensor bars are for the scheme chosen.');
     status.textContent = notes.join(' ');
     const later = async () => {
@@ -138,7 +144,7 @@ export class SizingPanel {
       c3.dataset.ms = String(performance.now() - t0);
       [c3.dataset.omega, c3.dataset.duration] = [axes.omega, axes.duration];
       drawn(c3);
-      this.sized = { scenario, axes, export: { scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
+      this.sized = { scenario, axes, export: { scenario: sigma ? asSigmas(scenario) : scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
       this.svgs.set('size-rate', { svg: () => e.sizingRateSvg(input, { ...rate, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingRate(c, input, { ...rate, scale }) });
       this.svgs.set('size-time', { svg: () => e.sizingTimeSvg(input, { ...time, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingTime(c, input, { ...time, scale }) });
       this.svgs.set('size-heat', { svg: () => heat.svg(1000, 500), draw: (c, scale) => heat.draw(c, scale) });

@@ -19,7 +19,11 @@ export const SIZING_KEYS = { p: 'sz_p', pu: 'sz_pu', v: 'sz_v', vu: 'sz_vu', cap
 export const CONTINUOUS = 'continuous';
 
 // How the INS sizing takes the figures' signs (the library's `requirement.signs`).
-const SIGNS = { worst: 'the worst case (datasheet ± tolerances)', as_entered: 'as entered (a calibrated unit)' };
+const SIGNS = {
+  worst: 'the worst case (datasheet ± tolerances)',
+  as_entered: 'as entered (a calibrated unit)',
+  sigma: '1σ random constants (judged on CEP50 or R95)',
+};
 
 // What the INS sizing's budgets hold with noise (the library's
 // `requirement.statistic`); the peak takes the fixed errors alone.
@@ -76,7 +80,7 @@ export function buildSizePanel(root, presets, sizing, schemes) {
   const select = el('select', { id: 'size-signs', 'aria-describedby': 'size-signs-help' });
   for (const [id, words] of Object.entries(SIGNS)) select.append(el('option', { value: id }, words));
   select.value = sizing.signs;
-  cell.append(select, el('p', { class: 'help', id: 'size-signs-help' }, 'A datasheet’s ±5 °/h says nothing of the sign: the worst case judges every figure at its worse sign. The open-loop sizing takes them as entered.'));
+  cell.append(select, el('p', { class: 'help', id: 'size-signs-help' }, 'A datasheet’s ±5 °/h says nothing of the sign: the worst case judges every figure at its worse sign. A navigation-grade datasheet’s 1σ figures are random constants: each bias, scale factor and non-orthogonality then joins the noise in CEP50 or R95. The open-loop sizing takes them as entered.'));
   root.append(cell);
   const st = el('div', { class: 'cell', id: 'size-stat-cell' });
   st.append(el('label', { for: 'size-stat' }, 'Budget judged on (INS model)'));
@@ -133,7 +137,9 @@ export function requirementOf(s, ins = false) {
   put('position', s.p, 'distance', s.pu);
   put('velocity', s.v, 'speed', s.vu);
   put('max_rate', s.cap, 'rate', s.capu);
-  if (ins && s.signs) req.signs = s.signs;
+  // With the figures as 1σ constants the comparison and the schemes'
+  // table, which judge signed figures, take them as ± tolerances.
+  if (ins && s.signs) req.signs = s.signs === 'sigma' ? 'worst' : s.signs;
   return req;
 }
 
@@ -152,4 +158,20 @@ export function hasNoise(datasheet) {
 export function positionBudget() {
   const b = requirementOf(readSizing()).position;
   return typeof b === 'number' && b > 0 ? b : null;
+}
+
+// The scenario (SI) with every nonzero bias, scale factor and
+// non-orthogonality of the accelerometers and gyros as a 1σ random
+// constant (the library's `{"sigma": σ}`); the rest as it is.
+export function asSigmas(scenario) {
+  const one = (v) => (typeof v === 'number' && v !== 0 ? { sigma: Math.abs(v) } : v);
+  const figures = (o) => {
+    const out = { ...o };
+    for (const k of ['bias', 'scale_factor']) if (Array.isArray(o[k])) out[k] = o[k].map(one);
+    if (o.misalignment) out.misalignment = Object.fromEntries(Object.entries(o.misalignment).map(([k, v]) => [k, one(v)]));
+    return out;
+  };
+  const out = figures(scenario);
+  if (scenario.ins?.gyro) out.ins = { ...scenario.ins, gyro: figures(scenario.ins.gyro) };
+  return out;
 }
