@@ -155,6 +155,25 @@ fn benches(c: &mut Criterion) {
         })
     });
     g.finish();
+    // A noise whose map is not time-invariant under rotation (different
+    // figures on x and z): the grid method's interval maps against the
+    // envelope's own propagation of the same system, 90 min at 100 Hz on
+    // 500 points, continuous rotation.
+    let mut g = c.benchmark_group("maps_time_varying");
+    g.sample_size(10);
+    let mut uneven = ins_noise();
+    uneven.vrw = [1e-3, 1e-3, 3e-3];
+    uneven.gyro.arw = [4.4e-5, 4.4e-5, 1.3e-4];
+    let uneven_sim = grid(uneven);
+    let uneven_plan = uneven_sim.plan(&si_long).unwrap();
+    let setup = rotmod::models::ins::sim::Setup::new(&si_long, &ins, &uneven_sim, &uneven_plan);
+    g.bench_function("envelope", |b| {
+        b.iter(|| rotmod::models::ins::sim::envelope::envelope(black_box(&setup), 500))
+    });
+    g.bench_function("interval_maps", |b| {
+        b.iter(|| rotmod::models::ins::sim::envelope::grid_noise(black_box(&setup), 500))
+    });
+    g.finish();
     // The generator alone: 9 normals a step, as a sample's noise draws them.
     let mut g = c.benchmark_group("normals");
     g.throughput(Throughput::Elements(9 * 100_000));

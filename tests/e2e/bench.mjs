@@ -59,9 +59,11 @@ async function pageRuns({ cores, ins, runs = 1000, method = 'grid' } = {}) {
   await site.close();
   return seconds;
 }
-// The page's comparison of every preset scheme, 1000 INS runs each with
-// the STIM300's noise (90 min at 100 Hz, 500 points), Compare to the table.
-async function pageCompare() {
+// The page's comparison of the preset schemes `only` (every one when not
+// given) beside the editor's (the preset `editor`, or continuous
+// rotation), 1000 INS runs each with the STIM300's noise (90 min at
+// 100 Hz, 500 points), Compare to the table.
+async function pageCompare({ only, editor } = {}) {
   const site = await context.newPage();
   await site.goto(process.env.ROTMOD_PAGE);
   await site.waitForSelector('body[data-ready="true"]');
@@ -71,6 +73,12 @@ async function pageCompare() {
   await site.fill('#sim-runs', '1000');
   await site.fill('#sim-rate', '100');
   await site.fill('#sim-points', '500');
+  if (editor) await site.selectOption('#sim-scheme-preset', editor);
+  if (only) {
+    for (const box of await site.locator('#sim-compared input').all()) {
+      if (!only.includes(await box.getAttribute('value'))) await box.uncheck();
+    }
+  }
   const t0 = Date.now();
   await site.click('#sim-compare');
   // A long estimate asks for a second press; the press is not timed.
@@ -120,6 +128,8 @@ if (process.env.ROTMOD_PAGE) {
     keep('page_size_ins_cep50', (await pageSize({ stat: 'cep50' })).answers);
   }
   keep('page_compare_ins_1000', await pageCompare());
+  // Reversing against four-position indexing: one in the editor, one ticked.
+  for (let r = 0; r < 2; r++) keep('page_compare_ins_1000_two', await pageCompare({ editor: 'reversing', only: ['four'] }));
   // Every core, twice; one worker once (the per-worker rate, which times
   // the cores says what more would do); the INS model once, the longest.
   for (let r = 0; r < 2; r++) keep('page_mc_1000', await pageRuns());

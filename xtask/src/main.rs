@@ -675,6 +675,22 @@ fn bench() -> Result {
             );
         }
     }
+    if let (Some((mb, mw)), Some((eb, ew))) = (
+        native("maps_time_varying/interval_maps"),
+        native("maps_time_varying/envelope"),
+    ) {
+        println!(
+            "{:<32} {:>20} {:>20}",
+            "interval maps, x ≠ z, rotating",
+            format!("{:.3} ({:.3}) s", mb * 1e-9, mw * 1e-9),
+            format!(
+                "÷ envelope {:.3} ({:.3}) s: {:.2}",
+                eb * 1e-9,
+                ew * 1e-9,
+                mb / eb
+            )
+        );
+    }
     if let Some((b, w)) = web("grid_ins_10000") {
         println!(
             "{:<32} {:>20} {:>20}",
@@ -712,6 +728,10 @@ fn bench() -> Result {
         ("page: 10 000 INS MC runs", "page_ins_mc_10000"),
         ("page: 1000 INS runs, by sample", "page_ins_mc_1000_samples"),
         ("page: every scheme, 1000 INS runs", "page_compare_ins_1000"),
+        (
+            "page: reversing, four-position",
+            "page_compare_ins_1000_two",
+        ),
         ("page: INS sizing, 1 km at 2 h", "page_size_ins"),
         ("page: … and every preset scheme", "page_size_ins_schemes"),
         ("page: INS sizing on CEP50", "page_size_ins_cep50"),
