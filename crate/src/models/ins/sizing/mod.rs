@@ -286,18 +286,12 @@ pub fn size_noisy(
     let signs = req.signs.unwrap_or(Signs::Worst);
     let judge = Judge::new(s, i, signs);
     let (fixed, rotating) = (Profile::turning(0.0), sized.profile());
-    step()?;
-    let peaks_fixed = judge.peaks(&fixed);
-    step()?;
-    let peaks = Pair {
-        fixed: peaks_fixed,
-        rotating: judge.peaks(rotating),
-    };
-    step()?;
-    let errors = Pair {
-        fixed: judge.at_t(&fixed),
-        rotating: judge.at_t(rotating),
-    };
+    let InsPeaks {
+        errors,
+        peaks,
+        meets,
+        ..
+    } = judged(&judge, req, &fixed, rotating, &mut step)?;
     let mut answer = |p: &Profile, kind: Kind| {
         step()?;
         Ok::<_, Error>(match signs {
@@ -345,10 +339,7 @@ pub fn size_noisy(
         requirement: *req,
         criterion: CRITERION,
         errors,
-        meets: Pair {
-            fixed: req.ratio_of(&peaks.fixed).0 <= 1.0,
-            rotating: req.ratio_of(&peaks.rotating).0 <= 1.0,
-        },
+        meets,
         peaks,
         bias,
         gyro_bias,
@@ -417,15 +408,37 @@ pub fn peaks_of(
 ) -> Result<InsPeaks, Error> {
     let sized = Sized::new(s, scheme)?;
     let judge = Judge::new(s, i, req.signs.unwrap_or(Signs::Worst));
-    let (fixed, rotating) = (Profile::turning(0.0), sized.profile());
+    judged(
+        &judge,
+        req,
+        &Profile::turning(0.0),
+        sized.profile(),
+        &mut || Ok(()),
+    )
+}
+
+/// The peaks over [0, T] and the errors at T on both platforms as `judge`
+/// takes them, and whether each meets `req`; `step` before each part
+/// (the progress of [`size_with`], which may stop it).
+fn judged(
+    judge: &Judge,
+    req: &Requirement,
+    fixed: &Profile,
+    rotating: &Profile,
+    step: &mut dyn FnMut() -> Result<(), Error>,
+) -> Result<InsPeaks, Error> {
+    step()?;
+    let peaks_fixed = judge.peaks(fixed);
+    step()?;
     let peaks = Pair {
-        fixed: judge.peaks(&fixed),
+        fixed: peaks_fixed,
         rotating: judge.peaks(rotating),
     };
+    step()?;
     Ok(InsPeaks {
         model: "ins",
         errors: Pair {
-            fixed: judge.at_t(&fixed),
+            fixed: judge.at_t(fixed),
             rotating: judge.at_t(rotating),
         },
         meets: Pair {
