@@ -198,6 +198,11 @@ pub(crate) fn walk(plan: &Plan, points: usize, p: &mut impl Propagation) {
 pub(crate) trait Steps<const M: usize> {
     fn steady(&mut self, from: At, d: f64, m: u64) -> Block<M>;
     fn step(&mut self, from: At, to: At) -> Block<M>;
+    /// `acc`, then `next`: [`Block::then`], or the same with the zeros of
+    /// the model's maps skipped.
+    fn then(&self, acc: &Block<M>, next: &Block<M>) -> Block<M> {
+        acc.then(next)
+    }
 }
 
 /// The maps a run's noise state goes through between the grid's points:
@@ -219,7 +224,7 @@ pub(crate) fn intervals<const M: usize>(
     impl<S: Steps<M>, const M: usize> Compose<'_, S, M> {
         fn add(&mut self, b: Block<M>) {
             self.acc = Some(match &self.acc {
-                Some(a) => a.then(&b),
+                Some(a) => self.steps.then(a, &b),
                 None => b,
             });
         }

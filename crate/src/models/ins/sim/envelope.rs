@@ -173,7 +173,7 @@ impl Steps<N> for Ins<'_> {
                     theta: theta + d,
                     ..from
                 };
-                acc = acc.then(&self.block(At { theta, ..from }, to));
+                acc = self.then(&acc, &self.block(At { theta, ..from }, to));
             }
             return acc;
         }
@@ -183,6 +183,33 @@ impl Steps<N> for Ins<'_> {
     fn step(&mut self, from: At, to: At) -> Block<N> {
         self.block(from, to)
     }
+
+    /// [`Block::then`] with the zeros of the sensors' rows skipped: a
+    /// step's map, and any product of them, holds in the sensor states'
+    /// rows only their own 6 × 6 block (they turn with the platform and
+    /// decay or walk on their own). The sums are the dense product's, in
+    /// its order, less terms that are exactly zero.
+    fn then(&self, acc: &Block<N>, next: &Block<N>) -> Block<N> {
+        let a = &next.phi;
+        let aq = sensor_rows(a, &acc.q);
+        Block {
+            phi: sensor_rows(a, &acc.phi),
+            q: sensor_rows(a, &aq.transpose()).transpose() + next.q,
+        }
+    }
+}
+
+/// a·x for a map `a` whose sensor rows (from `STATE` on) are zero outside
+/// their own 6 × 6 diagonal blocks.
+fn sensor_rows(a: &Mat, x: &Mat) -> Mat {
+    let mut out = Mat::zeros();
+    out.fixed_rows_mut::<STATE>(0)
+        .copy_from(&(a.fixed_rows::<STATE>(0) * x));
+    for s in [STATE, STATE + 6] {
+        out.fixed_rows_mut::<6>(s)
+            .copy_from(&(a.fixed_view::<6, 6>(s, s) * x.fixed_rows::<6>(s)));
+    }
+    out
 }
 
 impl Propagation for Ins<'_> {
