@@ -173,72 +173,55 @@ fn outer(v: &Vector2<f64>) -> Sig {
     [[v.x * v.x, v.x * v.y], [v.y * v.x, v.y * v.y]]
 }
 
+/// A noise with one term of the given one kept, the rest zero.
+type Keep = fn(&Noise) -> Noise;
+
+/// Each noise term, named, and how to keep it alone.
+const TERMS: [(&str, Keep); 6] = [
+    ("the accelerometers' velocity random walk", |n| Noise {
+        vrw: n.vrw,
+        ..Noise::default()
+    }),
+    ("the accelerometers' bias instability", |n| Noise {
+        bias_instability: n.bias_instability,
+        correlation_time: n.correlation_time,
+        ..Noise::default()
+    }),
+    ("the accelerometers' bias random walk", |n| Noise {
+        bias_random_walk: n.bias_random_walk,
+        ..Noise::default()
+    }),
+    ("the gyros' angle random walk", |n| Noise {
+        gyro: GyroNoise {
+            arw: n.gyro.arw,
+            ..GyroNoise::default()
+        },
+        ..Noise::default()
+    }),
+    ("the gyros' bias instability", |n| Noise {
+        gyro: GyroNoise {
+            bias_instability: n.gyro.bias_instability,
+            correlation_time: n.gyro.correlation_time,
+            ..GyroNoise::default()
+        },
+        ..Noise::default()
+    }),
+    ("the gyros' rate random walk", |n| Noise {
+        gyro: GyroNoise {
+            rate_random_walk: n.gyro.rate_random_walk,
+            ..GyroNoise::default()
+        },
+        ..Noise::default()
+    }),
+];
+
 /// Each nonzero noise term alone, named.
 fn terms(n: &Noise) -> Vec<(String, Noise)> {
-    let zero = Noise::default();
-    let gz = GyroNoise::default();
-    let nz = |v: [f64; 3]| v != [0.0; 3];
-    let mut out = Vec::new();
-    let g = &n.gyro;
-    let mut add = |name: &str, on: bool, noise: Noise| {
-        if on {
-            out.push((name.to_string(), noise));
-        }
-    };
-    add(
-        "the accelerometers' velocity random walk",
-        nz(n.vrw),
-        Noise { vrw: n.vrw, ..zero },
-    );
-    add(
-        "the accelerometers' bias instability",
-        nz(n.bias_instability),
-        Noise {
-            bias_instability: n.bias_instability,
-            correlation_time: n.correlation_time,
-            ..zero
-        },
-    );
-    add(
-        "the accelerometers' bias random walk",
-        nz(n.bias_random_walk),
-        Noise {
-            bias_random_walk: n.bias_random_walk,
-            ..zero
-        },
-    );
-    add(
-        "the gyros' angle random walk",
-        nz(g.arw),
-        Noise {
-            gyro: GyroNoise { arw: g.arw, ..gz },
-            ..zero
-        },
-    );
-    add(
-        "the gyros' bias instability",
-        nz(g.bias_instability),
-        Noise {
-            gyro: GyroNoise {
-                bias_instability: g.bias_instability,
-                correlation_time: g.correlation_time,
-                ..gz
-            },
-            ..zero
-        },
-    );
-    add(
-        "the gyros' rate random walk",
-        nz(g.rate_random_walk),
-        Noise {
-            gyro: GyroNoise {
-                rate_random_walk: g.rate_random_walk,
-                ..gz
-            },
-            ..zero
-        },
-    );
-    out
+    TERMS
+        .iter()
+        .map(|(name, keep)| (name.to_string(), keep(n)))
+        .filter(|(_, alone)| !alone.is_zero() || !alone.gyro.is_zero())
+        .collect()
 }
 
 /// The horizontal velocity and position errors of each state.
