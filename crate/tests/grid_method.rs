@@ -266,3 +266,63 @@ fn shares_are_the_lone_runs_and_merge_exactly() {
         .to_string();
     assert!(e.starts_with("first:"), "{e}");
 }
+
+/// A cycled scheme whose cycle is a whole number of samples repeats its
+/// ramps, and the maps take a ramp's composed map from the cycle before
+/// (`propagation::Ramps`): at every output time the covariance through
+/// the maps is the envelope's, whose walk takes every step of every ramp
+/// one by one.
+#[test]
+fn repeated_ramps_keep_the_maps_those_of_every_step() {
+    let long = |scheme: &str, ins: bool, points: usize| {
+        input(scheme, ins, ACC)
+            .replace("\"points\": 5", &format!("\"points\": {points}"))
+            .replace("\"duration\": 300", "\"duration\": 700")
+    };
+    let same = |env: &[Vec<f64>], cov: &[Vec<f64>], what: &str| {
+        let mut hits = 0;
+        for (j, (e, c)) in env.iter().zip(cov).enumerate() {
+            for (k, (e, c)) in e.iter().zip(c).enumerate() {
+                if *e > 0.0 {
+                    hits += 1;
+                    assert!(
+                        (c.sqrt() / e - 1.0).abs() < 1e-10,
+                        "{what}: point {j}, component {k}: maps' σ {} envelope {e}",
+                        c.sqrt()
+                    );
+                }
+            }
+        }
+        assert!(hits > 0, "{what}: nothing compared");
+    };
+    // Few points (whole ramps inside the intervals) and many (ramps cut).
+    for points in [4, 8, 57] {
+        for ins in [false, true] {
+            let (s, sim, settings) =
+                parse_simulate(&long(r#"{"preset": "four"}"#, ins, points)).unwrap();
+            let plan = sim.plan(&s).unwrap();
+            let what = format!("four-position, {points} points, INS {ins}");
+            if ins {
+                let m = Setup::new(&s, settings.as_ref().unwrap(), &sim, &plan);
+                let env: Vec<Vec<f64>> = m.envelope(points).iter().map(|e| e.to_vec()).collect();
+                let cov: Vec<Vec<f64>> = m
+                    .grid_noise(points)
+                    .covariance()
+                    .iter()
+                    .map(|p| (0..7).map(|c| p[(c, c)]).collect())
+                    .collect();
+                same(&env, &cov, &what);
+            } else {
+                let m = OpenLoop::new(&s, &sim, &plan);
+                let env: Vec<Vec<f64>> = m.envelope(points).iter().map(|e| e.to_vec()).collect();
+                let cov: Vec<Vec<f64>> = m
+                    .grid_noise(points)
+                    .covariance()
+                    .iter()
+                    .map(|p| (0..6).map(|c| p[(c, c)]).collect())
+                    .collect();
+                same(&env, &cov, &what);
+            }
+        }
+    }
+}

@@ -336,12 +336,11 @@ fn noisy(rotation: Scheme, noise: Noise) -> (Scenario, Simulation) {
     )
 }
 
-/// Monte Carlo σ at T against the analytic envelope (N = 1000, fixed
-/// seed). The estimate's own relative error is 2.2 % at 1σ, and this test
-/// makes 36 comparisons, so 5 % each (2.2σ) is one a seed may miss by
-/// chance (across twelve seeds the ratios scatter with σ = 2.5 % about a
-/// mean of 1.004): each within 8 % (3.5σ), and their mean per case within
-/// 3 %, which a bias of a few per cent cannot pass.
+/// Monte Carlo σ at T against the analytic envelope (N = 10 000 by the
+/// grid method, fixed seed). The estimate's own relative error is
+/// 1/√(2N) at 1σ, and this test makes 36 comparisons: each within 4.9σ,
+/// and their mean per case (six ratios, V and S of an axis correlated)
+/// within 2 %, which a bias of three per cent cannot pass.
 #[test]
 fn monte_carlo_spread_matches_the_analytic_envelopes() {
     let white = Noise {
@@ -370,6 +369,10 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
             eight.clone(),
         ] {
             let (s, sim) = noisy(rotation.clone(), noise);
+            let sim = Simulation {
+                runs: 10_000,
+                ..sim
+            };
             let Output::MonteCarlo(st) =
                 rotmod::models::open_loop::report::simulate(&s, &sim, 1, &mut |_, _| {
                     Control::Continue
@@ -388,7 +391,7 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
                 for axis in [0, 1, 2] {
                     let ratio = mc[axis][last] / env[axis][last];
                     assert!(
-                        (ratio - 1.0).abs() <= 0.08,
+                        (ratio - 1.0).abs() <= 0.035,
                         "{name} {rotation:?} {q}[{axis}]: MC {} vs envelope {}",
                         mc[axis][last],
                         env[axis][last]
@@ -398,7 +401,7 @@ fn monte_carlo_spread_matches_the_analytic_envelopes() {
             }
             let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
             assert!(
-                (mean - 1.0).abs() <= 0.03,
+                (mean - 1.0).abs() <= 0.02,
                 "{name} {rotation:?}: mean ratio {mean} ({ratios:?})"
             );
             sigma.push(st.envelope.position[0][last]);

@@ -36,6 +36,10 @@ use crate::error::Error;
 /// the variance it leaves out is at most this much of any state's.
 pub const RANK_TOLERANCE: f64 = 1e-13;
 
+/// Pivots whose remaining variances differ by less than this fraction
+/// are a tie ([`factor`]).
+const PIVOT_TIE: f64 = 1e-9;
+
 /// Runs advanced together through one interval (their states stay in the
 /// first-level cache).
 const BLOCK: usize = 128;
@@ -140,12 +144,15 @@ fn factor<const M: usize>(q: &SMatrix<f64, M, M>) -> (Rows, usize) {
     let mut diag: Vec<f64> = perm.iter().map(|&i| c(i, i)).collect();
     let mut cols: Vec<Vec<f64>> = Vec::new();
     for k in 0..n {
-        let p = (k..n)
-            .max_by(|&a, &b| diag[a].total_cmp(&diag[b]))
-            .expect("k < n");
-        if diag[p] <= RANK_TOLERANCE {
+        // The last of the largest, ties taken within `PIVOT_TIE` so that
+        // a Q that differs by rounding draws its runs the same way.
+        let largest = diag[k..n].iter().fold(f64::NEG_INFINITY, |m, &d| m.max(d));
+        if largest.is_nan() || largest <= RANK_TOLERANCE {
             break;
         }
+        let p = (k..n)
+            .rfind(|&t| diag[t] >= largest * (1.0 - PIVOT_TIE))
+            .expect("the largest is one of them");
         perm.swap(k, p);
         diag.swap(k, p);
         for col in &mut cols {

@@ -121,6 +121,15 @@ pub(crate) trait Propagation {
     /// Grid point j is sample k, the platform at `at` (called once per grid
     /// point, in order; a sample may hold several when points > steps + 1).
     fn record(&mut self, j: usize, k: u64, at: At);
+    /// The steps of an accelerating stretch through the poses `at` in
+    /// turn; `whole` when they are every step of their segment (no grid
+    /// point inside).
+    fn ramp(&mut self, at: &[At], whole: bool) {
+        let _ = whole;
+        for w in at.windows(2) {
+            self.step(w[0], w[1]);
+        }
+    }
 }
 
 /// Walks a run's samples segment by segment, not sample by sample: through
@@ -151,6 +160,7 @@ pub(crate) fn walk(plan: &Plan, points: usize, p: &mut impl Propagation) {
         theta: angles.theta_at(t),
     };
     let mut k = 0u64;
+    let mut poses = Vec::new();
     let start = at(&angles, 0.0);
     let mut next = record(&mut |j, k| p.record(j, k, start), 0);
     while k < plan.steps {
@@ -167,14 +177,15 @@ pub(crate) fn walk(plan: &Plan, points: usize, p: &mut impl Propagation) {
                 next = record(&mut |j, k| p.record(j, k, here), k);
             }
         } else {
+            let first = k;
             while k < last {
-                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
-                let here = at(&angles, t1);
-                p.step(at(&angles, t0), here);
-                k += 1;
-                // (The next grid sample matters from the next segment on,
-                // which the boundary step below finds.)
-                record(&mut |j, k| p.record(j, k, here), k);
+                let stop = last.min(next);
+                poses.clear();
+                poses.extend((k..=stop).map(|i| at(&angles, i as f64 * dt)));
+                p.ramp(&poses, k == first && stop == last);
+                k = stop;
+                let here = poses[poses.len() - 1];
+                next = record(&mut |j, k| p.record(j, k, here), k);
             }
         }
         if k == plan.steps {
@@ -202,6 +213,79 @@ pub(crate) trait Steps<const M: usize> {
     /// the model's maps skipped.
     fn then(&self, acc: &Block<M>, next: &Block<M>) -> Block<M> {
         acc.then(next)
+    }
+    /// A whole accelerating segment's steps through the poses `at`, as one
+    /// map ([`Ramps`]), or `None` to take them one by one.
+    fn segment(&mut self, at: &[At]) -> Option<Block<M>> {
+        let _ = at;
+        None
+    }
+    /// The steps through the poses `at`, composed in order.
+    fn chain(&mut self, at: &[At]) -> Block<M> {
+        let mut acc = self.step(at[0], at[1]);
+        for w in at[1..].windows(2) {
+            let b = self.step(w[0], w[1]);
+            acc = self.then(&acc, &b);
+        }
+        acc
+    }
+}
+
+/// The maps of whole accelerating segments, for a model whose step map
+/// depends on the frame and the turn over the step alone (its state
+/// carried in the frame of the current sample): a scheme's cycles repeat
+/// their ramps, so a segment whose steps turn by the same angles as one
+/// composed before takes its map. "The same" is to [`SAME_TURNS`] of the
+/// largest step, above what the sums of the segments' start times and
+/// angles round to over a long run, far below any effect on the maps.
+#[derive(Default)]
+pub(crate) struct Ramps<const M: usize> {
+    kept: Vec<Ramp<M>>,
+}
+
+/// Two segments' steps are the same turns when each pair differs by at
+/// most this fraction of the largest.
+pub(crate) const SAME_TURNS: f64 = 1e-9;
+
+/// The ramps kept at most; a scheme's cycle has a few, a scheme whose
+/// cycle is not a whole number of samples none that repeat.
+const KEPT_RAMPS: usize = 64;
+
+struct Ramp<const M: usize> {
+    frame: usize,
+    turns: Vec<f64>,
+    largest: f64,
+    block: Block<M>,
+}
+
+impl<const M: usize> Ramps<M> {
+    /// The map of the segment through the poses `at`: a kept one whose
+    /// turns are the same, else `compose()`'s, kept.
+    pub fn map(&mut self, at: &[At], compose: impl FnOnce() -> Block<M>) -> Block<M> {
+        let frame = at[0].frame;
+        let turns: Vec<f64> = at.windows(2).map(|w| w[1].theta - w[0].theta).collect();
+        let same = |r: &Ramp<M>| {
+            r.frame == frame
+                && r.turns.len() == turns.len()
+                && r.turns
+                    .iter()
+                    .zip(&turns)
+                    .all(|(a, b)| (a - b).abs() <= SAME_TURNS * r.largest)
+        };
+        if let Some(r) = self.kept.iter().find(|r| same(r)) {
+            return r.block;
+        }
+        let block = compose();
+        if self.kept.len() < KEPT_RAMPS {
+            let largest = turns.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+            self.kept.push(Ramp {
+                frame,
+                turns,
+                largest,
+                block,
+            });
+        }
+        block
     }
 }
 
@@ -237,6 +321,16 @@ pub(crate) fn intervals<const M: usize>(
         fn step(&mut self, from: At, to: At) {
             let b = self.steps.step(from, to);
             self.add(b);
+        }
+        fn ramp(&mut self, at: &[At], whole: bool) {
+            match whole.then(|| self.steps.segment(at)).flatten() {
+                Some(b) => self.add(b),
+                None => {
+                    for w in at.windows(2) {
+                        self.step(w[0], w[1]);
+                    }
+                }
+            }
         }
         fn record(&mut self, j: usize, _: u64, at: At) {
             if j > 0 {

@@ -10,7 +10,7 @@ use crate::rotation::Integrand;
 use crate::scenario::Scenario;
 use crate::sim::grid::GridNoise;
 use crate::sim::noise;
-use crate::sim::propagation::{intervals, walk, At, Block, Blocks, Propagation, Steps};
+use crate::sim::propagation::{intervals, walk, At, Block, Blocks, Propagation, Ramps, Steps};
 use crate::sim::{Plan, Simulation};
 
 /// The covariance of one channel's noise state between steps: V and S (N
@@ -221,6 +221,7 @@ struct OpenLoop {
     channel: Channel<3>,
     drive: Drive<3>,
     tables: Vec<((usize, u64), Blocks<12>)>,
+    ramps: Ramps<12>,
     dt: f64,
     out: Vec<[f64; 6]>,
     frames: Vec<Integrand>,
@@ -270,6 +271,15 @@ impl Steps<12> for OpenLoop {
 
     fn step(&mut self, from: At, to: At) -> Block<12> {
         Block::step(&self.turn(from, to), &self.drive, self.dt)
+    }
+
+    /// A step depends on the frame and the turn alone (`table`), so the
+    /// cycles' ramps repeat.
+    fn segment(&mut self, at: &[At]) -> Option<Block<12>> {
+        let mut ramps = std::mem::take(&mut self.ramps);
+        let b = ramps.map(at, || self.chain(at));
+        self.ramps = ramps;
+        Some(b)
     }
 }
 
@@ -337,6 +347,7 @@ fn start(scn: &Scenario, sim: &Simulation, plan: &Plan, points: usize) -> OpenLo
             white: SVector::from(c.white),
         },
         tables: Vec::new(),
+        ramps: Ramps::default(),
         dt,
         out: Vec::with_capacity(points),
         frames: plan.integrands(scn, sim),

@@ -31,7 +31,7 @@ use super::Setup;
 use crate::models::ins::STATE;
 use crate::sim::grid::GridNoise;
 use crate::sim::noise::Coefficients;
-use crate::sim::propagation::{intervals, walk, At, Block, Blocks, Propagation, Steps};
+use crate::sim::propagation::{intervals, walk, At, Block, Blocks, Propagation, Ramps, Steps};
 
 /// y, G̃ (6), R̃ (6).
 const N: usize = STATE + 12;
@@ -98,6 +98,8 @@ struct Ins<'a> {
     p: Mat,
     /// The step's blocks per (frame, turn, angle) — the angle 0 when isotropic.
     tables: Vec<((usize, u64, u64), Blocks<N>)>,
+    /// Whole ramps' maps, when isotropic.
+    ramps: Ramps<N>,
     out: Vec<[f64; STATE]>,
 }
 
@@ -184,6 +186,18 @@ impl Steps<N> for Ins<'_> {
         self.block(from, to)
     }
 
+    /// When isotropic a step depends on the frame and the turn alone
+    /// (module doc), so the cycles' ramps repeat.
+    fn segment(&mut self, at: &[At]) -> Option<Block<N>> {
+        if !self.isotropic {
+            return None;
+        }
+        let mut ramps = std::mem::take(&mut self.ramps);
+        let b = ramps.map(at, || self.chain(at));
+        self.ramps = ramps;
+        Some(b)
+    }
+
     /// [`Block::then`] with the zeros of the sensors' rows skipped: a
     /// step's map, and any product of them, holds in the sensor states'
     /// rows only their own 6 × 6 block (they turn with the platform and
@@ -267,6 +281,7 @@ fn start<'a>(setup: &'a Setup, points: usize) -> Ins<'a> {
         k,
         p: Mat::zeros(),
         tables: Vec::new(),
+        ramps: Ramps::default(),
         out: Vec::with_capacity(points),
         fig,
     };
