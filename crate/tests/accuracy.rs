@@ -146,3 +146,34 @@ fn singular_covariances_have_their_own_radii() {
         "turned CEP50",
     );
 }
+
+/// The radius is the root however its search starts: from no guess, from
+/// a guess far to either side and from the answer itself, for offset
+/// ellipses of every shape (nearly a line, nearly a circle, the offset
+/// along either axis and dominant or not), the same radius to 1e-11, and
+/// the probability there is p to 1e-12.
+#[test]
+fn the_radius_is_the_root_from_any_start() {
+    let cases = [
+        ([0.0, 0.0], [[4.0, 1.0], [1.0, 0.5]]),
+        ([30.0, -5.0], [[4.0, 1.0], [1.0, 0.5]]),
+        ([0.1, 0.2], [[1.0, 0.0], [0.0, 1e-6]]),
+        ([2.0, 0.0], [[1e-4, 0.0], [0.0, 1.0]]),
+        ([-7.0, 7.0], [[9.0, -8.9], [-8.9, 9.0]]),
+        ([1e3, 2e3], [[2.5e5, 0.0], [0.0, 2.4e5]]),
+    ];
+    for (mu, sigma) in cases {
+        for p in [0.5, 0.95] {
+            let r = Radii::radius(mu, sigma, p);
+            close(Radii::within(mu, sigma, r), p, 1e-12, "P at the radius");
+            for start in [1e-3 * r, 0.5 * r, r, 2.0 * r, 30.0 * r] {
+                close(
+                    Radii::radius_near(mu, sigma, p, Some(start)),
+                    r,
+                    1e-11,
+                    &format!("{mu:?} {sigma:?} p {p} from {start}"),
+                );
+            }
+        }
+    }
+}

@@ -12,8 +12,10 @@
 //! integrand is smooth there: θ takes the square root out of the strip's
 //! half-width √(r² − x₂²)); with s₂ = 0 it is the
 //! one-dimensional closed form, with Σ = 0 a step at ‖μ‖. The radius is
-//! the root of `P(‖e‖ ≤ r) = p` (Illinois' regula falsi), to a relative
-//! 1e-10. 2DRMS = 2·√(‖μ‖² + tr Σ). From runs: the 50 % and 95 %
+//! the root of `P(‖e‖ ≤ r) = p` by Newton's iteration on P and the
+//! density of ‖e‖ (from the same nodes), kept inside a bracket, to a
+//! relative 1e-12 (the error a step leaves, judged from the last two
+//! steps; a step that would leave the bracket bisects). 2DRMS = 2·√(‖μ‖² + tr Σ). From runs: the 50 % and 95 %
 //! quantiles of the runs' ‖e‖ (as the Monte Carlo's quantiles
 //! interpolate) and 2·√(mean ‖e‖²). Units: those of e (m).
 
@@ -106,7 +108,18 @@ impl Accuracy {
     pub fn new(mu: &[[f64; 2]], sigma: &[[[f64; 2]; 2]], runs_at_t: &[[f64; 2]]) -> Accuracy {
         let mut exact: Vec<Radii> = Vec::with_capacity(mu.len());
         for (m, s) in mu.iter().zip(sigma) {
-            let r = Radii::exact_near(*m, *s, exact.last());
+            // The radii vary smoothly in time: the line through the last
+            // two is the closer start.
+            let guess = match exact.as_slice() {
+                [.., a, b] => Some(Radii {
+                    cep50: 2.0 * b.cep50 - a.cep50,
+                    r95: 2.0 * b.r95 - a.r95,
+                    two_drms: 0.0,
+                }),
+                [.., b] => Some(*b),
+                [] => None,
+            };
+            let r = Radii::exact_near(*m, *s, guess.as_ref());
             exact.push(r);
         }
         Accuracy {
@@ -157,30 +170,46 @@ impl Disc {
 
     /// P(‖e‖ ≤ r).
     fn cdf(&self, r: f64) -> f64 {
+        self.cdf_density(r, false).0
+    }
+
+    /// P(‖e‖ ≤ r) and, when `density`, its derivative in r (the density
+    /// of ‖e‖ at r) from the same nodes: under the integral, the strip's
+    /// half-width r·cos θ moves the strip's edges, and
+    /// `d/dr ∫ φ₂·S(r cos θ)·r cos θ dθ = ∫ φ₂·S′(r cos θ)·r dθ` with
+    /// `S′(a) = (φ((a − m₁)/s₁) + φ((a + m₁)/s₁))/s₁` (the window's own
+    /// ends carry a negligible density).
+    fn cdf_density(&self, r: f64, density: bool) -> (f64, f64) {
         let ([m1, m2], [s1, s2]) = (self.m, self.s);
         if r <= 0.0 {
-            return 0.0;
+            return (0.0, 0.0);
         }
         if s1 == 0.0 {
-            return if crate::math::hypot(m1, m2) <= r {
+            let p = if crate::math::hypot(m1, m2) <= r {
                 1.0
             } else {
                 0.0
             };
+            return (p, 0.0);
         }
         let strip = |a: f64| big_phi((a - m1) / s1) - big_phi((-a - m1) / s1);
+        let edges = |a: f64| {
+            let (u, v) = ((a - m1) / s1, (a + m1) / s1);
+            (crate::math::exp(-0.5 * u * u) + crate::math::exp(-0.5 * v * v)) / (s1 * ROOT_TAU)
+        };
         if s2 <= 1e-12 * s1 {
-            return if m2.abs() >= r {
-                0.0
-            } else {
-                strip((r * r - m2 * m2).sqrt())
-            };
+            if m2.abs() >= r {
+                return (0.0, 0.0);
+            }
+            let a = (r * r - m2 * m2).sqrt();
+            let d = if density { edges(a) * r / a } else { 0.0 };
+            return (strip(a), d);
         }
         // Where x₂'s density is not negligible, in θ.
         let reach = 9.0 * s2;
         let (lo, hi) = ((m2 - reach) / r, (m2 + reach) / r);
         if lo >= 1.0 || hi <= -1.0 {
-            return 0.0;
+            return (0.0, 0.0);
         }
         let (t0, t1) = (
             crate::math::asin(lo.max(-1.0)),
@@ -189,63 +218,78 @@ impl Disc {
         let f = |t: f64| {
             let (s, c) = crate::math::sin_cos(t);
             let z = (r * s - m2) / s2;
-            crate::math::exp(-0.5 * z * z) / (s2 * (2.0 * std::f64::consts::PI).sqrt())
-                * strip(r * c)
-                * r
-                * c
+            let across = crate::math::exp(-0.5 * z * z) / (s2 * ROOT_TAU);
+            let d = if density {
+                across * edges(r * c) * r
+            } else {
+                0.0
+            };
+            (across * strip(r * c) * r * c, d)
         };
         // Each side of x₂'s mode on its own rule: the bump is smooth on
         // either, and the window is ±9 σ₂ of it.
         let mid = crate::math::asin((m2 / r).clamp(-1.0, 1.0)).clamp(t0, t1);
-        (gauss(&f, t0, mid) + gauss(&f, mid, t1)).clamp(0.0, 1.0)
+        let (p0, d0) = gauss(&f, t0, mid);
+        let (p1, d1) = gauss(&f, mid, t1);
+        ((p0 + p1).clamp(0.0, 1.0), (d0 + d1).max(0.0))
     }
 
-    /// The r with P(‖e‖ ≤ r) = p, bracketed about `guess` (a neighbouring
-    /// time's radius) when there is one.
+    /// The r with P(‖e‖ ≤ r) = p: Newton's iteration on the probability
+    /// and its density, kept inside a bracket that every evaluation
+    /// narrows (a step that leaves it bisects instead), from `guess` (a
+    /// neighbouring time's radius) or from the circular radius
+    /// √(‖μ‖² + tr Σ·ln(1/(1 − p))), exact when μ = 0 and Σ = σ²I.
     fn radius(&self, p: f64, guess: Option<f64>) -> f64 {
-        let ([m1, m2], [s1, _]) = (self.m, self.s);
+        let ([m1, m2], [s1, s2]) = (self.m, self.s);
         let norm = crate::math::hypot(m1, m2);
         if s1 == 0.0 {
             return norm;
         }
         let top = norm + 10.0 * s1;
         let (mut a, mut b) = (0.0, top);
-        let (mut fa, mut fb) = (-p, self.cdf(top) - p);
-        if let Some(g) = guess.filter(|g| g.is_finite() && *g > 0.0 && *g < top) {
-            let (lo, hi) = (0.98 * g, (1.02 * g).min(top));
-            let (flo, fhi) = (self.cdf(lo) - p, self.cdf(hi) - p);
-            if flo <= 0.0 && fhi >= 0.0 {
-                (a, fa, b, fb) = (lo, flo, hi, fhi);
-            } else if flo > 0.0 {
-                (b, fb) = (lo, flo);
-            } else {
-                (a, fa) = (hi, fhi);
-            }
-        }
-        let mut side = 0;
+        let circular = (norm * norm - (s1 * s1 + s2 * s2) * crate::math::ln(1.0 - p)).sqrt();
+        let mut r = guess
+            .filter(|g| g.is_finite() && *g > 0.0 && *g < top)
+            .unwrap_or(circular)
+            .min(top);
+        // The last Newton step, whose ratio to the next one says how fast
+        // the iteration converges.
+        let mut last_step: Option<f64> = None;
         for _ in 0..200 {
-            let r = (a * fb - b * fa) / (fb - fa);
-            let fr = self.cdf(r) - p;
-            if fr == 0.0 || (b - a).abs() <= 1e-10 * r.abs() {
+            let (cdf, density) = self.cdf_density(r, true);
+            let f = cdf - p;
+            if f == 0.0 {
                 return r;
             }
-            if (fr > 0.0) == (fb > 0.0) {
-                (b, fb) = (r, fr);
-                if side == 1 {
-                    fa *= 0.5;
-                }
-                side = 1;
+            if f < 0.0 {
+                a = r;
             } else {
-                (a, fa) = (r, fr);
-                if side == -1 {
-                    fb *= 0.5;
-                }
-                side = -1;
+                b = r;
             }
+            let newton = r - f / density;
+            let inside = density > 0.0 && newton >= a && newton <= b;
+            let next = if inside { newton } else { 0.5 * (a + b) };
+            // The error left after a Newton step, were the iteration to
+            // converge no faster than over its last two: the step times
+            // their ratio (tiny once Newton's squaring sets in). After a
+            // bisection, the step itself.
+            let step = (next - r).abs();
+            let left = match last_step {
+                Some(l) if inside => step * (step / l).min(1.0),
+                _ => step,
+            };
+            if left <= 1e-12 * next || b - a <= 1e-12 * next {
+                return next;
+            }
+            last_step = inside.then_some(step);
+            r = next;
         }
         0.5 * (a + b)
     }
 }
+
+/// √(2π).
+const ROOT_TAU: f64 = 2.5066282746310002;
 
 /// Nodes of the Gauss–Legendre rule on each half of the window.
 const NODES: usize = 32;
@@ -282,9 +326,15 @@ fn legendre() -> &'static ([f64; NODES], [f64; NODES]) {
     })
 }
 
-/// ∫ₐᵇ f by the Gauss–Legendre rule.
-fn gauss(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+/// ∫ₐᵇ f by the Gauss–Legendre rule, for both of f's values at once.
+fn gauss(f: &dyn Fn(f64) -> (f64, f64), a: f64, b: f64) -> (f64, f64) {
     let (x, w) = legendre();
     let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    h * x.iter().zip(w).map(|(x, w)| w * f(c + h * x)).sum::<f64>()
+    let (mut s0, mut s1) = (0.0, 0.0);
+    for (x, w) in x.iter().zip(w) {
+        let (u, v) = f(c + h * x);
+        s0 += w * u;
+        s1 += w * v;
+    }
+    (h * s0, h * s1)
 }
