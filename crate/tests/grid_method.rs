@@ -10,7 +10,9 @@
 //! position component agrees between the methods and with the one
 //! propagated through the maps. The per-sample runs are the sampled
 //! integrator's own (`montecarlo::runs`); the grid runs are drawn from
-//! the interval maps alone.
+//! the interval maps alone. On four-position indexing, whose cycles
+//! repeat their ramps (their maps reused), the maps' covariance at every
+//! output time is the envelope's, which walks every step.
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::disallowed_methods)] // the test's own numbers use std's functions
 
@@ -267,6 +269,26 @@ fn shares_are_the_lone_runs_and_merge_exactly() {
     assert!(e.starts_with("first:"), "{e}");
 }
 
+/// Whether the maps' σ at every output time is the envelope's, to 1e-10.
+fn maps_are_the_envelope<M: Sampler<W>, const W: usize>(m: &M, points: usize, what: &str) {
+    let env = m.envelope(points);
+    let cov = m.grid_noise(points).covariance().to_vec();
+    let mut compared = 0;
+    for (j, (e, p)) in env.iter().zip(&cov).enumerate() {
+        for (k, e) in e.iter().enumerate() {
+            if *e > 0.0 {
+                compared += 1;
+                let s = p[(k, k)].sqrt();
+                assert!(
+                    (s / e - 1.0).abs() < 1e-10,
+                    "{what}: point {j}, component {k}: maps' σ {s} envelope {e}"
+                );
+            }
+        }
+    }
+    assert!(compared > 0, "{what}: nothing compared");
+}
+
 /// A cycled scheme whose cycle is a whole number of samples repeats its
 /// ramps, and the maps take a ramp's composed map from the cycle before
 /// (`propagation::Ramps`): at every output time the covariance through
@@ -274,54 +296,18 @@ fn shares_are_the_lone_runs_and_merge_exactly() {
 /// one by one.
 #[test]
 fn repeated_ramps_keep_the_maps_those_of_every_step() {
-    let long = |scheme: &str, ins: bool, points: usize| {
-        input(scheme, ins, ACC)
-            .replace("\"points\": 5", &format!("\"points\": {points}"))
-            .replace("\"duration\": 300", "\"duration\": 700")
-    };
-    let same = |env: &[Vec<f64>], cov: &[Vec<f64>], what: &str| {
-        let mut hits = 0;
-        for (j, (e, c)) in env.iter().zip(cov).enumerate() {
-            for (k, (e, c)) in e.iter().zip(c).enumerate() {
-                if *e > 0.0 {
-                    hits += 1;
-                    assert!(
-                        (c.sqrt() / e - 1.0).abs() < 1e-10,
-                        "{what}: point {j}, component {k}: maps' σ {} envelope {e}",
-                        c.sqrt()
-                    );
-                }
-            }
-        }
-        assert!(hits > 0, "{what}: nothing compared");
-    };
     // Few points (whole ramps inside the intervals) and many (ramps cut).
     for points in [4, 8, 57] {
         for ins in [false, true] {
-            let (s, sim, settings) =
-                parse_simulate(&long(r#"{"preset": "four"}"#, ins, points)).unwrap();
+            let text = input(r#"{"preset": "four"}"#, ins, ACC)
+                .replace("\"points\": 5", &format!("\"points\": {points}"))
+                .replace("\"duration\": 300", "\"duration\": 700");
+            let (s, sim, settings) = parse_simulate(&text).unwrap();
             let plan = sim.plan(&s).unwrap();
             let what = format!("four-position, {points} points, INS {ins}");
-            if ins {
-                let m = Setup::new(&s, settings.as_ref().unwrap(), &sim, &plan);
-                let env: Vec<Vec<f64>> = m.envelope(points).iter().map(|e| e.to_vec()).collect();
-                let cov: Vec<Vec<f64>> = m
-                    .grid_noise(points)
-                    .covariance()
-                    .iter()
-                    .map(|p| (0..7).map(|c| p[(c, c)]).collect())
-                    .collect();
-                same(&env, &cov, &what);
-            } else {
-                let m = OpenLoop::new(&s, &sim, &plan);
-                let env: Vec<Vec<f64>> = m.envelope(points).iter().map(|e| e.to_vec()).collect();
-                let cov: Vec<Vec<f64>> = m
-                    .grid_noise(points)
-                    .covariance()
-                    .iter()
-                    .map(|p| (0..6).map(|c| p[(c, c)]).collect())
-                    .collect();
-                same(&env, &cov, &what);
+            match settings {
+                Some(i) => maps_are_the_envelope(&Setup::new(&s, &i, &sim, &plan), points, &what),
+                None => maps_are_the_envelope(&OpenLoop::new(&s, &sim, &plan), points, &what),
             }
         }
     }

@@ -1,6 +1,7 @@
 //! A linear system's covariance carried through a run, exactly: the map
 //! of m steps `P ↦ Φ·P·Φᵀ + Q` ([`Block`]), m steps of a time-invariant
-//! step composed by binary powers (`Blocks`), and the walk over a run's
+//! step composed by binary powers (`Blocks`), the maps of whole ramps
+//! that a scheme's cycles repeat (`Ramps`), and the walk over a run's
 //! samples that takes constant-rate stretches whole and reads the grid
 //! (`walk`). Each model's envelope supplies its own step; units are the
 //! model's.
