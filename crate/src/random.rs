@@ -100,6 +100,52 @@ pub enum Slot {
 /// The non-orthogonality angles' names, in [`Slot`]'s order.
 pub const ANGLES: [&str; 6] = ["xy", "xz", "yx", "yz", "zx", "zy"];
 
+impl Slot {
+    /// Every figure that may be a random constant: the accelerometers'
+    /// bias, scale factor and non-orthogonality, then the gyros'.
+    pub fn all() -> Vec<Slot> {
+        let three = |f: fn(usize) -> Slot| (0..3).map(f).collect::<Vec<_>>();
+        let six = |f: fn(usize) -> Slot| (0..6).map(f).collect::<Vec<_>>();
+        [
+            three(Slot::Bias),
+            three(Slot::ScaleFactor),
+            six(Slot::Misalignment),
+            three(Slot::GyroBias),
+            three(Slot::GyroScaleFactor),
+            six(Slot::GyroMisalignment),
+        ]
+        .concat()
+    }
+
+    /// Where the input document gives this figure, as a JSON pointer.
+    pub fn pointer(self) -> String {
+        match self {
+            Slot::Bias(k) => format!("/bias/{k}"),
+            Slot::ScaleFactor(k) => format!("/scale_factor/{k}"),
+            Slot::Misalignment(k) => format!("/misalignment/{}", ANGLES[k]),
+            Slot::GyroBias(k) => format!("/ins/gyro/bias/{k}"),
+            Slot::GyroScaleFactor(k) => format!("/ins/gyro/scale_factor/{k}"),
+            Slot::GyroMisalignment(k) => format!("/ins/gyro/misalignment/{}", ANGLES[k]),
+        }
+    }
+}
+
+/// A scenario document with every nonzero signed turn-on figure read as
+/// a datasheet's ± tolerance: a random constant whose 1σ is the figure's
+/// magnitude (`{"sigma": |v|}`); zeros, figures already random and
+/// everything else as they are.
+pub fn as_constants(doc: &serde_json::Value) -> serde_json::Value {
+    let mut out = doc.clone();
+    for slot in Slot::all() {
+        if let Some(v) = out.pointer_mut(&slot.pointer()) {
+            if let Some(x) = v.as_f64().filter(|x| *x != 0.0) {
+                *v = serde_json::json!({ "sigma": x.abs() });
+            }
+        }
+    }
+    out
+}
+
 /// One random constant: its field (the input's JSON path), which figure,
 /// and its 1σ.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]

@@ -93,3 +93,56 @@ fn a_random_constant_needs_the_grid_methods_monte_carlo() {
         .to_string();
     assert!(e.starts_with("bias[0]") && e.contains("INS model"), "{e}");
 }
+
+/// `as_constants` reads every nonzero signed turn-on figure as a random
+/// constant of its magnitude: the parser then finds exactly those, at
+/// their own fields, every one's value zero; zeros and a figure already
+/// random stay as they were.
+#[test]
+fn signed_figures_become_random_constants_of_their_magnitude() {
+    let d = json!({
+        "duration": 600, "specific_force": [0, 9.80665, 0],
+        "bias": [0.01, 0, -0.02], "scale_factor": [0, 3e-4, 0],
+        "misalignment": {"xy": -1e-3, "zy": 2e-3},
+        "ins": {"latitude": 0.8, "gyro": {"bias": [0, {"sigma": 5e-7}, -1e-6],
+                "scale_factor": [-5e-4, 0, 0], "misalignment": {"yx": 4e-4}}},
+        "simulation": {"sample_rate": 10, "points": 5, "runs": 2, "rotation": {"kind": "fixed"}}
+    });
+    let want = [
+        ("bias[0]", 0.01),
+        ("bias[2]", 0.02),
+        ("scale_factor[1]", 3e-4),
+        ("misalignment.xy", 1e-3),
+        ("misalignment.zy", 2e-3),
+        ("ins.gyro.bias[1]", 5e-7),
+        ("ins.gyro.bias[2]", 1e-6),
+        ("ins.gyro.scale_factor[0]", 5e-4),
+        ("ins.gyro.misalignment.yx", 4e-4),
+    ];
+    let converted = rotmod::random::as_constants(&d);
+    let (s, sim, ins) = rotmod::input::parse_simulate(&converted.to_string()).unwrap();
+    let mut got: Vec<(String, f64)> = sim
+        .constants
+        .iter()
+        .map(|c| (c.field.clone(), c.sigma))
+        .collect();
+    got.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut want: Vec<(String, f64)> = want.iter().map(|(f, v)| (f.to_string(), *v)).collect();
+    want.sort_by(|a, b| a.0.cmp(&b.0));
+    assert_eq!(got, want);
+    let g = ins.unwrap().gyro;
+    assert_eq!(s.bias.norm() + s.scale_factor.norm(), 0.0);
+    assert_eq!(g.bias.norm() + g.scale_factor.norm(), 0.0);
+    // Everything else is the document's own.
+    let mut back = converted.clone();
+    for (path, v) in [
+        ("/bias/0", 0.01),
+        ("/bias/2", -0.02),
+        ("/scale_factor/1", 3e-4),
+    ] {
+        *back.pointer_mut(path).unwrap() = json!(v);
+    }
+    assert_eq!(back["simulation"], d["simulation"]);
+    assert_eq!(back["bias"], d["bias"]);
+    assert_eq!(back["ins"]["latitude"], d["ins"]["latitude"]);
+}

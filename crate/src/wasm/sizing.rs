@@ -35,6 +35,16 @@ pub fn size(input: JsValue) -> Result<JsValue, JsError> {
     }
 }
 
+/// `asRandomConstants(scenario)`: the scenario with every nonzero signed
+/// turn-on figure (bias, scale factor, non-orthogonality; the gyros'
+/// too) as a 1σ random constant of its magnitude, `{"sigma": |v|}`
+/// (`random::as_constants`): a datasheet's ± figures read as spreads.
+#[wasm_bindgen(js_name = asRandomConstants)]
+pub fn as_random_constants(scenario: JsValue) -> Result<JsValue, JsError> {
+    let doc: serde_json::Value = from_js(&scenario, "the scenario")?;
+    to_js(&crate::random::as_constants(&doc))
+}
+
 /// `sizePeaks({…scenario, requirement})`: what a comparison of sensors
 /// shows of `size` — the errors at T, their peaks and whether each
 /// platform meets the budget — without the answers' searches on the INS

@@ -7,7 +7,7 @@ import { $, fit, drawn, afterFrame, errorText, count, notice } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
 import { insAnswerLines, answerLines, renderAnswers, schemeLines, renderSchemes, renderCompare } from './answers.js';
-import { ENTERED, CONTINUOUS, buildSizePanel, readSizing, schemeMember, requirementOf, hasNoise, asSigmas } from './settings.js';
+import { ENTERED, CONTINUOUS, buildSizePanel, readSizing, schemeMember, requirementOf, hasNoise } from './settings.js';
 
 // The panel's behaviour: answers from a worker (a sizing walk can take a
 // while for long missions; an edit while one runs cancels it), then the
@@ -68,7 +68,7 @@ export class SizingPanel {
     const req = judged ? { ...peakReq, statistic: stat, ...(sigma ? { signs: 'as_entered' } : {}) } : peakReq;
     const simulation = { ...(member.simulation ?? {}), ...(noisy ? { noise: sim.noise, sample_rate: sim.sample_rate } : {}) };
     const input = judged
-      ? { ...(sigma ? asSigmas(scenario) : scenario), requirement: req, ...(Object.keys(simulation).length > 0 ? { simulation } : {}) }
+      ? { ...(sigma ? this.engine.asRandomConstants(scenario) : scenario), requirement: req, ...(Object.keys(simulation).length > 0 ? { simulation } : {}) }
       : { ...scenario, requirement: req, ...member };
     const status = $('size-status');
     const chosen = this.settings.cmp.slice(0, 4)
@@ -144,7 +144,7 @@ export class SizingPanel {
       c3.dataset.ms = String(performance.now() - t0);
       [c3.dataset.omega, c3.dataset.duration] = [axes.omega, axes.duration];
       drawn(c3);
-      this.sized = { scenario, axes, export: { scenario: sigma ? asSigmas(scenario) : scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
+      this.sized = { scenario, axes, export: { scenario: sigma ? this.engine.asRandomConstants(scenario) : scenario, requirement: req, sizing: sz, comparison: rows.map((r) => ({ id: r.id, name: r.name, sizing: r.sz })) } };
       this.svgs.set('size-rate', { svg: () => e.sizingRateSvg(input, { ...rate, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingRate(c, input, { ...rate, scale }) });
       this.svgs.set('size-time', { svg: () => e.sizingTimeSvg(input, { ...time, scale: 1 }, 1000, 500), draw: (c, scale) => e.drawSizingTime(c, input, { ...time, scale }) });
       this.svgs.set('size-heat', { svg: () => heat.svg(1000, 500), draw: (c, scale) => heat.draw(c, scale) });

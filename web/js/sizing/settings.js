@@ -159,19 +159,3 @@ export function positionBudget() {
   const b = requirementOf(readSizing()).position;
   return typeof b === 'number' && b > 0 ? b : null;
 }
-
-// The scenario (SI) with every nonzero bias, scale factor and
-// non-orthogonality of the accelerometers and gyros as a 1σ random
-// constant (the library's `{"sigma": σ}`); the rest as it is.
-export function asSigmas(scenario) {
-  const one = (v) => (typeof v === 'number' && v !== 0 ? { sigma: Math.abs(v) } : v);
-  const figures = (o) => {
-    const out = { ...o };
-    for (const k of ['bias', 'scale_factor']) if (Array.isArray(o[k])) out[k] = o[k].map(one);
-    if (o.misalignment) out.misalignment = Object.fromEntries(Object.entries(o.misalignment).map(([k, v]) => [k, one(v)]));
-    return out;
-  };
-  const out = figures(scenario);
-  if (scenario.ins?.gyro) out.ins = { ...scenario.ins, gyro: figures(scenario.ins.gyro) };
-  return out;
-}
