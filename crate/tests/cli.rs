@@ -1125,3 +1125,25 @@ fn the_open_loop_sizing_refuses_the_worst_signs_naming_the_field() {
         .code(2)
         .stderr(predicate::str::starts_with("rotmod: requirement.signs: best is not one of: worst, as_entered"));
 }
+
+/// A CSV's `# input:` line is the input as rotmod read it, its random
+/// constants as given (`{"sigma": σ}`, not the 0 the fixed errors take):
+/// read back, it gives the same CSV, byte for byte.
+#[test]
+fn a_csv_with_random_constants_reads_back_to_itself() {
+    let input = r#"{"duration": 600, "specific_force": [0, 9.80665, 0], "bias": [{"sigma": 0.01}, 0, 0.001],
+        "misalignment": {"yz": {"sigma": 2e-4}},
+        "ins": {"latitude": 0.8, "gyro": {"bias": [0, {"sigma": 5e-7}, 0]}},
+        "simulation": {"sample_rate": 10, "points": 5, "runs": 100, "rotation": {"kind": "fixed"}}}"#;
+    let csv = String::from_utf8(stdout_of(&["simulate", "--format", "csv"], input)).unwrap();
+    let echo = csv
+        .lines()
+        .find_map(|l| l.strip_prefix("# input: "))
+        .unwrap();
+    let v: Value = serde_json::from_str(echo).unwrap();
+    assert_eq!(v["bias"][0]["sigma"], 0.01);
+    assert_eq!(v["misalignment"]["yz"]["sigma"], 2e-4);
+    assert_eq!(v["ins"]["gyro"]["bias"][1]["sigma"], 5e-7);
+    let again = String::from_utf8(stdout_of(&["simulate", "--format", "csv"], echo)).unwrap();
+    assert_eq!(again, csv);
+}

@@ -184,7 +184,8 @@ pub fn comparison_table(rows: &[InsCompared]) -> String {
     text
 }
 
-/// The CSV header block with the input as `rotmod simulate` reads it.
+/// The CSV header block with the input as `rotmod simulate` reads it,
+/// its random constants as `{"sigma": σ}`.
 fn header(what: &str, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
     #[derive(Serialize)]
     struct Input<'a> {
@@ -193,14 +194,23 @@ fn header(what: &str, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
         ins: &'a Ins,
         simulation: &'a Simulation,
     }
-    crate::export::header(
-        what,
-        &Input {
-            scenario: scn,
-            ins,
-            simulation: sim,
-        },
-    )
+    let input = Input {
+        scenario: scn,
+        ins,
+        simulation: sim,
+    };
+    if sim.constants.is_empty() {
+        return crate::export::header(what, &input);
+    }
+    // The random constants where the input gave them, as it gave them
+    // (their values in the scenario are 0).
+    let mut input = serde_json::to_value(input).unwrap_or_default();
+    for c in &sim.constants {
+        if let Some(v) = input.pointer_mut(&c.slot.pointer()) {
+            *v = serde_json::json!({ "sigma": c.sigma });
+        }
+    }
+    crate::export::header(what, &input)
 }
 
 /// The comparison alone as CSV: the header block, then [`comparison_table`].
