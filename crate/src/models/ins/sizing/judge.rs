@@ -31,10 +31,19 @@ impl Judge<'_> {
 
     /// Whether `req`'s budget holds over [0, T] on `p`: the peaks' ratio
     /// at most 1, the worst case's walk stopped at the first sampled time
-    /// that breaks it.
+    /// that breaks it. As entered, a sampled time over the budget answers
+    /// before the peaks are refined (a peak is at least every sample).
     pub(super) fn meets(&self, req: &Requirement, p: &Profile) -> bool {
         match self {
-            Judge::AsEntered(..) => req.ratio_of(&self.peaks(p)).0 <= 1.0,
+            Judge::AsEntered(s, i) => {
+                let one = [((*s).clone(), **i)];
+                let mut holds = true;
+                along(&one, p, WORST_SAMPLES, |g| {
+                    holds = req.ratio_of(&worst_of(g)).0 <= 1.0;
+                    holds
+                });
+                holds && req.ratio_of(&self.peaks(p)).0 <= 1.0
+            }
             Judge::Worst(figs) => {
                 let mut holds = true;
                 along(figs, p, WORST_SAMPLES, |g| {
