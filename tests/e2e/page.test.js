@@ -1113,7 +1113,9 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
   for (let i = 0; i < 3; i++) {
     near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.spread.mean.position"]`, 'data-value')), two[i].spread.mean.position, `ticked scheme ${i}`);
   }
-  assert.match(page.url(), /sim_cmp=reversing%2Cfour|sim_cmp=reversing,four/);
+  // The link is rewritten once the settings pause (200 ms), which a
+  // comparison this short may outrun.
+  await page.waitForFunction(() => /sim_cmp=reversing%2Cfour|sim_cmp=reversing,four/.test(window.location.hash), null, { timeout: 5000 });
   assert.deepEqual(log.errors, []);
   await page.close();
 });
