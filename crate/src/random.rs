@@ -137,13 +137,20 @@ impl Slot {
 pub fn as_constants(doc: &serde_json::Value) -> serde_json::Value {
     let mut out = doc.clone();
     for slot in Slot::all() {
-        if let Some(v) = out.pointer_mut(&slot.pointer()) {
-            if let Some(x) = v.as_f64().filter(|x| *x != 0.0) {
-                *v = serde_json::json!({ "sigma": x.abs() });
-            }
+        let value = out.pointer(&slot.pointer()).and_then(|v| v.as_f64());
+        if let Some(x) = value.filter(|x| *x != 0.0) {
+            put(&mut out, slot, x.abs());
         }
     }
     out
+}
+
+/// `doc` with the figure at `slot` written as the random constant of 1σ
+/// `sigma`, as the input gives one (`{"sigma": σ}`), where `doc` has it.
+pub fn put(doc: &mut serde_json::Value, slot: Slot, sigma: f64) {
+    if let Some(v) = doc.pointer_mut(&slot.pointer()) {
+        *v = serde_json::json!({ "sigma": sigma });
+    }
 }
 
 /// One random constant: its field (the input's JSON path), which figure,

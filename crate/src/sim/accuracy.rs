@@ -15,9 +15,10 @@
 //! the root of `P(‖e‖ ≤ r) = p` by Newton's iteration on P and the
 //! density of ‖e‖ (from the same nodes), kept inside a bracket, to a
 //! relative 1e-12 (the error a step leaves, judged from the last two
-//! steps; a step that would leave the bracket bisects). 2DRMS = 2·√(‖μ‖² + tr Σ). From runs: the 50 % and 95 %
-//! quantiles of the runs' ‖e‖ (as the Monte Carlo's quantiles
-//! interpolate) and 2·√(mean ‖e‖²). Units: those of e (m).
+//! steps; a step that would leave the bracket bisects).
+//! 2DRMS = 2·√(‖μ‖² + tr Σ). From runs: the 50 % and 95 % quantiles of
+//! the runs' ‖e‖ (as the Monte Carlo's quantiles interpolate) and
+//! 2·√(mean ‖e‖²). Units: those of e (m).
 
 use serde::{Deserialize, Serialize};
 

@@ -147,7 +147,7 @@ fn factor<const M: usize>(q: &SMatrix<f64, M, M>) -> (Rows, usize) {
         // The last of the largest, ties taken within `PIVOT_TIE` so that
         // a Q that differs by rounding draws its runs the same way.
         let largest = diag[k..n].iter().fold(f64::NEG_INFINITY, |m, &d| m.max(d));
-        if largest.is_nan() || largest <= RANK_TOLERANCE {
+        if largest <= RANK_TOLERANCE {
             break;
         }
         let p = (k..n)

@@ -215,11 +215,19 @@ pub(crate) trait Steps<const M: usize> {
     fn then(&self, acc: &Block<M>, next: &Block<M>) -> Block<M> {
         acc.then(next)
     }
-    /// A whole accelerating segment's steps through the poses `at`, as one
-    /// map ([`Ramps`]), or `None` to take them one by one.
-    fn segment(&mut self, at: &[At]) -> Option<Block<M>> {
-        let _ = at;
+    /// The model's kept ramps, when its step map depends on the frame and
+    /// the turn alone ([`Ramps`]); `None` to take every ramp step by step.
+    fn kept_ramps(&mut self) -> Option<&mut Ramps<M>> {
         None
+    }
+    /// A whole accelerating segment's steps through the poses `at`, as one
+    /// map (a kept ramp's, or composed and kept), or `None` without
+    /// [`Steps::kept_ramps`].
+    fn segment(&mut self, at: &[At]) -> Option<Block<M>> {
+        let mut ramps = std::mem::take(self.kept_ramps()?);
+        let b = ramps.map(at, || self.chain(at));
+        *self.kept_ramps().expect("kept above") = ramps;
+        Some(b)
     }
     /// The steps through the poses `at`, composed in order.
     fn chain(&mut self, at: &[At]) -> Block<M> {

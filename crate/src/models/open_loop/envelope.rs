@@ -275,11 +275,8 @@ impl Steps<12> for OpenLoop {
 
     /// A step depends on the frame and the turn alone (`table`), so the
     /// cycles' ramps repeat.
-    fn segment(&mut self, at: &[At]) -> Option<Block<12>> {
-        let mut ramps = std::mem::take(&mut self.ramps);
-        let b = ramps.map(at, || self.chain(at));
-        self.ramps = ramps;
-        Some(b)
+    fn kept_ramps(&mut self) -> Option<&mut Ramps<12>> {
+        Some(&mut self.ramps)
     }
 }
 

@@ -188,14 +188,8 @@ impl Steps<N> for Ins<'_> {
 
     /// When isotropic a step depends on the frame and the turn alone
     /// (module doc), so the cycles' ramps repeat.
-    fn segment(&mut self, at: &[At]) -> Option<Block<N>> {
-        if !self.isotropic {
-            return None;
-        }
-        let mut ramps = std::mem::take(&mut self.ramps);
-        let b = ramps.map(at, || self.chain(at));
-        self.ramps = ramps;
-        Some(b)
+    fn kept_ramps(&mut self) -> Option<&mut Ramps<N>> {
+        self.isotropic.then_some(&mut self.ramps)
     }
 
     /// [`Block::then`] with the zeros of the sensors' rows skipped: a

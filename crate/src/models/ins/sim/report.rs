@@ -206,9 +206,7 @@ fn header(what: &str, scn: &Scenario, sim: &Simulation, ins: &Ins) -> String {
     // (their values in the scenario are 0).
     let mut input = serde_json::to_value(input).unwrap_or_default();
     for c in &sim.constants {
-        if let Some(v) = input.pointer_mut(&c.slot.pointer()) {
-            *v = serde_json::json!({ "sigma": c.sigma });
-        }
+        crate::random::put(&mut input, c.slot, c.sigma);
     }
     crate::export::header(what, &input)
 }
