@@ -4,7 +4,9 @@
 //! back sitting on the budget.
 #![cfg(not(target_arch = "wasm32"))]
 
-use rotmod::models::ins::sizing::{size_noisy, InsSizing, StatisticAnswer};
+use rotmod::models::ins::sizing::{
+    size_noisy, statistic_rates, Breaks, InsSizing, Rates, StatisticAnswer,
+};
 use rotmod::sim::Control;
 use serde_json::{json, Value};
 
@@ -44,6 +46,7 @@ fn sized(d: &Value) -> InsSizing {
         &z.requirement,
         z.scheme.as_ref(),
         z.noise.as_ref(),
+        Rates::Scanned,
         &mut |_, _| Control::Continue,
     )
     .unwrap()
@@ -285,4 +288,60 @@ fn the_statistic_and_the_noise_go_together() {
         z.requirement.statistic,
         Some(rotmod::sizing::Statistic::Cep50)
     );
+}
+
+/// The band of rates under the statistic agrees with the statistic's own
+/// answers at the rates it names: inside its bisected end the rotating
+/// platform meets the budget, a tolerance's width outside it does not;
+/// the noise's band and least floor are the answers' noise alone; and the
+/// band computed apart is the one in the answers.
+#[test]
+fn the_statistic_band_is_the_answers_at_its_rates() {
+    let at = |omega: f64, budget: f64| {
+        statistic(&doc(
+            json!({"omega": omega, "requirement": {"position": budget}}),
+        ))
+    };
+    let d = doc(json!({"requirement": {"position": 1500}}));
+    let band = statistic(&d).rate.expect("continuous rotation has a rate");
+    let [lo, hi] = band.band.expect("some rates meet 1500 m");
+    assert_eq!(hi, band.max_rate);
+    assert!(
+        matches!(band.limited_below, Some(Breaks::Together)),
+        "{:?}",
+        band.limited_below
+    );
+    assert!(at(lo, 1500.0).meets.rotating, "the band's end {lo} meets");
+    assert!(!at(0.97 * lo, 1500.0).meets.rotating, "just outside fails");
+    // The least floor is the noise alone at that rate.
+    let least = at(band.least_floor.omega, 1500.0);
+    let (got, want) = (
+        band.least_floor.floor.position,
+        least.floor.rotating.position,
+    );
+    assert!((got / want - 1.0).abs() < 1e-9, "{got} vs {want}");
+    // The noise's band starts at a scanned rate whose noise alone is
+    // within the budget, the one below it not.
+    let [nlo, _] = band.noise_band.expect("the noise meets it at some rates");
+    assert!(at(nlo, 1500.0).floor.rotating.position <= 1500.0);
+    let below = at(nlo / rotmod::math::powf(10.0, 0.25), 1500.0)
+        .floor
+        .rotating
+        .position;
+    assert!(below > 1500.0, "{below}");
+    // Apart, the same band.
+    let z = rotmod::input::parse_size(&d.to_string()).unwrap();
+    let (s, i, r) = (&z.scenario, z.ins.as_ref().unwrap(), &z.requirement);
+    let noisy = z.noise.as_ref().unwrap();
+    let go = &mut |_, _| Control::Continue;
+    let apart = statistic_rates(s, i, r, None, noisy, go).unwrap();
+    assert_eq!(apart.as_ref(), Some(&band));
+    let left = size_noisy(s, i, r, None, Some(noisy), Rates::Apart, go).unwrap();
+    assert_eq!(left.statistic.unwrap().rate, None);
+    // Below the least floor no rate can meet it, whatever the fixed errors.
+    let none = statistic(&doc(json!({"requirement": {"position": 1000}})))
+        .rate
+        .unwrap();
+    assert!(none.band.is_none() && none.noise_band.is_none());
+    assert!(none.least_floor.floor.position > 1000.0);
 }

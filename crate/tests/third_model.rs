@@ -410,7 +410,7 @@ impl Turning {
 }
 
 use rotmod::nav::Horizontal;
-use rotmod::sizing::linear::{band, crossing, largest_bias, Bias, End, Sizable};
+use rotmod::sizing::linear::{band, crossing, largest_bias, Bias, End, Scan, Sizable};
 use rotmod::sizing::Requirement;
 
 impl Sizable for Turning {
@@ -520,7 +520,7 @@ fn the_shared_rate_band_sizes_the_third_model() {
     };
     let meets = |w: f64| at(w).peaks(&b).velocity <= budget;
     let v_t = |w: f64| at(w).at(&b, duration)[0].norm();
-    let scan = band(1.0, meets, v_t);
+    let scan = band(1.0, &Scan::FINE, meets, v_t);
     let Some([End::Bisected { good, bad }, End::Scan(hi)]) = scan.ends else {
         panic!(
             "a band from a bisected lower end to the cap: {:?}",
@@ -538,6 +538,27 @@ fn the_shared_rate_band_sizes_the_third_model() {
     let (w, v) = scan.best;
     assert_eq!(v, v_t(w));
     assert!(v < 1e-6 * 2.0 * 0.05 / w, "{v} at {w}");
+    // A coarse scan bisects its end to its own tolerance and takes the
+    // best scanned rate as it is.
+    let coarse = Scan {
+        per_decade: 4,
+        decades: 4,
+        tolerance: 0.02,
+        refine: 0,
+    };
+    let scan = band(1.0, &coarse, meets, v_t);
+    let Some([End::Bisected { good, bad }, End::Scan(_)]) = scan.ends else {
+        panic!("a bisected lower end: {:?}", scan.ends);
+    };
+    assert!(
+        bad < want && want <= good && good - bad <= 0.02 * good,
+        "{bad} {good}"
+    );
+    assert!(
+        bad > want / 10f64.powf(0.25),
+        "bisected from the rate below: {bad}"
+    );
+    assert!(coarse.rates(1.0).contains(&scan.best.0) && scan.scanned == 17);
 }
 
 /// On a platform turning slower than the budget allows, ‖v(t)‖ first

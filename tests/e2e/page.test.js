@@ -1276,6 +1276,11 @@ test('Size it on CEP50 with the simulation panel\'s noise: the STIM300 cannot re
   near(Number(await page.getAttribute('#size-answers [data-key="stat-now"]', 'data-value')), want.statistic.worst.rotating.position, 'CEP50 rotating', 1e-9);
   assert.equal(want.statistic.reachable, false);
   assert.match(await page.textContent('#size-answers [data-key="stat-floor"]'), /^Not reachable with this noise: the noise alone leaves [\d.]+ km \(rotating\), whatever the fixed errors\. The largest part: the gyros' angle random walk, alone [\d.]+ km\.$/);
+  // The band of rates under CEP50, from the other worker: no rate can meet it.
+  assert.equal(want.statistic.rate.band, null);
+  assert.equal(st.rate.band, null);
+  near(st.rate.least_floor.floor.position, want.statistic.rate.least_floor.floor.position, 'the least floor over the rates', 1e-9);
+  assert.match(await page.textContent('#size-answers [data-key="stat-rate"]'), /^Rotation rate on CEP50: no rate up to 6\.28 rad\/s .+ can meet it, whatever the fixed errors: the noise alone leaves at least [\d.]+ km at .+ \(scanned at 4 rates a decade, each end to 2 %\)\.$/);
   assert.match(page.url(), /sz_stat=cep50/);
   assert.deepEqual(log.errors, []);
   await page.close();
@@ -1298,6 +1303,10 @@ test('Size it with the figures as 1σ random constants: the HG9900 on CEP50, the
   const want = cliSize({ ...sz.scenario, requirement: sz.requirement, ...(sim ? { simulation: { noise: sim.noise, sample_rate: sim.sample_rate, points: sim.points } } : {}) });
   near(Number(await page.getAttribute('#size-answers [data-key="stat-now"]', 'data-value')), want.statistic.worst.rotating.position, 'CEP50 rotating', 1e-9);
   assert.match(await page.textContent('#size-status'), /1σ random constants, judged on CEP50/);
+  // Its band of rates under CEP50: the other worker's, the CLI's.
+  const [lo, hi] = want.statistic.rate.band;
+  near(Number(await page.getAttribute('#size-answers [data-key="stat-rate"]', 'data-value')), hi, 'the band\'s upper end', 1e-9);
+  near(sz.sizing.statistic.rate.band[0], lo, 'the band\'s lower end', 1e-9);
   assert.match(page.url(), /sz_signs=sigma/);
   // The link opens with the same choice.
   const again = await open(page.url());

@@ -58,7 +58,7 @@ class FakeWorker {
       const out = m.kind === 'runs'
         ? { values: Float64Array.from({ length: m.count }, (_, i) => m.first + i), finals: new Float64Array(0) }
         : m.kind === 'compare' ? [m.input.simulation.rotation, ...m.input.simulation.compare]
-          : m.kind === 'size' ? { answers: m.inputs.map((x) => x.toUpperCase()), grid: m.grid ? `cells of ${m.grid}` : null, schemes: m.schemes.map(({ k, input }) => ({ k, out: `${input}!` })), compared: m.compared.map(({ k, input }) => ({ k, out: `${input}?` })) } : m;
+          : m.kind === 'size' ? { answers: m.inputs.map((x) => x.toUpperCase()), grid: m.grid ? `cells of ${m.grid}` : null, schemes: m.schemes.map(({ k, input }) => ({ k, out: `${input}!` })), compared: m.compared.map(({ k, input }) => ({ k, out: `${input}?` })), rates: m.rates.map(({ k, input }) => ({ k, out: `${input}~` })) } : m;
       this.onmessage({ data: { id: m.id, type: 'done', out } });
     }, this.log.delay);
   }
@@ -96,10 +96,13 @@ test('the comparison\'s schemes are shared out and their rows kept in order', as
   assert.deepEqual(rows, ['a', 'b', 'c', 'd', 'e']);
 });
 
-test('sizing: the inputs over every worker, the heat map with the first, the schemes and compared sensors over all, in order', async () => {
+test('sizing: the inputs over every worker, the heat map with the first, the schemes, compared sensors and bands over all, in order', async () => {
   const { p, log } = pool(3);
-  const out = await new Runner(p).size(['x', 'y', 'z'], ['a', 'b', 'c', 'd'], ['s', 't']);
+  const out = await new Runner(p).size(['x', 'y', 'z'], ['a', 'b', 'c', 'd'], ['s', 't'], ['x']);
   const jobs = log.jobs.filter((j) => j.kind === 'size');
+  assert.deepEqual(jobs.map((j) => j.rates.map((c) => c.input)), [[], [], ['x']], 'the band from the last worker');
+  assert.ok(jobs.every((j) => j.bandApart), 'the answers leave the band to it');
+  assert.deepEqual(out.rates, ['x~']);
   assert.equal(jobs.length, 3);
   assert.equal(jobs[0].grid, 'x');
   assert.deepEqual(jobs.map((j) => j.inputs), [['x'], ['y'], ['z']]);
@@ -148,7 +151,8 @@ test('a simulation stops background jobs, which run again after it, never beside
   assert.ok(log.jobs.filter((j) => j.kind === 'size').every((j) => j.busy === 0));
   assert.ok(log.jobs.filter((j) => j.kind !== 'size' && j.kind !== 'warm').every((j) => j.busy === 1));
   // It runs again after, whole, and answers as if never stopped.
-  assert.deepEqual(await sizing, { answers: ['X', 'Y'], grid: 'cells of x', schemes: [], compared: [] });
+  assert.deepEqual(await sizing, { answers: ['X', 'Y'], grid: 'cells of x', schemes: [], compared: [], rates: [] });
+  assert.ok(log.jobs.filter((j) => j.kind === 'size').every((j) => !j.bandApart), 'no band apart: the answers scan it');
   assert.equal(log.jobs.filter((j) => j.kind === 'size').length, 4);
 });
 

@@ -3,7 +3,8 @@
 // initialised WASM build; `post(message, transfer)` answers.
 // Messages: {id, kind: 'one' | 'runs' | 'stats' | 'compare' | 'size' |
 // 'predict' | 'predictionCsv' | 'curvesCsv' | 'warm', input,
-// first, count, values, finals, inputs, grid, schemes};
+// first, count, values, finals, inputs, grid, schemes, compared, rates,
+// bandApart};
 // replies {id, type: 'progress', done, total} and {id, type: 'done' | 'error'}.
 // Cancelling is terminating the worker.
 
@@ -59,7 +60,7 @@ export function handle(rotmod, data, post) {
     } else if (kind === 'size') {
       // The answers for every input, and the heat-map cells of `grid`
       // when it is given: the main thread only paints them.
-      const answers = data.inputs.map((x) => rotmod.size(x));
+      const answers = data.inputs.map((x) => rotmod.size(x, !data.bandApart));
       // Each scheme against the budget ({k, input}): one that cannot be
       // sized (too many moves for the mission) says why in its row.
       const schemes = (data.schemes ?? []).map(({ k, input: x }) => {
@@ -71,13 +72,15 @@ export function handle(rotmod, data, post) {
       });
       // Each compared sensor ({k, input}) as the comparison shows it.
       const compared = (data.compared ?? []).map(({ k, input: x }) => ({ k, out: rotmod.sizePeaks(x) }));
+      // Each band of rates under a statistic ({k, input}), apart from the answers.
+      const rates = (data.rates ?? []).map(({ k, input: x }) => ({ k, out: rotmod.sizeStatisticRates(x) }));
       let grid = null;
       try {
         if (data.grid) grid = rotmod.sizingGrid(data.grid);
       } catch {
         // The drawing call computes it again and says why it cannot.
       }
-      post({ id, type: 'done', out: { answers, grid, schemes, compared } });
+      post({ id, type: 'done', out: { answers, grid, schemes, compared, rates } });
     } else if (CALLS.includes(kind)) {
       post({ id, type: 'done', out: rotmod[kind](input) });
     } else if (kind === 'stats') {

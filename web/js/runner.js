@@ -231,18 +231,23 @@ export class Runner {
   // The sizing answers for each input (a scenario with its requirement),
   // the first one's heat-map cells, each of `schemes` against the budget
   // (`sizeScheme`) and each of `compared` as a comparison of sensors
-  // shows it (`sizePeaks`), shared over the pool: the inputs in order over
-  // all the workers, the cells (a small job) with the first share, the
-  // schemes and the compared sensors over all of them, the latter from the
-  // last worker back.
-  async size(inputs, schemes = [], compared = []) {
+  // shows it (`sizePeaks`), and each of `rates` its band of rates under a
+  // statistic (`sizeStatisticRates`, left out of the answers when given),
+  // shared over the pool: the inputs in order over all the workers, the
+  // cells (a small job) with the first share, the schemes, the compared
+  // sensors and the bands over all of them, the latter two from the last
+  // worker back.
+  async size(inputs, schemes = [], compared = [], rates = []) {
     const n = this.cores();
-    const messages = Array.from({ length: n }, () => ({ kind: 'size', inputs: [], grid: null, schemes: [], compared: [] }));
+    // With a band of rates to scan apart, the answers leave theirs out.
+    const bandApart = rates.length > 0;
+    const messages = Array.from({ length: n }, () => ({ kind: 'size', inputs: [], grid: null, schemes: [], compared: [], rates: [], bandApart }));
     if (inputs.length > 0) shares(inputs.length, n).forEach((s, i) => { messages[i].inputs = inputs.slice(s.first, s.first + s.count); });
     messages[0].grid = inputs[0] ?? null;
     schemes.forEach((input, k) => messages[k % n].schemes.push({ k, input }));
     compared.forEach((input, k) => messages[n - 1 - (k % n)].compared.push({ k, input }));
-    const load = (m) => m.inputs.length + m.schemes.length + m.compared.length;
+    rates.forEach((input, k) => messages[n - 1 - (k % n)].rates.push({ k, input }));
+    const load = (m) => m.inputs.length + m.schemes.length + m.compared.length + m.rates.length;
     const busy = [messages[0], ...messages.slice(1).filter((m) => load(m) > 0)];
     const out = await this.spread(busy, busy.map((m) => load(m) + 1), () => {});
     const ordered = (key, length) => {
@@ -250,7 +255,13 @@ export class Runner {
       for (const o of out) for (const v of o[key] ?? []) all[v.k] = v;
       return all;
     };
-    return { answers: out.flatMap((o) => o.answers), grid: out[0].grid, schemes: ordered('schemes', schemes.length), compared: ordered('compared', compared.length).map((v) => v.out) };
+    return {
+      answers: out.flatMap((o) => o.answers),
+      grid: out[0].grid,
+      schemes: ordered('schemes', schemes.length),
+      compared: ordered('compared', compared.length).map((v) => v.out),
+      rates: ordered('rates', rates.length).map((v) => v.out),
+    };
   }
 
   // The editor's scheme and each of `simulation.compare` on the same noise

@@ -341,6 +341,7 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
                             &req,
                             scheme.as_ref(),
                             noise.as_ref(),
+                            rotmod::models::ins::sizing::Rates::Scanned,
                             &mut progress,
                         )
                         .map_err(input)?,

@@ -16,10 +16,10 @@
 //!   falsi (Illinois), so feeding the answer back puts its peak on the
 //!   budget.
 //! - **Rate band.** [`band`]: the rates in (0, cap] at all of which the
-//!   budget holds, scanned on [`PER_DECADE`] rates a decade over
-//!   [`DECADES`] decades below the cap (and the cap), the widest run of
-//!   meeting rates taken and its ends bisected; beside it the rate with
-//!   the least error at T (golden section on a log scale).
+//!   budget holds, scanned on a [`Scan`]'s rates a decade over its decades
+//!   below the cap (and the cap), the widest run of meeting rates taken
+//!   and its ends bisected to the scan's tolerance; beside it the rate
+//!   with the least error (golden section on a log scale).
 //! - **First crossing.** [`crossing`]: within a step where the budget
 //!   breaks, the last time it still holds, by bisection to the last bit.
 
@@ -243,10 +243,45 @@ pub fn largest_bias(m: &impl Sizable, req: &Requirement, n: usize) -> Bias {
     }
 }
 
-/// Rates a decade, and decades below the cap, of the rate scan.
-pub const PER_DECADE: usize = 24;
+/// How finely a band of rates is searched.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scan {
+    /// Rates a decade.
+    pub per_decade: usize,
+    /// Decades below the cap.
+    pub decades: usize,
+    /// The relative width an end is bisected to.
+    pub tolerance: f64,
+    /// Golden-section steps refining the best rate (0: the best scanned).
+    pub refine: usize,
+}
 
-pub const DECADES: usize = 4;
+impl Scan {
+    /// The fixed-error answers' scan: each meets-or-not is cheap.
+    pub const FINE: Scan = Scan {
+        per_decade: 24,
+        decades: 4,
+        tolerance: 1e-9,
+        refine: 60,
+    };
+
+    /// The rates scanned below `cap`, slowest first, and the cap itself.
+    pub fn rates(&self, cap: f64) -> Vec<f64> {
+        let count = self.per_decade * self.decades;
+        (0..=count)
+            .map(|j| {
+                if j == count {
+                    cap
+                } else {
+                    cap * crate::math::powf(
+                        10f64,
+                        -(self.decades as f64) + j as f64 / self.per_decade as f64,
+                    )
+                }
+            })
+            .collect()
+    }
+}
 
 /// One end of a band of rates.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -270,25 +305,11 @@ pub struct Band {
     pub scanned: usize,
 }
 
-/// The rates the band scans below `cap`: [`PER_DECADE`] a decade over
-/// [`DECADES`] decades, and the cap itself.
-pub fn scanned_rates(cap: f64) -> Vec<f64> {
-    let count = PER_DECADE * DECADES;
-    (0..=count)
-        .map(|j| {
-            if j == count {
-                cap
-            } else {
-                cap * crate::math::powf(10f64, -(DECADES as f64) + j as f64 / PER_DECADE as f64)
-            }
-        })
-        .collect()
-}
-
 /// The band of rates in (0, `cap`] at all of which `meets` holds, and the
-/// rate of least `at_t` (see the module's comment).
-pub fn band(cap: f64, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) -> Band {
-    let rates = scanned_rates(cap);
+/// rate of least `at_t` (see the module's comment), searched as `scan`
+/// says.
+pub fn band(cap: f64, scan: &Scan, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) -> Band {
+    let rates = scan.rates(cap);
     let ok: Vec<bool> = rates.iter().map(|&w| meets(w)).collect();
     // The widest run of meeting rates (in rad/s).
     let mut run: Option<(usize, usize)> = None;
@@ -310,7 +331,7 @@ pub fn band(cap: f64, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) ->
         let (mut good, mut bad) = (good, bad);
         for _ in 0..60 {
             let mid = 0.5 * (good + bad);
-            if (bad - good).abs() <= 1e-9 * good.abs().max(bad.abs()) {
+            if (bad - good).abs() <= scan.tolerance * good.abs().max(bad.abs()) {
                 break;
             }
             if meets(mid) {
@@ -345,7 +366,11 @@ pub fn band(cap: f64, meets: impl Fn(f64) -> bool, at_t: impl Fn(f64) -> f64) ->
         crate::math::ln(rates[k.saturating_sub(1)]),
         crate::math::ln(rates[(k + 1).min(rates.len() - 1)]),
     );
-    let (x, v) = crate::search::golden_max(&|x: f64| -at_t(crate::math::exp(x)), la, lb, 60);
+    let (x, v) = if scan.refine == 0 {
+        (0.0, -f64::INFINITY)
+    } else {
+        crate::search::golden_max(&|x: f64| -at_t(crate::math::exp(x)), la, lb, scan.refine)
+    };
     let best = if -v < errs[k] {
         (crate::math::exp(x), -v)
     } else {

@@ -8,10 +8,11 @@ use super::*;
 use crate::error::Error;
 use crate::navigation::chart;
 
-/// `size({…scenario, requirement: {position, velocity, max_rate, max_duration}})`:
-/// the answers of `rotmod size`.
+/// `size({…scenario, requirement: {position, velocity, max_rate, max_duration}}, rates?)`:
+/// the answers of `rotmod size`; `rates` false leaves the statistic's
+/// band of rates to [`size_statistic_rates`] (its `rate` null).
 #[wasm_bindgen]
-pub fn size(input: JsValue) -> Result<JsValue, JsError> {
+pub fn size(input: JsValue, rates: Option<bool>) -> Result<JsValue, JsError> {
     let crate::input::Sizing {
         scenario: s,
         requirement: req,
@@ -27,11 +28,45 @@ pub fn size(input: JsValue) -> Result<JsValue, JsError> {
                 &req,
                 scheme.as_ref(),
                 noise.as_ref(),
+                if rates == Some(false) {
+                    crate::models::ins::sizing::Rates::Apart
+                } else {
+                    crate::models::ins::sizing::Rates::Scanned
+                },
                 &mut |_, _| crate::sim::Control::Continue,
             )
             .map_err(js_error)?,
         ),
         None => to_js(&crate::models::open_loop::sizing::size(&s, &req)),
+    }
+}
+
+/// `sizeStatisticRates({…scenario, ins, requirement, simulation})`: the
+/// band of rates under the requirement's statistic with the noise beside
+/// it, alone (`size`'s `statistic.rate`, which `size(input, false)`
+/// leaves out); null without noise or on a scheme without a rate.
+#[wasm_bindgen(js_name = sizeStatisticRates)]
+pub fn size_statistic_rates(input: JsValue) -> Result<JsValue, JsError> {
+    let crate::input::Sizing {
+        scenario: s,
+        requirement: req,
+        ins,
+        scheme,
+        noise,
+    } = sizing_input(&input)?;
+    match (ins, noise) {
+        (Some(i), Some(n)) => to_js(
+            &crate::models::ins::sizing::statistic_rates(
+                &s,
+                &i,
+                &req,
+                scheme.as_ref(),
+                &n,
+                &mut |_, _| crate::sim::Control::Continue,
+            )
+            .map_err(js_error)?,
+        ),
+        _ => Ok(JsValue::NULL),
     }
 }
 

@@ -56,6 +56,32 @@ const INS_SOURCE_WORDS = {
   initial: 'the initial errors',
 };
 
+// What breaks the budget just outside a band's end under a statistic.
+function breaksWords(b) {
+  if (b === 'together') return 'the fixed errors and the noise together break the budget';
+  if (b === 'fixed_errors') return 'the fixed errors alone break the budget';
+  return `the noise alone breaks the budget${b.noise.largest ? ` (its largest part: ${b.noise.largest})` : ''}`;
+}
+
+// The statistic's band of rates (the library's `statistic.rate`) in words.
+function statisticRateLine(name, r) {
+  const key = 'stat-rate';
+  if (r === null) return { key, value: null, text: `Rotation rate on ${name}: the scheme sized has no rate of its own to scan.` };
+  const scanned = `scanned at ${r.per_decade} rates a decade, each end to 2 %`;
+  if (r.band) {
+    const [lo, hi] = r.band.map(Math.abs);
+    const from = lo === 0 ? 'any rate up to' : `between ${rateWords(lo)} and`;
+    const why = [r.limited_below && `below it ${breaksWords(r.limited_below)}`, r.limited_above && `above it ${breaksWords(r.limited_above)}`].filter(Boolean).join('; ');
+    return { key, value: hi, text: `Rotation rate on ${name}: rotate ${from} ${rateWords(hi)}${why ? `; ${why}` : ''} (${scanned}).` };
+  }
+  const least = `${q('position', r.least_floor.floor.position)} at ${rateWords(r.least_floor.omega)}`;
+  if (r.noise_band) {
+    const [lo, hi] = r.noise_band.map(Math.abs);
+    return { key, value: null, text: `Rotation rate on ${name}: no rate up to ${rateWords(r.max_rate)} meets it, though the noise alone would between ${rateWords(lo)} and ${rateWords(hi)}: the fixed errors prevent it (${scanned}).` };
+  }
+  return { key, value: null, text: `Rotation rate on ${name}: no rate up to ${rateWords(r.max_rate)} can meet it, whatever the fixed errors: the noise alone leaves at least ${least} (${scanned}).` };
+}
+
 // The INS model's answers as sentences (see `answerLines`): the band of
 // rates, the largest accelerometer and gyro biases, the longest mission.
 // The answers judged on CEP50 or R95 with noise (the library's
@@ -67,6 +93,7 @@ function statisticLines(st, tText) {
   const meets = (m) => (m ? 'meets' : 'does not meet');
   out.push({ key: 'stat-criterion', text: `With noise: ${st.criterion.replace('[0, T]', `[0, ${tText}]`)}.` });
   out.push({ key: 'stat-now', value: st.worst.rotating.position, text: `${name}: fixed ${meets(st.meets.fixed)} the budget (at most ${both(st.worst.fixed)}); rotating ${meets(st.meets.rotating)} it (at most ${both(st.worst.rotating)}).` });
+  if (st.rate !== undefined) out.push(statisticRateLine(name, st.rate));
   const best = st.floor.rotating.position <= st.floor.fixed.position ? 'rotating' : 'fixed';
   const top = st.sources[best].find((s) => !s.source.startsWith('the fixed errors'));
   const cause = top ? ` The largest part: ${top.source}, alone ${q('position', top.errors.position)}.` : '';
@@ -94,16 +121,18 @@ export function insAnswerLines(sz, tText) {
   out.push({ key: 'criterion', text: `On the INS model (Schuler loop, Earth rate, gyros): every answer holds the budget over the whole mission, from 0 to ${tText} (${sz.criterion}).` });
   out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); rotating ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
   const r = sz.rate;
+  // With noise beside, these answers judge the fixed errors alone.
+  const label = sz.statistic ? 'Rotation rate, the fixed errors alone' : 'Rotation rate';
   if (r === null) {
-    out.push({ key: 'rate', value: null, text: 'Rotation rate: no band, the scheme sized has no rate of its own to scan; the table of schemes below gives the band of each scheme that has one.' });
+    out.push({ key: 'rate', value: null, text: `${label}: no band, the scheme sized has no rate of its own to scan; the table of schemes below gives the band of each scheme that has one.` });
   } else if (r.band) {
     const [lo, hi] = r.band.map(Math.abs);
     const from = lo === 0 ? 'any rate up to' : `between ${rateWords(lo)} and`;
     const resonance = r.below_near_schuler ? ` near the Schuler frequency ω_s = ${rateWords(r.schuler_rate)}, where turning resonates with the Schuler loop instead of modulating it` : '';
     const why = [r.limited_below && `${src(r.limited_below)} limits it below${resonance}`, r.limited_above && `${src(r.limited_above)} limits it above`].filter(Boolean).join('; ');
-    out.push({ key: 'rate', value: hi, text: `Rotation rate: rotate ${from} ${rateWords(hi)}${why ? `; ${why}` : ''}. The least position error at ${tText}: ${q('position', r.best.position)} at ${rateWords(r.best.omega)}.` });
+    out.push({ key: 'rate', value: hi, text: `${label}: rotate ${from} ${rateWords(hi)}${why ? `; ${why}` : ''}. The least position error at ${tText}: ${q('position', r.best.position)} at ${rateWords(r.best.omega)}.` });
   } else {
-    out.push({ key: 'rate', value: null, text: `Rotation rate: no rate up to ${rateWords(r.max_rate)} meets it; the least position error at ${tText} is ${q('position', r.best.position)}, at ${rateWords(r.best.omega)}.` });
+    out.push({ key: 'rate', value: null, text: `${label}: no rate up to ${rateWords(r.max_rate)} meets it; the least position error at ${tText} is ${q('position', r.best.position)}, at ${rateWords(r.best.omega)}.` });
   }
   const bias = (b, quantity, what, which) => {
     if (b.unreachable) return `no ${what} will do: ${src(b.unreachable.source)} already breaks the ${b.unreachable.quantity} budget`;

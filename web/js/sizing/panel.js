@@ -83,7 +83,8 @@ export class SizingPanel {
       if (this.running) this.sizer.cancel();
       this.running = true;
       status.textContent = 'Sizing…';
-      results = await this.sizer.size([input], [], compared);
+      // The statistic's band of rates on another worker, beside the answers.
+      results = await this.sizer.size([input], [], compared, judged ? [input] : []);
     } catch (e) {
       if (token === this.token) {
         this.running = false;
@@ -96,6 +97,7 @@ export class SizingPanel {
     if (token !== this.token) return;
     this.running = false;
     const [sz] = results.answers;
+    if (sz.statistic && judged) sz.statistic.rate = results.rates[0];
     const others = results.compared;
     $('size-hint').textContent = sz.model === 'ins'
       ? 'Horizontal budgets over the mission (norms of north and east) for the scenario above, on the INS model chosen in the calculator (its gyros and alignment). Leave a budget empty to ignore it.'

@@ -41,7 +41,10 @@ use judge::Judge;
 pub use judge::{at_t_judged, at_t_judged_on};
 use rate::rate_answer;
 pub use sized::Sized;
-pub use statistic::{Noisy, SourceValue, StatBias, StatisticAnswer};
+pub use statistic::{
+    statistic_rates, Breaks, LeastFloor, Noisy, Rates, SourceValue, StatBias, StatRate,
+    StatisticAnswer,
+};
 use time::walk_time;
 
 use crate::error::Error;
@@ -258,21 +261,28 @@ pub fn size_with(
     scheme: Option<&Scheme>,
     progress: OnProgress,
 ) -> Result<InsSizing, Error> {
-    size_noisy(s, i, req, scheme, None, progress)
+    size_noisy(s, i, req, scheme, None, Rates::Scanned, progress)
 }
 
 /// [`size_with`], and with `noisy` the answers judged on the
-/// requirement's statistic as well (`statistic`; five parts more).
+/// requirement's statistic as well (`statistic`; five parts more, and the
+/// rates its band judges unless `rates` leaves them apart).
 pub fn size_noisy(
     s: &Scenario,
     i: &Ins,
     req: &Requirement,
     scheme: Option<&Scheme>,
     noisy: Option<&Noisy>,
+    rates: Rates,
     progress: OnProgress,
 ) -> Result<InsSizing, Error> {
     let sized = Sized::new(s, scheme)?;
-    let steps = if noisy.is_some() { 15.0 } else { 10.0 };
+    // With noise, the statistic's answers and its band's judged rates.
+    let steps = match (noisy, rates) {
+        (None, _) => 10.0,
+        (Some(_), Rates::Apart) => 15.0,
+        (Some(_), Rates::Scanned) => 15.0 + statistic::STAT_SCAN_JUDGED,
+    };
     let mut done = 0.0;
     let mut step = || {
         let go = progress(done, steps);
@@ -349,7 +359,7 @@ pub fn size_noisy(
     };
     if let Some(n) = noisy {
         out.statistic = Some(statistic::statistic_answer(
-            s, i, req, &sized, n, &out, &mut step,
+            s, i, req, &sized, n, &out, rates, &mut step,
         )?);
         out.assumptions.noise = if n.constants.is_empty() {
             "the noise figures beside the requirement, in its statistic's answers (`statistic`); the answers above take the fixed errors alone"
@@ -380,7 +390,8 @@ pub fn scan_samples(
         return Ok(0.0);
     };
     let d = Dynamics::new(s, i);
-    Ok(crate::sizing::linear::scanned_rates(cap)
+    Ok(crate::sizing::linear::Scan::FINE
+        .rates(cap)
         .into_iter()
         .filter_map(|w| sized.at_rate(w))
         .map(|p| s.duration / walk::peak_grid(&d, &p, s.duration).0)

@@ -4,7 +4,7 @@
 
 use super::bias::dominant;
 use super::*;
-use crate::sizing::linear::{band, End};
+use crate::sizing::linear::{band, End, Scan};
 
 /// The band of rates of `sized`'s scheme that meet the budget, `None`
 /// when the scheme has no rate to scan.
@@ -22,7 +22,7 @@ pub(super) fn rate_answer(
             .expect("a scanned rate is within the scheme's range")
     };
     let meets = |w: f64| judge.meets(req, &on(w));
-    let scan = band(cap, meets, |w| judge.at_t(&on(w)).position);
+    let scan = band(cap, &Scan::FINE, meets, |w| judge.at_t(&on(w)).position);
     let fixed = Profile::turning(0.0);
     let sense = sized.sense();
     // What limits an end is judged just outside it, where the budget breaks.

@@ -43,7 +43,12 @@ impl Sized {
     /// sequences whose turns all give a rate (scaled together, the
     /// fastest to `w`). `None` for fixed, indexed and timed schemes.
     pub(super) fn at_rate(&self, w: f64) -> Option<Profile> {
-        let scheme = match &self.scheme {
+        self.scheme_at_rate(w)?.profile().ok()
+    }
+
+    /// The scheme [`Sized::at_rate`] flies.
+    pub(super) fn scheme_at_rate(&self, w: f64) -> Option<Scheme> {
+        Some(match &self.scheme {
             Scheme::Continuous { rate, acceleration } => Scheme::Continuous {
                 rate: if *rate < 0.0 { -w } else { w },
                 acceleration: *acceleration,
@@ -74,8 +79,7 @@ impl Sized {
                 }
             }
             _ => return None,
-        };
-        scheme.profile().ok()
+        })
     }
 
     /// The fastest turn of a sequence whose turns all give a rate.
