@@ -278,6 +278,82 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
     assert!((rows[0].heading.abs() / drift - 1.0).abs() < 0.1);
 }
 
+/// Each comparison row's breakdown by source at T adds up to its own
+/// noiseless sampled run (the sampled integrator converges to the exact
+/// response), and splits as the physics says: continuous rotation's
+/// heading is its rotation-axis scale factor's s·ω·T, reversing leaves
+/// that part under 1 % of it, and the fixed platform's parts are the
+/// same in every row and the fixed scheme's own.
+#[test]
+fn each_rows_sources_add_up_to_its_run() {
+    use rotmod::models::ins::sim::report::compare;
+    use rotmod::models::ins::{InsBySource, InsNav};
+    use rotmod::sim::Control;
+    let (s, i) = case("static");
+    let schemes = [
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
+        Scheme::Reversing {
+            rate: 0.63,
+            turns: 1.0,
+            acceleration: None,
+        },
+        Scheme::Fixed,
+    ];
+    let mut sim = common::settings(50.0, schemes[0].clone());
+    sim.compare = schemes[1..].to_vec();
+    let rows = compare(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();
+    let parts = |b: &InsBySource| -> [InsNav; 8] {
+        [
+            b.accelerometer_bias,
+            b.accelerometer_scale_factor,
+            b.accelerometer_misalignment,
+            b.angle_error,
+            b.gyro_bias,
+            b.gyro_scale_factor,
+            b.gyro_misalignment,
+            b.initial,
+        ]
+    };
+    for r in &rows {
+        let p = parts(&r.by_source.rotating);
+        let sum = |f: &dyn Fn(&InsNav) -> f64| p.iter().map(f).sum::<f64>();
+        let f = &r.r#final;
+        let groups: [(Vec<f64>, Vec<f64>); 3] = [
+            (
+                (0..3).map(|k| sum(&|n| n.attitude[k])).collect(),
+                f.attitude.to_vec(),
+            ),
+            (
+                (0..2).map(|k| sum(&|n| n.velocity[k])).collect(),
+                f.velocity.to_vec(),
+            ),
+            (
+                (0..2).map(|k| sum(&|n| n.position[k])).collect(),
+                f.position.to_vec(),
+            ),
+        ];
+        for (got, want) in groups {
+            let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (g, w) in got.iter().zip(&want) {
+                assert!(
+                    (g - w).abs() <= 1e-3 * scale,
+                    "{:?}: {got:?} vs {want:?}",
+                    r.rotation
+                );
+            }
+        }
+        assert_eq!(r.by_source.fixed, rows[2].by_source.fixed);
+    }
+    let drift = 5e-4 * 0.63 * s.duration;
+    let sf = |r: usize| rows[r].by_source.rotating.gyro_scale_factor.attitude[2];
+    assert!((sf(0).abs() / drift - 1.0).abs() < 0.1, "{}", sf(0));
+    assert!(sf(1).abs() < 0.01 * drift, "{}", sf(1));
+    assert_eq!(rows[2].by_source.rotating, rows[2].by_source.fixed);
+}
+
 /// A run whose attitude error leaves the small-angle model says so: the
 /// STIM300's 500 ppm rotation-axis scale factor turning continuously for
 /// 90 min drifts the heading by over a radian; the same gyro reversing

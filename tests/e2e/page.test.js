@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
+import { INS_SOURCES, INS_SOURCE_WORDS } from '../../web/js/sources.js';
 
 const BASE = process.env.ROTMOD_URL;
 const DIST = process.env.ROTMOD_DIST;
@@ -944,13 +945,26 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
     near(Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.accuracy.exact.cep50"]`, 'data-value')), row.accuracy.exact.cep50, `CEP50 of scheme ${i}`, 1e-9);
   }
   assert.match(await page.textContent('#sim-compare-summary'), /^Least position error at T: .+\. CEP50 at T: .+ Your scheme \(editor\), .+\. The largest heading error, .+, is Your scheme \(editor\)'s\.$/);
-  assert.match(await page.textContent('#sim-compare-table'), /scale factor × the rate is a steady drift about the vertical/);
-  // The dual-axis presets are among them, said as such, and why.
+  // What makes each row's heading and position: the largest source of the
+  // CLI's breakdown at T, named.
+  await explainsByItsSources(page, compared);
+  const continuous = compared.findIndex((r) => r.rotation.kind === 'continuous');
+  assert.match(await page.textContent(`#sim-compare-table [data-key="comparison.${continuous}.heading_words"]`), /^Heading: [\d.]+ % from the gyro scale factor × rate, .+ fixed: the scheme (makes it [\d.,]+× larger|’s turns make it)\./);
+  // The dual-axis presets are among them, said as such.
   const table = await page.textContent('#sim-compare-table');
   assert.match(table, /Dual-axis 8-position/);
   assert.match(table, /Dual-axis 16-position/);
-  assert.match(table, /Turning about x as well turns the vertical gyro over/);
   await page.locator('#sim-compare-out').screenshot({ path: join(ARTIFACTS, 'ins-compare.png') });
+  // Without the gyro scale factor the words follow the numbers: continuous
+  // rotation's heading is no longer the scale factor's.
+  for (const axis of ['x', 'y', 'z']) await page.fill(`#in-gsf-${axis}`, '0');
+  await page.click('#sim-compare');
+  await page.waitForFunction(() => /^Comparison done|error|range/.test(document.getElementById('sim-status').textContent), null, { timeout: 180000 });
+  const csv0 = (await download(page, '#sim-compare-csv')).toString();
+  const compared0 = cliSimulate(JSON.parse(csv0.split('\n').find((l) => l.startsWith('# input: ')).slice(9))).comparison;
+  assert.ok(compared0.every((r) => r.by_source.rotating.gyro_scale_factor.attitude[2] === 0), 'no scale factor left');
+  await explainsByItsSources(page, compared0);
+  assert.doesNotMatch(await page.textContent(`#sim-compare-table [data-key="comparison.${continuous}.heading_words"]`), /scale factor/);
   // The link keeps the gyros' noise; an older link without it still reads.
   const url = page.url();
   const again = await open(url);
@@ -1200,6 +1214,19 @@ test('a datasheet preset, four-position indexing, 100 runs: bands and envelopes 
   assert.deepEqual(log.errors, []);
   await page.close();
 });
+
+// Each INS comparison row's words name the source whose part of the
+// heading at T, and of the position, is largest in the CLI's breakdown.
+async function explainsByItsSources(page, rows) {
+  for (const [i, row] of rows.entries()) {
+    const words = await page.textContent(`#sim-compare-table [data-key="comparison.${i}.heading_words"]`);
+    const top = (pick) => INS_SOURCES.map(([k]) => k).reduce((a, k) => (Math.abs(pick(row.by_source.rotating[k])) > Math.abs(pick(row.by_source.rotating[a])) ? k : a));
+    const heading = top((n) => n.attitude[2]);
+    const position = top((n) => n.horizontal);
+    assert.ok(words.startsWith(`Heading: `) && words.split('. Position:')[0].includes(INS_SOURCE_WORDS[heading]), `row ${i}: ${words} (heading mostly ${heading})`);
+    assert.ok(words.split('Position: ')[1].includes(INS_SOURCE_WORDS[position]), `row ${i}: ${words} (position mostly ${position})`);
+  }
+}
 
 const sized = (page) => page.evaluate(() => Number(document.body.dataset.sized || 0));
 

@@ -3,6 +3,7 @@
 
 import { formatQuantity, formatNumber } from '../units.js';
 import { el, clearTable } from '../dom.js';
+import { INS_SOURCES, INS_SOURCE_LABELS } from '../sources.js';
 
 const AXES = ['x', 'y', 'z'];
 
@@ -232,18 +233,6 @@ export function renderIns(table, ins) {
   table.append(thead, body);
 }
 
-const INS_SOURCES = [
-  ['accelerometer_bias', 'Accelerometer bias'],
-  ['accelerometer_scale_factor', 'Accelerometer scale factor'],
-  ['accelerometer_misalignment', 'Accelerometer non-orthogonality'],
-  ['angle_error', 'Angle-sensor error Δφ'],
-  ['gyro_bias', 'Gyro bias'],
-  ['gyro_scale_factor', 'Gyro scale factor'],
-  ['gyro_misalignment', 'Gyro non-orthogonality'],
-  ['initial', 'Initial errors as given (an alignment is in each source’s own row)'],
-];
-
-export const INS_SOURCE_WORDS = Object.fromEntries(INS_SOURCES);
 
 // The improvement, the Schuler period, the open-loop numbers beside, the warnings.
 export function renderInsSummary(list, warnings, p) {
@@ -308,7 +297,7 @@ export function renderInsBreakdown(table, line, ins) {
     const id = ins.by_source[mode].dominant;
     s.dataset.key = `ins.by_source.${mode}.dominant`;
     s.dataset.value = id ?? '';
-    s.textContent = id ? INS_SOURCE_WORDS[id].toLowerCase() : 'none (no error source)';
+    s.textContent = id ? INS_SOURCE_LABELS[id].toLowerCase() : 'none (no error source)';
     return s;
   };
   line.append('Dominant source at T: rotating, ', name('rotating'), '; fixed, ', name('fixed'), '.');

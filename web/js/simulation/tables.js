@@ -4,6 +4,7 @@
 
 import { el, clearTable } from '../dom.js';
 import { formatNumber, formatQuantity } from '../units.js';
+import { INS_SOURCES, INS_SOURCE_WORDS } from '../sources.js';
 
 // Where a scheme's residual comes from, in one sentence; `r` is its
 // comparison row (the library's residual and the moves' part of it).
@@ -220,27 +221,48 @@ export function renderInsSimTable(table, result, ref, name) {
   table.append(thead, body);
 }
 
-// Why a scheme's heading error is what it is on the INS model, in one
-// sentence (`r` its comparison row, `worst` the largest |heading| of all).
-function headingWords(r, worst) {
-  const big = Math.abs(r.heading) >= 0.5 * worst && worst > 0;
-  switch (r.rotation.kind) {
-    case 'continuous':
-      return big
-        ? 'Turning one way, the rotation-axis gyro\'s scale factor × the rate is a steady drift about the vertical: the heading runs away.'
-        : 'Turning one way; the rotation-axis gyro\'s scale factor × rate is small here.';
-    case 'fixed':
-      return 'At rest nothing is modulated: the gyros\' biases stay whole, and the vertical one drifts the heading.';
-    case 'sequence':
-      if (twoAxes(r.rotation)) return 'Turning about x as well turns the vertical gyro over: its bias is modulated too, and each turn meets its opposite, so the heading stays bounded.';
-      return 'Turning about the vertical alone: no turn modulates the vertical gyro\'s own bias.';
-    default:
-      return 'Turning back and forth, the scale factor × rate cancels over each cycle: the heading stays bounded; no turn about the vertical modulates the vertical gyro\'s own bias.';
-  }
+// Times as large, in words ("3.2×").
+const times = (x) => `${formatNumber(x, 2)}×`;
+
+// One error of a comparison row explained by its breakdown by source at T
+// (the library's `by_source`, noiseless and exact): the largest source's
+// share of the parts, its value on the scheme, and what the scheme did to
+// it against the fixed platform. `pick` reads the error of one source
+// (signed, or a norm), `q` its quantity.
+function partWords(by, pick, q) {
+  const parts = INS_SOURCES.map(([k]) => ({ k, v: pick(by.rotating[k]), f: pick(by.fixed[k]) }));
+  const sum = parts.reduce((a, p) => a + Math.abs(p.v), 0);
+  if (!(sum > 0)) return null;
+  const top = parts.reduce((a, p) => (Math.abs(p.v) > Math.abs(a.v) ? p : a));
+  const [v, f] = [Math.abs(top.v), Math.abs(top.f)];
+  const share = `${formatNumber((100 * v) / sum, 2)} % from ${INS_SOURCE_WORDS[top.k]}`;
+  const against = `${fmt(q, v)} against ${fmt(q, f)} fixed`;
+  let did;
+  if (f >= 1.5 * v) did = `the scheme cuts it ${times(f / v)}`;
+  else if (v >= 1.5 * f) did = f > 0 ? `the scheme makes it ${times(v / f)} larger` : 'the scheme’s turns make it';
+  else did = 'the scheme leaves it as it is';
+  return `${share}, ${against}: ${did}`;
+}
+
+// What makes a scheme's heading and position error at T what they are on
+// the INS model (`r` its comparison row), from its breakdown by source;
+// the noise's spread when it outweighs the noiseless heading.
+export function insRowWords(r) {
+  const by = r.by_source;
+  if (!by) return '';
+  const heading = partWords(by, (n) => n.attitude[2], 'angle');
+  const position = partWords(by, (n) => n.horizontal, 'position');
+  const out = [];
+  out.push(heading ? `Heading: ${heading}.` : 'Heading: no source moves it.');
+  if (position) out.push(`Position: ${position}.`);
+  const noiseless = INS_SOURCES.reduce((a, [k]) => a + by.rotating[k].attitude[2], 0);
+  const hs = r.heading_spread;
+  if (hs && hs.std > Math.abs(noiseless)) out.push(`The noise spreads the heading by ± ${fmt('angle', hs.std)}, more than the sources above leave.`);
+  return out.join(' ');
 }
 
 // The INS comparison table: each scheme's horizontal position and heading
-// at T (the runs' mean ± σ with runs), with why its heading is so.
+// at T (the runs' mean ± σ with runs), with what makes them so.
 export function renderInsCompareTable(table, rows, names) {
   clearTable(table);
   const runs = rows[0]?.spread?.runs;
@@ -251,12 +273,11 @@ export function renderInsCompareTable(table, rows, names) {
       : 'The INS model, one run per scheme on the same noise: the horizontal position error and the heading error at T';
   }
   const head = el('tr');
-  const heads = ['Scheme', runs ? '|δr|ₕ at T (mean ± σ)' : '|δr|ₕ at T', ...(runs ? ['|δr|ₕ at T, 5 % to 95 %'] : []), 'CEP50 / R95 at T', runs ? 'Heading at T (mean ± σ)' : 'Heading at T', 'Why the heading is so'];
+  const heads = ['Scheme', runs ? '|δr|ₕ at T (mean ± σ)' : '|δr|ₕ at T', ...(runs ? ['|δr|ₕ at T, 5 % to 95 %'] : []), 'CEP50 / R95 at T', runs ? 'Heading at T (mean ± σ)' : 'Heading at T', 'What makes the heading and position'];
   for (const h of heads) head.append(el('th', { scope: 'col' }, h));
   const thead = el('thead');
   thead.append(head);
   const body = el('tbody');
-  const worst = Math.max(...rows.map((r) => Math.abs(r.heading)));
   rows.forEach((r, i) => {
     const tr = el('tr');
     tr.append(el('th', { scope: 'row' }, names[i]));
@@ -274,7 +295,7 @@ export function renderInsCompareTable(table, rows, names) {
     const h = r.heading;
     const hs = r.heading_spread;
     cell(`comparison.${i}.heading`, h, hs ? `${fmt('angle', h, Math.max(Math.abs(h), hs.std))} ± ${fmt('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : fmt('angle', h));
-    tr.append(el('td', { 'data-key': `comparison.${i}.heading_words` }, headingWords(r, worst)));
+    tr.append(el('td', { 'data-key': `comparison.${i}.heading_words` }, insRowWords(r)));
     body.append(tr);
   });
   table.append(thead, body);

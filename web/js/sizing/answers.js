@@ -2,6 +2,7 @@
 // WASM build; this module converts units and words.
 
 import { el } from '../dom.js';
+import { INS_SOURCE_WORDS } from '../sources.js';
 import { fromSI, formatNumber, formatQuantity } from '../units.js';
 
 // The open-loop model's error sources in words.
@@ -44,17 +45,6 @@ function durationLines(sz) {
   });
 }
 
-// The INS model's error sources in words (the library's names).
-const INS_SOURCE_WORDS = {
-  accelerometer_bias: 'the accelerometer bias',
-  accelerometer_scale_factor: 'the accelerometer scale factor',
-  accelerometer_misalignment: 'the accelerometer non-orthogonality',
-  angle_error: 'the angle-sensor error',
-  gyro_bias: 'the gyro bias',
-  gyro_scale_factor: 'the gyro scale factor × rate',
-  gyro_misalignment: 'the gyro non-orthogonality',
-  initial: 'the initial errors',
-};
 
 // What breaks the budget just outside a band's end under a statistic.
 function breaksWords(b) {

@@ -119,7 +119,7 @@ pub fn resonance_warning(
 
 /// The errors in the navigation frame (SI): φ_N, φ_E, φ_D (rad); δv_N, δv_E
 /// (m/s); δr_N, δr_E (m); and the horizontal position error ‖(δr_N, δr_E)‖.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct InsNav {
     pub attitude: Vector3<f64>,
     pub velocity: [f64; 2],
@@ -141,7 +141,7 @@ impl InsNav {
 /// An error source of the INS model: the accelerometers', the gyros', the
 /// angle sensor's (misrotating both the specific force and the Earth rate)
 /// and the initial errors.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum InsSource {
     AccelerometerBias,
@@ -169,7 +169,7 @@ impl InsSource {
 
 /// The errors at T split by source; they add up to the total (the model is
 /// linear), each the answer of that source alone.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct InsBySource {
     pub accelerometer_bias: InsNav,
     pub accelerometer_scale_factor: InsNav,
@@ -184,6 +184,22 @@ pub struct InsBySource {
 }
 
 impl InsBySource {
+    /// The errors at T of `s` flying `profile`, split by source (each alone,
+    /// exact); `dominant` the largest horizontal position error's.
+    pub fn on(d: &Dynamics, s: &Scenario, profile: &Profile) -> InsBySource {
+        let mut b = InsBySource::default();
+        let mut top = (None, 0.0);
+        for src in InsSource::ALL {
+            let n = InsNav::of(&d.at_t_on(s, profile, Some(src)));
+            if n.horizontal > top.1 {
+                top = (Some(src), n.horizontal);
+            }
+            *b.slot(src) = n;
+        }
+        b.dominant = top.0;
+        b
+    }
+
     fn slot(&mut self, src: InsSource) -> &mut InsNav {
         match src {
             InsSource::AccelerometerBias => &mut self.accelerometer_bias,
@@ -219,7 +235,7 @@ pub struct InsPeaks {
     pub fixed: InsNav,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct InsBreakdown {
     pub rotating: InsBySource,
     pub fixed: InsBySource,
@@ -272,19 +288,7 @@ pub(crate) const SERIES: usize = STATE + 2;
 /// The INS section of a prediction (module doc).
 pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
     let d = Dynamics::new(s, ins);
-    let breakdown = |rate: f64| {
-        let mut b = InsBySource::default();
-        let mut top = (None, 0.0);
-        for src in InsSource::ALL {
-            let n = InsNav::of(&d.at_t(s, rate, Some(src)));
-            if n.horizontal > top.1 {
-                top = (Some(src), n.horizontal);
-            }
-            *b.slot(src) = n;
-        }
-        b.dominant = top.0;
-        b
-    };
+    let breakdown = |rate: f64| InsBySource::on(&d, s, &Profile::turning(rate));
     let rotating = InsNav::of(&d.at_t(s, s.omega, None));
     let fixed = InsNav::of(&d.at_t(s, 0.0, None));
     let peaks = InsPeaks {

@@ -7,9 +7,10 @@ use serde::{Deserialize, Serialize};
 use super::runs::InsStats;
 use super::{single, InsFinal, InsSingle, Setup};
 use crate::error::Error;
-use crate::models::ins::{Ins, InsSeries, STATE};
+use crate::models::ins::{Dynamics, Ins, InsBreakdown, InsBySource, InsSeries, STATE};
 use crate::nav::Horizontal;
 use crate::scenario::Scenario;
+use crate::scheme::Profile;
 use crate::scheme::Scheme;
 use crate::sim::compare::{at_t, Row, RowAccuracy, Spread, Stat};
 use crate::sim::montecarlo::{final_spread, monte_carlo};
@@ -54,6 +55,10 @@ pub struct InsCompared {
     pub warnings: Vec<String>,
     /// CEP50, R95 and 2DRMS of the horizontal position at T.
     pub accuracy: RowAccuracy,
+    /// The errors at T without noise split by source, exact: on the
+    /// scheme (`rotating`) and, for what the scheme did to each, on the
+    /// fixed platform (`fixed`). The noiseless runs converge to their sum.
+    pub by_source: InsBreakdown,
 }
 
 /// The warning for a scheme whose attitude error at T (`f`) exceeds the
@@ -89,6 +94,16 @@ pub fn compare(
 fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<InsCompared, Error> {
     let setup = Setup::new(scn, ins, row.sim, row.plan);
     let (all, accuracy) = at_t(&setup, row, row.sim.noisy(), share)?;
+    // The complete model, as the exact response at T (`exact::at_end`).
+    let whole = Scenario {
+        model: crate::scenario::Model::Complete,
+        ..scn.clone()
+    };
+    let d = Dynamics::new(&whole, ins);
+    let by_source = InsBreakdown {
+        rotating: InsBySource::on(&d, &whole, &row.scheme.profile()?),
+        fixed: InsBySource::on(&d, &whole, &Profile::turning(0.0)),
+    };
     Ok(if row.single {
         let f = InsFinal::from_array(&all[0]);
         InsCompared {
@@ -100,6 +115,7 @@ fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<I
             spread: None,
             heading_spread: None,
             accuracy,
+            by_source,
         }
     } else {
         let finals: Vec<InsFinal> = all.iter().map(InsFinal::from_array).collect();
@@ -116,6 +132,7 @@ fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<I
             spread: Some(spread),
             heading_spread: Some(heading),
             accuracy,
+            by_source,
         }
     })
 }
