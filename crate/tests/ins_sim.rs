@@ -283,7 +283,8 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
 /// response), and splits as the physics says: continuous rotation's
 /// heading is its rotation-axis scale factor's s·ω·T, reversing leaves
 /// that part under 1 % of it, and the fixed platform's parts are the
-/// same in every row and the fixed scheme's own.
+/// same in every row and the fixed scheme's own; the prediction's preset
+/// schemes at T are the same runs' errors.
 #[test]
 fn each_rows_sources_add_up_to_its_run() {
     use rotmod::models::ins::sim::report::compare;
@@ -352,6 +353,17 @@ fn each_rows_sources_add_up_to_its_run() {
     assert!((sf(0).abs() / drift - 1.0).abs() < 0.1, "{}", sf(0));
     assert!(sf(1).abs() < 0.01 * drift, "{}", sf(1));
     assert_eq!(rows[2].by_source.rotating, rows[2].by_source.fixed);
+    // The prediction's preset schemes at T are these runs' errors there.
+    let predicted = ins::predict(&s, &i);
+    for (id, r) in [("continuous", 0), ("reversing", 1), ("fixed", 2)] {
+        let at = predicted.schemes.iter().find(|x| x.id == id).unwrap();
+        let run = rows[r].horizontal.position;
+        assert!(
+            (at.horizontal / run - 1.0).abs() < 1e-3,
+            "{id}: {} vs {run}",
+            at.horizontal
+        );
+    }
 }
 
 /// A run whose attitude error leaves the small-angle model says so: the

@@ -474,6 +474,17 @@ async function insCellsMatch(page, want, what) {
     near(await value(page, `ins.by_source.${mode}.gyro_bias.position.north`) || 0, ins.by_source[mode].gyro_bias.position[0], `${what} ${mode} gyro share`, 1e-9);
   }
   near(await value(page, 'ins.improvement.position'), ins.improvement.position, `${what} improvement`, 1e-9);
+  // The improvement in words: what continuous rotation does, the source
+  // that leads it, and the preset scheme that does best where it helps.
+  const v = ins.improvement.position;
+  if (v !== null) {
+    const words = await page.textContent('#results [data-key="ins.improvement.position"]');
+    assert.ok(words.startsWith(v >= 1 ? 'continuous rotation cuts it' : 'continuous rotation makes it'), `${what}: ${words}`);
+    const lead = ins.by_source.rotating.dominant;
+    if (lead) assert.ok(words.includes(INS_SOURCE_WORDS[lead]), `${what}: ${words} (led by ${lead})`);
+    const [best] = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== null).sort((a, b) => a.horizontal - b.horizontal);
+    assert.equal(words.includes(`${best.label} cuts it`), best.improvement > Math.max(1, v), `${what}: ${words} (best ${best.id})`);
+  }
   near(await value(page, 'ins.schuler_period'), ins.schuler_period, `${what} Schuler period`, 1e-12);
 }
 
@@ -890,6 +901,8 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
   assert.equal(await page.locator('#sim-arw').isVisible(), true);
   assert.equal(await page.locator('#sim-tilt-x').isVisible(), false);
   assert.deepEqual([await page.inputValue('#sim-arw'), await page.inputValue('#sim-arw-unit')], ['0.15', 'deg/rth']);
+  // Continuous rotation makes the STIM300 worse, in words, and a scheme that helps is named.
+  assert.match(await page.textContent('#results [data-key="ins.improvement.position"]'), /^continuous rotation makes it [\d.,]+× worse: the gyro scale factor × rate leads it, .+; .+ cuts it [\d.,]+×, to .+ \(the best preset scheme at T\)$/);
   assert.deepEqual([await page.inputValue('#sim-gbi'), await page.inputValue('#sim-gbi-unit')], ['0.5', 'deg/h']);
   assert.deepEqual(await page.evaluate(() => [...document.getElementById('sim-axis').options].map((o) => o.textContent)), ['north', 'east']);
   await page.fill('#sim-rate', '10');

@@ -3,7 +3,7 @@
 
 import { formatQuantity, formatNumber } from '../units.js';
 import { el, clearTable } from '../dom.js';
-import { INS_SOURCES, INS_SOURCE_LABELS } from '../sources.js';
+import { INS_SOURCES, INS_SOURCE_LABELS, INS_SOURCE_WORDS } from '../sources.js';
 
 const AXES = ['x', 'y', 'z'];
 
@@ -234,6 +234,25 @@ export function renderIns(table, ins) {
 }
 
 
+// Times as large, in words ("3.2×").
+const times = (x) => `${formatNumber(x, 3)}×`;
+
+// Fixed ÷ rotating (`v`) in words: what continuous rotation does to the
+// error and, with the prediction `ins` (at T), the source that leads the
+// rotating error and the preset scheme with the least error at T where
+// it does better (the library's `schemes`).
+function improvementWords(ins, v, q) {
+  if (v === null || v === undefined) return '— (rotating is 0)';
+  const said = v >= 1 ? `continuous rotation cuts it ${times(v)}` : `continuous rotation makes it ${times(1 / v)} worse`;
+  if (!ins) return said;
+  const lead = ins.by_source.rotating.dominant;
+  const why = lead ? `: ${INS_SOURCE_WORDS[lead]} leads it, ${q('position', ins.by_source.rotating[lead].horizontal)}` : '';
+  const best = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== null)
+    .reduce((a, x) => (a === null || x.horizontal < a.horizontal ? x : a), null);
+  const helps = best && best.improvement > Math.max(1, v) ? `; ${best.label} cuts it ${times(best.improvement)}, to ${q('position', best.horizontal)} (the best preset scheme at T)` : '';
+  return `${said}${why}${helps}`;
+}
+
 // The improvement, the Schuler period, the open-loop numbers beside, the warnings.
 export function renderInsSummary(list, warnings, p) {
   const ins = p.ins;
@@ -251,13 +270,12 @@ export function renderInsSummary(list, warnings, p) {
     s.textContent = text;
     return s;
   };
-  const factor = (v) => (v === null || v === undefined ? '— (rotating is 0)' : `×${formatNumber(v)}`);
   const q = (quantity, v) => {
     const f = formatQuantity(quantity, v);
     return f.unit ? `${f.text} ${f.unit}` : f.text;
   };
-  item('Improvement, horizontal position at T', span('ins.improvement.position', ins.improvement.position, factor(ins.improvement.position)));
-  item('Improvement, peak horizontal position on [0, T]', span('ins.improvement.peak', ins.improvement.peak, factor(ins.improvement.peak)));
+  item('Improvement, horizontal position at T', span('ins.improvement.position', ins.improvement.position, improvementWords(ins, ins.improvement.position, q)));
+  item('Improvement, peak horizontal position on [0, T]', span('ins.improvement.peak', ins.improvement.peak, improvementWords(null, ins.improvement.peak, q)));
   item('Schuler period', span('ins.schuler_period', ins.schuler_period, q('time', ins.schuler_period)));
   const pair = (mode) => `x ${q('position', p[mode].position[0])}, z ${q('position', p[mode].position[2])}`;
   item('Open loop (no Schuler loop) at T', document.createTextNode(`fixed ${pair('fixed')}; rotating ${pair('rotating')}`));

@@ -252,10 +252,41 @@ pub struct InsPrediction {
     pub max_abs: InsPeaks,
     pub by_source: InsBreakdown,
     pub improvement: InsImprovement,
+    /// Each preset scheme at the scenario's ω: its horizontal position
+    /// error at T, exact, and fixed ÷ it; where another scheme helps.
+    pub schemes: Vec<InsSchemeAtT>,
     /// 2π·√(R/g) (s).
     pub schuler_period: f64,
     /// Where the small-angle model no longer holds, in words.
     pub warnings: Vec<String>,
+}
+
+/// A preset scheme's horizontal position error at T, exact.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InsSchemeAtT {
+    pub id: &'static str,
+    pub label: &'static str,
+    /// ‖(δr_N, δr_E)‖ at T (m).
+    pub horizontal: f64,
+    /// The fixed platform's ÷ this (`None` where this is 0).
+    pub improvement: Option<f64>,
+}
+
+/// Every preset scheme at ω (`scheme::presets`) on `d`: its errors at T.
+fn schemes_at_t(d: &Dynamics, s: &Scenario, fixed: f64) -> Vec<InsSchemeAtT> {
+    crate::scheme::presets(s.omega)
+        .into_iter()
+        .filter_map(|p| {
+            let profile = p.scheme.profile().ok()?;
+            let horizontal = InsNav::of(&d.at_t_on(s, &profile, None)).horizontal;
+            Some(InsSchemeAtT {
+                id: p.id,
+                label: p.label,
+                horizontal,
+                improvement: ratio(fixed, horizontal),
+            })
+        })
+        .collect()
 }
 
 /// Samples per rotation period (the forcing's fastest terms turn at 2ω:
@@ -320,6 +351,7 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
             peak: ratio(peaks.fixed.horizontal, peaks.rotating.horizontal),
         },
         max_abs: peaks,
+        schemes: schemes_at_t(&d, s, fixed.horizontal),
         schuler_period: d.schuler_period(),
         warnings,
     }
