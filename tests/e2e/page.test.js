@@ -318,20 +318,46 @@ test('every input has its one line of help; a long run says how long it will tak
   }
   assert.match(await page.textContent('#sim-scheme-format'), /"kind": "indexed"/);
   // Before a run: the estimate from the library's count of steps (a
-  // Monte Carlo sample by sample, long enough to watch).
+  // Monte Carlo sample by sample, long enough to watch). Without noise
+  // it is one run's, and says so.
   await page.selectOption('#sim-method', 'samples');
   await page.fill('#sim-runs', '300');
+  await page.waitForFunction(() => document.getElementById('sim-estimate').dataset.run === String(90 * 60 * 100));
+  assert.match(await page.textContent('#sim-estimate'), /, one run: nothing random to sample; /);
+  await page.fill('#sim-vrw', '0.05');
   // The estimate follows once typing pauses.
   await page.waitForFunction(() => document.getElementById('sim-estimate').dataset.run === String(90 * 60 * 100 * 301));
   assert.match(await page.textContent('#sim-estimate'), /^Run: (about|under) .*; Compare schemes: (about|under) /);
   const steps = Number(await page.getAttribute('#sim-estimate', 'data-run'));
   assert.equal(steps, 90 * 60 * 100 * 301, 'steps: 540 000 per run, the noiseless path and 300 runs');
   // During it: the fraction done and the time left; then cancel.
-  await page.fill('#sim-vrw', '0.05');
   await page.click('#sim-run');
   await page.waitForFunction(() => / %, (about .*|under a second) left$/.test(document.getElementById('sim-status').textContent), null, { timeout: 60000 });
   await page.click('#sim-cancel');
   assert.equal(await page.textContent('#sim-status'), 'Cancelled.');
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
+test('a Monte Carlo with nothing random runs once and says so', async () => {
+  const { page, log } = await open(BASE);
+  assert.ok(['', '0'].includes(await page.inputValue('#sim-vrw')), 'the paper\'s Table 2 has no noise');
+  await page.fill('#sim-runs', '200');
+  const done = await page.evaluate(() => Number(document.body.dataset.simulated || 0));
+  await page.click('#sim-run');
+  await page.waitForFunction((d) => Number(document.body.dataset.simulated || 0) > d, done, { timeout: 60000 });
+  assert.match(await page.textContent('#sim-status'), /^Done in [\d.]+ s\. No noise and no random constant to sample: one run, which each of the 200 runs asked would repeat\.$/);
+  const input = JSON.parse((await download(page, '#sim-export')).toString());
+  assert.equal(input.simulation.runs, 1, 'the run made is the one exported');
+  assert.equal(await page.inputValue('#sim-runs'), '200', 'the setting stays as typed');
+  // With noise, the Monte Carlo it asks for.
+  await page.fill('#sim-vrw', '0.05');
+  await page.fill('#sim-rate', '10');
+  const again = await page.evaluate(() => Number(document.body.dataset.simulated || 0));
+  await page.click('#sim-run');
+  await page.waitForFunction((d) => Number(document.body.dataset.simulated || 0) > d, again, { timeout: 120000 });
+  assert.doesNotMatch(await page.textContent('#sim-status'), /nothing random|No noise/);
+  assert.equal(JSON.parse((await download(page, '#sim-export')).toString()).simulation.runs, 200);
   assert.deepEqual(log.errors, []);
   await page.close();
 });

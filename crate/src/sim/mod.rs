@@ -144,11 +144,14 @@ impl Plan {
 /// The integration steps a simulation takes, for an estimate of its time:
 /// the run or Monte Carlo (the noiseless path once, then each run's noise),
 /// and the scheme comparison (each scheme the same way; one run each
-/// without noise).
+/// without noise); and whether anything random is sampled at all.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Work {
     pub run: u64,
     pub compare: u64,
+    /// [`Simulation::noisy`]: without it every run of a Monte Carlo is
+    /// the same one.
+    pub noisy: bool,
 }
 
 impl Simulation {
@@ -212,6 +215,7 @@ impl Simulation {
         Work {
             run: monte_carlo(true, self.points as u64),
             compare: monte_carlo(noisy, 4).saturating_mul(self.compare.len() as u64 + 1),
+            noisy,
         }
     }
 

@@ -143,10 +143,13 @@ export class SimulationPanel {
   estimate() {
     const out = $('sim-estimate');
     try {
-      const input = this.inputOf({ compare: this.comparedSchemes().map((s) => s.scheme) });
+      let input = this.inputOf({ compare: this.comparedSchemes().map((s) => s.scheme) });
+      // Without anything random, Run makes one run (see `run`).
+      const once = input.simulation.runs > 1 && !this.noisy(input);
+      if (once) input = { ...input, simulation: { ...input.simulation, runs: 1 } };
       const work = this.engine.simulationWork(input);
       const guess = this.timing.rate === null ? ' (a first guess)' : '';
-      out.textContent = `Run: ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}; Compare schemes: ${seconds(this.timing.estimate(work.compare, 1))}.`;
+      out.textContent = `Run: ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}${once ? ', one run: nothing random to sample' : ''}; Compare schemes: ${seconds(this.timing.estimate(work.compare, 1))}.`;
       out.dataset.run = String(work.run);
     } catch {
       out.textContent = '';
@@ -222,8 +225,22 @@ export class SimulationPanel {
     return false;
   }
 
+  // Whether `input` samples anything random (the library's rule), true
+  // when the library refuses it (the run then reports why).
+  noisy(input) {
+    try {
+      return this.engine.simulationWork(input).noisy;
+    } catch {
+      return true;
+    }
+  }
+
   async run() {
-    const input = this.inputOf();
+    let input = this.inputOf();
+    // Nothing random: every run of a Monte Carlo would be this one.
+    const asked = input.simulation.runs;
+    const alone = asked > 1 && !this.noisy(input);
+    if (alone) input = { ...input, simulation: { ...input.simulation, runs: 1 } };
     const steps = this.work(input, 'run');
     if (!this.confirmed('run', input, steps, this.workersFor(input))) return;
     this.busy(true);
@@ -244,7 +261,7 @@ export class SimulationPanel {
       const { simulation: sim, ...scenario } = input;
       const omega = sim.rotation.kind === 'continuous' ? sim.rotation.rate : scenario.omega;
       $('sim-progress').value = 1;
-      $('sim-status').textContent = `Done in ${elapsed.toFixed(1)} s.`;
+      $('sim-status').textContent = `Done in ${elapsed.toFixed(1)} s.${alone ? ` No noise and no random constant to sample: one run, which each of the ${asked} runs asked would repeat.` : ''}`;
       const how = sim.method === 'grid' ? 'drawn at the output times' : 'sample by sample';
       const runs = result.single ? 'one run' : `${sim.runs} runs ${how} (mean ± σ)`;
       const name = `${schemeWords(sim.rotation)}, ${runs}`;
