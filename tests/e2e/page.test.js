@@ -508,7 +508,7 @@ async function insCellsMatch(page, want, what) {
     assert.ok(words.startsWith(v >= 1 ? 'continuous rotation cuts it' : 'continuous rotation makes it'), `${what}: ${words}`);
     const lead = ins.by_source.rotating.dominant;
     if (lead) assert.ok(words.includes(INS_SOURCE_WORDS[lead]), `${what}: ${words} (led by ${lead})`);
-    const [best] = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== null).sort((a, b) => a.horizontal - b.horizontal);
+    const [best] = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== undefined).sort((a, b) => a.horizontal - b.horizontal);
     assert.equal(words.includes(`${best.label} cuts it`), best.improvement > Math.max(1, v), `${what}: ${words} (best ${best.id})`);
   }
   near(await value(page, 'ins.schuler_period'), ins.schuler_period, `${what} Schuler period`, 1e-12);
@@ -963,6 +963,12 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
   // Beside it, the exact response at T (the CLI's prediction).
   const { simulation, ...scenario } = input;
   const exact = cli(scenario).ins;
+  // The calculator marks a platform past the small-angle model, as the CLI says.
+  for (const mode of ['rotating', 'fixed']) {
+    const marked = await page.getAttribute(`#results [data-key="ins.${mode}.horizontal"]`, 'data-outside');
+    assert.equal(marked !== null, Boolean(exact.outside[mode]), `${mode} marked`);
+  }
+  assert.ok(exact.outside.rotating, 'the STIM300 turning continuously leaves it');
   near(Number(await page.getAttribute('#sim-table [data-key="reference.fixed.position.north"]', 'data-value')), exact.fixed.position[0], 'exact fixed', 1e-9);
   // And this scheme's own exact response (one exponential a segment), as the CLI's.
   near(Number(await page.getAttribute('#sim-table [data-key="reference.scheme.position.north"]', 'data-value')), want.exact.position[0], 'this scheme, exact', 1e-9);
@@ -987,6 +993,17 @@ test('with the INS model the simulation takes the gyros\' datasheet noise and ma
   // What makes each row's heading and position: the largest source of the
   // CLI's breakdown at T, named.
   await explainsByItsSources(page, compared);
+  // Past the small-angle model: marked in the table, as the CLI says, and
+  // said once above it for all the schemes past it.
+  for (const [i, row] of compared.entries()) {
+    const marked = await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.horizontal.position"]`, 'data-outside');
+    assert.equal(marked !== null, Boolean(row.outside), `row ${i} marked as the CLI says`);
+  }
+  assert.ok(compared.filter((r) => r.outside).length >= 2, 'the STIM300 leaves the model on several schemes');
+  const lines = await page.$$eval('#sim-compare-warnings li', (ls) => ls.map((l) => l.textContent));
+  assert.equal(lines.length, 1, lines.join('\n'));
+  assert.match(lines[0], /^† Outside the small-angle model at T \(an attitude error over 0\.05 rad\): .+\. Their numbers are the linear model's, not the navigator's\.$/);
+  assert.equal(lines[0].split('; ').length, compared.filter((r) => r.outside).length);
   const continuous = compared.findIndex((r) => r.rotation.kind === 'continuous');
   assert.match(await page.textContent(`#sim-compare-table [data-key="comparison.${continuous}.heading_words"]`), /^Heading: [\d.]+ % from the gyro scale factor × rate, .+ fixed: the scheme (makes it [\d.,]+× larger|’s turns make it)\./);
   // The dual-axis presets are among them, said as such.

@@ -4,6 +4,7 @@
 import { formatQuantity, formatNumber } from '../units.js';
 import { el, clearTable } from '../dom.js';
 import { INS_SOURCES, INS_SOURCE_LABELS, INS_SOURCE_WORDS } from '../sources.js';
+import { markOutside } from '../outside.js';
 
 const AXES = ['x', 'y', 'z'];
 
@@ -231,7 +232,15 @@ export function renderIns(table, ins) {
     body.append(tr);
   }
   table.append(thead, body);
+  // A platform whose attitude error leaves the small-angle model: its
+  // columns marked, the mark explained (the library's `outside`).
+  cols.forEach(([base], k) => {
+    const o = ins.outside[base.endsWith('rotating') ? 'rotating' : 'fixed'];
+    if (!o) return;
+    for (const tr of table.querySelectorAll('tr')) markOutside(tr.children[k + 1], o);
+  });
 }
+
 
 
 // Times as large, in words ("3.2×").
@@ -247,7 +256,7 @@ function improvementWords(ins, v, q) {
   if (!ins) return said;
   const lead = ins.by_source.rotating.dominant;
   const why = lead ? `: ${INS_SOURCE_WORDS[lead]} leads it, ${q('position', ins.by_source.rotating[lead].horizontal)}` : '';
-  const best = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== null)
+  const best = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== undefined)
     .reduce((a, x) => (a === null || x.horizontal < a.horizontal ? x : a), null);
   const helps = best && best.improvement > Math.max(1, v) ? `; ${best.label} cuts it ${times(best.improvement)}, to ${q('position', best.horizontal)} (the best preset scheme at T)` : '';
   return `${said}${why}${helps}`;

@@ -10,7 +10,7 @@ import { download } from '../export.js';
 import { Runner } from '../runner.js';
 import { TimeZoom } from '../zoom.js';
 import { buildPanel, comparedIds, showModel, simulationOf } from './settings.js';
-import { renderAccuracyTable, renderCompareTable, schemeWords, renderSimTable, renderInsSimTable, renderInsCompareTable, compareSummary, showWarnings } from './tables.js';
+import { renderAccuracyTable, renderCompareTable, schemeWords, renderSimTable, renderInsSimTable, renderInsCompareTable, compareSummary, compareWarnings, showWarnings } from './tables.js';
 import { LONG_JOB_S, seconds, Timing } from './timing.js';
 
 // The panel's behaviour: Run, Compare schemes, Cancel, the charts and the
@@ -314,7 +314,7 @@ export class SimulationPanel {
       if ('ins' in input) renderInsCompareTable($('sim-compare-table'), rows, names);
       else renderCompareTable($('sim-compare-table'), rows, names);
       $('sim-compare-summary').textContent = compareSummary(rows, names);
-      showWarnings($('sim-compare-warnings'), rows.flatMap((r, i) => (r.warnings ?? []).map((w) => `${names[i]}: ${w}`)));
+      showWarnings($('sim-compare-warnings'), 'heading' in (rows[0] ?? {}) ? compareWarnings(rows, names) : rows.flatMap((r, i) => (r.warnings ?? []).map((w) => `${names[i]}: ${w}`)));
       $('sim-compare-out').hidden = false;
       const budget = this.budgetOf();
       const opts = (scale) => ({ labels: ['Your scheme', ...schemes.map((s) => s.label)], budget, scale });

@@ -5,6 +5,7 @@
 import { el, clearTable } from '../dom.js';
 import { formatNumber, formatQuantity } from '../units.js';
 import { INS_SOURCES, INS_SOURCE_WORDS } from '../sources.js';
+import { markOutside } from '../outside.js';
 
 // Where a scheme's residual comes from, in one sentence; `r` is its
 // comparison row (the library's residual and the moves' part of it).
@@ -296,9 +297,22 @@ export function renderInsCompareTable(table, rows, names) {
     const hs = r.heading_spread;
     cell(`comparison.${i}.heading`, h, hs ? `${fmt('angle', h, Math.max(Math.abs(h), hs.std))} ± ${fmt('angle', hs.std, Math.max(Math.abs(h), hs.std))}` : fmt('angle', h));
     tr.append(el('td', { 'data-key': `comparison.${i}.heading_words` }, insRowWords(r)));
+    if (r.outside) for (const c of [...tr.children].slice(0, -1)) markOutside(c, r.outside);
     body.append(tr);
   });
   table.append(thead, body);
+}
+
+// The comparison's warnings, those of the small-angle model grouped in
+// one line naming each scheme past it (the library's `outside`).
+export function compareWarnings(rows, names) {
+  const past = rows.flatMap((r, i) => (r.outside ? [`${names[i]}, ${formatNumber(r.outside.attitude, 3)} rad`] : []));
+  const others = rows.flatMap((r, i) => (r.outside ? [] : (r.warnings ?? []).map((w) => `${names[i]}: ${w}`)));
+  const limit = rows.find((r) => r.outside)?.outside.limit;
+  return [
+    ...(past.length ? [`† Outside the small-angle model at T (an attitude error over ${limit} rad): ${past.join('; ')}. Their numbers are the linear model's, not the navigator's.`] : []),
+    ...others,
+  ];
 }
 
 // The comparison in one sentence: the scheme with the least position

@@ -80,6 +80,35 @@ pub fn small_angle_warning(name: &str, phi: f64) -> Option<String> {
     })
 }
 
+/// An attitude error past the small angle the model is trusted at: the
+/// error (rad) and that limit ([`SMALL_ANGLE`]), for a result to be marked
+/// where it is shown.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Outside {
+    pub attitude: f64,
+    pub limit: f64,
+}
+
+impl Outside {
+    /// `Some` when the attitude error `phi` (rad) is past the limit.
+    pub fn of(phi: f64) -> Option<Outside> {
+        (phi > SMALL_ANGLE).then_some(Outside {
+            attitude: phi,
+            limit: SMALL_ANGLE,
+        })
+    }
+}
+
+/// Where each platform's attitude error over [0, T] leaves the
+/// small-angle model (absent where it stays inside).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsOutside {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rotating: Option<Outside>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fixed: Option<Outside>,
+}
+
 /// The warning when a platform repeating its turns every `period` (s)
 /// does so within a factor of 3 of the Schuler period `schuler` (s) or of
 /// the Earth loop's `day` (s, 2π/Ω): there rotation does not average the
@@ -259,6 +288,8 @@ pub struct InsPrediction {
     pub schuler_period: f64,
     /// Where the small-angle model no longer holds, in words.
     pub warnings: Vec<String>,
+    /// The same per platform, for its numbers to be marked.
+    pub outside: InsOutside,
 }
 
 /// A preset scheme's horizontal position error at T, exact.
@@ -268,7 +299,8 @@ pub struct InsSchemeAtT {
     pub label: &'static str,
     /// ‖(δr_N, δr_E)‖ at T (m).
     pub horizontal: f64,
-    /// The fixed platform's ÷ this (`None` where this is 0).
+    /// The fixed platform's ÷ this (absent where this is 0).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub improvement: Option<f64>,
 }
 
@@ -353,6 +385,10 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
         max_abs: peaks,
         schemes: schemes_at_t(&d, s, fixed.horizontal),
         schuler_period: d.schuler_period(),
+        outside: InsOutside {
+            rotating: Outside::of(peaks.rotating.attitude.amax()),
+            fixed: Outside::of(peaks.fixed.attitude.amax()),
+        },
         warnings,
     }
 }

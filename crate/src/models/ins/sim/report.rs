@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::runs::InsStats;
 use super::{single, InsFinal, InsSingle, Setup};
 use crate::error::Error;
-use crate::models::ins::{Dynamics, Ins, InsBreakdown, InsBySource, InsSeries, STATE};
+use crate::models::ins::{Dynamics, Ins, InsBreakdown, InsBySource, InsSeries, Outside, STATE};
 use crate::nav::Horizontal;
 use crate::scenario::Scenario;
 use crate::scheme::Profile;
@@ -53,6 +53,9 @@ pub struct InsCompared {
     /// Where the scheme's errors at T leave the small-angle model.
     #[serde(default)]
     pub warnings: Vec<String>,
+    /// The same, for its numbers to be marked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outside: Option<Outside>,
     /// CEP50, R95 and 2DRMS of the horizontal position at T.
     pub accuracy: RowAccuracy,
     /// The errors at T without noise split by source, exact: on the
@@ -64,10 +67,14 @@ pub struct InsCompared {
 /// The warning for a scheme whose attitude error at T (`f`) exceeds the
 /// small angle the model is trusted at.
 fn at_t_warnings(f: &InsFinal) -> Vec<String> {
-    let phi = f.attitude.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    crate::models::ins::small_angle_warning("at T", phi)
+    crate::models::ins::small_angle_warning("at T", largest_angle(f))
         .into_iter()
         .collect()
+}
+
+/// The largest |attitude error| at T (rad).
+fn largest_angle(f: &InsFinal) -> f64 {
+    f.attitude.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
 fn norms(x: &InsFinal) -> Horizontal {
@@ -111,6 +118,7 @@ fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<I
             horizontal: norms(&f),
             heading: f.attitude[2],
             warnings: at_t_warnings(&f),
+            outside: Outside::of(largest_angle(&f)),
             r#final: f,
             spread: None,
             heading_spread: None,
@@ -126,6 +134,7 @@ fn compared(scn: &Scenario, ins: &Ins, row: &Row, share: OnProgress) -> Result<I
         InsCompared {
             rotation: row.scheme.clone(),
             warnings: at_t_warnings(&mean),
+            outside: Outside::of(largest_angle(&mean)),
             r#final: mean,
             horizontal: spread.mean,
             heading: heading.mean,
