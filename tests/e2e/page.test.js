@@ -621,7 +621,9 @@ test('at whole turns the page shows 0 with its reason, and no factor from a zero
   assert.equal(sz.meets.rotating, false);
   // Two edits, two sizings: wait for the one with the velocity budget alone.
   await page.waitForFunction((w) => Math.abs(Number(document.querySelector('#size-answers [data-key="rate"]')?.dataset.value) / w - 1) < 1e-9, sz.rate.omega);
-  assert.match(await page.textContent('#size-answers [data-key="now"]'), /rotating does not meet it/);
+  // The rotating answers name the rate they are for, beside the faster band.
+  assert.match(await page.textContent('#size-answers [data-key="now"]'), /rotating at the entered [\d.]+ rad\/s does not meet it/);
+  assert.match(await page.textContent('#size-answers [data-key="criterion"]'), /holds the budget, 1 m\/s in velocity, over the whole mission/);
   const omegaStar = Number(await page.getAttribute('#size-answers [data-key="rate"]', 'data-value'));
   near(omegaStar, sz.rate.omega, 'ω* on the peak', 1e-9);
   assert.ok(omegaStar > input.omega, `a faster rate than the ${input.omega} rad/s entered`);
@@ -630,6 +632,8 @@ test('at whole turns the page shows 0 with its reason, and no factor from a zero
   await page.fill('#size-p', '500');
   await page.selectOption('#size-p-unit', 'km');
   assert.equal(await page.inputValue('#size-p'), '0.5');
+  // The answers restate the budget the library was given: 500 m.
+  await page.waitForFunction(() => /holds the budget, 500 m in position, over/.test(document.querySelector('#size-answers [data-key="criterion"]')?.textContent ?? ''));
   await page.selectOption('#size-v-unit', 'kn');
   assert.equal(await page.inputValue('#size-v'), '', 'an empty budget stays empty');
   assert.deepEqual(log.errors, []);

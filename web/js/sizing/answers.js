@@ -34,14 +34,24 @@ function floorWords(f, tText) {
   return `${SOURCE_WORDS[f.source]} leaves ${v} at ${tText}`;
 }
 
+// The budget the library was given, in display units ("1 m in position
+// and 0.5 m/s in velocity"): a unit changed after typing shows here.
+function budgetWords(req) {
+  return [req.position != null && `${q('position', req.position)} in position`, req.velocity != null && `${q('velocity', req.velocity)} in velocity`].filter(Boolean).join(' and ');
+}
+
+// "rotating" as the answers name it: with the platform's motion when the
+// panel gives it (`ctx.rotating`, e.g. "rotating at the entered 0.63 rad/s").
+const platformName = (which, ctx) => (which === 'rotating' && ctx.rotating ? ctx.rotating : which);
+
 // The longest-mission answers as sentences, fixed and rotating (both models).
-function durationLines(sz) {
+function durationLines(sz, ctx = {}) {
   return ['fixed', 'rotating'].map((which) => {
     const d = sz.duration[which];
     const text = d.duration === null
       ? `the budget holds for any mission up to ${q('time', sz.requirement.max_duration)}`
       : `${timeWords(d.duration)} (then the ${d.limited_by} error reaches the budget)`;
-    return { key: `time-${which}`, value: d.duration, text: `Longest mission, ${which}: ${text}.` };
+    return { key: `time-${which}`, value: d.duration, text: `Longest mission, ${platformName(which, ctx)}: ${text}.` };
   });
 }
 
@@ -103,13 +113,13 @@ function statisticLines(st, tText) {
   return out;
 }
 
-export function insAnswerLines(sz, tText) {
+export function insAnswerLines(sz, tText, ctx = {}) {
   const out = [];
   const meets = (m) => (m ? 'meets' : 'does not meet');
   const peaks = (which) => `peaks ${q('position', sz.peaks[which].position)}, ${q('velocity', sz.peaks[which].velocity)}`;
   const src = (s) => INS_SOURCE_WORDS[s] ?? s;
-  out.push({ key: 'criterion', text: `On the INS model (Schuler loop, Earth rate, gyros): every answer holds the budget over the whole mission, from 0 to ${tText} (${sz.criterion}).` });
-  out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); rotating ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
+  out.push({ key: 'criterion', text: `On the INS model (Schuler loop, Earth rate, gyros): every answer holds the budget, ${budgetWords(sz.requirement)}, over the whole mission, from 0 to ${tText} (${sz.criterion}).` });
+  out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); ${platformName('rotating', ctx)} ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
   const r = sz.rate;
   // With noise beside, these answers judge the fixed errors alone.
   const label = sz.statistic ? 'Rotation rate, the fixed errors alone' : 'Rotation rate';
@@ -130,10 +140,10 @@ export function insAnswerLines(sz, tText) {
     return `up to ${q(quantity, b.magnitude)}, in the worst direction (bound by the ${b.limited_by} budget; ${which})`;
   };
   for (const which of ['fixed', 'rotating']) {
-    out.push({ key: `bias-${which}`, value: sz.bias[which].magnitude, text: `Largest accelerometer bias, ${which}: ${bias(sz.bias[which], 'acceleration', 'accelerometer bias', 'the horizontal pair')}.` });
-    out.push({ key: `gyro-bias-${which}`, value: sz.gyro_bias[which].magnitude, text: `Largest gyro bias, ${which}: ${bias(sz.gyro_bias[which], 'drift', 'gyro bias', 'all three axes')}.` });
+    out.push({ key: `bias-${which}`, value: sz.bias[which].magnitude, text: `Largest accelerometer bias, ${platformName(which, ctx)}: ${bias(sz.bias[which], 'acceleration', 'accelerometer bias', 'the horizontal pair')}.` });
+    out.push({ key: `gyro-bias-${which}`, value: sz.gyro_bias[which].magnitude, text: `Largest gyro bias, ${platformName(which, ctx)}: ${bias(sz.gyro_bias[which], 'drift', 'gyro bias', 'all three axes')}.` });
   }
-  out.push(...durationLines(sz));
+  out.push(...durationLines(sz, ctx));
   if (sz.statistic) out.push(...statisticLines(sz.statistic, tText));
   // What every answer assumes and what the prediction warns of, in the library's words.
   const a = sz.assumptions;
@@ -146,13 +156,13 @@ export function insAnswerLines(sz, tText) {
 // tText is T as the user typed it ("2 h"). The first states the one
 // criterion every answer uses (the library's); a value the library calls
 // zero to rounding is shown as 0 with that word.
-export function answerLines(sz, tText) {
+export function answerLines(sz, tText, ctx = {}) {
   const out = [];
   const meets = (m) => (m ? 'meets' : 'does not meet');
   const z = (key, quantity, si) => (sz.zero_to_rounding.includes(key) ? '0 (to rounding)' : q(quantity, si));
   const peaks = (which) => `peaks ${z(`peaks.${which}.position`, 'position', sz.peaks[which].position)}, ${z(`peaks.${which}.velocity`, 'velocity', sz.peaks[which].velocity)}`;
-  out.push({ key: 'criterion', text: `Every answer holds the budget over the whole mission, from 0 to ${tText} (${sz.criterion}), not only at its end.` });
-  out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); rotating ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
+  out.push({ key: 'criterion', text: `Every answer holds the budget, ${budgetWords(sz.requirement)}, over the whole mission, from 0 to ${tText} (${sz.criterion}), not only at its end.` });
+  out.push({ key: 'now', text: `As entered: fixed ${meets(sz.meets.fixed)} the budget (${peaks('fixed')}); ${platformName('rotating', ctx)} ${meets(sz.meets.rotating)} it (${peaks('rotating')}).` });
   const r = sz.rate;
   if (r.unreachable) {
     out.push({ key: 'rate', value: null, text: `Rotation rate: not reachable by rotation: ${floorWords(r.unreachable, tText)}, whatever the rate.` });
@@ -169,9 +179,9 @@ export function answerLines(sz, tText) {
     if (b.unreachable) text = `no bias will do: ${floorWords(b.unreachable, tText)} already`;
     else if (b.magnitude === null) text = 'any bias (it moves neither error)';
     else text = `up to ${q('acceleration', b.magnitude)} horizontal, in the worst direction (bound by the ${b.limited_by} budget)`;
-    out.push({ key: `bias-${which}`, value: b.magnitude, text: `Largest bias, ${which}: ${text}.` });
+    out.push({ key: `bias-${which}`, value: b.magnitude, text: `Largest bias, ${platformName(which, ctx)}: ${text}.` });
   }
-  out.push(...durationLines(sz));
+  out.push(...durationLines(sz, ctx));
   return out;
 }
 

@@ -6,6 +6,7 @@
 import { $, fit, drawn, afterFrame, errorText, count, notice } from '../dom.js';
 import { download } from '../export.js';
 import { Runner } from '../runner.js';
+import { formatNumber } from '../units.js';
 import { insAnswerLines, answerLines, renderAnswers, schemeLines, renderSchemes, renderCompare } from './answers.js';
 import { ENTERED, CONTINUOUS, buildSizePanel, readSizing, schemeMember, requirementOf, hasNoise } from './settings.js';
 
@@ -102,7 +103,11 @@ export class SizingPanel {
     $('size-hint').textContent = sz.model === 'ins'
       ? 'Horizontal budgets over the mission (norms of north and east) for the scenario above, on the INS model chosen in the calculator (its gyros and alignment). Leave a budget empty to ignore it.'
       : 'Horizontal budgets over the mission (norms of x and z) for the scenario above, on the open-loop model. Leave a budget empty to ignore it.';
-    renderAnswers($('size-answers'), sz.model === 'ins' ? insAnswerLines(sz, this.durationText()) : answerLines(sz, this.durationText()));
+    // The rotating answers name the motion they are for, so a rate band
+    // beside them never seems to contradict them.
+    const sized = ins && this.settings.scheme !== CONTINUOUS ? this.schemes.find((p) => p.id === this.settings.scheme) : null;
+    const ctx = { rotating: sized ? `rotating (${sized.label})` : `rotating at the entered ${formatNumber(Math.abs(scenario.omega), 3)} rad/s` };
+    renderAnswers($('size-answers'), sz.model === 'ins' ? insAnswerLines(sz, this.durationText(), ctx) : answerLines(sz, this.durationText(), ctx));
     let k = 0;
     const rows = chosen.map((p) => ({ id: p.id, name: p.name, sz: p.id === ENTERED ? sz : others[k++] }));
     renderCompare($('size-compare-table'), rows);
