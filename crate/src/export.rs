@@ -16,6 +16,12 @@ pub fn header(what: &str, input: &impl Serialize) -> String {
     )
 }
 
+/// A number as a CSV cell holds it: −0 as 0 (a sign on zero is rounding's,
+/// not a value's; IEEE −0 + 0 is +0).
+pub fn cell(v: f64) -> f64 {
+    v + 0.0
+}
+
 /// The header block of an export with no input (the paper's table).
 pub fn header_alone(what: &str) -> String {
     format!("# rotmod {}: {what}\n", env!("CARGO_PKG_VERSION"))
@@ -54,7 +60,7 @@ pub fn curve_rows<'a>(
     let mut text = String::from("quantity,axis,t (s),value,unit\n");
     for ((q, a, unit), (t, v)) in names.iter().zip(curves) {
         for (t, v) in t.iter().zip(v) {
-            let _ = writeln!(text, "{q},{a},{t},{v},{unit}");
+            let _ = writeln!(text, "{q},{a},{t},{},{unit}", cell(*v));
         }
     }
     text
@@ -97,7 +103,7 @@ pub fn statistics_table(
         let _ = write!(text, "{t}");
         for c in 0..names.len() {
             for k in 0..STATISTICS.len() {
-                let _ = write!(text, ",{}", value(c, k, j));
+                let _ = write!(text, ",{}", cell(value(c, k, j)));
             }
         }
         text.push('\n');

@@ -409,6 +409,22 @@ test('exports: results JSON and CSV, curves CSV, chart SVG and PNG', async () =>
   // The CLI fed that input line prints the same file.
   const again = execFileSync(join(ROOT, 'target/release/rotmod'), ['predict', '--format', 'csv', '-'], { input: JSON.stringify(input) }).toString();
   assert.deepEqual(body(again), body(csv));
+  // No signed zero in a cell.
+  assert.ok(!body(csv).some((l) => /,-0(\.0)?(,|$)/.test(l)), 'no -0 in the CSV');
+  // A typed value exports as typed after a unit change: converted once.
+  const before = await computed(page);
+  await page.selectOption('#unit-T', 's');
+  await page.fill('#in-T', '42894.2871');
+  await computedAfter(page, before);
+  const typed = await computed(page);
+  await page.selectOption('#unit-T', 'min');
+  await computedAfter(page, typed);
+  assert.equal(await page.inputValue('#in-T'), '714.904785');
+  const converted = JSON.parse((await grab('#export-csv')).toString().split('\n').find((l) => l.startsWith('# input: ')).slice(9));
+  assert.equal(converted.duration, 42894.2871, 'the seconds typed, not 714.904785 min converted back');
+  const back = await computed(page);
+  await page.fill('#in-T', '90');
+  await computedAfter(page, back);
   const curves = body((await grab('#export-curves')).toString().trim());
   assert.ok(curves[0].startsWith('t (s),rotating Vx (m/s),'), curves[0]);
   assert.ok(curves.length > 2001, `${curves.length} rows resolve 541 turns`);

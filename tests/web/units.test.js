@@ -2,7 +2,7 @@
 // permalink parser, in Node (no browser needed).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity } from '../../web/js/units.js';
+import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity, siOf, convertText } from '../../web/js/units.js';
 import { defaultState, fromLink, toLink, readLink, scenarioOf, insScenarioOf } from '../../web/js/state.js';
 import { simFromLink as readSim } from '../../web/js/simulation/link.js';
 import { library } from './library.js';
@@ -281,4 +281,20 @@ test('a whole state round-trips through its link; each unreadable part is named'
   assert.deepEqual(bad.state.sizing, defaultSizing());
   assert.equal(bad.state.sim, null);
   assert.deepEqual(readLink('#v=7', catalog).errors, ['missing or unknown link version; showing the defaults']);
+});
+
+test('a unit change converts a typed number once: the SI sent is the SI typed', () => {
+  // Shown in minutes, 42894.2871 s reads 714.904785, which is 42894.287099999994 s.
+  assert.notEqual(toSI('time', 'min', 714.904785), 42894.2871);
+  const shown = convertText('t', '42894.2871', 'time', 's', 'min');
+  assert.equal(shown, '714.904785');
+  assert.equal(siOf('t', shown, 'time', 'min'), 42894.2871);
+  // And back to seconds, as typed; through hours too.
+  assert.equal(convertText('t', convertText('t', shown, 'time', 'min', 'h'), 'time', 'h', 's'), '42894.2871');
+  assert.equal(siOf('t', '42894.2871', 'time', 's'), 42894.2871);
+  // An edit is read as typed; so is the same text in another unit.
+  assert.equal(siOf('t', '714.9', 'time', 'min'), toSI('time', 'min', 714.9));
+  convertText('u', '42894.2871', 'time', 's', 'min');
+  assert.equal(siOf('u', '714.904785', 'time', 'h'), toSI('time', 'h', 714.904785));
+  assert.ok(Number.isNaN(siOf('v', 'abc', 'time', 's')));
 });

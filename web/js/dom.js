@@ -3,7 +3,7 @@
 // DOM APIs and textContent: nothing the user or a link supplies is ever
 // parsed as markup.
 
-import { UNITS, parseNumber, numberText, toSI, fromSI } from './units.js';
+import { UNITS, convertText } from './units.js';
 
 // An element of the page by its id. Its type is the caller's: the page's
 // ids name inputs, selects, canvases and tables, each used as what it is.
@@ -38,8 +38,7 @@ export function numberField(id, label, value, unitKind, unit, help) {
     sel.value = unit;
     sel.dataset.unit = unit;
     sel.addEventListener('change', () => {
-      const n = parseNumber(input.value);
-      if (Number.isFinite(n)) input.value = numberText(fromSI(unitKind, sel.value, toSI(unitKind, sel.dataset.unit, n)));
+      input.value = convertText(id, input.value, unitKind, sel.dataset.unit, sel.value);
       sel.dataset.unit = sel.value;
     });
     row.append(sel);

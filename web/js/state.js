@@ -1,7 +1,7 @@
 // The page's state: what the user typed (in their units), the defaults, the
 // scenario in SI for the library, and the permalink (the URL hash).
 
-import { parseNumber, toSI, numberError, unitError, useUnits, useTimeUnits, useAngleUnits } from './units.js';
+import { parseNumber, siOf, numberError, unitError, useUnits, useTimeUnits, useAngleUnits } from './units.js';
 import { SIZING_KEYS, defaultSizing, sizingToLink, sizingFromLink } from './sizing/settings.js';
 import { SIM_KEYS, simToLink, simFromLink } from './simulation/link.js';
 
@@ -146,7 +146,7 @@ function setPath(obj, path, value) {
 function put(target, state, f) {
   const raw = state.values[f.key];
   const n = parseNumber(raw);
-  setPath(target, f.path, Number.isFinite(n) ? toSI(f.kind, state.units[f.group], n) : String(raw));
+  setPath(target, f.path, Number.isFinite(n) ? siOf(f.key, raw, f.kind, state.units[f.group]) : String(raw));
 }
 
 // The open-loop scenario for the library (SI): what every panel computes on.

@@ -51,6 +51,30 @@ export function numberText(v) {
   return s;
 }
 
+// A unit change converts a typed number once: its exact SI value is kept
+// beside the text and unit it is shown in, and read back while both are
+// unchanged (converting the shown text back would add the display's
+// rounding: 42894.2871 s shown as 714.904785 min is 42894.287099999994 s).
+// `key` names the field.
+const kept = new Map();
+
+// The SI value of `text` typed in `unit` (NaN when it is no number).
+export function siOf(key, text, kind, unit) {
+  const k = kept.get(key);
+  if (k && k.text === text && k.unit === unit) return k.si;
+  const n = parseNumber(text);
+  return Number.isFinite(n) ? toSI(kind, unit, n) : NaN;
+}
+
+// `text` in unit `from` as shown in unit `to`, its SI value kept.
+export function convertText(key, text, kind, from, to) {
+  const si = siOf(key, text, kind, from);
+  if (!Number.isFinite(si)) return text;
+  const shown = numberText(fromSI(kind, to, si));
+  kept.set(key, { text: shown, unit: to, si });
+  return shown;
+}
+
 // Display: `value` in SI → {text, unit} with a readable scale, 4 significant digits.
 const DISPLAY = {
   velocity: [{ unit: 'm/s', si: 1, from: 0 }],

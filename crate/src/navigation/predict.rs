@@ -36,6 +36,15 @@ pub fn predict(s: &Scenario, with: Option<&Ins>) -> Predicted {
 /// predict`'s JSON with vectors' entries named by axis: `.x`, `.y`, `.z`
 /// in the instrument frame (`rotating.position.z`), `.north`, `.east`,
 /// `.down` under `ins` (`ins.rotating.position.north`); a `null` is an
+/// A JSON number as the CSV writes it: as JSON prints it, a zero unsigned.
+fn number(x: &serde_json::Value) -> String {
+    if x.as_f64() == Some(0.0) {
+        "0.0".to_string()
+    } else {
+        x.to_string()
+    }
+}
+
 /// empty value; the unit is [`export::unit_of`]'s.
 pub fn csv(p: &Predicted, s: &Scenario, ins: Option<&Ins>) -> String {
     fn flatten(v: &serde_json::Value, key: &str, out: &mut String) {
@@ -59,7 +68,7 @@ pub fn csv(p: &Predicted, s: &Scenario, ins: Option<&Ins>) -> String {
             {
                 for (axis, x) in axes.iter().zip(xs) {
                     let k = join(axis);
-                    out.push_str(&format!("{k},{x},{}\n", export::unit_of(&k)));
+                    out.push_str(&format!("{k},{},{}\n", number(x), export::unit_of(&k)));
                 }
             }
             Value::Array(xs) => {
@@ -75,7 +84,11 @@ pub fn csv(p: &Predicted, s: &Scenario, ins: Option<&Ins>) -> String {
             Value::Null => out.push_str(&format!("{key},,{}\n", export::unit_of(key))),
             Value::String(s) => out.push_str(&format!("{key},{s},\n")),
             Value::Bool(b) => out.push_str(&format!("{key},{b},\n")),
-            other => out.push_str(&format!("{key},{other},{}\n", export::unit_of(key))),
+            other => out.push_str(&format!(
+                "{key},{},{}\n",
+                number(other),
+                export::unit_of(key)
+            )),
         }
     }
     let value = serde_json::to_value(p).expect("a prediction is plain data");
@@ -138,11 +151,11 @@ pub fn curves_csv(s: &Scenario, with: Option<&Ins>) -> Result<String, Error> {
         out.push_str(&t.to_string());
         for series in [&c.rotating, &c.fixed] {
             for col in 0..6 {
-                out.push_str(&format!(",{}", series.column(col)[i]));
+                out.push_str(&format!(",{}", export::cell(series.column(col)[i])));
             }
         }
         for col in &columns {
-            out.push_str(&format!(",{}", col[i]));
+            out.push_str(&format!(",{}", export::cell(col[i])));
         }
         out.push('\n');
     }

@@ -324,7 +324,10 @@ fn csv_of(sw: &Sweep, what: &str, input: &impl Serialize) -> String {
         for (j, w) in sw.omega.iter().enumerate() {
             out.push_str(&format!(
                 "{w},{t},{},{},{},{}\n",
-                sw.velocity[i][j], sw.position[i][j], sw.fixed[i].velocity, sw.fixed[i].position
+                crate::export::cell(sw.velocity[i][j]),
+                crate::export::cell(sw.position[i][j]),
+                crate::export::cell(sw.fixed[i].velocity),
+                crate::export::cell(sw.fixed[i].position)
             ));
         }
     }

@@ -3,7 +3,7 @@
 // nothing the user or a link supplies is ever parsed as markup.
 
 import { ALL_FIELDS, ALL_GROUPS, MODELS, NAVS, INITIALS } from '../state.js';
-import { UNITS, fromSI, numberText, toSI, parseNumber, formatNumber, unitOf } from '../units.js';
+import { UNITS, fromSI, numberText, convertText, parseNumber, formatNumber, unitOf } from '../units.js';
 import { $, el } from '../dom.js';
 
 const SECTIONS = [
@@ -182,8 +182,7 @@ export function convertGroup(state, group, newUnit) {
   const kind = ALL_GROUPS[group];
   const old = state.units[group];
   for (const f of ALL_FIELDS.filter((x) => x.group === group)) {
-    const n = parseNumber(state.values[f.key]);
-    if (Number.isFinite(n)) state.values[f.key] = numberText(fromSI(kind, newUnit, toSI(kind, old, n)));
+    state.values[f.key] = convertText(f.key, state.values[f.key], kind, old, newUnit);
   }
   state.units[group] = newUnit;
 }

@@ -3,7 +3,7 @@
 // `simulation` object (SI) they make.
 
 import { $, el, numberField } from '../dom.js';
-import { parseNumber, toSI } from '../units.js';
+import { parseNumber, siOf } from '../units.js';
 
 // The scheme choice that leaves the editor's text as it is.
 export const CUSTOM = 'custom';
@@ -35,7 +35,7 @@ function read(id, kind) {
   const raw = $(id).value;
   const n = parseNumber(raw);
   if (!Number.isFinite(n)) return raw;
-  return kind ? toSI(kind, $(`${id}-unit`).value, n) : n;
+  return kind ? siOf(id, raw, kind, $(`${id}-unit`).value) : n;
 }
 
 // A noise field as the datasheet writes it: the typed figure and its

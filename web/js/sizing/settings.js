@@ -2,7 +2,7 @@
 // scheme and the signs, in the permalink and as the library's requirement.
 
 import { $, el, numberField } from '../dom.js';
-import { parseNumber, toSI, numberError, unitError } from '../units.js';
+import { parseNumber, siOf, numberError, unitError } from '../units.js';
 
 // The panel's settings, as kept in the permalink (typed text and unit ids).
 export function defaultSizing() {
@@ -124,6 +124,9 @@ export function schemeMember(id) {
   return id === CONTINUOUS ? {} : { simulation: { rotation: { preset: id } } };
 }
 
+// The budget fields' ids by the requirement's key.
+const FIELD_IDS = { position: 'size-p', velocity: 'size-v', max_rate: 'size-cap' };
+
 // The requirement (SI) for the library; a typed non-number goes in as text
 // so the library's message names the field. The signs go to the INS model
 // only (`ins`): the open-loop sizing takes them as entered.
@@ -132,7 +135,7 @@ export function requirementOf(s, ins = false) {
   const put = (key, raw, kind, unit) => {
     if (raw === '') return;
     const n = parseNumber(raw);
-    req[key] = Number.isFinite(n) ? toSI(kind, unit, n) : raw;
+    req[key] = Number.isFinite(n) ? siOf(FIELD_IDS[key], raw, kind, unit) : raw;
   };
   put('position', s.p, 'distance', s.pu);
   put('velocity', s.v, 'speed', s.vu);

@@ -255,7 +255,8 @@ pub fn comparison_table(rows: &[Compared]) -> String {
             );
         }
         let b = r.residual_bias;
-        let _ = write!(text, ",{},{},{}", b.x, b.y, b.z);
+        let c = crate::export::cell;
+        let _ = write!(text, ",{},{},{}", c(b.x), c(b.y), c(b.z));
         text.push_str(&crate::export::accuracy_cells(&r.accuracy, runs));
         text.push('\n');
     }

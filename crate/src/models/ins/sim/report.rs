@@ -195,7 +195,9 @@ pub fn comparison_table(rows: &[InsCompared]) -> String {
         let _ = write!(
             text,
             "\"{scheme}\",{},{},{}",
-            r.horizontal.velocity, r.horizontal.position, r.heading
+            r.horizontal.velocity,
+            r.horizontal.position,
+            crate::export::cell(r.heading)
         );
         if let (true, Some(s), Some(h)) = (runs, &r.spread, &r.heading_spread) {
             let _ = write!(
