@@ -1369,7 +1369,11 @@ test('Size it on CEP50 with the simulation panel\'s noise: the STIM300 cannot re
   await sizedAfter(page, n);
   n = await sized(page);
   await page.selectOption('#size-stat', 'cep50');
+  // Meanwhile the last answers and charts stay in view, dimmed.
+  await page.waitForSelector('#sizing.stale');
+  assert.ok(await page.locator('#size-answers li').count() > 0, 'the last answers stay');
   await sizedAfter(page, n);
+  assert.equal(await page.locator('#sizing.stale').count(), 0, 'undimmed when the new answers come');
   const sz = JSON.parse((await download(page, '#size-export')).toString());
   assert.equal(sz.requirement.statistic, 'cep50');
   const st = sz.sizing.statistic;

@@ -84,11 +84,14 @@ export class SizingPanel {
       if (this.running) this.sizer.cancel();
       this.running = true;
       status.textContent = 'Sizing…';
+      // The last answers and charts stay, dimmed, until the new ones come.
+      $('sizing').classList.add('stale');
       // The statistic's band of rates on another worker, beside the answers.
       results = await this.sizer.size([input], [], compared, judged ? [input] : []);
     } catch (e) {
       if (token === this.token) {
         this.running = false;
+        $('sizing').classList.remove('stale');
         status.textContent = errorText(e);
         $('size-answers').replaceChildren();
         this.sized = null;
@@ -97,6 +100,7 @@ export class SizingPanel {
     }
     if (token !== this.token) return;
     this.running = false;
+    $('sizing').classList.remove('stale');
     const [sz] = results.answers;
     if (sz.statistic && judged) sz.statistic.rate = results.rates[0];
     const others = results.compared;
