@@ -236,6 +236,28 @@ test('editing a field updates results, charts and the permalink, which round-tri
   await page.close();
 });
 
+test('a permalink keeps the sensor preset while its figures are its own', async () => {
+  const { page, log } = await open(BASE);
+  let n = await computed(page);
+  await page.selectOption('#preset', 'stim300');
+  await computedAfter(page, n);
+  await page.waitForFunction(() => /[#&]preset=stim300/.test(window.location.hash));
+  const again = await open(page.url());
+  assert.equal(await again.page.inputValue('#preset'), 'stim300');
+  assert.match(await again.page.textContent('#preset-source'), /STIM300 datasheet/);
+  // A link naming it beside figures not its own opens as your own values.
+  const other = await open(page.url().replace(/([#&])bias_x=[^&]*/, '$1bias_x=1'));
+  assert.equal(await other.page.inputValue('#preset'), '');
+  assert.match(await other.page.textContent('#preset-source'), /Your own values/);
+  // An edit leaves the preset, and the link with it.
+  n = await computed(page);
+  await page.fill('#in-omega', '1.26');
+  await computedAfter(page, n);
+  await page.waitForFunction(() => window.location.hash.includes('omega=1.26') && !/[#&]preset=/.test(window.location.hash));
+  assert.deepEqual([...log.errors, ...again.log.errors, ...other.log.errors], []);
+  for (const p of [page, again.page, other.page]) await p.close();
+});
+
 test('time zoom: a dragged stretch, keys and the read-out follow the window', async () => {
   const { page, log } = await open(BASE);
   for (const id of ['chart-velocity', 'chart-velocity-zoom']) await page.waitForFunction((c) => Number(document.getElementById(c).dataset.drawn) > 0, id);

@@ -4,6 +4,7 @@
 
 import { defaultState, readLink, toLink, useLibrary } from './state.js';
 import { Calculator } from './calculator/panel.js';
+import { presetMatches } from './calculator/form.js';
 import { renderTable2 } from './calculator/results.js';
 import { SizingPanel } from './sizing/panel.js';
 import { positionBudget } from './sizing/settings.js';
@@ -67,6 +68,9 @@ async function start() {
   });
   if (link.errors.length) notice(`This link could not be read (${link.errors.join('; ')}).`, 'error');
   const state = link.state ?? defaultState();
+  // A link's preset stands only while the figures are still its own.
+  const named = presets.find((p) => p.id === state.preset);
+  if (link.state && state.preset && !(named && presetMatches(state, named))) state.preset = '';
 
   // Each drawn chart's exports, `{svg(), draw(canvas, scale)}`, for its buttons.
   const svgs = new Map();

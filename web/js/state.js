@@ -179,6 +179,8 @@ export function toLink(state) {
   p.set('nav', state.nav);
   p.set('initial', state.initial);
   if (state.log) p.set('log', '1');
+  // The sensor preset, while its figures are unchanged (an edit clears it).
+  if (state.preset) p.set('preset', state.preset);
   sizingToLink(state.sizing, p);
   if (state.sim) simToLink(state.sim, p);
   return p.toString();
@@ -199,7 +201,7 @@ export function fromLink(hash) {
   if (version !== '1' && version !== LINK_VERSION) return { error: 'missing or unknown link version' };
   const fields = version === '1' ? FIELDS : ALL_FIELDS;
   const groups = version === '1' ? GROUPS : ALL_GROUPS;
-  const known = new Set(['v', 'model', 'log', 'embed', ...fields.map((f) => f.key), ...Object.keys(groups).map((g) => `${g}_u`), ...Object.values(SIZING_KEYS), ...SIM_KEYS]);
+  const known = new Set(['v', 'model', 'log', 'embed', 'preset', ...fields.map((f) => f.key), ...Object.keys(groups).map((g) => `${g}_u`), ...Object.values(SIZING_KEYS), ...SIM_KEYS]);
   if (version !== '1') ['nav', 'initial'].forEach((k) => known.add(k));
   for (const key of p.keys()) {
     if (!known.has(key)) return { error: `unknown entry “${key.slice(0, 40)}”` };
@@ -245,6 +247,11 @@ export function readLink(hash, catalog) {
   if (!link.state) return { state: null, errors: [], note: null };
   const { state, params } = link;
   const errors = [];
+  // The preset named, when the library has it; the caller checks that
+  // the figures are still its own.
+  const preset = params.get('preset');
+  if (preset !== null && catalog.presets.includes(preset)) state.preset = preset;
+  else if (preset !== null) errors.push('an unknown sensor preset; the figures are shown as your own values');
   const sz = sizingFromLink(params, catalog.presets, catalog.schemes);
   if (sz.error) errors.push(`${sz.error}; showing the default budget`);
   else state.sizing = sz.sizing;

@@ -3,7 +3,7 @@
 // nothing the user or a link supplies is ever parsed as markup.
 
 import { ALL_FIELDS, ALL_GROUPS, MODELS, NAVS, INITIALS } from '../state.js';
-import { UNITS, fromSI, numberText, convertText, parseNumber, formatNumber, unitOf } from '../units.js';
+import { UNITS, fromSI, numberText, convertText, toSI, parseNumber, formatNumber, unitOf } from '../units.js';
 import { $, el } from '../dom.js';
 
 const SECTIONS = [
@@ -244,4 +244,16 @@ export function applyPreset(state, preset) {
     });
     for (const m of ['xy', 'xz', 'yx', 'yz', 'zx', 'zy']) put(`gmis_${m}`, p.gyro.misalignment[m]);
   }
+}
+
+// Whether `state`'s figures are `preset`'s (each to 1e-9, whatever the
+// units they are shown in): a link names the preset only while they are.
+export function presetMatches(state, preset) {
+  const want = structuredClone(state);
+  applyPreset(want, preset);
+  return ALL_FIELDS.every((f) => {
+    const si = (s) => toSI(f.kind, s.units[f.group], parseNumber(s.values[f.key]));
+    const [a, b] = [si(state), si(want)];
+    return a === b || Math.abs(a - b) <= 1e-9 * Math.max(Math.abs(a), Math.abs(b));
+  });
 }
