@@ -831,6 +831,17 @@ test('the single-file build computes from file://', async () => {
   await page.check('#nav-ins');
   await insAfter(page, n);
   near(await value(page, 'ins.fixed.horizontal'), cli({ ...TABLE2, ins: INS_DEFAULTS }).ins.fixed.horizontal, 'standalone INS', 1e-9);
+  // Shared alone, its links to the docs open the copies it carries.
+  for (const [path, first] of [['docs/ins.md', readFileSync(join(ROOT, 'docs/ins.md'), 'utf8')], ['README.md', readFileSync(join(ROOT, 'README.md'), 'utf8')]]) {
+    const link = page.locator(`footer a[data-doc="${path}"]`).first();
+    assert.match(await link.getAttribute('href'), /^blob:/, path);
+    const [tab] = await Promise.all([page.context().waitForEvent('page'), link.click()]);
+    await tab.waitForLoadState();
+    const text = await tab.evaluate(() => document.body.innerText);
+    assert.ok(text.startsWith(first.split('\n')[0]), `${path}: ${text.slice(0, 80)}`);
+    assert.equal(text.trimEnd().length, first.trimEnd().length, `${path}: the whole document`);
+    await tab.close();
+  }
   const foreign = log.requests.filter((u) => !u.startsWith('file://') && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);
   assert.deepEqual(log.errors, []);

@@ -15,6 +15,7 @@ import { chartExports } from './export.js';
 import { loadEngine, newWorker } from './engine.js';
 import { Pool } from './runner.js';
 import { $, notice, errorText, scrollHints } from './dom.js';
+import { linkInlinedDocs } from './docs.js';
 
 // The panels `?embed=1&panels=…` may add to the calculator.
 const EMBED_PANELS = ['simulation', 'sizing', 'table2'];
@@ -83,6 +84,7 @@ async function start() {
     }
   };
   scrollHints();
+  linkInlinedDocs();
   chartExports((id) => {
     const c = svgs.get(id);
     return c ? { svg: guarded(c.svg), draw: c.draw && guarded(c.draw) } : null;

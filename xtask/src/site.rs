@@ -224,8 +224,31 @@ fn script_safe(js: &str) -> String {
     js.replace("</script", "<\\/script")
 }
 
+/// The documents the page links to, by the path its links name: the
+/// single file carries them, so its links work when it is shared alone.
+pub fn linked_docs(root: &Path, html: &str) -> Result<Vec<(String, String)>> {
+    let mut out: Vec<(String, String)> = Vec::new();
+    for part in html.split("href=\"").skip(1) {
+        let path = part.split('"').next().unwrap_or_default();
+        if path.ends_with(".md") && !path.contains(':') && !out.iter().any(|(p, _)| p == path) {
+            out.push((path.to_string(), read(&root.join(path))?));
+        }
+    }
+    Ok(out)
+}
+
 pub fn standalone(web: &Path, nomod_js: &Path, wasm: &Path) -> Result<String> {
     let html = read(&web.join("index.html"))?;
+    let root = web.parent().ok_or("web/ has a parent")?;
+    let docs: String = linked_docs(root, &html)?
+        .iter()
+        .map(|(path, text)| {
+            format!(
+                "<script type=\"text/plain\" data-doc=\"{path}\">{}</script>\n",
+                script_safe(text)
+            )
+        })
+        .collect();
     let css = read(&web.join("style.css"))?;
     let bytes = std::fs::read(wasm).map_err(|e| format!("cannot read {}: {e}", wasm.display()))?;
     let mut bundle = String::from("'use strict';\n");
@@ -260,6 +283,7 @@ pub fn standalone(web: &Path, nomod_js: &Path, wasm: &Path) -> Result<String> {
         } else if t == "<link rel=\"stylesheet\" href=\"style.css\">" {
             out.push_str(&format!("<style>\n{css}</style>"));
         } else if t == "<script type=\"module\" src=\"js/main.js\"></script>" {
+            out.push_str(&docs);
             out.push_str(&scripts);
         } else {
             out.push_str(line);
