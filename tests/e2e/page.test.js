@@ -780,6 +780,18 @@ test('embedded: the calculator only, panels on request, and a height the documen
   const after = await host.page.evaluate(() => document.getElementById('rotmod').getBoundingClientRect().height);
   assert.ok(after !== before, `the frame followed the content: ${before} → ${after} px`);
   await host.page.screenshot({ path: join(ARTIFACTS, 'embedded.png'), fullPage: true });
+  // In a 700 px column the results come first, under a line naming the
+  // scenario they are for.
+  const narrowUrl = `${BASE}host-page-with-a-700px-column.html`;
+  await host.page.route(narrowUrl, (route) => route.fulfill({ contentType: 'text/html', body: `<!doctype html><body><div style="width: 700px">${snippet}</div></body>` }));
+  await host.page.goto(narrowUrl);
+  await frame.locator('body[data-ready="true"]').waitFor();
+  await frame.locator('#embed-title:not([hidden])').waitFor();
+  assert.match(await frame.locator('#embed-title').textContent(), /^Paper, Table 2.* · open-loop model · T = 90 min · ω = 0\.63 rad\/s$/);
+  const [results, inputs] = [await frame.locator('#results').boundingBox(), await frame.locator('#inputs').boundingBox()];
+  assert.ok(results.y < inputs.y, `results at ${results.y} px, inputs at ${inputs.y} px`);
+  await fits();
+  await host.page.screenshot({ path: join(ARTIFACTS, 'embed-700.png'), fullPage: true });
   assert.deepEqual([...log.errors, ...host.log.errors], []);
   await host.page.close();
 });

@@ -99,6 +99,10 @@ async function start() {
     svgs,
     pool,
     onComputed: () => {
+      if (document.body.classList.contains('embed')) {
+        $('embed-title').textContent = calculator.titleLine();
+        $('embed-title').hidden = false;
+      }
       // The sizing follows the navigation model chosen (with `ins` for the INS model's).
       sizing.update(calculator.navScenario());
       simulation?.follow();

@@ -95,6 +95,14 @@ export class Calculator {
     return this.typed('T');
   }
 
+  // The scenario in one line, for the embedded view's title: the sensor
+  // (a preset's name, or your own values), the model, T and ω as typed.
+  titleLine() {
+    const p = this.presets.find((x) => x.id === this.state.preset);
+    const model = this.state.nav === 'ins' ? 'INS model' : 'open-loop model';
+    return `${p ? p.name : 'Your own sensor values'} · ${model} · T = ${this.durationText()} · ω = ${this.typed('omega')}`;
+  }
+
   // A field's value as typed, with its unit's label ("90 min").
   typed(key) {
     const unit = $(`unit-${key}`);
