@@ -236,6 +236,21 @@ test('editing a field updates results, charts and the permalink, which round-tri
   await page.close();
 });
 
+test('opened without a link the page says what to do first; a link or the embedded view does not', async () => {
+  const { page, log } = await open(BASE);
+  assert.equal(await page.locator('#first-step').isVisible(), true);
+  assert.match(await page.textContent('#first-step'), /^First step: pick your IMU under Preset, choose the INS model below .+, and read the horizontal position error at T in the results\./);
+  await page.click('#first-step-close');
+  assert.equal(await page.locator('#first-step').isVisible(), false);
+  await page.waitForFunction(() => window.location.hash.length > 1);
+  const linked = await open(page.url());
+  assert.equal(await linked.page.locator('#first-step').isVisible(), false, 'a link opens on its own state');
+  const framed = await open(`${BASE}?embed=1`);
+  assert.equal(await framed.page.locator('#first-step').isVisible(), false, 'not in the embedded view');
+  assert.deepEqual([...log.errors, ...linked.log.errors, ...framed.log.errors], []);
+  for (const p of [page, linked.page, framed.page]) await p.close();
+});
+
 test('a permalink keeps the sensor preset while its figures are its own', async () => {
   const { page, log } = await open(BASE);
   let n = await computed(page);

@@ -69,6 +69,11 @@ async function start() {
   });
   if (link.errors.length) notice(`This link could not be read (${link.errors.join('; ')}).`, 'error');
   const state = link.state ?? defaultState();
+  // Opened without a link: what to do first (not in a frame's view).
+  if (!link.state && !document.body.classList.contains('embed')) {
+    $('first-step').hidden = false;
+    $('first-step-close').addEventListener('click', () => { $('first-step').hidden = true; });
+  }
   // A link's preset stands only while the figures are still its own.
   const named = presets.find((p) => p.id === state.preset);
   if (link.state && state.preset && !(named && presetMatches(state, named))) state.preset = '';
