@@ -727,6 +727,13 @@ test('access: a skip link, a slider that says the time, print without buttons, a
   assert.equal(await phone.page.locator('.to-results').isVisible(), true);
   await phone.page.click('.to-results');
   await phone.page.waitForFunction(() => Math.abs(document.getElementById('results').getBoundingClientRect().top) < 5);
+  // Once the results are in view it goes, so it covers none of their
+  // headers nor the panels' buttons further down; back at the inputs it returns.
+  await phone.page.locator('.to-results').waitFor({ state: 'hidden' });
+  await phone.page.locator('#size-export').scrollIntoViewIfNeeded();
+  assert.equal(await phone.page.locator('.to-results').isVisible(), false, 'not over the sizing panel');
+  await phone.page.evaluate(() => window.scrollTo(0, 0));
+  await phone.page.locator('.to-results').waitFor({ state: 'visible' });
   const hinted = await phone.page.evaluate(() => [...document.querySelectorAll('.scroll[data-overflow="true"]')].map((b) => b.querySelector('table').id));
   assert.ok(hinted.includes('table-main'), `hinted: ${hinted}`);
   assert.equal(await phone.page.locator('#table-main').locator('xpath=../preceding-sibling::p[1]').textContent(), 'Scroll sideways for more columns →');

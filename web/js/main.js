@@ -40,6 +40,24 @@ function embed(params) {
   tell();
 }
 
+// The phone's "Results ↓" button shows while the inputs are on screen and
+// the results are not.
+function awayFromResults() {
+  const button = document.querySelector('.to-results');
+  if (!button || typeof IntersectionObserver === 'undefined') return;
+  const seen = new Set();
+  // The results count as in view once their top passes the lower third.
+  const watch = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      if (e.isIntersecting) seen.add(e.target.id);
+      else seen.delete(e.target.id);
+    }
+    button.classList.toggle('away', !seen.has('inputs') || seen.has('results'));
+  }, { rootMargin: '0px 0px -30% 0px' });
+  watch.observe($('inputs'));
+  watch.observe($('results'));
+}
+
 async function start() {
   const params = new URLSearchParams(window.location.search);
   if (params.get('embed') === '1') embed(params);
@@ -90,6 +108,7 @@ async function start() {
   };
   scrollHints();
   linkInlinedDocs();
+  awayFromResults();
   chartExports((id) => {
     const c = svgs.get(id);
     return c ? { svg: guarded(c.svg), draw: c.draw && guarded(c.draw) } : null;
