@@ -30,6 +30,21 @@ fn case(alignment: &str) -> (Scenario, Ins) {
     (s, i.unwrap())
 }
 
+/// Continuous rotation at 0.63 rad/s, and reversing one turn each way at it.
+fn one_way_and_back() -> [Scheme; 2] {
+    [
+        Scheme::Continuous {
+            rate: 0.63,
+            acceleration: None,
+        },
+        Scheme::Reversing {
+            rate: 0.63,
+            turns: 1.0,
+            acceleration: None,
+        },
+    ]
+}
+
 fn sampled(s: &Scenario, i: &Ins, scheme: Scheme, sample_rate: f64) -> InsSingle {
     let sim = common::settings(sample_rate, scheme);
     let plan = sim.plan(s).unwrap();
@@ -218,16 +233,10 @@ fn the_comparison_reports_position_and_heading_per_scheme() {
     let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let i = i.unwrap();
     let pi = std::f64::consts::PI;
+    let [one_way, back] = one_way_and_back();
     let schemes = [
-        Scheme::Continuous {
-            rate: 0.63,
-            acceleration: None,
-        },
-        Scheme::Reversing {
-            rate: 0.63,
-            turns: 1.0,
-            acceleration: None,
-        },
+        one_way,
+        back,
         Scheme::Indexed {
             angles: vec![0.0, pi, 2.0 * pi, pi],
             dwell: 30.0,
@@ -291,18 +300,8 @@ fn each_rows_sources_add_up_to_its_run() {
     use rotmod::models::ins::{InsBySource, InsNav};
     use rotmod::sim::Control;
     let (s, i) = case("static");
-    let schemes = [
-        Scheme::Continuous {
-            rate: 0.63,
-            acceleration: None,
-        },
-        Scheme::Reversing {
-            rate: 0.63,
-            turns: 1.0,
-            acceleration: None,
-        },
-        Scheme::Fixed,
-    ];
+    let [one_way, back] = one_way_and_back();
+    let schemes = [one_way, back, Scheme::Fixed];
     let mut sim = common::settings(50.0, schemes[0].clone());
     sim.compare = schemes[1..].to_vec();
     let rows = compare(&s, &i, &sim, 1, &mut |_, _| Control::Continue).unwrap();

@@ -264,6 +264,21 @@ pub fn size_with(
     size_noisy(s, i, req, scheme, None, Rates::Scanned, progress)
 }
 
+/// Each call one step of `steps` told to `progress`, and
+/// `Error::Cancelled` once it says stop.
+fn stepper<'a>(progress: OnProgress<'a>, steps: f64) -> impl FnMut() -> Result<(), Error> + 'a {
+    let mut done = 0.0;
+    move || {
+        let go = progress(done, steps);
+        done += 1.0;
+        if go == Control::Cancel {
+            Err(Error::Cancelled)
+        } else {
+            Ok(())
+        }
+    }
+}
+
 /// [`size_with`], and with `noisy` the answers judged on the
 /// requirement's statistic as well (`statistic`; five parts more, and the
 /// rates its band judges unless `rates` leaves them apart).
@@ -283,16 +298,7 @@ pub fn size_noisy(
         (Some(_), Rates::Apart) => 15.0,
         (Some(_), Rates::Scanned) => 15.0 + statistic::STAT_SCAN_JUDGED,
     };
-    let mut done = 0.0;
-    let mut step = || {
-        let go = progress(done, steps);
-        done += 1.0;
-        if go == Control::Cancel {
-            Err(Error::Cancelled)
-        } else {
-            Ok(())
-        }
-    };
+    let mut step = stepper(progress, steps);
     let signs = req.signs.unwrap_or(Signs::Worst);
     let judge = Judge::new(s, i, signs);
     let (fixed, rotating) = (Profile::turning(0.0), sized.profile());

@@ -130,16 +130,7 @@ pub fn statistic_rates(
             )
         })?;
     let steps = 1.0 + STAT_SCAN_JUDGED;
-    let mut done = 0.0;
-    let mut step = || {
-        let go = progress(done, steps);
-        done += 1.0;
-        if go == Control::Cancel {
-            Err(Error::Cancelled)
-        } else {
-            Ok(())
-        }
-    };
+    let mut step = stepper(progress, steps);
     rate::stat_rate(s, i, req, &sized, noisy, p, None, &mut step)
 }
 
