@@ -47,21 +47,15 @@ pub fn size(input: JsValue, rates: Option<bool>) -> Result<JsValue, JsError> {
 /// leaves out); null without noise or on a scheme without a rate.
 #[wasm_bindgen(js_name = sizeStatisticRates)]
 pub fn size_statistic_rates(input: JsValue) -> Result<JsValue, JsError> {
-    let crate::input::Sizing {
-        scenario: s,
-        requirement: req,
-        ins,
-        scheme,
-        noise,
-    } = sizing_input(&input)?;
-    match (ins, noise) {
+    let z = sizing_input(&input)?;
+    match (&z.ins, &z.noise) {
         (Some(i), Some(n)) => to_js(
             &crate::models::ins::sizing::statistic_rates(
-                &s,
-                &i,
-                &req,
-                scheme.as_ref(),
-                &n,
+                &z.scenario,
+                i,
+                &z.requirement,
+                z.scheme.as_ref(),
+                n,
                 &mut |_, _| crate::sim::Control::Continue,
             )
             .map_err(js_error)?,
