@@ -6,10 +6,11 @@
 // Points every link to an inlined document at a copy of it (a blob: URL,
 // plain text, in a new tab).
 export function linkInlinedDocs() {
-  const docs = new Map([...document.querySelectorAll('script[type="text/plain"][data-doc]')].map((s) => [s.dataset.doc, s.textContent]));
+  const scripts = /** @type {NodeListOf<HTMLScriptElement>} */ (document.querySelectorAll('script[type="text/plain"][data-doc]'));
+  const docs = new Map([...scripts].map((s) => [s.dataset.doc, s.textContent]));
   if (docs.size === 0) return;
   const urls = new Map();
-  for (const a of document.querySelectorAll('a[href]')) {
+  for (const a of /** @type {NodeListOf<HTMLAnchorElement>} */ (document.querySelectorAll('a[href]'))) {
     const path = a.getAttribute('href');
     const text = docs.get(path);
     if (text === undefined) continue;
