@@ -979,6 +979,8 @@ test('a long simulation shows progress and can be cancelled', async () => {
   await page.fill('#sim-runs', '1000');
   await page.fill('#sim-points', '100');
   await page.selectOption('#sim-method', 'samples');
+  // With noise, so the Monte Carlo is one (without, Run makes one run).
+  await page.fill('#sim-vrw', '0.05');
   // Over a minute of work: the first press says how long, the second starts.
   await page.click('#sim-run');
   assert.match(await page.textContent('#sim-status'), /^This takes about [\d.]+ (s|min) \([\d.e+]+ M steps\): press Run again to start\.$/);
@@ -1511,6 +1513,14 @@ test('Size it on the INS model: the band of rates, the largest gyro bias and the
   const assumed = await page.textContent('#size-answers [data-key="assumes"]');
   for (const part of Object.values(want.assumptions)) assert.ok(assumed.includes(part), `the page says ${part}`);
   assert.match(assumed, /every figure a tolerance/);
+  // A compared sensor's peaks past the small-angle model are marked: the
+  // entered one as the CLI says, the ADIS16488A's fixed platform (its
+  // error runs to 10⁵ km).
+  const marks = async (id) => page.$$eval(`#size-compare-table tr[data-key="${id}"] td[data-platform]`, (tds) => tds.map((td) => [td.dataset.platform, 'outside' in td.dataset]));
+  for (const [platform, marked] of await marks('entered')) assert.equal(marked, Boolean(want.outside[platform]), `entered, ${platform}`);
+  if (sz.comparison.some((c) => c.id === 'adis16488')) {
+    assert.ok((await marks('adis16488')).filter(([p]) => p === 'fixed').every(([, marked]) => marked), 'the ADIS16488A marked');
+  }
   // The figures as entered instead: the CLI's answer for that choice.
   n = await sized(page);
   await page.selectOption('#size-signs', 'as_entered');

@@ -3,6 +3,7 @@
 
 import { el } from '../dom.js';
 import { INS_SOURCE_WORDS } from '../sources.js';
+import { markOutside } from '../outside.js';
 import { fromSI, formatNumber, formatQuantity } from '../units.js';
 
 // The open-loop model's error sources in words.
@@ -249,8 +250,13 @@ export function renderCompare(table, rows) {
   for (const r of rows) {
     const tr = el('tr', { 'data-key': r.id });
     tr.append(el('th', { scope: 'row' }, r.name));
-    for (const [quantity, v] of [['position', r.sz.peaks.fixed.position], ['position', r.sz.peaks.rotating.position], ['velocity', r.sz.peaks.fixed.velocity], ['velocity', r.sz.peaks.rotating.velocity]]) {
-      tr.append(el('td', { 'data-value': String(v) }, q(quantity, v)));
+    for (const [quantity, which] of [['position', 'fixed'], ['position', 'rotating'], ['velocity', 'fixed'], ['velocity', 'rotating']]) {
+      const v = r.sz.peaks[which][quantity];
+      const td = el('td', { 'data-value': String(v), 'data-platform': which }, q(quantity, v));
+      // Past the small-angle model (the INS model's `outside`): marked.
+      const o = r.sz.outside?.[which];
+      if (o) markOutside(td, o);
+      tr.append(td);
     }
     tr.append(el('td', {}, r.sz.meets.rotating ? 'yes' : 'no'));
     table.append(tr);

@@ -101,7 +101,7 @@ impl Outside {
 
 /// Where each platform's attitude error over [0, T] leaves the
 /// small-angle model (absent where it stays inside).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct InsOutside {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rotating: Option<Outside>,

@@ -49,7 +49,7 @@ use time::walk_time;
 
 use crate::error::Error;
 use crate::models::ins::walk::{self, Walk};
-use crate::models::ins::{self, Dynamics, Ins, InsSource, State};
+use crate::models::ins::{self, Dynamics, Ins, InsOutside, InsSource, Outside, State};
 use crate::nav::{Horizontal, Quantity};
 use crate::scenario::{Misalignment, Model, Scenario};
 use crate::scheme::{Profile, Scheme, Step};
@@ -195,6 +195,9 @@ pub struct InsSizing {
     pub bias: Pair<InsBiasAnswer>,
     /// The gyros' bias, all three axes.
     pub gyro_bias: Pair<InsBiasAnswer>,
+    /// Where a platform's attitude error over [0, T], the figures as
+    /// entered, leaves the small-angle model ([`outside_on`]).
+    pub outside: InsOutside,
     /// The band of the scheme's rates; `None` for a scheme without a
     /// rate (fixed, indexed, timed moves).
     pub rate: Option<InsRateAnswer>,
@@ -308,6 +311,7 @@ pub fn size_noisy(
         meets,
         ..
     } = judged(&judge, req, &fixed, rotating, &mut step)?;
+    let outside = outside_on(s, i, rotating);
     let mut answer = |p: &Profile, kind: Kind| {
         step()?;
         Ok::<_, Error>(match signs {
@@ -359,6 +363,7 @@ pub fn size_noisy(
         peaks,
         bias,
         gyro_bias,
+        outside,
         rate,
         duration,
         statistic: None,
@@ -413,6 +418,8 @@ pub struct InsPeaks {
     pub errors: Pair<Horizontal>,
     pub peaks: Pair<Horizontal>,
     pub meets: Pair<bool>,
+    /// Where a platform's attitude error leaves the small-angle model.
+    pub outside: InsOutside,
 }
 
 /// [`InsPeaks`] for `scheme` (continuous rotation at the scenario's ω when
@@ -425,13 +432,37 @@ pub fn peaks_of(
 ) -> Result<InsPeaks, Error> {
     let sized = Sized::new(s, scheme)?;
     let judge = Judge::new(s, i, req.signs.unwrap_or(Signs::Worst));
-    judged(
-        &judge,
-        req,
-        &Profile::turning(0.0),
-        sized.profile(),
-        &mut || Ok(()),
-    )
+    Ok(InsPeaks {
+        outside: outside_on(s, i, sized.profile()),
+        ..judged(
+            &judge,
+            req,
+            &Profile::turning(0.0),
+            sized.profile(),
+            &mut || Ok(()),
+        )?
+    })
+}
+
+/// Where each platform's attitude error over [0, T] leaves the
+/// small-angle model with the figures as entered, the fixed platform and
+/// `rotating`: their peaks found as the prediction's. With the signs free
+/// a worse choice may leave it sooner; as entered, it already has.
+pub fn outside_on(s: &Scenario, i: &Ins, rotating: &Profile) -> InsOutside {
+    let full = Scenario {
+        model: crate::scenario::Model::Complete,
+        ..s.clone()
+    };
+    let d = Dynamics::new(s, i);
+    let on = |p: &Profile| {
+        let x0 = d.initial_on(&full, p);
+        let top = walk::peaks_of(&d, &full, p, &x0, s.duration, &[0, 1, 2]);
+        Outside::of(top[0].max(top[1]).max(top[2]))
+    };
+    InsOutside {
+        fixed: on(&Profile::turning(0.0)),
+        rotating: on(rotating),
+    }
 }
 
 /// The peaks over [0, T] and the errors at T on both platforms as `judge`
@@ -463,6 +494,7 @@ fn judged(
             rotating: req.ratio_of(&peaks.rotating).0 <= 1.0,
         },
         peaks,
+        outside: InsOutside::default(),
     })
 }
 
