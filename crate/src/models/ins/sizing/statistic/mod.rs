@@ -362,26 +362,30 @@ fn verdict(
         (None, None) => name.to_string(),
     };
     let met = match (meets.fixed, meets.rotating) {
-        (true, true) => format!(
-            "met on both platforms ({} fixed, {} rotating at most)",
+        (true, true) | (false, false) => format!(
+            "{} ({} fixed, {} rotating at most)",
+            if meets.fixed {
+                "met on both platforms"
+            } else {
+                "not met"
+            },
             shown(&worst.fixed),
             shown(&worst.rotating)
         ),
-        (false, true) => format!(
-            "met on the rotating platform ({} at most), not on the fixed ({})",
-            shown(&worst.rotating),
-            shown(&worst.fixed)
-        ),
-        (true, false) => format!(
-            "met on the fixed platform ({} at most), not on the rotating ({})",
-            shown(&worst.fixed),
-            shown(&worst.rotating)
-        ),
-        (false, false) => format!(
-            "not met ({} fixed, {} rotating at most)",
-            shown(&worst.fixed),
-            shown(&worst.rotating)
-        ),
+        (fixed, _) => {
+            let (yes, no) = if fixed {
+                (("fixed", &worst.fixed), ("rotating", &worst.rotating))
+            } else {
+                (("rotating", &worst.rotating), ("fixed", &worst.fixed))
+            };
+            format!(
+                "met on the {} platform ({} at most), not on the {} ({})",
+                yes.0,
+                shown(yes.1),
+                no.0,
+                shown(no.1)
+            )
+        }
     };
     let best_floor = if req.ratio_of(&floor.rotating).0 <= req.ratio_of(&floor.fixed).0 {
         (&floor.rotating, "rotating", &sources.rotating)
