@@ -2,8 +2,9 @@
 //!
 //! A document is a JSON object: the scenario's fields (the table below),
 //! and the members a command takes beside them — `ins` (the INS model, for
-//! every command), `simulation` (`simulate`), `requirement` (`size`). The
-//! text is read straight into these typed structs, never into a JSON tree
+//! every command), `simulation` (`simulate`; `predict` reads its
+//! `rotation`, `size` its `rotation` and noise), `requirement` (`size`).
+//! The text is read straight into these typed structs, never into a JSON tree
 //! first, and strictly: at most [`MAX_INPUT_BYTES`] bytes, an object at the
 //! root, nothing but white space after it, no key twice in one object.
 //! Errors name the field by its JSON path and say what is allowed.
@@ -33,7 +34,7 @@ use serde::Deserialize;
 
 use crate::error::Error;
 use crate::limits::{ANGLE, ANGLE_ERROR, BIAS, DURATION, FORCE, OMEGA, SCALE};
-use crate::models::ins::{Ins, RawIns};
+use crate::models::ins::{Ins, RawIns, Rotating};
 use crate::random::{Constant, Figure, RawMisalignment, Slot};
 use crate::scenario::{Model, Scenario};
 use crate::scheme::Scheme;
@@ -90,7 +91,7 @@ pub enum NotHere {}
 impl<'de> Deserialize<'de> for NotHere {
     fn deserialize<D: serde::Deserializer<'de>>(_: D) -> Result<Self, D::Error> {
         Err(serde::de::Error::custom(
-            "not a known field here; `simulation` belongs to `rotmod simulate`, `requirement` to `rotmod size`",
+            "not a known field here; `simulation` belongs to `rotmod simulate` (and its `rotation` to `predict` and `size` with `ins`), `requirement` to `rotmod size`",
         ))
     }
 }
@@ -127,6 +128,57 @@ pub fn parse_simulate(text: &str) -> Result<(Scenario, Simulation, Option<Ins>),
         ));
     }
     Ok((scenario, sim, ins))
+}
+
+/// What `predict` reads: the scenario, `ins`, and under `simulation` the
+/// scheme the INS model's rotating platform flies (`rotation`, a preset
+/// resolved at the scenario's ω; absent, it turns continuously at ω). The
+/// open-loop model's closed forms are for continuous rotation alone, so a
+/// scheme without `ins` is refused.
+pub fn parse_calculation(text: &str) -> Result<Calculation, Error> {
+    parse::<PredictSimulation, NotHere>(text)
+        .map_err(|e| match e {
+            Error::Field { path, message }
+                if path.starts_with("simulation.") && message.starts_with("not a known field") =>
+            {
+                Error::Field {
+                    path,
+                    message: format!(
+                        "{message} (the rest of `simulation` belongs to `rotmod simulate`)"
+                    ),
+                }
+            }
+            other => other,
+        })?
+        .calculation()
+}
+
+/// What `predict` reads under `simulation`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PredictSimulation {
+    #[serde(deserialize_with = "crate::scheme::read")]
+    pub rotation: Scheme,
+}
+
+/// A `predict` document read: the scenario, the INS settings when given,
+/// and the rotating platform the INS answers set beside the fixed one.
+#[derive(Debug, Clone)]
+pub struct Calculation {
+    pub scenario: Scenario,
+    pub ins: Option<Ins>,
+    pub rotating: Rotating,
+}
+
+impl Calculation {
+    /// Continuous rotation at the scenario's ω, with `ins` when given.
+    pub fn continuous(scenario: Scenario, ins: Option<Ins>) -> Calculation {
+        Calculation {
+            scenario,
+            ins,
+            rotating: Rotating::Continuous,
+        }
+    }
 }
 
 /// [`parse_simulate`] for a caller of the open-loop model alone: `ins` is refused.
@@ -300,6 +352,30 @@ impl Document {
         let s = self.scenario()?;
         let ins = self.ins.map(|i| i.validate(&s)).transpose()?;
         Ok((s, ins))
+    }
+}
+
+impl Document<PredictSimulation, NotHere> {
+    /// `predict`: the scenario, `ins`, and the rotating platform.
+    fn calculation(self) -> Result<Calculation, Error> {
+        let s = self.scenario()?;
+        let ins = self.ins.map(|i| i.validate(&s)).transpose()?;
+        let scheme = match (self.simulation, &ins) {
+            (None, _) => None,
+            (Some(_), None) => {
+                return Err(Error::field(
+                    "simulation.rotation",
+                    "the open-loop model predicts continuous rotation at `omega`; allowed: no `simulation`, or an `ins` object (the INS model takes any scheme)".into(),
+                ))
+            }
+            (Some(m), Some(_)) => Some(m.rotation.resolve("simulation.rotation", s.omega)?),
+        };
+        let rotating = Rotating::of(&s, scheme)?;
+        Ok(Calculation {
+            scenario: s,
+            ins,
+            rotating,
+        })
     }
 }
 

@@ -1019,15 +1019,16 @@ fn every_command_parses_strictly_with_one_line_messages() {
                 "rotmod: (root): the input is over 1000000 bytes; allowed: at most 1000000 bytes\n",
             );
     }
-    // A member another command takes is refused by name.
+    // A member another command takes is refused by name: `predict` reads
+    // the scheme alone from `simulation`.
     rotmod()
         .arg("predict")
         .write_stdin(format!(r#"{{"duration": 10, {sim}}}"#))
         .assert()
         .code(2)
-        .stderr(predicate::str::starts_with(
-            "rotmod: simulation: not a known field here; `simulation` belongs to `rotmod simulate`",
-        ));
+        .stderr(
+            "rotmod: simulation.sample_rate: not a known field here; known: rotation (the rest of `simulation` belongs to `rotmod simulate`)\n",
+        );
     // Arguments: a negative axis is the axis's own error, clap's on one line.
     for (args, start) in [
         (

@@ -237,15 +237,15 @@ fn predict_random_inputs() {
     let mut t = Tally::default();
     for _ in 0..cases() {
         let text = t.next(&mut rng, &bases);
-        let Ok((s, ins)) = rotmod::input::parse_predict(&text) else {
+        let Ok(c) = rotmod::input::parse_calculation(&text) else {
             continue;
         };
         t.accepted += 1;
         t.computed += 1;
-        let p = rotmod::navigation::predict::predict(&s, ins.as_ref());
+        let p = rotmod::navigation::predict::predict(&c);
         let v = serde_json::to_value(&p).unwrap();
-        assert_prediction_finite(&v, s.omega, &text);
-        let csv = rotmod::navigation::predict::csv(&p, &s, ins.as_ref());
+        assert_prediction_finite(&v, c.scenario.omega, &text);
+        let csv = rotmod::navigation::predict::csv(&p, &c);
         assert!(
             !csv.contains("NaN") && !csv.contains("inf"),
             "{text}: {csv}"

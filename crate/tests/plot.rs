@@ -716,7 +716,14 @@ mod ins_charts {
             scale: 1.0,
             window: None,
         };
-        let c = spec(&s, &i, &opts, &Window::whole(s.duration), 400);
+        let c = spec(
+            &s,
+            &i,
+            &rotmod::models::ins::Rotating::Continuous,
+            &opts,
+            &Window::whole(s.duration),
+            400,
+        );
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
             labels,
@@ -781,7 +788,14 @@ mod ins_charts {
             start: 2000.0,
             end: 2030.0,
         };
-        let z = spec(&s, &i, &opts, &w, 400);
+        let z = spec(
+            &s,
+            &i,
+            &rotmod::models::ins::Rotating::Continuous,
+            &opts,
+            &w,
+            400,
+        );
         for line in &z.lines {
             assert_eq!((line.t[0], *line.t.last().unwrap()), (2000.0, 2030.0));
         }
@@ -807,14 +821,29 @@ mod ins_charts {
             scale: 1.0,
             window: None,
         };
-        let c = spec(&s, &i, &opts, &Window::whole(s.duration), 400);
+        let c = spec(
+            &s,
+            &i,
+            &rotmod::models::ins::Rotating::Continuous,
+            &opts,
+            &Window::whole(s.duration),
+            400,
+        );
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(labels, ["fixed", "rotating"]);
         let peak = c.lines[0].v.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let (scale, unit) = rotmod::chart::axes::angle_unit(peak);
         assert_eq!(c.y_desc, format!("φD ({unit})"));
         assert_eq!(c.y_scale, scale);
-        let out = svg(&s, &i, &InsChartOptions { log: true, ..opts }, 800, 400).unwrap();
+        let out = svg(
+            &s,
+            &i,
+            &rotmod::models::ins::Rotating::Continuous,
+            &InsChartOptions { log: true, ..opts },
+            800,
+            400,
+        )
+        .unwrap();
         assert!(out.contains(&format!("|φD| ({unit})")), "log axis label");
         assert!(out.contains("INS heading error"));
         assert!(out.contains("t (min)"));
@@ -882,6 +911,7 @@ mod ins_charts {
         let exact = spec(
             &s,
             &i,
+            &rotmod::models::ins::Rotating::Continuous,
             &InsChartOptions {
                 shown: Shown::Position,
                 log: false,

@@ -248,11 +248,11 @@ fn run(cli: Cli, stop: &Arc<AtomicBool>) -> Result<String, Failure> {
     match cli.command {
         Command::Predict { file, format } => {
             let text = read_input(&file)?;
-            let (scenario, ins) = rotmod::input::parse_predict(&text).map_err(input)?;
-            let p = rotmod::navigation::predict::predict(&scenario, ins.as_ref());
+            let c = rotmod::input::parse_calculation(&text).map_err(input)?;
+            let p = rotmod::navigation::predict::predict(&c);
             Ok(match format {
                 PredictFormat::Json => json(&p) + "\n",
-                PredictFormat::Csv => rotmod::navigation::predict::csv(&p, &scenario, ins.as_ref()),
+                PredictFormat::Csv => rotmod::navigation::predict::csv(&p, &c),
             })
         }
         Command::Simulate {

@@ -7,9 +7,11 @@ use serde::Serialize;
 
 use crate::error::Error;
 use crate::export;
-use crate::models::ins::{self, Ins, InsPrediction};
+use crate::input::Calculation;
+use crate::models::ins::{self, Ins, InsPrediction, Rotating};
 use crate::models::open_loop::predict::{self, curves, export_points, Prediction};
 use crate::scenario::Scenario;
+use crate::scheme::Scheme;
 
 /// Everything `rotmod predict` reports: the open-loop model's prediction,
 /// with the INS model's beside it; the JSON keys are these field names
@@ -23,11 +25,15 @@ pub struct Predicted {
     pub ins: Option<InsPrediction>,
 }
 
-/// The full prediction, with the INS model's beside it when given.
-pub fn predict(s: &Scenario, with: Option<&Ins>) -> Predicted {
+/// The full prediction, with the INS model's beside it when given (its
+/// rotating platform the calculation's).
+pub fn predict(c: &Calculation) -> Predicted {
     Predicted {
-        open_loop: predict::predict(s),
-        ins: with.map(|i| ins::predict(s, i)),
+        open_loop: predict::predict(&c.scenario),
+        ins: c
+            .ins
+            .as_ref()
+            .map(|i| ins::predict_on(&c.scenario, i, &c.rotating)),
     }
 }
 
@@ -36,17 +42,8 @@ pub fn predict(s: &Scenario, with: Option<&Ins>) -> Predicted {
 /// predict`'s JSON with vectors' entries named by axis: `.x`, `.y`, `.z`
 /// in the instrument frame (`rotating.position.z`), `.north`, `.east`,
 /// `.down` under `ins` (`ins.rotating.position.north`); a `null` is an
-/// A JSON number as the CSV writes it: as JSON prints it, a zero unsigned.
-fn number(x: &serde_json::Value) -> String {
-    if x.as_f64() == Some(0.0) {
-        "0.0".to_string()
-    } else {
-        x.to_string()
-    }
-}
-
 /// empty value; the unit is [`export::unit_of`]'s.
-pub fn csv(p: &Predicted, s: &Scenario, ins: Option<&Ins>) -> String {
+pub fn csv(p: &Predicted, c: &Calculation) -> String {
     fn flatten(v: &serde_json::Value, key: &str, out: &mut String) {
         use serde_json::Value;
         let join = |k: &str| {
@@ -92,19 +89,49 @@ pub fn csv(p: &Predicted, s: &Scenario, ins: Option<&Ins>) -> String {
         }
     }
     let value = serde_json::to_value(p).expect("a prediction is plain data");
-    let mut out = export::header("predict, the errors at T", &Input { scenario: s, ins });
+    let mut out = export::header("predict, the errors at T", &Input::of(c));
     out.push_str("key,value,unit\n");
     flatten(&value, "", &mut out);
     out
 }
 
-/// A scenario and its INS inputs as an export's header states them.
+/// A JSON number as the CSV writes it: as JSON prints it, a zero unsigned.
+fn number(x: &serde_json::Value) -> String {
+    if x.as_f64() == Some(0.0) {
+        "0.0".to_string()
+    } else {
+        x.to_string()
+    }
+}
+
+/// A scenario, its INS inputs and scheme as an export's header states them.
 #[derive(Serialize)]
 struct Input<'a> {
     #[serde(flatten)]
     scenario: &'a Scenario,
     #[serde(skip_serializing_if = "Option::is_none")]
     ins: Option<&'a Ins>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    simulation: Option<Rotation<'a>>,
+}
+
+/// The scheme as the input names it (`simulation.rotation`).
+#[derive(Serialize)]
+struct Rotation<'a> {
+    rotation: &'a Scheme,
+}
+
+impl<'a> Input<'a> {
+    fn of(c: &'a Calculation) -> Input<'a> {
+        Input {
+            scenario: &c.scenario,
+            ins: c.ins.as_ref(),
+            simulation: match &c.rotating {
+                Rotating::Continuous => None,
+                Rotating::Scheme { scheme, .. } => Some(Rotation { rotation: scheme }),
+            },
+        }
+    }
 }
 
 /// The curves of an export as CSV: the header block, then `t (s)`, V and
@@ -112,17 +139,15 @@ struct Input<'a> {
 /// at `export_points` times; with `ins`, then the INS errors rotating and
 /// fixed (`ins rotating attitude north (rad)` … `ins fixed position east
 /// (m)`).
-pub fn curves_csv(s: &Scenario, with: Option<&Ins>) -> Result<String, Error> {
+pub fn curves_csv(calc: &Calculation) -> Result<String, Error> {
+    let s = &calc.scenario;
     let n = export_points(s);
     let c = curves(s, n)?;
-    let inertial = with.map(|i| ins::curves(s, i, n));
-    let mut out = export::header(
-        "the curves over [0, T]",
-        &Input {
-            scenario: s,
-            ins: with,
-        },
-    );
+    let inertial = calc
+        .ins
+        .as_ref()
+        .map(|i| ins::curves_on(s, i, &calc.rotating, n));
+    let mut out = export::header("the curves over [0, T]", &Input::of(calc));
     out.push_str("t (s)");
     for mode in ["rotating", "fixed"] {
         for (q, unit) in [("V", "m/s"), ("S", "m")] {

@@ -13,18 +13,18 @@ use crate::navigation::chart::prediction::{self, PredictionChart};
 /// it (with its `ins` section when the scenario has `ins`).
 #[wasm_bindgen]
 pub fn predict(scenario_js: JsValue) -> Result<JsValue, JsError> {
-    let (s, ins) = scenario_with_ins(&scenario_js)?;
-    to_js(&crate::navigation::predict::predict(&s, ins.as_ref()))
+    to_js(&crate::navigation::predict::predict(&calculation(
+        &scenario_js,
+    )?))
 }
 
 /// `predictionCsv(scenario)`: the prediction as `rotmod predict --format csv` prints it.
 #[wasm_bindgen(js_name = predictionCsv)]
 pub fn prediction_csv(scenario_js: JsValue) -> Result<String, JsError> {
-    let (s, ins) = scenario_with_ins(&scenario_js)?;
+    let c = calculation(&scenario_js)?;
     Ok(crate::navigation::predict::csv(
-        &crate::navigation::predict::predict(&s, ins.as_ref()),
-        &s,
-        ins.as_ref(),
+        &crate::navigation::predict::predict(&c),
+        &c,
     ))
 }
 
@@ -102,7 +102,11 @@ pub fn with_preset(scenario_js: JsValue, id: JsValue) -> Result<JsValue, JsError
 /// position: [N, E]}, fixed: …}` at the same times.
 #[wasm_bindgen]
 pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
-    let (s, ins) = scenario_with_ins(&scenario_js)?;
+    let crate::input::Calculation {
+        scenario: s,
+        ins,
+        rotating,
+    } = calculation(&scenario_js)?;
     let n = crate::models::open_loop::predict::points(n).map_err(js_error)?;
     let c = crate::curves(&s, n).map_err(js_error)?;
     let obj = Object::new();
@@ -110,7 +114,7 @@ pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
     set(&obj, "rotating", &series(&c.rotating)?)?;
     set(&obj, "fixed", &series(&c.fixed)?)?;
     if let Some(ins) = ins {
-        let ic = crate::models::ins::curves(&s, &ins, n);
+        let ic = crate::models::ins::curves_on(&s, &ins, &rotating, n);
         let part = |p: &crate::models::ins::InsSeries| -> Result<JsValue, JsError> {
             let o = Object::new();
             let arrays = |xs: &[Vec<f64>]| {
@@ -136,8 +140,7 @@ pub fn curves(scenario_js: JsValue, n: f64) -> Result<Object, JsError> {
 /// `curvesCsv(scenario)`: the curves' export, enough points to resolve the oscillation.
 #[wasm_bindgen(js_name = curvesCsv)]
 pub fn curves_csv(scenario_js: JsValue) -> Result<String, JsError> {
-    let (s, ins) = scenario_with_ins(&scenario_js)?;
-    crate::navigation::predict::curves_csv(&s, ins.as_ref()).map_err(js_error)
+    crate::navigation::predict::curves_csv(&calculation(&scenario_js)?).map_err(js_error)
 }
 
 /// `new Prediction(scenario)`: a scenario (with `ins`, the INS model's
@@ -146,24 +149,21 @@ pub fn curves_csv(scenario_js: JsValue) -> Result<String, JsError> {
 /// options alone. `free()` releases it.
 #[wasm_bindgen]
 pub struct Prediction {
-    scenario: Scenario,
-    ins: Option<Ins>,
+    c: crate::input::Calculation,
 }
 
 #[wasm_bindgen]
 impl Prediction {
     #[wasm_bindgen(constructor)]
     pub fn new(scenario_js: JsValue) -> Result<Prediction, JsError> {
-        let (scenario, ins) = scenario_with_ins(&scenario_js)?;
-        Ok(Prediction { scenario, ins })
+        Ok(Prediction {
+            c: calculation(&scenario_js)?,
+        })
     }
 
     /// `result()`: what `predict` gives for the scenario.
     pub fn result(&self) -> Result<JsValue, JsError> {
-        to_js(&crate::navigation::predict::predict(
-            &self.scenario,
-            self.ins.as_ref(),
-        ))
+        to_js(&crate::navigation::predict::predict(&self.c))
     }
 
     /// `draw(canvas, options)`: one of the calculator's charts — the open-loop
@@ -181,28 +181,26 @@ impl Prediction {
 
     /// `at(t)`: `{velocity, position}` at time t (s), rotating, exact.
     pub fn at(&self, t: f64) -> Result<JsValue, JsError> {
-        to_js(&crate::models::open_loop::predict::at(&self.scenario, t).map_err(js_error)?)
+        to_js(&crate::models::open_loop::predict::at(&self.c.scenario, t).map_err(js_error)?)
     }
 
     /// `insAt(t)`: `{rotating, fixed}` INS errors at time t (s), exact.
     #[wasm_bindgen(js_name = insAt)]
     pub fn ins_at(&self, t: f64) -> Result<JsValue, JsError> {
-        let ins = crate::models::ins::required(self.ins.as_ref()).map_err(js_error)?;
-        to_js(&crate::models::ins::at(&self.scenario, ins, t).map_err(js_error)?)
+        let c = &self.c;
+        let ins = crate::models::ins::required(c.ins.as_ref()).map_err(js_error)?;
+        to_js(&crate::models::ins::at_on(&c.scenario, ins, &c.rotating, t).map_err(js_error)?)
     }
 }
 
 impl Prediction {
     fn draw_with(&self, canvas: JsValue, chart: PredictionChart) -> Result<JsValue, JsError> {
         let root = area(canvas).map_err(js_error)?;
-        to_js(
-            &prediction::draw(&root, &self.scenario, self.ins.as_ref(), &chart)
-                .map_err(js_error)?,
-        )
+        to_js(&prediction::draw(&root, &self.c, &chart).map_err(js_error)?)
     }
 
     fn svg_with(&self, chart: PredictionChart, width: u32, height: u32) -> Result<String, JsError> {
-        prediction::svg(&self.scenario, self.ins.as_ref(), &chart, width, height).map_err(js_error)
+        prediction::svg(&self.c, &chart, width, height).map_err(js_error)
     }
 }
 

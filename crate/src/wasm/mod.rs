@@ -266,6 +266,13 @@ fn scenario_with_ins(value: &JsValue) -> Result<(Scenario, Option<Ins>), JsError
     crate::input::parse_predict(&text).map_err(js_error)
 }
 
+/// A calculator's input (as `rotmod predict` reads it): the scenario,
+/// `ins`, and the rotating platform's scheme under `simulation.rotation`.
+fn calculation(value: &JsValue) -> Result<crate::input::Calculation, JsError> {
+    let text = json_text(value, "the scenario must be a plain object of numbers")?;
+    crate::input::parse_calculation(&text).map_err(js_error)
+}
+
 /// A scenario with its `simulation`, checked, and the plan it makes; with
 /// `ins`, the INS settings (the INS model's simulation), its kept values
 /// checked at its width.

@@ -1,6 +1,7 @@
 //! The INS model's charts (docs/ins.md): the north and east position
 //! errors, the north and east velocity errors, or the heading error φ_D
-//! over [0, T], the fixed platform beside continuous rotation at ω.
+//! over [0, T], the fixed platform beside the rotating one (continuous
+//! rotation at ω, or a scheme: `models::ins::Rotating`).
 //!
 //! Each curve is the exact response of `models::ins` over the chart's time
 //! window, sampled on a grid of one exact step (the calculator chart's
@@ -21,7 +22,7 @@ use crate::chart::lines::Line;
 use crate::chart::window::{curve_samples, Window};
 use crate::chart::{check_scale, palette, to_svg};
 use crate::error::Error;
-use crate::models::ins::{self, Ins};
+use crate::models::ins::{self, Ins, Rotating};
 use crate::scenario::Scenario;
 
 /// Which errors a chart shows.
@@ -74,22 +75,28 @@ pub struct InsChart {
 pub fn spec(
     s: &Scenario,
     i: &Ins,
+    rotating: &Rotating,
     opts: &InsChartOptions,
     window: &Window,
     columns: usize,
 ) -> InsChart {
     let columns = columns.max(16);
-    let turns = s.omega.abs() * window.span() / std::f64::consts::TAU;
+    let turns = rotating.fastest(s) * window.span() / std::f64::consts::TAU;
     let schuler = window.span() / ins::Dynamics::new(s, i).schuler_period();
+    let platform = rotating;
     let mut lines = Vec::new();
     for rotating in [false, true] {
-        let (rate, k) = if rotating {
-            (s.omega, per_column(turns.max(schuler), columns))
+        let k = if rotating {
+            per_column(turns.max(schuler), columns)
         } else {
-            (0.0, per_column(schuler, columns))
+            per_column(schuler, columns)
         };
         let n = columns * k + 1;
-        let path = ins::path_between(s, i, rate, window.start, window.end, n);
+        let path = if rotating {
+            ins::path_on(s, i, platform, (window.start, window.end), n)
+        } else {
+            ins::path_between(s, i, 0.0, window.start, window.end, n)
+        };
         let t: Vec<f64> = window.times(n - 1).collect();
         for &(c, name) in opts.shown.components() {
             let axis = if name == "east" { 2 } else { 0 };
@@ -153,6 +160,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     s: &Scenario,
     i: &Ins,
+    rotating: &Rotating,
     opts: &InsChartOptions,
 ) -> Result<PlotArea, Error>
 where
@@ -161,7 +169,7 @@ where
     check_scale(opts.scale)?;
     let window = Window::check(opts.window, s.duration, Window::whole(s.duration))?;
     let columns = columns(root.dim_in_pixel().0, opts.scale);
-    let chart = spec(s, i, opts, &window, columns);
+    let chart = spec(s, i, rotating, opts, &window, columns);
     let lines: Vec<Styled> = chart
         .lines
         .iter()
@@ -192,9 +200,12 @@ where
 pub fn svg(
     s: &Scenario,
     i: &Ins,
+    rotating: &Rotating,
     opts: &InsChartOptions,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    to_svg(width, height, |root| draw(root, s, i, opts).map(|_| ()))
+    to_svg(width, height, |root| {
+        draw(root, s, i, rotating, opts).map(|_| ())
+    })
 }

@@ -52,9 +52,11 @@ use crate::scheme::gimbal::Frame;
 use crate::scheme::Profile;
 
 pub use crate::earth::{EARTH_RADIUS, EARTH_RATE};
+pub use rotating::{InsScheme, Rotating};
 
 mod dynamics;
 mod response;
+mod rotating;
 mod settings;
 
 pub mod alignment;
@@ -273,7 +275,11 @@ pub struct InsBreakdown {
 /// What `rotmod predict` adds under `ins`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct InsPrediction {
-    /// At T, turning continuously at the scenario's ω.
+    /// The scheme the rotating platform flies, when one is given
+    /// (`simulation.rotation`); absent, it turns continuously at ω.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scheme: Option<InsScheme>,
+    /// At T, turning continuously at the scenario's ω (or on the scheme).
     pub rotating: InsNav,
     /// At T, with ω = 0.
     pub fixed: InsNav,
@@ -350,12 +356,24 @@ pub(crate) const SERIES: usize = STATE + 2;
 
 /// The INS section of a prediction (module doc).
 pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
+    predict_on(s, ins, &Rotating::Continuous)
+}
+
+/// The INS section of a prediction with the rotating platform on
+/// `rotating`: continuous rotation's closed forms, or a scheme's exact
+/// response along its profile.
+pub fn predict_on(s: &Scenario, ins: &Ins, rotating: &Rotating) -> InsPrediction {
     let d = Dynamics::new(s, ins);
-    let breakdown = |rate: f64| InsBySource::on(&d, s, &Profile::turning(rate));
-    let rotating = InsNav::of(&d.at_t(s, s.omega, None));
+    let profile = rotating.profile(s);
+    let breakdown = |p: &Profile| InsBySource::on(&d, s, p);
+    let (at_t, peak) = match rotating {
+        Rotating::Continuous => (d.at_t(s, s.omega, None), d.peaks(s, s.omega)),
+        Rotating::Scheme { .. } => (d.at_t_on(s, &profile, None), d.peaks_on(s, &profile)),
+    };
+    let rotating_nav = InsNav::of(&at_t);
     let fixed = InsNav::of(&d.at_t(s, 0.0, None));
     let peaks = InsPeaks {
-        rotating: d.peaks(s, s.omega),
+        rotating: peak,
         fixed: d.peaks(s, 0.0),
     };
     // The peaks hold the largest attitude error on the way.
@@ -363,23 +381,24 @@ pub fn predict(s: &Scenario, ins: &Ins) -> InsPrediction {
         .into_iter()
         .filter_map(|(peak, name)| small_angle_warning(name, peak.attitude.amax()))
         .collect();
-    if s.omega != 0.0 {
+    if let Some(rate) = rotating.continuous_rate(s).filter(|r| *r != 0.0) {
         warnings.extend(resonance_warning(
             "rotating",
-            std::f64::consts::TAU / s.omega.abs(),
+            std::f64::consts::TAU / rate.abs(),
             d.schuler_period(),
             d.day(),
         ));
     }
     InsPrediction {
-        rotating,
+        scheme: rotating.named(),
+        rotating: rotating_nav,
         fixed,
         by_source: InsBreakdown {
-            rotating: breakdown(s.omega),
-            fixed: breakdown(0.0),
+            rotating: breakdown(&profile),
+            fixed: breakdown(&Profile::turning(0.0)),
         },
         improvement: InsImprovement {
-            position: ratio(fixed.horizontal, rotating.horizontal),
+            position: ratio(fixed.horizontal, rotating_nav.horizontal),
             peak: ratio(peaks.fixed.horizontal, peaks.rotating.horizontal),
         },
         max_abs: peaks,
@@ -504,8 +523,38 @@ pub fn horizontal_at(
     }
 }
 
+/// The states at `n` ≥ 2 evenly spaced times of [t0, t1] ⊂ [0, T] on the
+/// rotating platform: [`path_between`] at ω for continuous rotation, a
+/// scheme's exact path along its profile (`walk::evenly`) from the
+/// initial errors its alignment leaves.
+pub fn path_on(
+    s: &Scenario,
+    ins: &Ins,
+    rotating: &Rotating,
+    (t0, t1): (f64, f64),
+    n: usize,
+) -> Vec<State> {
+    match rotating {
+        Rotating::Continuous => path_between(s, ins, s.omega, t0, t1, n),
+        Rotating::Scheme { profile, .. } => {
+            let full = Scenario {
+                model: Model::Complete,
+                ..s.clone()
+            };
+            let d = Dynamics::new(&full, ins);
+            let x0 = alignment::initial(&d, &full, profile);
+            walk::evenly(&d, &full, profile, &x0, (t0, t1), n)
+        }
+    }
+}
+
 /// `n` ≥ 2 points (checked by `predict::points`), each exact ([`path`]).
 pub fn curves(s: &Scenario, ins: &Ins, n: usize) -> InsCurves {
+    curves_on(s, ins, &Rotating::Continuous, n)
+}
+
+/// [`curves`] with the rotating platform on `rotating` ([`path_on`]).
+pub fn curves_on(s: &Scenario, ins: &Ins, rotating: &Rotating, n: usize) -> InsCurves {
     let steps = n.max(2) - 1;
     let t = (0..=steps)
         .map(|k| {
@@ -518,7 +567,10 @@ pub fn curves(s: &Scenario, ins: &Ins, n: usize) -> InsCurves {
         .collect();
     InsCurves {
         t,
-        rotating: InsSeries::of(&path(s, ins, s.omega, n)),
+        rotating: InsSeries::of(&match rotating {
+            Rotating::Continuous => path(s, ins, s.omega, n),
+            Rotating::Scheme { .. } => path_on(s, ins, rotating, (0.0, s.duration), n),
+        }),
         fixed: InsSeries::of(&path(s, ins, 0.0, n)),
     }
 }
@@ -543,6 +595,11 @@ pub fn required(ins: Option<&Ins>) -> Result<&Ins, Error> {
 
 /// The errors at time `t` (s), 0 ≤ t ≤ T, exact: the chart's read-out.
 pub fn at(s: &Scenario, ins: &Ins, t: f64) -> Result<InsAt, Error> {
+    at_on(s, ins, &Rotating::Continuous, t)
+}
+
+/// [`at`] with the rotating platform on `rotating`.
+pub fn at_on(s: &Scenario, ins: &Ins, rotating: &Rotating, t: f64) -> Result<InsAt, Error> {
     let t = s.check_time(t)?;
     let d = Dynamics::new(s, ins);
     let full = Scenario {
@@ -551,7 +608,10 @@ pub fn at(s: &Scenario, ins: &Ins, t: f64) -> Result<InsAt, Error> {
     };
     let one = |rate: f64| InsNav::of(&d.propagate(&full, rate, 0.0, &d.initial(s, rate), t));
     Ok(InsAt {
-        rotating: one(s.omega),
+        rotating: match rotating {
+            Rotating::Continuous => one(s.omega),
+            Rotating::Scheme { .. } => InsNav::of(&path_on(s, ins, rotating, (t, t), 2)[0]),
+        },
         fixed: one(0.0),
     })
 }

@@ -155,7 +155,24 @@ impl Dynamics {
     /// highest sample (0.5 % at 32 samples a period of the fastest terms):
     /// a missed peak would need eight others that close to it.
     pub(super) fn peaks(&self, s: &Scenario, rate: f64) -> InsNav {
-        let best = self.peak_series(s, rate);
+        Self::peak_nav(&self.peak_series(s, rate))
+    }
+
+    /// As [`Dynamics::peaks`] for a mission flying `profile`, from the
+    /// initial state its alignment leaves.
+    pub(super) fn peaks_on(&self, s: &Scenario, profile: &Profile) -> InsNav {
+        let full = Scenario {
+            model: Model::Complete,
+            ..s.clone()
+        };
+        let x0 = self.initial_on(s, profile);
+        Self::peak_nav(&crate::models::ins::walk::peaks(
+            self, &full, profile, &x0, s.duration,
+        ))
+    }
+
+    /// The peaks of `series_of` as errors, the horizontal norm's beside.
+    fn peak_nav(best: &[f64; SERIES]) -> InsNav {
         let mut out = State::zeros();
         out.copy_from_slice(&best[..STATE]);
         InsNav {

@@ -88,6 +88,7 @@ pub fn spec(
         let reference = crate::models::ins::chart::spec(
             &Scenario { omega, ..s.clone() },
             i,
+            &crate::models::ins::Rotating::Continuous,
             &InsChartOptions {
                 shown: opts.shown,
                 log: false,

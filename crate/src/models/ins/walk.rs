@@ -259,6 +259,26 @@ impl<'a> Walk<'a> {
         self.unscaled(&y)
     }
 
+    /// As [`Walk::inside`] for times `step` (s) apart: a time one step
+    /// after the last one asked advances by the step's exponential, kept
+    /// per system; any other is one exponential from the sub-step's start,
+    /// not kept (a walk along a long mission asks one a segment).
+    pub fn inside_by(&mut self, t: f64, step: f64) -> State {
+        let taken = *self.taken.as_ref().expect("a step was taken");
+        let Advance::Plain { system } = taken.advance else {
+            return self.within(&taken, t - taken.t0);
+        };
+        let y = match self.cursor {
+            Some((y, tc)) if tc <= t && (t - tc - step).abs() <= 1e-6 * step => {
+                let exp = self.exp_of(system, step);
+                self.exps[exp] * y
+            }
+            _ => (self.systems[system] * (t - taken.t0)).exp() * taken.y0,
+        };
+        self.cursor = Some((y, t));
+        self.unscaled(&y)
+    }
+
     fn within_scaled(&self, taken: &Taken, tau: f64) -> Aug {
         match taken.advance {
             Advance::Plain { system } => (self.systems[system] * tau).exp() * taken.y0,
@@ -508,6 +528,37 @@ pub(crate) fn path(
         x.push(xk);
     }
     (t, x)
+}
+
+/// The states at `n` ≥ 2 evenly spaced times of [`t0`, `t1`] along
+/// `profile` from `x0` at t = 0, exact (a ramp on its chord pieces): the
+/// walk goes one step a segment, and inside a segment the first time
+/// costs one exponential, each next one the grid step's
+/// ([`Walk::inside_by`]).
+pub(crate) fn evenly(
+    d: &Dynamics,
+    s: &Scenario,
+    profile: &Profile,
+    x0: &State,
+    (t0, t1): (f64, f64),
+    n: usize,
+) -> Vec<State> {
+    let n = n.max(2);
+    let step = (t1 - t0) / (n - 1) as f64;
+    let mut walk = Walk::new(d, s, profile, x0, t1, f64::INFINITY);
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = if k + 1 == n { t1 } else { t0 + k as f64 * step };
+        while walk.time() < t && walk.advance().is_some() {}
+        out.push(if walk.taken().is_some() && t < walk.time() {
+            walk.inside_by(t, step)
+        } else if walk.taken().is_none() {
+            *x0
+        } else {
+            walk.state()
+        });
+    }
+    out
 }
 
 /// x(`end`) along `profile` from `x0`, one step a segment. Past the

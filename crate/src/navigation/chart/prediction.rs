@@ -9,10 +9,9 @@ use plotters::prelude::*;
 
 use crate::chart::{to_svg, PlotArea};
 use crate::error::{parse_json_in, Error};
+use crate::input::Calculation;
 use crate::models::ins::chart::{self as ins, InsChartOptions};
-use crate::models::ins::Ins;
 use crate::models::open_loop::chart::{self as calculator, ChartOptions};
-use crate::scenario::Scenario;
 
 /// A calculator chart's options, read: the open-loop model's or the INS
 /// model's.
@@ -35,30 +34,34 @@ impl PredictionChart {
     }
 }
 
-/// The chart of `s` (with `ins`, its INS settings) on `root`, filling it;
+/// The chart of `c` (with `ins`, an INS chart of its platforms) on `root`, filling it;
 /// where its plot area landed.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    s: &Scenario,
-    ins: Option<&Ins>,
+    c: &Calculation,
     chart: &PredictionChart,
 ) -> Result<PlotArea, Error>
 where
     DB::ErrorType: 'static,
 {
     match chart {
-        PredictionChart::OpenLoop(o) => calculator::draw(root, s, o),
-        PredictionChart::Ins(o) => ins::draw(root, s, crate::models::ins::required(ins)?, o),
+        PredictionChart::OpenLoop(o) => calculator::draw(root, &c.scenario, o),
+        PredictionChart::Ins(o) => ins::draw(
+            root,
+            &c.scenario,
+            crate::models::ins::required(c.ins.as_ref())?,
+            &c.rotating,
+            o,
+        ),
     }
 }
 
 /// The same chart as an SVG document of `width` × `height` pixels.
 pub fn svg(
-    s: &Scenario,
-    ins: Option<&Ins>,
+    c: &Calculation,
     chart: &PredictionChart,
     width: u32,
     height: u32,
 ) -> Result<String, Error> {
-    to_svg(width, height, |root| draw(root, s, ins, chart).map(|_| ()))
+    to_svg(width, height, |root| draw(root, c, chart).map(|_| ()))
 }
