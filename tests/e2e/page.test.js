@@ -553,16 +553,19 @@ async function insCellsMatch(page, want, what) {
     near(await value(page, `ins.by_source.${mode}.gyro_bias.position.north`) || 0, ins.by_source[mode].gyro_bias.position[0], `${what} ${mode} gyro share`, 1e-9);
   }
   near(await value(page, 'ins.improvement.position'), ins.improvement.position, `${what} improvement`, 1e-9);
-  // The improvement in words: what continuous rotation does, the source
-  // that leads it, and the preset scheme that does best where it helps.
+  // The improvement in words: what the rotating platform (continuous
+  // rotation, or the scheme chosen in the library's words) does, the
+  // source that leads it, and the preset scheme that does best where it
+  // does better than the platform shown.
   const v = ins.improvement.position;
   if (v !== null) {
     const words = await page.textContent('#results [data-key="ins.improvement.position"]');
-    assert.ok(words.startsWith(v >= 1 ? 'continuous rotation cuts it' : 'continuous rotation makes it'), `${what}: ${words}`);
+    const platform = ins.scheme ? ins.scheme.description : 'continuous rotation';
+    assert.ok(words.startsWith(`${platform} ${v >= 1 ? 'cuts it' : 'makes it'}`), `${what}: ${words}`);
     const lead = ins.by_source.rotating.dominant;
     if (lead) assert.ok(words.includes(INS_SOURCE_WORDS[lead]), `${what}: ${words} (led by ${lead})`);
-    const [best] = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== undefined).sort((a, b) => a.horizontal - b.horizontal);
-    assert.equal(words.includes(`${best.label} cuts it`), best.improvement > Math.max(1, v), `${what}: ${words} (best ${best.id})`);
+    const [best] = ins.schemes.filter((x) => (ins.scheme || x.id !== 'continuous') && x.improvement !== undefined).sort((a, b) => a.horizontal - b.horizontal);
+    assert.equal(words.includes(`${best.label} cuts it`), best.improvement > Math.max(1, v) * (1 + 1e-6), `${what}: ${words} (best ${best.id})`);
   }
   near(await value(page, 'ins.schuler_period'), ins.schuler_period, `${what} Schuler period`, 1e-12);
 }
@@ -631,6 +634,63 @@ test('the INS model: a few km fixed against tens of metres rotating, a gyro bias
   assert.equal(await again.page.locator('#ins-results').isVisible(), false);
   assert.deepEqual([...log.errors, ...again.log.errors], []);
   await again.page.close();
+  await page.close();
+});
+
+test('the calculator takes the scheme: reversing is one choice, exact, in the words, the exports and the link; the editor\'s scheme follows its edits', async () => {
+  const { page, log } = await open(BASE);
+  let n = await insComputed(page);
+  await page.check('#nav-ins');
+  await page.selectOption('#preset', 'stim300');
+  await insAfter(page, n);
+  // Continuous rotation first: the library's row for reversing, computed
+  // apart (one exponential per segment, chained), is what choosing it must give.
+  const continuous = JSON.parse((await download(page, '#export-json')).toString());
+  assert.equal(continuous.scenario.simulation, undefined);
+  const row = continuous.prediction.ins.schemes.find((x) => x.id === 'reversing');
+  n = await insComputed(page);
+  await page.selectOption('#in-scheme', 'reversing');
+  await insAfter(page, n);
+  const json = JSON.parse((await download(page, '#export-json')).toString());
+  assert.deepEqual(json.scenario.simulation, { rotation: { preset: 'reversing' } });
+  const want = cli(json.scenario);
+  await insCellsMatch(page, want, 'reversing');
+  near(await value(page, 'ins.rotating.horizontal'), row.horizontal, 'reversing against its row', 1e-9);
+  near(await value(page, 'ins.fixed.horizontal'), continuous.prediction.ins.fixed.horizontal, 'the fixed platform unchanged', 1e-12);
+  // The words name the scheme flown, from the library's description.
+  assert.match(await page.textContent('#ins-platform'), /^reversing rotation about the vertical, 1 turn each way at 0\.63 rad\/s$/);
+  assert.match(await page.textContent('#results [data-key="ins.improvement.position"]'), /^reversing rotation .* (cuts it|makes it) /);
+  // The permalink carries the choice; a link without it opens continuous.
+  await page.waitForFunction(() => window.location.hash.includes('c_scheme=reversing'));
+  const again = await open(page.url());
+  await again.page.waitForFunction(() => Number(document.body.dataset.insComputed || 0) > 0);
+  assert.equal(await again.page.inputValue('#in-scheme'), 'reversing');
+  await insCellsMatch(again.page, want, 'reversing from the link');
+  await again.page.close();
+  const old = await open(page.url().replace('&c_scheme=reversing', ''));
+  await old.page.waitForFunction(() => Number(document.body.dataset.insComputed || 0) > 0);
+  assert.equal(await old.page.inputValue('#in-scheme'), 'continuous');
+  near(await value(old.page, 'ins.rotating.horizontal'), continuous.prediction.ins.rotating.horizontal, 'an old link: continuous', 1e-12);
+  await old.page.close();
+  // The simulation editor's scheme: as typed, recomputed on its edits, refused by name.
+  const two = '{"kind":"indexed","angles":[0,3.141592653589793],"dwell":30,"transition":4}';
+  await page.fill('#sim-scheme', two);
+  n = await insComputed(page);
+  await page.selectOption('#in-scheme', 'editor');
+  await insAfter(page, n);
+  const indexed = continuous.prediction.ins.schemes.find((x) => x.id === 'two');
+  near(await value(page, 'ins.rotating.horizontal'), indexed.horizontal, 'the editor\'s two-position scheme', 1e-9);
+  assert.match(await page.textContent('#ins-platform'), /^indexed about the vertical: 2 positions/);
+  await page.fill('#sim-scheme', '{"kind": ');
+  await page.waitForSelector('#in-scheme[aria-invalid="true"]');
+  assert.match(await page.textContent('#in-scheme-msg'), /^simulation\.rotation: /);
+  assert.equal(await page.locator('#ins-results').evaluate((e) => e.classList.contains('stale')), true);
+  n = await insComputed(page);
+  await page.fill('#sim-scheme', '{"kind":"continuous","rate":0.63}');
+  await insAfter(page, n);
+  near(await value(page, 'ins.rotating.horizontal'), continuous.prediction.ins.rotating.horizontal, 'the editor\'s continuous rotation', 1e-9);
+  assert.equal(await page.getAttribute('#in-scheme', 'aria-invalid'), null);
+  assert.deepEqual(log.errors, []);
   await page.close();
 });
 

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { UNITS, toSI, fromSI, parseNumber, numberText, formatQuantity, siOf, convertText } from '../../web/js/units.js';
-import { defaultState, fromLink, toLink, readLink, scenarioOf, insScenarioOf } from '../../web/js/state.js';
+import { defaultState, fromLink, toLink, readLink, scenarioOf, insScenarioOf, calculationOf } from '../../web/js/state.js';
 import { simFromLink as readSim } from '../../web/js/simulation/link.js';
 import { library } from './library.js';
 import { defaultSizing } from '../../web/js/sizing/settings.js';
@@ -257,7 +257,7 @@ test('every calculator field is in the library\'s table of limits, which its che
 test('a whole state round-trips through its link; each unreadable part is named', () => {
   const catalog = { presets: ['stim300', 'adis16488'], schemes: SCHEME_IDS, retired: [] };
   const st = defaultState();
-  Object.assign(st, { nav: 'ins', initial: 'given', log: true, preset: '' });
+  Object.assign(st, { nav: 'ins', initial: 'given', log: true, preset: '', scheme: 'reversing' });
   Object.assign(st.values, { bias_x: '0.5', gb_y: '0.02', att_d: '300' });
   st.units.bias = 'mg';
   Object.assign(st.sizing, { p: '2', pu: 'km', signs: 'as_entered', cmp: ['entered', 'stim300'] });
@@ -281,6 +281,49 @@ test('a whole state round-trips through its link; each unreadable part is named'
   assert.deepEqual(bad.state.sizing, defaultSizing());
   assert.equal(bad.state.sim, null);
   assert.deepEqual(readLink('#v=7', catalog).errors, ['missing or unknown link version; showing the defaults']);
+  // The rotating platform: absent (every link before the choice),
+  // continuous; unknown, continuous and said; the fixed platform is not one.
+  const plain = toLink(Object.assign(defaultState(), { nav: 'ins', preset: '' }));
+  assert.ok(!plain.includes('c_scheme'));
+  assert.equal(readLink(`#${plain}`, catalog).state.scheme, 'continuous');
+  for (const id of ['spiral', 'fixed']) {
+    const odd = readLink(`#${plain}&c_scheme=${id}`, catalog);
+    assert.equal(odd.state.scheme, 'continuous');
+    assert.deepEqual(odd.errors, ['an unknown rotating platform for the calculator; showing continuous rotation']);
+  }
+  assert.equal(readLink(`#${plain}&c_scheme=editor`, catalog).state.scheme, 'editor');
+});
+
+// The calculator's input on each rotating platform, as the library reads
+// it: continuous rotation is the INS scenario itself; a preset by name
+// is that preset at ω, whose answer is the library's own table of
+// presets at T (a separate computation: one exponential per segment
+// chained, against the walk along the profile); the editor's text as
+// typed, or a refusal naming the field when it is not JSON.
+test('the calculator sends the rotating platform chosen, and the library flies it', () => {
+  const st = defaultState();
+  Object.assign(st, { nav: 'ins', initial: 'static' });
+  Object.assign(st.values, { gb_x: '0.5', gb_y: '0.5', gb_z: '0.5', gsf_y: '300', T: '120' });
+  // The rotation axis's gyro scale factor × ω drifts the heading one way
+  // turning continuously; reversing cancels it: the two differ.
+  assert.deepEqual(calculationOf(st), { input: insScenarioOf(st) });
+  st.scheme = 'reversing';
+  const { input } = calculationOf(st);
+  assert.deepEqual(input.simulation, { rotation: { preset: 'reversing' } });
+  const p = rotmod.predict(input).ins;
+  assert.equal(p.scheme.rotation.kind, 'reversing');
+  assert.equal(p.scheme.rotation.rate, 0.63);
+  const row = p.schemes.find((x) => x.id === 'reversing');
+  assert.ok(Math.abs(p.rotating.horizontal - row.horizontal) <= 1e-9 * row.horizontal, `${p.rotating.horizontal} vs ${row.horizontal}`);
+  const continuous = p.schemes.find((x) => x.id === 'continuous');
+  assert.ok(Math.abs(p.rotating.horizontal - continuous.horizontal) > 1e-3 * continuous.horizontal, 'a scheme, not continuous rotation');
+  st.scheme = 'editor';
+  st.sim = { sim_scheme: '{"kind":"indexed","angles":[0,3.141592653589793],"dwell":30,"transition":4}' };
+  const edited = rotmod.predict(calculationOf(st).input).ins;
+  const two = edited.schemes.find((x) => x.id === 'two');
+  assert.ok(Math.abs(edited.rotating.horizontal - two.horizontal) <= 1e-9 * two.horizontal, `${edited.rotating.horizontal} vs ${two.horizontal}`);
+  st.sim = { sim_scheme: '{"kind": ' };
+  assert.match(calculationOf(st).error, /^simulation\.rotation: /);
 });
 
 test('a unit change converts a typed number once: the SI sent is the SI typed', () => {

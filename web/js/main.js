@@ -153,8 +153,9 @@ async function start() {
   simulation = new SimulationPanel(engine, pool, { svgs, scenarioOf: () => calculator.navScenario(), budgetOf: positionBudget, onSettings: () => {
     state.sim = simSettings();
     writeLinkSoon();
-    // A sizing judged on CEP50 or R95 takes this panel's noise.
-    if (state.sizing.stat !== 'peak') calculator.schedule();
+    // A sizing judged on CEP50 or R95 takes this panel's noise; a
+    // calculator on the editor's scheme, its scheme.
+    if (state.sizing.stat !== 'peak' || (state.nav === 'ins' && state.scheme === 'editor')) calculator.schedule();
   } });
   // The panel shows the store's settings, and from now on writes them there.
   if (state.sim) applySimSettings(state.sim);

@@ -118,6 +118,9 @@ export function defaultState() {
     model: 'complete',
     nav: 'open',
     initial: 'none',
+    // The INS calculator's rotating platform: 'continuous' at ω, a scheme
+    // preset's id, or 'editor' (the simulation panel's scheme as edited).
+    scheme: 'continuous',
     log: false,
     preset: 'paper-table2',
     sizing: defaultSizing(),
@@ -164,6 +167,30 @@ export function insScenarioOf(state) {
   return s;
 }
 
+// The INS calculator's input: the INS scenario and, unless the rotating
+// platform is continuous rotation at ω, its scheme under
+// `simulation.rotation` (a preset by name, resolved at ω by the library,
+// or the simulation panel's editor as typed). {input} or, when the
+// editor's text is not JSON, {error}.
+export function calculationOf(state) {
+  const input = insScenarioOf(state);
+  if (state.scheme === 'continuous') return { input };
+  if (state.scheme !== 'editor') return { input: { ...input, simulation: { rotation: { preset: state.scheme } } } };
+  const text = state.sim?.sim_scheme ?? '';
+  try {
+    return { input: { ...input, simulation: { rotation: JSON.parse(text) } } };
+  } catch {
+    return { error: 'simulation.rotation: the simulation panel’s scheme editor does not hold a scheme (it is not JSON); fix it there, or choose another rotating platform' };
+  }
+}
+
+// The rotating platforms the calculator offers beside continuous rotation
+// and the editor's scheme: every scheme preset but the fixed platform and
+// continuous rotation, which it always shows.
+export function platformChoices(schemeIds) {
+  return ['continuous', ...schemeIds.filter((id) => id !== 'fixed' && id !== 'continuous'), 'editor'];
+}
+
 // --- permalink -------------------------------------------------------------
 
 // Version 2 added the navigation model and the INS inputs; a version 1
@@ -179,6 +206,8 @@ export function toLink(state) {
   p.set('nav', state.nav);
   p.set('initial', state.initial);
   if (state.log) p.set('log', '1');
+  // Absent for continuous rotation, so links from before the choice read as made.
+  if (state.scheme !== 'continuous') p.set('c_scheme', state.scheme);
   // The sensor preset, while its figures are unchanged (an edit clears it).
   if (state.preset) p.set('preset', state.preset);
   sizingToLink(state.sizing, p);
@@ -202,7 +231,7 @@ export function fromLink(hash) {
   const fields = version === '1' ? FIELDS : ALL_FIELDS;
   const groups = version === '1' ? GROUPS : ALL_GROUPS;
   const known = new Set(['v', 'model', 'log', 'embed', 'preset', ...fields.map((f) => f.key), ...Object.keys(groups).map((g) => `${g}_u`), ...Object.values(SIZING_KEYS), ...SIM_KEYS]);
-  if (version !== '1') ['nav', 'initial'].forEach((k) => known.add(k));
+  if (version !== '1') ['nav', 'initial', 'c_scheme'].forEach((k) => known.add(k));
   for (const key of p.keys()) {
     if (!known.has(key)) return { error: `unknown entry “${key.slice(0, 40)}”` };
   }
@@ -252,6 +281,10 @@ export function readLink(hash, catalog) {
   const preset = params.get('preset');
   if (preset !== null && catalog.presets.includes(preset)) state.preset = preset;
   else if (preset !== null) errors.push('an unknown sensor preset; the figures are shown as your own values');
+  // The calculator's rotating platform; absent, continuous rotation.
+  const platform = params.get('c_scheme');
+  if (platform !== null && platformChoices(catalog.schemes).includes(platform)) state.scheme = platform;
+  else if (platform !== null) errors.push('an unknown rotating platform for the calculator; showing continuous rotation');
   const sz = sizingFromLink(params, catalog.presets, catalog.schemes);
   if (sz.error) errors.push(`${sz.error}; showing the default budget`);
   else state.sizing = sz.sizing;

@@ -130,9 +130,16 @@ export function buildNavChoice(root, onChange) {
   root.append(fs);
 }
 
+// The rotating platform's choice in words, beside the library's preset labels.
+const PLATFORM_WORDS = {
+  continuous: 'Continuous rotation at ω (above)',
+  editor: 'The simulation panel’s scheme, as in its editor',
+};
+
 // Builds the form into `root` and calls `onChange(kind)` on every edit:
-// kind is 'value', 'unit', 'model', 'nav' or 'initial'.
-export function buildForm(root, onChange) {
+// kind is 'value', 'unit', 'model', 'nav', 'initial' or 'scheme'.
+// `platforms`: the rotating platforms offered ({id, label}).
+export function buildForm(root, onChange, platforms) {
   for (const section of SECTIONS) root.append(buildSection(section, onChange));
   const model = el('select', { id: 'in-model' });
   model.append(el('option', { value: 'complete' }, 'complete: Ĉᵀ(C·A + ΔA) − A (default)'));
@@ -149,6 +156,11 @@ export function buildForm(root, onChange) {
   for (const i of INITIALS) initial.append(el('option', { value: i }, INITIAL_WORDS[i]));
   initial.addEventListener('change', () => onChange('initial'));
   ins.append(el('div', { class: 'group model' }, el('label', { for: 'in-initial' }, 'How the INS starts'), initial));
+  const platform = el('select', { id: 'in-scheme', 'aria-describedby': 'in-scheme-msg' });
+  for (const p of platforms) platform.append(el('option', { value: p.id }, PLATFORM_WORDS[p.id] ?? p.label));
+  platform.addEventListener('change', () => onChange('scheme'));
+  ins.append(el('div', { class: 'group model' }, el('label', { for: 'in-scheme' }, 'Rotating platform (beside the fixed one)'), platform,
+    el('div', { id: 'in-scheme-msg', class: 'field-msg', role: 'status' })));
   for (const section of rest.slice(1)) ins.append(buildSection(section, onChange));
   root.append(ins);
 }
@@ -165,6 +177,7 @@ export function writeForm(state) {
   $('in-model').value = state.model;
   $(`nav-${state.nav}`).checked = true;
   $('in-initial').value = state.initial;
+  $('in-scheme').value = state.scheme;
   showModel(state);
 }
 
@@ -175,6 +188,7 @@ export function readForm(state) {
   state.model = $('in-model').value;
   state.nav = $('nav-ins').checked ? 'ins' : 'open';
   state.initial = $('in-initial').value;
+  state.scheme = $('in-scheme').value;
 }
 
 // A unit change keeps the physical value: the typed numbers are converted.
@@ -193,12 +207,20 @@ export function clearErrors() {
     input.removeAttribute('aria-invalid');
     $(`${inputId(f.key)}-msg`).textContent = '';
   }
+  $('in-scheme').removeAttribute('aria-invalid');
+  $('in-scheme-msg').textContent = '';
 }
 
 // Marks the field the library's message names (`bias[1]: …`); returns
 // whether one was found. The SI value is restated in the field's unit.
 export function showError(message, state) {
   const path = message.split(':', 1)[0];
+  // The rotating platform's scheme: the choice, or the editor it reads.
+  if (path.startsWith('simulation.rotation')) {
+    $('in-scheme').setAttribute('aria-invalid', 'true');
+    $('in-scheme-msg').textContent = message;
+    return true;
+  }
   const f = byPath[path];
   if (!f) return false;
   const input = $(inputId(f.key));

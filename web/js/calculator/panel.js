@@ -3,9 +3,9 @@
 // results' exports. An edit recomputes after a short pause.
 
 /** @typedef {typeof import('../../pkg/rotmod.js')} Engine */
-import { defaultState, scenarioOf, insScenarioOf, GROUPS } from '../state.js';
+import { defaultState, scenarioOf, insScenarioOf, calculationOf, platformChoices, GROUPS } from '../state.js';
 import { buildForm, buildNavChoice, writeForm, readForm, convertGroup, clearErrors, showError, applyPreset, showModel } from './form.js';
-import { renderMain, renderSummary, renderBreakdown, renderIns, renderInsSummary, renderInsBreakdown } from './results.js';
+import { renderMain, renderSummary, renderBreakdown, renderIns, renderInsSummary, renderInsBreakdown, platformWords } from './results.js';
 import { Charts, CHARTS, INS_CHARTS } from './charts.js';
 import { $, notice, errorText, count } from '../dom.js';
 import { download, resultsJson } from '../export.js';
@@ -31,7 +31,11 @@ export class Calculator {
     this.insRunner = new Runner(pool);
     this.timer = 0;
     buildNavChoice($('nav-choice'), (kind) => this.edited(kind));
-    buildForm($('form'), (kind, which) => this.edited(kind, which));
+    // The rotating platforms: continuous rotation, the library's scheme
+    // presets (labels at any ω name them), and the simulation editor's.
+    const labels = new Map(engine.schemePresets(0.63).map((p) => [p.id, p.label]));
+    const platforms = platformChoices([...labels.keys()]).map((id) => ({ id, label: labels.get(id) ?? id }));
+    buildForm($('form'), (kind, which) => this.edited(kind, which), platforms);
     const select = $('preset');
     for (const p of presets) {
       const o = document.createElement('option');
@@ -99,7 +103,9 @@ export class Calculator {
   // (a preset's name, or your own values), the model, T and ω as typed.
   titleLine() {
     const p = this.presets.find((x) => x.id === this.state.preset);
-    const model = this.state.nav === 'ins' ? 'INS model' : 'open-loop model';
+    const choice = $('in-scheme');
+    const platform = this.state.scheme === 'continuous' ? 'continuous rotation' : choice.options[choice.selectedIndex].text.toLowerCase();
+    const model = this.state.nav === 'ins' ? `INS model, ${platform}` : 'open-loop model';
     return `${p ? p.name : 'Your own sensor values'} · ${model} · T = ${this.durationText()} · ω = ${this.typed('omega')}`;
   }
 
@@ -136,7 +142,7 @@ export class Calculator {
 
   edited(kind, which) {
     const state = this.state;
-    if (kind === 'nav' || kind === 'initial') {
+    if (kind === 'nav' || kind === 'initial' || kind === 'scheme') {
       readForm(state);
       showModel(state);
       this.compute();
@@ -213,6 +219,13 @@ export class Calculator {
     count('computed');
   }
 
+  // The INS input was refused: the field marked, the last results kept, stale.
+  insFailed(msg) {
+    if (!showError(msg, this.state)) notice(msg, 'error');
+    $('ins-results').classList.add('stale');
+    $('ins-status').textContent = 'Fix the marked field: the INS results below are from the last valid input.';
+  }
+
   cancelIns() {
     this.insJob++;
     if (this.insBusy) this.insRunner.cancel();
@@ -225,8 +238,13 @@ export class Calculator {
     const state = this.state;
     this.cancelIns();
     const job = this.insJob;
-    const input = insScenarioOf(state);
+    const made = calculationOf(state);
     $('ins-results').hidden = false;
+    if (made.error) {
+      this.insFailed(made.error);
+      return;
+    }
+    const input = made.input;
     $('ins-charts').hidden = false;
     $('ins-results').classList.add('stale');
     $('ins-status').textContent = 'Computing the INS model…';
@@ -237,9 +255,7 @@ export class Calculator {
     } catch (e) {
       if (job !== this.insJob) return;
       this.insBusy = false;
-      const msg = errorText(e);
-      if (!showError(msg, state)) notice(msg, 'error');
-      $('ins-status').textContent = 'Fix the marked field: the INS results below are from the last valid input.';
+      this.insFailed(errorText(e));
       return;
     }
     if (job !== this.insJob) return;
@@ -247,6 +263,7 @@ export class Calculator {
     $('ins-results').classList.remove('stale');
     $('ins-status').textContent = '';
     this.lastIns = { scenario: input, prediction };
+    $('ins-platform').textContent = platformWords(prediction.ins);
     renderIns($('table-ins'), prediction.ins);
     renderInsSummary($('ins-summary'), $('ins-warnings'), prediction);
     renderInsBreakdown($('table-ins-breakdown'), $('ins-dominant'), prediction.ins);

@@ -246,19 +246,28 @@ export function renderIns(table, ins) {
 // Times as large, in words ("3.2×").
 const times = (x) => `${formatNumber(x, 3)}×`;
 
-// Fixed ÷ rotating (`v`) in words: what continuous rotation does to the
+// The rotating platform of an INS prediction in words: the library's
+// description of its scheme, or continuous rotation at ω.
+export function platformWords(ins) {
+  return ins.scheme ? ins.scheme.description : 'continuous rotation at ω';
+}
+
+// Fixed ÷ rotating (`v`) in words: what the rotating platform does to the
 // error and, with the prediction `ins` (at T), the source that leads the
 // rotating error and the preset scheme with the least error at T where
-// it does better (the library's `schemes`).
-function improvementWords(ins, v, q) {
+// it does better than the platform shown (the library's `schemes`).
+function improvementWords(ins, v, q, platform) {
   if (v === null || v === undefined) return '— (rotating is 0)';
-  const said = v >= 1 ? `continuous rotation cuts it ${times(v)}` : `continuous rotation makes it ${times(1 / v)} worse`;
+  const said = v >= 1 ? `${platform} cuts it ${times(v)}` : `${platform} makes it ${times(1 / v)} worse`;
   if (!ins) return said;
   const lead = ins.by_source.rotating.dominant;
   const why = lead ? `: ${INS_SOURCE_WORDS[lead]} leads it, ${q('position', ins.by_source.rotating[lead].horizontal)}` : '';
-  const best = ins.schemes.filter((x) => x.id !== 'continuous' && x.improvement !== undefined)
+  const shown = ins.scheme ? null : 'continuous';
+  const best = ins.schemes.filter((x) => x.id !== shown && x.improvement !== undefined)
     .reduce((a, x) => (a === null || x.horizontal < a.horizontal ? x : a), null);
-  const helps = best && best.improvement > Math.max(1, v) ? `; ${best.label} cuts it ${times(best.improvement)}, to ${q('position', best.horizontal)} (the best preset scheme at T)` : '';
+  // Better by more than the two exact computations' rounding, so the
+  // scheme shown is never offered as its own improvement.
+  const helps = best && best.improvement > Math.max(1, v) * (1 + 1e-6) ? `; ${best.label} cuts it ${times(best.improvement)}, to ${q('position', best.horizontal)} (the best preset scheme at T)` : '';
   return `${said}${why}${helps}`;
 }
 
@@ -283,8 +292,9 @@ export function renderInsSummary(list, warnings, p) {
     const f = formatQuantity(quantity, v);
     return f.unit ? `${f.text} ${f.unit}` : f.text;
   };
-  item('Improvement, horizontal position at T', span('ins.improvement.position', ins.improvement.position, improvementWords(ins, ins.improvement.position, q)));
-  item('Improvement, peak horizontal position on [0, T]', span('ins.improvement.peak', ins.improvement.peak, improvementWords(null, ins.improvement.peak, q)));
+  const platform = ins.scheme ? ins.scheme.description : 'continuous rotation';
+  item('Improvement, horizontal position at T', span('ins.improvement.position', ins.improvement.position, improvementWords(ins, ins.improvement.position, q, platform)));
+  item('Improvement, peak horizontal position on [0, T]', span('ins.improvement.peak', ins.improvement.peak, improvementWords(null, ins.improvement.peak, q, platform)));
   item('Schuler period', span('ins.schuler_period', ins.schuler_period, q('time', ins.schuler_period)));
   const pair = (mode) => `x ${q('position', p[mode].position[0])}, z ${q('position', p[mode].position[2])}`;
   item('Open loop (no Schuler loop) at T', document.createTextNode(`fixed ${pair('fixed')}; rotating ${pair('rotating')}`));
