@@ -376,6 +376,47 @@ test('every input has its one line of help; a long run says how long it will tak
   await page.close();
 });
 
+test('an estimate before a job is timed on a short probe of that job here, and holds within 2× on two job sizes', async () => {
+  const { page, log } = await open(BASE);
+  const estimate = () => page.evaluate(() => ({ ...document.getElementById('sim-estimate').dataset, text: document.getElementById('sim-estimate').textContent }));
+  await page.selectOption('#sim-method', 'samples');
+  await page.fill('#sim-rate', '50');
+  await page.fill('#sim-vrw', '0.05');
+  await page.fill('#sim-runs', '300');
+  const perRun = 90 * 60 * 50;
+  // Long by the first guess: the page times a short probe of it, unasked.
+  await page.waitForFunction((n) => document.getElementById('sim-estimate').dataset.run === String(n), perRun * 301);
+  await page.waitForFunction(() => document.getElementById('sim-estimate').dataset.how === 'probe', null, { timeout: 60000 });
+  const probed = await estimate();
+  assert.match(probed.text, /^Run: (about|under) .* \(timed here on a short probe of this job\); Compare schemes: /);
+  // Two sizes of the same kind (on both workers), estimated from the probe alone.
+  const rate = Number(probed.run) / Number(probed.seconds);
+  const small = Math.max(130, Math.round((3 * rate) / perRun));
+  const sizes = [small, 3 * small];
+  const said = [];
+  for (const runs of sizes) {
+    await page.fill('#sim-runs', String(runs));
+    await page.waitForFunction((n) => document.getElementById('sim-estimate').dataset.run === String(n), perRun * (runs + 1));
+    const e = await estimate();
+    assert.equal(e.how, 'probe', `${runs} runs`);
+    said.push(Number(e.seconds));
+  }
+  for (const [i, runs] of sizes.entries()) {
+    await page.fill('#sim-runs', String(runs));
+    await page.waitForFunction((n) => document.getElementById('sim-estimate').dataset.run === String(n), perRun * (runs + 1));
+    await page.click('#sim-run');
+    await page.waitForFunction(() => /^Done in /.test(document.getElementById('sim-status').textContent), null, { timeout: 120000 });
+    const took = Number((await page.textContent('#sim-status')).match(/^Done in ([\d.]+) s/)[1]);
+    const ratio = took / said[i];
+    console.log(`estimate: ${runs} runs, ${said[i].toFixed(2)} s said, ${took} s taken (×${ratio.toFixed(2)})`);
+    assert.ok(ratio >= 0.5 && ratio <= 2, `${runs} runs: ${said[i]} s said, ${took} s taken`);
+  }
+  // After a job the estimate says it was timed on it.
+  assert.match((await estimate()).text, /\(timed here on the last job of this kind\)/);
+  assert.deepEqual(log.errors, []);
+  await page.close();
+});
+
 test('a Monte Carlo with nothing random runs once and says so', async () => {
   const { page, log } = await open(BASE);
   assert.ok(['', '0'].includes(await page.inputValue('#sim-vrw')), 'the paper\'s Table 2 has no noise');
@@ -1041,8 +1082,11 @@ test('a long simulation shows progress and can be cancelled', async () => {
   await page.selectOption('#sim-method', 'samples');
   // With noise, so the Monte Carlo is one (without, Run makes one run).
   await page.fill('#sim-vrw', '0.05');
-  // Over a minute of work: the first press says how long, the second starts.
+  // Over a minute of work: the first press says how long (once a short
+  // probe has timed this kind of job here), the second starts.
   await page.click('#sim-run');
+  await page.waitForFunction(() => /^This takes/.test(document.getElementById('sim-status').textContent), null, { timeout: 60000 });
+  assert.equal(await page.getAttribute('#sim-estimate', 'data-how'), 'probe');
   assert.match(await page.textContent('#sim-status'), /^This takes about [\d.]+ (s|min) \([\d.e+]+ M steps\): press Run again to start\.$/);
   assert.equal(await page.isDisabled('#sim-cancel'), true);
   assert.equal(await page.isDisabled('#sim-run'), false);

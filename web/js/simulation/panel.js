@@ -7,15 +7,18 @@
 /** @typedef {typeof import('../../pkg/rotmod.js')} Engine */
 import { $, el, fit, drawn, afterFrame, errorText, count } from '../dom.js';
 import { download } from '../export.js';
-import { Runner } from '../runner.js';
+import { Runner, shares } from '../runner.js';
 import { TimeZoom } from '../zoom.js';
 import { buildPanel, comparedIds, showModel, simulationOf } from './settings.js';
 import { renderAccuracyTable, renderCompareTable, schemeWords, renderSimTable, renderInsSimTable, renderInsCompareTable, compareSummary, compareWarnings, showWarnings } from './tables.js';
-import { LONG_JOB_S, seconds, Timing } from './timing.js';
+import { LONG_JOB_S, seconds, Timing, SURE_WORDS, kindOf, probeOf } from './timing.js';
 
 // The panel's behaviour: Run, Compare schemes, Cancel, the charts and the
 // export. `scenarioOf()` gives the calculator's scenario (SI); `onSettings`
 // is called when a setting the permalink keeps has changed.
+// What `timed` gives when the job was cancelled while its probe ran.
+const CANCELLED = Symbol('cancelled');
+
 export class SimulationPanel {
   /** @param {Engine} engine the WASM build (rotmod.d.ts) */
   constructor(engine, pool, { scenarioOf, budgetOf, onSettings, svgs }) {
@@ -29,6 +32,14 @@ export class SimulationPanel {
     this.input = null;
     this.drawing = 0;
     this.timing = new Timing();
+    // The short probes that time a kind of job before its first estimate
+    // (their own runner, so a cancel of theirs spares the job's), by kind.
+    this.probes = new Runner(pool, { grain: engine.runGrain() });
+    this.probing = new Map();
+    this.probeStops = new Set();
+    // Probes run one after another: two at once would time each other.
+    this.probeChain = Promise.resolve();
+    this.cancels = 0;
     buildPanel($('sim-panel'), engine.schemePresets(0.63));
     // Each chart's time zoom; a zoom redraws that chart alone.
     this.zooms = new Map(['position', 'velocity'].map((q) => [q, new TimeZoom($(`sim-chart-${q}`), `simulated ${q} chart`, () => this.drawOne(q))]));
@@ -133,30 +144,105 @@ export class SimulationPanel {
     }
   }
 
-  // Workers a run of `input` uses (the runner's rule).
-  workersFor(input) {
-    return input.simulation.runs > 1 ? this.runner.cores() : 1;
+  // Workers a run (`which` 'run') or a comparison of `input` uses (the runner's rules).
+  workersFor(input, which = 'run') {
+    const cores = this.runner.cores();
+    if (which === 'compare') return Math.max(1, Math.min(cores, 1 + (input.simulation.compare?.length ?? 0)));
+    // A Monte Carlo's shares start on multiples of the grain: few runs take fewer workers.
+    return input.simulation.runs > 1 ? shares(input.simulation.runs, cores, this.engine.runGrain()).length : 1;
+  }
+
+  // What `input`'s run or comparison would take: {kind, workers, steps,
+  // t (s), how it was timed}; null when the library refuses it.
+  plan(input, which) {
+    let work;
+    try {
+      work = this.engine.simulationWork(input);
+    } catch {
+      return null;
+    }
+    const kind = kindOf(input, work.noisy, which);
+    const workers = this.workersFor(input, which);
+    return { kind, workers, steps: work[which], ...this.timing.estimate(kind, work[which], workers) };
+  }
+
+  // Times a short probe of `input`'s run or comparison (`probeOf`) in the
+  // probes' own workers, once per kind of job; resolves once timed (a
+  // refused or cancelled probe leaves the guess).
+  calibrate(input, which) {
+    const p = this.plan(input, which);
+    if (!p) return Promise.resolve();
+    const key = `${p.kind} / ${p.workers}`;
+    if (this.probing.has(key)) return this.probing.get(key);
+    const probe = probeOf(input, which, p.workers, Timing.probeSteps(p.workers), (x) => this.work(x, which));
+    const steps = this.work(probe, which);
+    const cancelled = new Promise((stop) => this.probeStops.add(stop));
+    const timed = this.probeChain.then(async () => {
+      const t0 = performance.now();
+      try {
+        await (which === 'run' ? this.probes.run(probe, () => {}) : this.probes.compare(probe, () => {}));
+        this.timing.record(p.kind, p.workers, steps, (performance.now() - t0) / 1000, 'probe');
+      } catch {
+        // The guess stands.
+      }
+    });
+    this.probeChain = timed;
+    const job = Promise.race([timed, cancelled]);
+    this.probing.set(key, job);
+    return job;
+  }
+
+  // Before Run or Compare: the estimate, probed first when this kind of
+  // job has not been timed here and the guess is long enough to matter;
+  // null when the library refuses the job (running it then says why),
+  // CANCELLED when cancelled meanwhile.
+  async timed(input, which) {
+    let p = this.plan(input, which);
+    if (p && this.timing.wantsProbe(p.kind, p.workers, p.t)) {
+      const cancels = this.cancels;
+      this.busy(true);
+      $('sim-status').textContent = 'Timing a short probe of this job on this machine first…';
+      await this.calibrate(input, which);
+      this.busy(false);
+      if (cancels !== this.cancels) return CANCELLED;
+      this.estimate();
+      p = this.plan(input, which);
+    }
+    return p;
   }
 
   // The time the settings would take, before Run: the library's count of
-  // steps at this page's measured speed (a guess until a run has finished).
+  // steps at the speed this page measured for that kind of job (probed
+  // in the background when the guess is long), and how sure that is.
   estimate() {
     const out = $('sim-estimate');
+    let input;
     try {
-      let input = this.inputOf({ compare: this.comparedSchemes().map((s) => s.scheme) });
-      // Without anything random, Run makes one run (see `run`).
-      const once = input.simulation.runs > 1 && !this.noisy(input);
-      if (once) input = { ...input, simulation: { ...input.simulation, runs: 1 } };
-      const work = this.engine.simulationWork(input);
-      const guess = this.timing.rate === null ? ' (a first guess)' : '';
-      out.textContent = `Run: ${seconds(this.timing.estimate(work.run, this.workersFor(input)))}${guess}${once ? ', one run: nothing random to sample' : ''}; Compare schemes: ${seconds(this.timing.estimate(work.compare, 1))}.`;
-      out.dataset.run = String(work.run);
+      input = this.inputOf({ compare: this.comparedSchemes().map((s) => s.scheme) });
     } catch {
       out.textContent = '';
+      return;
     }
+    // Without anything random, Run makes one run (see `run`).
+    const once = input.simulation.runs > 1 && !this.noisy(input);
+    if (once) input = { ...input, simulation: { ...input.simulation, runs: 1 } };
+    const [run, compare] = ['run', 'compare'].map((which) => {
+      const p = this.plan(input, which);
+      if (p && !this.running && this.timing.wantsProbe(p.kind, p.workers, p.t)) {
+        this.calibrate(input, which).then(() => this.timing.known(p.kind, p.workers) && this.estimate());
+      }
+      return p;
+    });
+    if (!run || !compare) {
+      out.textContent = '';
+      return;
+    }
+    out.textContent = `Run: ${seconds(run.t)} (${SURE_WORDS[run.how]})${once ? ', one run: nothing random to sample' : ''}; Compare schemes: ${seconds(compare.t)} (${SURE_WORDS[compare.how]}).`;
+    Object.assign(out.dataset, { run: String(run.steps), seconds: String(run.t), how: run.how, compareSeconds: String(compare.t), compareHow: compare.how });
   }
 
   busy(running) {
+    this.running = running;
     $('sim-run').disabled = running;
     $('sim-compare').disabled = running;
     $('sim-cancel').disabled = !running;
@@ -212,8 +298,7 @@ export class SimulationPanel {
 
   // A job estimated over a minute starts on the second press of its
   // button with the same settings; the first says how long it would take.
-  confirmed(which, input, steps, workers) {
-    const t = this.timing.estimate(steps, workers);
+  confirmed(which, input, { steps, t }) {
     const key = `${which} ${JSON.stringify(input)}`;
     if (t <= LONG_JOB_S || this.asked === key) {
       this.asked = null;
@@ -241,12 +326,12 @@ export class SimulationPanel {
     const asked = input.simulation.runs;
     const alone = asked > 1 && !this.noisy(input);
     if (alone) input = { ...input, simulation: { ...input.simulation, runs: 1 } };
-    const steps = this.work(input, 'run');
-    if (!this.confirmed('run', input, steps, this.workersFor(input))) return;
+    const p = await this.timed(input, 'run');
+    if (p === CANCELLED || (p && !this.confirmed('run', input, p))) return;
     this.busy(true);
     $('sim-progress').value = 0;
-    $('sim-status').textContent = steps ? `Running… ${seconds(this.timing.estimate(steps, this.workersFor(input)))}` : 'Running…';
-    this.timing.start(steps);
+    $('sim-status').textContent = p?.steps ? `Running… ${seconds(p.t)}` : 'Running…';
+    if (p) this.timing.start(p.kind, p.workers, p.steps);
     try {
       const result = await this.runner.run(input, (f) => this.progress(f));
       const elapsed = this.timing.done();
@@ -295,20 +380,21 @@ export class SimulationPanel {
       return;
     }
     const input = this.inputOf({ compare: schemes.map((s) => s.scheme) });
-    const steps = this.work(input, 'compare');
-    if (!this.confirmed('compare', input, steps, 1)) return;
+    const p = await this.timed(input, 'compare');
+    if (p === CANCELLED || (p && !this.confirmed('compare', input, p))) return;
     this.busy(true);
     const shown = !$('sim-compare-out').hidden;
     const previous = shown ? ' (the comparison below is the previous one)' : '';
     $('sim-status').textContent = `Comparing…${previous}`;
-    const timing = new Timing();
-    timing.rate = this.timing.rate;
-    timing.start(steps);
+    const timing = this.timing;
+    if (p) timing.start(p.kind, p.workers, p.steps);
     try {
       const rows = await this.runner.compare(input, (f) => {
         $('sim-progress').value = f;
         $('sim-status').textContent = `Comparing… ${timing.during(f)}${previous}`;
       });
+      timing.done();
+      this.estimate();
       this.compared = { input, rows };
       const names = ['Your scheme (editor)', ...schemes.map((s) => s.label)];
       if ('ins' in input) renderInsCompareTable($('sim-compare-table'), rows, names);
@@ -334,6 +420,13 @@ export class SimulationPanel {
   cancel() {
     $('sim-status').textContent = 'Cancelled.';
     $('sim-progress').value = 0;
+    this.cancels += 1;
+    // A probe under way ends too: its kind is probed afresh next time.
+    this.probes.cancel();
+    for (const stop of this.probeStops) stop();
+    this.probeStops.clear();
+    this.probing.clear();
+    this.probeChain = Promise.resolve();
     this.runner.cancel();
     this.busy(false);
   }

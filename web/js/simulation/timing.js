@@ -1,32 +1,100 @@
-// How long a simulation will take, before and while it runs.
+// How long a simulation will take, before and while it runs: the library's
+// count of steps at the speed this page measured for that kind of work
+// (a short probe of the same job before its first estimate, then each
+// finished job), or a guess until it has.
 
-// Integration steps a second, per worker, before this page has measured its
-// own (a mid-range laptop's, from docs/performance.md's benchmark); each finished
-// run replaces it with what it took here.
+// Integration steps a second, per worker, before this page has timed any
+// work here (a mid-range laptop's, from docs/performance.md's benchmark).
 const GUESSED_RATE = 2e7;
 // A job estimated longer than this (s) asks before it starts.
 export const LONG_JOB_S = 60;
+// A job guessed shorter than this (s) is not probed: several times longer
+// it is still short, and the guard above is far.
+export const PROBE_PAST_S = 2;
+// A probe's work, in seconds at the guessed speed: long beside a worker's
+// message and start, short beside the jobs it times.
+const PROBE_S = 0.5;
+// Runs a Monte Carlo share starts on a multiple of (the library's
+// `runGrain()`); a probe keeps enough runs to give every worker a share.
+const GRAIN = 64;
 
 // A duration in words: 'under a second', 'about 4 s', 'about 2.5 min'.
 export const seconds = (t) => (t < 1 ? 'under a second' : t < 90 ? `about ${Math.round(t)} s` : `about ${(t / 60).toFixed(1)} min`);
 
-// A long computation's progress in words: the estimate before, the
-// remaining time during (from the elapsed time and the fraction done).
+// How an estimate was made, in words: how sure it is.
+export const SURE_WORDS = {
+  guess: 'a first guess: not yet timed on this machine',
+  probe: 'timed here on a short probe of this job',
+  run: 'timed here on the last job of this kind',
+};
+
+// The kind of work `input`'s run or comparison (`which`) is: jobs of one
+// kind take about the same time a counted step (the model, the method,
+// noise or not, a Monte Carlo or one run).
+export function kindOf(input, noisy, which) {
+  const sim = input.simulation;
+  return ['ins' in input ? 'ins' : 'open', which, sim.method ?? 'grid', noisy ? 'noisy' : 'quiet', sim.runs > 1 ? 'runs' : 'one'].join(' ');
+}
+
+// The probe of `input`'s `which`: the same model, scheme, noise, method
+// and number of workers, its runs cut to what keeps every worker busy and
+// its duration cut so that its work (by `workOf(probe)`, the library's
+// count) is about `target` steps. Never longer than the job itself.
+export function probeOf(input, which, workers, target, workOf) {
+  const sim = input.simulation;
+  const keep = which === 'run' ? GRAIN * workers : GRAIN;
+  const runs = sim.runs > 1 ? Math.min(sim.runs, Math.max(2, keep)) : 1;
+  let probe = { ...input, simulation: { ...sim, runs } };
+  const work = workOf(probe);
+  if (!(work > target)) return probe;
+  // The shortest mission that still holds a few samples.
+  const shortest = Math.min(input.duration, Math.max(1, 10 / sim.sample_rate));
+  probe = { ...probe, duration: Math.max(shortest, input.duration * (target / work)) };
+  return probe;
+}
+
 export class Timing {
   constructor() {
-    this.rate = null;
+    // Steps a second by kind of work and workers, and how each was timed.
+    this.rates = new Map();
+    // The job under way: its kind, workers, steps and start.
+    this.kind = '';
+    this.workers = 1;
+    this.steps = 0;
+    this.t0 = 0;
   }
 
-  // Steps a second this page reaches with `workers` workers.
-  speed(workers) {
-    return this.rate ?? GUESSED_RATE * workers;
+  known(kind, workers) {
+    return this.rates.get(`${kind} / ${workers}`) ?? null;
   }
 
-  estimate(steps, workers) {
-    return steps / this.speed(workers);
+  // {t (s), how ('guess', 'probe' or 'run')} for `steps` of `kind` on `workers`.
+  estimate(kind, steps, workers) {
+    const k = this.known(kind, workers);
+    return { t: steps / (k ? k.rate : GUESSED_RATE * workers), how: k ? k.how : 'guess' };
   }
 
-  start(steps) {
+  // Whether a job of `kind` guessed to take `t` s wants a probe first.
+  wantsProbe(kind, workers, t) {
+    return this.known(kind, workers) === null && t >= PROBE_PAST_S;
+  }
+
+  // The steps a probe should count: PROBE_S at the guessed speed.
+  static probeSteps(workers) {
+    return PROBE_S * GUESSED_RATE * workers;
+  }
+
+  // A job's measured speed; a probe's never replaces a whole job's.
+  record(kind, workers, steps, elapsed, how) {
+    if (!(steps > 0) || !(elapsed > 0.02)) return;
+    const key = `${kind} / ${workers}`;
+    if (how === 'probe' && this.rates.get(key)?.how === 'run') return;
+    this.rates.set(key, { rate: steps / elapsed, how });
+  }
+
+  start(kind, workers, steps) {
+    this.kind = kind;
+    this.workers = workers;
     this.steps = steps;
     this.t0 = performance.now();
   }
@@ -38,10 +106,10 @@ export class Timing {
     return `${Math.round(fraction * 100)} %, ${seconds((elapsed * (1 - fraction)) / fraction)} left`;
   }
 
-  // The run finished: its speed is the next estimate's.
+  // The job finished: its speed is the next estimate's for its kind.
   done() {
     const elapsed = (performance.now() - this.t0) / 1000;
-    if (this.steps > 0 && elapsed > 0.05) this.rate = this.steps / elapsed;
+    this.record(this.kind, this.workers, this.steps, elapsed, 'run');
     return elapsed;
   }
 }

@@ -1,0 +1,66 @@
+// The simulation panel's estimates: the probe it times before a kind of
+// job's first estimate, against the library's own count of that job's
+// work, and what an estimate says of how it was made.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { Timing, kindOf, probeOf, PROBE_PAST_S } from '../../web/js/simulation/timing.js';
+import { shares } from '../../web/js/runner.js';
+import { library } from './library.js';
+
+const rotmod = await library();
+
+const noise = { vrw: [1e-3, 1e-3, 1e-3], bias_instability: [1e-4, 1e-4, 1e-4], correlation_time: [50, 50, 50] };
+const job = (simulation, extra = {}) => ({
+  bias: [0.023, 0, 0.013], omega: 0.63, duration: 5400, specific_force: [0, 9.80665, 0], ...extra,
+  simulation: { sample_rate: 100, rotation: { kind: 'continuous', rate: 0.63 }, runs: 300, points: 200, seed: 1, noise, ...simulation },
+});
+
+// A probe is the same kind of job, on as many workers, with about the
+// work asked of it by the library's count, and never more than the job's.
+test('a probe is a short job of the same kind, on the same workers', () => {
+  const workOf = (which) => (input) => rotmod.simulationWork(input)[which];
+  const cases = [
+    [job({ method: 'samples' }), 'run', 2],
+    [job({ method: 'grid' }), 'run', 2],
+    [job({ method: 'samples', runs: 100 }), 'run', 4],
+    [job({ method: 'grid', runs: 1 }), 'run', 1],
+    [job({ method: 'samples' }, { ins: { latitude: 0.87 } }), 'run', 2],
+    [job({ method: 'grid', compare: [{ kind: 'fixed' }, { kind: 'reversing', rate: 0.63, turns: 1 }] }), 'compare', 2],
+  ];
+  for (const [input, which, workers] of cases) {
+    const target = Timing.probeSteps(workers);
+    const probe = probeOf(input, which, workers, target, workOf(which));
+    const work = rotmod.simulationWork(input);
+    const probed = rotmod.simulationWork(probe);
+    const what = `${kindOf(input, work.noisy, which)} on ${workers}`;
+    assert.equal(kindOf(probe, probed.noisy, which), kindOf(input, work.noisy, which), what);
+    assert.ok(probed[which] <= work[which], `${what}: ${probed[which]} ≤ ${work[which]}`);
+    assert.ok(probed[which] <= 1.05 * target, `${what}: ${probed[which]} steps for ${target}`);
+    // Short enough to matter only where the job itself is long.
+    if (work[which] > 4 * target) assert.ok(probed[which] >= 0.5 * target, `${what}: ${probed[which]} steps for ${target}`);
+    // A Monte Carlo probe keeps a share for every worker the job uses.
+    if (which === 'run' && input.simulation.runs > 1) {
+      const used = (n) => shares(n, workers, rotmod.runGrain()).length;
+      assert.equal(used(probe.simulation.runs), used(input.simulation.runs), what);
+    }
+    assert.deepEqual({ ...probe, duration: 0, simulation: { ...probe.simulation, runs: 0 } }, { ...input, duration: 0, simulation: { ...input.simulation, runs: 0 } }, what);
+  }
+});
+
+test('an estimate says how it was made; a probe never replaces a timed job', () => {
+  const t = new Timing();
+  const kind = 'open run samples noisy runs';
+  const guess = t.estimate(kind, 1e9, 2);
+  assert.equal(guess.how, 'guess');
+  assert.ok(t.wantsProbe(kind, 2, guess.t));
+  assert.ok(!t.wantsProbe(kind, 2, PROBE_PAST_S / 2), 'a short job is not probed');
+  t.record(kind, 2, 1e7, 2, 'probe');
+  assert.deepEqual(t.estimate(kind, 1e8, 2), { t: 20, how: 'probe' });
+  assert.ok(!t.wantsProbe(kind, 2, 20));
+  // Other workers or another kind are not timed by it.
+  assert.equal(t.estimate(kind, 1e8, 1).how, 'guess');
+  assert.equal(t.estimate('ins run samples noisy runs', 1e8, 2).how, 'guess');
+  t.record(kind, 2, 1e7, 1, 'run');
+  t.record(kind, 2, 1e7, 4, 'probe');
+  assert.deepEqual(t.estimate(kind, 1e8, 2), { t: 10, how: 'run' });
+});
