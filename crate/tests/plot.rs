@@ -41,8 +41,11 @@ fn svg_holds_axis_labels_and_one_path_per_curve() {
         assert!(out.contains("font-size=\"12\""), "ticks at 12 px");
         assert!(out.contains(y), "value axis label {y}");
         // One polyline per curve, plus its legend sample; nothing else in its colour.
-        let drawn: Vec<_> = rotmod::models::open_loop::chart::legend()
-            .into_iter()
+        let legend = rotmod::models::open_loop::chart::legend();
+        crate::common::colour::assert_distinct("the calculator's chart", &legend);
+        let drawn: Vec<_> = legend
+            .iter()
+            .map(|e| (e.label.as_str(), rotmod::chart::palette::hex(e.color)))
             .filter(|(_, color)| count(&out, &format!("stroke=\"{color}\"")) > 0)
             .collect();
         assert_eq!(drawn.len(), curves, "{quantity:?} zoom={zoom}");
@@ -181,6 +184,7 @@ mod sizing_charts {
             lines: vec![XyLine {
                 label: "rotating".into(),
                 color: "#1b9e77".into(),
+                dashed: false,
                 x: vec![0.1, 1.0, 10.0],
                 y: vec![1e4, 1e3, 1e2],
             }],
@@ -271,10 +275,18 @@ mod bar_charts {
             "fixed",
             "rotating",
             "budget",
-            "|S|ₕ at T (m)",
+            "|S|ₕ at T (km)",
         ] {
             assert!(svg.contains(&format!(">\n{text}\n</text>")), "{text}");
         }
+        // Under a kilometre, in metres.
+        let small = BarsChart {
+            values: vec![640.0, 3.6, 600.0, 62.0],
+            ..sensors()
+        };
+        assert!(bars_svg(&small, 800, 400)
+            .unwrap()
+            .contains(">\n|S|ₕ at T (m)\n</text>"));
         // One sample per series in the legend, and the budget line with its sample.
         for color in [hex(FIXED), hex(ROTATING)] {
             assert_eq!(
@@ -286,6 +298,60 @@ mod bar_charts {
                 "{color}"
             );
         }
+    }
+
+    /// The legend's whisker is drawn: a capped vertical line over each bar
+    /// from its range's lo to its hi, on the bars' own scale.
+    #[test]
+    fn ranges_are_drawn_as_capped_whiskers_over_their_bars() {
+        let with = BarsChart {
+            ranges: vec![[1e5, 1e6], [3e3, 4e3], [2e6, 8e6], [5e4, 7e4]],
+            range_label: "5 % to 95 % of runs".into(),
+            ..sensors()
+        };
+        let svg = bars_svg(&with, 800, 400).unwrap();
+        let black = with
+            .legend()
+            .iter()
+            .find(|e| e.label == "5 % to 95 % of runs")
+            .unwrap()
+            .color;
+        let whiskers: Vec<Vec<(f64, f64)>> = svg
+            .split("<polyline")
+            .skip(1)
+            // The whisker's own stroke (the axes are black too, opaque).
+            .filter(|p| p.contains(&format!("opacity=\"0.8\" stroke=\"{}\"", hex(black))))
+            .map(|p| {
+                let pts = p.split("points=\"").nth(1).unwrap();
+                pts[..pts.find('"').unwrap()]
+                    .split_whitespace()
+                    .map(|xy| {
+                        let (x, y) = xy.split_once(',').unwrap();
+                        (x.parse().unwrap(), y.parse().unwrap())
+                    })
+                    .collect()
+            })
+            .collect();
+        // The legend's sample, then three lines a bar: the stem and two caps.
+        assert_eq!(whiskers.len(), 1 + 3 * 4, "{svg}");
+        let stems: Vec<&Vec<(f64, f64)>> = whiskers[1..].iter().step_by(3).collect();
+        for (k, stem) in stems.iter().enumerate() {
+            assert_eq!(stem[0].0, stem[1].0, "a vertical stem");
+            // The caps sit at the stem's ends.
+            for (cap, end) in [
+                (&whiskers[2 + 3 * k], stem[0].1),
+                (&whiskers[3 + 3 * k], stem[1].1),
+            ] {
+                assert_eq!((cap[0].1, cap[1].1), (end, end));
+                assert!(cap[0].0 < stem[0].0 && cap[1].0 > stem[0].0);
+            }
+        }
+        // On the log scale a range's span is its ratio's log: 10 against
+        // 4 (to the pixels' rounding).
+        let span = |s: &Vec<(f64, f64)>| (s[0].1 - s[1].1).abs();
+        let ratio = span(stems[0]) / span(stems[2]);
+        let want = 10f64.ln() / 4f64.ln();
+        assert!((ratio - want).abs() < 0.08 * want, "{ratio} vs {want}");
     }
 
     #[test]
@@ -417,13 +483,14 @@ mod named_charts {
             scale: 1.0,
         };
         let c = sizing_rate::spec(&s, &req, &opts, None).unwrap();
+        crate::common::colour::assert_distinct("the sizing rate chart", &c.legend());
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
             labels,
-            ["rotating, all sources", "bias", "non-orthogonality", "fixed"],
-            "in level cruise (A_x = A_z = 0) the scale factor and the angle error leave nothing horizontal: no line for them"
+            ["bias", "non-orthogonality", "rotating, all sources", "fixed"],
+            "in level cruise (A_x = A_z = 0) the scale factor and the angle error leave nothing horizontal: no line for them; the total is drawn over its parts"
         );
-        let total = &c.lines[0];
+        let total = &c.lines[2];
         assert_eq!(total.x.len(), 600);
         assert!((total.x[0] - 2.0 * std::f64::consts::PI * 1e-4).abs() < 1e-15);
         assert_eq!(*total.x.last().unwrap(), std::f64::consts::TAU);
@@ -449,6 +516,7 @@ mod named_charts {
             None,
         );
         assert_eq!(c.x_desc, "T (h)");
+        crate::common::colour::assert_distinct("the sizing time chart", &c.legend());
         let rot = &c.lines[0];
         assert_eq!(rot.label, "rotating at 0.63 rad/s");
         assert_eq!(*rot.x.last().unwrap(), 4.0, "2 × 2 h, in hours");
@@ -480,6 +548,7 @@ mod named_charts {
             scale: 1.0,
         };
         let c = sensors::spec(&s, &budget(800.0), &opts, None).unwrap();
+        crate::common::colour::assert_distinct("the sensor bars", &c.legend());
         // Sensors by name, not by id.
         assert_eq!(
             c.labels,
@@ -573,6 +642,7 @@ mod named_charts {
         let c =
             rotmod::models::open_loop::sim_chart::spec(&s, &sim, &as_drawn(&out), &opts).unwrap();
         assert_eq!(c.title, "Position error, 20 runs");
+        crate::common::colour::assert_distinct("the simulation chart", &c.legend());
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
             labels,
@@ -649,6 +719,7 @@ mod named_charts {
             scale: 1.0,
         };
         let c = schemes::spec(&bars, &opts);
+        crate::common::colour::assert_distinct("the scheme bars", &c.legend());
         assert_eq!(
             c.values,
             [rows[0].horizontal.position, rows[1].horizontal.position]
@@ -723,6 +794,10 @@ mod ins_charts {
             &opts,
             &Window::whole(s.duration),
             400,
+        );
+        crate::common::colour::assert_distinct(
+            "the INS chart",
+            &rotmod::chart::lines::legend_of(&c.lines),
         );
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
@@ -830,6 +905,10 @@ mod ins_charts {
             400,
         );
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
+        crate::common::colour::assert_distinct(
+            "the INS heading chart",
+            &rotmod::chart::lines::legend_of(&c.lines),
+        );
         assert_eq!(labels, ["fixed", "rotating"]);
         let peak = c.lines[0].v.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let (scale, unit) = rotmod::chart::axes::angle_unit(peak);
@@ -894,6 +973,7 @@ mod ins_charts {
         };
         let whole = Window::whole(s.duration);
         let c = sim_spec(&s, &i, &sim, &drawn, &opts, whole, 400).unwrap();
+        crate::common::colour::assert_distinct("the INS simulation chart", &c.legend());
         assert_eq!(c.title, "INS position error, 10 runs");
         assert_eq!(c.quantity, Measure::Position);
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();

@@ -6,6 +6,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
+mod common;
+
 use nalgebra::Vector3;
 use rotmod::models::ins::sizing::size;
 use rotmod::models::ins::{self, Ins, InsSource};
@@ -190,6 +192,55 @@ fn the_rate_band_meets_the_budget_inside_and_names_what_breaks_it_outside() {
     }
 }
 
+/// Every source of the INS rate chart at once: eight lines and the budget
+/// in two styles, each colour apart from the rest of its style for every
+/// reader; a source's colour names its kind of error, its dash the
+/// accelerometers, on the total drawn over them.
+#[test]
+fn the_ins_rate_chart_keeps_every_source_apart() {
+    use rotmod::chart::legend::Stroke;
+    use rotmod::navigation::chart::sizing_rate;
+    let doc = json!({
+        "bias": [2e-4, 0, 2e-4], "scale_factor": [1e-4, 1e-4, 1e-4],
+        "misalignment": {"xy": 1e-4, "xz": 1e-4, "yx": 1e-4, "yz": 1e-4, "zx": 1e-4, "zy": 1e-4},
+        "angle_error": 1e-4, "omega": 0.63, "duration": 7200, "specific_force": [0, 9.80665, 0],
+        "ins": {"latitude": 0.8727, "gyro": {"bias": [2e-8, 2e-8, 2e-8], "scale_factor": [1e-5, 1e-5, 1e-5],
+                "misalignment": {"xy": 1e-5, "xz": 1e-5, "yx": 1e-5, "yz": 1e-5, "zx": 1e-5, "zy": 1e-5}}}
+    });
+    let (s, i) = rotmod::input::split_ins(doc).unwrap();
+    let marks = sizing_rate::MarkerOptions {
+        marker: None,
+        scale: 1.0,
+    };
+    let c = sizing_rate::spec(&s, &budget(), &marks, i.as_ref()).unwrap();
+    let legend = c.legend();
+    common::colour::assert_distinct("the INS sizing rate chart, every source", &legend);
+    let of = |label: &str| {
+        legend
+            .iter()
+            .find(|e| e.label == label)
+            .unwrap_or_else(|| panic!("{label}"))
+    };
+    for kind in ["bias", "non-orthogonality"] {
+        let (a, g) = (
+            of(&format!("accelerometer {kind}")),
+            of(&format!("gyro {kind}")),
+        );
+        assert_eq!(
+            (a.color, a.stroke, g.stroke),
+            (g.color, Stroke::Dashed, Stroke::Solid),
+            "{kind}"
+        );
+    }
+    assert!(legend.len() >= 7, "{legend:?}");
+    let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
+    assert_eq!(
+        labels[labels.len() - 2..],
+        ["rotating, all sources", "fixed"],
+        "the total over its parts"
+    );
+}
+
 /// The sizing charts on the INS model: the rate chart's lines are the
 /// exact INS errors at T by source (the accelerometer bias falling, the
 /// rotation-axis scale factor rising with the rate), the time chart's the
@@ -204,6 +255,7 @@ fn the_sizing_charts_draw_the_ins_model() {
         scale: 1.0,
     };
     let c = sizing_rate::spec(&s, &req, &marks, Some(&i)).unwrap();
+    common::colour::assert_distinct("the INS sizing rate chart", &c.legend());
     // ω_s = √(g/R) marked on the rate axis, named for what it is.
     let ws = (9.80665f64 / 6_371_000.0).sqrt();
     assert_eq!(c.guides.len(), 1);

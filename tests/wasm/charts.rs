@@ -167,8 +167,9 @@ fn svg_export_names_its_axes_and_draws_one_path_per_curve() {
     let svg = wasm::chart_svg(js(TABLE2), opts, 1000, 500).unwrap();
     assert!(svg.starts_with("<svg"));
     assert!(svg.contains("t (min)") && svg.contains("V (m/s)"));
-    for (label, color) in rotmod::models::open_loop::chart::legend() {
-        assert!(svg.contains(label), "legend {label}");
+    for entry in rotmod::models::open_loop::chart::legend() {
+        let (label, color) = (&entry.label, rotmod::chart::palette::hex(entry.color));
+        assert!(svg.contains(label.as_str()), "legend {label}");
         let paths = svg
             .split("<polyline")
             .filter(|p| p.contains(&format!("stroke=\"{color}\"")))

@@ -8,7 +8,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::{Deserialize, Serialize};
 
 use super::axes::log_tick;
-use super::legend::{head, Key};
+use super::legend::{head, Entry, Key, Stroke, DASH};
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
 use crate::nav::Quantity;
@@ -58,6 +58,32 @@ const BAR_COLORS: [RGBColor; MAX_SERIES] = [
 /// The one colour of a chart with a single unnamed series.
 const BAR_COLOR: RGBColor = palette::ROTATING;
 
+impl BarsChart {
+    /// The legend as drawn: each named series' bar, the whisker of the
+    /// ranges if any, and the budget (dashed) if any.
+    pub fn legend(&self) -> Vec<Entry> {
+        let bars = self.series.iter().enumerate().map(|(s, name)| Entry {
+            label: name.clone(),
+            color: BAR_COLORS[s.min(MAX_SERIES - 1)],
+            stroke: Stroke::Bar,
+        });
+        let whisker = (!self.ranges.is_empty()).then(|| Entry {
+            label: self.range_label.clone(),
+            color: WHISKER,
+            stroke: Stroke::Solid,
+        });
+        let budget = self.budget.map(|_| Entry {
+            label: "budget".into(),
+            color: palette::BUDGET,
+            stroke: Stroke::Dashed,
+        });
+        bars.chain(whisker).chain(budget).collect()
+    }
+}
+
+/// The ranges' whiskers: black.
+const WHISKER: RGBColor = palette::CLOSED_FORM;
+
 pub fn draw_bars<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     chart: &BarsChart,
@@ -102,14 +128,17 @@ where
         .chain(chart.ranges.iter().flatten())
         .filter(|v| v.is_finite() && **v > 0.0);
     let (lo, hi) = positive.fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+    // Positions in km from a kilometre up, as the tables beside show them;
+    // every value below is in the unit drawn.
+    let (unit, y_label) = match chart.quantity {
+        Quantity::Velocity => (1.0, "|V|ₕ at T (m/s)"),
+        Quantity::Position if hi >= 1e3 => (1e-3, "|S|ₕ at T (km)"),
+        Quantity::Position => (1.0, "|S|ₕ at T (m)"),
+    };
     let (lo, hi) = if hi > 0.0 {
-        (lo / 3.0, hi * 3.0)
+        (lo / 3.0 * unit, hi * 3.0 * unit)
     } else {
         (1e-3, 1.0)
-    };
-    let y_label = match chart.quantity {
-        Quantity::Velocity => "|V|ₕ at T (m/s)",
-        Quantity::Position => "|S|ₕ at T (m)",
     };
     let sc = chart.scale;
     let font = |size: f64| ("sans-serif", size * sc).into_font();
@@ -120,7 +149,10 @@ where
             BAR_COLORS[s]
         }
     };
-    let budget = chart.budget.filter(|b| b.is_finite() && *b > 0.0);
+    let budget = chart
+        .budget
+        .filter(|b| b.is_finite() && *b > 0.0)
+        .map(|b| b * unit);
     let budget_style = palette::BUDGET.stroke_width((2.0 * sc).max(1.0) as u32);
     let mut keys: Vec<Key> = chart
         .series
@@ -130,21 +162,24 @@ where
             label: name.as_str(),
             // A thick line: the swatch of a bar.
             style: color(s).stroke_width((8.0 * sc).round().max(1.0) as u32),
+            dashed: false,
         })
         .collect();
-    let whisker = BLACK
+    let whisker = WHISKER
         .mix(0.8)
         .stroke_width((1.5 * sc).round().max(1.0) as u32);
     if !chart.ranges.is_empty() {
         keys.push(Key {
             label: chart.range_label.as_str(),
             style: whisker,
+            dashed: false,
         });
     }
     if budget.is_some() && (!keys.is_empty() || !chart.ranges.is_empty()) {
         keys.push(Key {
             label: "budget",
             style: budget_style,
+            dashed: true,
         });
     }
     root.fill(&WHITE).map_err(draw_error)?;
@@ -206,13 +241,36 @@ where
             .filter(|(_, v)| v.is_finite() && **v > 0.0)
             .map(|(i, &v)| {
                 let x = (i / k) as f64 + 0.1 + (i % k) as f64 * width;
-                Rectangle::new([(x, lo), (x + width, v)], color(i % k).mix(0.85).filled())
+                Rectangle::new(
+                    [(x, lo), (x + width, v * unit)],
+                    color(i % k).mix(0.85).filled(),
+                )
             }),
     )
     .map_err(draw_error)?;
+    // Each bar's range over it: a vertical line from lo to hi, capped, at
+    // the bar's middle (a side at or under 0 stops at the axis).
+    let cap = width * 0.25;
+    for (i, r) in chart.ranges.iter().enumerate() {
+        let (a, b) = ((r[0] * unit).max(lo), (r[1] * unit).min(hi));
+        if !(a.is_finite() && b.is_finite() && b > 0.0 && a <= b) {
+            continue;
+        }
+        let mid = (i / k) as f64 + 0.1 + (i % k) as f64 * width + width / 2.0;
+        for seg in [
+            [(mid, a), (mid, b)],
+            [(mid - cap, a), (mid + cap, a)],
+            [(mid - cap, b), (mid + cap, b)],
+        ] {
+            c.draw_series(LineSeries::new(seg, whisker))
+                .map_err(draw_error)?;
+        }
+    }
     if let Some(b) = budget {
-        c.draw_series(LineSeries::new(
+        c.draw_series(DashedLineSeries::new(
             [(0.0, b), (groups as f64, b)],
+            px(DASH.0).max(1),
+            px(DASH.1).max(1),
             budget_style,
         ))
         .map_err(draw_error)?;

@@ -252,6 +252,7 @@ impl Plot<'_> {
             .map(|(s, &style)| Key {
                 label: s.label,
                 style,
+                dashed: false,
             })
             .collect();
         // The caption, then the legend's rows, in a strip above the plot.

@@ -9,11 +9,39 @@ use plotters::prelude::*;
 use super::draw_error;
 use crate::error::Error;
 
+/// How a series is drawn, as its legend key shows it: what tells two
+/// series of one colour apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Stroke {
+    /// A full line.
+    Solid,
+    /// A dashed line.
+    Dashed,
+    /// A thin, lighter line (an envelope).
+    Light,
+    /// A shaded area (a band of runs).
+    Area,
+    /// A filled bar.
+    Bar,
+}
+
+/// One entry of a chart's legend: what a reader matches to a series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Entry {
+    pub label: String,
+    pub color: RGBColor,
+    pub stroke: Stroke,
+}
+
+/// A dash and the gap after it, in px at scale 1.
+pub(crate) const DASH: (f64, f64) = (6.0, 4.0);
+
 /// One legend row: a line sample in its series' style (a filled swatch
-/// for a shaded area), then the label.
+/// for a shaded area, dashes for a dashed line), then the label.
 pub(crate) struct Key<'a> {
     pub label: &'a str,
     pub style: ShapeStyle,
+    pub dashed: bool,
 }
 
 impl Key<'_> {
@@ -32,6 +60,15 @@ impl Key<'_> {
             let h = (4.0 * scale).round() as i32;
             area.draw(&Rectangle::new(
                 [(x, mid - h), (x + width, mid + h)],
+                self.style,
+            ))
+            .map_err(draw_error)
+        } else if self.dashed {
+            let px = |v: f64| (v * scale).round().max(1.0) as i32;
+            area.draw(&plotters::element::DashedPathElement::new(
+                vec![(x, mid), (x + width, mid)],
+                px(DASH.0),
+                px(DASH.1),
                 self.style,
             ))
             .map_err(draw_error)

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::axes::{angle_unit, position_unit};
 use super::frame::{render_time, Labels, Look, PlotArea, Styled};
+use super::legend::{Entry, Stroke};
 use super::window::Window;
 use super::{check_scale, to_svg};
 use crate::error::Error;
@@ -74,6 +75,34 @@ pub struct LinesChart {
 
 /// The most points all lines of one chart may hold together.
 pub const MAX_LINE_POINTS: usize = 2_000_000;
+
+/// The legend `lines` draw: each labelled line in its look (an unlabelled
+/// one, an envelope's second side, has no key; a colour that is not
+/// #RRGGBB is left out, as drawing refuses it).
+pub fn legend_of(lines: &[Line]) -> Vec<Entry> {
+    lines
+        .iter()
+        .filter(|l| !l.label.is_empty())
+        .filter_map(|l| {
+            Some(Entry {
+                label: l.label.clone(),
+                color: parse_color(&l.color)?,
+                stroke: match l.look {
+                    Look::Line => Stroke::Solid,
+                    Look::Light => Stroke::Light,
+                    Look::Area => Stroke::Area,
+                },
+            })
+        })
+        .collect()
+}
+
+impl LinesChart {
+    /// The legend as drawn ([`legend_of`]).
+    pub fn legend(&self) -> Vec<Entry> {
+        legend_of(&self.lines)
+    }
+}
 
 /// Checks a chart's lines, given as (colour, abscissae, values): as many of
 /// each (`names` says what they are called), a #RRGGBB colour, and at most

@@ -1,29 +1,39 @@
-//! The one palette: every chart's colours, named by what they show
-//! (Dark2, colour-blind safe; fixed platform warm, rotating cool). A colour
-//! may serve two roles only in charts that never show both.
+//! The one palette: every chart's colours, named by what they show. They
+//! are Okabe and Ito's eight ("Color Universal Design", 2008), chosen to
+//! stay apart for readers with protanopia and deuteranopia; where one
+//! chart needs more series than colours, a line style tells them apart
+//! (the accelerometers' sources dashed beside the gyros' solid ones, the
+//! budget dashed). `tests/palette.rs` holds every chart's legend to a
+//! CIEDE2000 difference of at least 10, under both simulated
+//! deficiencies, between any two series that share a style. A colour may
+//! serve two roles only in charts that never show both, or in two
+//! styles.
 
 use plotters::style::RGBColor;
 
-/// The fixed platform: its x axis, and the fixed platform wherever one line stands for it.
-pub const FIXED: RGBColor = RGBColor(0xd9, 0x5f, 0x02);
-/// The fixed platform's z axis.
-pub const FIXED_Z: RGBColor = RGBColor(0xa6, 0x76, 0x1d);
-/// The rotating platform: its x axis, and the rotating platform wherever one line stands for it.
-pub const ROTATING: RGBColor = RGBColor(0x1b, 0x9e, 0x77);
-/// The rotating platform's z axis.
-pub const ROTATING_Z: RGBColor = RGBColor(0x75, 0x70, 0xb3);
-/// A closed form drawn beside a simulation.
-pub const CLOSED_FORM: RGBColor = RGBColor(0x33, 0x33, 0x33);
-/// A Monte Carlo 5 % / 95 % band.
-pub const BAND: RGBColor = RGBColor(0xe6, 0xab, 0x02);
-/// The analytic 1σ envelope of the noise.
-pub const ENVELOPE: RGBColor = RGBColor(0xe7, 0x29, 0x8a);
-/// The error sources, where a chart splits the total by them.
-pub const BIAS: RGBColor = RGBColor(0xe7, 0x29, 0x8a);
-pub const SCALE_FACTOR: RGBColor = RGBColor(0x66, 0xa6, 0x1e);
-pub const MISALIGNMENT: RGBColor = RGBColor(0xe6, 0xab, 0x02);
-pub const ANGLE_ERROR: RGBColor = RGBColor(0x66, 0x66, 0x66);
-/// A budget's line, in every chart that draws one.
+/// The fixed platform: its x axis, and the fixed platform wherever one line stands for it (vermilion).
+pub const FIXED: RGBColor = RGBColor(0xd5, 0x5e, 0x00);
+/// The fixed platform's z axis (orange).
+pub const FIXED_Z: RGBColor = RGBColor(0xe6, 0x9f, 0x00);
+/// The rotating platform: its x axis, and the rotating platform wherever one line stands for it (bluish green).
+pub const ROTATING: RGBColor = RGBColor(0x00, 0x9e, 0x73);
+/// The rotating platform's z axis (blue).
+pub const ROTATING_Z: RGBColor = RGBColor(0x00, 0x72, 0xb2);
+/// A closed form drawn beside a simulation (black).
+pub const CLOSED_FORM: RGBColor = RGBColor(0x00, 0x00, 0x00);
+/// A Monte Carlo 5 % / 95 % band, a shaded area (yellow).
+pub const BAND: RGBColor = RGBColor(0xf0, 0xe4, 0x42);
+/// The analytic 1σ envelope of the noise, a light line (reddish purple).
+pub const ENVELOPE: RGBColor = RGBColor(0xcc, 0x79, 0xa7);
+/// The error sources, where a chart splits the total by them: by kind of
+/// error, the accelerometers' and the gyros' alike (their line styles
+/// differ). Bias: sky blue; scale factor: reddish purple;
+/// non-orthogonality: orange; the angle sensor: black.
+pub const BIAS: RGBColor = RGBColor(0x56, 0xb4, 0xe9);
+pub const SCALE_FACTOR: RGBColor = RGBColor(0xcc, 0x79, 0xa7);
+pub const MISALIGNMENT: RGBColor = RGBColor(0xe6, 0x9f, 0x00);
+pub const ANGLE_ERROR: RGBColor = RGBColor(0x00, 0x00, 0x00);
+/// A budget's line, dashed, in every chart that draws one.
 pub const BUDGET: RGBColor = RGBColor(0xd6, 0x27, 0x28);
 /// A marked answer (ω*, T*): black at 60 %.
 pub const MARKER: RGBColor = RGBColor(0x00, 0x00, 0x00);

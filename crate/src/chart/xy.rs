@@ -8,18 +8,20 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::axes::{log_tick, range_of, round_tick};
-use super::legend::{head, Key};
+use super::legend::{head, Entry, Key, Stroke, DASH};
 use super::lines::line_colors;
 use super::{check_scale, draw_error, palette, to_svg};
 use crate::error::Error;
 
-/// One line of an x–y chart (SI values); non-positive values are skipped
-/// on log axes.
+/// One line of an x–y chart (SI values), solid or dashed; non-positive
+/// values are skipped on log axes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct XyLine {
     pub label: String,
     pub color: String,
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub dashed: bool,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
 }
@@ -61,6 +63,30 @@ pub struct Guide {
 /// The most points all lines of one x–y chart may hold together.
 pub const MAX_XY_POINTS: usize = 200_000;
 
+impl XyChart {
+    /// The legend as drawn: each line, then the budget (dashed) if any.
+    /// A line whose colour is not #RRGGBB is left out (drawing refuses it).
+    pub fn legend(&self) -> Vec<Entry> {
+        let lines = self.lines.iter().filter_map(|l| {
+            Some(Entry {
+                label: l.label.clone(),
+                color: super::lines::parse_color(&l.color)?,
+                stroke: if l.dashed {
+                    Stroke::Dashed
+                } else {
+                    Stroke::Solid
+                },
+            })
+        });
+        let budget = self.budget.map(|_| Entry {
+            label: "budget".into(),
+            color: palette::BUDGET,
+            stroke: Stroke::Dashed,
+        });
+        lines.chain(budget).collect()
+    }
+}
+
 /// Draws an `XyChart`, filling `root` (y always on a log axis: errors span decades).
 pub fn draw_xy<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -97,12 +123,14 @@ where
         .map(|(l, color)| Key {
             label: l.label.as_str(),
             style: color.stroke_width(stroke),
+            dashed: l.dashed,
         })
         .collect();
     if chart.budget.is_some() {
         keys.push(Key {
             label: "budget",
             style: budget_style,
+            dashed: true,
         });
     }
     root.fill(&WHITE).map_err(draw_error)?;
@@ -145,12 +173,27 @@ where
                         x.is_finite() && y.is_finite() && **y > 0.0 && (!chart.x_log || **x > 0.0)
                     })
                     .map(|(&x, &y)| (x, y));
-                c.draw_series(LineSeries::new(pts, key.style))
+                if key.dashed {
+                    c.draw_series(DashedLineSeries::new(
+                        pts,
+                        px(DASH.0),
+                        px(DASH.1),
+                        key.style,
+                    ))
                     .map_err(draw_error)?;
+                } else {
+                    c.draw_series(LineSeries::new(pts, key.style))
+                        .map_err(draw_error)?;
+                }
             }
             if let Some(bud) = chart.budget {
-                c.draw_series(LineSeries::new([(x0, bud), (x1, bud)], budget_style))
-                    .map_err(draw_error)?;
+                c.draw_series(DashedLineSeries::new(
+                    [(x0, bud), (x1, bud)],
+                    px(DASH.0),
+                    px(DASH.1),
+                    budget_style,
+                ))
+                .map_err(draw_error)?;
             }
             // The answer's marker, then the guides: a vertical line each, labelled.
             let marks = chart

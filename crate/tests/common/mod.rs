@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 #![allow(clippy::disallowed_methods)] // references with std's functions, apart from the library's
 
+pub mod colour;
 pub mod nav;
 
 use nalgebra::{Matrix3, Vector3};

@@ -85,11 +85,15 @@ const CURVES: [Line; 4] = [
     },
 ];
 
-/// Each curve's legend label and stroke colour (`#RRGGBB`), in drawing order.
-pub fn legend() -> Vec<(&'static str, String)> {
+/// Each curve's legend entry, in drawing order (all solid lines).
+pub fn legend() -> Vec<crate::chart::legend::Entry> {
     CURVES
         .iter()
-        .map(|c| (c.label, palette::hex(c.color)))
+        .map(|c| crate::chart::legend::Entry {
+            label: c.label.into(),
+            color: c.color,
+            stroke: crate::chart::legend::Stroke::Solid,
+        })
         .collect()
 }
 

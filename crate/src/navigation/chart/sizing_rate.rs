@@ -62,22 +62,29 @@ pub fn spec(
             (
                 rate.omega.iter().map(|w| w.abs()).collect(),
                 vec![
-                    (p.total, "rotating, all sources", palette::ROTATING),
-                    (p.bias, "bias", palette::BIAS),
-                    (p.scale_factor, "scale factor", palette::SCALE_FACTOR),
-                    (p.misalignment, "non-orthogonality", palette::MISALIGNMENT),
-                    (p.angle_error, "angle error", palette::ANGLE_ERROR),
+                    (p.bias, "bias", palette::BIAS, false),
+                    (p.scale_factor, "scale factor", palette::SCALE_FACTOR, false),
+                    (
+                        p.misalignment,
+                        "non-orthogonality",
+                        palette::MISALIGNMENT,
+                        false,
+                    ),
+                    (p.angle_error, "angle error", palette::ANGLE_ERROR, false),
+                    (p.total, "rotating, all sources", palette::ROTATING, false),
                 ],
                 fixed,
             )
         }
     };
+    // The parts first, the total over them, the fixed platform last.
     let mut lines: Vec<XyLine> = sources
         .into_iter()
-        .filter(|(y, _, _)| y.iter().any(|&v| v > 0.0))
-        .map(|(y, label, color)| XyLine {
+        .filter(|(y, _, _, _)| y.iter().any(|&v| v > 0.0))
+        .map(|(y, label, color, dashed)| XyLine {
             label: label.into(),
             color: palette::hex(color),
+            dashed,
             x: ws.clone(),
             y,
         })
@@ -85,6 +92,7 @@ pub fn spec(
     lines.push(XyLine {
         label: "fixed".into(),
         color: palette::hex(palette::FIXED),
+        dashed: false,
         x: vec![w0, cap],
         y: vec![fixed, fixed],
     });
@@ -114,9 +122,10 @@ pub fn spec(
     })
 }
 
-/// The INS model's position error at T per rate, the total and each
-/// source (the gyros' beside the accelerometers'), and the fixed platform's.
-type SourceLines = Vec<(Vec<f64>, &'static str, RGBColor)>;
+/// The INS model's position error at T per rate, each source (coloured by
+/// its kind of error; the accelerometers' dashed beside the gyros' solid)
+/// and the total, and the fixed platform's.
+type SourceLines = Vec<(Vec<f64>, &'static str, RGBColor, bool)>;
 
 fn ins_sources(s: &Scenario, i: &Ins, axis: &SweepAxis) -> (Vec<f64>, SourceLines, f64) {
     use crate::models::ins::{Dynamics, InsNav, InsSource};
@@ -127,47 +136,55 @@ fn ins_sources(s: &Scenario, i: &Ins, axis: &SweepAxis) -> (Vec<f64>, SourceLine
         ..s.clone()
     };
     let at = |w: f64, src: Option<InsSource>| InsNav::of(&d.at_t(&full, w, src)).horizontal;
-    let sources: [(Option<InsSource>, &str, RGBColor); 8] = [
-        (None, "rotating, all sources", palette::ROTATING),
+    use palette::{ANGLE_ERROR, BIAS, MISALIGNMENT, ROTATING, SCALE_FACTOR};
+    let sources: [(Option<InsSource>, &str, RGBColor, bool); 8] = [
         (
             Some(InsSource::AccelerometerBias),
             "accelerometer bias",
-            palette::BIAS,
-        ),
-        (Some(InsSource::GyroBias), "gyro bias", palette::FIXED_Z),
-        (
-            Some(InsSource::GyroScaleFactor),
-            "gyro scale factor",
-            palette::SCALE_FACTOR,
-        ),
-        (
-            Some(InsSource::GyroMisalignment),
-            "gyro non-orthogonality",
-            palette::ROTATING_Z,
+            BIAS,
+            true,
         ),
         (
             Some(InsSource::AccelerometerScaleFactor),
             "accelerometer scale factor",
-            palette::MISALIGNMENT,
+            SCALE_FACTOR,
+            true,
         ),
         (
             Some(InsSource::AccelerometerMisalignment),
             "accelerometer non-orthogonality",
-            palette::ENVELOPE,
+            MISALIGNMENT,
+            true,
+        ),
+        (Some(InsSource::GyroBias), "gyro bias", BIAS, false),
+        (
+            Some(InsSource::GyroScaleFactor),
+            "gyro scale factor",
+            SCALE_FACTOR,
+            false,
+        ),
+        (
+            Some(InsSource::GyroMisalignment),
+            "gyro non-orthogonality",
+            MISALIGNMENT,
+            false,
         ),
         (
             Some(InsSource::AngleError),
             "angle error",
-            palette::ANGLE_ERROR,
+            ANGLE_ERROR,
+            false,
         ),
+        (None, "rotating, all sources", ROTATING, false),
     ];
     let lines = sources
         .iter()
-        .map(|&(src, label, color)| {
+        .map(|&(src, label, color, dashed)| {
             (
                 axis.values.iter().map(|&w| at(sense * w, src)).collect(),
                 label,
                 color,
+                dashed,
             )
         })
         .collect();

@@ -86,12 +86,14 @@ pub fn spec_on(
             XyLine {
                 label,
                 color: palette::hex(palette::ROTATING),
+                dashed: false,
                 x: x.clone(),
                 y: along,
             },
             XyLine {
                 label: "fixed".into(),
                 color: palette::hex(palette::FIXED),
+                dashed: false,
                 x,
                 y: at(0.0),
             },
