@@ -4,7 +4,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { Timing, kindOf, probeOf, PROBE_PAST_S } from '../../web/js/simulation/timing.js';
-import { shares } from '../../web/js/runner.js';
 import { library } from './library.js';
 
 const rotmod = await library();
@@ -15,9 +14,9 @@ const job = (simulation, extra = {}) => ({
   simulation: { sample_rate: 100, rotation: { kind: 'continuous', rate: 0.63 }, runs: 300, points: 200, seed: 1, noise, ...simulation },
 });
 
-// A probe is the same kind of job, on as many workers, with about the
-// work asked of it by the library's count, and never more than the job's.
-test('a probe is a short job of the same kind, on the same workers', () => {
+// A probe is the same job on a shorter mission, with about the work asked
+// of it by the library's count, and never more than the job's.
+test('a probe is the same job on a shorter mission', () => {
   const workOf = (which) => (input) => rotmod.simulationWork(input)[which];
   const cases = [
     [job({ method: 'samples' }), 'run', 2],
@@ -29,7 +28,7 @@ test('a probe is a short job of the same kind, on the same workers', () => {
   ];
   for (const [input, which, workers] of cases) {
     const target = Timing.probeSteps(workers);
-    const probe = probeOf(input, which, workers, target, workOf(which));
+    const probe = probeOf(input, target, workOf(which));
     const work = rotmod.simulationWork(input);
     const probed = rotmod.simulationWork(probe);
     const what = `${kindOf(input, work.noisy, which)} on ${workers}`;
@@ -38,12 +37,9 @@ test('a probe is a short job of the same kind, on the same workers', () => {
     assert.ok(probed[which] <= 1.05 * target, `${what}: ${probed[which]} steps for ${target}`);
     // Short enough to matter only where the job itself is long.
     if (work[which] > 4 * target) assert.ok(probed[which] >= 0.5 * target, `${what}: ${probed[which]} steps for ${target}`);
-    // A Monte Carlo probe keeps a share for every worker the job uses.
-    if (which === 'run' && input.simulation.runs > 1) {
-      const used = (n) => shares(n, workers, rotmod.runGrain()).length;
-      assert.equal(used(probe.simulation.runs), used(input.simulation.runs), what);
-    }
-    assert.deepEqual({ ...probe, duration: 0, simulation: { ...probe.simulation, runs: 0 } }, { ...input, duration: 0, simulation: { ...input.simulation, runs: 0 } }, what);
+    // Only the mission is shorter: the runs, the grid and the workers are the job's.
+    assert.ok(probe.duration <= input.duration, what);
+    assert.deepEqual({ ...probe, duration: 0 }, { ...input, duration: 0 }, what);
   }
 });
 
@@ -63,4 +59,26 @@ test('an estimate says how it was made; a probe never replaces a timed job', () 
   t.record(kind, 2, 1e7, 1, 'run');
   t.record(kind, 2, 1e7, 4, 'probe');
   assert.deepEqual(t.estimate(kind, 1e8, 2), { t: 10, how: 'run' });
+  t.fit(kind, 2, { steps: 1e7, elapsed: 3 }, { steps: 5e6, elapsed: 2 });
+  assert.deepEqual(t.estimate(kind, 1e8, 2), { t: 10, how: 'run' }, 'a timed job is not replaced by probes');
+});
+
+// Two probes at two lengths: the steps' time is their difference, the rest
+// a fixed cost that a long job pays once, not on every step.
+test('two probes give a fixed cost and a rate; noise without a slope gives a rate', () => {
+  const t = new Timing();
+  const kind = 'ins run grid noisy runs';
+  // 0.5 s fixed, 1e7 steps a second.
+  t.fit(kind, 2, { steps: 1e7, elapsed: 1.5 }, { steps: 5e6, elapsed: 1.0 });
+  const e = t.estimate(kind, 1e8, 2);
+  assert.equal(e.how, 'probe');
+  assert.ok(Math.abs(e.t - 10.5) < 1e-9, `${e.t}`);
+  // The order of the two does not matter.
+  const u = new Timing();
+  u.fit(kind, 2, { steps: 5e6, elapsed: 1.0 }, { steps: 1e7, elapsed: 1.5 });
+  assert.ok(Math.abs(u.estimate(kind, 1e8, 2).t - 10.5) < 1e-9);
+  // The shorter took longer (the machine stalled): the longer's own rate.
+  const v = new Timing();
+  v.fit(kind, 2, { steps: 1e7, elapsed: 1.0 }, { steps: 5e6, elapsed: 1.2 });
+  assert.ok(Math.abs(v.estimate(kind, 1e8, 2).t - 10) < 1e-9);
 });

@@ -174,14 +174,23 @@ export class SimulationPanel {
     if (!p) return Promise.resolve();
     const key = `${p.kind} / ${p.workers}`;
     if (this.probing.has(key)) return this.probing.get(key);
-    const probe = probeOf(input, which, p.workers, Timing.probeSteps(p.workers), (x) => this.work(x, which));
-    const steps = this.work(probe, which);
+    // The probe, then the same at half its length: their difference is
+    // the steps' time, the rest the job's fixed cost. The longer first,
+    // so that what a first call costs weighs on the steps (over-, never
+    // under-estimating).
+    const probe = probeOf(input, Timing.probeSteps(p.workers), (x) => this.work(x, which));
+    const half = { ...probe, duration: probe.duration / 2 };
     const cancelled = new Promise((stop) => this.probeStops.add(stop));
     const timed = this.probeChain.then(async () => {
-      const t0 = performance.now();
+      const time = async (x) => {
+        const t0 = performance.now();
+        await (which === 'run' ? this.probes.run(x, () => {}) : this.probes.compare(x, () => {}));
+        return { steps: this.work(x, which), elapsed: (performance.now() - t0) / 1000 };
+      };
       try {
-        await (which === 'run' ? this.probes.run(probe, () => {}) : this.probes.compare(probe, () => {}));
-        this.timing.record(p.kind, p.workers, steps, (performance.now() - t0) / 1000, 'probe');
+        const short = await time(half);
+        const long = await time(probe);
+        this.timing.fit(p.kind, p.workers, long, short);
       } catch {
         // The guess stands.
       }

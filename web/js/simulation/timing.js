@@ -14,9 +14,6 @@ export const PROBE_PAST_S = 2;
 // A probe's work, in seconds at the guessed speed: long beside a worker's
 // message and start, short beside the jobs it times.
 const PROBE_S = 0.5;
-// Runs a Monte Carlo share starts on a multiple of (the library's
-// `runGrain()`); a probe keeps enough runs to give every worker a share.
-const GRAIN = 64;
 
 // A duration in words: 'under a second', 'about 4 s', 'about 2.5 min'.
 export const seconds = (t) => (t < 1 ? 'under a second' : t < 90 ? `about ${Math.round(t)} s` : `about ${(t / 60).toFixed(1)} min`);
@@ -36,21 +33,19 @@ export function kindOf(input, noisy, which) {
   return ['ins' in input ? 'ins' : 'open', which, sim.method ?? 'grid', noisy ? 'noisy' : 'quiet', sim.runs > 1 ? 'runs' : 'one'].join(' ');
 }
 
-// The probe of `input`'s `which`: the same model, scheme, noise, method
-// and number of workers, its runs cut to what keeps every worker busy and
-// its duration cut so that its work (by `workOf(probe)`, the library's
-// count) is about `target` steps. Never longer than the job itself.
-export function probeOf(input, which, workers, target, workOf) {
-  const sim = input.simulation;
-  const keep = which === 'run' ? GRAIN * workers : GRAIN;
-  const runs = sim.runs > 1 ? Math.min(sim.runs, Math.max(2, keep)) : 1;
-  let probe = { ...input, simulation: { ...sim, runs } };
-  const work = workOf(probe);
-  if (!(work > target)) return probe;
+// The probe of `input`'s `which`: the same job (model, scheme, noise,
+// method, runs, output grid, workers) on a shorter mission, cut so that
+// its work (by `workOf(probe)`, the library's count) is about `target`
+// steps. Only the duration changes, so what a job costs by its runs and
+// its grid (drawing the runs, gathering their statistics) is the job's
+// own, and two probes of two lengths tell it from the steps. Never
+// longer than the job itself.
+export function probeOf(input, target, workOf) {
+  const work = workOf(input);
+  if (!(work > target)) return input;
   // The shortest mission that still holds a few samples.
-  const shortest = Math.min(input.duration, Math.max(1, 10 / sim.sample_rate));
-  probe = { ...probe, duration: Math.max(shortest, input.duration * (target / work)) };
-  return probe;
+  const shortest = Math.min(input.duration, Math.max(1, 10 / input.simulation.sample_rate));
+  return { ...input, duration: Math.max(shortest, input.duration * (target / work)) };
 }
 
 export class Timing {
@@ -68,10 +63,12 @@ export class Timing {
     return this.rates.get(`${kind} / ${workers}`) ?? null;
   }
 
-  // {t (s), how ('guess', 'probe' or 'run')} for `steps` of `kind` on `workers`.
+  // {t (s), how ('guess', 'probe' or 'run')} for `steps` of `kind` on
+  // `workers`: a job's fixed cost (starting, gathering) and its steps.
   estimate(kind, steps, workers) {
     const k = this.known(kind, workers);
-    return { t: steps / (k ? k.rate : GUESSED_RATE * workers), how: k ? k.how : 'guess' };
+    if (!k) return { t: steps / (GUESSED_RATE * workers), how: 'guess' };
+    return { t: k.fixed + steps / k.rate, how: k.how };
   }
 
   // Whether a job of `kind` guessed to take `t` s wants a probe first.
@@ -84,12 +81,30 @@ export class Timing {
     return PROBE_S * GUESSED_RATE * workers;
   }
 
-  // A job's measured speed; a probe's never replaces a whole job's.
+  // A whole job's measured speed: the next estimate's for its kind.
   record(kind, workers, steps, elapsed, how) {
     if (!(steps > 0) || !(elapsed > 0.02)) return;
     const key = `${kind} / ${workers}`;
     if (how === 'probe' && this.rates.get(key)?.how === 'run') return;
-    this.rates.set(key, { rate: steps / elapsed, how });
+    this.rates.set(key, { rate: steps / elapsed, fixed: 0, how });
+  }
+
+  // Two probes of one job at two lengths ({steps, elapsed} each): the
+  // line through them, a fixed cost and a rate, so that a job far longer
+  // than the probes is not charged their fixed cost on every step. A
+  // pair the machine's noise leaves no slope for gives one rate.
+  fit(kind, workers, a, b) {
+    if (!(a.steps > 0 && b.steps > 0 && a.elapsed > 0.02 && b.elapsed > 0.02)) return;
+    const [short, long] = a.steps < b.steps ? [a, b] : [b, a];
+    const slope = (long.elapsed - short.elapsed) / (long.steps - short.steps);
+    const key = `${kind} / ${workers}`;
+    if (this.rates.get(key)?.how === 'run') return;
+    if (!(slope > 0) || !Number.isFinite(slope)) {
+      this.rates.set(key, { rate: long.steps / long.elapsed, fixed: 0, how: 'probe' });
+      return;
+    }
+    const fixed = Math.max(0, long.elapsed - slope * long.steps);
+    this.rates.set(key, { rate: 1 / slope, fixed, how: 'probe' });
   }
 
   start(kind, workers, steps) {
