@@ -82,7 +82,9 @@ fn log_axis_ticks_read_as_numbers() {
 mod sizing_charts {
     use plotters::prelude::*;
     use rotmod::chart::xy::{xy_svg, XyChart, XyLine};
-    use rotmod::navigation::chart::heatmap::{contour, draw_heatmap, heatmap_svg, HeatOptions};
+    use rotmod::navigation::chart::heatmap::{
+        contour, draw_heatmap, heatmap_svg, sides, HeatOptions, SIDE_LABELS,
+    };
     use rotmod::navigation::sweep::{sweep, SweepAxis};
     use rotmod::Scenario;
 
@@ -112,6 +114,40 @@ mod sizing_charts {
                 assert!((0.0..=39.0).contains(&x) && (0.0..=29.0).contains(&y));
             }
         }
+    }
+
+    /// The map says which side of the budget's line is which: "within the
+    /// budget" at the cell of least error, which is under it, and "over
+    /// the budget" at the greatest, above it; a budget no cell meets has
+    /// the one label, and neither is drawn without a budget.
+    #[test]
+    fn the_heat_map_says_which_side_of_the_contour_meets_the_budget() {
+        let sw = grid();
+        let all: Vec<f64> = sw.position.iter().flatten().copied().collect();
+        let [within, over] = sides(&sw.position, 1e4);
+        let (r, c) = within.unwrap();
+        assert!(all.iter().all(|&v| v >= sw.position[r][c]) && sw.position[r][c] <= 1e4);
+        let (r, c) = over.unwrap();
+        assert!(all.iter().all(|&v| v <= sw.position[r][c]) && sw.position[r][c] > 1e4);
+        let least = all.iter().copied().fold(f64::INFINITY, f64::min);
+        assert_eq!(sides(&sw.position, least / 2.0)[0], None);
+        let svg = |budget| {
+            let opts = HeatOptions {
+                position: true,
+                budget,
+                mark: None,
+                scale: 1.0,
+            };
+            heatmap_svg(&sw, true, &opts, 800, 400).unwrap()
+        };
+        for label in SIDE_LABELS {
+            assert!(
+                svg(Some(1e4)).contains(&format!(">\n{label}\n</text>")),
+                "{label}"
+            );
+            assert!(!svg(None).contains(label), "{label}");
+        }
+        assert!(!svg(Some(least / 2.0)).contains(SIDE_LABELS[0]));
     }
 
     /// The one-image path paints every pixel of the plot area with the
@@ -479,6 +515,7 @@ mod named_charts {
         let s = stim300();
         let req = budget(500.0);
         let opts = sizing_rate::MarkerOptions {
+            band: None,
             marker: Some(0.35),
             scale: 1.0,
         };
@@ -500,6 +537,32 @@ mod named_charts {
         assert_eq!(c.lines[3].y, vec![at_t(&s, 0.0, s.duration); 2]);
         assert_eq!(c.lines[3].color, palette::hex(palette::FIXED));
         assert_eq!((c.budget, c.marker), (Some(500.0), Some(0.35)));
+        // The sizing's band of rates: its ends marked and named.
+        let banded = sizing_rate::spec(
+            &s,
+            &req,
+            &sizing_rate::MarkerOptions {
+                band: Some([0.02, 1.5]),
+                ..opts
+            },
+            None,
+        )
+        .unwrap();
+        let ends: Vec<(f64, &str)> = banded
+            .guides
+            .iter()
+            .map(|g| (g.x, g.label.as_str()))
+            .collect();
+        assert_eq!(
+            ends,
+            [
+                (0.02, "band from 0.02 rad/s (the sizing’s answer)"),
+                (1.5, "band to 1.5 rad/s")
+            ]
+        );
+        let out = rotmod::chart::xy::xy_svg(&banded, 1000, 500).unwrap();
+        assert!(out.contains(">\nband from 0.02 rad/s (the sizing’s answer)\n</text>"));
+        assert!(c.guides.is_empty(), "no band, no ends");
     }
 
     #[test]
@@ -510,6 +573,7 @@ mod named_charts {
             &s,
             &req,
             &sizing_rate::MarkerOptions {
+                band: None,
                 marker: None,
                 scale: 1.0,
             },
@@ -527,6 +591,7 @@ mod named_charts {
             &s,
             &req,
             &sizing_rate::MarkerOptions {
+                band: None,
                 marker: Some(36000.0),
                 scale: 1.0,
             },
@@ -1272,6 +1337,7 @@ fn sizing_axes_stay_within_the_library_limits_for_any_mission() {
             .unwrap_or_else(|e| panic!("T = {t}: {e}"));
         sizing_grid(&s, &req, None).unwrap_or_else(|e| panic!("T = {t}: {e}"));
         let opts = MarkerOptions {
+            band: None,
             marker: Some(0.9 * t),
             scale: 1.0,
         };

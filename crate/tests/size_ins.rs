@@ -209,6 +209,7 @@ fn the_ins_rate_chart_keeps_every_source_apart() {
     });
     let (s, i) = rotmod::input::split_ins(doc).unwrap();
     let marks = sizing_rate::MarkerOptions {
+        band: None,
         marker: None,
         scale: 1.0,
     };
@@ -251,6 +252,7 @@ fn the_sizing_charts_draw_the_ins_model() {
     let (s, i) = navigation_grade(0.63);
     let req = budget();
     let marks = sizing_rate::MarkerOptions {
+        band: None,
         marker: None,
         scale: 1.0,
     };

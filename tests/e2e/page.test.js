@@ -1637,6 +1637,14 @@ test('Size it on the INS model: the band of rates, the largest gyro bias and the
   }
   const svg = (await download(page, '#size-rate-svg')).toString();
   assert.ok(svg.includes('accelerometer bias'), 'the rate chart by the INS model\'s sources');
+  // The answer's band marked on it, its ends as the library names them
+  // (three significant digits in [1e-3, 1e7)), beside ω_s.
+  const three = (x) => Number(x.toPrecision(3)).toString();
+  for (const [i, words] of [[0, 'band from'], [1, 'band to']]) {
+    const end = Math.abs(entered.rate.band[i]);
+    if (end >= 1e-3 && end > 1e-4 * entered.rate.max_rate && end < entered.rate.max_rate) assert.ok(svg.includes(`${words} ${three(end)} rad/s`), `${words} ${three(end)}: the band's end marked`);
+  }
+  assert.ok(svg.includes('Schuler resonance'));
   await page.locator('#sizing').screenshot({ path: join(ARTIFACTS, 'ins-sizing.png') });
   assert.deepEqual(log.errors, []);
   await page.close();

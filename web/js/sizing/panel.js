@@ -131,7 +131,9 @@ export class SizingPanel {
       return token === this.token;
     };
     const e = this.engine;
-    const rate = { marker: sz.rate.omega || undefined };
+    // The band's ends on the rate chart, which draws continuous rotation:
+    // a scheme's band is another's.
+    const rate = { marker: sz.rate.omega || undefined, band: (!ins || this.settings.scheme === CONTINUOUS) && sz.rate.band ? sz.rate.band : undefined };
     const time = { marker: sz.duration.rotating.duration || undefined };
     const sensors = { sensors: rows.map((r) => r.id) };
     try {

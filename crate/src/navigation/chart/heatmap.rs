@@ -73,6 +73,29 @@ pub fn contour(values: &[Vec<f64>], level: f64) -> Vec<[(f64, f64); 2]> {
 /// plotters would fill a rectangle per cell.
 pub type Blit<'a> = &'a mut dyn FnMut(i32, i32, u32, u32, &[u8]) -> Result<(), Error>;
 
+/// Where to say which side of the budget's contour is which: the cell
+/// (row, column) of least error among those within the budget, and of
+/// greatest error among those over it (either absent when no cell is).
+pub fn sides(values: &[Vec<f64>], budget: f64) -> [Option<(usize, usize)>; 2] {
+    let cells = values.iter().enumerate().flat_map(|(r, row)| {
+        row.iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .map(move |(c, &v)| (r, c, v))
+    });
+    let within = cells
+        .clone()
+        .filter(|x| x.2 <= budget)
+        .min_by(|a, b| a.2.total_cmp(&b.2));
+    let over = cells
+        .filter(|x| x.2 > budget)
+        .max_by(|a, b| a.2.total_cmp(&b.2));
+    [within, over].map(|x| x.map(|(r, c, _)| (r, c)))
+}
+
+/// The words each side of the contour carries.
+pub const SIDE_LABELS: [&str; 2] = ["within the budget", "over the budget"];
+
 /// Draws a sweep as a heat map of log10 error over (ω on a log axis if the
 /// sweep is log-spaced, T), with the budget contour. With `blit` the cells
 /// go in as one image of the plot area (every pixel coloured by the cell it
@@ -239,6 +262,33 @@ where
                 )
             }))
             .map_err(draw_error)?;
+            // Which side of the contour meets the budget: its words on each
+            // side, at the side's extreme cell, kept inside the plot.
+            if let Some(bud) = opts.budget {
+                let style: TextStyle = font(11.0).into();
+                let (px_range, py_range) = c.plotting_area().get_pixel_range();
+                for (cell, label) in sides(grid, bud).iter().zip(SIDE_LABELS) {
+                    let Some((r, col)) = *cell else { continue };
+                    let (cx, cy) = c.backend_coord(&(w[col].abs(), durations[r]));
+                    let (tw, th) = root.estimate_text_size(label, &style).map_err(draw_error)?;
+                    let (tw, th) = (tw as i32, th as i32);
+                    let x = (cx - tw / 2).clamp(
+                        px_range.start + 2,
+                        (px_range.end - tw - 4).max(px_range.start + 2),
+                    );
+                    let y = (cy - th / 2).clamp(
+                        py_range.start + 2,
+                        (py_range.end - th - 4).max(py_range.start + 2),
+                    );
+                    root.draw(&Rectangle::new(
+                        [(x - 2, y - 1), (x + tw + 2, y + th + 1)],
+                        WHITE.mix(0.8).filled(),
+                    ))
+                    .map_err(draw_error)?;
+                    root.draw(&Text::new(label, (x, y), style.clone()))
+                        .map_err(draw_error)?;
+                }
+            }
             // The user's own (ω, T): a ringed dot, labelled, where it falls on the map.
             if let Some([mw, mt]) = opts.mark {
                 let (mw, mt) = (mw.abs(), mt / t_unit);

@@ -22,12 +22,16 @@ use crate::navigation::sweep::{sources_over_rate, SweepAxis, MAX_SWEEP_RATE};
 use crate::scenario::Scenario;
 use crate::sizing::Requirement;
 
-/// An answer to mark on the chart's x axis (ω* here, T* on the time chart), SI.
+/// An answer to mark on the chart's x axis (ω* here, T* on the time chart),
+/// and on the rate chart the band of rates that meets the budget, its
+/// ends marked (rad/s; the time chart has none), SI.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MarkerOptions {
     #[serde(default)]
     pub marker: Option<f64>,
+    #[serde(default)]
+    pub band: Option<[f64; 2]>,
     #[serde(default = "crate::chart::unit_scale")]
     pub scale: f64,
 }
@@ -107,19 +111,43 @@ pub fn spec(
         marker_label: opts
             .marker
             .map(|m| format!("ω* = {} rad/s", significant(m.abs(), 3))),
-        guides: ins
-            .map(|i| {
+        guides: band_guides(opts.band)
+            .into_iter()
+            .chain(ins.map(|i| {
                 let ws = std::f64::consts::TAU
                     / crate::models::ins::Dynamics::new(s, i).schuler_period();
                 Guide {
                     x: ws,
                     label: format!("ω_s = {} rad/s: Schuler resonance", significant(ws, 3)),
                 }
-            })
-            .into_iter()
+            }))
             .collect(),
         scale: opts.scale,
     })
+}
+
+/// The band's ends as guides, named as the sizing's answer (it is judged
+/// on its own criterion, the peaks over [0, T] on the INS model, where the
+/// lines are at T; a band reaching the chart's end has that end off the
+/// chart, where the drawing leaves it out).
+fn band_guides(band: Option<[f64; 2]>) -> Vec<Guide> {
+    let Some([lo, hi]) = band.filter(|[lo, hi]| lo.is_finite() && hi.is_finite() && lo <= hi)
+    else {
+        return Vec::new();
+    };
+    vec![
+        Guide {
+            x: lo,
+            label: format!(
+                "band from {} rad/s (the sizing’s answer)",
+                significant(lo, 3)
+            ),
+        },
+        Guide {
+            x: hi,
+            label: format!("band to {} rad/s", significant(hi, 3)),
+        },
+    ]
 }
 
 /// The INS model's position error at T per rate, each source (coloured by
