@@ -1287,6 +1287,74 @@ fn residual_bias_per_scheme_is_the_simulated_velocity_slope() {
     assert_eq!((moves.x, moves.z), (0.0, 0.0));
 }
 
+/// Each source's residual on a scheme is the slope the simulator's
+/// velocity takes with that source alone, and on a fixed platform the
+/// source's δA at the start angle (the test's own δA from the matrices);
+/// the sources' residuals add up to the scheme's.
+#[test]
+fn residual_by_source_is_each_sources_simulated_slope() {
+    use rotmod::models::open_loop::closed_form::Source;
+    use rotmod::models::open_loop::rounding::alone;
+    let mut s = Scenario::table2();
+    s.misalignment.xz = 3e-4;
+    s.misalignment.zx = -1e-4;
+    s.scale_factor = Vector3::new(1e-4, 3e-4, -2e-4);
+    s.angle_error = 2e-4;
+    s.specific_force = Vector3::new(0.5, 9.80665, -0.3);
+    let sim = settings(1000.0, Scheme::Fixed);
+    let two = Scheme::Indexed {
+        angles: vec![0.0, PI],
+        dwell: 30.0,
+        transition: Some(4.0),
+        acceleration: None,
+    };
+    let tc = 68.0;
+    let parts = report::residual_by_source(&s, &sim, &two).unwrap();
+    let (total, _) = report::residual(&s, &sim, &two).unwrap();
+    let h = |v: Vector3<f64>| v.x.hypot(v.z);
+    let one = Simulation {
+        rotation: two.clone(),
+        ..sim.clone()
+    };
+    let mut sum = Vector3::zeros();
+    for part in &parts {
+        let a = alone(&s, part.source);
+        let v = |t: f64| {
+            run_final(
+                &Scenario {
+                    duration: t,
+                    ..a.clone()
+                },
+                &one,
+            )
+            .velocity
+        };
+        let slope = (v(3.0 * tc) - v(tc)) / (2.0 * tc);
+        sum += slope;
+        assert!(
+            (h(slope) - part.residual).abs() <= 1e-6 * h(total),
+            "{:?}: simulated {} vs {}",
+            part.source,
+            h(slope),
+            part.residual
+        );
+        let start = common::delta_a(&a, 1.0, 0.0);
+        assert!(
+            (h(start) - part.fixed).abs() <= 1e-12 * h(start).max(1e-9),
+            "{:?} fixed: {} vs {}",
+            part.source,
+            h(start),
+            part.fixed
+        );
+    }
+    assert!((h(sum) - h(total)).abs() <= 1e-6 * h(total));
+    assert_eq!(
+        parts.iter().map(|p| p.source).collect::<Vec<_>>(),
+        Source::ALL
+    );
+    assert!(parts.iter().all(|p| p.residual > 0.0), "{parts:?}");
+}
+
 /// The mean harmonic of δA: what no turn about y modulates.
 fn unmodulated(s: &Scenario) -> Vector3<f64> {
     rotmod::rotation::Integrand::new(s, [0.0; 2])

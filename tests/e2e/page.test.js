@@ -1332,7 +1332,17 @@ test('the scheme comparison matches the CLI and is drawn', async () => {
     const got = Number(await page.getAttribute(`#sim-compare-table [data-key="comparison.${i}.residual_bias"]`, 'data-value'));
     near(got, Math.hypot(want[i].residual_bias[0], want[i].residual_bias[2]), `residual ${i}`, 1e-12);
   }
-  assert.match(await page.textContent('#sim-compare-table [data-key="comparison.5.residual_words"]'), /^100 % of it from the moves: each move sweeps the bias/);
+  // Where it comes from, in words from the library's numbers: the source
+  // that leaves the most, its share of what a fixed platform leaves, the
+  // moves' share; nothing left where the cycle cancels it.
+  const words = (i) => page.textContent(`#sim-compare-table [data-key="comparison.${i}.residual_words"]`);
+  const four = want[5];
+  const bias = four.residual_by_source.find((p) => p.source === 'bias');
+  const said = (await words(5)).match(/^The bias leads it: .+, ([\d.]+) % of the .+ it leaves on a fixed platform; 100 % of the residual from the moves\.$/);
+  assert.ok(said, await words(5));
+  near(Number(said[1]), (100 * bias.residual) / bias.fixed, 'four-position: the bias kept', 0.01);
+  assert.match(await words(1), /^Nothing is left over a cycle: the bias, .+ on a fixed platform, cancels with every other source\.$/);
+  assert.match(await words(9), /^The bias leads it: .+, 100 % of the .+ it leaves on a fixed platform\.$/);
   await page.waitForFunction(() => Number(document.getElementById('sim-compare-chart').dataset.drawn) > 0);
   // With Runs, a Monte Carlo per scheme: the runs' mean and 5–95 % of
   // |S|ₕ as the CLI gives them; the previous comparison stays meanwhile.

@@ -7,30 +7,36 @@ import { formatNumber, formatQuantity } from '../units.js';
 import { INS_SOURCES, INS_SOURCE_WORDS } from '../sources.js';
 import { markOutside } from '../outside.js';
 
-// Where a scheme's residual comes from, in one sentence; `r` is its
-// comparison row (the library's residual and the moves' part of it).
-function residualWords(r) {
+// The open-loop sources in words, as a sentence names them.
+const RESIDUAL_SOURCES = {
+  bias: 'the bias',
+  scale_factor: 'the scale factor',
+  misalignment: 'the non-orthogonality',
+  angle_error: 'the angle sensor’s error',
+};
+
+const percent = (x) => `${formatNumber(100 * x, 2)} %`;
+
+// Where a scheme's residual comes from, from its numbers: the source that
+// leaves the most (the library's residual of each source alone), how much
+// of what it leaves on a fixed platform that is, and the moves' share.
+// `r` is the comparison row.
+export function residualWords(r) {
   const h = (v) => Math.hypot(v[0], v[2]);
   const total = h(r.residual_bias);
-  const moves = h(r.residual_from_moves);
-  switch (r.rotation.kind) {
-    case 'fixed':
-      return 'A fixed platform modulates nothing: the whole bias stays.';
-    case 'continuous':
-      return r.rotation.rate === 0
-        ? 'At rate 0 nothing is modulated: the whole bias stays.'
-        : 'What no turn about the vertical modulates: scale factor and non-orthogonality on a horizontal specific force, and the angle sensor’s error.';
-    default: {
-      const share = total > 0 ? Math.min(100, (100 * moves) / total) : 0;
-      const what = {
-        indexed: 'each move sweeps the bias over the angles between two positions, and only a move over the opposite angles cancels it',
-        sequence: twoAxes(r.rotation)
-          ? 'each turn sweeps the bias over the angles it crosses; turning about x as well modulates the vertical axis too'
-          : 'each turn sweeps the bias over the angles it crosses, and only a turn over the opposite angles cancels it',
-      }[r.rotation.kind] ?? 'the platform lingers at each reversal angle and a leg of a fractional turn leaves its part unmodulated';
-      return `${formatNumber(share, 2)} % of it from the moves: ${what}.`;
-    }
+  const parts = r.residual_by_source ?? [];
+  const most = (key) => parts.reduce((a, p) => (a === null || p[key] > a[key] ? p : a), null);
+  if (total === 0) {
+    const lead = most('fixed');
+    if (!lead || lead.fixed === 0) return 'No error source leaves a horizontal bias here.';
+    return `Nothing is left over a cycle: ${RESIDUAL_SOURCES[lead.source]}, ${fmt('acceleration', lead.fixed)} on a fixed platform, cancels with every other source.`;
   }
+  const lead = most('residual');
+  const kept = lead.fixed > 0 ? `, ${percent(lead.residual / lead.fixed)} of the ${fmt('acceleration', lead.fixed)} it leaves on a fixed platform` : '';
+  const moves = h(r.residual_from_moves);
+  const share = r.rotation.kind === 'fixed' ? '' : `; ${moves > 0 ? percent(Math.min(1, moves / total)) : 'none'} of the residual from the moves`;
+  const word = RESIDUAL_SOURCES[lead.source];
+  return `${word[0].toUpperCase()}${word.slice(1)} leads it: ${fmt('acceleration', lead.residual)}${kept}${share}.`;
 }
 
 // The comparison table: each scheme's horizontal |V|, |S| at T, and the

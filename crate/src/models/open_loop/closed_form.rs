@@ -219,7 +219,7 @@ pub struct BySource {
 }
 
 /// An error source of the open-loop model, as [`BySource`] splits them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Source {
     Bias,

@@ -11,6 +11,7 @@ use super::integrator::{run_on, run_split};
 use super::pipeline::MIN_SAMPLES;
 use super::sampled::OpenLoop;
 use crate::error::Error;
+use crate::models::open_loop::closed_form::Source;
 use crate::models::open_loop::rounding;
 use crate::nav::{Horizontal, Nav, Series};
 use crate::rotation::Integrand;
@@ -53,6 +54,11 @@ pub struct Compared {
     /// bias swept over the angles a move passes, not cancelled by an
     /// opposite move); the rest is the dwells'.
     pub residual_from_moves: Vector3<f64>,
+    /// The residual each error source leaves alone on this scheme and on a
+    /// fixed platform (horizontal x–z norms, m/s²), in `Source::ALL`'s
+    /// order: what the scheme did to each. The sources' residuals add up
+    /// to `residual_bias` (δA is linear in them).
+    pub residual_by_source: Vec<SourceResidual>,
     /// Over Monte Carlo runs (`runs` > 1 with noise), the spread of the
     /// horizontal norms at T; `final` and `horizontal` are then the runs'
     /// mean (without noise every run is the same, and one is run).
@@ -60,6 +66,46 @@ pub struct Compared {
     pub spread: Option<Spread>,
     /// CEP50, R95 and 2DRMS of the horizontal position at T.
     pub accuracy: RowAccuracy,
+}
+
+/// One source's residual on a scheme beside a fixed platform's.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SourceResidual {
+    pub source: Source,
+    /// The horizontal norm of its cycle mean of δA on the scheme (m/s²).
+    pub residual: f64,
+    /// The same on a fixed platform, where nothing is modulated (m/s²).
+    pub fixed: f64,
+}
+
+/// [`SourceResidual`] of each source: the scenario with that source alone
+/// (`rounding::alone`), on `scheme` and on a fixed platform; an axis below
+/// rounding of all the sources' amplitude is 0, as `residual` rounds the
+/// total.
+pub fn residual_by_source(
+    scn: &Scenario,
+    sim: &Simulation,
+    scheme: &Scheme,
+) -> Result<Vec<SourceResidual>, Error> {
+    let amplitude: Vector3<f64> = Source::ALL
+        .into_iter()
+        .map(|src| rounding::amplitude(scn, src))
+        .sum();
+    let h = |v: Vector3<f64>| {
+        let v = rounding::snap(v, &amplitude);
+        crate::math::hypot(v.x, v.z)
+    };
+    Source::ALL
+        .into_iter()
+        .map(|source| {
+            let s = rounding::alone(scn, source);
+            Ok(SourceResidual {
+                source,
+                residual: h(residual(&s, sim, scheme)?.0),
+                fixed: h(residual(&s, sim, &Scheme::Fixed)?.0),
+            })
+        })
+        .collect()
 }
 
 /// The mean of δA over one cycle of `scheme` (all of it, and the moves'
@@ -218,6 +264,7 @@ fn compared(
         r#final: end,
         residual_bias,
         residual_from_moves,
+        residual_by_source: residual_by_source(scn, sim, row.scheme)?,
         spread,
         accuracy,
     })

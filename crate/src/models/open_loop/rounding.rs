@@ -31,7 +31,7 @@ pub fn is_zero(value: f64, scale: f64) -> bool {
 
 /// The scenario with one source alone (the others zeroed; the angle
 /// error's term needs the complete model, the others are taken without it).
-fn alone(s: &Scenario, src: Source) -> Scenario {
+pub fn alone(s: &Scenario, src: Source) -> Scenario {
     let zero = Vector3::zeros();
     Scenario {
         bias: if src == Source::Bias { s.bias } else { zero },
