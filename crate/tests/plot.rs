@@ -830,6 +830,23 @@ mod ins_charts {
     use rotmod::models::ins::chart::{spec, svg, InsChartOptions, Shown};
     use serde_json::json;
 
+    /// The calculator's INS chart over the whole mission on 400 columns,
+    /// turning continuously.
+    fn whole_continuous(
+        s: &rotmod::Scenario,
+        i: &ins::Ins,
+        opts: &InsChartOptions,
+    ) -> ins::chart::InsChart {
+        spec(
+            s,
+            i,
+            &ins::Rotating::Continuous,
+            opts,
+            &Window::whole(s.duration),
+            400,
+        )
+    }
+
     fn table2_at_50_degrees(gyro_bias: f64) -> (rotmod::Scenario, ins::Ins) {
         let doc = json!({
             "bias": [0.023, 0, 0.013], "omega": 0.63, "duration": 5400,
@@ -852,14 +869,7 @@ mod ins_charts {
             scale: 1.0,
             window: None,
         };
-        let c = spec(
-            &s,
-            &i,
-            &rotmod::models::ins::Rotating::Continuous,
-            &opts,
-            &Window::whole(s.duration),
-            400,
-        );
+        let c = whole_continuous(&s, &i, &opts);
         crate::common::colour::assert_distinct(
             "the INS chart",
             &rotmod::chart::lines::legend_of(&c.lines),
@@ -928,14 +938,7 @@ mod ins_charts {
             start: 2000.0,
             end: 2030.0,
         };
-        let z = spec(
-            &s,
-            &i,
-            &rotmod::models::ins::Rotating::Continuous,
-            &opts,
-            &w,
-            400,
-        );
+        let z = spec(&s, &i, &ins::Rotating::Continuous, &opts, &w, 400);
         for line in &z.lines {
             assert_eq!((line.t[0], *line.t.last().unwrap()), (2000.0, 2030.0));
         }
@@ -961,14 +964,7 @@ mod ins_charts {
             scale: 1.0,
             window: None,
         };
-        let c = spec(
-            &s,
-            &i,
-            &rotmod::models::ins::Rotating::Continuous,
-            &opts,
-            &Window::whole(s.duration),
-            400,
-        );
+        let c = whole_continuous(&s, &i, &opts);
         let labels: Vec<&str> = c.lines.iter().map(|l| l.label.as_str()).collect();
         crate::common::colour::assert_distinct(
             "the INS heading chart",
@@ -982,7 +978,7 @@ mod ins_charts {
         let out = svg(
             &s,
             &i,
-            &rotmod::models::ins::Rotating::Continuous,
+            &ins::Rotating::Continuous,
             &InsChartOptions { log: true, ..opts },
             800,
             400,
@@ -1056,7 +1052,7 @@ mod ins_charts {
         let exact = spec(
             &s,
             &i,
-            &rotmod::models::ins::Rotating::Continuous,
+            &ins::Rotating::Continuous,
             &InsChartOptions {
                 shown: Shown::Position,
                 log: false,
