@@ -1082,8 +1082,15 @@ test('a long simulation shows progress and can be cancelled', async () => {
   await page.selectOption('#sim-method', 'samples');
   // With noise, so the Monte Carlo is one (without, Run makes one run).
   await page.fill('#sim-vrw', '0.05');
-  // Over a minute of work: the first press says how long (once a short
-  // probe has timed this kind of job here), the second starts.
+  // Over a minute of work by this machine's own speed (its probe's): the
+  // first press says how long, the second starts.
+  await page.waitForFunction(() => document.getElementById('sim-estimate').dataset.how === 'probe', null, { timeout: 60000 });
+  const probed = await page.evaluate(() => ({ ...document.getElementById('sim-estimate').dataset }));
+  const perRun = 90 * 60 * 1000;
+  const runs = Math.min(18000, Math.ceil((180 * Number(probed.run)) / Number(probed.seconds) / perRun));
+  await page.fill('#sim-runs', String(runs));
+  await page.waitForFunction((n) => document.getElementById('sim-estimate').dataset.run === String(n), perRun * (runs + 1));
+  assert.ok(Number(await page.getAttribute('#sim-estimate', 'data-seconds')) > 60, 'a job over a minute here');
   await page.click('#sim-run');
   await page.waitForFunction(() => /^This takes/.test(document.getElementById('sim-status').textContent), null, { timeout: 60000 });
   assert.equal(await page.getAttribute('#sim-estimate', 'data-how'), 'probe');

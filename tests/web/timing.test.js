@@ -68,15 +68,20 @@ test('an estimate says how it was made; a probe never replaces a timed job', () 
 test('two probes give a fixed cost and a rate; noise without a slope gives a rate', () => {
   const t = new Timing();
   const kind = 'ins run grid noisy runs';
-  // 0.5 s fixed, 1e7 steps a second.
-  t.fit(kind, 2, { steps: 1e7, elapsed: 1.5 }, { steps: 5e6, elapsed: 1.0 });
+  // 0.2 s fixed, 1e7 steps a second.
+  t.fit(kind, 2, { steps: 1e7, elapsed: 1.2 }, { steps: 5e6, elapsed: 0.7 });
   const e = t.estimate(kind, 1e8, 2);
   assert.equal(e.how, 'probe');
-  assert.ok(Math.abs(e.t - 10.5) < 1e-9, `${e.t}`);
+  assert.ok(Math.abs(e.t - 10.2) < 1e-9, `${e.t}`);
   // The order of the two does not matter.
   const u = new Timing();
-  u.fit(kind, 2, { steps: 5e6, elapsed: 1.0 }, { steps: 1e7, elapsed: 1.5 });
-  assert.ok(Math.abs(u.estimate(kind, 1e8, 2).t - 10.5) < 1e-9);
+  u.fit(kind, 2, { steps: 5e6, elapsed: 0.7 }, { steps: 1e7, elapsed: 1.2 });
+  assert.ok(Math.abs(u.estimate(kind, 1e8, 2).t - 10.2) < 1e-9);
+  // A fixed cost past a quarter of the longer probe (the shorter
+  // stalled): the steps keep three quarters of the longer's time.
+  const w = new Timing();
+  w.fit(kind, 2, { steps: 1e7, elapsed: 1.0 }, { steps: 5e6, elapsed: 0.9 });
+  assert.ok(Math.abs(w.estimate(kind, 1e8, 2).t - (0.25 + 7.5)) < 1e-9, `${w.estimate(kind, 1e8, 2).t}`);
   // The shorter took longer (the machine stalled): the longer's own rate.
   const v = new Timing();
   v.fit(kind, 2, { steps: 1e7, elapsed: 1.0 }, { steps: 5e6, elapsed: 1.2 });

@@ -174,12 +174,12 @@ export class SimulationPanel {
     if (!p) return Promise.resolve();
     const key = `${p.kind} / ${p.workers}`;
     if (this.probing.has(key)) return this.probing.get(key);
-    // The probe, then the same at half its length: their difference is
-    // the steps' time, the rest the job's fixed cost. The longer first,
-    // so that what a first call costs weighs on the steps (over-, never
-    // under-estimating).
+    // The probe and the same at a quarter of its length: their difference
+    // is the steps' time, the rest the job's fixed cost. The short one runs
+    // once untimed first, so that what a first call costs (tiering up,
+    // the workers' start) lands on neither.
     const probe = probeOf(input, Timing.probeSteps(p.workers), (x) => this.work(x, which));
-    const half = { ...probe, duration: probe.duration / 2 };
+    const half = { ...probe, duration: probe.duration / 4 };
     const cancelled = new Promise((stop) => this.probeStops.add(stop));
     const timed = this.probeChain.then(async () => {
       const time = async (x) => {
@@ -188,6 +188,7 @@ export class SimulationPanel {
         return { steps: this.work(x, which), elapsed: (performance.now() - t0) / 1000 };
       };
       try {
+        await time(half);
         const short = await time(half);
         const long = await time(probe);
         this.timing.fit(p.kind, p.workers, long, short);

@@ -103,8 +103,13 @@ export class Timing {
       this.rates.set(key, { rate: long.steps / long.elapsed, fixed: 0, how: 'probe' });
       return;
     }
-    const fixed = Math.max(0, long.elapsed - slope * long.steps);
-    this.rates.set(key, { rate: 1 / slope, fixed, how: 'probe' });
+    // A fixed cost over a quarter of the longer probe's time is the
+    // machine's noise more than the job's: the steps keep at least three
+    // quarters of it, so a stall during the shorter probe cannot make a
+    // long job look short (the guard above must see it).
+    const perStep = Math.max(slope, (0.75 * long.elapsed) / long.steps);
+    const fixed = Math.max(0, long.elapsed - perStep * long.steps);
+    this.rates.set(key, { rate: 1 / perStep, fixed, how: 'probe' });
   }
 
   start(kind, workers, steps) {
