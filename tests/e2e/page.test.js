@@ -839,6 +839,18 @@ test('access: a skip link, a slider that says the time, print without buttons, a
   assert.ok(hinted.includes('table-main'), `hinted: ${hinted}`);
   assert.equal(await phone.page.locator('#table-main').locator('xpath=../preceding-sibling::p[1]').textContent(), 'Scroll sideways for more columns →');
   assert.equal(await phone.page.getAttribute('#table-main >> xpath=..', 'tabindex'), '0');
+  // A wide table's caption is whole in view: within its box, at its left,
+  // before and after the box is scrolled sideways.
+  const captions = () => phone.page.evaluate(() => [...document.querySelectorAll('.scroll[data-overflow="true"]')]
+    .filter((b) => b.querySelector('caption') && b.offsetParent !== null)
+    .map((b) => {
+      const box = b.getBoundingClientRect();
+      const cap = b.querySelector('caption').getBoundingClientRect();
+      return { id: b.querySelector('table').id, inside: cap.left >= box.left - 1 && cap.right <= box.right + 1 && cap.width > 0 };
+    }));
+  for (const c of await captions()) assert.ok(c.inside, `${c.id}: its caption cut`);
+  await phone.page.evaluate(() => { for (const b of document.querySelectorAll('.scroll')) b.scrollLeft = b.scrollWidth; });
+  for (const c of await captions()) assert.ok(c.inside, `${c.id}: its caption cut once scrolled`);
   await phone.page.screenshot({ path: join(ARTIFACTS, 'phone.png') });
   assert.deepEqual(phone.log.errors, []);
   await phone.page.close();

@@ -134,6 +134,9 @@ export function scrollHints() {
   const check = (box) => {
     const over = box.scrollWidth > box.clientWidth + 1;
     box.dataset.overflow = String(over);
+    // The caption as wide as the box, not the table: a wide table's
+    // caption stays whole in view (style.css keeps it at the left).
+    box.style.setProperty('--box-width', `${box.clientWidth}px`);
     box.previousElementSibling.hidden = !over;
     if (over) {
       box.tabIndex = 0;
