@@ -72,11 +72,16 @@ impl BarsChart {
             color: WHISKER,
             stroke: Stroke::Solid,
         });
-        let budget = self.budget.map(|_| Entry {
-            label: "budget".into(),
-            color: palette::BUDGET,
-            stroke: Stroke::Dashed,
-        });
+        // As the drawing keys it: a budget it draws, beside some other key.
+        let keyed = !self.series.is_empty() || !self.ranges.is_empty();
+        let budget = self
+            .budget
+            .filter(|b| b.is_finite() && *b > 0.0 && keyed)
+            .map(|_| Entry {
+                label: "budget".into(),
+                color: palette::BUDGET,
+                stroke: Stroke::Dashed,
+            });
         bars.chain(whisker).chain(budget).collect()
     }
 }
